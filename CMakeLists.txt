@@ -1,0 +1,37 @@
+cmake_minimum_required(VERSION 3.25)
+project(mote VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+option(MOTE_BUILD_TESTS "Build the test suite" ON)
+option(MOTE_BUILD_APPS "Build the mote command-line tool" ON)
+option(MOTE_WARNINGS_AS_ERRORS "Treat compiler warnings as errors" OFF)
+set(MOTE_SANITIZE "" CACHE STRING "Sanitizers to build with, e.g. address,undefined")
+
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
+include(MoteWarnings)
+
+if(MOTE_SANITIZE)
+  add_compile_options(-fsanitize=${MOTE_SANITIZE} -fno-omit-frame-pointer -fno-sanitize-recover=all)
+  add_link_options(-fsanitize=${MOTE_SANITIZE})
+endif()
+
+find_package(glm REQUIRED)
+
+add_subdirectory(src/core)
+
+if(MOTE_BUILD_APPS)
+  add_subdirectory(apps/mote)
+endif()
+
+if(MOTE_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

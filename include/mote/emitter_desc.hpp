@@ -1,0 +1,200 @@
+#pragma once
+/// EmitterDesc: the emission resource of thesis section 5.3.4, as plain data.
+/// Every field has a default that works; files store it, the editor edits it,
+/// and any number of emitter instances share one (reference counted).
+/// Units: metres, seconds, kilograms; angles in radians (files use degrees).
+
+#include <cstdint>
+#include <vector>
+
+#include "mote/math.hpp"
+#include "mote/value.hpp"
+
+namespace mote {
+
+/// The most particles one emitter may hold (validate() enforces it). At about
+/// 40 bytes a particle this is 4 GB, the most a single effect should ask for.
+inline constexpr std::uint32_t kMaxParticlesLimit = 100'000'000u;
+
+struct Playback {
+    bool loop = true;             ///< restart the emission cycle when it reaches duration
+    float duration = 5.0f;        ///< length of one emission cycle (unit: s, > 0); the thesis's max time
+    float start_delay = 0.0f;     ///< emitter time before the first spawn after play (unit: s, >= 0)
+    float time_multiplier = 1.0f; ///< scales the emitter's clock (>= 0)
+    bool start_on_play = true;    ///< World::play() starts this instance
+    bool operator==(const Playback&) const = default;
+};
+
+enum class SpawnMode : std::uint8_t {
+    single,  ///< one shot of `count` particles at the start of each cycle
+    burst,   ///< `count` particles every `burst_period`
+    flow,    ///< `rate` particles per second, fractions carried over exactly
+};
+
+enum class IntervalMode : std::uint8_t {
+    none,          ///< always emitting
+    intermittent,  ///< on for `on`, off for `off`, repeating
+    custom,        ///< alternating on/off durations from `durations`, repeating
+};
+
+/// When, inside a cycle, spawning is allowed. The pattern starts at
+/// `offset` seconds into itself when the cycle starts.
+struct SpawnInterval {
+    IntervalMode mode = IntervalMode::none;
+    float on = 1.0f;                ///< (unit: s, > 0) intermittent
+    float off = 1.0f;               ///< (unit: s, >= 0) intermittent
+    std::vector<float> durations;   ///< custom: on, off, on, off... (unit: s, each >= 0, even count, sum > 0)
+    float offset = 0.0f;            ///< phase of the pattern at cycle start (unit: s, >= 0)
+    bool operator==(const SpawnInterval&) const = default;
+};
+
+struct Spawning {
+    std::uint32_t max_particles = 10'000;  ///< live particles at most (1 .. kMaxParticlesLimit)
+    SpawnMode mode = SpawnMode::flow;
+    std::uint32_t count = 10;   ///< single, burst: particles per shot
+    float burst_period = 1.0f;  ///< burst: time between shots (unit: s, > 0)
+    float rate = 10.0f;         ///< flow: particles per second (>= 0)
+    SpawnInterval interval;
+    bool operator==(const Spawning&) const = default;
+};
+
+struct Lifetime {
+    enum class Mode : std::uint8_t { infinite, fixed, random };
+    Mode mode = Mode::fixed;
+    float value = 1.5f;  ///< fixed (unit: s, > 0)
+    float min = 1.0f;    ///< random (unit: s, > 0)
+    float max = 2.0f;    ///< random (unit: s, >= min)
+    bool operator==(const Lifetime&) const = default;
+};
+
+enum class ShapeType : std::uint8_t {
+    point,          ///< at the shape's position
+    circle,         ///< anywhere on the disc of `radius`, facing `normal`
+    ring,           ///< a band of `ring_width` centred on the circle of `radius`
+    sphere,         ///< anywhere inside the ball of `radius`
+    hollow_sphere,  ///< a shell from `radius - thickness` to `radius`
+    box,            ///< anywhere inside a box of `box_size`
+};
+
+/// Where new particles appear, relative to the emitter's transform.
+struct SpawnShape {
+    ShapeType type = ShapeType::point;
+    vec3 position{0.0f};                        ///< centre (unit: m)
+    quat orientation{1.0f, 0.0f, 0.0f, 0.0f};   ///< orients the box (spheres are symmetric)
+    vec3 normal{0.0f, 1.0f, 0.0f};              ///< circle and ring: the disc's normal (non-zero)
+    float radius = 1.0f;                        ///< circle, ring, sphere, hollow sphere (unit: m, > 0)
+    float ring_width = 0.2f;                    ///< ring: band width (unit: m, 0 .. 2 radius)
+    float thickness = 0.2f;                     ///< hollow sphere: shell thickness (unit: m, 0 .. radius)
+    vec3 box_size{1.0f};                        ///< box: full edge lengths (unit: m, each >= 0)
+    bool operator==(const SpawnShape&) const = default;
+};
+
+/// The velocity a particle starts with, in the emitter's frame.
+struct InitialVelocity {
+    enum class Mode : std::uint8_t {
+        none,      ///< starts at rest (before inherited velocity)
+        fixed,     ///< `fixed`
+        per_axis,  ///< `per_axis`: x, y, z each fixed or random
+    };
+    Mode mode = Mode::fixed;
+    vec3 fixed{0.0f, 2.0f, 0.0f};  ///< (unit: m/s)
+    Vec3Value per_axis{FloatValue::random(-1.0f, 1.0f), FloatValue::fixed(2.0f),
+                       FloatValue::random(-1.0f, 1.0f)};  ///< (unit: m/s)
+    bool operator==(const InitialVelocity&) const = default;
+};
+
+struct Instantiation {
+    Lifetime lifetime;
+    SpawnShape shape;
+    InitialVelocity velocity;
+    bool operator==(const Instantiation&) const = default;
+};
+
+enum class SimulationSpace : std::uint8_t {
+    local,   ///< particles live in the emitter's frame and follow its transform
+    global,  ///< particles live in the world once spawned
+};
+
+struct Space {
+    SimulationSpace space = SimulationSpace::global;
+    bool inherit_velocity = false;  ///< add the parent's velocity to new particles
+    float inherit_factor = 1.0f;    ///< fraction of the parent's velocity inherited (0 .. 1 usual, finite)
+    bool operator==(const Space&) const = default;
+};
+
+enum class ForceMode : std::uint8_t { none, gravity, wind, gravity_and_wind };
+
+/// Constant accelerations: they move every particle the same, whatever its mass.
+struct Forces {
+    ForceMode mode = ForceMode::gravity;
+    float gravity = 9.81f;  ///< magnitude along world -y (unit: m/s^2, finite)
+    vec3 wind{0.0f};        ///< (unit: m/s^2, finite)
+    bool operator==(const Forces&) const = default;
+};
+
+enum class BoundaryType : std::uint8_t { none, plane, sphere, box };
+enum class BoundaryEffect : std::uint8_t {
+    contain,  ///< bounce back inside with `restitution`
+    kill,     ///< particles that leave die
+};
+
+/// The space particles are kept in. Expressed in the simulation space: the
+/// emitter's frame for local emitters, the world for global ones.
+/// Boundaries act only on particles that have a collider, as in the thesis.
+struct Boundary {
+    BoundaryType type = BoundaryType::none;
+    BoundaryEffect effect = BoundaryEffect::contain;
+    float restitution = 0.8f;             ///< contain: normal speed kept after a bounce (0 .. 1)
+    vec3 plane_normal{0.0f, 1.0f, 0.0f};  ///< plane: inside is dot(n, p) >= distance (non-zero, normalised on use)
+    float plane_distance = 0.0f;          ///< plane: (unit: m)
+    vec3 sphere_center{0.0f};             ///< sphere: (unit: m)
+    float sphere_radius = 10.0f;          ///< sphere: (unit: m, > 0)
+    vec3 box_min{-10.0f};                 ///< box: (unit: m)
+    vec3 box_max{10.0f};                  ///< box: (unit: m, > box_min on every axis)
+    bool operator==(const Boundary&) const = default;
+};
+
+enum class ColliderType : std::uint8_t {
+    none,    ///< no collisions, boundaries ignore the particle
+    point,   ///< radius 0; pairs touch within `point_contact_distance`
+    sphere,  ///< a ball of `radius`
+};
+
+struct Collider {
+    ColliderType type = ColliderType::none;
+    FloatValue mass = FloatValue::fixed(1.0f);           ///< (unit: kg, > 0)
+    FloatValue radius = FloatValue::fixed(0.1f);         ///< sphere (unit: m, > 0)
+    FloatValue restitution = FloatValue::fixed(0.8f);    ///< (0 .. 1)
+    bool inter_collisions = false;                       ///< particles of this emitter collide with each other
+    /// Two point colliders closer than this count as touching: points of zero
+    /// size "barely collide" (thesis 5.2.1). (unit: m, >= 0)
+    float point_contact_distance = 0.001f;
+    bool operator==(const Collider&) const = default;
+};
+
+struct Physics {
+    Forces forces;
+    Boundary boundary;
+    Collider collider;
+    bool operator==(const Physics&) const = default;
+};
+
+struct EmitterDesc {
+    Playback playback;
+    Spawning spawning;
+    Instantiation instantiation;
+    Space space;
+    Physics physics;
+    std::uint64_t seed = 1;  ///< keys the emitter's random stream
+    bool operator==(const EmitterDesc&) const = default;
+};
+
+/// The plane normal for the editor's yaw and pitch (radians): pitch tilts the
+/// normal away from +y, yaw turns that tilt about +y starting from +z. A floor
+/// (normal +y) is pitch 0, where yaw has no effect (the thesis's gimbal lock).
+vec3 plane_normal_from_yaw_pitch(float yaw, float pitch);
+/// Inverse of plane_normal_from_yaw_pitch for a non-zero normal: {yaw, pitch}.
+struct YawPitch { float yaw; float pitch; };
+YawPitch yaw_pitch_from_plane_normal(vec3 normal);
+
+}  // namespace mote

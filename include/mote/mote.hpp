@@ -1,0 +1,13 @@
+#pragma once
+/// The whole public API of the simulation core.
+
+#include "mote/check.hpp"
+#include "mote/emitter_desc.hpp"
+#include "mote/math.hpp"
+#include "mote/particles.hpp"
+#include "mote/stats.hpp"
+#include "mote/tasks.hpp"
+#include "mote/validate.hpp"
+#include "mote/value.hpp"
+#include "mote/world.hpp"
+#include "mote/world_state.hpp"

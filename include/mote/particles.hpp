@@ -1,0 +1,48 @@
+#pragma once
+/// Read access to one emitter's particles for a host's renderer: contiguous
+/// arrays, valid until the next World::step or edit of the world.
+
+#include <cstdint>
+#include <span>
+
+#include "mote/emitter_desc.hpp"
+#include "mote/math.hpp"
+
+namespace mote {
+
+/// A per-particle attribute that may be stored, or constant for the whole
+/// emitter (columns an emitter does not need are not stored).
+struct FloatColumn {
+    std::span<const float> values;  ///< empty when constant
+    float constant = 0.0f;
+    bool is_constant() const { return values.empty(); }
+    float operator[](std::size_t i) const { return values.empty() ? constant : values[i]; }
+};
+
+/// Positions and velocities are in the simulation space: the emitter's frame
+/// when `space` is local (use `transform` to place them), the world otherwise.
+struct ParticleView {
+    std::span<const float> x, y, z;     ///< position (unit: m)
+    std::span<const float> vx, vy, vz;  ///< velocity (unit: m/s)
+    /// Emitter time at which each particle was born. The age is derived from
+    /// it instead of being stored and rewritten every step. (unit: s)
+    std::span<const float> birth_time;
+    FloatColumn lifetime;               ///< (unit: s); +infinity when infinite
+    FloatColumn radius;                 ///< collider radius, 0 for points and colliderless (unit: m)
+    std::span<const std::uint32_t> id;  ///< spawn index in the emitter's stream, unique until 2^32 spawns
+    double time = 0.0;                  ///< the emitter's clock now (unit: s)
+    SimulationSpace space = SimulationSpace::global;
+    Transform transform;                ///< the instance's transform
+
+    std::size_t size() const { return x.size(); }
+    float age(std::size_t i) const { return static_cast<float>(time - static_cast<double>(birth_time[i])); }
+    vec3 position(std::size_t i) const { return {x[i], y[i], z[i]}; }
+    vec3 velocity(std::size_t i) const { return {vx[i], vy[i], vz[i]}; }
+    /// The particle's position in the world, whatever the simulation space.
+    vec3 world_position(std::size_t i) const {
+        const vec3 p = position(i);
+        return space == SimulationSpace::local ? transform.position + transform.orientation * p : p;
+    }
+};
+
+}  // namespace mote

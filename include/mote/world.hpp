@@ -1,0 +1,150 @@
+#pragma once
+/// The World: emitter instances, stepping and the scene's playback.
+
+#include <cstdint>
+#include <memory>
+#include <span>
+#include <string_view>
+#include <vector>
+
+#include "mote/emitter_desc.hpp"
+#include "mote/particles.hpp"
+#include "mote/stats.hpp"
+#include "mote/validate.hpp"
+#include "mote/world_state.hpp"
+
+namespace mote {
+
+class TaskSystem;
+
+/// How World::step turns the host's frame time into physics updates
+/// (thesis 5.4.1, Figures 38 to 40).
+enum class UpdateMode : std::uint8_t {
+    engine_par,       ///< one update with the raw frame dt
+    fixed_update,     ///< whole fixed steps accumulated, consumed as one update of their sum
+    fixed_time_step,  ///< one update of fixed_dt per whole fixed step accumulated
+};
+
+/// How an instance's bounds are computed (thesis 5.4.2).
+enum class BoundsMethod : std::uint8_t {
+    exact,         ///< min and max over every particle's position and radius
+    max_distance,  ///< a cube of the max distance around the emitter: cheaper, looser
+};
+
+enum class SolverKind : std::uint8_t {
+    reference,  ///< the thesis's all-pairs loop, sequential; the oracle for faster solvers
+};
+
+std::string_view to_string(UpdateMode mode);
+std::string_view to_string(BoundsMethod method);
+std::string_view to_string(SolverKind kind);
+
+struct WorldDesc {
+    UpdateMode update_mode = UpdateMode::fixed_time_step;
+    float fixed_dt = 1.0f / 60.0f;  ///< fixed_update and fixed_time_step (unit: s, > 0)
+    /// Most fixed steps one World::step may consume; the rest of a slow
+    /// frame's time is dropped so a slow frame cannot spiral. (>= 1)
+    std::uint32_t max_substeps = 8;
+    SolverKind solver = SolverKind::reference;
+    BoundsMethod bounds_method = BoundsMethod::exact;
+    /// The host's job system; null runs everything on the calling thread.
+    /// Not owned; must outlive the world.
+    TaskSystem* tasks = nullptr;
+};
+
+/// Problems in a WorldDesc, as validate(EmitterDesc) reports them.
+std::vector<Problem> validate(const WorldDesc& desc, const std::string& prefix = "");
+
+/// A handle to an emitter instance: an index and a generation, so a stale
+/// handle to a destroyed instance is recognised instead of reaching another.
+struct EmitterId {
+    std::uint32_t index = 0;
+    std::uint32_t generation = 0;  ///< 0 is never issued: EmitterId{} is null
+    bool is_null() const { return generation == 0; }
+    bool operator==(const EmitterId&) const = default;
+};
+
+/// What one World::step did.
+struct StepResult {
+    std::uint32_t updates = 0;       ///< physics updates run
+    double simulated_time = 0.0;     ///< sum of their dts (unit: s)
+    double dropped_time = 0.0;       ///< frame time discarded by the substep cap (unit: s)
+};
+
+class World {
+public:
+    explicit World(const WorldDesc& desc = {});
+    ~World();
+    World(World&&) noexcept;
+    World& operator=(World&&) noexcept;
+    World(const World&) = delete;
+    World& operator=(const World&) = delete;
+
+    const WorldDesc& desc() const;
+    /// Changes the stepping settings; particles are kept. Invalid settings
+    /// are refused and reported.
+    std::vector<Problem> set_desc(const WorldDesc& desc);
+
+    // Instances ------------------------------------------------------------
+
+    /// Adds an instance of `desc`, stopped. Several instances may share one
+    /// desc; edits to it take effect at their next update.
+    EmitterId create_emitter(std::shared_ptr<EmitterDesc> desc, const Transform& transform = {});
+    void destroy_emitter(EmitterId id);
+    bool is_valid(EmitterId id) const;
+    /// Live instances in creation order.
+    std::vector<EmitterId> emitters() const;
+
+    std::shared_ptr<EmitterDesc> emitter_desc(EmitterId id) const;
+    /// Points the instance at another desc, keeping its particles.
+    void set_emitter_desc(EmitterId id, std::shared_ptr<EmitterDesc> desc);
+    /// Problems of the instance's desc as of its last update. While its desc
+    /// is invalid an instance keeps simulating with the last valid one.
+    std::span<const Problem> emitter_problems(EmitterId id) const;
+
+    /// Set by the host every frame: they drive local space and inherited velocity.
+    void set_transform(EmitterId id, const Transform& transform);
+    void set_velocity(EmitterId id, vec3 velocity);
+    Transform transform(EmitterId id) const;
+    vec3 velocity(EmitterId id) const;
+
+    // Playback -------------------------------------------------------------
+
+    void play(EmitterId id);     ///< from stopped: start over; from paused: resume
+    void pause(EmitterId id);
+    void stop(EmitterId id);     ///< clears particles and time
+    void restart(EmitterId id);  ///< stop, then play
+    PlaybackState state(EmitterId id) const;
+
+    /// Scene play: starts the instances set to start on play and resumes paused ones.
+    void play();
+    void pause();  ///< pauses every playing instance
+    void stop();   ///< stops every instance
+
+    // Simulation -----------------------------------------------------------
+
+    /// Advances the world by the host's frame time (unit: s, >= 0).
+    StepResult step(float dt);
+
+    const EmitterStats& stats(EmitterId id) const;
+    ParticleView particles(EmitterId id) const;
+
+    /// A hash of everything that decides the future: every particle's state,
+    /// every random stream, clocks and accumulators. Equal hashes after equal
+    /// inputs prove determinism.
+    std::uint64_t state_hash() const;
+
+    /// Everything needed to resume this world bit for bit.
+    WorldState capture_state() const;
+    /// Replaces every instance by those in `state` (new EmitterIds, returned
+    /// in the state's order). Problems are reported and nothing changes if
+    /// the state is inconsistent (columns of different sizes, a null desc).
+    std::vector<Problem> restore_state(const WorldState& state, std::vector<EmitterId>* ids = nullptr);
+
+    struct Impl;
+
+private:
+    std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace mote

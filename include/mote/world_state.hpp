@@ -1,0 +1,53 @@
+#pragma once
+/// The complete state of a world, as plain data: what a snapshot file stores
+/// so a run can be saved and resumed bit for bit, and what the editor keeps
+/// to restore a scene when play stops.
+
+#include <cstdint>
+#include <memory>
+#include <vector>
+
+#include "mote/emitter_desc.hpp"
+#include "mote/math.hpp"
+#include "mote/stats.hpp"
+
+namespace mote {
+
+/// A per-particle column that exists only while its value is random.
+struct OptionalFloats {
+    bool stored = false;
+    std::vector<float> values;
+    bool operator==(const OptionalFloats&) const = default;
+};
+
+/// One emitter's particles, one vector per attribute, all of the same size.
+struct ParticleState {
+    std::vector<float> x, y, z, vx, vy, vz, birth_time;
+    std::vector<std::uint32_t> id;
+    OptionalFloats lifetime, inv_mass, radius, restitution;
+    bool operator==(const ParticleState&) const = default;
+};
+
+struct EmitterState {
+    std::shared_ptr<EmitterDesc> desc;  ///< the shared desc the instance follows
+    EmitterDesc active;                 ///< the version being simulated
+    bool has_active = false;
+    std::uint64_t ordinal = 0;          ///< creation ordinal: salts the random stream
+    std::uint64_t stream_key = 0;
+    PlaybackState state = PlaybackState::stopped;
+    double clock = 0.0;
+    double flow_carry = 0.0;
+    std::uint64_t next_spawn = 0;
+    std::uint64_t total_spawned = 0;
+    Transform transform;
+    vec3 velocity{0.0f};
+    ParticleState particles;
+};
+
+struct WorldState {
+    double accumulator = 0.0;
+    std::uint64_t next_ordinal = 0;
+    std::vector<EmitterState> emitters;  ///< in creation order
+};
+
+}  // namespace mote

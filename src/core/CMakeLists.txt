@@ -1,0 +1,27 @@
+# mote::core: the simulation. Standard library and glm (header-only math) only;
+# nothing graphical, no file formats.
+add_library(mote_core
+  check.cpp
+  emitter_desc.cpp
+  validate.cpp
+  particle_pool.cpp
+  emission.cpp
+  spawn_shape.cpp
+  spawn.cpp
+  integrate.cpp
+  boundary.cpp
+  measure.cpp
+  desc_sync.cpp
+  emitter_update.cpp
+  solvers/reference_solver.cpp
+  state_hash.cpp
+  world.cpp
+  world_state.cpp
+)
+add_library(mote::core ALIAS mote_core)
+target_include_directories(mote_core
+  PUBLIC ${PROJECT_SOURCE_DIR}/include
+  PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(mote_core PUBLIC glm::glm)
+target_compile_features(mote_core PUBLIC cxx_std_20)
+mote_target_defaults(mote_core)

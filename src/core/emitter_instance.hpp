@@ -1,0 +1,69 @@
+#pragma once
+// One emitter instance: its handle to the shared desc, the host's transform
+// and velocity, playback, random stream, particles and statistics. The
+// update in emitter_update.cpp runs the phases of one physics update over it.
+
+#include <cstdint>
+#include <memory>
+#include <vector>
+
+#include "mote/emitter_desc.hpp"
+#include "mote/stats.hpp"
+#include "mote/validate.hpp"
+#include "mote/world.hpp"
+#include "particle_pool.hpp"
+#include "solvers/solver.hpp"
+
+namespace mote::detail {
+
+struct EmitterInstance {
+    std::shared_ptr<EmitterDesc> desc;  // shared and editable by the host
+    EmitterDesc active;                 // the last valid version of *desc, the one simulated
+    bool has_active = false;
+    EmitterDesc rejected;               // the last invalid version seen, so it is validated once
+    std::vector<Problem> problems;
+
+    std::uint64_t stream_key = 0;  // desc.seed mixed with the instance's creation ordinal
+    std::uint64_t ordinal = 0;
+
+    Transform transform;
+    vec3 velocity{0.0f};
+
+    PlaybackState state = PlaybackState::stopped;
+    double clock = 0.0;           // emitter time since play (unit: s)
+    double flow_carry = 0.0;      // fraction of a flow particle owed
+    std::uint64_t next_spawn = 0; // spawn index of the next particle: the random stream's position
+
+    ParticlePool pool;
+    std::vector<std::uint8_t> dead;  // scratch: flags of the current update
+    std::unique_ptr<Solver> solver;
+    EmitterStats stats;
+};
+
+struct UpdateSettings {
+    BoundsMethod bounds_method = BoundsMethod::exact;
+    TaskSystem* tasks = nullptr;
+};
+
+/// Brings `active` up to date with the shared desc: validates it, applies the
+/// column and max-particle changes. Called at the start of every update.
+void sync_desc(EmitterInstance& instance);
+
+/// One physics update of `dt` seconds of world time.
+void update_emitter(EmitterInstance& instance, float dt, const UpdateSettings& settings);
+
+/// Statistics that do not need an update (alive count, parent, state).
+void refresh_passive_stats(EmitterInstance& instance);
+
+void play(EmitterInstance& instance);
+void pause(EmitterInstance& instance);
+void stop(EmitterInstance& instance);
+
+/// The stored lifetime, inverse mass, radius and restitution constants
+/// (used where the column is not stored).
+float constant_lifetime(const EmitterDesc& desc);
+float constant_inv_mass(const EmitterDesc& desc);
+float constant_radius(const EmitterDesc& desc);
+float constant_restitution(const EmitterDesc& desc);
+
+}  // namespace mote::detail

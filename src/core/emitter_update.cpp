@@ -1,0 +1,208 @@
+// One physics update of one emitter instance, in the order the thesis's
+// pipeline runs it: spawn, forces and integration, age and kill,
+// inter-collisions, boundary, removal of the dead, measurements.
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstring>
+#include <limits>
+
+#include "emission.hpp"
+#include "emitter_instance.hpp"
+#include "emitter_spawn.hpp"
+#include "kernels.hpp"
+#include "measure.hpp"
+#include "mote/tasks.hpp"
+
+namespace mote::detail {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+class PhaseTimer {
+public:
+    void lap(double& into) {
+        const Clock::time_point now = Clock::now();
+        into += std::chrono::duration<double, std::milli>(now - last_).count();
+        last_ = now;
+    }
+
+private:
+    Clock::time_point last_ = Clock::now();
+};
+
+vec3 world_acceleration(const Forces& f) {
+    vec3 a{0.0f};
+    if (f.mode == ForceMode::gravity || f.mode == ForceMode::gravity_and_wind) a.y -= f.gravity;
+    if (f.mode == ForceMode::wind || f.mode == ForceMode::gravity_and_wind) a += f.wind;
+    return a;
+}
+
+CollisionParticles collision_view(EmitterInstance& instance) {
+    const EmitterDesc& d = instance.active;
+    ParticlePool& pool = instance.pool;
+    CollisionParticles c;
+    c.count = pool.size;
+    c.x = pool.x.data(), c.y = pool.y.data(), c.z = pool.z.data();
+    c.vx = pool.vx.data(), c.vy = pool.vy.data(), c.vz = pool.vz.data();
+    c.inv_mass = column_ref(pool.inv_mass, constant_inv_mass(d));
+    c.radius = column_ref(pool.radius, constant_radius(d));
+    c.restitution = column_ref(pool.restitution, constant_restitution(d));
+    c.dead = instance.dead.data();
+    c.contact_margin = d.physics.collider.type == ColliderType::point ? d.physics.collider.point_contact_distance : 0.0f;
+    return c;
+}
+
+std::uint32_t spawn_due(EmitterInstance& instance, double t0, double t1) {
+    const EmitterDesc& d = instance.active;
+    const double delay = d.playback.start_delay;
+    const std::uint64_t due = particles_due(d, t0 - delay, t1 - delay, instance.flow_carry);
+    const std::uint64_t room = d.spawning.max_particles - std::min(d.spawning.max_particles, instance.pool.size);
+    return static_cast<std::uint32_t>(std::min(due, room));
+}
+
+void measure_stats(EmitterInstance& instance, BoundsMethod method) {
+    const EmitterDesc& d = instance.active;
+    EmitterStats& s = instance.stats;
+    const bool local = d.space.space == SimulationSpace::local;
+    const vec3 origin = local ? vec3{0.0f} : instance.transform.position;
+    const Extent e = measure(instance.pool, origin, method == BoundsMethod::exact);
+    s.max_distance = std::sqrt(e.max_distance2);
+    s.max_speed = std::sqrt(e.max_speed2);
+
+    const float reach = d.physics.collider.type == ColliderType::sphere ? d.physics.collider.radius.highest() : 0.0f;
+    Aabb box;
+    if (instance.pool.size == 0) {
+        box = {origin, origin};
+    } else if (method == BoundsMethod::exact) {
+        box = {e.box.min - reach, e.box.max + reach};
+    } else {
+        const float half = s.max_distance + reach;
+        box = {origin - half, origin + half};
+        // A containing sphere or box boundary bounds the particles too (thesis 5.4.2).
+        const Boundary& b = d.physics.boundary;
+        if (d.physics.collider.type != ColliderType::none) {
+            if (b.type == BoundaryType::sphere) {
+                box = intersect(box, {b.sphere_center - b.sphere_radius, b.sphere_center + b.sphere_radius});
+            } else if (b.type == BoundaryType::box) {
+                box = intersect(box, {b.box_min, b.box_max});
+            }
+        }
+    }
+    s.bounds = local ? transform_box(box, instance.transform) : box;
+}
+
+}  // namespace
+
+void update_emitter(EmitterInstance& instance, float dt, const UpdateSettings& settings) {
+    if (instance.state != PlaybackState::playing) return;
+    sync_desc(instance);
+    if (!instance.has_active) return;
+    const EmitterDesc& d = instance.active;
+    ParticlePool& pool = instance.pool;
+    EmitterStats& stats = instance.stats;
+    PhaseTimer timer;
+
+    const double local_dt = double(dt) * double(d.playback.time_multiplier);
+    const double t0 = instance.clock;
+    const double t1 = t0 + local_dt;
+    const float step = static_cast<float>(local_dt);
+
+    // Spawn
+    const std::uint32_t born = spawn_due(instance, t0, t1);
+    spawn_particles(instance, born, static_cast<float>(t0));
+    stats.spawned += born;
+    stats.total_spawned += born;
+    if (instance.dead.size() < pool.capacity()) instance.dead.resize(pool.capacity(), 0);
+    if (pool.size > 0) std::memset(instance.dead.data(), 0, pool.size);
+    timer.lap(stats.phases.spawn_ms);
+
+    // Forces and integration, in the simulation space.
+    vec3 acceleration = world_acceleration(d.physics.forces);
+    if (d.space.space == SimulationSpace::local) acceleration = glm::inverse(instance.transform.orientation) * acceleration;
+    integrate(pool, acceleration, step);
+    instance.clock = t1;
+    timer.lap(stats.phases.integrate_ms);
+
+    // Age and kill
+    std::uint32_t expired = 0;
+    if (d.instantiation.lifetime.mode != Lifetime::Mode::infinite) {
+        expired = flag_expired(pool, column_ref(pool.lifetime, constant_lifetime(d)), static_cast<float>(t1),
+                               instance.dead);
+    }
+    timer.lap(stats.phases.age_ms);
+
+    // Inter-collisions and boundary act on particles with a collider only.
+    const bool collides = d.physics.collider.type != ColliderType::none;
+    stats.inter_collisions = 0;
+    if (collides && d.physics.collider.inter_collisions) {
+        CollisionParticles view = collision_view(instance);
+        SerialTaskSystem serial;
+        TaskSystem& tasks = settings.tasks != nullptr ? *settings.tasks : static_cast<TaskSystem&>(serial);
+        stats.inter_collisions = instance.solver->resolve(view, tasks);
+    }
+    timer.lap(stats.phases.collide_ms);
+
+    stats.boundary_collisions = 0;
+    if (collides) {
+        stats.boundary_collisions =
+            apply_boundary(pool, d.physics.boundary, column_ref(pool.radius, constant_radius(d)), instance.dead);
+    }
+    timer.lap(stats.phases.boundary_ms);
+
+    // Remove the dead
+    const bool kill_boundary = collides && d.physics.boundary.effect == BoundaryEffect::kill &&
+                               d.physics.boundary.type != BoundaryType::none;
+    if (expired > 0 || (kill_boundary && stats.boundary_collisions > 0)) {
+        stats.killed += pool.remove_flagged({instance.dead.data(), pool.size});
+    }
+    timer.lap(stats.phases.compact_ms);
+
+    measure_stats(instance, settings.bounds_method);
+    ++stats.updates;
+    timer.lap(stats.phases.stats_ms);
+    refresh_passive_stats(instance);
+}
+
+void refresh_passive_stats(EmitterInstance& instance) {
+    EmitterStats& s = instance.stats;
+    s.state = instance.state;
+    s.alive = instance.pool.size;
+    s.total_time = instance.clock;
+    s.parent_position = instance.transform.position;
+    s.parent_velocity = instance.velocity;
+    s.emitting = false;
+    if (instance.has_active && instance.state == PlaybackState::playing) {
+        const EmitterDesc& d = instance.active;
+        s.emitting = emission_active_at(d, instance.clock - d.playback.start_delay);
+    }
+}
+
+void play(EmitterInstance& instance) {
+    if (instance.state == PlaybackState::stopped) {
+        instance.clock = 0.0;
+        instance.flow_carry = 0.0;
+        instance.next_spawn = 0;
+        instance.stats.total_spawned = 0;
+    }
+    instance.state = PlaybackState::playing;
+    refresh_passive_stats(instance);
+}
+
+void pause(EmitterInstance& instance) {
+    if (instance.state == PlaybackState::playing) instance.state = PlaybackState::paused;
+    refresh_passive_stats(instance);
+}
+
+void stop(EmitterInstance& instance) {
+    instance.state = PlaybackState::stopped;
+    instance.pool.size = 0;
+    instance.clock = 0.0;
+    instance.flow_carry = 0.0;
+    instance.next_spawn = 0;
+    instance.stats = EmitterStats{};
+    refresh_passive_stats(instance);
+}
+
+}  // namespace mote::detail

@@ -1,0 +1,50 @@
+#pragma once
+// Structure of arrays: one contiguous column per attribute, so each phase of an
+// update streams through exactly the data it needs. Columns for values that are
+// fixed for the whole emitter (lifetime, mass, radius, restitution) exist only
+// while the desc makes them random; otherwise the constant is used.
+// Capacity grows geometrically outside the hot loops and never shrinks while
+// the emitter plays, so a warm emitter allocates nothing per update.
+
+#include <cstdint>
+#include <span>
+#include <vector>
+
+namespace mote::detail {
+
+/// A column that is stored only while its attribute varies per particle.
+struct OptionalColumn {
+    bool stored = false;
+    std::vector<float> data;
+};
+
+struct ParticlePool {
+    std::uint32_t size = 0;
+
+    std::vector<float> x, y, z;
+    std::vector<float> vx, vy, vz;
+    std::vector<float> birth_time;
+    std::vector<std::uint32_t> id;
+
+    OptionalColumn lifetime;
+    OptionalColumn inv_mass;
+    OptionalColumn radius;
+    OptionalColumn restitution;
+
+    std::uint32_t capacity() const { return static_cast<std::uint32_t>(x.size()); }
+
+    /// Makes room for at least `needed` particles (never more than `limit`).
+    void reserve(std::uint32_t needed, std::uint32_t limit);
+
+    /// Adds or drops an optional column; a new column is filled with `fill`.
+    void set_stored(OptionalColumn& column, bool stored, float fill);
+
+    /// Removes every particle whose flag is set, keeping the order of the rest.
+    /// Returns how many were removed.
+    std::uint32_t remove_flagged(std::span<const std::uint8_t> flags);
+
+    /// Frees everything.
+    void clear();
+};
+
+}  // namespace mote::detail

@@ -1,0 +1,52 @@
+#pragma once
+// Counter-based randomness: a particle's random values are a pure function of
+// (emitter seed, spawn index, attribute). Nothing is carried from one draw to
+// the next, so values cannot depend on the number of threads, on how a frame
+// was cut into updates, or on which other attributes the emitter samples.
+// The mixer is splitmix64's finaliser (Steele, Lea and Flood, 2014), which
+// passes BigCrush on consecutive counters.
+
+#include <cstdint>
+
+namespace mote::detail {
+
+enum class RandomStream : std::uint32_t {
+    lifetime,
+    shape_a,
+    shape_b,
+    shape_c,
+    velocity_x,
+    velocity_y,
+    velocity_z,
+    mass,
+    radius,
+    restitution,
+    count,
+};
+
+constexpr std::uint64_t mix64(std::uint64_t z) {
+    z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
+    z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
+    return z ^ (z >> 31);
+}
+
+constexpr std::uint64_t random_bits(std::uint64_t seed, std::uint64_t spawn_index, RandomStream stream) {
+    const std::uint64_t key = mix64(seed + 0x9E3779B97F4A7C15ull);
+    const std::uint64_t counter = spawn_index * static_cast<std::uint64_t>(RandomStream::count) +
+                                  static_cast<std::uint64_t>(stream);
+    return mix64(key ^ mix64(counter + 0x632BE59BD9B4E019ull));
+}
+
+/// A float uniform in [0, 1): the top 24 bits, so every value is exact.
+constexpr float random_unit(std::uint64_t seed, std::uint64_t spawn_index, RandomStream stream) {
+    return static_cast<float>(random_bits(seed, spawn_index, stream) >> 40) * (1.0f / 16777216.0f);
+}
+
+}  // namespace mote::detail
+
+namespace mote::detail {
+
+/// Salt that gives each instance of a shared desc its own stream.
+constexpr std::uint64_t mix_ordinal(std::uint64_t ordinal) { return mix64(ordinal * 0xD1B54A32D192ED03ull + 1); }
+
+}  // namespace mote::detail

@@ -1,0 +1,253 @@
+// validate(EmitterDesc): every problem, with the field's path in the file
+// format (docs/file-format.md), the rule and the value found. Finiteness is
+// checked on every float; ranges only on the fields the chosen modes use, so
+// a hidden field the editor cannot show never blocks a desc.
+
+#include "mote/validate.hpp"
+
+#include <charconv>
+#include <cmath>
+#include <string>
+
+#include "mote/world.hpp"
+
+namespace mote {
+namespace {
+
+std::string format(float v) {
+    if (std::isnan(v)) return "nan";
+    if (std::isinf(v)) return v > 0 ? "inf" : "-inf";
+    char buffer[32];
+    const auto result = std::to_chars(buffer, buffer + sizeof buffer, v);
+    return std::string(buffer, result.ptr);
+}
+
+std::string format(vec3 v) { return "[" + format(v.x) + ", " + format(v.y) + ", " + format(v.z) + "]"; }
+
+class Checker {
+public:
+    explicit Checker(std::string prefix) : prefix_(std::move(prefix)) {}
+
+    void fail(const std::string& path, const std::string& rule, const std::string& value) {
+        problems_.push_back({prefix_.empty() ? path : prefix_ + "." + path, rule, value});
+    }
+
+    bool finite(const std::string& path, float v) {
+        if (std::isfinite(v)) return true;
+        fail(path, "must be finite", format(v));
+        return false;
+    }
+    bool finite(const std::string& path, vec3 v) {
+        if (std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z)) return true;
+        fail(path, "must be finite", format(v));
+        return false;
+    }
+    void positive(const std::string& path, float v) {
+        if (finite(path, v) && !(v > 0.0f)) fail(path, "must be > 0", format(v));
+    }
+    void non_negative(const std::string& path, float v) {
+        if (finite(path, v) && !(v >= 0.0f)) fail(path, "must be >= 0", format(v));
+    }
+    void in_range(const std::string& path, float v, float lo, float hi) {
+        if (finite(path, v) && !(v >= lo && v <= hi)) {
+            fail(path, "must be in [" + format(lo) + ", " + format(hi) + "]", format(v));
+        }
+    }
+    void non_zero(const std::string& path, vec3 v) {
+        if (finite(path, v) && v == vec3{0.0f}) fail(path, "must not be zero", format(v));
+    }
+
+    enum class Rule { any, positive, unit_interval };
+
+    // A fixed-or-random value: its number (or both ends) obey `rule`, min <= max.
+    void value(const std::string& path, const FloatValue& v, Rule rule) {
+        auto check = [&](const std::string& p, float x) {
+            switch (rule) {
+                case Rule::any: finite(p, x); break;
+                case Rule::positive: positive(p, x); break;
+                case Rule::unit_interval: in_range(p, x, 0.0f, 1.0f); break;
+            }
+        };
+        if (!v.is_random()) {
+            check(path + ".value", v.value);
+            return;
+        }
+        check(path + ".min", v.min);
+        check(path + ".max", v.max);
+        if (std::isfinite(v.min) && std::isfinite(v.max) && v.min > v.max) {
+            fail(path, "min must be <= max", "min " + format(v.min) + ", max " + format(v.max));
+        }
+    }
+
+    std::vector<Problem> take() { return std::move(problems_); }
+
+private:
+    std::string prefix_;
+    std::vector<Problem> problems_;
+};
+
+constexpr float kMinBurstPeriod = 1e-4f;
+constexpr std::size_t kMaxCustomDurations = 1024;
+
+void check_playback(Checker& c, const Playback& p) {
+    c.positive("playback.duration", p.duration);
+    c.non_negative("playback.start_delay", p.start_delay);
+    c.non_negative("playback.time_multiplier", p.time_multiplier);
+}
+
+void check_spawning(Checker& c, const Spawning& s) {
+    if (s.max_particles < 1 || s.max_particles > kMaxParticlesLimit) {
+        c.fail("spawning.max_particles", "must be in [1, " + std::to_string(kMaxParticlesLimit) + "]",
+               std::to_string(s.max_particles));
+    }
+    c.finite("spawning.rate", s.rate);
+    c.finite("spawning.burst_period", s.burst_period);
+    if (s.mode == SpawnMode::flow) {
+        c.in_range("spawning.rate", s.rate, 0.0f, 1e9f);
+    } else {
+        if (s.count > kMaxParticlesLimit) {
+            c.fail("spawning.count", "must be <= " + std::to_string(kMaxParticlesLimit), std::to_string(s.count));
+        }
+        if (s.mode == SpawnMode::burst && std::isfinite(s.burst_period) && !(s.burst_period >= kMinBurstPeriod)) {
+            c.fail("spawning.burst_period", "must be >= 0.0001", format(s.burst_period));
+        }
+    }
+
+    const SpawnInterval& i = s.interval;
+    c.finite("spawning.interval.on", i.on);
+    c.finite("spawning.interval.off", i.off);
+    c.non_negative("spawning.interval.offset", i.offset);
+    if (i.mode == IntervalMode::intermittent) {
+        c.positive("spawning.interval.on", i.on);
+        c.non_negative("spawning.interval.off", i.off);
+    }
+    if (i.mode == IntervalMode::custom) {
+        const std::size_t n = i.durations.size();
+        if (n == 0 || n % 2 != 0 || n > kMaxCustomDurations) {
+            c.fail("spawning.interval.durations", "must hold an even number (2 to 1024) of on, off durations",
+                   std::to_string(n) + " values");
+        }
+        double sum = 0.0;
+        for (std::size_t k = 0; k < n && k < kMaxCustomDurations; ++k) {
+            c.non_negative("spawning.interval.durations[" + std::to_string(k) + "]", i.durations[k]);
+            if (std::isfinite(i.durations[k])) sum += i.durations[k];
+        }
+        if (n > 0 && !(sum > 0.0)) c.fail("spawning.interval.durations", "must sum to > 0", format(float(sum)));
+    }
+}
+
+void check_instantiation(Checker& c, const Instantiation& in) {
+    const Lifetime& l = in.lifetime;
+    c.finite("instantiation.lifetime.value", l.value);
+    c.finite("instantiation.lifetime.min", l.min);
+    c.finite("instantiation.lifetime.max", l.max);
+    if (l.mode == Lifetime::Mode::fixed) c.positive("instantiation.lifetime.value", l.value);
+    if (l.mode == Lifetime::Mode::random) {
+        c.positive("instantiation.lifetime.min", l.min);
+        c.positive("instantiation.lifetime.max", l.max);
+        if (std::isfinite(l.min) && std::isfinite(l.max) && l.min > l.max) {
+            c.fail("instantiation.lifetime", "min must be <= max", "min " + format(l.min) + ", max " + format(l.max));
+        }
+    }
+
+    const SpawnShape& s = in.shape;
+    c.finite("instantiation.shape.position", s.position);
+    const glm::vec4 q{s.orientation.x, s.orientation.y, s.orientation.z, s.orientation.w};
+    if (!(std::isfinite(q.x) && std::isfinite(q.y) && std::isfinite(q.z) && std::isfinite(q.w)) ||
+        std::abs(glm::length(q) - 1.0f) > 1e-3f) {
+        c.fail("instantiation.shape.orientation", "must be a unit quaternion",
+               "[" + format(q.w) + ", " + format(q.x) + ", " + format(q.y) + ", " + format(q.z) + "]");
+    }
+    c.finite("instantiation.shape.radius", s.radius);
+    c.finite("instantiation.shape.ring_width", s.ring_width);
+    c.finite("instantiation.shape.thickness", s.thickness);
+    c.finite("instantiation.shape.box_size", s.box_size);
+    c.finite("instantiation.shape.normal", s.normal);
+    switch (s.type) {
+        case ShapeType::point: break;
+        case ShapeType::circle:
+            c.non_zero("instantiation.shape.normal", s.normal);
+            c.positive("instantiation.shape.radius", s.radius);
+            break;
+        case ShapeType::ring:
+            c.non_zero("instantiation.shape.normal", s.normal);
+            c.positive("instantiation.shape.radius", s.radius);
+            if (std::isfinite(s.radius)) c.in_range("instantiation.shape.ring_width", s.ring_width, 0.0f, 2.0f * s.radius);
+            break;
+        case ShapeType::sphere: c.positive("instantiation.shape.radius", s.radius); break;
+        case ShapeType::hollow_sphere:
+            c.positive("instantiation.shape.radius", s.radius);
+            if (std::isfinite(s.radius)) c.in_range("instantiation.shape.thickness", s.thickness, 0.0f, s.radius);
+            break;
+        case ShapeType::box:
+            if (std::isfinite(s.box_size.x) && std::isfinite(s.box_size.y) && std::isfinite(s.box_size.z) &&
+                !(s.box_size.x >= 0.0f && s.box_size.y >= 0.0f && s.box_size.z >= 0.0f)) {
+                c.fail("instantiation.shape.box_size", "must be >= 0 on every axis", format(s.box_size));
+            }
+            break;
+    }
+
+    const InitialVelocity& v = in.velocity;
+    c.finite("instantiation.velocity.fixed", v.fixed);
+    c.value("instantiation.velocity.per_axis.x", v.per_axis.x, Checker::Rule::any);
+    c.value("instantiation.velocity.per_axis.y", v.per_axis.y, Checker::Rule::any);
+    c.value("instantiation.velocity.per_axis.z", v.per_axis.z, Checker::Rule::any);
+}
+
+void check_physics(Checker& c, const Physics& p, const Space& space) {
+    c.finite("space.inherit_factor", space.inherit_factor);
+    c.finite("physics.forces.gravity", p.forces.gravity);
+    c.finite("physics.forces.wind", p.forces.wind);
+
+    const Boundary& b = p.boundary;
+    c.finite("physics.boundary.restitution", b.restitution);
+    c.finite("physics.boundary.plane_normal", b.plane_normal);
+    c.finite("physics.boundary.plane_distance", b.plane_distance);
+    c.finite("physics.boundary.sphere_center", b.sphere_center);
+    c.finite("physics.boundary.sphere_radius", b.sphere_radius);
+    c.finite("physics.boundary.box_min", b.box_min);
+    c.finite("physics.boundary.box_max", b.box_max);
+    if (b.type != BoundaryType::none && b.effect == BoundaryEffect::contain) {
+        c.in_range("physics.boundary.restitution", b.restitution, 0.0f, 1.0f);
+    }
+    if (b.type == BoundaryType::plane) c.non_zero("physics.boundary.plane_normal", b.plane_normal);
+    if (b.type == BoundaryType::sphere) c.positive("physics.boundary.sphere_radius", b.sphere_radius);
+    if (b.type == BoundaryType::box && !(b.box_min.x < b.box_max.x && b.box_min.y < b.box_max.y && b.box_min.z < b.box_max.z)) {
+        c.fail("physics.boundary.box_max", "must be > box_min on every axis",
+               format(b.box_max) + " with box_min " + format(b.box_min));
+    }
+
+    const Collider& col = p.collider;
+    c.finite("physics.collider.point_contact_distance", col.point_contact_distance);
+    const bool any = col.type != ColliderType::none;
+    c.value("physics.collider.mass", col.mass, any ? Checker::Rule::positive : Checker::Rule::any);
+    c.value("physics.collider.radius", col.radius,
+            col.type == ColliderType::sphere ? Checker::Rule::positive : Checker::Rule::any);
+    c.value("physics.collider.restitution", col.restitution, any ? Checker::Rule::unit_interval : Checker::Rule::any);
+    if (col.type == ColliderType::point) c.non_negative("physics.collider.point_contact_distance", col.point_contact_distance);
+}
+
+}  // namespace
+
+std::string Problem::message() const { return path + ": " + rule + ", got " + value; }
+
+std::vector<Problem> validate(const EmitterDesc& desc, const std::string& prefix) {
+    Checker c(prefix);
+    check_playback(c, desc.playback);
+    check_spawning(c, desc.spawning);
+    check_instantiation(c, desc.instantiation);
+    check_physics(c, desc.physics, desc.space);
+    return c.take();
+}
+
+std::vector<Problem> validate(const WorldDesc& desc, const std::string& prefix) {
+    Checker c(prefix);
+    c.positive("fixed_dt", desc.fixed_dt);
+    if (std::isfinite(desc.fixed_dt) && desc.fixed_dt > 1.0f) c.fail("fixed_dt", "must be <= 1", format(desc.fixed_dt));
+    if (desc.max_substeps < 1 || desc.max_substeps > 1000) {
+        c.fail("max_substeps", "must be in [1, 1000]", std::to_string(desc.max_substeps));
+    }
+    return c.take();
+}
+
+}  // namespace mote

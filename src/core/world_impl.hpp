@@ -1,0 +1,52 @@
+#pragma once
+// The World's private state, shared by world.cpp and world_state.cpp.
+
+#include <cstdint>
+#include <memory>
+#include <vector>
+
+#include "check.hpp"
+#include "emitter_instance.hpp"
+#include "mote/world.hpp"
+
+namespace mote {
+
+struct World::Impl {
+    struct Slot {
+        std::unique_ptr<detail::EmitterInstance> instance;
+        std::uint32_t generation = 0;
+    };
+
+    WorldDesc desc;
+    std::vector<Slot> slots;
+    std::vector<std::uint32_t> free_slots;
+    std::vector<std::uint32_t> order;  // live slots in creation order
+    std::uint64_t next_ordinal = 0;
+    double accumulator = 0.0;          // world time not yet consumed by fixed steps
+
+    detail::EmitterInstance* find(EmitterId id) {
+        if (id.generation == 0 || id.index >= slots.size()) return nullptr;
+        Slot& slot = slots[id.index];
+        return slot.generation == id.generation ? slot.instance.get() : nullptr;
+    }
+    const detail::EmitterInstance* find(EmitterId id) const { return const_cast<Impl*>(this)->find(id); }
+
+    detail::EmitterInstance& get(EmitterId id, const char* what) {
+        detail::EmitterInstance* instance = find(id);
+        MOTE_CHECK(instance != nullptr, what);
+        return *instance;
+    }
+    const detail::EmitterInstance& get(EmitterId id, const char* what) const { return const_cast<Impl*>(this)->get(id, what); }
+
+    template <typename F>
+    void for_each(F&& f) {
+        for (std::uint32_t index : order) f(*slots[index].instance);
+    }
+
+    void update_all(float dt) {
+        const detail::UpdateSettings settings{desc.bounds_method, desc.tasks};
+        for_each([&](detail::EmitterInstance& instance) { detail::update_emitter(instance, dt, settings); });
+    }
+};
+
+}  // namespace mote

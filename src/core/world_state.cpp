@@ -1,0 +1,135 @@
+// Capture and restore of a world's whole state (see mote/world_state.hpp).
+
+#include <string>
+
+#include "emitter_instance.hpp"
+#include "mote/world.hpp"
+#include "world_impl.hpp"
+
+namespace mote {
+namespace {
+
+template <typename T>
+std::vector<T> live(const std::vector<T>& column, std::uint32_t n) {
+    return {column.begin(), column.begin() + n};
+}
+
+OptionalFloats live(const detail::OptionalColumn& column, std::uint32_t n) {
+    return {column.stored, column.stored ? live(column.data, n) : std::vector<float>{}};
+}
+
+void load(detail::OptionalColumn& column, const OptionalFloats& from, std::uint32_t capacity) {
+    column.stored = from.stored;
+    column.data = from.stored ? from.values : std::vector<float>{};
+    if (from.stored) column.data.resize(capacity);
+}
+
+void check_sizes(const EmitterState& e, const std::string& path, std::vector<Problem>& problems) {
+    const ParticleState& p = e.particles;
+    const std::size_t n = p.x.size();
+    auto same = [&](std::size_t size, const char* name) {
+        if (size != n) {
+            problems.push_back({path + ".particles." + name, "must have as many values as x",
+                                std::to_string(size) + " values for " + std::to_string(n) + " particles"});
+        }
+    };
+    same(p.y.size(), "y"), same(p.z.size(), "z"), same(p.vx.size(), "vx"), same(p.vy.size(), "vy");
+    same(p.vz.size(), "vz"), same(p.birth_time.size(), "birth_time"), same(p.id.size(), "id");
+    const OptionalFloats* optional[] = {&p.lifetime, &p.inv_mass, &p.radius, &p.restitution};
+    const char* names[] = {"lifetime", "inv_mass", "radius", "restitution"};
+    for (int k = 0; k < 4; ++k) {
+        if (optional[k]->stored) same(optional[k]->values.size(), names[k]);
+        else if (!optional[k]->values.empty()) {
+            problems.push_back({path + ".particles." + names[k], "must be empty when not stored",
+                                std::to_string(optional[k]->values.size()) + " values"});
+        }
+    }
+    if (e.desc == nullptr) problems.push_back({path + ".desc", "must not be null", "null"});
+    if (e.has_active && n > e.active.spawning.max_particles) {
+        problems.push_back({path + ".particles", "must not exceed max_particles",
+                            std::to_string(n) + " > " + std::to_string(e.active.spawning.max_particles)});
+    }
+}
+
+}  // namespace
+
+WorldState World::capture_state() const {
+    const Impl& w = *impl_;
+    WorldState state;
+    state.accumulator = w.accumulator;
+    state.next_ordinal = w.next_ordinal;
+    for (std::uint32_t index : w.order) {
+        const detail::EmitterInstance& i = *w.slots[index].instance;
+        const detail::ParticlePool& pool = i.pool;
+        const std::uint32_t n = pool.size;
+        EmitterState e;
+        e.desc = i.desc;
+        e.active = i.active;
+        e.has_active = i.has_active;
+        e.ordinal = i.ordinal;
+        e.stream_key = i.stream_key;
+        e.state = i.state;
+        e.clock = i.clock;
+        e.flow_carry = i.flow_carry;
+        e.next_spawn = i.next_spawn;
+        e.total_spawned = i.stats.total_spawned;
+        e.transform = i.transform;
+        e.velocity = i.velocity;
+        e.particles = {live(pool.x, n), live(pool.y, n), live(pool.z, n), live(pool.vx, n), live(pool.vy, n),
+                       live(pool.vz, n), live(pool.birth_time, n), live(pool.id, n), live(pool.lifetime, n),
+                       live(pool.inv_mass, n), live(pool.radius, n), live(pool.restitution, n)};
+        state.emitters.push_back(std::move(e));
+    }
+    return state;
+}
+
+std::vector<Problem> World::restore_state(const WorldState& state, std::vector<EmitterId>* ids) {
+    std::vector<Problem> problems;
+    for (std::size_t k = 0; k < state.emitters.size(); ++k) {
+        check_sizes(state.emitters[k], "emitters[" + std::to_string(k) + "]", problems);
+    }
+    if (!problems.empty()) return problems;
+
+    Impl& w = *impl_;
+    for (EmitterId id : emitters()) destroy_emitter(id);
+    if (ids != nullptr) ids->clear();
+    for (const EmitterState& e : state.emitters) {
+        const EmitterId id = create_emitter(e.desc, e.transform);
+        detail::EmitterInstance& i = *w.slots[id.index].instance;
+        i.active = e.active;
+        i.has_active = e.has_active;
+        i.problems.clear();
+        i.ordinal = e.ordinal;
+        i.stream_key = e.stream_key;
+        i.state = e.state;
+        i.clock = e.clock;
+        i.flow_carry = e.flow_carry;
+        i.next_spawn = e.next_spawn;
+        i.stats.total_spawned = e.total_spawned;
+        i.velocity = e.velocity;
+        const ParticleState& p = e.particles;
+        detail::ParticlePool& pool = i.pool;
+        const auto n = static_cast<std::uint32_t>(p.x.size());
+        const std::uint32_t capacity = std::max<std::uint32_t>(n, 1);
+        pool.x = p.x, pool.y = p.y, pool.z = p.z, pool.vx = p.vx, pool.vy = p.vy, pool.vz = p.vz;
+        pool.birth_time = p.birth_time;
+        pool.id = p.id;
+        for (auto* column : {&pool.x, &pool.y, &pool.z, &pool.vx, &pool.vy, &pool.vz, &pool.birth_time}) {
+            column->resize(capacity);
+        }
+        pool.id.resize(capacity);
+        load(pool.lifetime, p.lifetime, capacity);
+        load(pool.inv_mass, p.inv_mass, capacity);
+        load(pool.radius, p.radius, capacity);
+        load(pool.restitution, p.restitution, capacity);
+        pool.size = n;
+        i.dead.assign(capacity, 0);
+        detail::refresh_passive_stats(i);
+        if (ids != nullptr) ids->push_back(id);
+    }
+    w.accumulator = state.accumulator;
+    w.next_ordinal = state.next_ordinal;
+    return problems;
+}
+
+}  // namespace mote
