@@ -26,6 +26,9 @@ endif()
 find_package(glm REQUIRED)
 
 add_subdirectory(src/core)
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/src/io/CMakeLists.txt)
+  add_subdirectory(src/io)
+endif()
 
 if(MOTE_BUILD_APPS)
   add_subdirectory(apps/mote)
