@@ -47,6 +47,11 @@ struct WorldDesc {
     std::uint32_t max_substeps = 8;
     SolverKind solver = SolverKind::reference;
     BoundsMethod bounds_method = BoundsMethod::exact;
+    /// Contacts closing slower than this do not bounce: restitution is taken
+    /// as 0, so particles resting on each other or on a boundary settle instead
+    /// of jittering from the speed gravity adds every update (Box2D's and
+    /// PhysX's bounce threshold). 0 bounces everything. (unit: m/s, >= 0)
+    float restitution_threshold = 0.25f;
     /// The host's job system; null runs everything on the calling thread.
     /// Not owned; must outlive the world.
     TaskSystem* tasks = nullptr;

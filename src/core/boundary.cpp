@@ -4,7 +4,8 @@
 // inside one update this is where the particle would have been had it bounced
 // at the surface, so a restitution of 1 neither gains nor loses energy, where
 // a plain projection onto the surface would lift the particle and add energy
-// at every bounce. A particle outside but already moving away is only put
+// at every bounce. Hits slower than the world's restitution threshold do not
+// bounce, so resting particles settle. A particle outside but already moving away is only put
 // back on the surface. The particle's collider radius counts.
 
 #include <algorithm>
@@ -17,10 +18,11 @@ namespace {
 
 
 // Resolves one axis of a box: the side crossed, if any.
-inline bool contain_axis(float& p, float& v, float lo, float hi, float e) {
+inline bool contain_axis(float& p, float& v, float lo, float hi, float restitution, float threshold) {
     if (p < lo) {
         const float depth = std::min(lo - p, hi - lo);
         if (v < 0.0f) {
+            const float e = -v < threshold ? 0.0f : restitution;
             v = -e * v;
             p = lo + e * depth;
         } else {
@@ -31,6 +33,7 @@ inline bool contain_axis(float& p, float& v, float lo, float hi, float e) {
     if (p > hi) {
         const float depth = std::min(p - hi, hi - lo);
         if (v > 0.0f) {
+            const float e = v < threshold ? 0.0f : restitution;
             v = -e * v;
             p = hi - e * depth;
         } else {
@@ -41,7 +44,7 @@ inline bool contain_axis(float& p, float& v, float lo, float hi, float e) {
     return false;
 }
 
-std::uint32_t box(ParticlePool& pool, const Boundary& b, ColumnRef radius, std::span<std::uint8_t> dead) {
+std::uint32_t box(ParticlePool& pool, const Boundary& b, ColumnRef radius, float threshold, std::span<std::uint8_t> dead) {
     const float e = b.restitution;
     const bool kill = b.effect == BoundaryEffect::kill;
     std::uint32_t hits = 0;
@@ -57,18 +60,18 @@ std::uint32_t box(ParticlePool& pool, const Boundary& b, ColumnRef radius, std::
             hits += out;
             continue;
         }
-        bool hit = contain_axis(pool.x[i], pool.vx[i], lo.x, hi.x, e);
-        hit |= contain_axis(pool.y[i], pool.vy[i], lo.y, hi.y, e);
-        hit |= contain_axis(pool.z[i], pool.vz[i], lo.z, hi.z, e);
+        bool hit = contain_axis(pool.x[i], pool.vx[i], lo.x, hi.x, e, threshold);
+        hit |= contain_axis(pool.y[i], pool.vy[i], lo.y, hi.y, e, threshold);
+        hit |= contain_axis(pool.z[i], pool.vz[i], lo.z, hi.z, e, threshold);
         hits += hit;
     }
     return hits;
 }
 
-std::uint32_t plane(ParticlePool& pool, const Boundary& b, ColumnRef radius, std::span<std::uint8_t> dead) {
+std::uint32_t plane(ParticlePool& pool, const Boundary& b, ColumnRef radius, float threshold, std::span<std::uint8_t> dead) {
     const float length = glm::length(b.plane_normal);
     const vec3 n = length > 0.0f ? b.plane_normal / length : vec3{0.0f, 1.0f, 0.0f};
-    const float e = b.restitution;
+    const float restitution = b.restitution;
     const bool kill = b.effect == BoundaryEffect::kill;
     std::uint32_t hits = 0;
     for (std::uint32_t i = 0; i < pool.size; ++i) {
@@ -81,6 +84,7 @@ std::uint32_t plane(ParticlePool& pool, const Boundary& b, ColumnRef radius, std
             continue;
         }
         const float vn = n.x * pool.vx[i] + n.y * pool.vy[i] + n.z * pool.vz[i];
+        const float e = -vn < threshold ? 0.0f : restitution;
         const float push = vn < 0.0f ? -(1.0f + e) * s : -s;
         pool.x[i] += push * n.x;
         pool.y[i] += push * n.y;
@@ -95,9 +99,9 @@ std::uint32_t plane(ParticlePool& pool, const Boundary& b, ColumnRef radius, std
     return hits;
 }
 
-std::uint32_t sphere(ParticlePool& pool, const Boundary& b, ColumnRef radius, std::span<std::uint8_t> dead) {
+std::uint32_t sphere(ParticlePool& pool, const Boundary& b, ColumnRef radius, float threshold, std::span<std::uint8_t> dead) {
     const vec3 c = b.sphere_center;
-    const float e = b.restitution;
+    const float restitution = b.restitution;
     const bool kill = b.effect == BoundaryEffect::kill;
     std::uint32_t hits = 0;
     for (std::uint32_t i = 0; i < pool.size; ++i) {
@@ -115,6 +119,7 @@ std::uint32_t sphere(ParticlePool& pool, const Boundary& b, ColumnRef radius, st
         const vec3 n{-dx / d, -dy / d, -dz / d};  // inward
         const float depth = d - inside;
         const float vn = n.x * pool.vx[i] + n.y * pool.vy[i] + n.z * pool.vz[i];
+        const float e = -vn < threshold ? 0.0f : restitution;
         // Mirror the penetration but never past the centre.
         const float target = vn < 0.0f ? inside - std::min(e * depth, inside) : inside;
         const float scale = target / d;
@@ -134,12 +139,12 @@ std::uint32_t sphere(ParticlePool& pool, const Boundary& b, ColumnRef radius, st
 }  // namespace
 
 std::uint32_t apply_boundary(ParticlePool& pool, const Boundary& boundary, ColumnRef radius,
-                             std::span<std::uint8_t> dead) {
+                             float restitution_threshold, std::span<std::uint8_t> dead) {
     switch (boundary.type) {
         case BoundaryType::none: return 0;
-        case BoundaryType::plane: return plane(pool, boundary, radius, dead);
-        case BoundaryType::sphere: return sphere(pool, boundary, radius, dead);
-        case BoundaryType::box: return box(pool, boundary, radius, dead);
+        case BoundaryType::plane: return plane(pool, boundary, radius, restitution_threshold, dead);
+        case BoundaryType::sphere: return sphere(pool, boundary, radius, restitution_threshold, dead);
+        case BoundaryType::box: return box(pool, boundary, radius, restitution_threshold, dead);
     }
     return 0;
 }

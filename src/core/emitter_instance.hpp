@@ -42,6 +42,7 @@ struct EmitterInstance {
 
 struct UpdateSettings {
     BoundsMethod bounds_method = BoundsMethod::exact;
+    float restitution_threshold = 0.0f;
     TaskSystem* tasks = nullptr;
 };
 

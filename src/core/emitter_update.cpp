@@ -39,7 +39,7 @@ vec3 world_acceleration(const Forces& f) {
     return a;
 }
 
-CollisionParticles collision_view(EmitterInstance& instance) {
+CollisionParticles collision_view(EmitterInstance& instance, float restitution_threshold) {
     const EmitterDesc& d = instance.active;
     ParticlePool& pool = instance.pool;
     CollisionParticles c;
@@ -50,6 +50,7 @@ CollisionParticles collision_view(EmitterInstance& instance) {
     c.radius = column_ref(pool.radius, constant_radius(d));
     c.restitution = column_ref(pool.restitution, constant_restitution(d));
     c.dead = instance.dead.data();
+    c.restitution_threshold = restitution_threshold;
     c.contact_margin = d.physics.collider.type == ColliderType::point ? d.physics.collider.point_contact_distance : 0.0f;
     return c;
 }
@@ -137,7 +138,7 @@ void update_emitter(EmitterInstance& instance, float dt, const UpdateSettings& s
     const bool collides = d.physics.collider.type != ColliderType::none;
     stats.inter_collisions = 0;
     if (collides && d.physics.collider.inter_collisions) {
-        CollisionParticles view = collision_view(instance);
+        CollisionParticles view = collision_view(instance, settings.restitution_threshold);
         SerialTaskSystem serial;
         TaskSystem& tasks = settings.tasks != nullptr ? *settings.tasks : static_cast<TaskSystem&>(serial);
         stats.inter_collisions = instance.solver->resolve(view, tasks);
@@ -147,7 +148,8 @@ void update_emitter(EmitterInstance& instance, float dt, const UpdateSettings& s
     stats.boundary_collisions = 0;
     if (collides) {
         stats.boundary_collisions =
-            apply_boundary(pool, d.physics.boundary, column_ref(pool.radius, constant_radius(d)), instance.dead);
+            apply_boundary(pool, d.physics.boundary, column_ref(pool.radius, constant_radius(d)),
+                           settings.restitution_threshold, instance.dead);
     }
     timer.lap(stats.phases.boundary_ms);
 

@@ -30,7 +30,8 @@ std::uint32_t flag_expired(const ParticlePool& pool, ColumnRef lifetime, float n
 
 /// Keeps live particles inside the boundary, or flags those outside it for a
 /// kill boundary. Returns the number of particles that touched it.
+/// Hits closing slower than `restitution_threshold` do not bounce.
 std::uint32_t apply_boundary(ParticlePool& pool, const Boundary& boundary, ColumnRef radius,
-                             std::span<std::uint8_t> dead);
+                             float restitution_threshold, std::span<std::uint8_t> dead);
 
 }  // namespace mote::detail

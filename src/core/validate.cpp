@@ -128,11 +128,16 @@ void check_spawning(Checker& c, const Spawning& s) {
                    std::to_string(n) + " values");
         }
         double sum = 0.0;
+        bool each_valid = true;
         for (std::size_t k = 0; k < n && k < kMaxCustomDurations; ++k) {
-            c.non_negative("spawning.interval.durations[" + std::to_string(k) + "]", i.durations[k]);
-            if (std::isfinite(i.durations[k])) sum += i.durations[k];
+            const float d = i.durations[k];
+            c.non_negative("spawning.interval.durations[" + std::to_string(k) + "]", d);
+            each_valid = each_valid && std::isfinite(d) && d >= 0.0f;
+            sum += d;
         }
-        if (n > 0 && !(sum > 0.0)) c.fail("spawning.interval.durations", "must sum to > 0", format(float(sum)));
+        if (n > 0 && each_valid && !(sum > 0.0)) {
+            c.fail("spawning.interval.durations", "must sum to > 0", format(float(sum)));
+        }
     }
 }
 
@@ -244,6 +249,7 @@ std::vector<Problem> validate(const WorldDesc& desc, const std::string& prefix) 
     Checker c(prefix);
     c.positive("fixed_dt", desc.fixed_dt);
     if (std::isfinite(desc.fixed_dt) && desc.fixed_dt > 1.0f) c.fail("fixed_dt", "must be <= 1", format(desc.fixed_dt));
+    c.non_negative("restitution_threshold", desc.restitution_threshold);
     if (desc.max_substeps < 1 || desc.max_substeps > 1000) {
         c.fail("max_substeps", "must be in [1, 1000]", std::to_string(desc.max_substeps));
     }

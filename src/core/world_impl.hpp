@@ -44,7 +44,7 @@ struct World::Impl {
     }
 
     void update_all(float dt) {
-        const detail::UpdateSettings settings{desc.bounds_method, desc.tasks};
+        const detail::UpdateSettings settings{desc.bounds_method, desc.restitution_threshold, desc.tasks};
         for_each([&](detail::EmitterInstance& instance) { detail::update_emitter(instance, dt, settings); });
     }
 };

@@ -1,1 +1,19 @@
-
+add_executable(mote_core_tests
+  spawning_test.cpp
+  playback_test.cpp
+  update_modes_test.cpp
+  motion_test.cpp
+  boundary_test.cpp
+  collision_test.cpp
+  space_test.cpp
+  determinism_test.cpp
+  validate_test.cpp
+  live_edit_test.cpp
+  world_test.cpp
+  spawn_shape_test.cpp
+)
+target_link_libraries(mote_core_tests PRIVATE mote::core GTest::gtest_main)
+# Internal headers: some tests exercise a kernel directly.
+target_include_directories(mote_core_tests PRIVATE ${PROJECT_SOURCE_DIR}/src/core)
+mote_target_defaults(mote_core_tests)
+gtest_discover_tests(mote_core_tests DISCOVERY_TIMEOUT 60)

@@ -74,7 +74,7 @@ private:
         // Impulse only if approaching along the normal.
         const float vn = (p.vx[a] - p.vx[b]) * nx + (p.vy[a] - p.vy[b]) * ny + (p.vz[a] - p.vz[b]) * nz;
         if (vn < 0.0f) {
-            const float e = combine_restitution(p.restitution[a], p.restitution[b]);
+            const float e = -vn < p.restitution_threshold ? 0.0f : combine_restitution(p.restitution[a], p.restitution[b]);
             const float j = -(1.0f + e) * vn / w;
             p.vx[a] += nx * j * wa, p.vy[a] += ny * j * wa, p.vz[a] += nz * j * wa;
             p.vx[b] -= nx * j * wb, p.vy[b] -= ny * j * wb, p.vz[b] -= nz * j * wb;

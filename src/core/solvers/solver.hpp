@@ -33,6 +33,8 @@ struct CollisionParticles {
     const std::uint8_t* dead = nullptr;  ///< non-zero: the particle takes no part
     /// Added to the sum of two radii to decide contact (points' contact distance).
     float contact_margin = 0.0f;
+    /// Pairs closing slower than this get restitution 0 (WorldDesc::restitution_threshold).
+    float restitution_threshold = 0.0f;
 };
 
 /// Two touching particles, by index, a < b.

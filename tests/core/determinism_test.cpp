@@ -1,0 +1,87 @@
+// Determinism: the same scene and seed give the same bits; another seed differs.
+
+#include <gtest/gtest.h>
+
+#include "test_support.hpp"
+
+namespace mote {
+namespace {
+
+// A scene that uses every random attribute and every phase.
+EmitterDesc busy(std::uint64_t seed) {
+    EmitterDesc d;
+    d.seed = seed;
+    d.spawning.mode = SpawnMode::flow;
+    d.spawning.rate = 400.0f;
+    d.spawning.max_particles = 600;
+    d.instantiation.lifetime = {Lifetime::Mode::random, 1.0f, 0.5f, 2.0f};
+    d.instantiation.shape.type = ShapeType::hollow_sphere;
+    d.instantiation.velocity.mode = InitialVelocity::Mode::per_axis;
+    d.physics.collider.type = ColliderType::sphere;
+    d.physics.collider.inter_collisions = true;
+    d.physics.collider.radius = FloatValue::random(0.03f, 0.08f);
+    d.physics.collider.mass = FloatValue::random(0.5f, 2.0f);
+    d.physics.collider.restitution = FloatValue::random(0.2f, 0.9f);
+    d.physics.boundary.type = BoundaryType::box;
+    d.physics.boundary.box_min = vec3{-1.0f};
+    d.physics.boundary.box_max = vec3{1.0f};
+    return d;
+}
+
+std::uint64_t run_hash(std::uint64_t seed, int frames) {
+    World world;
+    const auto desc = std::make_shared<EmitterDesc>(busy(seed));
+    const EmitterId a = world.create_emitter(desc);
+    const EmitterId b = world.create_emitter(desc, {vec3{0.3f, 0, 0}, quat{1, 0, 0, 0}});
+    world.play();
+    for (int i = 0; i < frames; ++i) {
+        world.set_velocity(a, {float(i % 7), 0, 0});
+        world.set_transform(b, {vec3{0.3f, 0.001f * float(i), 0}, quat{1, 0, 0, 0}});
+        world.step(1.0f / 50.0f);
+    }
+    return world.state_hash();
+}
+
+TEST(Determinism, SameSeedSameBits) {
+    EXPECT_EQ(run_hash(42, 200), run_hash(42, 200));
+}
+
+TEST(Determinism, AnotherSeedAnotherState) {
+    EXPECT_NE(run_hash(42, 200), run_hash(43, 200));
+}
+
+TEST(Determinism, HashSeesEveryStep) {
+    EXPECT_NE(run_hash(42, 200), run_hash(42, 201));
+}
+
+TEST(Determinism, InstancesSharingADescDrawDifferentParticles) {
+    World world;
+    const auto desc = std::make_shared<EmitterDesc>(busy(5));
+    const EmitterId a = world.create_emitter(desc);
+    const EmitterId b = world.create_emitter(desc);
+    world.play();
+    world.step(0.1f);
+    const ParticleView pa = world.particles(a), pb = world.particles(b);
+    ASSERT_GT(pa.size(), 0u);
+    ASSERT_EQ(pa.size(), pb.size());
+    EXPECT_NE(pa.position(0), pb.position(0));
+    EXPECT_EQ(desc.use_count(), 3);  // the test's and one per instance
+}
+
+TEST(Determinism, CapturedStateResumesBitForBit) {
+    World straight;
+    const auto desc = std::make_shared<EmitterDesc>(busy(9));
+    straight.create_emitter(desc);
+    straight.play();
+    for (int i = 0; i < 100; ++i) straight.step(1.0f / 60.0f);
+    const WorldState half = straight.capture_state();
+    for (int i = 0; i < 100; ++i) straight.step(1.0f / 60.0f);
+
+    World resumed;
+    ASSERT_TRUE(resumed.restore_state(half).empty());
+    for (int i = 0; i < 100; ++i) resumed.step(1.0f / 60.0f);
+    EXPECT_EQ(resumed.state_hash(), straight.state_hash());
+}
+
+}  // namespace
+}  // namespace mote

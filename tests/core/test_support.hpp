@@ -1,0 +1,107 @@
+#pragma once
+// Small builders and measurements shared by the core tests.
+
+#include <cmath>
+#include <memory>
+#include <vector>
+
+#include "mote/mote.hpp"
+
+namespace mote::test {
+
+/// A desc that spawns nothing by itself: no gravity, infinite lifetime, point shape.
+inline EmitterDesc quiet_desc() {
+    EmitterDesc d;
+    d.spawning.mode = SpawnMode::single;
+    d.spawning.count = 0;
+    d.instantiation.lifetime.mode = Lifetime::Mode::infinite;
+    d.instantiation.velocity.mode = InitialVelocity::Mode::none;
+    d.physics.forces.mode = ForceMode::none;
+    d.playback.loop = false;
+    d.playback.duration = 1000.0f;
+    return d;
+}
+
+inline WorldDesc engine_par_world() {
+    WorldDesc w;
+    w.update_mode = UpdateMode::engine_par;
+    return w;
+}
+
+struct Energy {
+    double kinetic = 0.0;
+    double potential = 0.0;  // m g y
+    double total() const { return kinetic + potential; }
+};
+
+/// Kinetic and gravitational potential energy of an emitter's particles,
+/// taking masses from `masses` (one per particle) or `mass` when empty.
+inline Energy energy(const ParticleView& p, float mass, float g) {
+    Energy e;
+    for (std::size_t i = 0; i < p.size(); ++i) {
+        const double v2 = double(p.vx[i]) * p.vx[i] + double(p.vy[i]) * p.vy[i] + double(p.vz[i]) * p.vz[i];
+        e.kinetic += 0.5 * mass * v2;
+        e.potential += double(mass) * g * p.y[i];
+    }
+    return e;
+}
+
+inline bool all_finite(const ParticleView& p) {
+    for (std::size_t i = 0; i < p.size(); ++i) {
+        if (!std::isfinite(p.x[i]) || !std::isfinite(p.y[i]) || !std::isfinite(p.z[i]) || !std::isfinite(p.vx[i]) ||
+            !std::isfinite(p.vy[i]) || !std::isfinite(p.vz[i])) {
+            return false;
+        }
+    }
+    return true;
+}
+
+inline void run(World& world, int steps, float dt) {
+    for (int i = 0; i < steps; ++i) world.step(dt);
+}
+
+}  // namespace mote::test
+
+namespace mote::test {
+
+struct Body {
+    vec3 position{0.0f};
+    vec3 velocity{0.0f};
+    float inv_mass = 1.0f;   // used when the desc's mass is random
+    float radius = 0.5f;     // used when the desc's radius is random
+    float restitution = 1.0f;  // used when the desc's restitution is random
+};
+
+/// Replaces an instance's particles with `bodies`, through the public state
+/// API, so a test can set up exact initial conditions. Returns the new id.
+inline EmitterId inject(World& world, EmitterId id, const std::vector<Body>& bodies) {
+    WorldState state = world.capture_state();
+    std::vector<EmitterId> ids = world.emitters();
+    std::size_t k = 0;
+    while (!(ids[k] == id)) ++k;
+    EmitterState& e = state.emitters[k];
+    ParticleState p;
+    const Collider& c = e.active.physics.collider;
+    p.lifetime = {e.active.instantiation.lifetime.mode == Lifetime::Mode::random, {}};
+    p.inv_mass = {c.type != ColliderType::none && c.mass.is_random(), {}};
+    p.radius = {c.type == ColliderType::sphere && c.radius.is_random(), {}};
+    p.restitution = {c.type != ColliderType::none && c.restitution.is_random(), {}};
+    std::uint32_t next = 0;
+    for (const Body& b : bodies) {
+        p.x.push_back(b.position.x), p.y.push_back(b.position.y), p.z.push_back(b.position.z);
+        p.vx.push_back(b.velocity.x), p.vy.push_back(b.velocity.y), p.vz.push_back(b.velocity.z);
+        p.birth_time.push_back(static_cast<float>(e.clock));
+        p.id.push_back(next++);
+        if (p.lifetime.stored) p.lifetime.values.push_back(1e9f);
+        if (p.inv_mass.stored) p.inv_mass.values.push_back(b.inv_mass);
+        if (p.radius.stored) p.radius.values.push_back(b.radius);
+        if (p.restitution.stored) p.restitution.values.push_back(b.restitution);
+    }
+    e.particles = std::move(p);
+    e.next_spawn = next;
+    std::vector<EmitterId> restored;
+    world.restore_state(state, &restored);
+    return restored[k];
+}
+
+}  // namespace mote::test

@@ -1,0 +1,117 @@
+// validate(): every problem, with the field path, the rule and the value.
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+
+#include "mote/mote.hpp"
+
+namespace mote {
+namespace {
+
+std::vector<std::string> messages(const EmitterDesc& d) {
+    std::vector<std::string> out;
+    for (const Problem& p : validate(d)) out.push_back(p.message());
+    return out;
+}
+
+TEST(Validate, DefaultsAreValid) {
+    EXPECT_TRUE(validate(EmitterDesc{}).empty());
+    EXPECT_TRUE(validate(WorldDesc{}).empty());
+}
+
+TEST(Validate, ColliderValues) {
+    EmitterDesc d;
+    d.physics.collider.type = ColliderType::sphere;
+    d.physics.collider.radius = FloatValue::fixed(-1.0f);
+    d.physics.collider.mass = FloatValue::fixed(0.0f);
+    d.physics.collider.restitution = FloatValue::random(0.5f, 1.5f);
+    EXPECT_EQ(messages(d), (std::vector<std::string>{
+                               "physics.collider.mass.value: must be > 0, got 0",
+                               "physics.collider.radius.value: must be > 0, got -1",
+                               "physics.collider.restitution.max: must be in [0, 1], got 1.5",
+                           }));
+}
+
+TEST(Validate, IntervalWithMinAboveMax) {
+    EmitterDesc d;
+    d.physics.collider.type = ColliderType::point;
+    d.physics.collider.mass = FloatValue::random(3.0f, 2.0f);
+    d.instantiation.lifetime = {Lifetime::Mode::random, 1.0f, 4.0f, 1.0f};
+    EXPECT_EQ(messages(d), (std::vector<std::string>{
+                               "instantiation.lifetime: min must be <= max, got min 4, max 1",
+                               "physics.collider.mass: min must be <= max, got min 3, max 2",
+                           }));
+}
+
+TEST(Validate, NanAndInfinityAnywhere) {
+    EmitterDesc d;
+    d.physics.forces.wind = {0.0f, std::numeric_limits<float>::quiet_NaN(), 0.0f};
+    d.instantiation.shape.box_size.x = std::numeric_limits<float>::infinity();  // box not even selected
+    d.playback.duration = -std::numeric_limits<float>::infinity();
+    EXPECT_EQ(messages(d), (std::vector<std::string>{
+                               "playback.duration: must be finite, got -inf",
+                               "instantiation.shape.box_size: must be finite, got [inf, 1, 1]",
+                               "physics.forces.wind: must be finite, got [0, nan, 0]",
+                           }));
+}
+
+TEST(Validate, MaxParticlesLimit) {
+    EmitterDesc d;
+    d.spawning.max_particles = kMaxParticlesLimit + 1;
+    ASSERT_EQ(validate(d).size(), 1u);
+    EXPECT_EQ(validate(d)[0].message(), "spawning.max_particles: must be in [1, 100000000], got 100000001");
+    d.spawning.max_particles = 0;
+    EXPECT_EQ(validate(d).size(), 1u);
+}
+
+TEST(Validate, ShapesAndIntervals) {
+    EmitterDesc d;
+    d.instantiation.shape.type = ShapeType::ring;
+    d.instantiation.shape.radius = 1.0f;
+    d.instantiation.shape.ring_width = 3.0f;
+    d.instantiation.shape.normal = vec3{0.0f};
+    d.spawning.interval.mode = IntervalMode::custom;
+    d.spawning.interval.durations = {1.0f, -2.0f, 0.5f};
+    EXPECT_EQ(messages(d), (std::vector<std::string>{
+                               "spawning.interval.durations: must hold an even number (2 to 1024) of on, off "
+                               "durations, got 3 values",
+                               "spawning.interval.durations[1]: must be >= 0, got -2",
+                               "instantiation.shape.normal: must not be zero, got [0, 0, 0]",
+                               "instantiation.shape.ring_width: must be in [0, 2], got 3",
+                           }));
+}
+
+TEST(Validate, BoundaryAndPrefix) {
+    EmitterDesc d;
+    d.physics.boundary.type = BoundaryType::box;
+    d.physics.boundary.box_min = vec3{0.0f};
+    d.physics.boundary.box_max = vec3{1.0f, 0.0f, 1.0f};
+    d.physics.boundary.restitution = 2.0f;
+    const std::vector<Problem> problems = validate(d, "emitters[2].emitter");
+    ASSERT_EQ(problems.size(), 2u);
+    EXPECT_EQ(problems[0].message(), "emitters[2].emitter.physics.boundary.restitution: must be in [0, 1], got 2");
+    EXPECT_EQ(problems[1].path, "emitters[2].emitter.physics.boundary.box_max");
+    EXPECT_EQ(problems[1].rule, "must be > box_min on every axis");
+}
+
+TEST(Validate, HiddenFieldsDoNotBlock) {
+    EmitterDesc d;  // collider none: its values are not checked beyond finiteness
+    d.physics.collider.radius = FloatValue::fixed(-5.0f);
+    d.physics.boundary.sphere_radius = -1.0f;  // boundary none
+    EXPECT_TRUE(validate(d).empty());
+}
+
+TEST(Validate, WorldSettings) {
+    WorldDesc w;
+    w.fixed_dt = 0.0f;
+    w.max_substeps = 0;
+    std::vector<std::string> out;
+    for (const Problem& p : validate(w, "world")) out.push_back(p.message());
+    EXPECT_EQ(out, (std::vector<std::string>{"world.fixed_dt: must be > 0, got 0",
+                                             "world.max_substeps: must be in [1, 1000], got 0"}));
+}
+
+}  // namespace
+}  // namespace mote
