@@ -7,6 +7,7 @@
 #include "mote/particles.hpp"
 #include "mote/stats.hpp"
 #include "mote/tasks.hpp"
+#include "mote/thread_pool.hpp"
 #include "mote/validate.hpp"
 #include "mote/value.hpp"
 #include "mote/world.hpp"

@@ -33,11 +33,19 @@ enum class BoundsMethod : std::uint8_t {
 
 enum class SolverKind : std::uint8_t {
     reference,  ///< the thesis's all-pairs loop, sequential; the oracle for faster solvers
+    grid,       ///< a hashed uniform grid inside each emitter, cells coloured so threads never collide
+};
+
+/// How one inter-collision pass applies its corrections.
+enum class CollisionScheme : std::uint8_t {
+    gauss_seidel,  ///< each pair corrects positions and velocities at once: later pairs see earlier ones
+    jacobi,        ///< every pair sees the state before the pass; corrections are averaged, then applied
 };
 
 std::string_view to_string(UpdateMode mode);
 std::string_view to_string(BoundsMethod method);
 std::string_view to_string(SolverKind kind);
+std::string_view to_string(CollisionScheme scheme);
 
 struct WorldDesc {
     UpdateMode update_mode = UpdateMode::fixed_time_step;
@@ -45,16 +53,24 @@ struct WorldDesc {
     /// Most fixed steps one World::step may consume; the rest of a slow
     /// frame's time is dropped so a slow frame cannot spiral. (>= 1)
     std::uint32_t max_substeps = 8;
-    SolverKind solver = SolverKind::reference;
+    SolverKind solver = SolverKind::grid;
+    /// Quality: inter-collision passes per update, each followed by the
+    /// boundary. More passes settle piles with less overlap (docs/benchmarks.md
+    /// measures how much). The reference solver is always Gauss-Seidel. (1 .. 64)
+    std::uint32_t collision_iterations = 1;
+    CollisionScheme collision_scheme = CollisionScheme::gauss_seidel;
     BoundsMethod bounds_method = BoundsMethod::exact;
     /// Contacts closing slower than this do not bounce: restitution is taken
     /// as 0, so particles resting on each other or on a boundary settle instead
     /// of jittering from the speed gravity adds every update (Box2D's and
     /// PhysX's bounce threshold). 0 bounces everything. (unit: m/s, >= 0)
     float restitution_threshold = 0.25f;
-    /// The host's job system; null runs everything on the calling thread.
-    /// Not owned; must outlive the world.
+    /// The host's job system. Not owned; must outlive the world. When null,
+    /// the world runs a ThreadPool of `threads` threads of its own.
     TaskSystem* tasks = nullptr;
+    /// Threads for the world's own pool when `tasks` is null, the calling
+    /// thread included (1 runs everything on it; 0 takes the machine's count).
+    std::uint32_t threads = 1;
 };
 
 /// Problems in a WorldDesc, as validate(EmitterDesc) reports them.

@@ -14,6 +14,9 @@ add_library(mote_core
   desc_sync.cpp
   emitter_update.cpp
   solvers/reference_solver.cpp
+  solvers/grid.cpp
+  solvers/grid_solver.cpp
+  thread_pool.cpp
   state_hash.cpp
   world.cpp
   world_state.cpp
@@ -22,6 +25,7 @@ add_library(mote::core ALIAS mote_core)
 target_include_directories(mote_core
   PUBLIC ${PROJECT_SOURCE_DIR}/include
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(mote_core PUBLIC glm::glm)
+find_package(Threads REQUIRED)
+target_link_libraries(mote_core PUBLIC glm::glm PRIVATE Threads::Threads)
 target_compile_features(mote_core PUBLIC cxx_std_20)
 mote_target_defaults(mote_core)

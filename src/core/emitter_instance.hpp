@@ -43,7 +43,9 @@ struct EmitterInstance {
 struct UpdateSettings {
     BoundsMethod bounds_method = BoundsMethod::exact;
     float restitution_threshold = 0.0f;
-    TaskSystem* tasks = nullptr;
+    std::uint32_t collision_iterations = 1;
+    CollisionScheme collision_scheme = CollisionScheme::gauss_seidel;
+    TaskSystem* tasks = nullptr;  // never null
 };
 
 /// Brings `active` up to date with the shared desc: validates it, applies the

@@ -14,6 +14,7 @@
 #include "kernels.hpp"
 #include "measure.hpp"
 #include "mote/tasks.hpp"
+#include "solvers/solver.hpp"
 
 namespace mote::detail {
 namespace {
@@ -39,7 +40,7 @@ vec3 world_acceleration(const Forces& f) {
     return a;
 }
 
-CollisionParticles collision_view(EmitterInstance& instance, float restitution_threshold) {
+CollisionParticles collision_view(EmitterInstance& instance, const UpdateSettings& settings) {
     const EmitterDesc& d = instance.active;
     ParticlePool& pool = instance.pool;
     CollisionParticles c;
@@ -50,7 +51,9 @@ CollisionParticles collision_view(EmitterInstance& instance, float restitution_t
     c.radius = column_ref(pool.radius, constant_radius(d));
     c.restitution = column_ref(pool.restitution, constant_restitution(d));
     c.dead = instance.dead.data();
-    c.restitution_threshold = restitution_threshold;
+    c.restitution_threshold = settings.restitution_threshold;
+    c.scheme = settings.collision_scheme;
+    c.max_radius = d.physics.collider.type == ColliderType::sphere ? d.physics.collider.radius.highest() : 0.0f;
     c.contact_margin = d.physics.collider.type == ColliderType::point ? d.physics.collider.point_contact_distance : 0.0f;
     return c;
 }
@@ -134,24 +137,32 @@ void update_emitter(EmitterInstance& instance, float dt, const UpdateSettings& s
     }
     timer.lap(stats.phases.age_ms);
 
-    // Inter-collisions and boundary act on particles with a collider only.
+    // Inter-collisions and boundary act on particles with a collider only. Each
+    // collision pass is followed by the boundary, so a pile pushed into a wall
+    // is put back before the next pass; counts are those of the first pass.
     const bool collides = d.physics.collider.type != ColliderType::none;
+    const ColumnRef radius_of = column_ref(pool.radius, constant_radius(d));
     stats.inter_collisions = 0;
-    if (collides && d.physics.collider.inter_collisions) {
-        CollisionParticles view = collision_view(instance, settings.restitution_threshold);
-        SerialTaskSystem serial;
-        TaskSystem& tasks = settings.tasks != nullptr ? *settings.tasks : static_cast<TaskSystem&>(serial);
-        stats.inter_collisions = instance.solver->resolve(view, tasks);
-    }
-    timer.lap(stats.phases.collide_ms);
-
     stats.boundary_collisions = 0;
-    if (collides) {
+    if (collides && d.physics.collider.inter_collisions) {
+        TaskSystem& tasks = *settings.tasks;
+        instance.solver->prepare(pool, instance.dead, collision_view(instance, settings), tasks);
+        timer.lap(stats.phases.collide_ms);
+        for (std::uint32_t pass = 0; pass < settings.collision_iterations; ++pass) {
+            CollisionParticles view = collision_view(instance, settings);  // after prepare's reorder
+            const std::uint32_t touching = instance.solver->sweep(view, tasks);
+            timer.lap(stats.phases.collide_ms);
+            const std::uint32_t hits = apply_boundary(pool, d.physics.boundary, column_ref(pool.radius, constant_radius(d)),
+                                                      settings.restitution_threshold, instance.dead);
+            timer.lap(stats.phases.boundary_ms);
+            if (pass == 0) stats.inter_collisions = touching, stats.boundary_collisions = hits;
+        }
+    } else if (collides) {
+        timer.lap(stats.phases.collide_ms);
         stats.boundary_collisions =
-            apply_boundary(pool, d.physics.boundary, column_ref(pool.radius, constant_radius(d)),
-                           settings.restitution_threshold, instance.dead);
+            apply_boundary(pool, d.physics.boundary, radius_of, settings.restitution_threshold, instance.dead);
+        timer.lap(stats.phases.boundary_ms);
     }
-    timer.lap(stats.phases.boundary_ms);
 
     // Remove the dead
     const bool kill_boundary = collides && d.physics.boundary.effect == BoundaryEffect::kill &&

@@ -33,6 +33,15 @@ std::string_view to_string(BoundsMethod method) {
 std::string_view to_string(SolverKind kind) {
     switch (kind) {
         case SolverKind::reference: return "reference";
+        case SolverKind::grid: return "grid";
+    }
+    return "?";
+}
+
+std::string_view to_string(CollisionScheme scheme) {
+    switch (scheme) {
+        case CollisionScheme::gauss_seidel: return "gauss_seidel";
+        case CollisionScheme::jacobi: return "jacobi";
     }
     return "?";
 }
@@ -41,6 +50,7 @@ World::World(const WorldDesc& desc) : impl_(std::make_unique<Impl>()) {
     const std::vector<Problem> problems = validate(desc);
     MOTE_CHECK(problems.empty(), "World: invalid WorldDesc (see validate(WorldDesc))");
     impl_->desc = desc;
+    impl_->configure_threads();
 }
 
 World::~World() = default;
@@ -54,6 +64,7 @@ std::vector<Problem> World::set_desc(const WorldDesc& desc) {
     if (!problems.empty()) return problems;
     const bool new_solver = desc.solver != impl_->desc.solver;
     impl_->desc = desc;
+    impl_->configure_threads();
     if (new_solver) {
         impl_->for_each([&](EmitterInstance& instance) { instance.solver = detail::make_solver(desc.solver); });
     }

@@ -7,6 +7,8 @@
 
 #include "check.hpp"
 #include "emitter_instance.hpp"
+#include "mote/tasks.hpp"
+#include "mote/thread_pool.hpp"
 #include "mote/world.hpp"
 
 namespace mote {
@@ -43,8 +45,26 @@ struct World::Impl {
         for (std::uint32_t index : order) f(*slots[index].instance);
     }
 
+    SerialTaskSystem serial;
+    std::unique_ptr<ThreadPool> pool;  // the world's own, when the host gives no TaskSystem
+
+    TaskSystem& tasks() {
+        if (desc.tasks != nullptr) return *desc.tasks;
+        return pool != nullptr ? static_cast<TaskSystem&>(*pool) : serial;
+    }
+
+    void configure_threads() {
+        const std::uint32_t wanted = desc.threads == 0 ? ThreadPool::hardware_threads() : desc.threads;
+        if (desc.tasks != nullptr || wanted <= 1) {
+            pool.reset();
+        } else if (pool == nullptr || pool->worker_count() != wanted) {
+            pool = std::make_unique<ThreadPool>(wanted);
+        }
+    }
+
     void update_all(float dt) {
-        const detail::UpdateSettings settings{desc.bounds_method, desc.restitution_threshold, desc.tasks};
+        const detail::UpdateSettings settings{desc.bounds_method, desc.restitution_threshold, desc.collision_iterations,
+                                              desc.collision_scheme, &tasks()};
         for_each([&](detail::EmitterInstance& instance) { detail::update_emitter(instance, dt, settings); });
     }
 };

@@ -24,8 +24,15 @@ EmitterDesc colliding(float restitution, bool random_mass = false) {
     return d;
 }
 
+WorldDesc world_with(SolverKind solver) {
+    WorldDesc w = test::engine_par_world();
+    w.solver = solver;
+    return w;
+}
+
 struct Scene {
-    Scene(const EmitterDesc& desc, const std::vector<test::Body>& bodies) : world(test::engine_par_world()) {
+    Scene(const EmitterDesc& desc, const std::vector<test::Body>& bodies, SolverKind solver)
+        : world(world_with(solver)) {
         id = world.create_emitter(std::make_shared<EmitterDesc>(desc));
         world.play(id);
         id = test::inject(world, id, bodies);
@@ -34,36 +41,47 @@ struct Scene {
     EmitterId id;
 };
 
-vec3 momentum(const ParticleView& p, const std::vector<float>& mass) {
+// Masses by spawn id: a solver may reorder the particles.
+vec3 momentum(const ParticleView& p, const std::vector<float>& mass_by_id) {
     glm::dvec3 m{0.0};
-    for (std::size_t i = 0; i < p.size(); ++i) m += glm::dvec3(p.velocity(i)) * double(mass[i]);
+    for (std::size_t i = 0; i < p.size(); ++i) m += glm::dvec3(p.velocity(i)) * double(mass_by_id[p.id[i]]);
     return vec3(m);
 }
 
-TEST(Collision, HeadOnEqualMassesElasticSwapVelocities) {
-    Scene s(colliding(1.0f), {{{-0.55f, 0, 0}, {2, 0, 0}}, {{0.55f, 0, 0}, {-2, 0, 0}}});
+/// The particle with spawn id `id`.
+std::size_t by_id(const ParticleView& p, std::uint32_t id) {
+    for (std::size_t i = 0; i < p.size(); ++i) {
+        if (p.id[i] == id) return i;
+    }
+    return p.size();
+}
+
+class Collision : public ::testing::TestWithParam<SolverKind> {};
+
+TEST_P(Collision, HeadOnEqualMassesElasticSwapVelocities) {
+    Scene s(colliding(1.0f), {{{-0.55f, 0, 0}, {2, 0, 0}}, {{0.55f, 0, 0}, {-2, 0, 0}}}, GetParam());
     s.world.step(0.05f);  // they overlap after moving 0.1 each
     const ParticleView p = s.world.particles(s.id);
+    const std::size_t a = by_id(p, 0), b = by_id(p, 1);
     EXPECT_EQ(s.world.stats(s.id).inter_collisions, 1u);
-    EXPECT_NEAR(p.vx[0], -2.0f, 1e-6f);
-    EXPECT_NEAR(p.vx[1], 2.0f, 1e-6f);
-    EXPECT_NEAR(p.vx[0] + p.vx[1], 0.0f, 1e-6f);
-    EXPECT_NEAR(p.x[1] - p.x[0], 1.0f, 1e-6f);  // pushed apart to touching
+    EXPECT_NEAR(p.vx[a], -2.0f, 1e-6f);
+    EXPECT_NEAR(p.vx[b], 2.0f, 1e-6f);
+    EXPECT_NEAR(p.x[b] - p.x[a], 1.0f, 1e-6f);  // pushed apart to touching
 }
 
-TEST(Collision, InelasticPairEndsWithTheCommonVelocity) {
-    Scene s(colliding(0.0f), {{{-0.5f, 0, 0}, {3, 0, 0}}, {{0.5f, 0, 0}, {-1, 0, 0}}});
+TEST_P(Collision, InelasticPairEndsWithTheCommonVelocity) {
+    Scene s(colliding(0.0f), {{{-0.5f, 0, 0}, {3, 0, 0}}, {{0.5f, 0, 0}, {-1, 0, 0}}}, GetParam());
     s.world.step(0.05f);
     const ParticleView p = s.world.particles(s.id);
-    EXPECT_NEAR(p.vx[0], 1.0f, 1e-6f);
-    EXPECT_NEAR(p.vx[1], 1.0f, 1e-6f);
+    EXPECT_NEAR(p.vx[by_id(p, 0)], 1.0f, 1e-6f);
+    EXPECT_NEAR(p.vx[by_id(p, 1)], 1.0f, 1e-6f);
 }
 
-TEST(Collision, UnequalMassesConserveMomentumAndLoseEnergyByRestitution) {
+TEST_P(Collision, UnequalMassesConserveMomentumAndLoseEnergyByRestitution) {
     EmitterDesc d = colliding(0.5f, true);
     test::Body heavy{{-0.45f, 0, 0}, {1, 0.5f, 0}, 1.0f / 3.0f};
     test::Body light{{0.45f, 0.1f, 0}, {-2, 0, 0}, 1.0f};
-    Scene s(d, {heavy, light});
+    Scene s(d, {heavy, light}, GetParam());
     const std::vector<float> mass = {3.0f, 1.0f};
     const vec3 p0 = momentum(s.world.particles(s.id), mass);
     s.world.step(0.05f);
@@ -72,13 +90,14 @@ TEST(Collision, UnequalMassesConserveMomentumAndLoseEnergyByRestitution) {
     EXPECT_NEAR(p1.x, p0.x, 1e-5f);
     EXPECT_NEAR(p1.y, p0.y, 1e-5f);
     // Along the normal the relative velocity reverses, scaled by e.
-    const vec3 n = glm::normalize(p.position(0) - p.position(1));
+    const std::size_t a = by_id(p, 0), b = by_id(p, 1);
+    const vec3 n = glm::normalize(p.position(a) - p.position(b));
     const float before = glm::dot(heavy.velocity - light.velocity, n);
-    const float after = glm::dot(p.velocity(0) - p.velocity(1), n);
+    const float after = glm::dot(p.velocity(a) - p.velocity(b), n);
     EXPECT_NEAR(after, -0.5f * before, 1e-3f);
 }
 
-TEST(Collision, MomentumIsConservedInACrowd) {
+TEST_P(Collision, MomentumIsConservedInACrowd) {
     std::mt19937 rng(7);
     std::uniform_real_distribution<float> pos(-4.0f, 4.0f), vel(-3.0f, 3.0f), mass(0.5f, 4.0f);
     std::vector<test::Body> bodies;
@@ -89,13 +108,12 @@ TEST(Collision, MomentumIsConservedInACrowd) {
         masses.push_back(m);
     }
     EmitterDesc d = colliding(0.7f, true);
-    Scene s(d, bodies);
+    Scene s(d, bodies, GetParam());
     const vec3 p0 = momentum(s.world.particles(s.id), masses);
     std::uint32_t collisions = 0;
     for (int step = 0; step < 50; ++step) {
         s.world.step(0.01f);
         collisions += s.world.stats(s.id).inter_collisions;
-        // The pool keeps spawn order when nothing dies, so masses line up.
         const vec3 p = momentum(s.world.particles(s.id), masses);
         ASSERT_NEAR(p.x, p0.x, 2e-3f);
         ASSERT_NEAR(p.y, p0.y, 2e-3f);
@@ -104,14 +122,14 @@ TEST(Collision, MomentumIsConservedInACrowd) {
     EXPECT_GT(collisions, 100u);
 }
 
-TEST(Collision, ResolutionLeavesNoDeepOverlapInAGas) {
+TEST_P(Collision, ResolutionLeavesNoDeepOverlapInAGas) {
     std::mt19937 rng(3);
     std::uniform_real_distribution<float> pos(-5.0f, 5.0f), vel(-2.0f, 2.0f);
     std::vector<test::Body> bodies;
     for (int i = 0; i < 400; ++i) bodies.push_back({{pos(rng), pos(rng), pos(rng)}, {vel(rng), vel(rng), vel(rng)}});
     EmitterDesc d = colliding(0.8f);
     d.physics.collider.radius = FloatValue::fixed(0.3f);
-    Scene s(d, bodies);
+    Scene s(d, bodies, GetParam());
     for (int step = 0; step < 100; ++step) s.world.step(0.01f);
     const ParticleView p = s.world.particles(s.id);
     float worst = 0.0f;
@@ -123,10 +141,10 @@ TEST(Collision, ResolutionLeavesNoDeepOverlapInAGas) {
     EXPECT_LT(worst, 0.05f * 0.3f);  // under 5% of a radius
 }
 
-TEST(Collision, DeadParticlesDoNotCollide) {
+TEST_P(Collision, DeadParticlesDoNotCollide) {
     EmitterDesc d = colliding(1.0f);
     d.instantiation.lifetime = {Lifetime::Mode::random, 1.0f, 0.1f, 10.0f};
-    Scene s(d, {{{-0.45f, 0, 0}, {1, 0, 0}}, {{0.45f, 0, 0}, {-1, 0, 0}}});
+    Scene s(d, {{{-0.45f, 0, 0}, {1, 0, 0}}, {{0.45f, 0, 0}, {-1, 0, 0}}}, GetParam());
     {   // the first particle's lifetime ends during the next update
         WorldState state = s.world.capture_state();
         state.emitters[0].particles.lifetime.values = {0.005f, 10.0f};
@@ -141,30 +159,33 @@ TEST(Collision, DeadParticlesDoNotCollide) {
     EXPECT_EQ(s.world.stats(s.id).inter_collisions, 0u);
 }
 
-TEST(Collision, PointsTouchOnlyWithinTheContactDistance) {
+TEST_P(Collision, PointsTouchOnlyWithinTheContactDistance) {
     EmitterDesc d = colliding(1.0f);
     d.physics.collider.type = ColliderType::point;
     d.physics.collider.point_contact_distance = 0.01f;
-    Scene near_pair(d, {{{0, 0, 0}, {0.1f, 0, 0}}, {{0.008f, 0, 0}, {-0.1f, 0, 0}}});
+    Scene near_pair(d, {{{0, 0, 0}, {0.1f, 0, 0}}, {{0.008f, 0, 0}, {-0.1f, 0, 0}}}, GetParam());
     near_pair.world.step(0.001f);
     EXPECT_EQ(near_pair.world.stats(near_pair.id).inter_collisions, 1u);
-    Scene far_pair(d, {{{0, 0, 0}, {0.1f, 0, 0}}, {{0.05f, 0, 0}, {-0.1f, 0, 0}}});
+    Scene far_pair(d, {{{0, 0, 0}, {0.1f, 0, 0}}, {{0.05f, 0, 0}, {-0.1f, 0, 0}}}, GetParam());
     far_pair.world.step(0.001f);
     EXPECT_EQ(far_pair.world.stats(far_pair.id).inter_collisions, 0u);
 }
 
-TEST(Collision, CoincidentParticlesSeparate) {
-    Scene s(colliding(0.5f), {{{1, 1, 1}, {0, 0, 0}}, {{1, 1, 1}, {0, 0, 0}}});
+TEST_P(Collision, CoincidentParticlesSeparate) {
+    Scene s(colliding(0.5f), {{{1, 1, 1}, {0, 0, 0}}, {{1, 1, 1}, {0, 0, 0}}}, GetParam());
     s.world.step(0.01f);
     const ParticleView p = s.world.particles(s.id);
     ASSERT_TRUE(test::all_finite(p));
     EXPECT_NEAR(glm::distance(p.position(0), p.position(1)), 1.0f, 1e-5f);
 }
 
+INSTANTIATE_TEST_SUITE_P(Solvers, Collision, ::testing::Values(SolverKind::reference, SolverKind::grid),
+                         [](const ::testing::TestParamInfo<SolverKind>& solver) { return std::string(to_string(solver.param)); });
+
 // The long-run invariant: 1,000 spheres in a box for 10,000 steps stay
 // inside, never produce NaN, and their kinetic energy never exceeds its start
 // plus the work gravity has done (total energy never grows).
-TEST(Collision, ThousandSpheresInABoxKeepEveryInvariant) {
+TEST_P(Collision, ThousandSpheresInABoxKeepEveryInvariant) {
     EmitterDesc d = colliding(0.5f);
     d.physics.collider.radius = FloatValue::fixed(0.1f);
     d.physics.forces.mode = ForceMode::gravity;
@@ -180,6 +201,7 @@ TEST(Collision, ThousandSpheresInABoxKeepEveryInvariant) {
     WorldDesc w;
     w.update_mode = UpdateMode::fixed_time_step;
     w.fixed_dt = 1.0f / 120.0f;
+    w.solver = GetParam();
     World world(w);
     EmitterId id = world.create_emitter(std::make_shared<EmitterDesc>(d));
     world.play(id);

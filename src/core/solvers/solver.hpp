@@ -1,16 +1,19 @@
 #pragma once
 // The inter-collision phase behind one interface, so the world can swap the
-// reference all-pairs loop for a faster broad phase without touching the rest
-// of the update. A solver instance belongs to one emitter instance and may
-// keep scratch memory between updates.
+// reference all-pairs loop for a broad-phase solver without touching the rest
+// of the update. A solver instance belongs to one emitter instance and keeps
+// its scratch memory (a grid) between updates.
+//
+// An update calls prepare() once, then sweep() once per collision iteration,
+// with the boundary applied after each sweep.
 
 #include <cstdint>
 #include <memory>
-#include <span>
 #include <vector>
 
 #include "kernels.hpp"
 #include "mote/world.hpp"
+#include "particle_pool.hpp"
 
 namespace mote {
 class TaskSystem;
@@ -18,7 +21,7 @@ class TaskSystem;
 
 namespace mote::detail {
 
-/// The particles of one emitter as the collision phase sees them.
+/// The particles of one emitter as a collision pass sees them.
 struct CollisionParticles {
     std::uint32_t count = 0;
     float* x = nullptr;
@@ -35,6 +38,9 @@ struct CollisionParticles {
     float contact_margin = 0.0f;
     /// Pairs closing slower than this get restitution 0 (WorldDesc::restitution_threshold).
     float restitution_threshold = 0.0f;
+    /// The largest radius any particle may have, so a broad phase can size its cells.
+    float max_radius = 0.0f;
+    CollisionScheme scheme = CollisionScheme::gauss_seidel;
 };
 
 /// Two touching particles, by index, a < b.
@@ -51,17 +57,19 @@ public:
     virtual SolverKind kind() const = 0;
 
     /// Every pair of live particles closer than their contact distance,
-    /// sorted. The oracle test compares solvers with it.
-    virtual void find_contacts(const CollisionParticles& particles, std::vector<Contact>& contacts) = 0;
+    /// sorted, without changing anything. The oracle test compares solvers with it.
+    virtual void find_contacts(const CollisionParticles& particles, std::vector<Contact>& contacts, TaskSystem& tasks) = 0;
 
-    /// Separates touching pairs and applies the restitution impulse to those
-    /// approaching. Returns the number of touching pairs found.
-    virtual std::uint32_t resolve(CollisionParticles& particles, TaskSystem& tasks) = 0;
+    /// Called once per update before the sweeps. May reorder the pool (and
+    /// `dead` with it), so build the CollisionParticles view after it.
+    virtual void prepare(ParticlePool& pool, std::vector<std::uint8_t>& dead, const CollisionParticles& particles,
+                         TaskSystem& tasks) = 0;
+
+    /// One pass over every touching pair: separate them and apply the
+    /// restitution impulse to those approaching. Returns the pairs touching.
+    virtual std::uint32_t sweep(CollisionParticles& particles, TaskSystem& tasks) = 0;
 };
 
 std::unique_ptr<Solver> make_solver(SolverKind kind);
-
-/// The restitution of a pair: the mean of the two (see docs/physics.md).
-inline float combine_restitution(float a, float b) { return 0.5f * (a + b); }
 
 }  // namespace mote::detail
