@@ -1,0 +1,51 @@
+#pragma once
+/// Emitter resources loaded once and shared, as the thesis's resource
+/// manager counted references: every scene instance that names the same
+/// emitter file gets the same std::shared_ptr, so an edit to the resource
+/// shows in all of them.
+
+#include <cstdint>
+#include <filesystem>
+#include <map>
+#include <memory>
+#include <string>
+
+#include "mote/emitter_desc.hpp"
+#include "mote/io/diagnostic.hpp"
+#include "mote/io/scene_file.hpp"
+
+namespace mote::io {
+
+class ResourceCache {
+public:
+    /// The emitter file at `path`, JSON or binary. The first call reads it
+    /// (its diagnostics come back then); later calls for the same file,
+    /// however its path is spelled, return the same desc. A file with errors
+    /// is not kept: the next call reads it again.
+    ResolvedEmitter emitter(const std::filesystem::path& path, const ReadOptions& options = {});
+
+    /// Resolves the paths written in a scene against the scene's folder.
+    EmitterResolver resolver(std::filesystem::path scene_folder, ReadOptions options = {});
+
+    /// A cached desc equal to `desc`: same content_hash(), then compared field
+    /// by field. Identical resources from different files are recognised so.
+    std::shared_ptr<EmitterDesc> find_identical(const EmitterDesc& desc) const;
+
+    /// The content hash of a cached file's desc as it was loaded; 0 if not cached.
+    std::uint64_t loaded_hash(const std::filesystem::path& path) const;
+
+    std::size_t size() const { return by_file_.size(); }
+    /// Forgets every resource (the descs live on while instances hold them).
+    void clear() { by_file_.clear(); }
+
+private:
+    struct Entry {
+        std::shared_ptr<EmitterDesc> desc;
+        std::uint64_t hash = 0;
+    };
+    static std::string key(const std::filesystem::path& path);
+
+    std::map<std::string, Entry> by_file_;
+};
+
+}  // namespace mote::io

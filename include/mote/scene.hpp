@@ -1,0 +1,138 @@
+#pragma once
+/// A scene as plain data: the world's stepping settings and the emitter
+/// instances placed in it, each following its transform, a constant velocity
+/// or a simple scripted parent motion. This is what a scene file stores
+/// (docs/file-format.md); the core knows nothing of files.
+///
+/// Units: metres, seconds; angles in radians (files use degrees).
+
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "mote/emitter_desc.hpp"
+#include "mote/math.hpp"
+#include "mote/validate.hpp"
+#include "mote/world.hpp"
+
+namespace mote {
+
+/// The world settings a scene stores: a WorldDesc without the host's task
+/// system, which belongs to the program that runs the scene, not to the file.
+struct SceneWorld {
+    UpdateMode update_mode = UpdateMode::fixed_time_step;
+    float fixed_dt = 1.0f / 60.0f;  ///< (unit: s, (0, 1])
+    std::uint32_t max_substeps = 8; ///< (1 .. 1000)
+    SolverKind solver = SolverKind::reference;
+    BoundsMethod bounds_method = BoundsMethod::exact;
+    /// Worker threads the scene asks for; empty lets the host decide. The
+    /// core has no pool of its own: a host reads this to size its TaskSystem.
+    /// (1 .. kMaxSceneThreads)
+    std::optional<std::uint32_t> threads;
+    bool operator==(const SceneWorld&) const = default;
+};
+
+inline constexpr std::uint32_t kMaxSceneThreads = 1024;
+
+/// The WorldDesc for these settings, driven by `tasks` (may be null).
+WorldDesc to_world_desc(const SceneWorld& world, TaskSystem* tasks = nullptr);
+/// The settings of `desc`; its task system is dropped, threads left empty.
+SceneWorld to_scene_world(const WorldDesc& desc);
+
+/// A scripted motion of an instance's parent, evaluated from the scene clock,
+/// so that scenes can show moving emitters (local space, inherited velocity)
+/// without a game driving them.
+struct ParentMotion {
+    enum class Type : std::uint8_t {
+        none,    ///< the instance stays at its transform with its velocity
+        circle,  ///< around `axis` through `center`, at `radius`, `angular_speed`
+        line,    ///< from `from` to `to` in `period`, then back (ping_pong) or again
+    };
+    Type type = Type::none;
+
+    // circle
+    vec3 center{0.0f};                ///< (unit: m)
+    float radius = 1.0f;              ///< (unit: m, > 0)
+    /// Counter-clockwise about `axis` (right-hand rule). (unit: rad/s, finite)
+    float angular_speed = 1.0f;
+    vec3 axis{0.0f, 1.0f, 0.0f};      ///< (non-zero, normalised on use)
+    /// Angle at time 0, from the circle's start direction (see evaluate_motion). (unit: rad)
+    float phase = 0.0f;
+
+    // line
+    vec3 from{0.0f};                  ///< position at time 0 (unit: m)
+    vec3 to{1.0f, 0.0f, 0.0f};        ///< (unit: m)
+    float period = 2.0f;              ///< time from `from` to `to` (unit: s, > 0)
+    bool ping_pong = true;            ///< come back to `from`; otherwise jump back and repeat
+
+    bool operator==(const ParentMotion&) const = default;
+};
+
+/// One emitter instance of a scene.
+struct SceneEmitter {
+    std::string name;          ///< for people and tools; need not be unique
+    Transform transform;       ///< placement; motion, when set, replaces its position
+    vec3 velocity{0.0f};       ///< parent velocity when motion is none (unit: m/s)
+    ParentMotion motion;
+    /// The emission resource; instances that name the same file share one.
+    std::shared_ptr<EmitterDesc> emitter;
+    /// The file `emitter` came from, relative to the scene file, with '/'
+    /// separators; empty when the emitter is stored inside the scene.
+    std::string emitter_path;
+
+    /// Compares the emitters by value, not by pointer.
+    bool operator==(const SceneEmitter& other) const;
+};
+
+struct SceneDesc {
+    SceneWorld world;
+    std::vector<SceneEmitter> emitters;  ///< in creation order
+    bool operator==(const SceneDesc&) const = default;
+};
+
+/// Problems in the world settings; paths relative to `prefix` (e.g. "world").
+std::vector<Problem> validate(const SceneWorld& world, const std::string& prefix = "");
+/// Problems in a motion's parameters; only those its type uses are ranged.
+std::vector<Problem> validate(const ParentMotion& motion, const std::string& prefix = "");
+/// Problems of one instance except its emitter's: a missing emitter, a
+/// non-finite transform or velocity, a non-unit orientation, its motion.
+std::vector<Problem> validate_placement(const SceneEmitter& emitter, const std::string& prefix = "");
+/// Every problem of the scene: world, placements and emitters, with paths as
+/// in a scene file ("world.fixed_dt", "emitters[2].emitter.spawning.rate").
+std::vector<Problem> validate(const SceneDesc& scene);
+
+/// Where a parent is and how fast it moves at one time.
+struct MotionSample {
+    vec3 position{0.0f};  ///< (unit: m)
+    vec3 velocity{0.0f};  ///< (unit: m/s)
+};
+
+/// The parent's position and velocity at scene time `time` (unit: s).
+/// none gives `rest_position` and `rest_velocity`. circle starts (phase 0) at
+/// center + radius * u, u = normalize(axis x +z), or axis x +x when the axis
+/// is within about 25 degrees of z, and turns about the axis. line moves
+/// linearly from `from` at time 0; its velocity is the constant slope (a
+/// ping-pong reverses it at the ends).
+MotionSample evaluate_motion(const ParentMotion& motion, vec3 rest_position, vec3 rest_velocity, double time);
+
+/// A world built from a scene, with one instance per scene emitter in order.
+struct BuiltWorld {
+    World world;
+    std::vector<EmitterId> ids;    ///< ids[k] is scene.emitters[k]; empty when problems
+    std::vector<Problem> problems; ///< validate(scene); nothing is built unless empty
+};
+
+/// Builds the world: instances stopped, in scene order, sharing the scene's
+/// emitter descs (an edit to one shows in every instance), motion applied at
+/// time 0.
+BuiltWorld build_world(const SceneDesc& scene, TaskSystem* tasks = nullptr);
+
+/// Sets the transform and velocity of every instance whose emitter has a
+/// motion, as evaluated at scene time `time` (unit: s). Call it before each
+/// World::step; instances without motion are left to the host.
+void apply_motion(World& world, const SceneDesc& scene, std::span<const EmitterId> ids, double time);
+
+}  // namespace mote

@@ -1,0 +1,208 @@
+// Scenes as plain data (mote/scene.hpp): validation, building a world, and
+// the scripted parent motions. Motion is evaluated in double from the scene
+// clock rather than integrated step by step, so a resumed run (snapshot) or a
+// jump in time lands on exactly the same positions.
+
+#include "mote/scene.hpp"
+
+#include <algorithm>
+#include <charconv>
+#include <cmath>
+
+#include <glm/geometric.hpp>
+
+namespace mote {
+namespace {
+
+std::string format(float v) {
+    if (std::isnan(v)) return "nan";
+    if (std::isinf(v)) return v > 0 ? "inf" : "-inf";
+    char buffer[32];
+    const auto result = std::to_chars(buffer, buffer + sizeof buffer, v);
+    return std::string(buffer, result.ptr);
+}
+
+std::string format(vec3 v) { return "[" + format(v.x) + ", " + format(v.y) + ", " + format(v.z) + "]"; }
+
+bool is_finite(vec3 v) { return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z); }
+
+std::string join(const std::string& prefix, const std::string& path) {
+    return prefix.empty() ? path : prefix + "." + path;
+}
+
+class Rules {
+public:
+    explicit Rules(const std::string& prefix) : prefix_(prefix) {}
+
+    void fail(const std::string& path, std::string rule, std::string value) {
+        problems.push_back({join(prefix_, path), std::move(rule), std::move(value)});
+    }
+    bool finite(const std::string& path, float v) {
+        if (std::isfinite(v)) return true;
+        fail(path, "must be finite", format(v));
+        return false;
+    }
+    bool finite(const std::string& path, vec3 v) {
+        if (is_finite(v)) return true;
+        fail(path, "must be finite", format(v));
+        return false;
+    }
+    void positive(const std::string& path, float v) {
+        if (finite(path, v) && !(v > 0.0f)) fail(path, "must be > 0", format(v));
+    }
+    void non_zero(const std::string& path, vec3 v) {
+        if (finite(path, v) && v == vec3{0.0f}) fail(path, "must not be zero", format(v));
+    }
+
+    std::vector<Problem> problems;
+
+private:
+    const std::string& prefix_;
+};
+
+// The circle's start direction: perpendicular to the axis, chosen so that
+// the common vertical axis starts on +x.
+void circle_basis(vec3 axis, glm::dvec3& u, glm::dvec3& v) {
+    const glm::dvec3 a = glm::normalize(glm::dvec3(axis));
+    const glm::dvec3 reference = std::abs(a.z) < 0.9 ? glm::dvec3{0.0, 0.0, 1.0} : glm::dvec3{1.0, 0.0, 0.0};
+    u = glm::normalize(glm::cross(a, reference));
+    v = glm::cross(a, u);
+}
+
+}  // namespace
+
+bool SceneEmitter::operator==(const SceneEmitter& other) const {
+    const bool same_emitter = emitter == other.emitter ||
+                              (emitter != nullptr && other.emitter != nullptr && *emitter == *other.emitter);
+    return same_emitter && name == other.name && transform == other.transform && velocity == other.velocity &&
+           motion == other.motion && emitter_path == other.emitter_path;
+}
+
+WorldDesc to_world_desc(const SceneWorld& world, TaskSystem* tasks) {
+    WorldDesc desc;
+    desc.update_mode = world.update_mode;
+    desc.fixed_dt = world.fixed_dt;
+    desc.max_substeps = world.max_substeps;
+    desc.solver = world.solver;
+    desc.bounds_method = world.bounds_method;
+    desc.tasks = tasks;
+    return desc;
+}
+
+SceneWorld to_scene_world(const WorldDesc& desc) {
+    return {desc.update_mode, desc.fixed_dt, desc.max_substeps, desc.solver, desc.bounds_method, std::nullopt};
+}
+
+std::vector<Problem> validate(const SceneWorld& world, const std::string& prefix) {
+    std::vector<Problem> problems = validate(to_world_desc(world), prefix);
+    if (world.threads && (*world.threads < 1 || *world.threads > kMaxSceneThreads)) {
+        problems.push_back({join(prefix, "threads"), "must be in [1, " + std::to_string(kMaxSceneThreads) + "]",
+                            std::to_string(*world.threads)});
+    }
+    return problems;
+}
+
+std::vector<Problem> validate(const ParentMotion& m, const std::string& prefix) {
+    Rules r(prefix);
+    r.finite("center", m.center);
+    r.finite("radius", m.radius);
+    r.finite("angular_speed", m.angular_speed);
+    r.finite("axis", m.axis);
+    r.finite("phase", m.phase);
+    r.finite("from", m.from);
+    r.finite("to", m.to);
+    r.finite("period", m.period);
+    if (m.type == ParentMotion::Type::circle) {
+        r.positive("radius", m.radius);
+        r.non_zero("axis", m.axis);
+    }
+    if (m.type == ParentMotion::Type::line) r.positive("period", m.period);
+    return std::move(r.problems);
+}
+
+std::vector<Problem> validate_placement(const SceneEmitter& e, const std::string& prefix) {
+    Rules r(prefix);
+    if (e.emitter == nullptr) r.fail("emitter", "must be set", "null");
+    r.finite("transform.position", e.transform.position);
+    const quat& q = e.transform.orientation;
+    const bool finite = std::isfinite(q.w) && std::isfinite(q.x) && std::isfinite(q.y) && std::isfinite(q.z);
+    if (!finite || std::abs(std::sqrt(q.w * q.w + q.x * q.x + q.y * q.y + q.z * q.z) - 1.0f) > 1e-3f) {
+        r.fail("transform.orientation", "must be a unit quaternion",
+               "[" + format(q.w) + ", " + format(q.x) + ", " + format(q.y) + ", " + format(q.z) + "]");
+    }
+    r.finite("velocity", e.velocity);
+    std::vector<Problem> problems = std::move(r.problems);
+    for (Problem& p : validate(e.motion, join(prefix, "motion"))) problems.push_back(std::move(p));
+    return problems;
+}
+
+std::vector<Problem> validate(const SceneDesc& scene) {
+    std::vector<Problem> problems = validate(scene.world, "world");
+    for (std::size_t k = 0; k < scene.emitters.size(); ++k) {
+        const SceneEmitter& e = scene.emitters[k];
+        const std::string prefix = "emitters[" + std::to_string(k) + "]";
+        for (Problem& p : validate_placement(e, prefix)) problems.push_back(std::move(p));
+        if (e.emitter != nullptr) {
+            for (Problem& p : validate(*e.emitter, prefix + ".emitter")) problems.push_back(std::move(p));
+        }
+    }
+    return problems;
+}
+
+MotionSample evaluate_motion(const ParentMotion& m, vec3 rest_position, vec3 rest_velocity, double time) {
+    switch (m.type) {
+        case ParentMotion::Type::none: return {rest_position, rest_velocity};
+        case ParentMotion::Type::circle: {
+            glm::dvec3 u, v;
+            circle_basis(m.axis, u, v);
+            const double r = m.radius;
+            const double omega = m.angular_speed;
+            const double angle = static_cast<double>(m.phase) + omega * time;
+            const double c = std::cos(angle), s = std::sin(angle);
+            const glm::dvec3 position = glm::dvec3(m.center) + r * (c * u + s * v);
+            const glm::dvec3 velocity = r * omega * (-s * u + c * v);
+            return {vec3(position), vec3(velocity)};
+        }
+        case ParentMotion::Type::line: {
+            const glm::dvec3 from(m.from), span = glm::dvec3(m.to) - from;
+            const double period = m.period;
+            const double cycles = time / period;
+            if (m.ping_pong) {
+                const double phase = cycles - 2.0 * std::floor(cycles / 2.0);  // in [0, 2)
+                const bool going = phase < 1.0;
+                const double f = going ? phase : 2.0 - phase;
+                return {vec3(from + f * span), vec3((going ? 1.0 : -1.0) / period * span)};
+            }
+            const double f = cycles - std::floor(cycles);
+            return {vec3(from + f * span), vec3(span / period)};
+        }
+    }
+    return {rest_position, rest_velocity};
+}
+
+BuiltWorld build_world(const SceneDesc& scene, TaskSystem* tasks) {
+    std::vector<Problem> problems = validate(scene);
+    if (!problems.empty()) return {World{}, {}, std::move(problems)};
+    BuiltWorld built{World{to_world_desc(scene.world, tasks)}, {}, {}};
+    for (const SceneEmitter& e : scene.emitters) {
+        const EmitterId id = built.world.create_emitter(e.emitter, e.transform);
+        built.world.set_velocity(id, e.velocity);
+        built.ids.push_back(id);
+    }
+    apply_motion(built.world, scene, built.ids, 0.0);
+    return built;
+}
+
+void apply_motion(World& world, const SceneDesc& scene, std::span<const EmitterId> ids, double time) {
+    const std::size_t n = std::min(ids.size(), scene.emitters.size());
+    for (std::size_t k = 0; k < n; ++k) {
+        const SceneEmitter& e = scene.emitters[k];
+        if (e.motion.type == ParentMotion::Type::none) continue;
+        const MotionSample sample = evaluate_motion(e.motion, e.transform.position, e.velocity, time);
+        if (!is_finite(sample.position) || !is_finite(sample.velocity)) continue;  // an unvalidated motion
+        world.set_transform(ids[k], {sample.position, e.transform.orientation});
+        world.set_velocity(ids[k], sample.velocity);
+    }
+}
+
+}  // namespace mote

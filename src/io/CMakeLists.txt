@@ -1,0 +1,39 @@
+# mote::io: Mote's file formats (docs/file-format.md). JSON through
+# nlohmann-json, binary by hand; on top of mote::core, which knows no files.
+find_package(nlohmann_json 3.10 REQUIRED)
+
+add_library(mote_io
+  angles.cpp
+  binary_fields.cpp
+  binary_header.cpp
+  diagnostic.cpp
+  emitter_file.cpp
+  hash.cpp
+  json_document.cpp
+  json_header.cpp
+  json_reader.cpp
+  json_writer.cpp
+  loading.cpp
+  migrate.cpp
+  resource_cache.cpp
+  save.cpp
+  scene_binary.cpp
+  scene_file.cpp
+  snapshot_file.cpp
+)
+add_library(mote::io ALIAS mote_io)
+target_include_directories(mote_io
+  PUBLIC ${PROJECT_SOURCE_DIR}/include
+  PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(mote_io PUBLIC mote::core PRIVATE nlohmann_json::nlohmann_json)
+target_compile_features(mote_io PUBLIC cxx_std_20)
+mote_target_defaults(mote_io)
+
+# libFuzzer targets: clang only, on request (tests/fuzz/README.md).
+option(MOTE_BUILD_FUZZERS "Build the libFuzzer targets of the file parsers (clang only)" OFF)
+if(MOTE_BUILD_FUZZERS)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "MOTE_BUILD_FUZZERS needs clang (CXX=clang++)")
+  endif()
+  add_subdirectory(${PROJECT_SOURCE_DIR}/tests/fuzz ${PROJECT_BINARY_DIR}/tests/fuzz)
+endif()

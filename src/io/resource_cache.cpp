@@ -1,0 +1,51 @@
+#include "mote/io/resource_cache.hpp"
+
+#include "mote/io/emitter_file.hpp"
+#include "mote/io/hash.hpp"
+
+namespace mote::io {
+
+std::string ResourceCache::key(const std::filesystem::path& path) {
+    std::error_code error;
+    const std::filesystem::path canonical = std::filesystem::weakly_canonical(path, error);
+    return (error ? path.lexically_normal() : canonical).string();
+}
+
+ResolvedEmitter ResourceCache::emitter(const std::filesystem::path& path, const ReadOptions& options) {
+    const std::string k = key(path);
+    if (const auto cached = by_file_.find(k); cached != by_file_.end()) return {cached->second.desc, {}, {}};
+
+    std::error_code error;
+    if (!std::filesystem::is_regular_file(path, error)) {
+        return {nullptr, {}, std::filesystem::exists(path, error) ? "not a regular file" : "No such file or directory"};
+    }
+    Loaded<EmitterDesc> loaded = load_emitter(path, options);
+    ResolvedEmitter result{nullptr, std::move(loaded.diagnostics), {}};
+    if (loaded.ok()) {
+        result.desc = std::make_shared<EmitterDesc>(std::move(*loaded.value));
+        by_file_[k] = {result.desc, content_hash(*result.desc)};
+    }
+    return result;
+}
+
+EmitterResolver ResourceCache::resolver(std::filesystem::path scene_folder, ReadOptions options) {
+    return [this, folder = std::move(scene_folder), options](const std::string& path) {
+        return emitter(folder / std::filesystem::path(path), options);
+    };
+}
+
+std::shared_ptr<EmitterDesc> ResourceCache::find_identical(const EmitterDesc& desc) const {
+    const std::uint64_t hash = content_hash(desc);
+    for (const auto& [file, entry] : by_file_) {
+        // Hashed now, not as loaded: the shared desc may have been edited since.
+        if (content_hash(*entry.desc) == hash && *entry.desc == desc) return entry.desc;
+    }
+    return nullptr;
+}
+
+std::uint64_t ResourceCache::loaded_hash(const std::filesystem::path& path) const {
+    const auto found = by_file_.find(key(path));
+    return found == by_file_.end() ? 0 : found->second.hash;
+}
+
+}  // namespace mote::io

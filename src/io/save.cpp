@@ -1,0 +1,125 @@
+// Atomic saves and bounded reads (mote/io/save.hpp), on POSIX.
+
+#include "mote/io/save.hpp"
+
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstring>
+#include <fstream>
+
+#include "file_access.hpp"
+#include "mote/io/limits.hpp"
+
+namespace mote::io {
+namespace {
+
+std::string reason() { return std::strerror(errno); }
+
+// Closes on every path out, so an early return cannot leak it.
+class FileDescriptor {
+public:
+    explicit FileDescriptor(int fd) : fd_(fd) {}
+    ~FileDescriptor() {
+        if (fd_ >= 0) ::close(fd_);
+    }
+    FileDescriptor(const FileDescriptor&) = delete;
+    FileDescriptor& operator=(const FileDescriptor&) = delete;
+    int get() const { return fd_; }
+    bool close() {
+        const int fd = fd_;
+        fd_ = -1;
+        return ::close(fd) == 0;
+    }
+
+private:
+    int fd_;
+};
+
+bool write_all(int fd, std::string_view bytes) {
+    while (!bytes.empty()) {
+        const ssize_t written = ::write(fd, bytes.data(), bytes.size());
+        if (written < 0) {
+            if (errno == EINTR) continue;
+            return false;
+        }
+        bytes.remove_prefix(static_cast<std::size_t>(written));
+    }
+    return true;
+}
+
+// The permissions a new file would get, or those of the file replaced.
+mode_t mode_for(const std::filesystem::path& path) {
+    struct stat existing {};
+    if (::stat(path.c_str(), &existing) == 0) return existing.st_mode & 07777;
+    const mode_t mask = ::umask(0);
+    ::umask(mask);
+    return 0666 & ~mask;
+}
+
+}  // namespace
+
+SaveResult save_file(const std::filesystem::path& path, std::string_view bytes) {
+    const std::string name = path.string();
+    auto failed = [&](const std::string& step) { return SaveResult{"cannot save " + name + ": " + step + ": " + reason()}; };
+
+    const std::filesystem::path folder = path.has_parent_path() ? path.parent_path() : std::filesystem::path(".");
+    std::string temp = (folder / ("." + path.filename().string() + ".XXXXXX")).string();
+    FileDescriptor fd(::mkstemp(temp.data()));
+    if (fd.get() < 0) return failed("cannot create a temporary file in " + folder.string());
+
+    // From here on a failure removes the temporary file; the old one is untouched.
+    auto abandon = [&](const std::string& step) {
+        SaveResult result = failed(step);
+        ::unlink(temp.c_str());
+        return result;
+    };
+    if (!write_all(fd.get(), bytes)) return abandon("write");
+    if (::fchmod(fd.get(), mode_for(path)) != 0) return abandon("chmod");
+    if (::fsync(fd.get()) != 0) return abandon("fsync");
+    if (!fd.close()) return abandon("close");
+    if (::rename(temp.c_str(), name.c_str()) != 0) return abandon("rename");
+
+    // Make the rename itself durable; the new file is in place either way.
+    const int dir = ::open(folder.c_str(), O_RDONLY | O_DIRECTORY);
+    if (dir >= 0) {
+        ::fsync(dir);
+        ::close(dir);
+    }
+    return {};
+}
+
+FileContents read_file(const std::filesystem::path& path, std::uint64_t max_bytes) {
+    std::ifstream in(path, std::ios::binary);
+    if (!in) return {{}, std::strerror(errno)};
+    std::error_code error;
+    if (std::filesystem::is_directory(path, error)) return {{}, "is a directory"};
+    in.seekg(0, std::ios::end);
+    const std::streamoff size = in.tellg();
+    if (size < 0) return {{}, "cannot tell its size"};
+    if (static_cast<std::uint64_t>(size) > max_bytes) {
+        return {{}, "too large: " + std::to_string(size) + " bytes, the limit is " + std::to_string(max_bytes)};
+    }
+    in.seekg(0);
+    std::string bytes(static_cast<std::size_t>(size), '\0');
+    if (!in.read(bytes.data(), size)) return {{}, "read failed"};
+    return {std::move(bytes), {}};
+}
+
+namespace detail {
+
+FileContents read_mote_file(const std::filesystem::path& path) {
+    char magic[4] = {};
+    {
+        std::ifstream in(path, std::ios::binary);
+        if (!in) return {{}, std::strerror(errno)};
+        in.read(magic, sizeof magic);
+    }
+    const bool binary = std::string_view(magic, sizeof magic) == "MOTE";
+    return read_file(path, binary ? kMaxBinaryBytes : kMaxJsonBytes);
+}
+
+}  // namespace detail
+}  // namespace mote::io

@@ -1,0 +1,129 @@
+#include "scene_binary.hpp"
+
+#include "mote/io/limits.hpp"
+
+namespace mote::io::detail {
+namespace {
+
+// The fewest bytes an encoded desc or instance can take, to check a count
+// against the bytes left before making room for that many.
+std::size_t min_desc_bytes() {
+    static const std::size_t size = [] {
+        EmitterDesc desc;
+        desc.spawning.interval.durations.clear();
+        ByteWriter out;
+        BinaryWriter(out).put(desc);
+        return out.bytes().size();
+    }();
+    return size;
+}
+
+std::size_t min_instance_bytes() {
+    static const std::size_t size = [] {
+        SceneEmitter e;
+        ByteWriter out;
+        BinaryWriter writer(out);
+        describe_placement(writer, e);
+        writer.put(e.emitter_path);
+        writer.put(std::uint32_t{0});
+        return out.bytes().size();
+    }();
+    return size;
+}
+
+}  // namespace
+
+std::uint32_t DescTable::add(const std::shared_ptr<EmitterDesc>& desc) {
+    if (desc == nullptr) return kNoDesc;
+    const auto [it, added] = index_.emplace(desc.get(), static_cast<std::uint32_t>(descs_.size()));
+    if (added) descs_.push_back(desc.get());
+    return it->second;
+}
+
+std::uint32_t DescTable::index_of(const std::shared_ptr<EmitterDesc>& desc) const {
+    if (desc == nullptr) return kNoDesc;
+    const auto it = index_.find(desc.get());
+    return it == index_.end() ? kNoDesc : it->second;
+}
+
+void DescTable::write(BinaryWriter& out) const {
+    out.put(static_cast<std::uint32_t>(descs_.size()));
+    for (const EmitterDesc* desc : descs_) out.put(*desc);
+}
+
+void write_scene(BinaryWriter& out, const SceneDesc& scene, const DescTable& table) {
+    out.put(scene.world);
+    table.write(out);
+    out.put(static_cast<std::uint32_t>(scene.emitters.size()));
+    for (const SceneEmitter& e : scene.emitters) {
+        describe_placement(out, e);
+        out.put(e.emitter_path);
+        out.put(table.index_of(e.emitter));
+    }
+}
+
+bool resolve_index(BinaryReader& in, std::uint32_t index, const std::vector<std::shared_ptr<EmitterDesc>>& table,
+                   bool allow_none, std::shared_ptr<EmitterDesc>& out) {
+    if (index == kNoDesc && allow_none) {
+        out = nullptr;
+        return true;
+    }
+    if (index >= table.size()) {
+        in.bytes().fail("must index the " + std::to_string(table.size()) + " stored emitters", std::to_string(index));
+        return false;
+    }
+    out = table[index];
+    return true;
+}
+
+bool read_scene(BinaryReader& in, SceneDesc& scene, std::vector<std::shared_ptr<EmitterDesc>>& table) {
+    ByteReader& bytes = in.bytes();
+    bytes.push("world");
+    in.get(scene.world);
+    bytes.pop();
+
+    std::uint32_t count = 0;
+    bytes.push("emitter_table");
+    if (!in.get(count)) return false;
+    if (count > 2 * kMaxSceneEmitters) {
+        bytes.fail("must hold at most " + std::to_string(2 * kMaxSceneEmitters) + " emitters", std::to_string(count));
+        return false;
+    }
+    if (!bytes.fits(count, min_desc_bytes(), "emitters")) return false;
+    table.clear();
+    for (std::uint32_t k = 0; k < count; ++k) {
+        bytes.push("[" + std::to_string(k) + "]");
+        auto desc = std::make_shared<EmitterDesc>();
+        if (!in.get(*desc)) return false;
+        table.push_back(std::move(desc));
+        bytes.pop();
+    }
+    bytes.pop();
+
+    bytes.push("emitters");
+    if (!in.get(count)) return false;
+    if (count > kMaxSceneEmitters) {
+        bytes.fail("must hold at most " + std::to_string(kMaxSceneEmitters) + " emitters", std::to_string(count));
+        return false;
+    }
+    if (!bytes.fits(count, min_instance_bytes(), "emitters")) return false;
+    scene.emitters.clear();
+    scene.emitters.reserve(count);
+    for (std::uint32_t k = 0; k < count; ++k) {
+        bytes.push("[" + std::to_string(k) + "]");
+        SceneEmitter e;
+        describe_placement(in, e);
+        in.field("emitter_path", e.emitter_path);
+        std::uint32_t index = 0;
+        bytes.push(".emitter");
+        if (!in.get(index) || !resolve_index(in, index, table, true, e.emitter)) return false;
+        bytes.pop();
+        if (bytes.failed()) return false;
+        scene.emitters.push_back(std::move(e));
+        bytes.pop();
+    }
+    bytes.pop();
+    return !bytes.failed();
+}
+
+}  // namespace mote::io::detail

@@ -1,0 +1,210 @@
+// World snapshots: a scene and a WorldState, binary only.
+//
+// Payload, after the scene's layout (scene_binary.hpp):
+//   f64 time, f64 accumulator, u64 next_ordinal, u32 count, then per emitter:
+//   u32 desc index, bool has_active, EmitterDesc active, u64 ordinal,
+//   u64 stream_key, u8 playback state, f64 clock, f64 flow_carry,
+//   u64 next_spawn, u64 total_spawned, Transform, vec3 velocity, particles.
+//   Particles: u32 n; x, y, z, vx, vy, vz, birth_time (n f32 each), id (n
+//   u32), then lifetime, inv_mass, radius, restitution: bool stored, n f32.
+
+#include "mote/io/snapshot_file.hpp"
+
+#include "binary_header.hpp"
+#include "file_access.hpp"
+#include "loading.hpp"
+#include "mote/io/limits.hpp"
+#include "scene_binary.hpp"
+
+namespace mote::io {
+
+using namespace detail;
+
+namespace {
+
+constexpr std::size_t kParticleBytes = 8 * 4;   // seven f32 columns and the u32 id
+constexpr std::size_t kMinEmitterStateBytes = 100;  // far below any real one
+
+void put_column(BinaryWriter& out, const std::vector<float>& values) {
+    for (float v : values) out.put(v);
+}
+
+void write_particles(BinaryWriter& out, const ParticleState& p) {
+    out.put(static_cast<std::uint32_t>(p.x.size()));
+    for (const auto* column : {&p.x, &p.y, &p.z, &p.vx, &p.vy, &p.vz, &p.birth_time}) put_column(out, *column);
+    for (std::uint32_t id : p.id) out.put(id);
+    for (const OptionalFloats* column : {&p.lifetime, &p.inv_mass, &p.radius, &p.restitution}) {
+        out.put(column->stored);
+        if (column->stored) put_column(out, column->values);
+    }
+}
+
+template <typename T>
+bool read_column(BinaryReader& in, std::uint32_t n, std::vector<T>& out) {
+    if (!in.bytes().fits(n, 4, "values")) return false;
+    out.assign(n, T{});
+    for (T& v : out) {
+        if (!in.get(v)) return false;
+    }
+    return true;
+}
+
+bool read_particles(BinaryReader& in, ParticleState& p) {
+    ByteReader& bytes = in.bytes();
+    std::uint32_t n = 0;
+    if (!in.get(n)) return false;
+    if (n > kMaxParticles) {
+        bytes.fail("must hold at most " + std::to_string(kMaxParticles) + " particles", std::to_string(n));
+        return false;
+    }
+    if (!bytes.fits(n, kParticleBytes, "particles")) return false;
+    const char* names[] = {".x", ".y", ".z", ".vx", ".vy", ".vz", ".birth_time"};
+    std::vector<float>* columns[] = {&p.x, &p.y, &p.z, &p.vx, &p.vy, &p.vz, &p.birth_time};
+    for (int k = 0; k < 7; ++k) {
+        bytes.push(names[k]);
+        if (!read_column(in, n, *columns[k])) return false;
+        bytes.pop();
+    }
+    bytes.push(".id");
+    if (!read_column(in, n, p.id)) return false;
+    bytes.pop();
+    const char* optional_names[] = {".lifetime", ".inv_mass", ".radius", ".restitution"};
+    OptionalFloats* optional[] = {&p.lifetime, &p.inv_mass, &p.radius, &p.restitution};
+    for (int k = 0; k < 4; ++k) {
+        bytes.push(optional_names[k]);
+        if (!in.get(optional[k]->stored)) return false;
+        if (optional[k]->stored && !read_column(in, n, optional[k]->values)) return false;
+        bytes.pop();
+    }
+    return true;
+}
+
+void write_state(BinaryWriter& out, const EmitterState& e, const DescTable& table) {
+    out.put(table.index_of(e.desc));
+    out.put(e.has_active);
+    out.put(e.active);
+    out.put(e.ordinal);
+    out.put(e.stream_key);
+    out.put(e.state);
+    ByteWriter& raw = out.bytes();
+    raw.f64(e.clock);
+    raw.f64(e.flow_carry);
+    out.put(e.next_spawn);
+    out.put(e.total_spawned);
+    out.put(e.transform);
+    out.put(e.velocity);
+    write_particles(out, e.particles);
+}
+
+bool read_state(BinaryReader& in, EmitterState& e, const std::vector<std::shared_ptr<EmitterDesc>>& table) {
+    ByteReader& bytes = in.bytes();
+    std::uint32_t index = 0;
+    bytes.push(".desc");
+    if (!in.get(index) || !resolve_index(in, index, table, false, e.desc)) return false;
+    bytes.pop();
+    in.field("has_active", e.has_active);
+    in.field("active", e.active);
+    in.field("ordinal", e.ordinal);
+    in.field("stream_key", e.stream_key);
+    in.field("state", e.state);
+    bytes.push(".clock");
+    bytes.f64(e.clock);
+    bytes.pop();
+    bytes.push(".flow_carry");
+    bytes.f64(e.flow_carry);
+    bytes.pop();
+    in.field("next_spawn", e.next_spawn);
+    in.field("total_spawned", e.total_spawned);
+    in.field("transform", e.transform);
+    in.field("velocity", e.velocity);
+    bytes.push(".particles");
+    const bool ok = read_particles(in, e.particles);
+    bytes.pop();
+    return ok && !bytes.failed();
+}
+
+}  // namespace
+
+Snapshot take_snapshot(const SceneDesc& scene, const World& world, double time) {
+    return {scene, world.capture_state(), time};
+}
+
+std::string encode_snapshot(const Snapshot& snapshot) {
+    DescTable table;
+    for (const SceneEmitter& e : snapshot.scene.emitters) table.add(e.emitter);
+    for (const EmitterState& e : snapshot.state.emitters) table.add(e.desc);
+    ByteWriter out;
+    BinaryWriter writer(out);
+    write_scene(writer, snapshot.scene, table);
+    out.f64(snapshot.time);
+    out.f64(snapshot.state.accumulator);
+    out.u64(snapshot.state.next_ordinal);
+    out.u32(static_cast<std::uint32_t>(snapshot.state.emitters.size()));
+    for (const EmitterState& e : snapshot.state.emitters) write_state(writer, e, table);
+    return wrap_payload(snapshot_kind(), out.bytes());
+}
+
+Loaded<Snapshot> decode_snapshot(std::string_view bytes, const std::string& file_name) {
+    DiagnosticSink sink(file_name);
+    const std::optional<Payload> payload = unwrap_payload(bytes, snapshot_kind(), sink);
+    if (!payload) return finish<Snapshot>(sink, std::nullopt);
+    ByteReader in(payload->bytes, kHeaderSize);
+    BinaryReader reader(in);
+    Snapshot snapshot;
+    std::vector<std::shared_ptr<EmitterDesc>> table;
+    if (read_scene(reader, snapshot.scene, table)) {
+        in.push("time");
+        in.f64(snapshot.time);
+        in.pop();
+        in.push("state");
+        in.push(".accumulator");
+        in.f64(snapshot.state.accumulator);
+        in.pop();
+        in.push(".next_ordinal");
+        in.u64(snapshot.state.next_ordinal);
+        in.pop();
+        in.push(".emitters");
+        std::uint32_t count = 0;
+        if (in.u32(count)) {
+            if (count > kMaxSceneEmitters) {
+                in.fail("must hold at most " + std::to_string(kMaxSceneEmitters) + " emitters", std::to_string(count));
+            } else if (in.fits(count, kMinEmitterStateBytes, "emitters")) {
+                snapshot.state.emitters.reserve(count);
+                for (std::uint32_t k = 0; k < count && !in.failed(); ++k) {
+                    in.push("[" + std::to_string(k) + "]");
+                    EmitterState e;
+                    if (read_state(reader, e, table)) snapshot.state.emitters.push_back(std::move(e));
+                    in.pop();
+                }
+            }
+        }
+    }
+    report_payload(in, sink);
+    if (!sink.has_errors()) report_problems(validate(snapshot.scene), sink);
+    return finish<Snapshot>(sink, std::move(snapshot));
+}
+
+Loaded<Snapshot> load_snapshot(const std::filesystem::path& path) {
+    const std::string name = path.string();
+    FileContents file = read_mote_file(path);
+    if (!file.ok()) {
+        DiagnosticSink sink(name);
+        sink.error({}, "", "cannot read the file: " + file.error);
+        return finish<Snapshot>(sink, std::nullopt);
+    }
+    return decode_snapshot(file.bytes, name);
+}
+
+SaveResult save_snapshot(const std::filesystem::path& path, const Snapshot& snapshot) {
+    return save_file(path, encode_snapshot(snapshot));
+}
+
+BuiltWorld resume(const Snapshot& snapshot, TaskSystem* tasks) {
+    std::vector<Problem> problems = validate(snapshot.scene.world, "world");
+    if (!problems.empty()) return {World{}, {}, std::move(problems)};
+    BuiltWorld built{World{to_world_desc(snapshot.scene.world, tasks)}, {}, {}};
+    built.problems = built.world.restore_state(snapshot.state, &built.ids);
+    return built;
+}
+
+}  // namespace mote::io
