@@ -11,6 +11,7 @@ add_executable(mote_core_tests
   live_edit_test.cpp
   world_test.cpp
   spawn_shape_test.cpp
+  grid_solver_test.cpp
 )
 target_link_libraries(mote_core_tests PRIVATE mote::core GTest::gtest_main)
 # Internal headers: some tests exercise a kernel directly.

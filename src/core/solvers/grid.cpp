@@ -11,7 +11,7 @@ namespace mote::detail {
 namespace {
 
 constexpr std::uint32_t kDead = ~0u;
-constexpr std::uint32_t kRangeSize = 16384;  // particles per parallel range: fixed, whatever the thread count
+constexpr std::uint32_t kRangeSize = 4096;  // particles per parallel range: fixed, whatever the thread count
 constexpr std::int64_t kAxisOffset = std::int64_t{1} << (CellGrid::kAxisBits - 1);
 constexpr std::uint64_t kAxisMask = (std::uint64_t{1} << CellGrid::kAxisBits) - 1;
 

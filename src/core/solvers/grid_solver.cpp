@@ -24,8 +24,8 @@
 namespace mote::detail {
 namespace {
 
-constexpr std::uint32_t kRunsPerRange = 256;
-constexpr std::uint32_t kParticlesPerRange = 16384;
+constexpr std::uint32_t kRunsPerRange = 32;
+constexpr std::uint32_t kParticlesPerRange = 4096;
 constexpr std::uint32_t kNoRun = ~0u;
 
 float cell_size(const CollisionParticles& p) { return 2.0f * p.max_radius + p.contact_margin; }
