@@ -1,9 +1,12 @@
 # Warnings every Mote target builds with. Determinism also lives here:
 # contracting a*b+c into one fused instruction changes results between
-# machines and compilers, so it is switched off everywhere.
+# machines and compilers, so it is switched off everywhere. -fno-math-errno
+# changes no result (Mote never reads errno); it lets sqrt and floor be
+# inlined and vectorised instead of called.
 function(mote_target_defaults target)
   target_compile_options(${target} PRIVATE -Wall -Wextra -Wpedantic -Wshadow -Wconversion
-                                           -Wno-sign-conversion -ffp-contract=off)
+                                           -Wno-sign-conversion -ffp-contract=off
+                                           -fno-math-errno)
   if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
     # GCC 12 reports -Wrestrict on std::string concatenation at -O3: a false
     # positive in libstdc++ (GCC bug 105329), fixed in GCC 13.

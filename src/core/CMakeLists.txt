@@ -9,6 +9,7 @@ add_library(mote_core
   spawn_shape.cpp
   spawn.cpp
   integrate.cpp
+  free_update.cpp
   boundary.cpp
   measure.cpp
   desc_sync.cpp
@@ -20,7 +21,6 @@ add_library(mote_core
   state_hash.cpp
   world.cpp
   world_state.cpp
-  scene.cpp
 )
 add_library(mote::core ALIAS mote_core)
 target_include_directories(mote_core

@@ -11,6 +11,7 @@
 #include "emission.hpp"
 #include "emitter_instance.hpp"
 #include "emitter_spawn.hpp"
+#include "free_update.hpp"
 #include "kernels.hpp"
 #include "measure.hpp"
 #include "mote/tasks.hpp"
@@ -66,12 +67,13 @@ std::uint32_t spawn_due(EmitterInstance& instance, double t0, double t1) {
     return static_cast<std::uint32_t>(std::min(due, room));
 }
 
-void measure_stats(EmitterInstance& instance, BoundsMethod method) {
+// Fills max distance, max speed and bounds from `e`, measured in the
+// simulation space around `origin` (with e.box when the method is exact).
+void set_extent_stats(EmitterInstance& instance, const Extent& e, BoundsMethod method) {
     const EmitterDesc& d = instance.active;
     EmitterStats& s = instance.stats;
     const bool local = d.space.space == SimulationSpace::local;
     const vec3 origin = local ? vec3{0.0f} : instance.transform.position;
-    const Extent e = measure(instance.pool, origin, method == BoundsMethod::exact);
     s.max_distance = std::sqrt(e.max_distance2);
     s.max_speed = std::sqrt(e.max_speed2);
 
@@ -122,46 +124,48 @@ void update_emitter(EmitterInstance& instance, float dt, const UpdateSettings& s
     if (pool.size > 0) std::memset(instance.dead.data(), 0, pool.size);
     timer.lap(stats.phases.spawn_ms);
 
-    // Forces and integration, in the simulation space.
-    vec3 acceleration = world_acceleration(d.physics.forces);
-    if (d.space.space == SimulationSpace::local) acceleration = glm::inverse(instance.transform.orientation) * acceleration;
-    integrate(pool, acceleration, step);
+    // Forces, integration and age in one pass over the particles. Without
+    // inter-collisions the boundary and the measurements join the same pass.
+    const bool collides = d.physics.collider.type != ColliderType::none;
+    const bool inter = collides && d.physics.collider.inter_collisions;
+    const bool local = d.space.space == SimulationSpace::local;
+    TaskSystem& tasks = *settings.tasks;
+    FreeUpdate pass;
+    pass.acceleration = world_acceleration(d.physics.forces);
+    if (local) pass.acceleration = glm::inverse(instance.transform.orientation) * pass.acceleration;
+    pass.dt = step;
+    pass.ages = d.instantiation.lifetime.mode != Lifetime::Mode::infinite;
+    pass.lifetime = column_ref(pool.lifetime, constant_lifetime(d));
+    pass.now = static_cast<float>(t1);
+    pass.restitution_threshold = settings.restitution_threshold;
+    pass.radius = column_ref(pool.radius, constant_radius(d));
+    if (!inter) {
+        pass.boundary = collides && d.physics.boundary.type != BoundaryType::none ? &d.physics.boundary : nullptr;
+        pass.measure = true;
+        pass.exact_box = settings.bounds_method == BoundsMethod::exact;
+        pass.origin = local ? vec3{0.0f} : instance.transform.position;
+    }
+    const FreeUpdateResult free = run_free_update(pool, pass, instance.dead, tasks);
     instance.clock = t1;
+    const std::uint32_t expired = free.expired;
+    stats.inter_collisions = 0;
+    stats.boundary_collisions = inter ? 0 : free.boundary_hits;
     timer.lap(stats.phases.integrate_ms);
 
-    // Age and kill
-    std::uint32_t expired = 0;
-    if (d.instantiation.lifetime.mode != Lifetime::Mode::infinite) {
-        expired = flag_expired(pool, column_ref(pool.lifetime, constant_lifetime(d)), static_cast<float>(t1),
-                               instance.dead);
-    }
-    timer.lap(stats.phases.age_ms);
-
-    // Inter-collisions and boundary act on particles with a collider only. Each
-    // collision pass is followed by the boundary, so a pile pushed into a wall
-    // is put back before the next pass; counts are those of the first pass.
-    const bool collides = d.physics.collider.type != ColliderType::none;
-    const ColumnRef radius_of = column_ref(pool.radius, constant_radius(d));
-    stats.inter_collisions = 0;
-    stats.boundary_collisions = 0;
-    if (collides && d.physics.collider.inter_collisions) {
-        TaskSystem& tasks = *settings.tasks;
+    // Inter-collisions, each pass followed by the boundary so a pile pushed
+    // into a wall is put back before the next pass; counts are the first pass's.
+    if (inter) {
         instance.solver->prepare(pool, instance.dead, collision_view(instance, settings), tasks);
         timer.lap(stats.phases.collide_ms);
-        for (std::uint32_t pass = 0; pass < settings.collision_iterations; ++pass) {
+        for (std::uint32_t pass_index = 0; pass_index < settings.collision_iterations; ++pass_index) {
             CollisionParticles view = collision_view(instance, settings);  // after prepare's reorder
             const std::uint32_t touching = instance.solver->sweep(view, tasks);
             timer.lap(stats.phases.collide_ms);
             const std::uint32_t hits = apply_boundary(pool, d.physics.boundary, column_ref(pool.radius, constant_radius(d)),
                                                       settings.restitution_threshold, instance.dead);
             timer.lap(stats.phases.boundary_ms);
-            if (pass == 0) stats.inter_collisions = touching, stats.boundary_collisions = hits;
+            if (pass_index == 0) stats.inter_collisions = touching, stats.boundary_collisions = hits;
         }
-    } else if (collides) {
-        timer.lap(stats.phases.collide_ms);
-        stats.boundary_collisions =
-            apply_boundary(pool, d.physics.boundary, radius_of, settings.restitution_threshold, instance.dead);
-        timer.lap(stats.phases.boundary_ms);
     }
 
     // Remove the dead
@@ -172,7 +176,13 @@ void update_emitter(EmitterInstance& instance, float dt, const UpdateSettings& s
     }
     timer.lap(stats.phases.compact_ms);
 
-    measure_stats(instance, settings.bounds_method);
+    if (inter) {
+        const vec3 origin = local ? vec3{0.0f} : instance.transform.position;
+        set_extent_stats(instance, measure(pool, origin, settings.bounds_method == BoundsMethod::exact),
+                         settings.bounds_method);
+    } else {
+        set_extent_stats(instance, free.extent, settings.bounds_method);
+    }
     ++stats.updates;
     timer.lap(stats.phases.stats_ms);
     refresh_passive_stats(instance);
