@@ -21,6 +21,7 @@ add_library(mote_core
   state_hash.cpp
   world.cpp
   world_state.cpp
+  scene.cpp
 )
 add_library(mote::core ALIAS mote_core)
 target_include_directories(mote_core
