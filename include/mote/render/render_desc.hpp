@@ -1,0 +1,168 @@
+#pragma once
+/// RenderDesc: how one emitter's particles look, as plain data. It sits beside
+/// the EmitterDesc (the file format stores them side by side) but is separate
+/// from it: the simulation never reads it, and a host with its own renderer
+/// ignores it. Every field has a default that draws something visible;
+/// docs/render.md lists units, defaults and ranges.
+/// Units: metres, seconds; angles in radians; colours linear RGB.
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "mote/math.hpp"
+#include "mote/render/curve.hpp"
+#include "mote/validate.hpp"
+
+namespace mote::render {
+
+/// What each particle is drawn as.
+enum class ParticleShape : std::uint8_t {
+    quad,    ///< a textured square (a sprite)
+    cube,    ///< an instanced unit cube mesh
+    sphere,  ///< an instanced sphere mesh
+};
+
+/// Which way a particle faces (thesis 5.2.1: billboard, the gameobject's
+/// transform, or a custom direction; plus stretched along the velocity).
+enum class Orientation : std::uint8_t {
+    billboard,  ///< quads face the camera; meshes keep the world's axes
+    emitter,    ///< the emitter transform's axes: quads lie in its x-y plane, facing its +z
+    custom,     ///< +z turned to `OrientationDesc::direction` (world space)
+    velocity,   ///< +y along the velocity, stretched by speed (quads turn about it to face the camera)
+};
+
+enum class Blending : std::uint8_t {
+    additive,  ///< colours add up (fire, sparks, glow); no sorting needed
+    alpha,     ///< "over" compositing, particles sorted back to front every frame
+};
+
+/// The parameter a colour or opacity follows.
+enum class Driver : std::uint8_t {
+    constant,  ///< the base value only
+    lifetime,  ///< t = age / lifetime (0 at birth, 1 at death; 0 for infinite lifetimes)
+    distance,  ///< t = distance from the emitter's position, mapped through `range`
+    speed,     ///< t = speed, mapped through `range`
+};
+
+/// Maps a distance (m) or speed (m/s) to t: `from` gives 0, `to` gives 1,
+/// clamped outside. `from` may be above `to` to reverse the mapping.
+struct DriverRange {
+    float from = 0.0f;  ///< (unit: m or m/s, finite)
+    float to = 5.0f;    ///< (unit: m or m/s, finite, != from)
+    bool operator==(const DriverRange&) const = default;
+};
+
+enum class ColorSource : std::uint8_t {
+    gradient,  ///< the gradient's colour at t
+    curve,     ///< the base colour times the curve's value at t
+};
+
+struct ColorDesc {
+    Driver driver = Driver::constant;
+    ColorSource source = ColorSource::gradient;  ///< used unless driver is constant
+    vec3 base{1.0f, 0.85f, 0.55f};               ///< constant and curve (linear RGB, each >= 0)
+    Gradient gradient;                           ///< gradient: colour over t
+    Curve curve;                                 ///< curve: multiplier over t (values >= 0)
+    DriverRange range;                           ///< distance and speed drivers
+    bool operator==(const ColorDesc&) const = default;
+};
+
+/// opacity = base * curve(t), or 1 - that when inverted, clamped to [0, 1].
+struct OpacityDesc {
+    Driver driver = Driver::constant;
+    float base = 1.0f;   ///< (0 .. 1)
+    Curve curve;         ///< multiplier over t, ignored when driver is constant (values 0 .. 1)
+    DriverRange range;   ///< distance and speed drivers
+    bool invert = false; ///< fade in where the curve would fade out
+    bool operator==(const OpacityDesc&) const = default;
+};
+
+struct SizeDesc {
+    /// Full size of a particle along its own x, y, z: quads use x and y, meshes
+    /// all three. (unit: m, each > 0)
+    vec3 scale{0.08f};
+    /// Multiply the scale by the particle's collider diameter (2 r), so that
+    /// spheres drawn match the simulated ones. Ignored for colliderless and
+    /// point particles (radius 0).
+    bool by_collider = false;
+    Curve over_lifetime;  ///< multiplier over age / lifetime (values >= 0); empty: 1
+    bool operator==(const SizeDesc&) const = default;
+};
+
+struct OrientationDesc {
+    Orientation mode = Orientation::billboard;
+    vec3 direction{0.0f, 0.0f, 1.0f};  ///< custom: where +z points (world space, non-zero)
+    /// velocity: extra length along the velocity per unit of speed (unit: s, >= 0).
+    float stretch = 0.05f;
+    bool operator==(const OrientationDesc&) const = default;
+};
+
+struct TextureDesc {
+    enum class Kind : std::uint8_t {
+        soft_round,  ///< a procedural disc fading to its edge
+        png,         ///< an image file; RGBA multiplies the particle's colour and opacity
+    };
+    Kind kind = Kind::soft_round;
+    /// png: path to the file, relative to the working directory (a scene
+    /// loader resolves it against the scene file first). Non-empty.
+    std::string path;
+    bool operator==(const TextureDesc&) const = default;
+};
+
+/// Particle lights light the ground plane (ViewDesc::ground). The renderer
+/// draws at most kMaxLights lights a frame over all emitters.
+enum class LightMode : std::uint8_t {
+    none,
+    emitter,       ///< one light at the emitter's position plus `offset`
+    per_particle,  ///< a light on particles, at most `max_lights` of them, evenly picked
+};
+
+/// Lights a frame can hold, all emitters together; lights past it are dropped
+/// in emitter order (the ground shader keeps them in fixed uniform arrays).
+inline constexpr std::uint32_t kMaxLights = 32;
+
+/// Attenuation as in fixed-function OpenGL: intensity / (c + l d + q d^2).
+struct Attenuation {
+    float constant = 1.0f;   ///< (>= 0)
+    float linear = 0.0f;     ///< (unit: 1/m, >= 0)
+    float quadratic = 1.0f;  ///< (unit: 1/m^2, >= 0); not all three 0
+    bool operator==(const Attenuation&) const = default;
+};
+
+struct LightDesc {
+    LightMode mode = LightMode::none;
+    vec3 color{1.0f, 0.8f, 0.5f};    ///< linear RGB (each >= 0)
+    bool use_particle_color = false; ///< per_particle: each light takes its particle's colour
+    float intensity = 1.0f;          ///< (>= 0) scales the colour
+    Attenuation attenuation;
+    vec3 offset{0.0f};               ///< emitter: from the emitter's position, its frame (unit: m)
+    /// per_particle: lights drawn for this emitter (1 .. kMaxLights). The total
+    /// intensity is kept: each light is scaled by alive / drawn.
+    std::uint32_t max_lights = 8;
+    bool operator==(const LightDesc&) const = default;
+};
+
+struct RenderDesc {
+    bool visible = true;
+    ParticleShape shape = ParticleShape::quad;
+    OrientationDesc orientation;
+    SizeDesc size;
+    ColorDesc color;
+    OpacityDesc opacity;
+    TextureDesc texture;  ///< quads only
+    Blending blending = Blending::additive;
+    LightDesc light;
+    bool operator==(const RenderDesc&) const = default;
+};
+
+/// Every problem in `desc`, with paths like "color.gradient.keys[2].t" after
+/// `prefix` (e.g. "emitters[0].render"); empty when valid.
+std::vector<Problem> validate(const RenderDesc& desc, const std::string& prefix = "");
+
+/// Problems of one curve or gradient: at most kMaxCurveKeys keys, finite, t
+/// non-decreasing, values within [lo, hi]. For the editor's curve widgets.
+std::vector<Problem> validate(const Curve& curve, float lo, float hi, const std::string& path);
+std::vector<Problem> validate(const Gradient& gradient, const std::string& path);
+
+}  // namespace mote::render

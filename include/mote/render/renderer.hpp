@@ -1,0 +1,110 @@
+#pragma once
+/// The OpenGL 3.3 renderer: particles instanced straight from the
+/// simulation's columns, the ground plane their lights fall on, and debug
+/// geometry. It draws into whatever framebuffer is bound (the editor's window)
+/// or, through HeadlessRenderer, into an offscreen one read back as an Image.
+///
+/// Per frame and emitter it makes one upload (a mapped, invalidated buffer
+/// that the columns are copied into) and one instanced draw call; GPU buffers
+/// and CPU scratch grow geometrically and are kept, so a steady scene
+/// allocates nothing per frame.
+
+#include <cstdint>
+#include <memory>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "mote/emitter_desc.hpp"
+#include "mote/particles.hpp"
+#include "mote/render/context.hpp"
+#include "mote/render/image.hpp"
+#include "mote/render/render_desc.hpp"
+#include "mote/render/view_desc.hpp"
+#include "mote/stats.hpp"
+
+namespace mote {
+class World;
+struct EmitterId;
+}  // namespace mote
+
+namespace mote::render {
+
+/// One emitter to draw this frame. The pointers are not owned and need only
+/// live through the draw call.
+struct EmitterDraw {
+    ParticleView particles;
+    const RenderDesc* look = nullptr;         ///< null draws RenderDesc{}
+    const EmitterDesc* emitter = nullptr;     ///< for its boundary and spawn shape; null draws neither
+    const EmitterStats* stats = nullptr;      ///< for its bounds; null draws none
+};
+
+/// The draw of instance `id` of `world`, looking like `look`.
+EmitterDraw emitter_draw(const World& world, EmitterId id, const RenderDesc& look);
+
+/// What the last frame cost, for tests and the editor's status bar.
+struct RenderStats {
+    std::uint32_t draw_calls = 0;       ///< every glDraw* call of the frame
+    std::uint32_t particle_draws = 0;   ///< instanced particle draw calls (one per visible emitter)
+    std::uint32_t instances = 0;        ///< particles drawn
+    std::uint32_t uploads = 0;          ///< particle buffer uploads (one per visible emitter)
+    std::uint32_t lights = 0;           ///< particle lights on the ground
+    std::uint32_t lights_dropped = 0;   ///< lights over kMaxLights not drawn
+    std::uint32_t line_segments = 0;    ///< debug segments, colliders excluded
+    std::uint64_t buffer_growths = 0;   ///< GPU buffer reallocations since the renderer was made
+};
+
+class Renderer {
+public:
+    /// Needs an OpenGL 3.3 core context current on this thread. Null with
+    /// `error` set when a shader does not compile or the context is too old.
+    static std::unique_ptr<Renderer> create(std::string* error = nullptr);
+    ~Renderer();
+    Renderer(const Renderer&) = delete;
+    Renderer& operator=(const Renderer&) = delete;
+
+    /// Draws a frame into the bound framebuffer's `width` x `height` pixels.
+    void draw(const ViewDesc& view, std::span<const EmitterDraw> emitters, int width, int height);
+
+    const RenderStats& stats() const;
+    /// Things that did not stop the frame but the user should know, such as a
+    /// texture file that could not be read (drawn with the default instead).
+    /// Each is reported once.
+    std::span<const std::string> warnings() const;
+
+    struct Impl;
+
+private:
+    explicit Renderer(std::unique_ptr<Impl> impl);
+    std::unique_ptr<Impl> impl_;
+};
+
+/// Everything a headless render needs: an EGL context, the renderer and an
+/// offscreen framebuffer (multisampled when samples > 1) read back as an Image.
+class HeadlessRenderer {
+public:
+    /// Null with `error` saying what was tried when no context can be made.
+    static std::unique_ptr<HeadlessRenderer> create(int width, int height, int samples = 1,
+                                                    std::string* error = nullptr);
+    ~HeadlessRenderer();
+    HeadlessRenderer(const HeadlessRenderer&) = delete;
+    HeadlessRenderer& operator=(const HeadlessRenderer&) = delete;
+
+    /// Draws the frame and reads it back into `out` (resized only when the
+    /// size changes).
+    void render(const ViewDesc& view, std::span<const EmitterDraw> emitters, Image& out);
+    Image render(const ViewDesc& view, std::span<const EmitterDraw> emitters);
+
+    int width() const;
+    int height() const;
+    Renderer& renderer();
+    const HeadlessContext& context() const;
+
+    struct Impl;
+
+private:
+    explicit HeadlessRenderer(std::unique_ptr<Impl> impl);
+    std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace mote::render

@@ -1,0 +1,29 @@
+# mote::render: the OpenGL 3.3 core renderer on top of mote::core. libepoxy
+# loads GL and EGL entry points at run time (it dlopens libEGL), EGL gives
+# headless contexts, stb reads and writes PNG (Debian's libstb ships the
+# compiled implementations).
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(EPOXY REQUIRED IMPORTED_TARGET epoxy)
+pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
+
+add_library(mote_render
+  validate_render.cpp
+  camera.cpp
+  debug_lines.cpp
+  particle_look.cpp
+  image.cpp
+  egl_context.cpp
+  gl_objects.cpp
+  shader_sources.cpp
+  meshes.cpp
+  textures.cpp
+  lights.cpp
+  particle_pass.cpp
+  scene_passes.cpp
+  renderer.cpp
+  headless_renderer.cpp
+)
+add_library(mote::render ALIAS mote_render)
+target_include_directories(mote_render PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(mote_render PUBLIC mote::core PRIVATE PkgConfig::EPOXY PkgConfig::STB)
+mote_target_defaults(mote_render)

@@ -1,0 +1,80 @@
+#pragma once
+// Collects validation problems with field paths, as the core's validate()
+// reports them ("color.gradient.keys[2].t: must be in [0, 1], got 1.5").
+
+#include <charconv>
+#include <cmath>
+#include <string>
+#include <vector>
+
+#include "mote/math.hpp"
+#include "mote/validate.hpp"
+
+namespace mote::render::detail {
+
+inline std::string format(float v) {
+    if (std::isnan(v)) return "nan";
+    if (std::isinf(v)) return v > 0 ? "inf" : "-inf";
+    char buffer[32];
+    const auto result = std::to_chars(buffer, buffer + sizeof buffer, v);
+    return std::string(buffer, result.ptr);
+}
+
+inline std::string format(vec3 v) { return "[" + format(v.x) + ", " + format(v.y) + ", " + format(v.z) + "]"; }
+
+class Checker {
+public:
+    explicit Checker(std::string prefix) : prefix_(std::move(prefix)) {}
+
+    std::string path(const std::string& field) const { return prefix_.empty() ? field : prefix_ + "." + field; }
+
+    void fail(const std::string& field, const std::string& rule, const std::string& value) {
+        problems_.push_back({path(field), rule, value});
+    }
+    bool finite(const std::string& field, float v) {
+        if (std::isfinite(v)) return true;
+        fail(field, "must be finite", format(v));
+        return false;
+    }
+    bool finite(const std::string& field, vec3 v) {
+        if (std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z)) return true;
+        fail(field, "must be finite", format(v));
+        return false;
+    }
+    void positive(const std::string& field, float v) {
+        if (finite(field, v) && !(v > 0.0f)) fail(field, "must be > 0", format(v));
+    }
+    void non_negative(const std::string& field, float v) {
+        if (finite(field, v) && !(v >= 0.0f)) fail(field, "must be >= 0", format(v));
+    }
+    void in_range(const std::string& field, float v, float lo, float hi) {
+        if (finite(field, v) && !(v >= lo && v <= hi)) {
+            fail(field, "must be in [" + format(lo) + ", " + format(hi) + "]", format(v));
+        }
+    }
+    void each_in_range(const std::string& field, vec3 v, float lo, float hi) {
+        if (finite(field, v) && !(v.x >= lo && v.x <= hi && v.y >= lo && v.y <= hi && v.z >= lo && v.z <= hi)) {
+            fail(field, "each must be in [" + format(lo) + ", " + format(hi) + "]", format(v));
+        }
+    }
+    void each_non_negative(const std::string& field, vec3 v) {
+        if (finite(field, v) && !(v.x >= 0.0f && v.y >= 0.0f && v.z >= 0.0f)) fail(field, "each must be >= 0", format(v));
+    }
+    void each_positive(const std::string& field, vec3 v) {
+        if (finite(field, v) && !(v.x > 0.0f && v.y > 0.0f && v.z > 0.0f)) fail(field, "each must be > 0", format(v));
+    }
+    void non_zero(const std::string& field, vec3 v) {
+        if (finite(field, v) && v == vec3{0.0f}) fail(field, "must not be zero", format(v));
+    }
+    void append(std::vector<Problem> more) {
+        for (Problem& p : more) problems_.push_back(std::move(p));
+    }
+
+    std::vector<Problem> take() { return std::move(problems_); }
+
+private:
+    std::string prefix_;
+    std::vector<Problem> problems_;
+};
+
+}  // namespace mote::render::detail

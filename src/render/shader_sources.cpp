@@ -1,0 +1,233 @@
+// The renderer's shaders. The particle vertex shader does per particle what
+// particle_look.cpp does on the CPU: the driver parameter, the key walk of
+// include/mote/render/curve.hpp (find_segment), and the size. Change them
+// together; tests/render/look_test.cpp compares the two through pixels.
+
+#include "shader_sources.hpp"
+
+namespace mote::render::shaders {
+
+#define MOTE_GLSL_KEYS "16"  // kMaxCurveKeys
+
+const char* const particle_vertex = R"(#version 330 core
+#define MAX_KEYS )" MOTE_GLSL_KEYS R"(
+layout(location = 0) in vec3 a_vertex;
+layout(location = 1) in vec3 a_normal;
+layout(location = 2) in vec2 a_uv;
+layout(location = 3) in float a_x;
+layout(location = 4) in float a_y;
+layout(location = 5) in float a_z;
+layout(location = 6) in float a_vx;
+layout(location = 7) in float a_vy;
+layout(location = 8) in float a_vz;
+layout(location = 9) in float a_birth;
+layout(location = 10) in float a_lifetime;  // <= 0: infinite
+layout(location = 11) in float a_radius;
+
+uniform mat4 u_view_proj;
+uniform mat4 u_space_to_world;  // the emitter's transform for local space, else identity
+uniform vec3 u_eye;
+uniform vec3 u_camera_right;
+uniform vec3 u_camera_up;
+uniform int u_orientation;      // 0 camera-facing, 1 u_fixed_basis, 2 along velocity
+uniform bool u_quad;            // quads face the camera when camera-facing; meshes keep world axes
+uniform mat3 u_fixed_basis;     // columns: the particle's x, y, z in the world
+uniform vec3 u_scale;
+uniform bool u_by_collider;
+uniform float u_stretch;
+uniform float u_time;           // the emitter's clock
+uniform vec3 u_origin;          // the emitter's position, for the distance driver
+
+uniform int u_color_driver;     // 0 constant, 1 lifetime, 2 distance, 3 speed
+uniform vec2 u_color_range;
+uniform int u_color_count;
+uniform float u_color_t[MAX_KEYS];
+uniform vec3 u_color_value[MAX_KEYS];
+uniform int u_opacity_driver;
+uniform vec2 u_opacity_range;
+uniform int u_opacity_count;
+uniform float u_opacity_t[MAX_KEYS];
+uniform float u_opacity_value[MAX_KEYS];
+uniform int u_size_count;
+uniform float u_size_t[MAX_KEYS];
+uniform float u_size_value[MAX_KEYS];
+
+out vec4 v_color;
+out vec2 v_uv;
+out vec3 v_normal;
+
+// detail::find_segment of include/mote/render/curve.hpp, for keys t[0..n).
+void find_segment(float t, float keys[MAX_KEYS], int n, out int index, out float blend) {
+    index = 0;
+    blend = 0.0;
+    if (n == 1 || !(t > keys[0])) return;
+    if (t >= keys[n - 1]) { index = n - 1; return; }
+    int i = 0;
+    while (i + 2 < n && t >= keys[i + 1]) ++i;
+    float span = keys[i + 1] - keys[i];
+    index = i;
+    blend = span > 0.0 ? (t - keys[i]) / span : 1.0;
+}
+
+float curve(float t, float keys[MAX_KEYS], float values[MAX_KEYS], int n) {
+    if (n == 0) return 1.0;
+    int i; float b;
+    find_segment(t, keys, n, i, b);
+    return b == 0.0 ? values[i] : values[i] + (values[i + 1] - values[i]) * b;
+}
+
+vec3 gradient(float t) {
+    if (u_color_count == 0) return vec3(1.0);
+    int i; float b;
+    find_segment(t, u_color_t, u_color_count, i, b);
+    return b == 0.0 ? u_color_value[i] : u_color_value[i] + (u_color_value[i + 1] - u_color_value[i]) * b;
+}
+
+float driver(int mode, vec2 range, float life, float dist, float speed) {
+    if (mode == 1) return life;
+    if (mode == 2) return clamp((dist - range.x) / (range.y - range.x), 0.0, 1.0);
+    if (mode == 3) return clamp((speed - range.x) / (range.y - range.x), 0.0, 1.0);
+    return 0.0;
+}
+
+void main() {
+    vec3 center = (u_space_to_world * vec4(a_x, a_y, a_z, 1.0)).xyz;
+    vec3 velocity = mat3(u_space_to_world) * vec3(a_vx, a_vy, a_vz);
+    float speed = length(vec3(a_vx, a_vy, a_vz));
+    float life = a_lifetime > 0.0 ? clamp((u_time - a_birth) / a_lifetime, 0.0, 1.0) : 0.0;
+    float dist = length(center - u_origin);
+
+    vec3 scale = u_scale * curve(life, u_size_t, u_size_value, u_size_count);
+    if (u_by_collider && a_radius > 0.0) scale *= 2.0 * a_radius;
+
+    vec3 right, up, forward;
+    if (u_orientation == 1) {
+        right = u_fixed_basis[0]; up = u_fixed_basis[1]; forward = u_fixed_basis[2];
+    } else if (u_orientation == 2) {
+        up = speed > 1e-6 ? velocity / speed : u_camera_up;
+        vec3 to_eye = u_eye - center;
+        vec3 side = cross(up, to_eye);
+        if (dot(side, side) < 1e-12) side = cross(up, abs(up.x) < 0.9 ? vec3(1, 0, 0) : vec3(0, 0, 1));
+        right = normalize(side);
+        forward = cross(right, up);
+        scale.y += u_stretch * speed;
+    } else if (u_quad) {
+        right = u_camera_right; up = u_camera_up; forward = cross(right, up);
+    } else {
+        right = vec3(1, 0, 0); up = vec3(0, 1, 0); forward = vec3(0, 0, 1);
+    }
+
+    vec3 world = center + right * (a_vertex.x * scale.x) + up * (a_vertex.y * scale.y) + forward * (a_vertex.z * scale.z);
+    gl_Position = u_view_proj * vec4(world, 1.0);
+    v_normal = right * (a_normal.x / scale.x) + up * (a_normal.y / scale.y) + forward * (a_normal.z / scale.z);
+    v_uv = a_uv;
+    float opacity = curve(driver(u_opacity_driver, u_opacity_range, life, dist, speed), u_opacity_t, u_opacity_value, u_opacity_count);
+    v_color = vec4(gradient(driver(u_color_driver, u_color_range, life, dist, speed)), clamp(opacity, 0.0, 1.0));
+}
+)";
+
+const char* const particle_fragment = R"(#version 330 core
+uniform sampler2D u_texture;
+uniform bool u_quad;
+uniform vec3 u_key_light;  // towards the light, for meshes
+in vec4 v_color;
+in vec2 v_uv;
+in vec3 v_normal;
+out vec4 frag;
+void main() {
+    vec4 c = v_color;
+    if (u_quad) {
+        c *= texture(u_texture, v_uv);
+    } else {
+        float lambert = max(dot(normalize(v_normal), u_key_light), 0.0);
+        c.rgb *= 0.35 + 0.65 * lambert;
+    }
+    if (c.a <= 1.0 / 512.0) discard;
+    frag = c;
+}
+)";
+
+// A camera-facing circle of the collider radius around each particle: the
+// outline of its sphere. Reads the same per-instance columns as particles.
+const char* const collider_vertex = R"(#version 330 core
+layout(location = 0) in vec3 a_vertex;  // unit circle in x, y
+layout(location = 3) in float a_x;
+layout(location = 4) in float a_y;
+layout(location = 5) in float a_z;
+layout(location = 11) in float a_radius;
+uniform mat4 u_view_proj;
+uniform mat4 u_space_to_world;
+uniform vec3 u_camera_right;
+uniform vec3 u_camera_up;
+uniform vec3 u_color;
+out vec3 v_color;
+void main() {
+    vec3 center = (u_space_to_world * vec4(a_x, a_y, a_z, 1.0)).xyz;
+    vec3 world = center + a_radius * (a_vertex.x * u_camera_right + a_vertex.y * u_camera_up);
+    gl_Position = u_view_proj * vec4(world, 1.0);
+    v_color = u_color;
+}
+)";
+
+const char* const line_vertex = R"(#version 330 core
+layout(location = 0) in vec3 a_position;
+layout(location = 1) in vec3 a_color;
+uniform mat4 u_view_proj;
+out vec3 v_color;
+void main() {
+    gl_Position = u_view_proj * vec4(a_position, 1.0);
+    v_color = a_color;
+}
+)";
+
+const char* const line_fragment = R"(#version 330 core
+in vec3 v_color;
+out vec4 frag;
+void main() { frag = vec4(v_color, 1.0); }
+)";
+
+// A unit square in x-z (-1 .. 1) scaled and lifted to the ground's size and height.
+const char* const ground_vertex = R"(#version 330 core
+layout(location = 0) in vec3 a_position;
+uniform mat4 u_view_proj;
+uniform float u_half_size;
+uniform float u_height;
+out vec3 v_world;
+void main() {
+    v_world = vec3(a_position.x * u_half_size, u_height, a_position.z * u_half_size);
+    gl_Position = u_view_proj * vec4(v_world, 1.0);
+}
+)";
+
+// Lambert lighting of a horizontal plane by point lights with OpenGL's
+// constant, linear and quadratic attenuation; MAX_LIGHTS is kMaxLights.
+const char* const ground_fragment = R"(#version 330 core
+#define MAX_LIGHTS 32
+uniform vec3 u_albedo;
+uniform float u_ambient;
+uniform int u_light_count;
+uniform vec3 u_light_position[MAX_LIGHTS];
+uniform vec3 u_light_color[MAX_LIGHTS];        // colour times intensity
+uniform vec3 u_light_attenuation[MAX_LIGHTS];  // constant, linear, quadratic
+in vec3 v_world;
+out vec4 frag;
+void main() {
+    vec3 light = vec3(u_ambient);
+    for (int i = 0; i < u_light_count; ++i) {
+        vec3 to_light = u_light_position[i] - v_world;
+        float d = length(to_light);
+        float facing = d > 0.0 ? max(to_light.y / d, 0.0) : 1.0;
+        vec3 a = u_light_attenuation[i];
+        light += u_light_color[i] * facing / (a.x + a.y * d + a.z * d * d);
+    }
+    frag = vec4(u_albedo * light, 1.0);
+}
+)";
+
+#undef MOTE_GLSL_KEYS
+
+}  // namespace mote::render::shaders
+
+#include "mote/render/render_desc.hpp"
+static_assert(mote::render::kMaxCurveKeys == 16, "update MOTE_GLSL_KEYS in the particle shader");
+static_assert(mote::render::kMaxLights == 32, "update MAX_LIGHTS in the ground shader");

@@ -1,0 +1,26 @@
+#pragma once
+// GLSL 3.30 core sources of the renderer's programs (shader_sources.cpp).
+
+namespace mote::render::shaders {
+
+/// Attribute locations shared by the particle and collider programs and the
+/// vertex arrays that feed them. Per-instance columns come straight from the
+/// simulation's arrays, one float each.
+namespace location {
+inline constexpr unsigned vertex = 0;
+inline constexpr unsigned normal = 1;
+inline constexpr unsigned uv = 2;
+inline constexpr unsigned x = 3;  ///< then y, z, vx, vy, vz, birth, lifetime, radius
+inline constexpr unsigned first_column = x;
+inline constexpr unsigned column_count = 9;
+}  // namespace location
+
+extern const char* const particle_vertex;
+extern const char* const particle_fragment;
+extern const char* const collider_vertex;
+extern const char* const line_vertex;
+extern const char* const line_fragment;
+extern const char* const ground_vertex;
+extern const char* const ground_fragment;
+
+}  // namespace mote::render::shaders

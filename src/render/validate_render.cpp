@@ -1,0 +1,150 @@
+// validate(RenderDesc), validate(ViewDesc) and the curve checks. Like the
+// core's validate(): finiteness on every float, ranges only on the fields the
+// chosen modes use, so a hidden field the editor cannot show never blocks a desc.
+
+#include <cmath>
+#include <limits>
+#include <numbers>
+#include <string>
+
+#include "checker.hpp"
+#include "mote/render/render_desc.hpp"
+#include "mote/render/view_desc.hpp"
+
+namespace mote::render {
+namespace {
+
+using detail::Checker;
+using detail::format;
+
+constexpr float kUnbounded = std::numeric_limits<float>::infinity();
+
+template <class Keys, class CheckValue>
+void check_keys(Checker& c, const Keys& keys, CheckValue check_value) {
+    if (keys.size() > kMaxCurveKeys) {
+        c.fail("keys", "must have at most " + std::to_string(kMaxCurveKeys) + " keys", std::to_string(keys.size()));
+    }
+    for (std::size_t i = 0; i < keys.size(); ++i) {
+        const std::string key = "keys[" + std::to_string(i) + "]";
+        c.finite(key + ".t", keys[i].t);
+        check_value(key, keys[i]);
+        if (i > 0 && std::isfinite(keys[i].t) && std::isfinite(keys[i - 1].t) && keys[i].t < keys[i - 1].t) {
+            c.fail(key + ".t", "must be >= the previous key's t (" + format(keys[i - 1].t) + ")", format(keys[i].t));
+        }
+    }
+}
+
+void check_range(Checker& c, const std::string& field, const DriverRange& range) {
+    const bool from_ok = c.finite(field + ".from", range.from);
+    const bool to_ok = c.finite(field + ".to", range.to);
+    if (from_ok && to_ok && range.from == range.to) c.fail(field, "from must differ from to", format(range.from));
+}
+
+bool uses_range(Driver d) { return d == Driver::distance || d == Driver::speed; }
+
+void check_color(Checker& c, const ColorDesc& color) {
+    c.each_non_negative("color.base", color.base);
+    if (color.driver == Driver::constant) return;
+    if (color.source == ColorSource::gradient) {
+        c.append(validate(color.gradient, c.path("color.gradient")));
+    } else {
+        c.append(validate(color.curve, 0.0f, kUnbounded, c.path("color.curve")));
+    }
+    if (uses_range(color.driver)) check_range(c, "color.range", color.range);
+}
+
+void check_opacity(Checker& c, const OpacityDesc& opacity) {
+    c.in_range("opacity.base", opacity.base, 0.0f, 1.0f);
+    if (opacity.driver == Driver::constant) return;
+    c.append(validate(opacity.curve, 0.0f, 1.0f, c.path("opacity.curve")));
+    if (uses_range(opacity.driver)) check_range(c, "opacity.range", opacity.range);
+}
+
+void check_light(Checker& c, const LightDesc& light) {
+    if (light.mode == LightMode::none) return;
+    c.each_non_negative("light.color", light.color);
+    c.non_negative("light.intensity", light.intensity);
+    const Attenuation& a = light.attenuation;
+    c.non_negative("light.attenuation.constant", a.constant);
+    c.non_negative("light.attenuation.linear", a.linear);
+    c.non_negative("light.attenuation.quadratic", a.quadratic);
+    if (a.constant == 0.0f && a.linear == 0.0f && a.quadratic == 0.0f) {
+        c.fail("light.attenuation", "must not be all zero", "0, 0, 0");
+    }
+    if (light.mode == LightMode::emitter) c.finite("light.offset", light.offset);
+    if (light.mode == LightMode::per_particle && (light.max_lights < 1 || light.max_lights > kMaxLights)) {
+        c.fail("light.max_lights", "must be in [1, " + std::to_string(kMaxLights) + "]", std::to_string(light.max_lights));
+    }
+}
+
+}  // namespace
+
+std::vector<Problem> validate(const Curve& curve, float lo, float hi, const std::string& path) {
+    Checker c(path);
+    check_keys(c, curve.keys, [&](const std::string& key, const CurveKey& k) {
+        if (c.finite(key + ".value", k.value) && !(k.value >= lo && k.value <= hi)) {
+            c.fail(key + ".value", std::isinf(hi) ? "must be >= " + format(lo)
+                                                  : "must be in [" + format(lo) + ", " + format(hi) + "]",
+                   format(k.value));
+        }
+    });
+    return c.take();
+}
+
+std::vector<Problem> validate(const Gradient& gradient, const std::string& path) {
+    Checker c(path);
+    check_keys(c, gradient.keys,
+               [&](const std::string& key, const GradientKey& k) { c.each_non_negative(key + ".color", k.color); });
+    return c.take();
+}
+
+std::vector<Problem> validate(const RenderDesc& desc, const std::string& prefix) {
+    Checker c(prefix);
+    c.each_positive("size.scale", desc.size.scale);
+    c.append(validate(desc.size.over_lifetime, 0.0f, kUnbounded, c.path("size.over_lifetime")));
+    if (desc.orientation.mode == Orientation::custom) c.non_zero("orientation.direction", desc.orientation.direction);
+    if (desc.orientation.mode == Orientation::velocity) c.non_negative("orientation.stretch", desc.orientation.stretch);
+    check_color(c, desc.color);
+    check_opacity(c, desc.opacity);
+    if (desc.shape == ParticleShape::quad && desc.texture.kind == TextureDesc::Kind::png && desc.texture.path.empty()) {
+        c.fail("texture.path", "must name a PNG file", "\"\"");
+    }
+    check_light(c, desc.light);
+    return c.take();
+}
+
+std::vector<Problem> validate(const ViewDesc& view, const std::string& prefix) {
+    Checker c(prefix);
+    const OrbitCamera& cam = view.camera;
+    constexpr float half_pi = 0.5f * std::numbers::pi_v<float>;
+    c.finite("camera.target", cam.target);
+    c.positive("camera.distance", cam.distance);
+    c.finite("camera.yaw", cam.yaw);
+    if (c.finite("camera.pitch", cam.pitch) && !(std::abs(cam.pitch) < half_pi)) {
+        c.fail("camera.pitch", "must be strictly inside (-pi/2, pi/2)", format(cam.pitch));
+    }
+    if (c.finite("camera.fov_y", cam.fov_y) && !(cam.fov_y > 0.0f && cam.fov_y < std::numbers::pi_v<float>)) {
+        c.fail("camera.fov_y", "must be in (0, pi)", format(cam.fov_y));
+    }
+    c.positive("camera.near_plane", cam.near_plane);
+    if (c.finite("camera.far_plane", cam.far_plane) && !(cam.far_plane > cam.near_plane)) {
+        c.fail("camera.far_plane", "must be > near_plane (" + format(cam.near_plane) + ")", format(cam.far_plane));
+    }
+    c.each_in_range("background", view.background, 0.0f, 1.0f);
+    c.finite("ground.height", view.ground.height);
+    c.positive("ground.half_size", view.ground.half_size);
+    c.each_in_range("ground.color", view.ground.color, 0.0f, 1.0f);
+    c.in_range("ground.ambient", view.ground.ambient, 0.0f, 1.0f);
+    const DebugDrawDesc& d = view.debug;
+    c.positive("debug.grid_spacing", d.grid_spacing);
+    c.positive("debug.grid_half_size", d.grid_half_size);
+    if (std::isfinite(d.grid_spacing) && std::isfinite(d.grid_half_size) && d.grid_spacing > 0.0f &&
+        d.grid_half_size / d.grid_spacing > 500.0f) {
+        c.fail("debug.grid_half_size", "must be at most 500 grid_spacing (1000 lines)", format(d.grid_half_size));
+    }
+    c.positive("debug.axes_length", d.axes_length);
+    c.positive("debug.plane_patch_half_size", d.plane_patch_half_size);
+    return c.take();
+}
+
+}  // namespace mote::render

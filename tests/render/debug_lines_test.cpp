@@ -1,0 +1,98 @@
+// Debug geometry on the CPU: where the lines are, before any pixel.
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include <glm/geometric.hpp>
+
+#include "mote/render/debug_lines.hpp"
+
+namespace mote::render {
+namespace {
+
+TEST(DebugLines, BoxHasTwelveEdgesThroughItsCorners) {
+    LineList lines;
+    add_box(lines, SpaceToWorld{}, vec3{-1.0f}, vec3{2.0f}, debug_colors::boundary);
+    ASSERT_EQ(lines.segments(), 12u);
+    for (const LineVertex& v : lines.vertices) {
+        for (int a = 0; a < 3; ++a) EXPECT_TRUE(v.position[a] == -1.0f || v.position[a] == 2.0f);
+    }
+}
+
+TEST(DebugLines, LocalBoundaryFollowsTheEmitterTransform) {
+    Boundary b;
+    b.type = BoundaryType::sphere;
+    b.sphere_center = {0.0f, 1.0f, 0.0f};
+    b.sphere_radius = 2.0f;
+    Transform t;
+    t.position = {5.0f, 0.0f, 0.0f};
+    LineList lines;
+    add_boundary(lines, b, space_to_world(SimulationSpace::local, t), 1.0f);
+    ASSERT_EQ(lines.segments(), 3u * kCircleSegments);
+    for (const LineVertex& v : lines.vertices) {
+        EXPECT_NEAR(glm::length(v.position - vec3{5.0f, 1.0f, 0.0f}), 2.0f, 1e-4f);
+    }
+    // The same boundary of a global emitter stays where it is.
+    lines.clear();
+    add_boundary(lines, b, space_to_world(SimulationSpace::global, t), 1.0f);
+    EXPECT_NEAR(glm::length(lines.vertices[0].position - b.sphere_center), 2.0f, 1e-4f);
+}
+
+TEST(DebugLines, PlanePatchLiesInThePlane) {
+    Boundary b;
+    b.type = BoundaryType::plane;
+    b.plane_normal = {0.0f, 2.0f, 0.0f};  // normalised on use, like the core
+    b.plane_distance = 0.5f;
+    LineList lines;
+    add_boundary(lines, b, SpaceToWorld{}, 2.0f);
+    ASSERT_GT(lines.segments(), 4u);
+    // All but the last segment (the normal arrow) lie on y = 0.5.
+    for (std::size_t i = 0; i + 2 < lines.vertices.size(); ++i) EXPECT_NEAR(lines.vertices[i].position.y, 0.5f, 1e-5f);
+}
+
+TEST(DebugLines, SpawnRingIsTwoCirclesAroundItsCentre) {
+    SpawnShape s;
+    s.type = ShapeType::ring;
+    s.radius = 1.0f;
+    s.ring_width = 0.4f;
+    s.position = {0.0f, 2.0f, 0.0f};
+    s.normal = {1.0f, 0.0f, 0.0f};
+    LineList lines;
+    add_spawn_shape(lines, s, Transform{});
+    ASSERT_EQ(lines.segments(), 2u * kCircleSegments);
+    for (std::size_t i = 0; i < lines.vertices.size(); ++i) {
+        const vec3 p = lines.vertices[i].position;
+        EXPECT_NEAR(p.x, 0.0f, 1e-5f);  // the disc faces +x
+        const float r = glm::length(p - s.position);
+        EXPECT_NEAR(r, i < lines.vertices.size() / 2 ? 0.8f : 1.2f, 1e-4f);
+    }
+}
+
+TEST(DebugLines, GridAndAxesFollowTheirSwitches) {
+    DebugDrawDesc d;
+    d.ground_grid = false;
+    d.axes = false;
+    LineList lines;
+    add_view_guides(lines, d, 0.0f);
+    EXPECT_EQ(lines.segments(), 0u);
+    d.axes = true;
+    add_view_guides(lines, d, 0.0f);
+    EXPECT_EQ(lines.segments(), 3u);
+    d.grid_half_size = 2.0f;
+    d.grid_spacing = 1.0f;
+    d.ground_grid = true;
+    lines.clear();
+    add_view_guides(lines, d, -1.0f);
+    EXPECT_EQ(lines.segments(), 10u + 3u);  // 5 lines each way
+    EXPECT_EQ(lines.vertices[0].position.y, -1.0f);
+}
+
+TEST(DebugLines, EmptyBoundsDrawNothing) {
+    LineList lines;
+    add_aabb(lines, Aabb{vec3{1.0f}, vec3{0.0f}}, debug_colors::bounds);
+    EXPECT_EQ(lines.segments(), 0u);
+}
+
+}  // namespace
+}  // namespace mote::render

@@ -1,0 +1,84 @@
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <limits>
+
+#include "mote/render/render_desc.hpp"
+#include "mote/render/view_desc.hpp"
+
+namespace mote::render {
+namespace {
+
+bool has_path(const std::vector<Problem>& problems, const std::string& path) {
+    return std::any_of(problems.begin(), problems.end(), [&](const Problem& p) { return p.path == path; });
+}
+
+TEST(ValidateRenderDesc, DefaultsAreValid) {
+    EXPECT_TRUE(validate(RenderDesc{}).empty());
+    EXPECT_TRUE(validate(ViewDesc{}).empty());
+}
+
+TEST(ValidateRenderDesc, NamesTheFieldWithThePrefix) {
+    RenderDesc d;
+    d.size.scale = {0.1f, -1.0f, 0.1f};
+    const std::vector<Problem> problems = validate(d, "emitters[0].render");
+    ASSERT_EQ(problems.size(), 1u);
+    EXPECT_EQ(problems[0].path, "emitters[0].render.size.scale");
+    EXPECT_EQ(problems[0].message(), "emitters[0].render.size.scale: each must be > 0, got [0.1, -1, 0.1]");
+}
+
+TEST(ValidateRenderDesc, CurveKeysInOrderInRangeAndCapped) {
+    RenderDesc d;
+    d.opacity.driver = Driver::lifetime;
+    d.opacity.curve = {{{0.0f, 1.0f}, {0.8f, 1.5f}, {0.5f, 0.0f}}};
+    std::vector<Problem> problems = validate(d);
+    EXPECT_TRUE(has_path(problems, "opacity.curve.keys[1].value"));
+    EXPECT_TRUE(has_path(problems, "opacity.curve.keys[2].t"));
+
+    d.opacity.curve.keys.assign(kMaxCurveKeys + 1, CurveKey{0.0f, 1.0f});
+    problems = validate(d);
+    EXPECT_TRUE(has_path(problems, "opacity.curve.keys"));
+}
+
+TEST(ValidateRenderDesc, OnlyTheChosenModesFieldsAreRanged) {
+    RenderDesc d;
+    d.color.gradient.keys = {{0.5f, {-1.0f, 0.0f, 0.0f}}};  // unused while the driver is constant
+    d.orientation.direction = vec3{0.0f};                  // unused unless custom
+    EXPECT_TRUE(validate(d).empty());
+    d.color.driver = Driver::speed;
+    d.orientation.mode = Orientation::custom;
+    const std::vector<Problem> problems = validate(d);
+    EXPECT_TRUE(has_path(problems, "color.gradient.keys[0].color"));
+    EXPECT_TRUE(has_path(problems, "orientation.direction"));
+}
+
+TEST(ValidateRenderDesc, RangesLightsAndTextures) {
+    RenderDesc d;
+    d.color.driver = Driver::distance;
+    d.color.range = {2.0f, 2.0f};
+    d.light.mode = LightMode::per_particle;
+    d.light.max_lights = kMaxLights + 1;
+    d.light.attenuation = {0.0f, 0.0f, 0.0f};
+    d.texture.kind = TextureDesc::Kind::png;
+    d.opacity.base = std::numeric_limits<float>::quiet_NaN();
+    const std::vector<Problem> problems = validate(d);
+    EXPECT_TRUE(has_path(problems, "color.range"));
+    EXPECT_TRUE(has_path(problems, "light.max_lights"));
+    EXPECT_TRUE(has_path(problems, "light.attenuation"));
+    EXPECT_TRUE(has_path(problems, "texture.path"));
+    EXPECT_TRUE(has_path(problems, "opacity.base"));
+}
+
+TEST(ValidateViewDesc, CameraAndDebugRanges) {
+    ViewDesc v;
+    v.camera.pitch = 1.6f;
+    v.camera.far_plane = 0.01f;
+    v.debug.grid_spacing = 0.001f;
+    const std::vector<Problem> problems = validate(v, "view");
+    EXPECT_TRUE(has_path(problems, "view.camera.pitch"));
+    EXPECT_TRUE(has_path(problems, "view.camera.far_plane"));
+    EXPECT_TRUE(has_path(problems, "view.debug.grid_half_size"));
+}
+
+}  // namespace
+}  // namespace mote::render
