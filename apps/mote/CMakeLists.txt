@@ -4,8 +4,20 @@ find_package(nlohmann_json REQUIRED)
 add_executable(mote
   main.cpp
   run_command.cpp
+  render_command.cpp
   default_scene.cpp
   report.cpp
+  bench_command.cpp
+  bench/testing_grounds.cpp
+  bench/scaling.cpp
+  bench/quality.cpp
+  bench/lattice.cpp
+  bench/svg_chart.cpp
 )
 target_link_libraries(mote PRIVATE mote::core CLI11::CLI11 nlohmann_json::nlohmann_json)
+target_compile_definitions(mote PRIVATE MOTE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 mote_target_defaults(mote)
+if(TARGET mote::render)
+  target_link_libraries(mote PRIVATE mote::render)
+  target_compile_definitions(mote PRIVATE MOTE_WITH_RENDER)
+endif()

@@ -2,6 +2,8 @@
 
 #include <CLI/CLI.hpp>
 
+#include "bench_command.hpp"
+#include "render_command.hpp"
 #include "run_command.hpp"
 
 int main(int argc, char** argv) {
@@ -9,6 +11,8 @@ int main(int argc, char** argv) {
     app.require_subcommand(1);
     int exit_code = 0;
     mote::cli::add_run_command(app, exit_code);
+    mote::cli::add_render_command(app, exit_code);
+    mote::cli::add_bench_command(app, exit_code);
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {

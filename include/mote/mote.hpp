@@ -2,6 +2,7 @@
 /// The whole public API of the simulation core.
 
 #include "mote/check.hpp"
+#include "mote/diagnostics.hpp"
 #include "mote/emitter_desc.hpp"
 #include "mote/math.hpp"
 #include "mote/particles.hpp"

@@ -163,6 +163,8 @@ public:
     std::vector<Problem> restore_state(const WorldState& state, std::vector<EmitterId>* ids = nullptr);
 
     struct Impl;
+    /// For the diagnostics in mote/diagnostics.hpp.
+    const Impl& impl_for_diagnostics() const { return *impl_; }
 
 private:
     std::unique_ptr<Impl> impl_;

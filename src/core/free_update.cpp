@@ -196,8 +196,11 @@ FreeUpdateResult run_free_update(ParticlePool& pool, const FreeUpdate& u, std::s
     thread_local std::vector<RangeOut> outs;  // reused: no allocation per update once warm
     outs.assign(ranges, RangeOut{});
     const RangeFn fn = select(u);
-    tasks.for_each_range(ranges, [&](std::uint32_t r, std::uint32_t) {
-        fn(pool, u, dead.data(), r * kRange, std::min(n, (r + 1) * kRange), outs[r]);
+    // Workers get the caller's buffer by pointer: naming a thread_local inside
+    // the task would reach each worker's own, empty, copy.
+    RangeOut* results = outs.data();
+    tasks.for_each_range(ranges, [&, results](std::uint32_t r, std::uint32_t) {
+        fn(pool, u, dead.data(), r * kRange, std::min(n, (r + 1) * kRange), results[r]);
     });
     FreeUpdateResult result;
     constexpr float inf = std::numeric_limits<float>::infinity();

@@ -1,0 +1,115 @@
+// `mote bench quality`: a pile 20 particles deep is dropped into a box and
+// left to settle; for each collision setting we report how deep touching
+// particles still overlap, whether the energy ever rises, and what it costs.
+
+#include <nlohmann/json.hpp>
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <fstream>
+#include <vector>
+
+#include "lattice.hpp"
+#include "mote/mote.hpp"
+#include "scaling.hpp"
+
+namespace mote::bench {
+namespace {
+
+struct Setting {
+    CollisionScheme scheme;
+    std::uint32_t iterations;
+};
+
+struct Outcome {
+    double mean_overlap = 0.0, max_overlap = 0.0;
+    double energy_start = 0.0, energy_end = 0.0, largest_rise = 0.0;
+    double ms_per_step = 0.0;
+};
+
+Outcome settle(const Setting& s, std::uint32_t threads, std::uint32_t columns, std::uint32_t layers, int steps) {
+    const float r = 0.05f;
+    WorldDesc wd;
+    wd.threads = threads;
+    wd.collision_scheme = s.scheme;
+    wd.collision_iterations = s.iterations;
+    World world(wd);
+    const std::uint32_t n = columns * columns * layers;
+    EmitterDesc d;
+    d.spawning.mode = SpawnMode::single;
+    d.spawning.count = 0;
+    d.spawning.max_particles = n;
+    d.instantiation.lifetime.mode = Lifetime::Mode::infinite;
+    d.physics.collider.type = ColliderType::sphere;
+    d.physics.collider.radius = FloatValue::fixed(r);
+    d.physics.collider.restitution = FloatValue::fixed(0.3f);
+    d.physics.collider.inter_collisions = true;
+    d.physics.boundary.type = BoundaryType::box;
+    d.physics.boundary.restitution = 0.3f;
+    const float width = float(columns) * 2.2f * r + 0.02f;  // the loose lattice fits
+    d.physics.boundary.box_min = {0.0f, 0.0f, 0.0f};
+    d.physics.boundary.box_max = {width, float(layers) * 2.0f * r * 3.0f, width};
+    // Dropped from a loose lattice (10% gaps) so it has to fall into place.
+    const EmitterId id = place(world, d, lattice(n, columns, 2.2f * r, vec3{0.0f, 0.01f, 0.0f}, 0.01f, 3));
+
+    Outcome o;
+    o.energy_start = energy_stats(world, id).total();
+    double lowest = o.energy_start;
+    std::vector<double> ms;
+    for (int i = 0; i < steps; ++i) {
+        const auto t0 = std::chrono::steady_clock::now();
+        world.step(1.0f / 60.0f);
+        ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
+        const double e = energy_stats(world, id).total();
+        o.largest_rise = std::max(o.largest_rise, e - lowest);
+        lowest = std::min(lowest, e);
+    }
+    o.energy_end = energy_stats(world, id).total();
+    const ContactStats c = contact_stats(world, id);
+    o.mean_overlap = c.mean_overlap;
+    o.max_overlap = c.max_overlap;
+    std::sort(ms.begin(), ms.end());
+    o.ms_per_step = ms[ms.size() / 2];
+    return o;
+}
+
+}  // namespace
+
+int run_quality(const QualityOptions& options) {
+    const std::uint32_t columns = options.quick ? 8 : 30, layers = options.quick ? 6 : 20;
+    const int steps = options.quick ? 60 : 300;
+    std::vector<Setting> settings = {
+        {CollisionScheme::gauss_seidel, 1}, {CollisionScheme::gauss_seidel, 2}, {CollisionScheme::gauss_seidel, 4},
+        {CollisionScheme::gauss_seidel, 8}, {CollisionScheme::jacobi, 1},       {CollisionScheme::jacobi, 4},
+        {CollisionScheme::jacobi, 8},       {CollisionScheme::jacobi, 16},
+    };
+    if (options.quick) settings = {{CollisionScheme::gauss_seidel, 1}, {CollisionScheme::jacobi, 2}};
+    std::printf("mote bench quality: a pile %u deep (%u x %u x %u spheres, r = 0.05 m), %d steps of 1/60 s, %u thread(s)\n",
+                layers, columns, columns, layers, steps, options.threads);
+    std::printf("%-13s %6s %13s %12s %14s %12s %11s\n", "scheme", "iters", "mean overlap", "max overlap",
+                "energy rise J", "end energy J", "ms/step");
+    nlohmann::ordered_json rows = nlohmann::ordered_json::array();
+    for (const Setting& s : settings) {
+        const Outcome o = settle(s, options.threads, columns, layers, steps);
+        std::printf("%-13s %6u %12.1f%% %11.1f%% %14.4f %12.2f %11.3f\n", std::string(to_string(s.scheme)).c_str(),
+                    s.iterations, 100.0 * o.mean_overlap, 100.0 * o.max_overlap, o.largest_rise, o.energy_end,
+                    o.ms_per_step);
+        std::fflush(stdout);
+        rows.push_back({{"scheme", to_string(s.scheme)},
+                        {"iterations", s.iterations},
+                        {"mean_overlap_fraction_of_radius", o.mean_overlap},
+                        {"max_overlap_fraction_of_radius", o.max_overlap},
+                        {"energy_start_j", o.energy_start},
+                        {"energy_end_j", o.energy_end},
+                        {"largest_energy_rise_j", o.largest_rise},
+                        {"ms_per_step", o.ms_per_step}});
+    }
+    if (!options.json_path.empty()) {
+        nlohmann::ordered_json root = {{"benchmark", "quality"}, {"pile_depth", layers}, {"results", rows}};
+        std::ofstream(options.json_path) << root.dump(2) << "\n";
+    }
+    return 0;
+}
+
+}  // namespace mote::bench

@@ -1,0 +1,148 @@
+#include "bench_command.hpp"
+
+#include <CLI/CLI.hpp>
+#include <nlohmann/json.hpp>
+
+#include <cstdio>
+#include <fstream>
+#include <iostream>
+#include <memory>
+#include <optional>
+#include <set>
+#include <string>
+#include <thread>
+
+#include "bench/scaling.hpp"
+#include "bench/svg_chart.hpp"
+#include "bench/testing_grounds.hpp"
+#include "mote/mote.hpp"
+
+#ifndef MOTE_SOURCE_DIR
+#define MOTE_SOURCE_DIR "."
+#endif
+
+namespace mote::cli {
+namespace {
+
+struct GroundsOptions {
+    std::string config = std::string(MOTE_SOURCE_DIR) + "/bench/testing-grounds.json";
+    std::string solver = "grid";
+    std::uint32_t threads = 1;
+    std::optional<std::uint32_t> iterations;
+    std::string scheme = "gauss_seidel";
+    double budget_ms = 1000.0 / 30.0;
+    double time_limit_s = 900.0;
+    std::string json_path;
+    std::string chart_path;
+    std::vector<int> only;
+};
+
+int run_grounds(const GroundsOptions& o) {
+    std::vector<bench::GroundConfig> configs;
+    try {
+        configs = bench::load_testing_grounds(o.config);
+    } catch (const std::exception& e) {
+        std::cerr << "mote bench testing-grounds: " << e.what() << "\n";
+        return 1;
+    }
+    const std::set<int> only(o.only.begin(), o.only.end());
+    const WorldDesc defaults;
+    const std::uint32_t iterations = o.iterations.value_or(defaults.collision_iterations);
+    bench::GroundOptions options;
+    options.budget_ms = o.budget_ms;
+    options.time_limit_s = o.time_limit_s;
+    std::printf("mote bench testing-grounds: solver %s, %u thread(s), %s x %u collision iteration(s), budget %.1f ms\n",
+                o.solver.c_str(), o.threads, o.scheme.c_str(), iterations, o.budget_ms);
+    std::printf("%-44s %12s %10s %10s %9s %8s %12s %8s\n", "simulation", "particles", "inter", "boundary", "ms last",
+                "updates", "thesis", "x thesis");
+    std::vector<bench::GroundResult> results;
+    for (bench::GroundConfig c : configs) {
+        if (!only.empty() && !only.count(c.id)) continue;
+        c.world.solver = o.solver == "reference" ? SolverKind::reference : SolverKind::grid;
+        c.world.threads = o.threads;
+        c.world.collision_iterations = iterations;
+        c.world.collision_scheme = o.scheme == "jacobi" ? CollisionScheme::jacobi : CollisionScheme::gauss_seidel;
+        const bench::GroundResult r = bench::run_ground(c, options);
+        std::printf("%-44s %12u %10u %10u %9.2f %8u %12u %8.0f%s\n", r.name.c_str(), r.particles, r.inter_collisions_last,
+                    r.boundary_collisions_last, r.last_update_ms, r.updates, r.thesis_particles,
+                    r.thesis_particles ? double(r.particles) / r.thesis_particles : 0.0,
+                    r.stop_reason == "budget" ? "" : ("  (" + r.stop_reason + ")").c_str());
+        std::fflush(stdout);
+        results.push_back(r);
+    }
+    if (!o.json_path.empty()) {
+        nlohmann::ordered_json rows = nlohmann::ordered_json::array();
+        for (const bench::GroundResult& r : results) {
+            rows.push_back({{"id", r.id},
+                            {"name", r.name},
+                            {"inter_collisions", r.inter_collisions},
+                            {"collider", r.collider},
+                            {"boundary", r.boundary},
+                            {"particles", r.particles},
+                            {"inter_collisions_last_update", r.inter_collisions_last},
+                            {"boundary_collisions_last_update", r.boundary_collisions_last},
+                            {"last_update_ms", r.last_update_ms},
+                            {"median_last_60_updates_ms", r.median_last_second_ms},
+                            {"updates", r.updates},
+                            {"wall_seconds", r.wall_seconds},
+                            {"stop_reason", r.stop_reason},
+                            {"thesis_particles", r.thesis_particles}});
+        }
+        nlohmann::ordered_json root = {
+            {"benchmark", "testing-grounds"},
+            {"config", o.config},
+            {"solver", o.solver},
+            {"threads", o.threads},
+            {"collision_scheme", o.scheme},
+            {"collision_iterations", iterations},
+            {"budget_ms", o.budget_ms},
+            {"stop_rule", "the run ends after 3 consecutive updates over budget (a single slow update is ignored)"},
+            {"results", rows}};
+        std::ofstream(o.json_path) << root.dump(2) << "\n";
+    }
+    if (!o.chart_path.empty()) {
+        std::ofstream(o.chart_path) << bench::testing_grounds_svg(
+            results, "Testing grounds: particles per " + std::to_string(int(o.budget_ms + 0.5)) + " ms update, " +
+                         std::to_string(o.threads) + " thread(s), " + o.solver + " solver");
+    }
+    return 0;
+}
+
+}  // namespace
+
+void add_bench_command(CLI::App& app, int& exit_code) {
+    CLI::App* bench = app.add_subcommand("bench", "Measure Mote: the thesis's testing grounds, scaling, quality");
+    bench->require_subcommand(1);
+
+    auto g = std::make_shared<GroundsOptions>();
+    CLI::App* grounds = bench->add_subcommand("testing-grounds", "The thesis's twelve simulations (Table 9)");
+    grounds->add_option("--config", g->config, "Testing-grounds configuration file")->check(CLI::ExistingFile);
+    grounds->add_option("--solver", g->solver, "reference or grid")->check(CLI::IsMember({"reference", "grid"}));
+    grounds->add_option("--threads", g->threads, "Threads (1 = the calling thread only)")->check(CLI::Range(1, 256));
+    grounds->add_option("--iterations", g->iterations, "Collision passes per update (quality)")->check(CLI::Range(1, 64));
+    grounds->add_option("--scheme", g->scheme, "gauss_seidel or jacobi")->check(CLI::IsMember({"gauss_seidel", "jacobi"}));
+    grounds->add_option("--budget-ms", g->budget_ms, "Update budget in milliseconds")->check(CLI::Range(0.1, 10000.0));
+    grounds->add_option("--time-limit", g->time_limit_s, "Seconds at most per simulation")->check(CLI::Range(1.0, 1e6));
+    grounds->add_option("--only", g->only, "Run only these configuration ids");
+    grounds->add_option("--json", g->json_path, "Write the results as JSON");
+    grounds->add_option("--chart", g->chart_path, "Write an SVG bar chart");
+    grounds->callback([g, &exit_code] { exit_code = run_grounds(*g); });
+
+    auto s = std::make_shared<bench::ScalingOptions>();
+    s->threads = std::max(2u, std::thread::hardware_concurrency());
+    CLI::App* scaling = bench->add_subcommand("scaling", "ms per step against particle count, N threads against 1");
+    scaling->add_option("--threads", s->threads, "Threads to compare with one")->check(CLI::Range(1, 256));
+    scaling->add_option("--iterations", s->iterations, "Collision passes per update (quality)")->check(CLI::Range(1, 64));
+    scaling->add_option("--json", s->json_path, "Write the results as JSON");
+    scaling->add_flag("--quick", s->quick, "Small counts only (a smoke test)");
+    scaling->callback([s, &exit_code] { exit_code = bench::run_scaling(*s); });
+
+    auto q = std::make_shared<bench::QualityOptions>();
+    CLI::App* quality = bench->add_subcommand("quality", "How each collision setting settles a pile 20 deep");
+    quality->add_option("--threads", q->threads, "Threads")->check(CLI::Range(1, 256));
+    quality->add_option("--json", q->json_path, "Write the results as JSON");
+    quality->add_flag("--quick", q->quick, "A small pile only (a smoke test)");
+    quality->callback([q, &exit_code] { exit_code = bench::run_quality(*q); });
+}
+
+}  // namespace mote::cli

@@ -1,0 +1,284 @@
+// `mote render`. Built against mote::render when the build has it
+// (MOTE_WITH_RENDER, set by apps/mote/CMakeLists.txt); a build that skips the
+// renderer (MOTE_SKIP=render) gets a `render` that says so.
+
+#include "render_command.hpp"
+
+#include <CLI/CLI.hpp>
+
+#ifdef MOTE_WITH_RENDER
+
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <iostream>
+#include <memory>
+#include <numbers>
+#include <string>
+#include <vector>
+
+#include "default_scene.hpp"
+#include "mote/mote.hpp"
+#include "mote/render/renderer.hpp"
+#include "mote/scene.hpp"
+
+namespace mote::cli {
+namespace {
+
+namespace fs = std::filesystem;
+using render::RenderDesc;
+using render::ViewDesc;
+
+/// What one render needs: the scene to simulate and how to look at it.
+struct RenderScene {
+    std::string name;
+    SceneDesc scene;
+    std::vector<RenderDesc> looks;  // looks[k] draws scene.emitters[k]
+    ViewDesc view;
+};
+
+/// The built-in fountain: sparks coloured by age, the box they bounce in.
+RenderScene builtin_scene() {
+    const BuiltinScene builtin = default_scene();
+    RenderScene r;
+    r.name = "built-in fountain";
+    r.scene.world = to_scene_world(builtin.world);
+    for (const NamedEmitter& e : builtin.emitters) {
+        SceneEmitter s;
+        s.name = e.name;
+        s.transform = e.transform;
+        s.emitter = e.desc;
+        r.scene.emitters.push_back(std::move(s));
+
+        RenderDesc look;
+        look.size.scale = vec3{1.6f};
+        look.size.by_collider = true;  // 1.6 collider diameters: the soft disc's visible core
+        look.color.driver = render::Driver::lifetime;
+        look.color.gradient = {{{0.0f, {1.0f, 0.95f, 0.7f}}, {0.4f, {1.0f, 0.55f, 0.15f}}, {1.0f, {0.6f, 0.1f, 0.05f}}}};
+        look.opacity.driver = render::Driver::lifetime;
+        look.opacity.curve = {{{0.0f, 1.0f}, {0.8f, 0.8f}, {1.0f, 0.0f}}};
+        look.light.mode = render::LightMode::per_particle;
+        look.light.use_particle_color = true;
+        look.light.intensity = 0.0015f;
+        look.light.max_lights = 16;
+        r.looks.push_back(look);
+    }
+    r.view.camera.target = {0.0f, 1.6f, 0.0f};
+    r.view.camera.distance = 9.5f;
+    return r;
+}
+
+// ---------------------------------------------------------------------------
+// SCENE FILES GO HERE. The io library's load_scene (include/mote/io/scene_file.hpp)
+// gives a SceneDesc: put it in RenderScene::scene and return it. Until scene
+// files store each emitter's RenderDesc and the scene's ViewDesc (camera,
+// ground, debug switches; see docs/render.md), use RenderDesc{} per emitter
+// and ViewDesc{}; once they do, copy them from the file here.
+// ---------------------------------------------------------------------------
+std::optional<RenderScene> load_render_scene(const std::string& path, std::string& error) {
+    error = "reading scene files is not available in this build yet ('" + path +
+            "'); run without a scene for the built-in one";
+    return std::nullopt;
+}
+
+bool parse_size(const std::string& text, int& width, int& height) {
+    char x = 0;
+    char rest = 0;
+    return std::sscanf(text.c_str(), "%d%c%d%c", &width, &x, &height, &rest) == 3 && (x == 'x' || x == 'X') &&
+           width > 0 && height > 0 && width <= 16384 && height <= 16384;
+}
+
+bool parse_range(const std::string& text, int& first, int& last) {
+    char colon = 0;
+    char rest = 0;
+    return std::sscanf(text.c_str(), "%d%c%d%c", &first, &colon, &last, &rest) == 3 && colon == ':' && first >= 0 &&
+           last >= first;
+}
+
+// Debug switches from names; "none" clears them all.
+bool apply_debug(const std::vector<std::string>& names, render::DebugDrawDesc& debug, std::string& error) {
+    if (names.empty()) return true;
+    debug.colliders = debug.boundary = debug.spawn_shape = debug.bounds = debug.ground_grid = debug.axes = false;
+    for (const std::string& n : names) {
+        if (n == "none") continue;
+        else if (n == "colliders") debug.colliders = true;
+        else if (n == "boundary") debug.boundary = true;
+        else if (n == "shape") debug.spawn_shape = true;
+        else if (n == "bounds") debug.bounds = true;
+        else if (n == "grid") debug.ground_grid = true;
+        else if (n == "axes") debug.axes = true;
+        else {
+            error = "unknown debug geometry '" + n + "' (colliders, boundary, shape, bounds, grid, axes, none)";
+            return false;
+        }
+    }
+    return true;
+}
+
+std::string frame_file(const fs::path& dir, int frame) {
+    char name[32];
+    std::snprintf(name, sizeof name, "frame_%05d.png", frame);
+    return (dir / name).string();
+}
+
+bool ffmpeg_available() { return std::system("command -v ffmpeg > /dev/null 2>&1") == 0; }
+
+// Encodes DIR/frame_%05d.png from `first` at 1/dt frames a second. Odd sizes
+// are padded by a pixel: H.264 in yuv420p needs even ones.
+int encode_video(const fs::path& dir, int first, float dt, const std::string& video) {
+    const std::string command = "ffmpeg -y -loglevel error -framerate " + std::to_string(1.0f / dt) +
+                                " -start_number " + std::to_string(first) + " -i '" + (dir / "frame_%05d.png").string() +
+                                "' -vf 'pad=ceil(iw/2)*2:ceil(ih/2)*2' -pix_fmt yuv420p '" + video + "'";
+    if (std::system(command.c_str()) != 0) {
+        std::cerr << "mote render: ffmpeg failed: " << command << "\n";
+        return 1;
+    }
+    std::cout << "wrote " << video << "\n";
+    return 0;
+}
+
+}  // namespace
+
+void add_render_command(CLI::App& app, int& exit_code) {
+    auto o = std::make_shared<RenderOptions>();
+    CLI::App* cmd = app.add_subcommand("render", "Simulate a scene headless and write frames as PNG images");
+    cmd->add_option("scene", o->scene, "Scene file (default: the built-in fountain)");
+    auto* frame = cmd->add_option("--frame", o->frame, "The frame to render: the image after N steps (default 120)")
+                      ->check(CLI::Range(0, 10000000));
+    auto* frames = cmd->add_option("--frames", o->frames, "Frames A:B, both included, as a numbered PNG sequence");
+    frame->excludes(frames);
+    cmd->add_option("--size", o->size, "Image size WxH in pixels")->capture_default_str();
+    auto* output = cmd->add_option("-o,--output", o->output, "PNG file for one frame (default mote.png)");
+    cmd->add_option("--out", o->out_dir, "Folder for the images, named frame_00042.png");
+    output->excludes(frames);
+    cmd->add_option("--video", o->video, "With --frames: also encode FILE.mp4 (needs ffmpeg)")->needs(frames);
+    cmd->add_option("--dt", o->dt, "Frame time in seconds")->check(CLI::Range(1e-6f, 10.0f))->capture_default_str();
+    cmd->add_option("--samples", o->samples, "Multisampling (1: off)")->check(CLI::Range(1, 16))->capture_default_str();
+    cmd->add_option("--debug", o->debug, "Debug geometry: colliders, boundary, shape, bounds, grid, axes, or none")
+        ->delimiter(',');
+    cmd->add_option("--yaw", o->yaw, "Camera yaw about +y in degrees (0: looking along -z)");
+    cmd->add_option("--pitch", o->pitch, "Camera elevation in degrees")->check(CLI::Range(-89.0f, 89.0f));
+    cmd->add_option("--distance", o->distance, "Camera distance from its target in metres")->check(CLI::PositiveNumber);
+    cmd->callback([o, &exit_code] { exit_code = render_scene(*o); });
+}
+
+int render_scene(const RenderOptions& options) {
+    int width = 0, height = 0;
+    if (!parse_size(options.size, width, height)) {
+        std::cerr << "mote render: --size must be WxH with positive numbers, got '" << options.size << "'\n";
+        return 2;
+    }
+    int first = options.frame.value_or(120), last = first;
+    if (options.frames && !parse_range(*options.frames, first, last)) {
+        std::cerr << "mote render: --frames must be A:B with 0 <= A <= B, got '" << *options.frames << "'\n";
+        return 2;
+    }
+    const bool sequence = options.frames.has_value();
+    if (!options.video.empty() && !ffmpeg_available()) {
+        std::cerr << "mote render: --video needs ffmpeg on the PATH; the PNG frames can be encoded later\n";
+        return 2;
+    }
+    fs::path dir = options.out_dir;
+    if (sequence && dir.empty()) dir = "frames";
+    if (!dir.empty()) {
+        std::error_code ec;
+        fs::create_directories(dir, ec);
+        if (ec) {
+            std::cerr << "mote render: cannot create '" << dir.string() << "': " << ec.message() << "\n";
+            return 1;
+        }
+    }
+
+    std::string error;
+    std::optional<RenderScene> loaded =
+        options.scene.empty() ? std::optional<RenderScene>(builtin_scene()) : load_render_scene(options.scene, error);
+    if (!loaded) {
+        std::cerr << "mote render: " << error << "\n";
+        return 2;
+    }
+    RenderScene& r = *loaded;
+    constexpr float degrees = std::numbers::pi_v<float> / 180.0f;
+    if (options.yaw) r.view.camera.yaw = *options.yaw * degrees;
+    if (options.pitch) r.view.camera.pitch = *options.pitch * degrees;
+    if (options.distance) r.view.camera.distance = *options.distance;
+    if (!apply_debug(options.debug, r.view.debug, error)) {
+        std::cerr << "mote render: " << error << "\n";
+        return 2;
+    }
+    std::vector<Problem> problems = render::validate(r.view, "view");
+    for (std::size_t k = 0; k < r.looks.size(); ++k) {
+        for (Problem& p : render::validate(r.looks[k], "emitters[" + std::to_string(k) + "].render")) problems.push_back(p);
+    }
+    if (!problems.empty()) {
+        for (const Problem& p : problems) std::cerr << "mote render: " << p.message() << "\n";
+        return 2;
+    }
+
+    BuiltWorld built = build_world(r.scene);
+    if (!built.problems.empty()) {
+        for (const Problem& p : built.problems) std::cerr << "mote render: " << p.message() << "\n";
+        return 2;
+    }
+    std::unique_ptr<render::HeadlessRenderer> renderer =
+        render::HeadlessRenderer::create(width, height, options.samples, &error);
+    if (!renderer) {
+        std::cerr << "mote render: " << error << "\n";
+        return 1;
+    }
+    std::cerr << "mote render: " << r.name << ", " << width << "x" << height << ", " << renderer->context().description()
+              << "\n";
+
+    World& world = built.world;
+    world.play();
+    std::vector<render::EmitterDraw> draws(built.ids.size());
+    render::Image image;
+    double time = 0.0;
+    for (int frame = 0; frame <= last; ++frame) {
+        if (frame >= first) {
+            for (std::size_t k = 0; k < built.ids.size(); ++k) {
+                draws[k] = render::emitter_draw(world, built.ids[k], r.looks[k]);
+            }
+            renderer->render(r.view, draws, image);
+            const std::string path = dir.empty() ? (options.output.empty() ? "mote.png" : options.output)
+                                                 : frame_file(dir, frame);
+            if (std::string why = render::write_png(path, image); !why.empty()) {
+                std::cerr << "mote render: " << why << "\n";
+                return 1;
+            }
+            if (!sequence) std::cout << "wrote " << path << "\n";
+        }
+        if (frame == last) break;
+        apply_motion(world, r.scene, built.ids, time);
+        world.step(options.dt);
+        time += options.dt;
+    }
+    for (const std::string& w : renderer->renderer().warnings()) std::cerr << "mote render: warning: " << w << "\n";
+    if (sequence) {
+        std::cout << "wrote " << (last - first + 1) << " frames to " << dir.string() << "\n";
+        if (!options.video.empty()) return encode_video(dir, first, options.dt, options.video);
+    }
+    return 0;
+}
+
+}  // namespace mote::cli
+
+#else  // built without mote::render
+
+#include <iostream>
+
+namespace mote::cli {
+
+void add_render_command(CLI::App& app, int& exit_code) {
+    CLI::App* cmd = app.add_subcommand("render", "Render frames to PNG (not in this build)");
+    cmd->allow_extras();
+    cmd->callback([&exit_code] { exit_code = render_scene({}); });
+}
+
+int render_scene(const RenderOptions&) {
+    std::cerr << "mote render: this mote was built without the renderer (MOTE_SKIP=render)\n";
+    return 2;
+}
+
+}  // namespace mote::cli
+
+#endif
