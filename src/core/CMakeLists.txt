@@ -21,6 +21,7 @@ add_library(mote_core
   state_hash.cpp
   world.cpp
   world_state.cpp
+  diagnostics.cpp
   scene.cpp
 )
 add_library(mote::core ALIAS mote_core)
