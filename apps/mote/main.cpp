@@ -4,6 +4,7 @@
 
 #include "bench_command.hpp"
 #include "render_command.hpp"
+#include "render_command.hpp"
 #include "run_command.hpp"
 
 int main(int argc, char** argv) {
@@ -11,6 +12,7 @@ int main(int argc, char** argv) {
     app.require_subcommand(1);
     int exit_code = 0;
     mote::cli::add_run_command(app, exit_code);
+    mote::cli::add_render_command(app, exit_code);
     mote::cli::add_render_command(app, exit_code);
     mote::cli::add_bench_command(app, exit_code);
     try {
