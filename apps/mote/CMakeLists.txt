@@ -5,7 +5,6 @@ add_executable(mote
   main.cpp
   run_command.cpp
   render_command.cpp
-  render_command.cpp
   default_scene.cpp
   report.cpp
   bench_command.cpp
@@ -18,10 +17,6 @@ add_executable(mote
 target_link_libraries(mote PRIVATE mote::core CLI11::CLI11 nlohmann_json::nlohmann_json)
 target_compile_definitions(mote PRIVATE MOTE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 mote_target_defaults(mote)
-if(TARGET mote::render)
-  target_link_libraries(mote PRIVATE mote::render)
-  target_compile_definitions(mote PRIVATE MOTE_WITH_RENDER)
-endif()
 if(TARGET mote::render)
   target_link_libraries(mote PRIVATE mote::render)
   target_compile_definitions(mote PRIVATE MOTE_WITH_RENDER)

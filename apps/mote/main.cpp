@@ -4,7 +4,6 @@
 
 #include "bench_command.hpp"
 #include "render_command.hpp"
-#include "render_command.hpp"
 #include "run_command.hpp"
 
 int main(int argc, char** argv) {
@@ -12,7 +11,6 @@ int main(int argc, char** argv) {
     app.require_subcommand(1);
     int exit_code = 0;
     mote::cli::add_run_command(app, exit_code);
-    mote::cli::add_render_command(app, exit_code);
     mote::cli::add_render_command(app, exit_code);
     mote::cli::add_bench_command(app, exit_code);
     try {
