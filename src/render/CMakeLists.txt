@@ -25,5 +25,5 @@ add_library(mote_render
 )
 add_library(mote::render ALIAS mote_render)
 target_include_directories(mote_render PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(mote_render PUBLIC mote::core PRIVATE PkgConfig::EPOXY PkgConfig::STB)
+target_link_libraries(mote_render PUBLIC mote::core PRIVATE PkgConfig::EPOXY PkgConfig::STB ${CMAKE_DL_LIBS})
 mote_target_defaults(mote_render)

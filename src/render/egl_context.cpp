@@ -12,6 +12,8 @@
 #include <utility>
 #include <vector>
 
+#include <dlfcn.h>
+
 #include <epoxy/egl.h>
 #include <epoxy/gl.h>
 
@@ -207,6 +209,14 @@ constexpr NamedMethod kMethods[] = {
 std::unique_ptr<HeadlessContext> HeadlessContext::create(std::vector<ContextAttempt>* attempts) {
     const char* only = std::getenv("MOTE_EGL_METHOD");
     std::vector<ContextAttempt> tried;
+    // libepoxy aborts the process when it cannot load libEGL; look first, so
+    // a machine without it gets an error message instead.
+    if (dlopen("libEGL.so.1", RTLD_LAZY | RTLD_GLOBAL) == nullptr) {
+        const char* why = dlerror();
+        tried.push_back({"loading libEGL.so.1", why ? why : "not found"});
+        if (attempts) *attempts = std::move(tried);
+        return nullptr;
+    }
     for (const NamedMethod& m : kMethods) {
         if (only != nullptr && *only != '\0' && std::strcmp(only, m.key) != 0) continue;
         auto handles = std::make_unique<Handles>();

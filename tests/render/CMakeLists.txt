@@ -19,5 +19,5 @@ target_compile_definitions(mote_render_tests PRIVATE
 mote_target_defaults(mote_render_tests)
 # Mesa's drivers are not built with the sanitizers; LeakSanitizer would
 # report what llvmpipe keeps until exit, so leak checks stay off here.
-gtest_discover_tests(mote_render_tests DISCOVERY_TIMEOUT 60
+gtest_discover_tests(mote_render_tests DISCOVERY_TIMEOUT 60 TEST_PREFIX "render."
   PROPERTIES ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0")

@@ -6,14 +6,32 @@
 
 #include <atomic>
 #include <cstdlib>
+#include <iostream>
 #include <new>
 
 #include "render_support.hpp"
+
+// AddressSanitizer brings its own operator new and delete in every form;
+// replacing only some of them would pair its allocations with our frees
+// (llvmpipe's LLVM uses the nothrow form), so its builds count nothing.
+#if defined(__SANITIZE_ADDRESS__)
+#define MOTE_COUNT_ALLOCATIONS 0
+#else
+#define MOTE_COUNT_ALLOCATIONS 1
+#endif
 
 namespace {
 std::atomic<bool> counting{false};
 std::atomic<long> allocations{0};
 }  // namespace
+
+#if MOTE_COUNT_ALLOCATIONS
+// Without the sanitizer the other forms of new (nothrow, arrays) call this
+// one, and the aligned forms keep their own pairs, so every pair matches.
+// GCC cannot see that and warns that free meets memory from new.
+#if defined(__GNUC__) && !defined(__clang__)
+#pragma GCC diagnostic ignored "-Wmismatched-new-delete"
+#endif
 
 void* operator new(std::size_t size) {
     if (counting.load(std::memory_order_relaxed)) allocations.fetch_add(1, std::memory_order_relaxed);
@@ -22,6 +40,7 @@ void* operator new(std::size_t size) {
 }
 void operator delete(void* p) noexcept { std::free(p); }
 void operator delete(void* p, std::size_t) noexcept { std::free(p); }
+#endif
 
 namespace mote::render {
 namespace {
@@ -62,6 +81,7 @@ TEST(FrameCost, OneUploadAndOneDrawPerEmitterAndNoAllocationWhenWarm) {
     EXPECT_EQ(s.draw_calls, 4u);  // ground, two emitters, debug lines
     EXPECT_EQ(s.buffer_growths, growths);
     EXPECT_EQ(allocations.load(), 0);
+    if (!MOTE_COUNT_ALLOCATIONS) std::cout << "[ note     ] allocations not counted under AddressSanitizer\n";
 }
 
 }  // namespace
