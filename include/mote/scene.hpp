@@ -22,24 +22,25 @@ namespace mote {
 
 /// The world settings a scene stores: a WorldDesc without the host's task
 /// system, which belongs to the program that runs the scene, not to the file.
+/// Fields, units and ranges as in WorldDesc.
 struct SceneWorld {
     UpdateMode update_mode = UpdateMode::fixed_time_step;
     float fixed_dt = 1.0f / 60.0f;  ///< (unit: s, (0, 1])
     std::uint32_t max_substeps = 8; ///< (1 .. 1000)
-    SolverKind solver = SolverKind::reference;
+    SolverKind solver = SolverKind::grid;
+    std::uint32_t collision_iterations = 1;  ///< (1 .. 64)
+    CollisionScheme collision_scheme = CollisionScheme::gauss_seidel;
     BoundsMethod bounds_method = BoundsMethod::exact;
-    /// Worker threads the scene asks for; empty lets the host decide. The
-    /// core has no pool of its own: a host reads this to size its TaskSystem.
-    /// (1 .. kMaxSceneThreads)
+    float restitution_threshold = 0.25f;     ///< (unit: m/s, >= 0)
+    /// Threads the scene asks for (0: as many as the machine runs); empty
+    /// leaves WorldDesc's default. Results do not depend on it, only speed.
     std::optional<std::uint32_t> threads;
     bool operator==(const SceneWorld&) const = default;
 };
 
-inline constexpr std::uint32_t kMaxSceneThreads = 1024;
-
 /// The WorldDesc for these settings, driven by `tasks` (may be null).
 WorldDesc to_world_desc(const SceneWorld& world, TaskSystem* tasks = nullptr);
-/// The settings of `desc`; its task system is dropped, threads left empty.
+/// The settings of `desc`, its task system dropped.
 SceneWorld to_scene_world(const WorldDesc& desc);
 
 /// A scripted motion of an instance's parent, evaluated from the scene clock,
@@ -56,8 +57,9 @@ struct ParentMotion {
     // circle
     vec3 center{0.0f};                ///< (unit: m)
     float radius = 1.0f;              ///< (unit: m, > 0)
-    /// Counter-clockwise about `axis` (right-hand rule). (unit: rad/s, finite)
-    float angular_speed = 1.0f;
+    /// Counter-clockwise about `axis` (right-hand rule); the default is a
+    /// quarter turn a second, pi/2. (unit: rad/s, finite)
+    float angular_speed = 1.5707964f;
     vec3 axis{0.0f, 1.0f, 0.0f};      ///< (non-zero, normalised on use)
     /// Angle at time 0, from the circle's start direction (see evaluate_motion). (unit: rad)
     float phase = 0.0f;

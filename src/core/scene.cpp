@@ -84,22 +84,31 @@ WorldDesc to_world_desc(const SceneWorld& world, TaskSystem* tasks) {
     desc.fixed_dt = world.fixed_dt;
     desc.max_substeps = world.max_substeps;
     desc.solver = world.solver;
+    desc.collision_iterations = world.collision_iterations;
+    desc.collision_scheme = world.collision_scheme;
     desc.bounds_method = world.bounds_method;
+    desc.restitution_threshold = world.restitution_threshold;
     desc.tasks = tasks;
+    if (world.threads) desc.threads = *world.threads;
     return desc;
 }
 
 SceneWorld to_scene_world(const WorldDesc& desc) {
-    return {desc.update_mode, desc.fixed_dt, desc.max_substeps, desc.solver, desc.bounds_method, std::nullopt};
+    SceneWorld world;
+    world.update_mode = desc.update_mode;
+    world.fixed_dt = desc.fixed_dt;
+    world.max_substeps = desc.max_substeps;
+    world.solver = desc.solver;
+    world.collision_iterations = desc.collision_iterations;
+    world.collision_scheme = desc.collision_scheme;
+    world.bounds_method = desc.bounds_method;
+    world.restitution_threshold = desc.restitution_threshold;
+    world.threads = desc.threads;
+    return world;
 }
 
 std::vector<Problem> validate(const SceneWorld& world, const std::string& prefix) {
-    std::vector<Problem> problems = validate(to_world_desc(world), prefix);
-    if (world.threads && (*world.threads < 1 || *world.threads > kMaxSceneThreads)) {
-        problems.push_back({join(prefix, "threads"), "must be in [1, " + std::to_string(kMaxSceneThreads) + "]",
-                            std::to_string(*world.threads)});
-    }
-    return problems;
+    return validate(to_world_desc(world), prefix);
 }
 
 std::vector<Problem> validate(const ParentMotion& m, const std::string& prefix) {

@@ -46,17 +46,28 @@ vec3 euler_degrees_from_quat(quat q) {
     const double norm2 = w * w + x * x + y * y + z * z;
     if (!(norm2 > 0.0) || !std::isfinite(norm2)) return vec3{0.0f};
     // The homogeneous forms need no normalised input.
-    const double ex = std::atan2(2.0 * (w * x + y * z), w * w - x * x - y * y + z * z);
     const double sine_y = std::fmax(-1.0, std::fmin(1.0, 2.0 * (w * y - x * z) / norm2));
-    const double ey = std::asin(sine_y);
-    const double ez = std::atan2(2.0 * (w * z + x * y), w * w + x * x - y * y - z * z);
+    double ex, ey, ez;
+    if (std::abs(sine_y) > 1.0 - 1e-12) {
+        // Gimbal lock: y = +-90 degrees and only x - z (or x + z) matters.
+        // Take z = 0; then the quaternion is a rotation of x/2 in (w, x).
+        ey = std::copysign(std::numbers::pi / 2.0, sine_y);
+        ex = 2.0 * std::atan2(x, w);
+        if (ex > std::numbers::pi) ex -= 2.0 * std::numbers::pi;
+        if (ex <= -std::numbers::pi) ex += 2.0 * std::numbers::pi;
+        ez = 0.0;
+    } else {
+        ex = std::atan2(2.0 * (w * x + y * z), w * w - x * x - y * y + z * z);
+        ey = std::asin(sine_y);
+        ez = std::atan2(2.0 * (w * z + x * y), w * w + x * x - y * y - z * z);
+    }
     const double exact[3] = {ex / kDegreesToRadians, ey / kDegreesToRadians, ez / kDegreesToRadians};
 
     for (int decimals = 0; decimals <= 6; ++decimals) {
         const vec3 candidate{static_cast<float>(round_to_decimals(exact[0], decimals)),
                              static_cast<float>(round_to_decimals(exact[1], decimals)),
                              static_cast<float>(round_to_decimals(exact[2], decimals))};
-        if (same_rotation(quat_from_euler_degrees(candidate), q)) return candidate;
+        if (same_rotation(quat_from_euler_degrees(candidate), q)) return candidate + vec3{0.0f};  // -0 reads as 0
     }
     return {static_cast<float>(exact[0]), static_cast<float>(exact[1]), static_cast<float>(exact[2])};
 }

@@ -1,5 +1,7 @@
 #include "mote/io/diagnostic.hpp"
 
+#include <algorithm>
+
 #include "diagnostic_sink.hpp"
 #include "mote/io/limits.hpp"
 
@@ -36,6 +38,13 @@ void DiagnosticSink::push(Diagnostic d) {
 }
 
 std::vector<Diagnostic> DiagnosticSink::take() {
+    // In file order: this file's by position, then those of files it refers to.
+    std::stable_sort(diagnostics_.begin(), diagnostics_.end(), [&](const Diagnostic& a, const Diagnostic& b) {
+        const bool own_a = a.file == file_, own_b = b.file == file_;
+        if (own_a != own_b) return own_a;
+        if (!own_a) return false;
+        return a.line != b.line ? a.line < b.line : a.column < b.column;
+    });
     if (dropped_ > 0) {
         diagnostics_.push_back({has_errors() ? Severity::error : Severity::warning, file_, 0, 0, "",
                                 std::to_string(dropped_) + " more problems not shown", ""});

@@ -34,8 +34,8 @@ Loaded<EmitterDesc> read_emitter_json(std::string_view text, const std::string& 
     migrate(doc->mutable_root(), *version, emitter_migrations());
 
     EmitterDesc desc;
-    reader.read_object(doc->root(), "", {"format", "version"}, [&] { describe(reader, desc); });
-    reader.report(validate(desc));
+    reader.read_object(doc->root(), "", {"$schema", "format", "version"}, [&] { describe(reader, desc); });
+    if (options.validate) reader.report(validate(desc));
     return finish<EmitterDesc>(sink, desc);
 }
 
@@ -46,7 +46,7 @@ std::string encode_emitter(const EmitterDesc& desc) {
     return wrap_payload(emitter_kind(), out.bytes());
 }
 
-Loaded<EmitterDesc> decode_emitter(std::string_view bytes, const std::string& file_name) {
+Loaded<EmitterDesc> decode_emitter(std::string_view bytes, const std::string& file_name, const ReadOptions& options) {
     DiagnosticSink sink(file_name);
     const std::optional<Payload> payload = unwrap_payload(bytes, emitter_kind(), sink);
     if (!payload) return finish<EmitterDesc>(sink, std::nullopt);
@@ -55,7 +55,7 @@ Loaded<EmitterDesc> decode_emitter(std::string_view bytes, const std::string& fi
     EmitterDesc desc;
     reader.get(desc);
     report_payload(in, sink);
-    if (!sink.has_errors()) report_problems(validate(desc), sink);
+    if (options.validate && !sink.has_errors()) report_problems(validate(desc), sink);
     return finish<EmitterDesc>(sink, desc);
 }
 
@@ -67,7 +67,8 @@ Loaded<EmitterDesc> load_emitter(const std::filesystem::path& path, const ReadOp
         sink.error({}, "", "cannot read the file: " + file.error);
         return finish<EmitterDesc>(sink, std::nullopt);
     }
-    return is_binary(file.bytes) ? decode_emitter(file.bytes, name) : read_emitter_json(file.bytes, name, options);
+    return is_binary(file.bytes) ? decode_emitter(file.bytes, name, options)
+                                 : read_emitter_json(file.bytes, name, options);
 }
 
 SaveResult save_emitter(const std::filesystem::path& path, const EmitterDesc& desc, Format format) {

@@ -153,7 +153,10 @@ void describe(V& v, T& w) {
     v.field("fixed_dt", w.fixed_dt);
     v.field("max_substeps", w.max_substeps);
     v.field("solver", w.solver);
+    v.field("collision_iterations", w.collision_iterations);
+    v.field("collision_scheme", w.collision_scheme);
     v.field("bounds_method", w.bounds_method);
+    v.field("restitution_threshold", w.restitution_threshold);
     v.field("threads", w.threads);
 }
 

@@ -139,13 +139,16 @@ public:
     bool end_object() { return close(); }
     bool start_array(std::size_t) { return open(Json::array()); }
     bool end_array() { return close(); }
-    bool parse_error(std::size_t position, const std::string&, const nlohmann::detail::exception& e) {
-        error_position = position;
+    bool parse_error(std::size_t position, const std::string& last_token, const nlohmann::detail::exception& e) {
+        // `position` counts the bytes read up to the offending character. A
+        // number too large for a float is a whole token: point at its start.
+        const std::size_t back = e.id == 406 ? last_token.size() : 1;
+        error_offset = position >= back ? position - back : 0;
         error_message = e.what();
         return false;
     }
 
-    std::size_t error_position = 0;
+    std::size_t error_offset = 0;
     std::string error_message;
 
 private:
@@ -291,8 +294,7 @@ std::optional<JsonDocument> JsonDocument::parse(std::string_view text, Diagnosti
     const bool parsed = Json::sax_parse(text.begin(), text.end(), &builder, nlohmann::detail::input_format_t::json,
                                         /*strict=*/true, /*ignore_comments=*/false);
     if (!parsed) {
-        const std::size_t offset = builder.error_position > 0 ? builder.error_position - 1 : 0;
-        sink.error(position_at(text, offset), "",
+        sink.error(position_at(text, builder.error_offset), "",
                    builder.error_message.empty() ? "not valid JSON" : strip_nlohmann_prefix(builder.error_message));
         return std::nullopt;
     }

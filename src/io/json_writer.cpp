@@ -10,6 +10,13 @@ bool is_flat(const Json& array) {
     return true;
 }
 
+bool is_flat_object(const Json& object) {
+    for (const auto& [key, v] : object.items()) {
+        if (v.is_structured()) return false;
+    }
+    return true;
+}
+
 std::string scalar(const Json& v) { return v.dump(-1, ' ', false, Json::error_handler_t::replace); }
 
 void print(const Json& v, int indent, std::string& out) {
@@ -17,6 +24,16 @@ void print(const Json& v, int indent, std::string& out) {
     if (v.is_object()) {
         if (v.empty()) {
             out += "{}";
+            return;
+        }
+        if (v.size() <= 2 && is_flat_object(v)) {  // fixed-or-random values: {"min": 1.0, "max": 2.0}
+            out += "{";
+            bool first = true;
+            for (const auto& [key, child] : v.items()) {
+                out += (first ? "" : ", ") + scalar(Json(key)) + ": " + scalar(child);
+                first = false;
+            }
+            out += "}";
             return;
         }
         out += "{\n";

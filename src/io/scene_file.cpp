@@ -22,13 +22,15 @@ namespace {
 // Reads the scene's body once the header has been accepted.
 class SceneJsonReader {
 public:
-    SceneJsonReader(JsonReader& reader, const EmitterResolver& resolve) : r_(reader), resolve_(resolve) {}
+    SceneJsonReader(JsonReader& reader, const EmitterResolver& resolve, bool check)
+        : r_(reader), resolve_(resolve), check_(check) {}
 
     void read(const Json& root, SceneDesc& scene) {
-        r_.read_object(root, "", {"format", "version"}, [&] {
+        r_.read_object(root, "", {"$schema", "format", "version"}, [&] {
             r_.field("world", scene.world);
             if (const Json* list = r_.take_member("emitters")) read_emitters(*list, scene.emitters);
         });
+        if (!check_) return;
         r_.report(validate(scene.world, "world"));
         for (std::size_t k = 0; k < scene.emitters.size(); ++k) {
             const SceneEmitter& e = scene.emitters[k];
@@ -102,6 +104,7 @@ private:
 
     JsonReader& r_;
     const EmitterResolver& resolve_;
+    bool check_;
     std::map<std::string, std::shared_ptr<EmitterDesc>> resolved_;
 };
 
@@ -137,7 +140,7 @@ Loaded<SceneDesc> read_scene_json(std::string_view text, const std::string& file
     migrate(doc->mutable_root(), *version, scene_migrations());
 
     SceneDesc scene;
-    SceneJsonReader(reader, resolve).read(doc->root(), scene);
+    SceneJsonReader(reader, resolve, options.validate).read(doc->root(), scene);
     return finish<SceneDesc>(sink, std::move(scene));
 }
 
@@ -150,7 +153,7 @@ std::string encode_scene(const SceneDesc& scene) {
     return wrap_payload(scene_kind(), out.bytes());
 }
 
-Loaded<SceneDesc> decode_scene(std::string_view bytes, const std::string& file_name) {
+Loaded<SceneDesc> decode_scene(std::string_view bytes, const std::string& file_name, const ReadOptions& options) {
     DiagnosticSink sink(file_name);
     const std::optional<Payload> payload = unwrap_payload(bytes, scene_kind(), sink);
     if (!payload) return finish<SceneDesc>(sink, std::nullopt);
@@ -160,7 +163,7 @@ Loaded<SceneDesc> decode_scene(std::string_view bytes, const std::string& file_n
     std::vector<std::shared_ptr<EmitterDesc>> table;
     read_scene(reader, scene, table);
     report_payload(in, sink);
-    if (!sink.has_errors()) report_problems(validate(scene), sink);
+    if (options.validate && !sink.has_errors()) report_problems(validate(scene), sink);
     return finish<SceneDesc>(sink, std::move(scene));
 }
 
@@ -172,7 +175,7 @@ Loaded<SceneDesc> load_scene(const std::filesystem::path& path, ResourceCache& c
         sink.error({}, "", "cannot read the file: " + file.error);
         return finish<SceneDesc>(sink, std::nullopt);
     }
-    if (is_binary(file.bytes)) return decode_scene(file.bytes, name);
+    if (is_binary(file.bytes)) return decode_scene(file.bytes, name, options);
     const std::filesystem::path folder = path.has_parent_path() ? path.parent_path() : std::filesystem::path(".");
     return read_scene_json(file.bytes, name, cache.resolver(folder, options), options);
 }

@@ -144,7 +144,7 @@ std::string encode_snapshot(const Snapshot& snapshot) {
     return wrap_payload(snapshot_kind(), out.bytes());
 }
 
-Loaded<Snapshot> decode_snapshot(std::string_view bytes, const std::string& file_name) {
+Loaded<Snapshot> decode_snapshot(std::string_view bytes, const std::string& file_name, const ReadOptions& options) {
     DiagnosticSink sink(file_name);
     const std::optional<Payload> payload = unwrap_payload(bytes, snapshot_kind(), sink);
     if (!payload) return finish<Snapshot>(sink, std::nullopt);
@@ -180,11 +180,11 @@ Loaded<Snapshot> decode_snapshot(std::string_view bytes, const std::string& file
         }
     }
     report_payload(in, sink);
-    if (!sink.has_errors()) report_problems(validate(snapshot.scene), sink);
+    if (options.validate && !sink.has_errors()) report_problems(validate(snapshot.scene), sink);
     return finish<Snapshot>(sink, std::move(snapshot));
 }
 
-Loaded<Snapshot> load_snapshot(const std::filesystem::path& path) {
+Loaded<Snapshot> load_snapshot(const std::filesystem::path& path, const ReadOptions& options) {
     const std::string name = path.string();
     FileContents file = read_mote_file(path);
     if (!file.ok()) {
@@ -192,7 +192,7 @@ Loaded<Snapshot> load_snapshot(const std::filesystem::path& path) {
         sink.error({}, "", "cannot read the file: " + file.error);
         return finish<Snapshot>(sink, std::nullopt);
     }
-    return decode_snapshot(file.bytes, name);
+    return decode_snapshot(file.bytes, name, options);
 }
 
 SaveResult save_snapshot(const std::filesystem::path& path, const Snapshot& snapshot) {

@@ -56,6 +56,9 @@ struct Loaded {
 struct ReadOptions {
     /// Unknown fields are errors instead of warnings (for CI checks of assets).
     bool strict = false;
+    /// Run validate() and report its problems as errors. Off, values are
+    /// read as they are, ranges unchecked: an editor opening a file to fix it.
+    bool validate = true;
 };
 
 }  // namespace mote::io

@@ -26,7 +26,8 @@ Loaded<EmitterDesc> read_emitter_json(std::string_view text, const std::string& 
                                       const ReadOptions& options = {});
 
 std::string encode_emitter(const EmitterDesc& desc);
-Loaded<EmitterDesc> decode_emitter(std::string_view bytes, const std::string& file_name);
+Loaded<EmitterDesc> decode_emitter(std::string_view bytes, const std::string& file_name,
+                                   const ReadOptions& options = {});
 
 /// Reads a JSON or a binary emitter file, told apart by their first bytes.
 Loaded<EmitterDesc> load_emitter(const std::filesystem::path& path, const ReadOptions& options = {});

@@ -41,7 +41,7 @@ Loaded<SceneDesc> read_scene_json(std::string_view text, const std::string& file
 /// Self-contained: emitters are stored in the file (once each, however many
 /// instances share them), their paths kept alongside.
 std::string encode_scene(const SceneDesc& scene);
-Loaded<SceneDesc> decode_scene(std::string_view bytes, const std::string& file_name);
+Loaded<SceneDesc> decode_scene(std::string_view bytes, const std::string& file_name, const ReadOptions& options = {});
 
 /// Reads a JSON or binary scene; emitter paths resolve relative to the
 /// scene's folder through `cache`, so a file named twice is read once.

@@ -30,9 +30,10 @@ Snapshot take_snapshot(const SceneDesc& scene, const World& world, double time);
 /// Descs are stored once each: sharing between instances and the scene
 /// survives the trip.
 std::string encode_snapshot(const Snapshot& snapshot);
-Loaded<Snapshot> decode_snapshot(std::string_view bytes, const std::string& file_name);
+Loaded<Snapshot> decode_snapshot(std::string_view bytes, const std::string& file_name,
+                                 const ReadOptions& options = {});
 
-Loaded<Snapshot> load_snapshot(const std::filesystem::path& path);
+Loaded<Snapshot> load_snapshot(const std::filesystem::path& path, const ReadOptions& options = {});
 SaveResult save_snapshot(const std::filesystem::path& path, const Snapshot& snapshot);
 
 /// A world that carries on the snapshot's run bit for bit: ids[k] is

@@ -1,0 +1,118 @@
+#include "fuzz_targets.hpp"
+
+#include <cmath>
+#include <string_view>
+
+#include "mote/io/emitter_file.hpp"
+#include "mote/io/scene_file.hpp"
+#include "mote/io/snapshot_file.hpp"
+
+namespace mote::io::fuzz {
+namespace {
+
+void require(bool promise) {
+    if (!promise) __builtin_trap();
+}
+
+std::string_view text(const std::uint8_t* data, std::size_t size) {
+    return {reinterpret_cast<const char*>(data), size};
+}
+
+ReadOptions with(bool strict, bool validate) {
+    ReadOptions o;
+    o.strict = strict;
+    o.validate = validate;
+    return o;
+}
+
+// Orientations are written as Euler degrees: a quaternion that no short
+// triple gives back exactly returns as the same rotation, not the same bits.
+bool same_rotation(quat a, quat b) { return std::abs(std::abs(glm::dot(a, b)) - 1.0f) < 1e-5f; }
+
+bool same_desc(EmitterDesc a, const EmitterDesc& b) {
+    if (!same_rotation(a.instantiation.shape.orientation, b.instantiation.shape.orientation)) return false;
+    a.instantiation.shape.orientation = b.instantiation.shape.orientation;
+    return a == b;
+}
+
+bool same_scene(SceneDesc a, const SceneDesc& b) {
+    if (a.emitters.size() != b.emitters.size()) return false;
+    for (std::size_t k = 0; k < a.emitters.size(); ++k) {
+        SceneEmitter& x = a.emitters[k];
+        const SceneEmitter& y = b.emitters[k];
+        if (!same_rotation(x.transform.orientation, y.transform.orientation)) return false;
+        x.transform.orientation = y.transform.orientation;
+        if (x.emitter != nullptr && y.emitter != nullptr) {
+            if (!same_desc(*x.emitter, *y.emitter)) return false;
+            x.emitter = y.emitter;
+        }
+    }
+    return a == b;
+}
+
+// Any path names the default emitter: the fuzzer never touches the disk.
+ResolvedEmitter default_emitter(const std::string&) { return {std::make_shared<EmitterDesc>(), {}, {}}; }
+
+constexpr Target kTargets[] = {
+    {"emitter_json", emitter_json},   {"scene_json", scene_json},           {"emitter_binary", emitter_binary},
+    {"scene_binary", scene_binary},   {"snapshot_binary", snapshot_binary},
+};
+
+}  // namespace
+
+void emitter_json(const std::uint8_t* data, std::size_t size) {
+    for (const bool validate : {true, false}) {
+        const Loaded<EmitterDesc> loaded = read_emitter_json(text(data, size), "fuzz.json", with(!validate, validate));
+        require(loaded.ok() == !loaded.has_errors());
+        if (!loaded.ok()) continue;
+        const Loaded<EmitterDesc> again = read_emitter_json(write_emitter_json(*loaded.value), "again.json", with(true, validate));
+        require(again.ok() && again.diagnostics.empty() && same_desc(*again.value, *loaded.value));
+    }
+}
+
+void scene_json(const std::uint8_t* data, std::size_t size) {
+    for (const bool validate : {true, false}) {
+        const Loaded<SceneDesc> loaded =
+            read_scene_json(text(data, size), "fuzz.json", default_emitter, with(!validate, validate));
+        require(loaded.ok() == !loaded.has_errors());
+        if (!loaded.ok()) continue;
+        const Loaded<SceneDesc> again =
+            read_scene_json(write_scene_json(*loaded.value), "again.json", default_emitter, with(true, validate));
+        require(again.ok() && again.diagnostics.empty() && same_scene(*again.value, *loaded.value));
+    }
+}
+
+void emitter_binary(const std::uint8_t* data, std::size_t size) {
+    for (const bool validate : {true, false}) {
+        const Loaded<EmitterDesc> loaded = decode_emitter(text(data, size), "fuzz.bin", with(false, validate));
+        require(loaded.ok() == !loaded.has_errors());
+        // An accepted file is canonical: encoding it again gives its bytes.
+        if (loaded.ok()) require(encode_emitter(*loaded.value) == text(data, size));
+    }
+}
+
+void scene_binary(const std::uint8_t* data, std::size_t size) {
+    for (const bool validate : {true, false}) {
+        const Loaded<SceneDesc> loaded = decode_scene(text(data, size), "fuzz.bin", with(false, validate));
+        require(loaded.ok() == !loaded.has_errors());
+        if (!loaded.ok()) continue;
+        const std::string bytes = encode_scene(*loaded.value);
+        const Loaded<SceneDesc> again = decode_scene(bytes, "again.bin", with(false, validate));
+        require(again.ok() && *again.value == *loaded.value && encode_scene(*again.value) == bytes);
+    }
+}
+
+void snapshot_binary(const std::uint8_t* data, std::size_t size) {
+    const Loaded<Snapshot> loaded = decode_snapshot(text(data, size), "fuzz.bin", with(false, false));
+    require(loaded.ok() == !loaded.has_errors());
+    if (!loaded.ok()) return;
+    const std::string bytes = encode_snapshot(*loaded.value);
+    const Loaded<Snapshot> again = decode_snapshot(bytes, "again.bin", with(false, false));
+    require(again.ok() && encode_snapshot(*again.value) == bytes);
+    // Restoring checks the state's consistency; it must refuse, not crash.
+    if (validate(loaded.value->scene).empty()) (void)resume(*loaded.value);
+}
+
+std::span<const Target> targets() { return kTargets; }
+
+}  // namespace mote::io::fuzz

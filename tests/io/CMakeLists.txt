@@ -1,0 +1,37 @@
+find_package(nlohmann_json 3.10 REQUIRED)
+
+add_executable(mote_io_tests
+  random_desc.cpp
+  angles_test.cpp
+  json_document_test.cpp
+  emitter_json_test.cpp
+  emitter_errors_test.cpp
+  binary_test.cpp
+  scene_test.cpp
+  motion_test.cpp
+  snapshot_test.cpp
+  save_test.cpp
+  hash_test.cpp
+  migrate_test.cpp
+  samples_test.cpp
+  schema_test.cpp
+  fuzz_corpus_test.cpp
+  ${PROJECT_SOURCE_DIR}/tests/fuzz/fuzz_targets.cpp
+)
+target_link_libraries(mote_io_tests PRIVATE mote::io nlohmann_json::nlohmann_json GTest::gtest_main)
+# Some tests check internals (the migration runner, the enum tables).
+target_include_directories(mote_io_tests PRIVATE ${PROJECT_SOURCE_DIR}/src/io ${PROJECT_SOURCE_DIR}/tests/fuzz)
+target_compile_definitions(mote_io_tests PRIVATE MOTE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+mote_target_defaults(mote_io_tests)
+gtest_discover_tests(mote_io_tests TEST_PREFIX "io." DISCOVERY_TIMEOUT 60)
+
+# The sample files of every version, validated against the JSON Schemas when
+# python3-jsonschema is installed (skipped otherwise).
+add_test(NAME io.schema_validates_samples
+         COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/validate_samples.py ${PROJECT_SOURCE_DIR})
+set_tests_properties(io.schema_validates_samples PROPERTIES SKIP_RETURN_CODE 77)
+
+# Writes the sample files of the current version (see samples.hpp).
+add_executable(mote_io_make_samples make_samples.cpp)
+target_link_libraries(mote_io_make_samples PRIVATE mote::io)
+mote_target_defaults(mote_io_make_samples)

@@ -1,0 +1,77 @@
+#pragma once
+// What the sample files under tests/data/v1/ hold. make_samples wrote them
+// once from these descs; they are never rewritten, so that old files keep
+// being read as they were (a new version adds tests/data/v2/, and so on).
+
+#include <memory>
+
+#include "mote/io/angles.hpp"
+#include "mote/scene.hpp"
+
+namespace mote::io::testing {
+
+inline EmitterDesc sample_fountain() {
+    EmitterDesc d;
+    d.playback.duration = 4.0f;
+    d.spawning.rate = 250.0f;
+    d.spawning.max_particles = 5000;
+    d.spawning.interval = {IntervalMode::custom, 1.0f, 1.0f, {0.5f, 0.25f, 1.0f, 0.25f}, 0.1f};
+    d.instantiation.lifetime = {Lifetime::Mode::random, 1.5f, 1.0f, 2.5f};
+    d.instantiation.shape.type = ShapeType::ring;
+    d.instantiation.shape.radius = 0.5f;
+    d.instantiation.shape.ring_width = 0.1f;
+    d.instantiation.shape.orientation = quat_from_euler_degrees({15.0f, 30.0f, 0.0f});
+    d.instantiation.velocity.mode = InitialVelocity::Mode::per_axis;
+    d.instantiation.velocity.per_axis = {FloatValue::random(-0.5f, 0.5f), FloatValue::random(4.0f, 6.0f),
+                                         FloatValue::random(-0.5f, 0.5f)};
+    d.physics.boundary.type = BoundaryType::plane;
+    d.physics.collider.type = ColliderType::sphere;
+    d.physics.collider.radius = FloatValue::random(0.03f, 0.06f);
+    d.physics.collider.inter_collisions = true;
+    d.seed = 2024;
+    return d;
+}
+
+inline EmitterDesc sample_sparks() {
+    EmitterDesc d;
+    d.spawning.mode = SpawnMode::burst;
+    d.spawning.count = 40;
+    d.spawning.burst_period = 0.5f;
+    d.instantiation.shape.type = ShapeType::sphere;
+    d.instantiation.shape.radius = 0.1f;
+    d.space = {SimulationSpace::local, true, 0.75f};
+    d.physics.forces = {ForceMode::gravity_and_wind, 9.81f, {1.5f, 0.0f, -0.5f}};
+    return d;
+}
+
+/// Two instances of fountain.emitter.json (by path), one of sparks inline.
+inline SceneDesc sample_scene() {
+    auto fountain = std::make_shared<EmitterDesc>(sample_fountain());
+    auto sparks = std::make_shared<EmitterDesc>(sample_sparks());
+    SceneDesc s;
+    s.world.update_mode = UpdateMode::fixed_time_step;
+    s.world.solver = SolverKind::grid;
+    s.world.threads = 2;
+    s.emitters.push_back({"fountain left", {{-2.0f, 0.0f, 0.0f}, quat_from_euler_degrees({0.0f, 0.0f, 10.0f})},
+                          {}, {}, fountain, "fountain.emitter.json"});
+    s.emitters.push_back({"fountain right", {{2.0f, 0.0f, 0.0f}, {1.0f, 0.0f, 0.0f, 0.0f}}, {}, {}, fountain,
+                          "fountain.emitter.json"});
+    SceneEmitter orbit{"sparks on a circle", {}, {}, {}, sparks, ""};
+    orbit.motion.type = ParentMotion::Type::circle;
+    orbit.motion.center = {0.0f, 1.0f, 0.0f};
+    orbit.motion.radius = 3.0f;
+    orbit.motion.angular_speed = radians_from_degrees(90.0f);
+    s.emitters.push_back(orbit);
+    SceneEmitter sweep{"sparks on a line", {}, {}, {}, sparks, ""};
+    sweep.motion.type = ParentMotion::Type::line;
+    sweep.motion.from = {-3.0f, 2.0f, 0.0f};
+    sweep.motion.to = {3.0f, 2.0f, 0.0f};
+    sweep.motion.period = 4.0f;
+    s.emitters.push_back(sweep);
+    return s;
+}
+
+/// The snapshot sample: the scene after this many 1/60 s frames of play.
+inline constexpr int kSampleSnapshotFrames = 60;
+
+}  // namespace mote::io::testing

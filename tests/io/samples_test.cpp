@@ -1,0 +1,98 @@
+// The sample files of every version under tests/data/ keep loading.
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+
+#include "mote/io/emitter_file.hpp"
+#include "mote/io/resource_cache.hpp"
+#include "mote/io/scene_file.hpp"
+#include "mote/io/snapshot_file.hpp"
+#include "samples.hpp"
+#include "temp_folder.hpp"
+
+namespace mote::io {
+namespace {
+
+const std::filesystem::path kData = std::filesystem::path(MOTE_SOURCE_DIR) / "tests/data";
+
+TEST(Samples, EveryVersionsFilesLoadWithoutAProblem) {
+    int files = 0;
+    for (const auto& entry : std::filesystem::recursive_directory_iterator(kData)) {
+        const std::string name = entry.path().filename().string();
+        if (!entry.is_regular_file() || entry.path().parent_path().filename().string().rfind('v', 0) != 0) continue;
+        std::vector<Diagnostic> diagnostics;
+        if (name.find(".emitter.") != std::string::npos) {
+            diagnostics = load_emitter(entry.path()).diagnostics;
+        } else if (name.find(".scene.") != std::string::npos) {
+            ResourceCache cache;
+            diagnostics = load_scene(entry.path(), cache).diagnostics;
+        } else if (name.find(".snapshot.") != std::string::npos) {
+            const Loaded<Snapshot> snapshot = load_snapshot(entry.path());
+            diagnostics = snapshot.diagnostics;
+            if (snapshot.ok()) {
+                EXPECT_TRUE(resume(*snapshot.value).problems.empty()) << name;
+            }
+        } else {
+            continue;
+        }
+        EXPECT_TRUE(diagnostics.empty()) << entry.path() << ": " << (diagnostics.empty() ? "" : diagnostics[0].message());
+        ++files;
+    }
+    EXPECT_GE(files, 6);
+}
+
+TEST(Samples, Version1EmittersHoldWhatTheyWereWrittenFrom) {
+    const Loaded<EmitterDesc> json = load_emitter(kData / "v1/fountain.emitter.json");
+    ASSERT_TRUE(json.ok()) << json.report();
+    EXPECT_EQ(*json.value, testing::sample_fountain());
+    const Loaded<EmitterDesc> binary = load_emitter(kData / "v1/fountain.emitter.bin");
+    ASSERT_TRUE(binary.ok()) << binary.report();
+    EXPECT_EQ(*binary.value, testing::sample_fountain());
+    const Loaded<EmitterDesc> sparks = load_emitter(kData / "v1/sparks.emitter.json");
+    ASSERT_TRUE(sparks.ok()) << sparks.report();
+    EXPECT_EQ(*sparks.value, testing::sample_sparks());
+}
+
+TEST(Samples, Version1ScenesHoldWhatTheyWereWrittenFrom) {
+    ResourceCache cache;
+    const Loaded<SceneDesc> json = load_scene(kData / "v1/showcase.scene.json", cache);
+    ASSERT_TRUE(json.ok()) << json.report();
+    EXPECT_EQ(*json.value, testing::sample_scene());
+    EXPECT_EQ(json.value->emitters[0].emitter, json.value->emitters[1].emitter);
+    const Loaded<SceneDesc> binary = load_scene(kData / "v1/showcase.scene.bin", cache);
+    ASSERT_TRUE(binary.ok()) << binary.report();
+    EXPECT_EQ(*binary.value, testing::sample_scene());
+}
+
+TEST(Samples, Version1SnapshotResumes) {
+    const Loaded<Snapshot> snapshot = load_snapshot(kData / "v1/showcase.snapshot.bin");
+    ASSERT_TRUE(snapshot.ok()) << snapshot.report();
+    EXPECT_EQ(snapshot.value->scene, testing::sample_scene());
+    double time = 0.0;
+    for (int f = 0; f < testing::kSampleSnapshotFrames; ++f) time += 1.0 / 60.0;  // as make_samples counted
+    EXPECT_EQ(snapshot.value->time, time);
+    BuiltWorld world = resume(*snapshot.value);
+    ASSERT_TRUE(world.problems.empty());
+    ASSERT_EQ(world.ids.size(), 4u);
+    EXPECT_GT(world.world.particles(world.ids[0]).size(), 0u);
+    world.world.step(1.0f / 60.0f);  // and runs on
+}
+
+// While version 1 is the current one, writing its samples again gives the
+// same bytes: the writers are stable. (Older versions migrate instead.)
+TEST(Samples, TheCurrentVersionIsWrittenByteForByte) {
+    ASSERT_EQ(kEmitterVersion, 1u);
+    const std::filesystem::path v1 = kData / "v1";
+    EXPECT_EQ(write_emitter_json(testing::sample_fountain()), testing::read_text(v1 / "fountain.emitter.json"));
+    EXPECT_EQ(encode_emitter(testing::sample_fountain()), testing::read_text(v1 / "fountain.emitter.bin"));
+    EXPECT_EQ(write_scene_json(testing::sample_scene()), testing::read_text(v1 / "showcase.scene.json"));
+    EXPECT_EQ(encode_scene(testing::sample_scene()), testing::read_text(v1 / "showcase.scene.bin"));
+    const std::string snapshot = testing::read_text(v1 / "showcase.snapshot.bin");
+    const Loaded<Snapshot> loaded = decode_snapshot(snapshot, "showcase.snapshot.bin");
+    ASSERT_TRUE(loaded.ok());
+    EXPECT_EQ(encode_snapshot(*loaded.value), snapshot);
+}
+
+}  // namespace
+}  // namespace mote::io

@@ -1,0 +1,100 @@
+// Saves replace a file atomically; a failed save leaves the old file as it was.
+
+#include <gtest/gtest.h>
+
+#include <sys/resource.h>
+#include <sys/stat.h>
+
+#include <csignal>
+
+#include "mote/io/emitter_file.hpp"
+#include "mote/io/save.hpp"
+#include "temp_folder.hpp"
+
+namespace mote::io {
+namespace {
+
+std::vector<std::string> entries(const std::filesystem::path& folder) {
+    std::vector<std::string> names;
+    for (const auto& e : std::filesystem::directory_iterator(folder)) names.push_back(e.path().filename().string());
+    std::sort(names.begin(), names.end());
+    return names;
+}
+
+TEST(Save, ReplacesTheFileAndLeavesNothingElse) {
+    const testing::TempFolder folder;
+    const auto file = folder.path() / "a.json";
+    ASSERT_TRUE(save_file(file, "first").ok());
+    ASSERT_TRUE(save_file(file, "second").ok());
+    EXPECT_EQ(testing::read_text(file), "second");
+    EXPECT_EQ(entries(folder.path()), std::vector<std::string>{"a.json"});
+}
+
+TEST(Save, KeepsTheReplacedFilesPermissions) {
+    const testing::TempFolder folder;
+    const auto file = folder.path() / "a.json";
+    ASSERT_TRUE(save_file(file, "first").ok());
+    ::chmod(file.c_str(), 0640);
+    ASSERT_TRUE(save_file(file, "second").ok());
+    struct stat info {};
+    ASSERT_EQ(::stat(file.c_str(), &info), 0);
+    EXPECT_EQ(info.st_mode & 0777, 0640u);
+}
+
+TEST(Save, FailsWhenTheFolderCannotHoldFiles) {
+    // A path under a regular file: refused for root too.
+    const testing::TempFolder folder;
+    testing::write_text(folder.path() / "plain", "x");
+    const SaveResult result = save_file(folder.path() / "plain" / "a.json", "data");
+    EXPECT_FALSE(result.ok());
+    EXPECT_EQ(result.error, "cannot save " + (folder.path() / "plain" / "a.json").string() +
+                                ": cannot create a temporary file in " + (folder.path() / "plain").string() +
+                                ": Not a directory");
+}
+
+TEST(Save, AFailedWriteLeavesTheOldFileUntouched) {
+    // A file size limit makes the write fail as a full disk would, for root too.
+    const testing::TempFolder folder;
+    const auto file = folder.path() / "scene.json";
+    ASSERT_TRUE(save_file(file, "the old version").ok());
+
+    const auto previous_handler = std::signal(SIGXFSZ, SIG_IGN);
+    rlimit previous{};
+    ::getrlimit(RLIMIT_FSIZE, &previous);
+    rlimit small = previous;
+    small.rlim_cur = 1024;
+    ASSERT_EQ(::setrlimit(RLIMIT_FSIZE, &small), 0);
+    const SaveResult result = save_file(file, std::string(1 << 20, 'x'));
+    ::setrlimit(RLIMIT_FSIZE, &previous);
+    std::signal(SIGXFSZ, previous_handler);
+
+    EXPECT_FALSE(result.ok());
+    EXPECT_EQ(result.error, "cannot save " + file.string() + ": write: File too large");
+    EXPECT_EQ(testing::read_text(file), "the old version");
+    EXPECT_EQ(entries(folder.path()), std::vector<std::string>{"scene.json"});  // no temporary file left
+}
+
+TEST(Save, AFailedRenameLeavesTheOldEntryUntouched) {
+    // rename() cannot put a file over a non-empty folder, whoever asks.
+    const testing::TempFolder folder;
+    const auto target = folder.path() / "taken";
+    std::filesystem::create_directories(target / "inside");
+    const SaveResult result = save_emitter(target, EmitterDesc{});
+    EXPECT_FALSE(result.ok());
+    EXPECT_EQ(result.error.rfind("cannot save " + target.string() + ": rename: ", 0), 0u) << result.error;
+    EXPECT_TRUE(std::filesystem::is_directory(target / "inside"));
+    EXPECT_EQ(entries(folder.path()), std::vector<std::string>{"taken"});
+}
+
+TEST(Save, ReadFileRefusesFilesOverTheLimit) {
+    const testing::TempFolder folder;
+    testing::write_text(folder.path() / "big", std::string(100, 'x'));
+    const FileContents big = read_file(folder.path() / "big", 99);
+    EXPECT_FALSE(big.ok());
+    EXPECT_EQ(big.error, "too large: 100 bytes, the limit is 99");
+    EXPECT_EQ(read_file(folder.path() / "big", 100).bytes.size(), 100u);
+    EXPECT_EQ(read_file(folder.path(), 100).error, "is a directory");
+}
+
+}  // namespace
+}  // namespace mote::io

@@ -1,0 +1,164 @@
+// The JSON Schemas (schema/) and the format document (docs/file-format.md)
+// describe exactly the fields the writers write: no field missing, none left
+// over. (tests/io/validate_samples.py checks the samples against the schemas.)
+
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <set>
+
+#include "mote/io/emitter_file.hpp"
+#include "mote/io/scene_file.hpp"
+#include "samples.hpp"
+#include "temp_folder.hpp"
+
+namespace mote::io {
+namespace {
+
+using nlohmann::json;
+const std::filesystem::path kRoot = MOTE_SOURCE_DIR;
+
+json load(const std::string& name) { return json::parse(testing::read_text(kRoot / "schema" / name)); }
+
+class Schemas {
+public:
+    Schemas() : files_{{"mote.emitter.schema.json", load("mote.emitter.schema.json")},
+                       {"mote.scene.schema.json", load("mote.scene.schema.json")}} {}
+
+    // Walks `instance` with the schema `node` of file `file`, recording
+    // every problem as "path: ..." in `problems`.
+    void check(const json& instance, const json& node, const std::string& file, const std::string& path,
+               std::vector<std::string>& problems) const {
+        auto [schema, in] = resolve(node, file);
+        if (schema->contains("oneOf") || schema->contains("anyOf")) {
+            const json& options = schema->contains("oneOf") ? (*schema)["oneOf"] : (*schema)["anyOf"];
+            for (const json& option : options) {
+                auto [o, o_file] = resolve(option, in);
+                if (matches(instance, *o)) return check(instance, option, in, path, problems);
+            }
+            problems.push_back(path + ": no alternative of the schema fits " + instance.dump());
+            return;
+        }
+        if (!instance.is_object()) {
+            if (instance.is_array() && schema->contains("items") && (*schema)["items"].is_object()) {
+                for (std::size_t k = 0; k < instance.size(); ++k) {
+                    check(instance[k], (*schema)["items"], in, path + "[" + std::to_string(k) + "]", problems);
+                }
+            }
+            return;
+        }
+        if (!schema->contains("properties")) {
+            problems.push_back(path + ": the schema has no properties for this object");
+            return;
+        }
+        const json& properties = (*schema)["properties"];
+        if (schema->value("additionalProperties", true) != false) {
+            problems.push_back(path + ": the schema must refuse unknown fields (additionalProperties: false)");
+        }
+        for (const auto& [key, value] : instance.items()) {
+            const std::string child = path.empty() ? key : path + "." + key;
+            if (!properties.contains(key)) problems.push_back(child + ": written but not in the schema");
+            else check(value, properties[key], in, child, problems);
+        }
+        for (const auto& [key, value] : properties.items()) {
+            if (!instance.contains(key) && !key.starts_with("$")) problems.push_back((path.empty() ? key : path + "." + key) + ": in the schema, never written");
+        }
+    }
+
+    const json& root(const std::string& file) const { return files_.at(file); }
+
+private:
+    std::pair<const json*, std::string> resolve(const json& node, std::string file) const {
+        const json* at = &node;
+        while (at->contains("$ref")) {
+            const std::string ref = (*at)["$ref"];
+            const auto hash = ref.find('#');
+            if (hash > 0) file = ref.substr(0, hash);
+            at = &files_.at(file).at(json::json_pointer(ref.substr(hash + 1)));
+        }
+        return {at, file};
+    }
+
+    static bool matches(const json& instance, const json& schema) {
+        const std::string type = schema.value("type", "");
+        if (type == "number") return instance.is_number();
+        if (type == "integer") return instance.is_number_integer();
+        if (type == "string") return instance.is_string();
+        if (type == "null") return instance.is_null();
+        if (type == "boolean") return instance.is_boolean();
+        if (type == "array") return instance.is_array();
+        if (type == "object") {
+            if (!instance.is_object()) return false;
+            for (const auto& key : schema.value("required", json::array())) {
+                if (!instance.contains(key.get<std::string>())) return false;
+            }
+            return true;
+        }
+        return false;
+    }
+
+    std::map<std::string, json> files_;
+};
+
+std::vector<std::string> leaf_paths(const json& j, const std::string& path) {
+    std::vector<std::string> out;
+    if (j.is_object()) {
+        for (const auto& [key, value] : j.items()) {
+            for (std::string& p : leaf_paths(value, path.empty() ? key : path + "." + key)) out.push_back(std::move(p));
+        }
+    } else {
+        out.push_back(path);
+    }
+    return out;
+}
+
+SceneDesc scene_with_every_kind_of_field() {
+    SceneDesc scene = testing::sample_scene();
+    scene.emitters[2].emitter->physics.collider.mass = FloatValue::random(1.0f, 2.0f);
+    return scene;
+}
+
+TEST(Schema, DescribesEveryFieldTheEmitterWriterWrites) {
+    const Schemas schemas;
+    std::vector<std::string> problems;
+    for (const EmitterDesc& desc : {EmitterDesc{}, testing::sample_fountain(), testing::sample_sparks()}) {
+        const json written = json::parse(write_emitter_json(desc));
+        schemas.check(written, schemas.root("mote.emitter.schema.json"), "mote.emitter.schema.json", "", problems);
+    }
+    std::set<std::string> unique(problems.begin(), problems.end());
+    for (const std::string& p : unique) ADD_FAILURE() << p;
+}
+
+TEST(Schema, DescribesEveryFieldTheSceneWriterWrites) {
+    const Schemas schemas;
+    std::vector<std::string> problems;
+    const json written = json::parse(write_scene_json(scene_with_every_kind_of_field()));
+    schemas.check(written, schemas.root("mote.scene.schema.json"), "mote.scene.schema.json", "", problems);
+    std::set<std::string> unique(problems.begin(), problems.end());
+    for (const std::string& p : unique) ADD_FAILURE() << p;
+}
+
+TEST(Schema, TheFormatDocumentNamesEveryField) {
+    const std::string doc = testing::read_text(kRoot / "docs/file-format.md");
+    std::set<std::string> paths;
+    for (const std::string& p : leaf_paths(json::parse(write_emitter_json(testing::sample_fountain())), "")) paths.insert(p);
+    const json scene = json::parse(write_scene_json(SceneDesc{}));
+    for (const std::string& p : leaf_paths(scene["world"], "world")) paths.insert(p);
+    SceneDesc one;
+    one.emitters.push_back({"x", {}, {}, {}, std::make_shared<EmitterDesc>(), "x.json"});
+    const json instance = json::parse(write_scene_json(one))["emitters"][0];
+    for (const std::string& p : leaf_paths(instance, "emitters[]")) paths.insert(p);
+    for (const std::string& p : paths) {
+        // FloatValues appear as the field itself: `physics.collider.mass`.
+        std::string field = p;
+        for (const char* suffix : {".value", ".min", ".max"}) {
+            if (field.ends_with(suffix) && field.find("collider") != std::string::npos) field.erase(field.size() - std::string(suffix).size());
+            if (field.ends_with(suffix) && field.find("per_axis") != std::string::npos) field.erase(field.size() - std::string(suffix).size());
+        }
+        EXPECT_NE(doc.find("`" + field + "`"), std::string::npos) << field << " is not documented";
+    }
+}
+
+}  // namespace
+}  // namespace mote::io
