@@ -6,11 +6,22 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(EPOXY REQUIRED IMPORTED_TARGET epoxy)
 pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
 
-add_library(mote_render
+# The GL-free half: RenderDesc, ViewDesc, curves, the camera, debug geometry
+# and per-particle looks, with their validation. The io library (to read and
+# write them in scene files) and the editor's panels link only this.
+add_library(mote_render_data
   validate_render.cpp
   camera.cpp
   debug_lines.cpp
   particle_look.cpp
+)
+add_library(mote::render_data ALIAS mote_render_data)
+target_include_directories(mote_render_data PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(mote_render_data PUBLIC mote::core)
+mote_target_defaults(mote_render_data)
+
+# The OpenGL half.
+add_library(mote_render
   image.cpp
   egl_context.cpp
   gl_objects.cpp
@@ -25,5 +36,5 @@ add_library(mote_render
 )
 add_library(mote::render ALIAS mote_render)
 target_include_directories(mote_render PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(mote_render PUBLIC mote::core PRIVATE PkgConfig::EPOXY PkgConfig::STB ${CMAKE_DL_LIBS})
+target_link_libraries(mote_render PUBLIC mote::render_data PRIVATE PkgConfig::EPOXY PkgConfig::STB ${CMAKE_DL_LIBS})
 mote_target_defaults(mote_render)
