@@ -35,5 +35,8 @@ if(MOTE_BUILD_FUZZERS)
   if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
     message(FATAL_ERROR "MOTE_BUILD_FUZZERS needs clang (CXX=clang++)")
   endif()
+  # Coverage feedback from the code under test, not only from the entry points.
+  target_compile_options(mote_io PRIVATE -fsanitize=fuzzer-no-link)
+  target_compile_options(mote_core PRIVATE -fsanitize=fuzzer-no-link)
   add_subdirectory(${PROJECT_SOURCE_DIR}/tests/fuzz ${PROJECT_BINARY_DIR}/tests/fuzz)
 endif()

@@ -2,6 +2,7 @@
 // Collects the diagnostics of one file, capped at kMaxDiagnostics so that a
 // file with a million bad values cannot flood memory or the terminal.
 
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -9,9 +10,11 @@
 
 namespace mote::io::detail {
 
+// 32 bits each: files are at most kMaxJsonBytes, and a position is kept for
+// every value of a file.
 struct Position {
-    std::size_t line = 0;    // 1-based; 0 when unknown
-    std::size_t column = 0;  // 1-based, in code points
+    std::uint32_t line = 0;    // 1-based; 0 when unknown
+    std::uint32_t column = 0;  // 1-based, in code points
 };
 
 class DiagnosticSink {

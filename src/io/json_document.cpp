@@ -32,8 +32,8 @@ public:
 private:
     std::string_view text_;
     std::size_t i_ = 0;
-    std::size_t line_ = 1;
-    std::size_t column_ = 1;
+    std::uint32_t line_ = 1;
+    std::uint32_t column_ = 1;
 };
 
 // Every string Mote stores is at most kMaxStringBytes, and escapes take at
