@@ -58,6 +58,12 @@ struct WorldDesc {
     /// boundary. More passes settle piles with less overlap (docs/benchmarks.md
     /// measures how much). The reference solver is always Gauss-Seidel. (1 .. 64)
     std::uint32_t collision_iterations = 1;
+    /// Quality: emitters with inter-collisions integrate, collide and bounce
+    /// this many times per update, each over an equal share of its dt (spawning
+    /// and ageing stay once per update). Small steps let a pile push back
+    /// before gravity compresses it: per millisecond they settle piles far
+    /// better than more iterations (docs/benchmarks.md). (1 .. 64)
+    std::uint32_t collision_substeps = 8;
     CollisionScheme collision_scheme = CollisionScheme::gauss_seidel;
     BoundsMethod bounds_method = BoundsMethod::exact;
     /// Contacts closing slower than this do not bounce: restitution is taken
@@ -65,6 +71,11 @@ struct WorldDesc {
     /// of jittering from the speed gravity adds every update (Box2D's and
     /// PhysX's bounce threshold). 0 bounces everything. (unit: m/s, >= 0)
     float restitution_threshold = 0.25f;
+    /// Resting contacts turn their overlap into velocity (position-based
+    /// dynamics); a deep overlap, such as particles spawned into each other,
+    /// separates no faster than this (Unity's "max depenetration velocity").
+    /// (unit: m/s, > 0)
+    float max_depenetration_speed = 10.0f;
     /// The host's job system. Not owned; must outlive the world. When null,
     /// the world runs a ThreadPool of `threads` threads of its own.
     TaskSystem* tasks = nullptr;

@@ -43,7 +43,9 @@ struct EmitterInstance {
 struct UpdateSettings {
     BoundsMethod bounds_method = BoundsMethod::exact;
     float restitution_threshold = 0.0f;
+    float max_depenetration_speed = 10.0f;
     std::uint32_t collision_iterations = 1;
+    std::uint32_t collision_substeps = 1;
     CollisionScheme collision_scheme = CollisionScheme::gauss_seidel;
     TaskSystem* tasks = nullptr;  // never null
 };

@@ -41,7 +41,7 @@ vec3 world_acceleration(const Forces& f) {
     return a;
 }
 
-CollisionParticles collision_view(EmitterInstance& instance, const UpdateSettings& settings) {
+CollisionParticles collision_view(EmitterInstance& instance, const UpdateSettings& settings, float dt) {
     const EmitterDesc& d = instance.active;
     ParticlePool& pool = instance.pool;
     CollisionParticles c;
@@ -53,6 +53,8 @@ CollisionParticles collision_view(EmitterInstance& instance, const UpdateSetting
     c.restitution = column_ref(pool.restitution, constant_restitution(d));
     c.dead = instance.dead.data();
     c.restitution_threshold = settings.restitution_threshold;
+    c.inverse_dt = dt > 0.0f ? 1.0f / dt : 0.0f;
+    c.max_depenetration_speed = settings.max_depenetration_speed;
     c.scheme = settings.collision_scheme;
     c.max_radius = d.physics.collider.type == ColliderType::sphere ? d.physics.collider.radius.highest() : 0.0f;
     c.contact_margin = d.physics.collider.type == ColliderType::point ? d.physics.collider.point_contact_distance : 0.0f;
@@ -130,43 +132,54 @@ void update_emitter(EmitterInstance& instance, float dt, const UpdateSettings& s
     const bool inter = collides && d.physics.collider.inter_collisions;
     const bool local = d.space.space == SimulationSpace::local;
     TaskSystem& tasks = *settings.tasks;
+    const std::uint32_t substeps = inter ? settings.collision_substeps : 1;
+    const float sub_dt = step / float(substeps);
     FreeUpdate pass;
     pass.acceleration = world_acceleration(d.physics.forces);
     if (local) pass.acceleration = glm::inverse(instance.transform.orientation) * pass.acceleration;
-    pass.dt = step;
+    pass.dt = sub_dt;
     pass.ages = d.instantiation.lifetime.mode != Lifetime::Mode::infinite;
-    pass.lifetime = column_ref(pool.lifetime, constant_lifetime(d));
     pass.now = static_cast<float>(t1);
     pass.restitution_threshold = settings.restitution_threshold;
-    pass.radius = column_ref(pool.radius, constant_radius(d));
     if (!inter) {
         pass.boundary = collides && d.physics.boundary.type != BoundaryType::none ? &d.physics.boundary : nullptr;
         pass.measure = true;
         pass.exact_box = settings.bounds_method == BoundsMethod::exact;
         pass.origin = local ? vec3{0.0f} : instance.transform.position;
     }
-    const FreeUpdateResult free = run_free_update(pool, pass, instance.dead, tasks);
-    instance.clock = t1;
-    const std::uint32_t expired = free.expired;
+    std::uint32_t expired = 0;
+    FreeUpdateResult free;
     stats.inter_collisions = 0;
-    stats.boundary_collisions = inter ? 0 : free.boundary_hits;
-    timer.lap(stats.phases.integrate_ms);
+    stats.boundary_collisions = 0;
+    for (std::uint32_t sub = 0; sub < substeps; ++sub) {
+        // Columns move when a solver reorders the pool: refresh them every substep.
+        pass.lifetime = column_ref(pool.lifetime, constant_lifetime(d));
+        pass.radius = column_ref(pool.radius, constant_radius(d));
+        free = run_free_update(pool, pass, instance.dead, tasks);
+        expired += free.expired;
+        pass.ages = false;  // ageing once per update: the first substep flags the expired
+        if (!inter) stats.boundary_collisions = free.boundary_hits;
+        timer.lap(stats.phases.integrate_ms);
+        if (!inter) break;
 
-    // Inter-collisions, each pass followed by the boundary so a pile pushed
-    // into a wall is put back before the next pass; counts are the first pass's.
-    if (inter) {
-        instance.solver->prepare(pool, instance.dead, collision_view(instance, settings), tasks);
+        // Inter-collisions, each pass followed by the boundary so a pile pushed
+        // into a wall is put back before the next pass.
+        instance.solver->prepare(pool, instance.dead, collision_view(instance, settings, sub_dt), tasks);
         timer.lap(stats.phases.collide_ms);
         for (std::uint32_t pass_index = 0; pass_index < settings.collision_iterations; ++pass_index) {
-            CollisionParticles view = collision_view(instance, settings);  // after prepare's reorder
+            CollisionParticles view = collision_view(instance, settings, sub_dt);  // after prepare's reorder
             const std::uint32_t touching = instance.solver->sweep(view, tasks);
             timer.lap(stats.phases.collide_ms);
             const std::uint32_t hits = apply_boundary(pool, d.physics.boundary, column_ref(pool.radius, constant_radius(d)),
                                                       settings.restitution_threshold, instance.dead);
             timer.lap(stats.phases.boundary_ms);
-            if (pass_index == 0) stats.inter_collisions = touching, stats.boundary_collisions = hits;
+            if (pass_index == 0) {  // the busiest substep's first pass: a resting contact counts once
+                stats.inter_collisions = std::max(stats.inter_collisions, touching);
+                stats.boundary_collisions = std::max(stats.boundary_collisions, hits);
+            }
         }
     }
+    instance.clock = t1;
 
     // Remove the dead
     const bool kill_boundary = collides && d.physics.boundary.effect == BoundaryEffect::kill &&

@@ -250,8 +250,12 @@ std::vector<Problem> validate(const WorldDesc& desc, const std::string& prefix) 
     c.positive("fixed_dt", desc.fixed_dt);
     if (std::isfinite(desc.fixed_dt) && desc.fixed_dt > 1.0f) c.fail("fixed_dt", "must be <= 1", format(desc.fixed_dt));
     c.non_negative("restitution_threshold", desc.restitution_threshold);
+    c.positive("max_depenetration_speed", desc.max_depenetration_speed);
     if (desc.collision_iterations < 1 || desc.collision_iterations > 64) {
         c.fail("collision_iterations", "must be in [1, 64]", std::to_string(desc.collision_iterations));
+    }
+    if (desc.collision_substeps < 1 || desc.collision_substeps > 64) {
+        c.fail("collision_substeps", "must be in [1, 64]", std::to_string(desc.collision_substeps));
     }
     if (desc.threads > 256) c.fail("threads", "must be in [0, 256]", std::to_string(desc.threads));
     if (desc.max_substeps < 1 || desc.max_substeps > 1000) {

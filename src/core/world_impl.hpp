@@ -63,8 +63,9 @@ struct World::Impl {
     }
 
     void update_all(float dt) {
-        const detail::UpdateSettings settings{desc.bounds_method, desc.restitution_threshold, desc.collision_iterations,
-                                              desc.collision_scheme, &tasks()};
+        const detail::UpdateSettings settings{desc.bounds_method, desc.restitution_threshold, desc.max_depenetration_speed,
+                                              desc.collision_iterations,
+                                              desc.collision_substeps, desc.collision_scheme, &tasks()};
         for_each([&](detail::EmitterInstance& instance) { detail::update_emitter(instance, dt, settings); });
     }
 };

@@ -24,9 +24,12 @@ EmitterDesc colliding(float restitution, bool random_mass = false) {
     return d;
 }
 
+// One collision pass over the whole update, so a pair's response can be
+// checked against the formulas.
 WorldDesc world_with(SolverKind solver) {
     WorldDesc w = test::engine_par_world();
     w.solver = solver;
+    w.collision_substeps = 1;
     return w;
 }
 
@@ -195,13 +198,20 @@ TEST_P(Collision, ThousandSpheresInABoxKeepEveryInvariant) {
     d.physics.boundary.restitution = 0.5f;
     std::mt19937 rng(11);
     std::uniform_real_distribution<float> x(-1.3f, 1.3f), y(0.2f, 5.8f), v(-1.0f, 1.0f);
+    // Start apart: an overlap at the start is energy stored that resolving it releases.
     std::vector<test::Body> bodies;
-    for (int i = 0; i < 1000; ++i) bodies.push_back({{x(rng), y(rng), x(rng)}, {v(rng), v(rng), v(rng)}});
+    while (bodies.size() < 1000) {
+        const vec3 p{x(rng), y(rng), x(rng)};
+        const bool free = std::none_of(bodies.begin(), bodies.end(),
+                                       [&](const test::Body& b) { return glm::distance(b.position, p) < 0.2f; });
+        if (free) bodies.push_back({p, {v(rng), v(rng), v(rng)}});
+    }
 
     WorldDesc w;
     w.update_mode = UpdateMode::fixed_time_step;
     w.fixed_dt = 1.0f / 120.0f;
     w.solver = GetParam();
+    w.collision_substeps = GetParam() == SolverKind::reference ? 1 : 2;  // the O(n^2) oracle stays quick
     World world(w);
     EmitterId id = world.create_emitter(std::make_shared<EmitterDesc>(d));
     world.play(id);

@@ -20,6 +20,7 @@ namespace {
 struct Setting {
     CollisionScheme scheme;
     std::uint32_t iterations;
+    std::uint32_t substeps = 1;
 };
 
 struct Outcome {
@@ -34,6 +35,7 @@ Outcome settle(const Setting& s, std::uint32_t threads, std::uint32_t columns, s
     wd.threads = threads;
     wd.collision_scheme = s.scheme;
     wd.collision_iterations = s.iterations;
+    wd.collision_substeps = s.substeps;
     World world(wd);
     const std::uint32_t n = columns * columns * layers;
     EmitterDesc d;
@@ -80,24 +82,27 @@ int run_quality(const QualityOptions& options) {
     const std::uint32_t columns = options.quick ? 8 : 30, layers = options.quick ? 6 : 20;
     const int steps = options.quick ? 60 : 300;
     std::vector<Setting> settings = {
-        {CollisionScheme::gauss_seidel, 1}, {CollisionScheme::gauss_seidel, 2}, {CollisionScheme::gauss_seidel, 4},
-        {CollisionScheme::gauss_seidel, 8}, {CollisionScheme::jacobi, 1},       {CollisionScheme::jacobi, 4},
-        {CollisionScheme::jacobi, 8},       {CollisionScheme::jacobi, 16},
+        {CollisionScheme::gauss_seidel, 1, 1}, {CollisionScheme::gauss_seidel, 2, 1}, {CollisionScheme::gauss_seidel, 4, 1},
+        {CollisionScheme::gauss_seidel, 8, 1}, {CollisionScheme::gauss_seidel, 1, 4}, {CollisionScheme::gauss_seidel, 2, 4},
+        {CollisionScheme::gauss_seidel, 1, 6}, {CollisionScheme::gauss_seidel, 1, 8}, {CollisionScheme::gauss_seidel, 2, 8},
+        {CollisionScheme::jacobi, 1, 1},       {CollisionScheme::jacobi, 4, 4},       {CollisionScheme::jacobi, 2, 8},
+        {CollisionScheme::jacobi, 1, 16},
     };
-    if (options.quick) settings = {{CollisionScheme::gauss_seidel, 1}, {CollisionScheme::jacobi, 2}};
+    if (options.quick) settings = {{CollisionScheme::gauss_seidel, 1, 1}, {CollisionScheme::jacobi, 2, 2}};
     std::printf("mote bench quality: a pile %u deep (%u x %u x %u spheres, r = 0.05 m), %d steps of 1/60 s, %u thread(s)\n",
                 layers, columns, columns, layers, steps, options.threads);
-    std::printf("%-13s %6s %13s %12s %14s %12s %11s\n", "scheme", "iters", "mean overlap", "max overlap",
-                "energy rise J", "end energy J", "ms/step");
+    std::printf("%-13s %6s %9s %13s %12s %14s %12s %11s\n", "scheme", "iters", "substeps", "mean overlap",
+                "max overlap", "energy rise J", "end energy J", "ms/step");
     nlohmann::ordered_json rows = nlohmann::ordered_json::array();
     for (const Setting& s : settings) {
         const Outcome o = settle(s, options.threads, columns, layers, steps);
-        std::printf("%-13s %6u %12.1f%% %11.1f%% %14.4f %12.2f %11.3f\n", std::string(to_string(s.scheme)).c_str(),
-                    s.iterations, 100.0 * o.mean_overlap, 100.0 * o.max_overlap, o.largest_rise, o.energy_end,
+        std::printf("%-13s %6u %9u %12.1f%% %11.1f%% %14.4f %12.2f %11.3f\n", std::string(to_string(s.scheme)).c_str(),
+                    s.iterations, s.substeps, 100.0 * o.mean_overlap, 100.0 * o.max_overlap, o.largest_rise, o.energy_end,
                     o.ms_per_step);
         std::fflush(stdout);
         rows.push_back({{"scheme", to_string(s.scheme)},
                         {"iterations", s.iterations},
+                        {"substeps", s.substeps},
                         {"mean_overlap_fraction_of_radius", o.mean_overlap},
                         {"max_overlap_fraction_of_radius", o.max_overlap},
                         {"energy_start_j", o.energy_start},

@@ -170,7 +170,8 @@ private:
         } else {
             PairResponse r;
             if (!pair_response(p, a, b, r)) return 0;
-            const float ja = r.impulse * r.wa, jb = r.impulse * r.wb;
+            const float ja = r.impulse * r.wa + r.push_a * r.velocity_from_push;
+            const float jb = r.impulse * r.wb + r.push_b * r.velocity_from_push;
             Accumulator& A = acc_[a];
             Accumulator& B = acc_[b];
             A.dx += r.nx * r.push_a, A.dy += r.ny * r.push_a, A.dz += r.nz * r.push_a;

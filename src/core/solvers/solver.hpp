@@ -41,6 +41,12 @@ struct CollisionParticles {
     /// The largest radius any particle may have, so a broad phase can size its cells.
     float max_radius = 0.0f;
     CollisionScheme scheme = CollisionScheme::gauss_seidel;
+    /// 1 / the update's dt: slow contacts turn their position correction into
+    /// velocity (position-based dynamics) instead of an impulse. 0 disables.
+    float inverse_dt = 0.0f;
+    /// The fastest two resting particles may separate when an overlap is
+    /// turned into velocity (WorldDesc::max_depenetration_speed).
+    float max_depenetration_speed = 0.0f;
 };
 
 /// Two touching particles, by index, a < b.
