@@ -29,9 +29,11 @@ struct SceneWorld {
     std::uint32_t max_substeps = 8; ///< (1 .. 1000)
     SolverKind solver = SolverKind::grid;
     std::uint32_t collision_iterations = 1;  ///< (1 .. 64)
+    std::uint32_t collision_substeps = 8;    ///< (1 .. 64)
     CollisionScheme collision_scheme = CollisionScheme::gauss_seidel;
     BoundsMethod bounds_method = BoundsMethod::exact;
     float restitution_threshold = 0.25f;     ///< (unit: m/s, >= 0)
+    float max_depenetration_speed = 10.0f;   ///< (unit: m/s, > 0)
     /// Threads the scene asks for (0: as many as the machine runs); empty
     /// leaves WorldDesc's default. Results do not depend on it, only speed.
     std::optional<std::uint32_t> threads;

@@ -85,9 +85,11 @@ WorldDesc to_world_desc(const SceneWorld& world, TaskSystem* tasks) {
     desc.max_substeps = world.max_substeps;
     desc.solver = world.solver;
     desc.collision_iterations = world.collision_iterations;
+    desc.collision_substeps = world.collision_substeps;
     desc.collision_scheme = world.collision_scheme;
     desc.bounds_method = world.bounds_method;
     desc.restitution_threshold = world.restitution_threshold;
+    desc.max_depenetration_speed = world.max_depenetration_speed;
     desc.tasks = tasks;
     if (world.threads) desc.threads = *world.threads;
     return desc;
@@ -100,9 +102,11 @@ SceneWorld to_scene_world(const WorldDesc& desc) {
     world.max_substeps = desc.max_substeps;
     world.solver = desc.solver;
     world.collision_iterations = desc.collision_iterations;
+    world.collision_substeps = desc.collision_substeps;
     world.collision_scheme = desc.collision_scheme;
     world.bounds_method = desc.bounds_method;
     world.restitution_threshold = desc.restitution_threshold;
+    world.max_depenetration_speed = desc.max_depenetration_speed;
     world.threads = desc.threads;
     return world;
 }

@@ -154,9 +154,11 @@ void describe(V& v, T& w) {
     v.field("max_substeps", w.max_substeps);
     v.field("solver", w.solver);
     v.field("collision_iterations", w.collision_iterations);
+    v.field("collision_substeps", w.collision_substeps);
     v.field("collision_scheme", w.collision_scheme);
     v.field("bounds_method", w.bounds_method);
     v.field("restitution_threshold", w.restitution_threshold);
+    v.field("max_depenetration_speed", w.max_depenetration_speed);
     v.field("threads", w.threads);
 }
 

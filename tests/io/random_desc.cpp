@@ -167,9 +167,11 @@ SceneDesc any_scene(Random& r, bool valid, int count, int emitters, bool with_pa
     w.max_substeps = valid ? 1 + r.below(1000) : static_cast<std::uint32_t>(r.any_u64());
     w.solver = pick<SolverKind>(r, 2);
     w.collision_iterations = valid ? 1 + r.below(64) : static_cast<std::uint32_t>(r.any_u64());
+    w.collision_substeps = valid ? 1 + r.below(64) : static_cast<std::uint32_t>(r.any_u64());
     w.collision_scheme = pick<CollisionScheme>(r, 2);
     w.bounds_method = pick<BoundsMethod>(r, 2);
     w.restitution_threshold = valid ? r.positive(1.0f) : r.any_float();
+    w.max_depenetration_speed = valid ? r.positive(20.0f) : r.any_float();
     if (r.coin()) w.threads = valid ? r.below(257) : static_cast<std::uint32_t>(r.any_u64());
 
     std::vector<std::shared_ptr<EmitterDesc>> descs;

@@ -1,0 +1,29 @@
+// The file formats name every field of the structs they store, one by one
+// (src/io/fields.hpp, src/io/snapshot_file.cpp). This test fails when one of
+// those structs changes size, which is how a new field shows: add it to
+// fields.hpp (and SceneWorld, for WorldDesc), docs/file-format.md and schema/,
+// bump the format's version once files of the old one exist, then update the
+// size here. (Sizes of x86-64 with gcc or clang.)
+
+#include <gtest/gtest.h>
+
+#include "mote/scene.hpp"
+#include "mote/world_state.hpp"
+
+namespace mote {
+namespace {
+
+TEST(Layout, TheStoredStructsHaveTheFieldsTheFormatsKnow) {
+    if constexpr (sizeof(void*) != 8) GTEST_SKIP() << "sizes recorded on a 64-bit machine";
+    EXPECT_EQ(sizeof(EmitterDesc), 408u) << "EmitterDesc changed: see the comment at the top of this test";
+    EXPECT_EQ(sizeof(WorldDesc), 56u) << "WorldDesc changed: mirror it in SceneWorld (mote/scene.hpp)";
+    EXPECT_EQ(sizeof(SceneWorld), 44u);
+    EXPECT_EQ(sizeof(ParentMotion), 72u);
+    EXPECT_EQ(sizeof(SceneEmitter), 192u);
+    EXPECT_EQ(sizeof(EmitterState), 848u) << "EmitterState changed: store the new field in snapshots";
+    EXPECT_EQ(sizeof(ParticleState), 320u) << "ParticleState changed: store the new column in snapshots";
+    EXPECT_EQ(sizeof(WorldState), 40u);
+}
+
+}  // namespace
+}  // namespace mote
