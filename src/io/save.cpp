@@ -6,9 +6,12 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <atomic>
 #include <cerrno>
+#include <cstdio>
 #include <cstring>
 #include <fstream>
+#include <random>
 
 #include "file_access.hpp"
 #include "mote/io/limits.hpp"
@@ -50,13 +53,19 @@ bool write_all(int fd, std::string_view bytes) {
     return true;
 }
 
-// The permissions a new file would get, or those of the file replaced.
-mode_t mode_for(const std::filesystem::path& path) {
-    struct stat existing {};
-    if (::stat(path.c_str(), &existing) == 0) return existing.st_mode & 07777;
-    const mode_t mask = ::umask(0);
-    ::umask(mask);
-    return 0666 & ~mask;
+// A new file in `folder`, named after `name`, created exclusively (never an
+// existing file) with the permissions the process's umask gives new files.
+int create_temporary(const std::filesystem::path& folder, const std::string& name, std::string& temp) {
+    static std::atomic<unsigned> counter{0};
+    std::random_device entropy;
+    for (int attempt = 0; attempt < 100; ++attempt) {
+        char suffix[32];
+        std::snprintf(suffix, sizeof suffix, ".%08x%04x.tmp", entropy(), counter++ & 0xFFFFu);
+        temp = (folder / ("." + name + suffix)).string();
+        const int fd = ::open(temp.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0666);
+        if (fd >= 0 || errno != EEXIST) return fd;
+    }
+    return -1;
 }
 
 }  // namespace
@@ -65,9 +74,13 @@ SaveResult save_file(const std::filesystem::path& path, std::string_view bytes) 
     const std::string name = path.string();
     auto failed = [&](const std::string& step) { return SaveResult{"cannot save " + name + ": " + step + ": " + reason()}; };
 
-    const std::filesystem::path folder = path.has_parent_path() ? path.parent_path() : std::filesystem::path(".");
-    std::string temp = (folder / ("." + path.filename().string() + ".XXXXXX")).string();
-    FileDescriptor fd(::mkstemp(temp.data()));
+    // Saving through a symbolic link replaces the file it points to and keeps the link.
+    std::error_code error;
+    const std::filesystem::path target =
+        std::filesystem::is_symlink(path, error) ? std::filesystem::weakly_canonical(path, error) : path;
+    const std::filesystem::path folder = target.has_parent_path() ? target.parent_path() : std::filesystem::path(".");
+    std::string temp;
+    FileDescriptor fd(create_temporary(folder, target.filename().string(), temp));
     if (fd.get() < 0) return failed("cannot create a temporary file in " + folder.string());
 
     // From here on a failure removes the temporary file; the old one is untouched.
@@ -76,14 +89,18 @@ SaveResult save_file(const std::filesystem::path& path, std::string_view bytes) 
         ::unlink(temp.c_str());
         return result;
     };
+    struct stat existing {};
+    if (::stat(target.c_str(), &existing) == 0 && S_ISREG(existing.st_mode) &&
+        ::fchmod(fd.get(), existing.st_mode & 07777) != 0) {
+        return abandon("chmod");
+    }
     if (!write_all(fd.get(), bytes)) return abandon("write");
-    if (::fchmod(fd.get(), mode_for(path)) != 0) return abandon("chmod");
     if (::fsync(fd.get()) != 0) return abandon("fsync");
     if (!fd.close()) return abandon("close");
-    if (::rename(temp.c_str(), name.c_str()) != 0) return abandon("rename");
+    if (::rename(temp.c_str(), target.c_str()) != 0) return abandon("rename");
 
     // Make the rename itself durable; the new file is in place either way.
-    const int dir = ::open(folder.c_str(), O_RDONLY | O_DIRECTORY);
+    const int dir = ::open(folder.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
     if (dir >= 0) {
         ::fsync(dir);
         ::close(dir);

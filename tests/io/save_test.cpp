@@ -41,6 +41,19 @@ TEST(Save, KeepsTheReplacedFilesPermissions) {
     EXPECT_EQ(info.st_mode & 0777, 0640u);
 }
 
+TEST(Save, ThroughASymbolicLinkReplacesItsTargetAndKeepsTheLink) {
+    const testing::TempFolder folder;
+    std::filesystem::create_directories(folder.path() / "real");
+    const auto target = folder.path() / "real" / "a.json";
+    const auto link = folder.path() / "a.json";
+    ASSERT_TRUE(save_file(target, "first").ok());
+    std::filesystem::create_symlink(target, link);
+    ASSERT_TRUE(save_file(link, "second").ok());
+    EXPECT_TRUE(std::filesystem::is_symlink(link));
+    EXPECT_EQ(testing::read_text(target), "second");
+    EXPECT_EQ(entries(folder.path() / "real"), std::vector<std::string>{"a.json"});
+}
+
 TEST(Save, FailsWhenTheFolderCannotHoldFiles) {
     // A path under a regular file: refused for root too.
     const testing::TempFolder folder;

@@ -17,7 +17,9 @@ struct SaveResult {
     bool ok() const { return error.empty(); }
 };
 
-/// Replaces (or creates) the file at `path` with `bytes`, atomically.
+/// Replaces (or creates) the file at `path` with `bytes`, atomically. The
+/// replaced file's permissions are kept; through a symbolic link, the file
+/// it points to is replaced and the link kept.
 SaveResult save_file(const std::filesystem::path& path, std::string_view bytes);
 
 struct FileContents {
