@@ -180,7 +180,14 @@ Loaded<Snapshot> decode_snapshot(std::string_view bytes, const std::string& file
         }
     }
     report_payload(in, sink);
-    if (options.validate && !sink.has_errors()) report_problems(validate(snapshot.scene), sink);
+    if (options.validate && !sink.has_errors()) {
+        report_problems(validate(snapshot.scene), sink);
+        // The version an instance simulates is trusted by the core as it runs.
+        for (std::size_t k = 0; k < snapshot.state.emitters.size(); ++k) {
+            const EmitterState& e = snapshot.state.emitters[k];
+            if (e.has_active) report_problems(validate(e.active, "state.emitters[" + std::to_string(k) + "].active"), sink);
+        }
+    }
     return finish<Snapshot>(sink, std::move(snapshot));
 }
 

@@ -101,6 +101,21 @@ TEST(Snapshot, KeepsDescsSharedBetweenTheSceneAndTheInstances) {
     EXPECT_EQ(resumed.world.emitter_desc(resumed.ids[0]), s.scene.emitters[0].emitter);
 }
 
+TEST(Snapshot, TheDescsBeingSimulatedAreValidatedToo) {
+    const SceneDesc scene = busy_scene();
+    BuiltWorld built = build_world(scene);
+    built.world.play();
+    built.world.step(0.1f);
+    Snapshot snapshot = take_snapshot(scene, built.world, 0.1);
+    ASSERT_TRUE(snapshot.state.emitters[1].has_active);
+    snapshot.state.emitters[1].active.spawning.max_particles = 0;
+    const Loaded<Snapshot> back = decode_snapshot(encode_snapshot(snapshot), "s.bin");
+    EXPECT_FALSE(back.ok());
+    ASSERT_EQ(back.diagnostics.size(), 1u);
+    EXPECT_EQ(back.diagnostics[0].message(),
+              "s.bin: state.emitters[1].active.spawning.max_particles: must be in [1, 100000000], got 0");
+}
+
 TEST(Snapshot, DamagedSnapshotsAreRefused) {
     const SceneDesc scene = busy_scene();
     BuiltWorld built = build_world(scene);
