@@ -8,6 +8,7 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 
 option(MOTE_BUILD_TESTS "Build the test suite" ON)
 option(MOTE_BUILD_APPS "Build the mote command-line tool" ON)
+option(MOTE_BUILD_BENCHMARKS "Build the Google Benchmark microbenchmarks" ON)
 option(MOTE_WARNINGS_AS_ERRORS "Treat compiler warnings as errors" OFF)
 set(MOTE_SKIP "" CACHE STRING "Libraries to leave out of the build, e.g. io;render (the core is always built)")
 set(MOTE_SANITIZE "" CACHE STRING "Sanitizers to build with, e.g. address,undefined")
@@ -35,6 +36,10 @@ endforeach()
 
 if(MOTE_BUILD_APPS)
   add_subdirectory(apps/mote)
+endif()
+
+if(MOTE_BUILD_BENCHMARKS)
+  add_subdirectory(benchmarks)
 endif()
 
 if(MOTE_BUILD_TESTS)

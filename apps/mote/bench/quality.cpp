@@ -52,8 +52,10 @@ Outcome settle(const Setting& s, std::uint32_t threads, std::uint32_t columns, s
     const float width = float(columns) * 2.2f * r + 0.02f;  // the loose lattice fits
     d.physics.boundary.box_min = {0.0f, 0.0f, 0.0f};
     d.physics.boundary.box_max = {width, float(layers) * 2.0f * r * 3.0f, width};
-    // Dropped from a loose lattice (10% gaps) so it has to fall into place.
-    const EmitterId id = place(world, d, lattice(n, columns, 2.2f * r, vec3{0.0f, 0.01f, 0.0f}, 0.01f, 3));
+    // Dropped from a loose lattice (gaps of a tenth of a diameter) so it has to
+    // fall into place; the jitter is too small to make neighbours overlap, so
+    // the start holds no energy that resolving an overlap would release.
+    const EmitterId id = place(world, d, lattice(n, columns, 2.2f * r, vec3{0.0f, 0.01f, 0.0f}, 0.004f, 3));
 
     Outcome o;
     o.energy_start = energy_stats(world, id).total();
@@ -82,11 +84,9 @@ int run_quality(const QualityOptions& options) {
     const std::uint32_t columns = options.quick ? 8 : 30, layers = options.quick ? 6 : 20;
     const int steps = options.quick ? 60 : 300;
     std::vector<Setting> settings = {
-        {CollisionScheme::gauss_seidel, 1, 1}, {CollisionScheme::gauss_seidel, 2, 1}, {CollisionScheme::gauss_seidel, 4, 1},
-        {CollisionScheme::gauss_seidel, 8, 1}, {CollisionScheme::gauss_seidel, 1, 4}, {CollisionScheme::gauss_seidel, 2, 4},
-        {CollisionScheme::gauss_seidel, 1, 6}, {CollisionScheme::gauss_seidel, 1, 8}, {CollisionScheme::gauss_seidel, 2, 8},
-        {CollisionScheme::jacobi, 1, 1},       {CollisionScheme::jacobi, 4, 4},       {CollisionScheme::jacobi, 2, 8},
-        {CollisionScheme::jacobi, 1, 16},
+        {CollisionScheme::gauss_seidel, 1, 1}, {CollisionScheme::gauss_seidel, 8, 1}, {CollisionScheme::gauss_seidel, 1, 4},
+        {CollisionScheme::gauss_seidel, 2, 4}, {CollisionScheme::gauss_seidel, 1, 8}, {CollisionScheme::gauss_seidel, 2, 8},
+        {CollisionScheme::jacobi, 1, 1},       {CollisionScheme::jacobi, 2, 8},
     };
     if (options.quick) settings = {{CollisionScheme::gauss_seidel, 1, 1}, {CollisionScheme::jacobi, 2, 2}};
     std::printf("mote bench quality: a pile %u deep (%u x %u x %u spheres, r = 0.05 m), %d steps of 1/60 s, %u thread(s)\n",
