@@ -13,7 +13,7 @@ cd "$root"
 
 CXX=${CXX:-clang++} cmake -S . -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
   -DMOTE_BUILD_FUZZERS=ON -DMOTE_SANITIZE=address,undefined \
-  -DMOTE_BUILD_TESTS=OFF -DMOTE_BUILD_APPS=OFF -DMOTE_SKIP=render >/dev/null
+  -DMOTE_BUILD_TESTS=OFF -DMOTE_BUILD_APPS=OFF -DMOTE_BUILD_BENCHMARKS=OFF -DMOTE_SKIP=render >/dev/null
 cmake --build "$build" -j"${JOBS:-2}"
 
 scratch=$(mktemp -d)
@@ -30,6 +30,6 @@ for target in emitter_json scene_json emitter_binary scene_binary snapshot_binar
     tail -40 "$scratch/$target.log"
     status=1
   fi
-  grep -E "^#[0-9]+ +DONE" "$scratch/$target.log" || true
+  grep -E "^#[0-9]+[[:space:]]+DONE" "$scratch/$target.log" || true
 done
 exit $status
