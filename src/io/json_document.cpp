@@ -117,11 +117,9 @@ bool scan(std::string_view text, Scan& out, DiagnosticSink& sink) {
 
 // Builds the tree. Objects are filled with push_back rather than nlohmann's
 // insert, which looks for an existing key first and would make an object
-// with n keys cost n^2; duplicate keys are kept and reported by the reader.
+// with n keys cost n^2; duplicate keys are kept, and reported by the Indexer.
 class TreeBuilder {
 public:
-    using Sax = nlohmann::json_sax<Json>;
-
     explicit TreeBuilder(Json& root) : root_(root) {}
 
     bool null() { return put(Json(nullptr)); }
