@@ -22,18 +22,18 @@ namespace mote {
 
 /// The world settings a scene stores: a WorldDesc without the host's task
 /// system, which belongs to the program that runs the scene, not to the file.
-/// Fields, units and ranges as in WorldDesc.
+/// Fields, units, ranges and defaults are WorldDesc's.
 struct SceneWorld {
-    UpdateMode update_mode = UpdateMode::fixed_time_step;
-    float fixed_dt = 1.0f / 60.0f;  ///< (unit: s, (0, 1])
-    std::uint32_t max_substeps = 8; ///< (1 .. 1000)
-    SolverKind solver = SolverKind::grid;
-    std::uint32_t collision_iterations = 1;  ///< (1 .. 64)
-    std::uint32_t collision_substeps = 8;    ///< (1 .. 64)
-    CollisionScheme collision_scheme = CollisionScheme::gauss_seidel;
-    BoundsMethod bounds_method = BoundsMethod::exact;
-    float restitution_threshold = 0.25f;     ///< (unit: m/s, >= 0)
-    float max_depenetration_speed = 10.0f;   ///< (unit: m/s, > 0)
+    UpdateMode update_mode = WorldDesc{}.update_mode;
+    float fixed_dt = WorldDesc{}.fixed_dt;                          ///< (unit: s, (0, 1])
+    std::uint32_t max_substeps = WorldDesc{}.max_substeps;          ///< (1 .. 1000)
+    SolverKind solver = WorldDesc{}.solver;
+    std::uint32_t collision_iterations = WorldDesc{}.collision_iterations;  ///< (1 .. 64)
+    std::uint32_t collision_substeps = WorldDesc{}.collision_substeps;      ///< (1 .. 64)
+    CollisionScheme collision_scheme = WorldDesc{}.collision_scheme;
+    BoundsMethod bounds_method = WorldDesc{}.bounds_method;
+    float restitution_threshold = WorldDesc{}.restitution_threshold;      ///< (unit: m/s, >= 0)
+    float max_depenetration_speed = WorldDesc{}.max_depenetration_speed;  ///< (unit: m/s, > 0)
     /// Threads the scene asks for (0: as many as the machine runs); empty
     /// leaves WorldDesc's default. Results do not depend on it, only speed.
     std::optional<std::uint32_t> threads;

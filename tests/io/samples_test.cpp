@@ -4,6 +4,7 @@
 
 #include <filesystem>
 
+#include "mote/io/angles.hpp"
 #include "mote/io/emitter_file.hpp"
 #include "mote/io/resource_cache.hpp"
 #include "mote/io/scene_file.hpp"
@@ -42,33 +43,48 @@ TEST(Samples, EveryVersionsFilesLoadWithoutAProblem) {
     EXPECT_GE(files, 6);
 }
 
-TEST(Samples, Version1EmittersHoldWhatTheyWereWrittenFrom) {
+// The samples are compared with each other and with values they are known
+// to hold, never with today's defaults: a default may change, a file may not.
+TEST(Samples, Version1EmittersHoldWhatTheyWereWrittenWith) {
     const Loaded<EmitterDesc> json = load_emitter(kData / "v1/fountain.emitter.json");
     ASSERT_TRUE(json.ok()) << json.report();
-    EXPECT_EQ(*json.value, testing::sample_fountain());
     const Loaded<EmitterDesc> binary = load_emitter(kData / "v1/fountain.emitter.bin");
     ASSERT_TRUE(binary.ok()) << binary.report();
-    EXPECT_EQ(*binary.value, testing::sample_fountain());
+    EXPECT_EQ(*json.value, *binary.value);
+    const EmitterDesc& d = *json.value;
+    EXPECT_EQ(d.spawning.rate, 250.0f);
+    EXPECT_EQ(d.spawning.interval.durations, (std::vector<float>{0.5f, 0.25f, 1.0f, 0.25f}));
+    EXPECT_EQ(d.instantiation.shape.type, ShapeType::ring);
+    EXPECT_EQ(d.instantiation.shape.orientation, quat_from_euler_degrees({15.0f, 30.0f, 0.0f}));
+    EXPECT_EQ(d.physics.collider.radius, FloatValue::random(0.03f, 0.06f));
+    EXPECT_EQ(d.seed, 2024u);
     const Loaded<EmitterDesc> sparks = load_emitter(kData / "v1/sparks.emitter.json");
     ASSERT_TRUE(sparks.ok()) << sparks.report();
-    EXPECT_EQ(*sparks.value, testing::sample_sparks());
+    EXPECT_EQ(sparks.value->physics.forces.wind, (vec3{1.5f, 0.0f, -0.5f}));
 }
 
-TEST(Samples, Version1ScenesHoldWhatTheyWereWrittenFrom) {
+TEST(Samples, Version1ScenesHoldWhatTheyWereWrittenWith) {
     ResourceCache cache;
     const Loaded<SceneDesc> json = load_scene(kData / "v1/showcase.scene.json", cache);
     ASSERT_TRUE(json.ok()) << json.report();
-    EXPECT_EQ(*json.value, testing::sample_scene());
-    EXPECT_EQ(json.value->emitters[0].emitter, json.value->emitters[1].emitter);
     const Loaded<SceneDesc> binary = load_scene(kData / "v1/showcase.scene.bin", cache);
     ASSERT_TRUE(binary.ok()) << binary.report();
-    EXPECT_EQ(*binary.value, testing::sample_scene());
+    EXPECT_EQ(*json.value, *binary.value);
+    const SceneDesc& s = *json.value;
+    ASSERT_EQ(s.emitters.size(), 4u);
+    EXPECT_EQ(s.emitters[0].emitter, s.emitters[1].emitter);  // one file, one desc
+    EXPECT_EQ(*s.emitters[0].emitter, *load_emitter(kData / "v1/fountain.emitter.json").value);
+    EXPECT_EQ(s.emitters[2].name, "sparks on a circle");
+    EXPECT_EQ(s.emitters[2].motion.angular_speed, radians_from_degrees(90.0f));
+    EXPECT_EQ(s.world.threads, 2u);
+    EXPECT_EQ(binary.value->emitters[2].emitter, binary.value->emitters[3].emitter);  // binary keeps sharing
 }
 
 TEST(Samples, Version1SnapshotResumes) {
     const Loaded<Snapshot> snapshot = load_snapshot(kData / "v1/showcase.snapshot.bin");
     ASSERT_TRUE(snapshot.ok()) << snapshot.report();
-    EXPECT_EQ(snapshot.value->scene, testing::sample_scene());
+    ResourceCache cache;
+    EXPECT_EQ(snapshot.value->scene, *load_scene(kData / "v1/showcase.scene.json", cache).value);
     double time = 0.0;
     for (int f = 0; f < testing::kSampleSnapshotFrames; ++f) time += 1.0 / 60.0;  // as make_samples counted
     EXPECT_EQ(snapshot.value->time, time);
@@ -81,13 +97,19 @@ TEST(Samples, Version1SnapshotResumes) {
 
 // While version 1 is the current one, writing its samples again gives the
 // same bytes: the writers are stable. (Older versions migrate instead.)
-TEST(Samples, TheCurrentVersionIsWrittenByteForByte) {
+TEST(Samples, TheCurrentVersionIsWrittenAgainByteForByte) {
     ASSERT_EQ(kEmitterVersion, 1u);
     const std::filesystem::path v1 = kData / "v1";
-    EXPECT_EQ(write_emitter_json(testing::sample_fountain()), testing::read_text(v1 / "fountain.emitter.json"));
-    EXPECT_EQ(encode_emitter(testing::sample_fountain()), testing::read_text(v1 / "fountain.emitter.bin"));
-    EXPECT_EQ(write_scene_json(testing::sample_scene()), testing::read_text(v1 / "showcase.scene.json"));
-    EXPECT_EQ(encode_scene(testing::sample_scene()), testing::read_text(v1 / "showcase.scene.bin"));
+    ResourceCache cache;
+    for (const char* name : {"fountain.emitter.json", "sparks.emitter.json"}) {
+        EXPECT_EQ(write_emitter_json(*load_emitter(v1 / name).value), testing::read_text(v1 / name)) << name;
+    }
+    EXPECT_EQ(encode_emitter(*load_emitter(v1 / "fountain.emitter.bin").value),
+              testing::read_text(v1 / "fountain.emitter.bin"));
+    EXPECT_EQ(write_scene_json(*load_scene(v1 / "showcase.scene.json", cache).value),
+              testing::read_text(v1 / "showcase.scene.json"));
+    EXPECT_EQ(encode_scene(*load_scene(v1 / "showcase.scene.bin", cache).value),
+              testing::read_text(v1 / "showcase.scene.bin"));
     const std::string snapshot = testing::read_text(v1 / "showcase.snapshot.bin");
     const Loaded<Snapshot> loaded = decode_snapshot(snapshot, "showcase.snapshot.bin");
     ASSERT_TRUE(loaded.ok());

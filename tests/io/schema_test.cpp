@@ -19,6 +19,8 @@ namespace {
 using nlohmann::json;
 const std::filesystem::path kRoot = MOTE_SOURCE_DIR;
 
+bool same(const json& a, const json& b);
+
 json load(const std::string& name) { return json::parse(testing::read_text(kRoot / "schema" / name)); }
 
 class Schemas {
@@ -30,6 +32,10 @@ public:
     // every problem as "path: ..." in `problems`.
     void check(const json& instance, const json& node, const std::string& file, const std::string& path,
                std::vector<std::string>& problems) const {
+        if (defaults_ && node.contains("default") && !same(node["default"], instance)) {
+            problems.push_back(path + ": the schema's default " + node["default"].dump() + " is not the writer's " +
+                               instance.dump());
+        }
         auto [schema, in] = resolve(node, file);
         if (schema->contains("oneOf") || schema->contains("anyOf")) {
             const json& options = schema->contains("oneOf") ? (*schema)["oneOf"] : (*schema)["anyOf"];
@@ -67,6 +73,8 @@ public:
     }
 
     const json& root(const std::string& file) const { return files_.at(file); }
+    /// Also compare every "default" with the instance (which must be a default desc).
+    void check_defaults(bool on) { defaults_ = on; }
 
 private:
     std::pair<const json*, std::string> resolve(const json& node, std::string file) const {
@@ -99,7 +107,28 @@ private:
     }
 
     std::map<std::string, json> files_;
+    bool defaults_ = false;
 };
+
+// Equal as a file means it: numbers compared as the floats they become.
+bool same(const json& a, const json& b) {
+    if (a.is_number() && b.is_number()) return a.get<float>() == b.get<float>();
+    if (a.is_array() && b.is_array()) {
+        if (a.size() != b.size()) return false;
+        for (std::size_t k = 0; k < a.size(); ++k) {
+            if (!same(a[k], b[k])) return false;
+        }
+        return true;
+    }
+    if (a.is_object() && b.is_object()) {
+        if (a.size() != b.size()) return false;
+        for (const auto& [key, value] : a.items()) {
+            if (!b.contains(key) || !same(value, b[key])) return false;
+        }
+        return true;
+    }
+    return a == b;
+}
 
 std::vector<std::string> leaf_paths(const json& j, const std::string& path) {
     std::vector<std::string> out;
@@ -137,6 +166,62 @@ TEST(Schema, DescribesEveryFieldTheSceneWriterWrites) {
     schemas.check(written, schemas.root("mote.scene.schema.json"), "mote.scene.schema.json", "", problems);
     std::set<std::string> unique(problems.begin(), problems.end());
     for (const std::string& p : unique) ADD_FAILURE() << p;
+}
+
+// The defaults of the core's structs, as the writers write them, and as the
+// schema and the document state them: a default changed in C++ shows here.
+json default_instance() {
+    SceneDesc scene;
+    scene.emitters.push_back({});
+    return json::parse(write_scene_json(scene))["emitters"][0];
+}
+
+TEST(Schema, StatesTheDefaultsOfTheCode) {
+    Schemas schemas;
+    schemas.check_defaults(true);
+    std::vector<std::string> problems;
+    schemas.check(json::parse(write_emitter_json(EmitterDesc{})), schemas.root("mote.emitter.schema.json"),
+                  "mote.emitter.schema.json", "", problems);
+    schemas.check(json::parse(write_scene_json(SceneDesc{})), schemas.root("mote.scene.schema.json"),
+                  "mote.scene.schema.json", "", problems);
+    SceneDesc one;
+    one.emitters.push_back({"", {}, {}, {}, std::make_shared<EmitterDesc>(), ""});
+    schemas.check(json::parse(write_scene_json(one)), schemas.root("mote.scene.schema.json"), "mote.scene.schema.json",
+                  "", problems);
+    for (const std::string& p : problems) {
+        if (p.rfind("emitters:", 0) != 0) ADD_FAILURE() << p;  // the list's default is empty, this one is not
+    }
+}
+
+TEST(Schema, TheFormatDocumentStatesTheDefaultsOfTheCode) {
+    const std::string doc = testing::read_text(kRoot / "docs/file-format.md");
+    const json emitter = json::parse(write_emitter_json(EmitterDesc{}));
+    const json world = json::parse(write_scene_json(SceneDesc{}))["world"];
+    const json instance = default_instance();
+    int rows = 0;
+    std::size_t at = 0;
+    while ((at = doc.find("\n| `", at)) != std::string::npos) {
+        at += 4;
+        const std::size_t path_end = doc.find('`', at);
+        const std::string path = doc.substr(at, path_end - at);
+        const std::size_t type_end = doc.find(" | ", path_end + 4);
+        const std::size_t default_start = type_end + 3;
+        if (doc.compare(default_start, 1, "`") != 0) continue;  // (required), or not a field table
+        const std::size_t default_end = doc.find("` |", default_start + 1);
+        const std::string stated = doc.substr(default_start + 1, default_end - default_start - 1);
+        const json* base = &emitter;
+        std::string rest = path;
+        if (path.rfind("world.", 0) == 0) base = &world, rest = path.substr(6);
+        else if (path.rfind("emitters[].", 0) == 0) base = &instance, rest = path.substr(11);
+        json::json_pointer pointer("/" + rest);
+        for (std::size_t dot; (dot = rest.find('.')) != std::string::npos;) rest[dot] = '/';
+        pointer = json::json_pointer("/" + rest);
+        if (!base->contains(pointer)) continue;  // not a field path (another table)
+        EXPECT_TRUE(same(json::parse(stated), base->at(pointer))) << path << ": the document says " << stated
+                                                                  << ", the code " << base->at(pointer).dump();
+        ++rows;
+    }
+    EXPECT_GE(rows, 70);
 }
 
 TEST(Schema, TheFormatDocumentNamesEveryField) {
