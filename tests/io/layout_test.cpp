@@ -8,6 +8,7 @@
 #include <gtest/gtest.h>
 
 #include "mote/scene.hpp"
+#include "enum_names.hpp"
 #include "mote/world_state.hpp"
 
 namespace mote {
@@ -27,3 +28,22 @@ TEST(Layout, TheStoredStructsHaveTheFieldsTheFormatsKnow) {
 
 }  // namespace
 }  // namespace mote
+
+namespace mote::io::detail {
+namespace {
+
+template <typename E>
+void expect_core_names(std::size_t count) {
+    ASSERT_EQ(enum_count<E>(), count);
+    for (std::size_t k = 0; k < count; ++k) EXPECT_EQ(enum_name(static_cast<E>(k)), to_string(static_cast<E>(k)));
+}
+
+TEST(Layout, EnumNamesInFilesAreTheCoresNames) {
+    expect_core_names<UpdateMode>(3);
+    expect_core_names<BoundsMethod>(2);
+    expect_core_names<SolverKind>(2);
+    expect_core_names<CollisionScheme>(2);
+}
+
+}  // namespace
+}  // namespace mote::io::detail
