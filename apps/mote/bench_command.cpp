@@ -29,6 +29,7 @@ struct GroundsOptions {
     std::string solver = "grid";
     std::uint32_t threads = 1;
     std::optional<std::uint32_t> iterations;
+    std::optional<std::uint32_t> substeps;
     std::string scheme = "gauss_seidel";
     double budget_ms = 1000.0 / 30.0;
     double time_limit_s = 900.0;
@@ -48,11 +49,13 @@ int run_grounds(const GroundsOptions& o) {
     const std::set<int> only(o.only.begin(), o.only.end());
     const WorldDesc defaults;
     const std::uint32_t iterations = o.iterations.value_or(defaults.collision_iterations);
+    const std::uint32_t substeps = o.substeps.value_or(defaults.collision_substeps);
     bench::GroundOptions options;
     options.budget_ms = o.budget_ms;
     options.time_limit_s = o.time_limit_s;
-    std::printf("mote bench testing-grounds: solver %s, %u thread(s), %s x %u collision iteration(s), budget %.1f ms\n",
-                o.solver.c_str(), o.threads, o.scheme.c_str(), iterations, o.budget_ms);
+    std::printf("mote bench testing-grounds: solver %s, %u thread(s), %s, %u collision iteration(s) x %u substep(s), "
+                "budget %.1f ms\n",
+                o.solver.c_str(), o.threads, o.scheme.c_str(), iterations, substeps, o.budget_ms);
     std::printf("%-44s %12s %10s %10s %9s %8s %12s %8s\n", "simulation", "particles", "inter", "boundary", "ms last",
                 "updates", "thesis", "x thesis");
     std::vector<bench::GroundResult> results;
@@ -61,6 +64,7 @@ int run_grounds(const GroundsOptions& o) {
         c.world.solver = o.solver == "reference" ? SolverKind::reference : SolverKind::grid;
         c.world.threads = o.threads;
         c.world.collision_iterations = iterations;
+        c.world.collision_substeps = substeps;
         c.world.collision_scheme = o.scheme == "jacobi" ? CollisionScheme::jacobi : CollisionScheme::gauss_seidel;
         const bench::GroundResult r = bench::run_ground(c, options);
         std::printf("%-44s %12u %10u %10u %9.2f %8u %12u %8.0f%s\n", r.name.c_str(), r.particles, r.inter_collisions_last,
@@ -95,6 +99,7 @@ int run_grounds(const GroundsOptions& o) {
             {"threads", o.threads},
             {"collision_scheme", o.scheme},
             {"collision_iterations", iterations},
+            {"collision_substeps", substeps},
             {"budget_ms", o.budget_ms},
             {"stop_rule", "the run ends after 3 consecutive updates over budget (a single slow update is ignored)"},
             {"results", rows}};
@@ -120,6 +125,7 @@ void add_bench_command(CLI::App& app, int& exit_code) {
     grounds->add_option("--solver", g->solver, "reference or grid")->check(CLI::IsMember({"reference", "grid"}));
     grounds->add_option("--threads", g->threads, "Threads (1 = the calling thread only)")->check(CLI::Range(1, 256));
     grounds->add_option("--iterations", g->iterations, "Collision passes per update (quality)")->check(CLI::Range(1, 64));
+    grounds->add_option("--substeps", g->substeps, "Collision substeps per update (quality)")->check(CLI::Range(1, 64));
     grounds->add_option("--scheme", g->scheme, "gauss_seidel or jacobi")->check(CLI::IsMember({"gauss_seidel", "jacobi"}));
     grounds->add_option("--budget-ms", g->budget_ms, "Update budget in milliseconds")->check(CLI::Range(0.1, 10000.0));
     grounds->add_option("--time-limit", g->time_limit_s, "Seconds at most per simulation")->check(CLI::Range(1.0, 1e6));
@@ -133,6 +139,7 @@ void add_bench_command(CLI::App& app, int& exit_code) {
     CLI::App* scaling = bench->add_subcommand("scaling", "ms per step against particle count, N threads against 1");
     scaling->add_option("--threads", s->threads, "Threads to compare with one")->check(CLI::Range(1, 256));
     scaling->add_option("--iterations", s->iterations, "Collision passes per update (quality)")->check(CLI::Range(1, 64));
+    scaling->add_option("--substeps", s->substeps, "Collision substeps per update (quality)")->check(CLI::Range(1, 64));
     scaling->add_option("--json", s->json_path, "Write the results as JSON");
     scaling->add_flag("--quick", s->quick, "Small counts only (a smoke test)");
     scaling->callback([s, &exit_code] { exit_code = bench::run_scaling(*s); });
@@ -142,6 +149,9 @@ void add_bench_command(CLI::App& app, int& exit_code) {
     quality->add_option("--threads", q->threads, "Threads")->check(CLI::Range(1, 256));
     quality->add_option("--json", q->json_path, "Write the results as JSON");
     quality->add_flag("--quick", q->quick, "A small pile only (a smoke test)");
+    quality->add_option("--depenetration", q->max_depenetration_speed, "Max depenetration speed in m/s")
+        ->check(CLI::Range(0.001f, 1000.0f));
+    quality->add_option("--only", q->only, "One setting, as scheme:iterations:substeps (e.g. gauss_seidel:2:8)");
     quality->callback([q, &exit_code] { exit_code = bench::run_quality(*q); });
 }
 

@@ -6,6 +6,7 @@
 #include "mote/emitter_desc.hpp"
 #include "mote/math.hpp"
 #include "mote/particles.hpp"
+#include "mote/scene.hpp"
 #include "mote/stats.hpp"
 #include "mote/tasks.hpp"
 #include "mote/thread_pool.hpp"

@@ -57,7 +57,7 @@ struct WorldDesc {
     /// Quality: inter-collision passes per update, each followed by the
     /// boundary. More passes settle piles with less overlap (docs/benchmarks.md
     /// measures how much). The reference solver is always Gauss-Seidel. (1 .. 64)
-    std::uint32_t collision_iterations = 1;
+    std::uint32_t collision_iterations = 2;
     /// Quality: emitters with inter-collisions integrate, collide and bounce
     /// this many times per update, each over an equal share of its dt (spawning
     /// and ageing stay once per update). Small steps let a pile push back

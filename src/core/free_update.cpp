@@ -63,6 +63,9 @@ void range_pass(ParticlePool& pool, const FreeUpdate& u, std::uint8_t* __restric
     constexpr float inf = std::numeric_limits<float>::infinity();
     float lox = inf, loy = inf, loz = inf, hix = -inf, hiy = -inf, hiz = -inf;
 
+    // min, max and + reductions are exact in any order, so vectorising them
+    // changes no result; the pragma lets the compiler do so without fast-math.
+#pragma omp simd reduction(+ : expired, hits) reduction(max : d2max, s2max, hix, hiy, hiz) reduction(min : lox, loy, loz)
     for (std::uint32_t i = begin; i < end; ++i) {
         float px = x[i], py = y[i], pz = z[i];
         float ux = vx[i] + dvx, uy = vy[i] + dvy, uz = vz[i] + dvz;

@@ -26,13 +26,15 @@ struct Setting {
 struct Outcome {
     double mean_overlap = 0.0, max_overlap = 0.0;
     double energy_start = 0.0, energy_end = 0.0, largest_rise = 0.0;
+    double settled_rise = 0.0;  // over the last 40% of the run, once the pile has landed
     double ms_per_step = 0.0;
 };
 
-Outcome settle(const Setting& s, std::uint32_t threads, std::uint32_t columns, std::uint32_t layers, int steps) {
+Outcome settle(const Setting& s, const QualityOptions& options, std::uint32_t columns, std::uint32_t layers, int steps) {
     const float r = 0.05f;
     WorldDesc wd;
-    wd.threads = threads;
+    wd.threads = options.threads;
+    if (options.max_depenetration_speed > 0.0f) wd.max_depenetration_speed = options.max_depenetration_speed;
     wd.collision_scheme = s.scheme;
     wd.collision_iterations = s.iterations;
     wd.collision_substeps = s.substeps;
@@ -60,6 +62,8 @@ Outcome settle(const Setting& s, std::uint32_t threads, std::uint32_t columns, s
     Outcome o;
     o.energy_start = energy_stats(world, id).total();
     double lowest = o.energy_start;
+    double settled_lowest = 1e300;
+    const int settled_from = steps * 3 / 5;
     std::vector<double> ms;
     for (int i = 0; i < steps; ++i) {
         const auto t0 = std::chrono::steady_clock::now();
@@ -68,6 +72,10 @@ Outcome settle(const Setting& s, std::uint32_t threads, std::uint32_t columns, s
         const double e = energy_stats(world, id).total();
         o.largest_rise = std::max(o.largest_rise, e - lowest);
         lowest = std::min(lowest, e);
+        if (i >= settled_from) {
+            o.settled_rise = std::max(o.settled_rise, e - std::min(settled_lowest, e));
+            settled_lowest = std::min(settled_lowest, e);
+        }
     }
     o.energy_end = energy_stats(world, id).total();
     const ContactStats c = contact_stats(world, id);
@@ -89,16 +97,30 @@ int run_quality(const QualityOptions& options) {
         {CollisionScheme::jacobi, 1, 1},       {CollisionScheme::jacobi, 2, 8},
     };
     if (options.quick) settings = {{CollisionScheme::gauss_seidel, 1, 1}, {CollisionScheme::jacobi, 2, 2}};
-    std::printf("mote bench quality: a pile %u deep (%u x %u x %u spheres, r = 0.05 m), %d steps of 1/60 s, %u thread(s)\n",
-                layers, columns, columns, layers, steps, options.threads);
-    std::printf("%-13s %6s %9s %13s %12s %14s %12s %11s\n", "scheme", "iters", "substeps", "mean overlap",
-                "max overlap", "energy rise J", "end energy J", "ms/step");
+    if (!options.only.empty()) {
+        Setting one{CollisionScheme::gauss_seidel, 1, 1};
+        char scheme[32] = {};
+        if (std::sscanf(options.only.c_str(), "%31[a-z_]:%u:%u", scheme, &one.iterations, &one.substeps) != 3) {
+            std::fprintf(stderr, "mote bench quality: --only: expected scheme:iterations:substeps, got %s\n",
+                         options.only.c_str());
+            return 2;
+        }
+        one.scheme = std::string(scheme) == "jacobi" ? CollisionScheme::jacobi : CollisionScheme::gauss_seidel;
+        settings = {one};
+    }
+    const WorldDesc defaults;
+    std::printf("mote bench quality: a pile %u deep (%u x %u x %u spheres, r = 0.05 m), %d steps of 1/60 s, %u thread(s), "
+                "depenetration %.2f m/s\n",
+                layers, columns, columns, layers, steps, options.threads,
+                options.max_depenetration_speed > 0.0f ? options.max_depenetration_speed : defaults.max_depenetration_speed);
+    std::printf("%-13s %6s %9s %13s %12s %14s %15s %12s %11s\n", "scheme", "iters", "substeps", "mean overlap",
+                "max overlap", "energy rise J", "settled rise J", "end energy J", "ms/step");
     nlohmann::ordered_json rows = nlohmann::ordered_json::array();
     for (const Setting& s : settings) {
-        const Outcome o = settle(s, options.threads, columns, layers, steps);
-        std::printf("%-13s %6u %9u %12.1f%% %11.1f%% %14.4f %12.2f %11.3f\n", std::string(to_string(s.scheme)).c_str(),
-                    s.iterations, s.substeps, 100.0 * o.mean_overlap, 100.0 * o.max_overlap, o.largest_rise, o.energy_end,
-                    o.ms_per_step);
+        const Outcome o = settle(s, options, columns, layers, steps);
+        std::printf("%-13s %6u %9u %12.1f%% %11.1f%% %14.2f %15.2f %12.1f %11.3f\n",
+                    std::string(to_string(s.scheme)).c_str(), s.iterations, s.substeps, 100.0 * o.mean_overlap,
+                    100.0 * o.max_overlap, o.largest_rise, o.settled_rise, o.energy_end, o.ms_per_step);
         std::fflush(stdout);
         rows.push_back({{"scheme", to_string(s.scheme)},
                         {"iterations", s.iterations},
@@ -108,6 +130,7 @@ int run_quality(const QualityOptions& options) {
                         {"energy_start_j", o.energy_start},
                         {"energy_end_j", o.energy_end},
                         {"largest_energy_rise_j", o.largest_rise},
+                        {"settled_energy_rise_j", o.settled_rise},
                         {"ms_per_step", o.ms_per_step}});
     }
     if (!options.json_path.empty()) {

@@ -68,10 +68,12 @@ struct Timing {
     double ns_per_particle_step = 0.0;
 };
 
-Timing time_steps(const Workload& w, std::uint32_t threads, std::uint32_t iterations, int warmup, int steps) {
+Timing time_steps(const Workload& w, std::uint32_t threads, std::uint32_t iterations, std::uint32_t substeps,
+                  int warmup, int steps) {
     WorldDesc wd;
     wd.threads = threads;
-    if (iterations > 0) wd.collision_iterations = iterations;
+    wd.collision_iterations = iterations;
+    wd.collision_substeps = substeps;
     World world(wd);
     if (w.inter) {
         const float r = 0.05f;
@@ -107,15 +109,17 @@ int run_scaling(const ScalingOptions& o) {
     if (o.quick) workloads = {{"dense box, spheres, inter-collisions", 5'000, true}, {"free fall, points, box boundary", 50'000, false}};
     const WorldDesc defaults;
     const std::uint32_t iterations = o.iterations > 0 ? o.iterations : defaults.collision_iterations;
-    std::printf("mote bench scaling: %u thread(s) against 1; grid solver, Gauss-Seidel, %u collision iteration(s)\n",
-                o.threads, iterations);
+    const std::uint32_t substeps = o.substeps > 0 ? o.substeps : defaults.collision_substeps;
+    std::printf("mote bench scaling: %u thread(s) against 1; grid solver, Gauss-Seidel, %u collision iteration(s) x %u "
+                "substep(s)\n",
+                o.threads, iterations, substeps);
     std::printf("%-40s %10s %12s %12s %12s %12s %9s\n", "workload", "particles", "ms/step x1", "ns/p-step x1",
                 "ms/step xN", "ns/p-step xN", "speed-up");
     nlohmann::ordered_json rows = nlohmann::ordered_json::array();
     for (const Workload& w : workloads) {
         const int steps = w.particles >= 5'000'000 ? 10 : (w.particles >= 1'000'000 ? 15 : 40);
-        const Timing one = time_steps(w, 1, iterations, 5, steps);
-        const Timing many = o.threads > 1 ? time_steps(w, o.threads, iterations, 5, steps) : one;
+        const Timing one = time_steps(w, 1, iterations, substeps, 5, steps);
+        const Timing many = o.threads > 1 ? time_steps(w, o.threads, iterations, substeps, 5, steps) : one;
         const double speedup = one.ms_per_step / many.ms_per_step;
         std::printf("%-40s %10u %12.3f %12.2f %12.3f %12.2f %9.2f\n", w.name.c_str(), w.particles, one.ms_per_step,
                     one.ns_per_particle_step, many.ms_per_step, many.ns_per_particle_step, speedup);
@@ -136,7 +140,10 @@ int run_scaling(const ScalingOptions& o) {
         std::fflush(stdout);
     }
     if (!o.json_path.empty()) {
-        nlohmann::ordered_json root = {{"benchmark", "scaling"}, {"collision_iterations", iterations}, {"results", rows}};
+        nlohmann::ordered_json root = {{"benchmark", "scaling"},
+                                       {"collision_iterations", iterations},
+                                       {"collision_substeps", substeps},
+                                       {"results", rows}};
         std::ofstream(o.json_path) << root.dump(2) << "\n";
     }
     return 0;

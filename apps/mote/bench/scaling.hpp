@@ -11,6 +11,7 @@ namespace mote::bench {
 struct ScalingOptions {
     std::uint32_t threads = 2;
     std::uint32_t iterations = 0;  // 0: WorldDesc's default
+    std::uint32_t substeps = 0;    // 0: WorldDesc's default
     std::string json_path;
     bool quick = false;  // smaller counts, for smoke tests
 };
@@ -19,6 +20,8 @@ int run_scaling(const ScalingOptions& options);
 
 struct QualityOptions {
     std::uint32_t threads = 1;
+    float max_depenetration_speed = 0.0f;  // 0: WorldDesc's default
+    std::string only;                      // "scheme:iterations:substeps" to run one setting
     std::string json_path;
     bool quick = false;
 };

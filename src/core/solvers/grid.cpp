@@ -5,7 +5,6 @@
 #include <cmath>
 
 #include "mote/tasks.hpp"
-#include "random.hpp"
 
 namespace mote::detail {
 namespace {
@@ -53,13 +52,24 @@ const std::array<std::array<int, 3>, 13>& CellGrid::forward_offsets() {
     return offsets;
 }
 
-std::uint32_t CellGrid::bucket(std::uint64_t key) const { return static_cast<std::uint32_t>(mix64(key)) & bucket_mask_; }
+// The bucket of a cell is its coordinates wrapped into a grid of 2^k buckets
+// (x fastest), not a scrambling hash: neighbouring cells get neighbouring
+// buckets, so sorting by bucket lays neighbours out close in memory. Cells a
+// whole wrap apart share a bucket; the cell key tells them apart.
+std::uint32_t CellGrid::bucket(std::uint64_t key) const {
+    const std::uint64_t ux = key & kAxisMask, uy = (key >> kAxisBits) & kAxisMask, uz = key >> (2 * kAxisBits);
+    return static_cast<std::uint32_t>((ux & wrap_mask_[0]) | ((uy & wrap_mask_[1]) << wrap_shift_[0]) |
+                                      ((uz & wrap_mask_[2]) << wrap_shift_[1]));
+}
 
 void CellGrid::build(const CollisionParticles& p, float cell_size, TaskSystem& tasks) {
     const std::uint32_t n = p.count;
     inverse_cell_ = 1.0f / cell_size;
     const std::uint32_t buckets = std::bit_ceil(std::max<std::uint32_t>(n, 64));
-    bucket_mask_ = buckets - 1;
+    const int bits = std::countr_zero(buckets);
+    const int bx = (bits + 2) / 3, by = (bits + 1) / 3, bz = bits / 3;
+    wrap_mask_ = {(1ull << bx) - 1, (1ull << by) - 1, (1ull << bz) - 1};
+    wrap_shift_ = {bx, bx + by};
     keys_.resize(n);
     bucket_of_.resize(n);
 

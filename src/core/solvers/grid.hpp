@@ -3,8 +3,8 @@
 // contact distance wide, stored as a hash of occupied cells so memory follows
 // the particle count, not the space the particles wander through.
 //
-// Built each update by a counting sort of the particles by bucket (a hash of
-// their cell), then by cell within each bucket, so a cell's particles are
+// Built each update by a counting sort of the particles by bucket (their cell
+// wrapped into a table about the particle count's size), then by cell within each bucket, so a cell's particles are
 // contiguous in `order`. Each occupied cell is a "run" of that order; runs of
 // one bucket are contiguous, so a cell is found by scanning its bucket's runs.
 // Runs are also grouped by colour: (cx mod 3, cy mod 3, cz mod 3). Two cells of
@@ -53,7 +53,8 @@ private:
     std::uint32_t bucket(std::uint64_t key) const;
 
     float inverse_cell_ = 0.0f;
-    std::uint32_t bucket_mask_ = 0;
+    std::array<std::uint64_t, 3> wrap_mask_{};
+    std::array<int, 2> wrap_shift_{};
     std::vector<std::uint64_t> keys_;         // per particle index
     std::vector<std::uint32_t> bucket_of_;    // per particle index; ~0 for the dead
     std::vector<std::uint32_t> bucket_start_; // per bucket + 1: into order_
