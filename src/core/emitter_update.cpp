@@ -55,6 +55,7 @@ CollisionParticles collision_view(EmitterInstance& instance, const UpdateSetting
     c.restitution_threshold = settings.restitution_threshold;
     c.inverse_dt = dt > 0.0f ? 1.0f / dt : 0.0f;
     c.max_depenetration_speed = settings.max_depenetration_speed;
+    c.may_die = d.physics.boundary.type != BoundaryType::none && d.physics.boundary.effect == BoundaryEffect::kill;
     c.scheme = settings.collision_scheme;
     c.max_radius = d.physics.collider.type == ColliderType::sphere ? d.physics.collider.radius.highest() : 0.0f;
     c.contact_margin = d.physics.collider.type == ColliderType::point ? d.physics.collider.point_contact_distance : 0.0f;

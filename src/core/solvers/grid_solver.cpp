@@ -94,7 +94,11 @@ public:
                 std::uint32_t count = 0;
                 for (std::uint32_t k = begin; k < end; ++k) {
                     const std::uint32_t run = grid_.colour_runs()[k];
-                    count += jacobi ? process_run<true>(p, run) : process_run<false>(p, run);
+                    if (p.may_die) {
+                        count += jacobi ? process_run<true, true>(p, run) : process_run<false, true>(p, run);
+                    } else {
+                        count += jacobi ? process_run<true, false>(p, run) : process_run<false, false>(p, run);
+                    }
                 }
                 range_touching_[range] = count;
             });
@@ -139,25 +143,32 @@ private:
         });
     }
 
-    template <bool Jacobi>
+    // The dead are sorted out of the cells by prepare(); only a kill boundary
+    // between two passes can add more, so only then are flags checked.
+    template <bool Jacobi, bool MayDie>
     std::uint32_t process_run(CollisionParticles& p, std::uint32_t run_index) {
         const CellGrid::Run& run = grid_.runs()[run_index];
+        // Most candidates are farther apart than any pair can reach: reject
+        // those on the distance alone before reading radii and masses.
+        const float reach = 2.0f * p.max_radius + p.contact_margin;
+        const float reach2 = reach * reach;
         std::uint32_t touching = 0;
-        for (std::uint32_t a = run.begin; a < run.end; ++a) {
-            if (p.dead[a]) continue;
-            for (std::uint32_t b = a + 1; b < run.end; ++b) {
-                if (!p.dead[b]) touching += pair<Jacobi>(p, a, b);
+        auto candidate = [&](std::uint32_t a, std::uint32_t b) {
+            if constexpr (MayDie) {
+                if (p.dead[a] | p.dead[b]) return;
             }
+            const float dx = p.x[a] - p.x[b], dy = p.y[a] - p.y[b], dz = p.z[a] - p.z[b];
+            if (dx * dx + dy * dy + dz * dz < reach2) touching += pair<Jacobi>(p, a, b);
+        };
+        for (std::uint32_t a = run.begin; a < run.end; ++a) {
+            for (std::uint32_t b = a + 1; b < run.end; ++b) candidate(a, b);
         }
         for (std::uint32_t o = 0; o < 13; ++o) {
             const std::uint32_t n = neighbours_[std::size_t{run_index} * 13 + o];
             if (n == kNoRun) continue;
             const CellGrid::Run& other = grid_.runs()[n];
             for (std::uint32_t a = run.begin; a < run.end; ++a) {
-                if (p.dead[a]) continue;
-                for (std::uint32_t b = other.begin; b < other.end; ++b) {
-                    if (!p.dead[b]) touching += pair<Jacobi>(p, a, b);
-                }
+                for (std::uint32_t b = other.begin; b < other.end; ++b) candidate(a, b);
             }
         }
         return touching;

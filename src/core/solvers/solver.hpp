@@ -47,6 +47,8 @@ struct CollisionParticles {
     /// The fastest two resting particles may separate when an overlap is
     /// turned into velocity (WorldDesc::max_depenetration_speed).
     float max_depenetration_speed = 0.0f;
+    /// Particles may die between two passes (a kill boundary): sweeps must check `dead`.
+    bool may_die = true;
 };
 
 /// Two touching particles, by index, a < b.
