@@ -61,6 +61,13 @@ public:
         describe(*this, value);
     }
 
+    template <typename T>
+        requires Described<T>
+    void put(const std::vector<T>& values) {
+        out_.u32(static_cast<std::uint32_t>(values.size()));
+        for (const T& v : values) put(v);
+    }
+
     ByteWriter& bytes() { return out_; }
 
 private:
@@ -157,6 +164,27 @@ public:
     bool get(T& value) {
         describe(*this, value);
         return !in_.failed();
+    }
+
+    /// A list of described structs (curve keys): a u32 count, then each.
+    template <typename T>
+        requires Described<T>
+    bool get(std::vector<T>& values) {
+        std::uint32_t count = 0;
+        if (!in_.u32(count)) return false;
+        if (count > kMaxCurveKeysRead) {
+            in_.fail("must hold at most " + std::to_string(kMaxCurveKeysRead) + " values", std::to_string(count) + " values");
+            return false;
+        }
+        if (!in_.fits(count, 8, "keys")) return false;  // the smallest key is two floats
+        values.assign(count, T{});
+        for (std::uint32_t k = 0; k < count; ++k) {
+            in_.push("[" + std::to_string(k) + "]");
+            const bool ok = get(values[k]);
+            in_.pop();
+            if (!ok) return false;
+        }
+        return true;
     }
 
     ByteReader& bytes() { return in_; }

@@ -1,4 +1,5 @@
-// Emitter files: JSON and binary encodings of one EmitterDesc.
+// Emitter files: JSON and binary encodings of one EmitterDesc and, beside it,
+// its optional RenderDesc.
 
 #include "mote/io/emitter_file.hpp"
 
@@ -15,60 +16,127 @@ namespace mote::io {
 
 using namespace detail;
 
-std::string write_emitter_json(const EmitterDesc& desc) {
+namespace {
+
+// The EmitterDesc part of a loaded file, for the functions that ignore looks.
+Loaded<EmitterDesc> emission_only(Loaded<EmitterFile> loaded) {
+    Loaded<EmitterDesc> out;
+    if (loaded.value) out.value = std::move(*loaded.value->emitter);
+    out.diagnostics = std::move(loaded.diagnostics);
+    return out;
+}
+
+}  // namespace
+
+std::string write_emitter_json(const EmitterFile& file) {
     Json root = Json::object();
     root["format"] = "mote.emitter";
     root["version"] = kEmitterVersion;
     JsonWriter writer(root);
-    describe(writer, desc);
+    const EmitterDesc none;
+    describe(writer, file.emitter != nullptr ? *file.emitter : none);
+    if (file.render != nullptr) root["render"] = JsonWriter::to_json(*file.render);
     return to_text(root);
 }
 
-Loaded<EmitterDesc> read_emitter_json(std::string_view text, const std::string& file_name, const ReadOptions& options) {
-    DiagnosticSink sink(file_name);
-    std::optional<JsonDocument> doc = JsonDocument::parse(text, sink);
-    if (!doc) return finish<EmitterDesc>(sink, std::nullopt);
-    JsonReader reader(*doc, sink, options);
-    const std::optional<std::uint32_t> version = read_header(reader, doc->root(), "mote.emitter", kEmitterVersion);
-    if (!version) return finish<EmitterDesc>(sink, std::nullopt);
-    migrate(doc->mutable_root(), *version, emitter_migrations());
-
-    EmitterDesc desc;
-    reader.read_object(doc->root(), "", {"$schema", "format", "version"}, [&] { describe(reader, desc); });
-    if (options.validate) reader.report(validate(desc));
-    return finish<EmitterDesc>(sink, desc);
+std::string write_emitter_json(const EmitterDesc& desc) {
+    return write_emitter_json(EmitterFile{std::make_shared<EmitterDesc>(desc), nullptr});
 }
 
-std::string encode_emitter(const EmitterDesc& desc) {
+Loaded<EmitterFile> read_emitter_file_json(std::string_view text, const std::string& file_name,
+                                           const ReadOptions& options) {
+    DiagnosticSink sink(file_name);
+    std::optional<JsonDocument> doc = JsonDocument::parse(text, sink);
+    if (!doc) return finish<EmitterFile>(sink, std::nullopt);
+    JsonReader reader(*doc, sink, options);
+    const std::optional<std::uint32_t> version = read_header(reader, doc->root(), "mote.emitter", kEmitterVersion);
+    if (!version) return finish<EmitterFile>(sink, std::nullopt);
+    migrate(doc->mutable_root(), *version, emitter_migrations());
+
+    EmitterFile file{std::make_shared<EmitterDesc>(), nullptr};
+    reader.read_object(doc->root(), "", {"$schema", "format", "version"}, [&] {
+        describe(reader, *file.emitter);
+        if (const Json* look = reader.take_member("render")) {
+            file.render = std::make_shared<render::RenderDesc>();
+            reader.read(*look, "render", *file.render);
+        }
+    });
+    if (options.validate) {
+        reader.report(validate(*file.emitter));
+        if (file.render != nullptr) reader.report(render::validate(*file.render, "render"));
+    }
+    return finish<EmitterFile>(sink, std::move(file));
+}
+
+Loaded<EmitterDesc> read_emitter_json(std::string_view text, const std::string& file_name, const ReadOptions& options) {
+    return emission_only(read_emitter_file_json(text, file_name, options));
+}
+
+// The payload is the EmitterDesc; a file with a look goes on with a 1 byte
+// and the RenderDesc. Files without one are version 1's bytes exactly.
+std::string encode_emitter(const EmitterFile& file) {
     ByteWriter out;
     BinaryWriter writer(out);
-    writer.put(desc);
+    const EmitterDesc none;
+    writer.put(file.emitter != nullptr ? *file.emitter : none);
+    if (file.render != nullptr) {
+        writer.put(true);
+        writer.put(*file.render);
+    }
     return wrap_payload(emitter_kind(), out.bytes());
 }
 
-Loaded<EmitterDesc> decode_emitter(std::string_view bytes, const std::string& file_name, const ReadOptions& options) {
-    DiagnosticSink sink(file_name);
-    const std::optional<Payload> payload = unwrap_payload(bytes, emitter_kind(), sink);
-    if (!payload) return finish<EmitterDesc>(sink, std::nullopt);
-    ByteReader in(payload->bytes, kHeaderSize);
-    BinaryReader reader(in);
-    EmitterDesc desc;
-    reader.get(desc);
-    report_payload(in, sink);
-    if (options.validate && !sink.has_errors()) report_problems(validate(desc), sink);
-    return finish<EmitterDesc>(sink, desc);
+std::string encode_emitter(const EmitterDesc& desc) {
+    return encode_emitter(EmitterFile{std::make_shared<EmitterDesc>(desc), nullptr});
 }
 
-Loaded<EmitterDesc> load_emitter(const std::filesystem::path& path, const ReadOptions& options) {
+Loaded<EmitterFile> decode_emitter_file(std::string_view bytes, const std::string& file_name,
+                                        const ReadOptions& options) {
+    DiagnosticSink sink(file_name);
+    const std::optional<Payload> payload = unwrap_payload(bytes, emitter_kind(), sink);
+    if (!payload) return finish<EmitterFile>(sink, std::nullopt);
+    ByteReader in(payload->bytes, kHeaderSize);
+    BinaryReader reader(in);
+    EmitterFile file{std::make_shared<EmitterDesc>(), nullptr};
+    reader.get(*file.emitter);
+    if (!in.failed() && in.remaining() > 0) {
+        bool has_render = false;
+        reader.field("render", has_render);
+        if (has_render) {
+            file.render = std::make_shared<render::RenderDesc>();
+            reader.field("render", *file.render);
+        }
+    }
+    report_payload(in, sink);
+    if (options.validate && !sink.has_errors()) {
+        report_problems(validate(*file.emitter), sink);
+        if (file.render != nullptr) report_problems(render::validate(*file.render, "render"), sink);
+    }
+    return finish<EmitterFile>(sink, std::move(file));
+}
+
+Loaded<EmitterDesc> decode_emitter(std::string_view bytes, const std::string& file_name, const ReadOptions& options) {
+    return emission_only(decode_emitter_file(bytes, file_name, options));
+}
+
+Loaded<EmitterFile> load_emitter_file(const std::filesystem::path& path, const ReadOptions& options) {
     const std::string name = path.string();
     FileContents file = read_mote_file(path);
     if (!file.ok()) {
         DiagnosticSink sink(name);
         sink.error({}, "", "cannot read the file: " + file.error);
-        return finish<EmitterDesc>(sink, std::nullopt);
+        return finish<EmitterFile>(sink, std::nullopt);
     }
-    return is_binary(file.bytes) ? decode_emitter(file.bytes, name, options)
-                                 : read_emitter_json(file.bytes, name, options);
+    return is_binary(file.bytes) ? decode_emitter_file(file.bytes, name, options)
+                                 : read_emitter_file_json(file.bytes, name, options);
+}
+
+Loaded<EmitterDesc> load_emitter(const std::filesystem::path& path, const ReadOptions& options) {
+    return emission_only(load_emitter_file(path, options));
+}
+
+SaveResult save_emitter(const std::filesystem::path& path, const EmitterFile& file, Format format) {
+    return save_file(path, format == Format::json ? write_emitter_json(file) : encode_emitter(file));
 }
 
 SaveResult save_emitter(const std::filesystem::path& path, const EmitterDesc& desc, Format format) {

@@ -7,6 +7,7 @@
 #include <string_view>
 
 #include "mote/emitter_desc.hpp"
+#include "mote/render/render_desc.hpp"
 #include "mote/scene.hpp"
 #include "mote/stats.hpp"
 #include "mote/world.hpp"
@@ -39,6 +40,13 @@ MOTE_ENUM_NAMES(SolverKind, "reference", "grid")
 MOTE_ENUM_NAMES(CollisionScheme, "gauss_seidel", "jacobi")
 MOTE_ENUM_NAMES(ParentMotion::Type, "none", "circle", "line")
 MOTE_ENUM_NAMES(PlaybackState, "stopped", "playing", "paused")
+MOTE_ENUM_NAMES(render::ParticleShape, "quad", "cube", "sphere")
+MOTE_ENUM_NAMES(render::Orientation, "billboard", "emitter", "custom", "velocity")
+MOTE_ENUM_NAMES(render::Blending, "additive", "alpha")
+MOTE_ENUM_NAMES(render::Driver, "constant", "lifetime", "distance", "speed")
+MOTE_ENUM_NAMES(render::ColorSource, "gradient", "curve")
+MOTE_ENUM_NAMES(render::TextureDesc::Kind, "soft_round", "png")
+MOTE_ENUM_NAMES(render::LightMode, "none", "emitter", "per_particle")
 
 #undef MOTE_ENUM_NAMES
 

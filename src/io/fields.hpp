@@ -192,6 +192,14 @@ void describe_placement(V& v, T& e) {
     v.field("motion", e.motion);
 }
 
+}  // namespace mote::io::detail
+
+// The render settings' describe() must be declared before Described below:
+// the concept finds overloads by ordinary lookup at this point.
+#include "fields_render.hpp"
+
+namespace mote::io::detail {
+
 template <typename T>
 concept Described = requires(T& t, int& visitor) { describe(visitor, t); };
 

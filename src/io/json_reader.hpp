@@ -105,6 +105,24 @@ public:
         return true;
     }
 
+    /// A list of described structs (curve keys): an array of objects.
+    template <typename T>
+        requires Described<T>
+    bool read(const Json& node, const std::string& path, std::vector<T>& out) {
+        if (!node.is_array()) {
+            type_error(node, path, "must be an array of objects");
+            return false;
+        }
+        if (node.size() > kMaxCurveKeysRead) {
+            error_at(path, "must hold at most " + std::to_string(kMaxCurveKeysRead) + " values",
+                     std::to_string(node.size()) + " values");
+            return false;
+        }
+        out.assign(node.size(), T{});
+        for (std::size_t k = 0; k < node.size(); ++k) read_struct(node[k], element_path(path, k), out[k]);
+        return true;
+    }
+
     // Reporting ------------------------------------------------------------
 
     /// A value that is not what `rule` asks for, shown as found.

@@ -61,6 +61,14 @@ public:
         return j;
     }
 
+    template <typename T>
+        requires Described<T>
+    static Json to_json(const std::vector<T>& values) {
+        Json j = Json::array();
+        for (const T& v : values) j.push_back(to_json(v));
+        return j;
+    }
+
 private:
     Json& object_;
 };

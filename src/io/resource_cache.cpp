@@ -13,17 +13,18 @@ std::string ResourceCache::key(const std::filesystem::path& path) {
 
 ResolvedEmitter ResourceCache::emitter(const std::filesystem::path& path, const ReadOptions& options) {
     const std::string k = key(path);
-    if (const auto cached = by_file_.find(k); cached != by_file_.end()) return {cached->second.desc, {}, {}};
+    if (const auto cached = by_file_.find(k); cached != by_file_.end()) return {cached->second.desc, {}, {}, cached->second.render};
 
     std::error_code error;
     if (!std::filesystem::is_regular_file(path, error)) {
-        return {nullptr, {}, std::filesystem::exists(path, error) ? "not a regular file" : "No such file or directory"};
+        return {nullptr, {}, std::filesystem::exists(path, error) ? "not a regular file" : "No such file or directory", nullptr};
     }
-    Loaded<EmitterDesc> loaded = load_emitter(path, options);
-    ResolvedEmitter result{nullptr, std::move(loaded.diagnostics), {}};
+    Loaded<EmitterFile> loaded = load_emitter_file(path, options);
+    ResolvedEmitter result{nullptr, std::move(loaded.diagnostics), {}, nullptr};
     if (loaded.ok()) {
-        result.desc = std::make_shared<EmitterDesc>(std::move(*loaded.value));
-        by_file_[k] = {result.desc, content_hash(*result.desc)};
+        result.desc = std::move(loaded.value->emitter);
+        result.render = std::move(loaded.value->render);
+        by_file_[k] = {result.desc, result.render, content_hash(*result.desc)};
     }
     return result;
 }

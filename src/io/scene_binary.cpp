@@ -1,5 +1,7 @@
 #include "scene_binary.hpp"
 
+#include <algorithm>
+
 #include "mote/io/limits.hpp"
 
 namespace mote::io::detail {
@@ -123,6 +125,65 @@ bool read_scene(BinaryReader& in, SceneDesc& scene, std::vector<std::shared_ptr<
         bytes.pop();
     }
     bytes.pop();
+    return !bytes.failed();
+}
+
+void write_scene_render(BinaryWriter& out, const SceneFile& file) {
+    const auto has_look = [](const std::shared_ptr<render::RenderDesc>& look) { return look != nullptr; };
+    if (!file.has_view && std::none_of(file.looks.begin(), file.looks.end(), has_look)) return;
+    out.put(file.has_view);
+    if (file.has_view) out.put(file.view);
+    std::vector<const render::RenderDesc*> looks;
+    std::map<const render::RenderDesc*, std::uint32_t> index;
+    for (const auto& look : file.looks) {
+        if (look != nullptr && index.emplace(look.get(), static_cast<std::uint32_t>(looks.size())).second) {
+            looks.push_back(look.get());
+        }
+    }
+    out.put(static_cast<std::uint32_t>(looks.size()));
+    for (const render::RenderDesc* look : looks) out.put(*look);
+    for (std::size_t k = 0; k < file.scene.emitters.size(); ++k) {
+        const render::RenderDesc* look = k < file.looks.size() ? file.looks[k].get() : nullptr;
+        out.put(look == nullptr ? kNoDesc : index.at(look));
+    }
+}
+
+bool read_scene_render(BinaryReader& in, SceneFile& file) {
+    ByteReader& bytes = in.bytes();
+    file.looks.assign(file.scene.emitters.size(), nullptr);
+    if (bytes.remaining() == 0) return true;  // a scene without render settings
+    in.field("has_view", file.has_view);
+    if (file.has_view) in.field("view", file.view);
+    if (bytes.failed()) return false;
+
+    std::uint32_t count = 0;
+    bytes.push("looks");
+    if (!in.get(count)) return false;
+    if (count > kMaxSceneEmitters) {
+        bytes.fail("must hold at most " + std::to_string(kMaxSceneEmitters) + " looks", std::to_string(count));
+        return false;
+    }
+    if (!bytes.fits(count, 64, "looks")) return false;  // a look takes well over 64 bytes
+    std::vector<std::shared_ptr<render::RenderDesc>> table;
+    for (std::uint32_t k = 0; k < count; ++k) {
+        bytes.push("[" + std::to_string(k) + "]");
+        auto look = std::make_shared<render::RenderDesc>();
+        if (!in.get(*look)) return false;
+        table.push_back(std::move(look));
+        bytes.pop();
+    }
+    bytes.pop();
+    for (std::size_t k = 0; k < file.looks.size(); ++k) {
+        bytes.push("emitters[" + std::to_string(k) + "].look");
+        std::uint32_t at = 0;
+        if (!in.get(at)) return false;
+        if (at != kNoDesc && at >= table.size()) {
+            bytes.fail("must index the " + std::to_string(table.size()) + " stored looks", std::to_string(at));
+            return false;
+        }
+        if (at != kNoDesc) file.looks[k] = table[at];
+        bytes.pop();
+    }
     return !bytes.failed();
 }
 

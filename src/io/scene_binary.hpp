@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "binary_fields.hpp"
+#include "mote/io/scene_file.hpp"
 #include "mote/scene.hpp"
 
 namespace mote::io::detail {
@@ -37,5 +38,14 @@ bool read_scene(BinaryReader& in, SceneDesc& scene, std::vector<std::shared_ptr<
 /// A table index read from a file: kNoDesc or in range, else an error.
 bool resolve_index(BinaryReader& in, std::uint32_t index, const std::vector<std::shared_ptr<EmitterDesc>>& table,
                    bool allow_none, std::shared_ptr<EmitterDesc>& out);
+
+/// A scene file's render settings, after write_scene's bytes and only when
+/// it has a view or a look (so files without them are version 1's bytes):
+/// bool has_view, the ViewDesc when true; the table of looks (u32 count, each
+/// once however many instances share it); per instance the u32 index of its
+/// look, kNoDesc for none.
+void write_scene_render(BinaryWriter& out, const SceneFile& file);
+/// Reads it when bytes are left after the scene; `file.scene` is read.
+bool read_scene_render(BinaryReader& in, SceneFile& file);
 
 }  // namespace mote::io::detail

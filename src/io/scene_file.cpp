@@ -25,23 +25,30 @@ public:
     SceneJsonReader(JsonReader& reader, const EmitterResolver& resolve, bool check)
         : r_(reader), resolve_(resolve), check_(check) {}
 
-    void read(const Json& root, SceneDesc& scene) {
+    void read(const Json& root, SceneFile& file) {
+        SceneDesc& scene = file.scene;
         r_.read_object(root, "", {"$schema", "format", "version"}, [&] {
             r_.field("world", scene.world);
-            if (const Json* list = r_.take_member("emitters")) read_emitters(*list, scene.emitters);
+            if (const Json* view = r_.take_member("view")) file.has_view = r_.read(*view, "view", file.view);
+            if (const Json* list = r_.take_member("emitters")) read_emitters(*list, scene.emitters, file.looks);
         });
         if (!check_) return;
         r_.report(validate(scene.world, "world"));
+        if (file.has_view) r_.report(render::validate(file.view, "view"));
         for (std::size_t k = 0; k < scene.emitters.size(); ++k) {
             const SceneEmitter& e = scene.emitters[k];
             const std::string path = element_path("emitters", k);
             r_.report(validate_placement(e, path));
-            if (e.emitter != nullptr && e.emitter_path.empty()) r_.report(validate(*e.emitter, path + ".emitter"));
+            if (e.emitter != nullptr && e.emitter_path.empty()) {
+                r_.report(validate(*e.emitter, path + ".emitter"));
+                if (file.looks[k] != nullptr) r_.report(render::validate(*file.looks[k], path + ".emitter.render"));
+            }
         }
     }
 
 private:
-    void read_emitters(const Json& list, std::vector<SceneEmitter>& out) {
+    void read_emitters(const Json& list, std::vector<SceneEmitter>& out,
+                       std::vector<std::shared_ptr<render::RenderDesc>>& looks) {
         if (!list.is_array()) {
             r_.type_error(list, "emitters", "must be an array");
             return;
@@ -54,22 +61,31 @@ private:
         for (std::size_t k = 0; k < list.size(); ++k) {
             const std::string path = element_path("emitters", k);
             SceneEmitter e;
+            std::shared_ptr<render::RenderDesc> look;
             r_.read_object(list[k], path, {}, [&] {
                 describe_placement(r_, e);
                 if (const Json* emitter = r_.take_member("emitter")) {
-                    read_emitter(*emitter, path + ".emitter", e);
+                    read_emitter(*emitter, path + ".emitter", e, look);
                 } else {
                     r_.error_at(path + ".emitter", "is missing; it must be a path to an emitter file or an emitter object");
                 }
             });
             out.push_back(std::move(e));
+            looks.push_back(std::move(look));
         }
     }
 
-    void read_emitter(const Json& node, const std::string& path, SceneEmitter& e) {
+    void read_emitter(const Json& node, const std::string& path, SceneEmitter& e,
+                      std::shared_ptr<render::RenderDesc>& look) {
         if (node.is_object()) {
             auto desc = std::make_shared<EmitterDesc>();
-            r_.read_struct(node, path, *desc);
+            r_.read_object(node, path, {}, [&] {
+                describe(r_, *desc);
+                if (const Json* render = r_.take_member("render")) {
+                    look = std::make_shared<render::RenderDesc>();
+                    r_.read(*render, path + ".render", *look);
+                }
+            });
             e.emitter = std::move(desc);
             return;
         }
@@ -82,14 +98,21 @@ private:
             r_.error_at(path, "must not be an empty path", "\"\"");
             return;
         }
-        e.emitter = resolve(path, e.emitter_path);
+        const Resolved& found = resolve(path, e.emitter_path);
+        e.emitter = found.desc;
+        look = found.render;
     }
 
     // Each path is resolved once per scene, so instances naming the same
     // file share its desc even when the resolver does not cache.
-    std::shared_ptr<EmitterDesc> resolve(const std::string& path, const std::string& file) {
+    struct Resolved {
+        std::shared_ptr<EmitterDesc> desc;
+        std::shared_ptr<render::RenderDesc> render;
+    };
+
+    const Resolved& resolve(const std::string& path, const std::string& file) {
         if (const auto done = resolved_.find(file); done != resolved_.end()) {
-            if (done->second == nullptr) r_.mark_failed(path);
+            if (done->second.desc == nullptr) r_.mark_failed(path);
             return done->second;
         }
         ResolvedEmitter found;
@@ -98,90 +121,150 @@ private:
         if (!found.error.empty()) r_.error_at(path, "cannot read \"" + file + "\": " + found.error);
         r_.sink().append(found.diagnostics);
         if (found.desc == nullptr) r_.mark_failed(path);
-        resolved_[file] = found.desc;
-        return found.desc;
+        return resolved_[file] = Resolved{found.desc, found.render};
     }
 
     JsonReader& r_;
     const EmitterResolver& resolve_;
     bool check_;
-    std::map<std::string, std::shared_ptr<EmitterDesc>> resolved_;
+    std::map<std::string, Resolved> resolved_;
 };
 
 }  // namespace
 
-std::string write_scene_json(const SceneDesc& scene) {
+namespace {
+
+// A scene with no view and no looks, for the SceneDesc-only functions.
+SceneFile without_render(const SceneDesc& scene) {
+    SceneFile file{scene, {}, false, {}};
+    file.looks.resize(scene.emitters.size());
+    return file;
+}
+
+Loaded<SceneDesc> scene_only(Loaded<SceneFile> loaded) {
+    Loaded<SceneDesc> out;
+    if (loaded.value) out.value = std::move(loaded.value->scene);
+    out.diagnostics = std::move(loaded.diagnostics);
+    return out;
+}
+
+const std::shared_ptr<render::RenderDesc>& look_of(const SceneFile& file, std::size_t k) {
+    static const std::shared_ptr<render::RenderDesc> none;
+    return k < file.looks.size() ? file.looks[k] : none;
+}
+
+}  // namespace
+
+std::string write_scene_json(const SceneFile& file) {
+    const SceneDesc& scene = file.scene;
     Json root = Json::object();
     root["format"] = "mote.scene";
     root["version"] = kSceneVersion;
     root["world"] = JsonWriter::to_json(scene.world);
+    if (file.has_view) root["view"] = JsonWriter::to_json(file.view);
     Json list = Json::array();
-    for (const SceneEmitter& e : scene.emitters) {
+    for (std::size_t k = 0; k < scene.emitters.size(); ++k) {
+        const SceneEmitter& e = scene.emitters[k];
         Json item = Json::object();
         JsonWriter writer(item);
         describe_placement(writer, e);
-        if (!e.emitter_path.empty()) item["emitter"] = e.emitter_path;
-        else if (e.emitter != nullptr) item["emitter"] = JsonWriter::to_json(*e.emitter);
-        else item["emitter"] = nullptr;
+        if (!e.emitter_path.empty()) {
+            item["emitter"] = e.emitter_path;
+        } else if (e.emitter != nullptr) {
+            item["emitter"] = JsonWriter::to_json(*e.emitter);
+            if (const auto& look = look_of(file, k)) item["emitter"]["render"] = JsonWriter::to_json(*look);
+        } else {
+            item["emitter"] = nullptr;
+        }
         list.push_back(std::move(item));
     }
     root["emitters"] = std::move(list);
     return to_text(root);
 }
 
-Loaded<SceneDesc> read_scene_json(std::string_view text, const std::string& file_name, const EmitterResolver& resolve,
-                                  const ReadOptions& options) {
+std::string write_scene_json(const SceneDesc& scene) { return write_scene_json(without_render(scene)); }
+
+Loaded<SceneFile> read_scene_file_json(std::string_view text, const std::string& file_name,
+                                       const EmitterResolver& resolve, const ReadOptions& options) {
     DiagnosticSink sink(file_name);
     std::optional<JsonDocument> doc = JsonDocument::parse(text, sink);
-    if (!doc) return finish<SceneDesc>(sink, std::nullopt);
+    if (!doc) return finish<SceneFile>(sink, std::nullopt);
     JsonReader reader(*doc, sink, options);
     const std::optional<std::uint32_t> version = read_header(reader, doc->root(), "mote.scene", kSceneVersion);
-    if (!version) return finish<SceneDesc>(sink, std::nullopt);
+    if (!version) return finish<SceneFile>(sink, std::nullopt);
     migrate(doc->mutable_root(), *version, scene_migrations());
 
-    SceneDesc scene;
-    SceneJsonReader(reader, resolve, options.validate).read(doc->root(), scene);
-    return finish<SceneDesc>(sink, std::move(scene));
+    SceneFile file;
+    SceneJsonReader(reader, resolve, options.validate).read(doc->root(), file);
+    return finish<SceneFile>(sink, std::move(file));
 }
 
-std::string encode_scene(const SceneDesc& scene) {
+Loaded<SceneDesc> read_scene_json(std::string_view text, const std::string& file_name, const EmitterResolver& resolve,
+                                  const ReadOptions& options) {
+    return scene_only(read_scene_file_json(text, file_name, resolve, options));
+}
+
+std::string encode_scene(const SceneFile& file) {
     DescTable table;
-    for (const SceneEmitter& e : scene.emitters) table.add(e.emitter);
+    for (const SceneEmitter& e : file.scene.emitters) table.add(e.emitter);
     ByteWriter out;
     BinaryWriter writer(out);
-    write_scene(writer, scene, table);
+    write_scene(writer, file.scene, table);
+    write_scene_render(writer, file);
     return wrap_payload(scene_kind(), out.bytes());
 }
 
-Loaded<SceneDesc> decode_scene(std::string_view bytes, const std::string& file_name, const ReadOptions& options) {
+std::string encode_scene(const SceneDesc& scene) { return encode_scene(without_render(scene)); }
+
+Loaded<SceneFile> decode_scene_file(std::string_view bytes, const std::string& file_name, const ReadOptions& options) {
     DiagnosticSink sink(file_name);
     const std::optional<Payload> payload = unwrap_payload(bytes, scene_kind(), sink);
-    if (!payload) return finish<SceneDesc>(sink, std::nullopt);
+    if (!payload) return finish<SceneFile>(sink, std::nullopt);
     ByteReader in(payload->bytes, kHeaderSize);
     BinaryReader reader(in);
-    SceneDesc scene;
+    SceneFile file;
     std::vector<std::shared_ptr<EmitterDesc>> table;
-    read_scene(reader, scene, table);
+    if (read_scene(reader, file.scene, table)) read_scene_render(reader, file);
+    file.looks.resize(file.scene.emitters.size());
     report_payload(in, sink);
-    if (options.validate && !sink.has_errors()) report_problems(validate(scene), sink);
-    return finish<SceneDesc>(sink, std::move(scene));
+    if (options.validate && !sink.has_errors()) {
+        report_problems(validate(file.scene), sink);
+        if (file.has_view) report_problems(render::validate(file.view, "view"), sink);
+        for (std::size_t k = 0; k < file.looks.size(); ++k) {
+            if (file.looks[k] == nullptr) continue;
+            report_problems(render::validate(*file.looks[k], element_path("emitters", k) + ".emitter.render"), sink);
+        }
+    }
+    return finish<SceneFile>(sink, std::move(file));
 }
 
-Loaded<SceneDesc> load_scene(const std::filesystem::path& path, ResourceCache& cache, const ReadOptions& options) {
+Loaded<SceneDesc> decode_scene(std::string_view bytes, const std::string& file_name, const ReadOptions& options) {
+    return scene_only(decode_scene_file(bytes, file_name, options));
+}
+
+Loaded<SceneFile> load_scene_file(const std::filesystem::path& path, ResourceCache& cache, const ReadOptions& options) {
     const std::string name = path.string();
     FileContents file = read_mote_file(path);
     if (!file.ok()) {
         DiagnosticSink sink(name);
         sink.error({}, "", "cannot read the file: " + file.error);
-        return finish<SceneDesc>(sink, std::nullopt);
+        return finish<SceneFile>(sink, std::nullopt);
     }
-    if (is_binary(file.bytes)) return decode_scene(file.bytes, name, options);
+    if (is_binary(file.bytes)) return decode_scene_file(file.bytes, name, options);
     const std::filesystem::path folder = path.has_parent_path() ? path.parent_path() : std::filesystem::path(".");
-    return read_scene_json(file.bytes, name, cache.resolver(folder, options), options);
+    return read_scene_file_json(file.bytes, name, cache.resolver(folder, options), options);
+}
+
+Loaded<SceneDesc> load_scene(const std::filesystem::path& path, ResourceCache& cache, const ReadOptions& options) {
+    return scene_only(load_scene_file(path, cache, options));
+}
+
+SaveResult save_scene(const std::filesystem::path& path, const SceneFile& file, Format format) {
+    return save_file(path, format == Format::json ? write_scene_json(file) : encode_scene(file));
 }
 
 SaveResult save_scene(const std::filesystem::path& path, const SceneDesc& scene, Format format) {
-    return save_file(path, format == Format::json ? write_scene_json(scene) : encode_scene(scene));
+    return save_scene(path, without_render(scene), format);
 }
 
 }  // namespace mote::io

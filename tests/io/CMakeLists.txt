@@ -2,6 +2,7 @@ find_package(nlohmann_json 3.10 REQUIRED)
 
 add_executable(mote_io_tests
   random_desc.cpp
+  random_render.cpp
   angles_test.cpp
   json_document_test.cpp
   emitter_json_test.cpp
@@ -17,6 +18,7 @@ add_executable(mote_io_tests
   schema_test.cpp
   fuzz_corpus_test.cpp
   layout_test.cpp
+  render_settings_test.cpp
   ${PROJECT_SOURCE_DIR}/tests/fuzz/fuzz_targets.cpp
 )
 target_link_libraries(mote_io_tests PRIVATE mote::io nlohmann_json::nlohmann_json GTest::gtest_main)

@@ -115,12 +115,12 @@ TEST(EmitterJson, AcceptsABareNumberForAFixedValue) {
 }
 
 TEST(EmitterJson, UnknownFieldsWarnOrFailWhenStrict) {
-    const std::string text = "{\"format\": \"mote.emitter\", \"version\": 1,\n \"playback\": {\"lop\": true},\n \"render\": {}}";
+    const std::string text = "{\"format\": \"mote.emitter\", \"version\": 1,\n \"playback\": {\"lop\": true},\n \"rendr\": {}}";
     const Loaded<EmitterDesc> loose = read_emitter_json(text, "e.json");
     ASSERT_TRUE(loose.ok());
     ASSERT_EQ(loose.diagnostics.size(), 2u);
     EXPECT_EQ(loose.diagnostics[0].message(), "e.json:2:15: warning: playback.lop: unknown field, ignored, got true");
-    EXPECT_EQ(loose.diagnostics[1].message(), "e.json:3:2: warning: render: unknown field, ignored, got {}");
+    EXPECT_EQ(loose.diagnostics[1].message(), "e.json:3:2: warning: rendr: unknown field, ignored, got {}");
 
     ReadOptions strict;
     strict.strict = true;

@@ -142,6 +142,20 @@ std::vector<std::string> leaf_paths(const json& j, const std::string& path) {
     return out;
 }
 
+// A look whose curves and gradient have keys, so that their items are checked too.
+std::shared_ptr<render::RenderDesc> look_with_keys() {
+    auto look = std::make_shared<render::RenderDesc>();
+    look->size.over_lifetime.keys = {{0.0f, 1.0f}, {1.0f, 0.5f}};
+    look->color.gradient.keys = {{0.0f, vec3{1.0f}}, {1.0f, vec3{0.5f, 0.2f, 0.1f}}};
+    look->color.curve.keys = {{0.5f, 2.0f}};
+    look->opacity.curve.keys = {{0.0f, 1.0f}, {1.0f, 0.0f}};
+    return look;
+}
+
+EmitterFile with_look(const EmitterDesc& desc, std::shared_ptr<render::RenderDesc> look) {
+    return {std::make_shared<EmitterDesc>(desc), std::move(look)};
+}
+
 SceneDesc scene_with_every_kind_of_field() {
     SceneDesc scene = testing::sample_scene();
     scene.emitters[2].emitter->physics.collider.mass = FloatValue::random(1.0f, 2.0f);
@@ -152,7 +166,7 @@ TEST(Schema, DescribesEveryFieldTheEmitterWriterWrites) {
     const Schemas schemas;
     std::vector<std::string> problems;
     for (const EmitterDesc& desc : {EmitterDesc{}, testing::sample_fountain(), testing::sample_sparks()}) {
-        const json written = json::parse(write_emitter_json(desc));
+        const json written = json::parse(write_emitter_json(with_look(desc, look_with_keys())));
         schemas.check(written, schemas.root("mote.emitter.schema.json"), "mote.emitter.schema.json", "", problems);
     }
     std::set<std::string> unique(problems.begin(), problems.end());
@@ -162,7 +176,9 @@ TEST(Schema, DescribesEveryFieldTheEmitterWriterWrites) {
 TEST(Schema, DescribesEveryFieldTheSceneWriterWrites) {
     const Schemas schemas;
     std::vector<std::string> problems;
-    const json written = json::parse(write_scene_json(scene_with_every_kind_of_field()));
+    SceneFile file{scene_with_every_kind_of_field(), {}, true, {}};
+    file.looks.assign(file.scene.emitters.size(), look_with_keys());
+    const json written = json::parse(write_scene_json(file));
     schemas.check(written, schemas.root("mote.scene.schema.json"), "mote.scene.schema.json", "", problems);
     std::set<std::string> unique(problems.begin(), problems.end());
     for (const std::string& p : unique) ADD_FAILURE() << p;
@@ -180,12 +196,12 @@ TEST(Schema, StatesTheDefaultsOfTheCode) {
     Schemas schemas;
     schemas.check_defaults(true);
     std::vector<std::string> problems;
-    schemas.check(json::parse(write_emitter_json(EmitterDesc{})), schemas.root("mote.emitter.schema.json"),
-                  "mote.emitter.schema.json", "", problems);
-    schemas.check(json::parse(write_scene_json(SceneDesc{})), schemas.root("mote.scene.schema.json"),
+    schemas.check(json::parse(write_emitter_json(with_look({}, std::make_shared<render::RenderDesc>()))),
+                  schemas.root("mote.emitter.schema.json"), "mote.emitter.schema.json", "", problems);
+    schemas.check(json::parse(write_scene_json(SceneFile{{}, {}, true, {}})), schemas.root("mote.scene.schema.json"),
                   "mote.scene.schema.json", "", problems);
-    SceneDesc one;
-    one.emitters.push_back({"", {}, {}, {}, std::make_shared<EmitterDesc>(), ""});
+    SceneFile one{{}, {}, true, {std::make_shared<render::RenderDesc>()}};
+    one.scene.emitters.push_back({"", {}, {}, {}, std::make_shared<EmitterDesc>(), ""});
     schemas.check(json::parse(write_scene_json(one)), schemas.root("mote.scene.schema.json"), "mote.scene.schema.json",
                   "", problems);
     for (const std::string& p : problems) {
@@ -195,8 +211,9 @@ TEST(Schema, StatesTheDefaultsOfTheCode) {
 
 TEST(Schema, TheFormatDocumentStatesTheDefaultsOfTheCode) {
     const std::string doc = testing::read_text(kRoot / "docs/file-format.md");
-    const json emitter = json::parse(write_emitter_json(EmitterDesc{}));
+    const json emitter = json::parse(write_emitter_json(with_look({}, std::make_shared<render::RenderDesc>())));
     const json world = json::parse(write_scene_json(SceneDesc{}))["world"];
+    const json view = json::parse(write_scene_json(SceneFile{{}, {}, true, {}}))["view"];
     const json instance = default_instance();
     int rows = 0;
     std::size_t at = 0;
@@ -212,6 +229,7 @@ TEST(Schema, TheFormatDocumentStatesTheDefaultsOfTheCode) {
         const json* base = &emitter;
         std::string rest = path;
         if (path.rfind("world.", 0) == 0) base = &world, rest = path.substr(6);
+        else if (path.rfind("view.", 0) == 0) base = &view, rest = path.substr(5);
         else if (path.rfind("emitters[].", 0) == 0) base = &instance, rest = path.substr(11);
         json::json_pointer pointer("/" + rest);
         for (std::size_t dot; (dot = rest.find('.')) != std::string::npos;) rest[dot] = '/';
@@ -221,15 +239,18 @@ TEST(Schema, TheFormatDocumentStatesTheDefaultsOfTheCode) {
                                                                   << ", the code " << base->at(pointer).dump();
         ++rows;
     }
-    EXPECT_GE(rows, 70);
+    EXPECT_GE(rows, 130);
 }
 
 TEST(Schema, TheFormatDocumentNamesEveryField) {
     const std::string doc = testing::read_text(kRoot / "docs/file-format.md");
     std::set<std::string> paths;
-    for (const std::string& p : leaf_paths(json::parse(write_emitter_json(testing::sample_fountain())), "")) paths.insert(p);
-    const json scene = json::parse(write_scene_json(SceneDesc{}));
+    for (const std::string& p : leaf_paths(json::parse(write_emitter_json(with_look(testing::sample_fountain(), look_with_keys()))), "")) {
+        paths.insert(p);
+    }
+    const json scene = json::parse(write_scene_json(SceneFile{{}, {}, true, {}}));
     for (const std::string& p : leaf_paths(scene["world"], "world")) paths.insert(p);
+    for (const std::string& p : leaf_paths(scene["view"], "view")) paths.insert(p);
     SceneDesc one;
     one.emitters.push_back({"x", {}, {}, {}, std::make_shared<EmitterDesc>(), "x.json"});
     const json instance = json::parse(write_scene_json(one))["emitters"][0];
@@ -241,6 +262,8 @@ TEST(Schema, TheFormatDocumentNamesEveryField) {
             if (field.ends_with(suffix) && field.find("collider") != std::string::npos) field.erase(field.size() - std::string(suffix).size());
             if (field.ends_with(suffix) && field.find("per_axis") != std::string::npos) field.erase(field.size() - std::string(suffix).size());
         }
+        // Curves and gradients too: `render.opacity.curve`, not its keys.
+        if (field.ends_with(".keys")) field.erase(field.size() - 5);
         EXPECT_NE(doc.find("`" + field + "`"), std::string::npos) << field << " is not documented";
     }
 }

@@ -41,6 +41,7 @@ public:
 private:
     struct Entry {
         std::shared_ptr<EmitterDesc> desc;
+        std::shared_ptr<render::RenderDesc> render;  // null: the file has no "render"
         std::uint64_t hash = 0;
     };
     static std::string key(const std::filesystem::path& path);

@@ -13,6 +13,8 @@
 #include "mote/io/diagnostic.hpp"
 #include "mote/io/format.hpp"
 #include "mote/io/save.hpp"
+#include "mote/render/render_desc.hpp"
+#include "mote/render/view_desc.hpp"
 #include "mote/scene.hpp"
 
 namespace mote::io {
@@ -26,6 +28,7 @@ struct ResolvedEmitter {
     std::shared_ptr<EmitterDesc> desc;    ///< null when the file could not be used
     std::vector<Diagnostic> diagnostics;  ///< the emitter file's own (its name, its lines)
     std::string error;                    ///< why the file could not be read at all, e.g. "No such file or directory"
+    std::shared_ptr<render::RenderDesc> render = nullptr;  ///< the file's "render"; null when it has none
 };
 /// Turns the path written in a scene ("fx/smoke.emitter.json") into a desc.
 using EmitterResolver = std::function<ResolvedEmitter(const std::string& path)>;
@@ -47,5 +50,32 @@ Loaded<SceneDesc> decode_scene(std::string_view bytes, const std::string& file_n
 /// scene's folder through `cache`, so a file named twice is read once.
 Loaded<SceneDesc> load_scene(const std::filesystem::path& path, ResourceCache& cache, const ReadOptions& options = {});
 SaveResult save_scene(const std::filesystem::path& path, const SceneDesc& scene, Format format = Format::json);
+
+/// A scene with its render settings. The core's SceneDesc knows no renderer,
+/// so the view and the looks sit beside it here.
+struct SceneFile {
+    SceneDesc scene;
+    /// The scene's "view" (camera, background, ground, debug drawing); the
+    /// defaults when the file has none.
+    render::ViewDesc view;
+    bool has_view = false;  ///< whether the file gave "view" (writers write it only then)
+    /// One per scene.emitters entry: the instance's look, from its inline
+    /// emitter's "render" or its emitter file's; null when none was given.
+    /// Instances naming the same emitter file share one look.
+    std::vector<std::shared_ptr<render::RenderDesc>> looks;
+};
+
+/// As the SceneDesc functions, plus "view" and inline emitters' "render".
+/// Looks of emitters named by path belong to their emitter files and are
+/// not written into JSON scenes; binary scenes store every look.
+std::string write_scene_json(const SceneFile& file);
+Loaded<SceneFile> read_scene_file_json(std::string_view text, const std::string& file_name,
+                                       const EmitterResolver& resolve, const ReadOptions& options = {});
+std::string encode_scene(const SceneFile& file);
+Loaded<SceneFile> decode_scene_file(std::string_view bytes, const std::string& file_name,
+                                    const ReadOptions& options = {});
+Loaded<SceneFile> load_scene_file(const std::filesystem::path& path, ResourceCache& cache,
+                                  const ReadOptions& options = {});
+SaveResult save_scene(const std::filesystem::path& path, const SceneFile& file, Format format = Format::json);
 
 }  // namespace mote::io

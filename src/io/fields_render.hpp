@@ -1,0 +1,155 @@
+#pragma once
+// The render settings a file stores (RenderDesc beside an emitter, ViewDesc
+// with a scene), described field by field as fields.hpp does for the core's
+// structs: the same visitors read and write them in JSON and binary.
+// Camera angles are radians in code and degrees in files, as every angle.
+// Included by fields.hpp (which defines Like); include that one.
+
+#include "mote/render/render_desc.hpp"
+#include "mote/render/view_desc.hpp"
+
+namespace mote::io::detail {
+
+template <typename V, Like<render::CurveKey> T>
+void describe(V& v, T& k) {
+    v.field("t", k.t);
+    v.field("value", k.value);
+}
+
+template <typename V, Like<render::Curve> T>
+void describe(V& v, T& c) {
+    v.field("keys", c.keys);
+}
+
+template <typename V, Like<render::GradientKey> T>
+void describe(V& v, T& k) {
+    v.field("t", k.t);
+    v.field("color", k.color);
+}
+
+template <typename V, Like<render::Gradient> T>
+void describe(V& v, T& g) {
+    v.field("keys", g.keys);
+}
+
+template <typename V, Like<render::DriverRange> T>
+void describe(V& v, T& r) {
+    v.field("from", r.from);
+    v.field("to", r.to);
+}
+
+template <typename V, Like<render::OrientationDesc> T>
+void describe(V& v, T& o) {
+    v.field("mode", o.mode);
+    v.field("direction", o.direction);
+    v.field("stretch", o.stretch);
+}
+
+template <typename V, Like<render::SizeDesc> T>
+void describe(V& v, T& s) {
+    v.field("scale", s.scale);
+    v.field("by_collider", s.by_collider);
+    v.field("over_lifetime", s.over_lifetime);
+}
+
+template <typename V, Like<render::ColorDesc> T>
+void describe(V& v, T& c) {
+    v.field("driver", c.driver);
+    v.field("source", c.source);
+    v.field("base", c.base);
+    v.field("gradient", c.gradient);
+    v.field("curve", c.curve);
+    v.field("range", c.range);
+}
+
+template <typename V, Like<render::OpacityDesc> T>
+void describe(V& v, T& o) {
+    v.field("driver", o.driver);
+    v.field("base", o.base);
+    v.field("curve", o.curve);
+    v.field("range", o.range);
+    v.field("invert", o.invert);
+}
+
+template <typename V, Like<render::TextureDesc> T>
+void describe(V& v, T& t) {
+    v.field("kind", t.kind);
+    v.field("path", t.path);
+}
+
+template <typename V, Like<render::Attenuation> T>
+void describe(V& v, T& a) {
+    v.field("constant", a.constant);
+    v.field("linear", a.linear);
+    v.field("quadratic", a.quadratic);
+}
+
+template <typename V, Like<render::LightDesc> T>
+void describe(V& v, T& l) {
+    v.field("mode", l.mode);
+    v.field("color", l.color);
+    v.field("use_particle_color", l.use_particle_color);
+    v.field("intensity", l.intensity);
+    v.field("attenuation", l.attenuation);
+    v.field("offset", l.offset);
+    v.field("max_lights", l.max_lights);
+}
+
+/// An emitter's look: "render" in emitter files and inline scene emitters.
+template <typename V, Like<render::RenderDesc> T>
+void describe(V& v, T& r) {
+    v.field("visible", r.visible);
+    v.field("shape", r.shape);
+    v.field("orientation", r.orientation);
+    v.field("size", r.size);
+    v.field("color", r.color);
+    v.field("opacity", r.opacity);
+    v.field("texture", r.texture);
+    v.field("blending", r.blending);
+    v.field("light", r.light);
+}
+
+template <typename V, Like<render::OrbitCamera> T>
+void describe(V& v, T& c) {
+    v.field("target", c.target);
+    v.field("distance", c.distance);
+    v.angle("yaw", c.yaw);
+    v.angle("pitch", c.pitch);
+    v.angle("fov_y", c.fov_y);
+    v.field("near_plane", c.near_plane);
+    v.field("far_plane", c.far_plane);
+}
+
+template <typename V, Like<render::GroundDesc> T>
+void describe(V& v, T& g) {
+    v.field("visible", g.visible);
+    v.field("height", g.height);
+    v.field("half_size", g.half_size);
+    v.field("color", g.color);
+    v.field("ambient", g.ambient);
+}
+
+template <typename V, Like<render::DebugDrawDesc> T>
+void describe(V& v, T& d) {
+    v.field("colliders", d.colliders);
+    v.field("boundary", d.boundary);
+    v.field("spawn_shape", d.spawn_shape);
+    v.field("bounds", d.bounds);
+    v.field("ground_grid", d.ground_grid);
+    v.field("axes", d.axes);
+    v.field("grid_spacing", d.grid_spacing);
+    v.field("grid_half_size", d.grid_half_size);
+    v.field("axes_length", d.axes_length);
+    v.field("plane_patch_half_size", d.plane_patch_half_size);
+}
+
+/// A scene's "view".
+template <typename V, Like<render::ViewDesc> T>
+void describe(V& v, T& view) {
+    v.field("camera", view.camera);
+    v.field("background", view.background);
+    v.field("ground", view.ground);
+    v.field("debug", view.debug);
+}
+
+}  // namespace mote::io::detail
