@@ -5,6 +5,8 @@ add_executable(mote
   main.cpp
   run_command.cpp
   render_command.cpp
+  validate_command.cpp
+  convert_command.cpp
   default_scene.cpp
   report.cpp
   bench_command.cpp
@@ -14,7 +16,7 @@ add_executable(mote
   bench/lattice.cpp
   bench/svg_chart.cpp
 )
-target_link_libraries(mote PRIVATE mote::core CLI11::CLI11 nlohmann_json::nlohmann_json)
+target_link_libraries(mote PRIVATE mote::core mote::io CLI11::CLI11 nlohmann_json::nlohmann_json)
 target_compile_definitions(mote PRIVATE MOTE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 mote_target_defaults(mote)
 if(TARGET mote::render)

@@ -3,8 +3,10 @@
 #include <CLI/CLI.hpp>
 
 #include "bench_command.hpp"
+#include "convert_command.hpp"
 #include "render_command.hpp"
 #include "run_command.hpp"
+#include "validate_command.hpp"
 
 int main(int argc, char** argv) {
     CLI::App app{"mote: a real-time 3D particle physics engine, headless"};
@@ -13,6 +15,8 @@ int main(int argc, char** argv) {
     mote::cli::add_run_command(app, exit_code);
     mote::cli::add_render_command(app, exit_code);
     mote::cli::add_bench_command(app, exit_code);
+    mote::cli::add_validate_command(app, exit_code);
+    mote::cli::add_convert_command(app, exit_code);
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {

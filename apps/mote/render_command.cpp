@@ -21,6 +21,7 @@
 #include "mote/mote.hpp"
 #include "mote/render/renderer.hpp"
 #include "mote/scene.hpp"
+#include "validate_command.hpp"
 
 namespace mote::cli {
 namespace {
@@ -68,17 +69,27 @@ RenderScene builtin_scene() {
     return r;
 }
 
-// ---------------------------------------------------------------------------
-// SCENE FILES GO HERE. The io library's load_scene (include/mote/io/scene_file.hpp)
-// gives a SceneDesc: put it in RenderScene::scene and return it. Until scene
-// files store each emitter's RenderDesc and the scene's ViewDesc (camera,
-// ground, debug switches; see docs/render.md), use RenderDesc{} per emitter
-// and ViewDesc{}; once they do, copy them from the file here.
-// ---------------------------------------------------------------------------
-std::optional<RenderScene> load_render_scene(const std::string& path, std::string& error) {
-    error = "reading scene files is not available in this build yet ('" + path +
-            "'); run without a scene for the built-in one";
-    return std::nullopt;
+// A scene file through mote::io: its view, and each instance's look (the
+// default RenderDesc where the file gives none). Problems are printed as read.
+std::optional<RenderScene> load_render_scene(const std::string& path) {
+    std::optional<io::SceneFile> file = load_scene_for("render", path);
+    if (!file) return std::nullopt;
+    RenderScene r;
+    r.name = path;
+    r.scene = std::move(file->scene);
+    r.view = file->view;
+    const fs::path folder = fs::path(path).parent_path();
+    for (const auto& look : file->looks) {
+        RenderDesc used = look != nullptr ? *look : RenderDesc{};
+        // A texture path is tried against the scene's folder first (docs/render.md).
+        const fs::path texture = used.texture.path;
+        std::error_code ec;
+        if (!texture.empty() && texture.is_relative() && fs::exists(folder / texture, ec)) {
+            used.texture.path = (folder / texture).string();
+        }
+        r.looks.push_back(std::move(used));
+    }
+    return r;
 }
 
 bool parse_size(const std::string& text, int& width, int& height) {
@@ -142,7 +153,7 @@ int encode_video(const fs::path& dir, int first, float dt, const std::string& vi
 void add_render_command(CLI::App& app, int& exit_code) {
     auto o = std::make_shared<RenderOptions>();
     CLI::App* cmd = app.add_subcommand("render", "Simulate a scene headless and write frames as PNG images");
-    cmd->add_option("scene", o->scene, "Scene file (default: the built-in fountain)");
+    cmd->add_option("scene", o->scene, "Scene file, JSON or binary, with its view and looks (default: the built-in fountain)");
     auto* frame = cmd->add_option("--frame", o->frame, "The frame to render: the image after N steps (default 120)")
                       ->check(CLI::Range(0, 10000000));
     auto* frames = cmd->add_option("--frames", o->frames, "Frames A:B, both included, as a numbered PNG sequence");
@@ -191,11 +202,8 @@ int render_scene(const RenderOptions& options) {
 
     std::string error;
     std::optional<RenderScene> loaded =
-        options.scene.empty() ? std::optional<RenderScene>(builtin_scene()) : load_render_scene(options.scene, error);
-    if (!loaded) {
-        std::cerr << "mote render: " << error << "\n";
-        return 2;
-    }
+        options.scene.empty() ? std::optional<RenderScene>(builtin_scene()) : load_render_scene(options.scene);
+    if (!loaded) return 1;  // the file's problems are printed
     RenderScene& r = *loaded;
     constexpr float degrees = std::numbers::pi_v<float> / 180.0f;
     if (options.yaw) r.view.camera.yaw = *options.yaw * degrees;

@@ -12,6 +12,7 @@
 #include "default_scene.hpp"
 #include "mote/mote.hpp"
 #include "report.hpp"
+#include "validate_command.hpp"
 
 namespace mote::cli {
 namespace {
@@ -28,7 +29,7 @@ std::optional<UpdateMode> parse_mode(const std::string& name) {
 void add_run_command(CLI::App& app, int& exit_code) {
     auto options = std::make_shared<RunOptions>();
     CLI::App* run = app.add_subcommand("run", "Simulate a scene headless and print what happened");
-    run->add_option("scene", options->scene, "Scene file (default: the built-in fountain in a box)");
+    run->add_option("scene", options->scene, "Scene file, JSON or binary (default: the built-in fountain in a box)");
     run->add_option("--frames", options->frames, "Frames to simulate")->check(CLI::Range(1, 100000000));
     run->add_option("--dt", options->dt, "Frame time in seconds")->check(CLI::Range(1e-6f, 10.0f));
     run->add_option("--mode", options->mode, "Update mode: engine, fixed-update or fixed-step")
@@ -38,37 +39,68 @@ void add_run_command(CLI::App& app, int& exit_code) {
     run->callback([options, &exit_code] { exit_code = run_scene(*options); });
 }
 
-int run_scene(const RunOptions& options) {
-    if (!options.scene.empty()) {
-        std::cerr << "mote run: reading scene files is not available in this build yet ('" << options.scene
-                  << "'); run without a scene for the built-in one\n";
-        return 2;
+namespace {
+
+/// The scene a run plays: a file's, or the built-in one as a SceneDesc.
+SceneDesc builtin_as_scene() {
+    const BuiltinScene builtin = default_scene();
+    SceneDesc scene;
+    scene.world = to_scene_world(builtin.world);
+    for (const NamedEmitter& e : builtin.emitters) {
+        SceneEmitter s;
+        s.name = e.name;
+        s.transform = e.transform;
+        s.emitter = e.desc;
+        scene.emitters.push_back(std::move(s));
     }
-    BuiltinScene scene = default_scene();
+    return scene;
+}
+
+}  // namespace
+
+int run_scene(const RunOptions& options) {
+    SceneDesc scene;
+    if (options.scene.empty()) {
+        scene = builtin_as_scene();
+    } else {
+        std::optional<io::SceneFile> file = load_scene_for("run", options.scene);
+        if (!file) return 1;
+        scene = std::move(file->scene);
+    }
     if (options.mode) scene.world.update_mode = *parse_mode(*options.mode);
     if (options.seed) {
-        for (NamedEmitter& e : scene.emitters) e.desc->seed = *options.seed;
+        for (SceneEmitter& e : scene.emitters) {
+            if (e.emitter != nullptr) e.emitter->seed = *options.seed;
+        }
     }
 
-    World world(scene.world);
+    BuiltWorld built = build_world(scene);
+    if (!built.problems.empty()) {  // a file's problems were reported when read; these are the options'
+        for (const Problem& p : built.problems) std::cerr << "mote run: " << p.message() << "\n";
+        return 1;
+    }
+    World& world = built.world;
     std::vector<EmitterRecord> records;
-    for (const NamedEmitter& e : scene.emitters) {
-        records.push_back({e.name, world.create_emitter(e.desc, e.transform), {}, {}, 0, 0, 0, 0});
+    for (std::size_t k = 0; k < built.ids.size(); ++k) {
+        records.push_back({scene.emitters[k].name, built.ids[k], {}, {}, 0, 0, 0, 0});
     }
     world.play();
 
     using Clock = std::chrono::steady_clock;
     std::vector<double> step_ms;
     step_ms.reserve(options.frames);
+    double time = 0.0;  // the scene clock the parent motions follow (unit: s)
     for (int frame = 0; frame < options.frames; ++frame) {
         const Clock::time_point start = Clock::now();
+        apply_motion(world, scene, built.ids, time);
         world.step(options.dt);
+        time += options.dt;
         step_ms.push_back(std::chrono::duration<double, std::milli>(Clock::now() - start).count());
         for (EmitterRecord& r : records) r.observe(world.stats(r.id));
     }
 
-    RunSummary summary{"built-in fountain", options.frames, options.dt, to_string(scene.world.update_mode),
-                       std::move(step_ms), std::move(records), world.state_hash()};
+    RunSummary summary{options.scene.empty() ? "built-in fountain" : options.scene, options.frames, options.dt,
+                       to_string(scene.world.update_mode), std::move(step_ms), std::move(records), world.state_hash()};
     if (options.json) {
         print_json(std::cout, summary, world);
     } else {

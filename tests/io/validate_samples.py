@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""Validates every JSON sample under tests/data/ against schema/*.schema.json.
+"""Validates every JSON sample under tests/data/ and scenes/ against schema/*.schema.json.
 
 Exits 77 (the test is skipped) when the jsonschema module is missing.
 Usage: validate_samples.py <repository root>
@@ -34,7 +34,9 @@ def main(root: pathlib.Path) -> int:
         jsonschema.Draft202012Validator.check_schema(schema)
     failures = 0
     checked = 0
-    for sample in sorted((root / "tests" / "data").rglob("*.json")):
+    # The format samples, and the sample scenes users start from.
+    samples = sorted((root / "tests" / "data").rglob("*.json")) + sorted((root / "scenes").rglob("*.json"))
+    for sample in samples:
         kind = "mote.scene.schema.json" if sample.name.endswith(".scene.json") else "mote.emitter.schema.json"
         errors = list(validator(kind).iter_errors(json.loads(sample.read_text())))
         for error in errors:

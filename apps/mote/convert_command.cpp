@@ -1,0 +1,66 @@
+#include "convert_command.hpp"
+
+#include <CLI/CLI.hpp>
+
+#include <filesystem>
+#include <iostream>
+#include <memory>
+#include <string>
+
+#include "mote/io/emitter_file.hpp"
+#include "mote/io/resource_cache.hpp"
+#include "mote/io/scene_file.hpp"
+
+namespace mote::cli {
+namespace {
+
+struct ConvertOptions {
+    std::string in;
+    std::string out;
+};
+
+int convert(const ConvertOptions& o) {
+    const std::string extension = std::filesystem::path(o.out).extension().string();
+    if (extension != ".json" && extension != ".bin") {
+        std::cerr << "mote convert: OUT must end in .json or .bin, got '" << o.out << "'\n";
+        return 2;
+    }
+    const io::Format format = extension == ".json" ? io::Format::json : io::Format::binary;
+    const bool scene = o.in.find(".scene.") != std::string::npos;
+    io::SaveResult saved;
+    if (scene) {
+        io::ResourceCache cache;
+        io::Loaded<io::SceneFile> loaded = io::load_scene_file(o.in, cache);
+        for (const io::Diagnostic& d : loaded.diagnostics) std::cerr << "mote convert: " << d.message() << "\n";
+        if (!loaded.ok()) return 1;
+        // A JSON scene keeps its emitter paths; they are relative to the
+        // scene, so a scene written elsewhere would lose them: write them inline.
+        if (format == io::Format::json) {
+            for (SceneEmitter& e : loaded.value->scene.emitters) e.emitter_path.clear();
+        }
+        saved = io::save_scene(o.out, *loaded.value, format);
+    } else {
+        io::Loaded<io::EmitterFile> loaded = io::load_emitter_file(o.in);
+        for (const io::Diagnostic& d : loaded.diagnostics) std::cerr << "mote convert: " << d.message() << "\n";
+        if (!loaded.ok()) return 1;
+        saved = io::save_emitter(o.out, *loaded.value, format);
+    }
+    if (!saved.ok()) {
+        std::cerr << "mote convert: " << saved.error << "\n";
+        return 1;
+    }
+    std::cout << "wrote " << o.out << "\n";
+    return 0;
+}
+
+}  // namespace
+
+void add_convert_command(CLI::App& app, int& exit_code) {
+    auto o = std::make_shared<ConvertOptions>();
+    CLI::App* cmd = app.add_subcommand("convert", "Rewrite an emitter or scene file as JSON or binary (by OUT's extension)");
+    cmd->add_option("in", o->in, "*.emitter.json/.bin or *.scene.json/.bin")->required();
+    cmd->add_option("out", o->out, "the file to write: .json or .bin")->required();
+    cmd->callback([o, &exit_code] { exit_code = convert(*o); });
+}
+
+}  // namespace mote::cli
