@@ -100,8 +100,14 @@ Loaded<EmitterFile> decode_emitter_file(std::string_view bytes, const std::strin
     EmitterFile file{std::make_shared<EmitterDesc>(), nullptr};
     reader.get(*file.emitter);
     if (!in.failed() && in.remaining() > 0) {
+        // Writers add the byte only before a look: a 0 is not a file they wrote.
         bool has_render = false;
         reader.field("render", has_render);
+        if (!in.failed() && !has_render) {
+            in.push("render");
+            in.fail("must be 1, a look following, or left out", "0");
+            in.pop();
+        }
         if (has_render) {
             file.render = std::make_shared<render::RenderDesc>();
             reader.field("render", *file.render);

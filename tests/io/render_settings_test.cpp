@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include "binary_header.hpp"
 #include "mote/io/angles.hpp"
 #include "mote/io/emitter_file.hpp"
 #include "mote/io/resource_cache.hpp"
@@ -183,6 +184,31 @@ TEST(RenderSettings, BinaryValidationNamesTheRenderField) {
     EXPECT_FALSE(back.ok());
     EXPECT_NE(messages(back.diagnostics).find("e.bin: render.opacity.base: "), std::string::npos)
         << messages(back.diagnostics);
+}
+
+TEST(RenderSettings, BinaryLooksAreCheckedLikeTheRest) {
+    std::string payload = encode_emitter(EmitterDesc{}).substr(detail::kHeaderSize);
+    const std::string look = encode_emitter(with_look(EmitterDesc{}, render::RenderDesc{})).substr(detail::kHeaderSize);
+    // The byte before a look is 1; writers never write a 0 there.
+    const std::string zero = payload + std::string(1, '\0');
+    EXPECT_EQ(messages(decode_emitter_file(detail::wrap_payload(detail::emitter_kind(), zero), "e.bin").diagnostics),
+              "e.bin: render: must be 1, a look following, or left out (at byte " +
+                  std::to_string(detail::kHeaderSize + zero.size()) + "), got 0\n");
+    // Cut inside the look: truncated, named by field.
+    const std::string cut = look.substr(0, payload.size() + 3);
+    EXPECT_NE(messages(decode_emitter_file(detail::wrap_payload(detail::emitter_kind(), cut), "e.bin").diagnostics)
+                  .find("e.bin: render.orientation.mode: truncated: needs 1 more bytes, 0 left"),
+              std::string::npos);
+    // A hostile key count is refused before anything is allocated.
+    render::RenderDesc one_key;
+    one_key.size.over_lifetime.keys = {{0.0f, 1.0f}};
+    std::string keyed = encode_emitter(with_look(EmitterDesc{}, one_key)).substr(detail::kHeaderSize);
+    const std::size_t count_at = keyed.find(std::string("\x01\0\0\0\0\0\0\0\0\0\x80\x3f", 12));
+    ASSERT_NE(count_at, std::string::npos);
+    keyed[count_at + 3] = '\x7f';
+    EXPECT_NE(messages(decode_emitter_file(detail::wrap_payload(detail::emitter_kind(), keyed), "e.bin").diagnostics)
+                  .find("render.size.over_lifetime.keys: must hold at most 1024 values"),
+              std::string::npos);
 }
 
 TEST(RenderSettings, FilesWithoutRenderSettingsAreVersionOnesBytes) {
