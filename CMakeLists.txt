@@ -10,6 +10,10 @@ option(MOTE_BUILD_TESTS "Build the test suite" ON)
 option(MOTE_BUILD_APPS "Build the mote command-line tool" ON)
 option(MOTE_BUILD_BENCHMARKS "Build the Google Benchmark microbenchmarks" ON)
 option(MOTE_WARNINGS_AS_ERRORS "Treat compiler warnings as errors" OFF)
+# Off by default so binaries run on any x86-64. On: wider vectors (AVX2, AVX-512)
+# for this machine only. Results stay the same bits: contraction into FMA is off
+# and the vectorised reductions (min, max, integer sums) are exact in any order.
+option(MOTE_NATIVE "Compile for this machine's instruction set (-march=native)" OFF)
 set(MOTE_SKIP "" CACHE STRING "Libraries to leave out of the build, e.g. io;render (the core is always built)")
 set(MOTE_SANITIZE "" CACHE STRING "Sanitizers to build with, e.g. address,undefined")
 

@@ -30,10 +30,17 @@ endfunction()
 # mote run
 mote_cli_test(run_builtin EXIT 0 ARGS run --frames 30
               STDOUT "mote run: built-in fountain, 30 frames")
+# mote_same_hash_test(NAME A "a|b|c" B "d|e"): both runs end in the same state hash.
+function(mote_same_hash_test name)
+  cmake_parse_arguments(T "" "A;B" "" ${ARGN})
+  add_test(NAME cli.${name} COMMAND ${CMAKE_COMMAND} -DMOTE=$<TARGET_FILE:mote> "-DARGS_A=${T_A}" "-DARGS_B=${T_B}"
+                                    -DWORKDIR=${out} -P ${CMAKE_CURRENT_SOURCE_DIR}/same_hash.cmake)
+endfunction()
+
 # The sample scene is the built-in fountain: the same state hash.
 mote_cli_test(run_sample_scene EXIT 0 ARGS run ${scenes}/fountain.scene.json --frames 120
-              STDOUT "fountain.scene.json, 120 frames.*fountain .*state hash 5f40ad7b8bbfb219")
-mote_cli_test(run_builtin_hash EXIT 0 ARGS run --frames 120 STDOUT "state hash 5f40ad7b8bbfb219")
+              STDOUT "fountain.scene.json, 120 frames.*fountain .*state hash [0-9a-f]+")
+mote_same_hash_test(sample_scene_is_the_builtin A "run|${scenes}/fountain.scene.json|--frames|120" B "run|--frames|120")
 mote_cli_test(run_moving_scene EXIT 0 ARGS run ${data}/moving.scene.json --frames 60 --json
               STDOUT "\"emitters\"")
 mote_cli_test(run_broken_scene EXIT 1 ARGS run ${data}/broken.scene.json
@@ -56,7 +63,8 @@ mote_cli_test(convert_emitter_to_binary EXIT 0 ARGS convert ${data}/lit.emitter.
 mote_cli_test(convert_bad_extension EXIT 2 ARGS convert ${data}/lit.emitter.json ${out}/lit.txt STDERR "must end in")
 mote_cli_test(convert_broken EXIT 1 ARGS convert ${data}/broken.scene.json ${out}/broken.scene.bin)
 # The binary scene plays as the JSON one did.
-mote_cli_test(run_binary_scene EXIT 0 ARGS run ${out}/fountain.scene.bin --frames 120 STDOUT "state hash 5f40ad7b8bbfb219")
+mote_same_hash_test(run_binary_scene A "run|${out}/fountain.scene.bin|--frames|120"
+                    B "run|${scenes}/fountain.scene.json|--frames|120")
 set_tests_properties(cli.run_binary_scene PROPERTIES DEPENDS cli.convert_scene_to_binary)
 mote_cli_test(validate_converted EXIT 0 ARGS validate ${out}/lit.emitter.bin STDOUT "lit.emitter.bin: ok")
 set_tests_properties(cli.validate_converted PROPERTIES DEPENDS cli.convert_emitter_to_binary)

@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "mote/tasks.hpp"
+#include "random.hpp"
 
 namespace mote::detail {
 namespace {
@@ -52,24 +53,32 @@ const std::array<std::array<int, 3>, 13>& CellGrid::forward_offsets() {
     return offsets;
 }
 
-// The bucket of a cell is its coordinates wrapped into a grid of 2^k buckets
-// (x fastest), not a scrambling hash: neighbouring cells get neighbouring
-// buckets, so sorting by bucket lays neighbours out close in memory. Cells a
-// whole wrap apart share a bucket; the cell key tells them apart.
+// The bucket of a cell is its coordinates wrapped into a tile of 2^k cells
+// (x fastest), shifted by a hash of which tile it is in. Within a tile,
+// neighbouring cells get neighbouring buckets, so sorting by bucket lays
+// neighbours out close in memory; the hashed shift keeps the cells of
+// different tiles from piling into the same buckets when the particles spread
+// over more than one tile (a plain wrap would stack every tile on the same
+// buckets). The cell key tells apart the cells that still share a bucket.
 std::uint32_t CellGrid::bucket(std::uint64_t key) const {
     const std::uint64_t ux = key & kAxisMask, uy = (key >> kAxisBits) & kAxisMask, uz = key >> (2 * kAxisBits);
-    return static_cast<std::uint32_t>((ux & wrap_mask_[0]) | ((uy & wrap_mask_[1]) << wrap_shift_[0]) |
-                                      ((uz & wrap_mask_[2]) << wrap_shift_[1]));
+    const std::uint64_t within = (ux & wrap_mask_[0]) | ((uy & wrap_mask_[1]) << wrap_shift_[0]) |
+                                 ((uz & wrap_mask_[2]) << wrap_shift_[1]);
+    const std::uint64_t tile = pack(ux >> wrap_shift_[0], uy >> (wrap_shift_[1] - wrap_shift_[0]), uz >> wrap_bits_z_);
+    return static_cast<std::uint32_t>((within + mix64(tile)) & bucket_mask_);
 }
 
 void CellGrid::build(const CollisionParticles& p, float cell_size, TaskSystem& tasks) {
     const std::uint32_t n = p.count;
     inverse_cell_ = 1.0f / cell_size;
-    const std::uint32_t buckets = std::bit_ceil(std::max<std::uint32_t>(n, 64));
+    // Twice as many buckets as particles keeps most buckets to one cell.
+    const std::uint32_t buckets = std::bit_ceil(std::max<std::uint32_t>(2 * n, 64));
     const int bits = std::countr_zero(buckets);
     const int bx = (bits + 2) / 3, by = (bits + 1) / 3, bz = bits / 3;
+    bucket_mask_ = buckets - 1;
     wrap_mask_ = {(1ull << bx) - 1, (1ull << by) - 1, (1ull << bz) - 1};
     wrap_shift_ = {bx, bx + by};
+    wrap_bits_z_ = bz;
     keys_.resize(n);
     bucket_of_.resize(n);
 
@@ -126,6 +135,12 @@ void CellGrid::build(const CollisionParticles& p, float cell_size, TaskSystem& t
         }
     }
     bucket_runs_[buckets] = static_cast<std::uint32_t>(runs_.size());
+    // One bit per bucket, small enough to stay in cache: most neighbour
+    // lookups are for empty cells and end here without touching the runs.
+    occupied_.assign((buckets + 63) / 64, 0);
+    for (std::uint32_t b = 0; b < buckets; ++b) {
+        if (bucket_runs_[b + 1] != bucket_runs_[b]) occupied_[b >> 6] |= std::uint64_t{1} << (b & 63);
+    }
 
     // Group runs by colour (counting sort again, stable).
     colour_begin_.fill(0);
@@ -145,6 +160,7 @@ const CellGrid::Run* CellGrid::neighbour(std::uint64_t key, int dx, int dy, int 
     if (ux < 0 || uy < 0 || uz < 0 || ux >= limit || uy >= limit || uz >= limit) return nullptr;
     const std::uint64_t wanted = pack(std::uint64_t(ux), std::uint64_t(uy), std::uint64_t(uz));
     const std::uint32_t b = bucket(wanted);
+    if ((occupied_[b >> 6] >> (b & 63) & 1) == 0) return nullptr;
     for (std::uint32_t r = bucket_runs_[b]; r < bucket_runs_[b + 1]; ++r) {
         if (runs_[r].key == wanted) return &runs_[r];
     }

@@ -55,12 +55,15 @@ private:
     float inverse_cell_ = 0.0f;
     std::array<std::uint64_t, 3> wrap_mask_{};
     std::array<int, 2> wrap_shift_{};
+    int wrap_bits_z_ = 0;
+    std::uint32_t bucket_mask_ = 0;
     std::vector<std::uint64_t> keys_;         // per particle index
     std::vector<std::uint32_t> bucket_of_;    // per particle index; ~0 for the dead
     std::vector<std::uint32_t> bucket_start_; // per bucket + 1: into order_
     std::vector<std::uint32_t> order_;
     std::vector<Run> runs_;
     std::vector<std::uint32_t> bucket_runs_;  // per bucket + 1: into runs_
+    std::vector<std::uint64_t> occupied_;     // a bit per bucket: has a run
     std::vector<std::uint32_t> colour_runs_;
     std::array<std::uint32_t, kColours + 1> colour_begin_{};
 };

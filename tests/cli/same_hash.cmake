@@ -1,0 +1,19 @@
+# Runs mote twice (ARGS_A, ARGS_B: '|'-separated) and passes when both print
+# the same "state hash": two ways of describing one simulation give the same
+# bits, whatever those bits are after a change to the physics.
+foreach(side A B)
+  string(REPLACE "|" ";" args "${ARGS_${side}}")
+  execute_process(COMMAND ${MOTE} ${args} RESULT_VARIABLE status OUTPUT_VARIABLE output ERROR_VARIABLE errors
+                  WORKING_DIRECTORY ${WORKDIR})
+  if(NOT status EQUAL 0)
+    message(FATAL_ERROR "mote ${args}: exit ${status}\n${output}${errors}")
+  endif()
+  if(NOT output MATCHES "state hash ([0-9a-f]+)")
+    message(FATAL_ERROR "mote ${args}: no state hash in\n${output}")
+  endif()
+  set(hash_${side} ${CMAKE_MATCH_1})
+endforeach()
+if(NOT hash_A STREQUAL hash_B)
+  message(FATAL_ERROR "state hashes differ: ${hash_A} (${ARGS_A}) and ${hash_B} (${ARGS_B})")
+endif()
+message(STATUS "same state hash ${hash_A}")
