@@ -1,8 +1,11 @@
-// Workers sleep on a condition variable between jobs. A job is a range count
-// and a function; every thread (the caller included) claims the next range
-// from an atomic counter, so uneven ranges balance themselves. Which thread
-// runs a range never changes a result: callers write per-range outputs and
-// combine them in range order.
+// Workers wait for a job by spinning briefly, then sleeping on a condition
+// variable. A world update issues hundreds of short parallel jobs (27 colours
+// per collision pass, per substep), and waking a sleeping thread costs tens of
+// microseconds, so a worker that has just finished spins on the job counter
+// for a while first. A job is a range count and a function; every thread (the
+// caller included) claims the next range from an atomic counter, so uneven
+// ranges balance themselves. Which thread runs a range never changes a result:
+// callers write per-range outputs and combine them in range order.
 
 #include "mote/thread_pool.hpp"
 
@@ -13,21 +16,33 @@
 #include <thread>
 #include <vector>
 
+#if defined(__x86_64__) || defined(__i386__)
+#include <immintrin.h>
+#define MOTE_PAUSE() _mm_pause()
+#else
+#define MOTE_PAUSE() std::this_thread::yield()
+#endif
+
 namespace mote {
+namespace {
+
+constexpr int kSpins = 20000;  // about 100 microseconds of pause instructions
+
+}  // namespace
 
 struct ThreadPool::Shared {
     std::mutex mutex;
     std::condition_variable wake;
     std::condition_variable done;
     std::vector<std::thread> threads;
-    bool stopping = false;
-    std::uint64_t job = 0;  // incremented per job; workers run each job once
+    std::atomic<bool> stopping{false};
+    std::atomic<std::uint64_t> job{0};  // incremented per job; workers run each job once
 
     RangeTask task = nullptr;
     void* context = nullptr;
     std::uint32_t range_count = 0;
     std::atomic<std::uint32_t> next_range{0};
-    std::uint32_t workers_busy = 0;
+    std::atomic<std::uint32_t> workers_busy{0};
 
     void work(std::uint32_t worker) {
         for (;;) {
@@ -40,16 +55,22 @@ struct ThreadPool::Shared {
     void worker_loop(std::uint32_t worker) {
         std::uint64_t seen = 0;
         for (;;) {
-            {
-                std::unique_lock lock(mutex);
-                wake.wait(lock, [&] { return stopping || job != seen; });
-                if (stopping) return;
-                seen = job;
+            std::uint64_t current = job.load(std::memory_order_acquire);
+            for (int spin = 0; current == seen && spin < kSpins && !stopping.load(std::memory_order_relaxed); ++spin) {
+                MOTE_PAUSE();
+                current = job.load(std::memory_order_acquire);
             }
+            if (current == seen) {
+                std::unique_lock lock(mutex);
+                wake.wait(lock, [&] { return stopping.load() || job.load() != seen; });
+                current = job.load(std::memory_order_acquire);
+            }
+            if (stopping.load()) return;
+            seen = current;
             work(worker);
-            {
+            if (workers_busy.fetch_sub(1, std::memory_order_acq_rel) == 1) {
                 std::lock_guard lock(mutex);
-                if (--workers_busy == 0) done.notify_one();
+                done.notify_one();
             }
         }
     }
@@ -65,7 +86,7 @@ ThreadPool::ThreadPool(std::uint32_t threads) : shared_(std::make_unique<Shared>
 ThreadPool::~ThreadPool() {
     {
         std::lock_guard lock(shared_->mutex);
-        shared_->stopping = true;
+        shared_->stopping.store(true);
     }
     shared_->wake.notify_all();
     for (std::thread& t : shared_->threads) t.join();
@@ -81,18 +102,21 @@ void ThreadPool::run(std::uint32_t range_count, RangeTask task, void* context) {
         return;
     }
     {
-        std::lock_guard lock(s.mutex);
+        std::lock_guard lock(s.mutex);  // orders the job's fields before the workers see the new job number
         s.task = task;
         s.context = context;
         s.range_count = range_count;
         s.next_range.store(0, std::memory_order_relaxed);
-        s.workers_busy = static_cast<std::uint32_t>(s.threads.size());
-        ++s.job;
+        s.workers_busy.store(static_cast<std::uint32_t>(s.threads.size()), std::memory_order_relaxed);
+        s.job.fetch_add(1, std::memory_order_release);
     }
     s.wake.notify_all();
     s.work(0);
-    std::unique_lock lock(s.mutex);
-    s.done.wait(lock, [&] { return s.workers_busy == 0; });
+    for (int spin = 0; s.workers_busy.load(std::memory_order_acquire) != 0 && spin < kSpins; ++spin) MOTE_PAUSE();
+    if (s.workers_busy.load(std::memory_order_acquire) != 0) {
+        std::unique_lock lock(s.mutex);
+        s.done.wait(lock, [&] { return s.workers_busy.load() == 0; });
+    }
 }
 
 std::uint32_t ThreadPool::hardware_threads() { return std::max(1u, std::thread::hardware_concurrency()); }
