@@ -80,4 +80,8 @@ if(TARGET mote::render)
   mote_cli_test(render_broken_scene EXIT 1 ARGS render ${data}/broken.scene.json --size 64x64
                 STDERR "broken.scene.json:2:57: emitters\\[0\\]\\.emitter\\.render\\.size\\.scale")
   mote_cli_test(render_bad_size EXIT 2 ARGS render ${scenes}/fountain.scene.json --size 64by64 STDERR "--size")
+  # Mesa's llvmpipe leaves a few allocations at exit that are not ours; under
+  # AddressSanitizer the leak check would fail every run that made a context,
+  # as in tests/render. Mote's own leaks are caught by every other test.
+  set_tests_properties(cli.render_sample_scene cli.render_moving_scene PROPERTIES ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0")
 endif()
