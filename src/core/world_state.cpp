@@ -45,6 +45,11 @@ void check_sizes(const EmitterState& e, const std::string& path, std::vector<Pro
         }
     }
     if (e.desc == nullptr) problems.push_back({path + ".desc", "must not be null", "null"});
+    // The active desc is simulated as it is, without the validation a live
+    // edit goes through, so an invalid one is refused here.
+    if (e.has_active) {
+        for (Problem& problem : validate(e.active, path + ".active")) problems.push_back(std::move(problem));
+    }
     if (e.has_active && n > e.active.spawning.max_particles) {
         problems.push_back({path + ".particles", "must not exceed max_particles",
                             std::to_string(n) + " > " + std::to_string(e.active.spawning.max_particles)});

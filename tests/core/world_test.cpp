@@ -74,6 +74,20 @@ TEST(World, RestoreRefusesAnInconsistentState) {
     EXPECT_TRUE(world.is_valid(id));  // nothing changed
 }
 
+TEST(World, RestoreRefusesAnInvalidActiveDesc) {
+    World world;
+    const EmitterId id = world.create_emitter(std::make_shared<EmitterDesc>());
+    world.play(id);
+    world.step(0.5f);
+    WorldState state = world.capture_state();
+    state.emitters[0].active.physics.collider.type = ColliderType::sphere;
+    state.emitters[0].active.physics.collider.radius = FloatValue::fixed(-1.0f);
+    const std::vector<Problem> problems = world.restore_state(state);
+    ASSERT_EQ(problems.size(), 1u);
+    EXPECT_EQ(problems[0].message(), "emitters[0].active.physics.collider.radius.value: must be > 0, got -1");
+    EXPECT_TRUE(world.is_valid(id));  // nothing changed
+}
+
 TEST(World, PhaseTimesAreMeasured) {
     World world;
     EmitterDesc d;
