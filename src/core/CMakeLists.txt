@@ -8,7 +8,6 @@ add_library(mote_core
   emission.cpp
   spawn_shape.cpp
   spawn.cpp
-  integrate.cpp
   free_update.cpp
   boundary.cpp
   measure.cpp

@@ -1,6 +1,7 @@
 #pragma once
-// The per-particle phases of an update, written as flat loops over the pool's
-// columns. Each phase reads and writes only the columns it needs.
+// The boundary kernel applied between collision passes, and the view of an
+// optional column the kernels read (integration and ageing live in the fused
+// pass, free_update.cpp).
 
 #include <cstdint>
 #include <span>
@@ -20,13 +21,6 @@ struct ColumnRef {
 inline ColumnRef column_ref(const OptionalColumn& column, float constant) {
     return {column.stored ? column.data.data() : nullptr, constant};
 }
-
-/// Semi-implicit (symplectic) Euler: v += a dt, then x += v dt with the new v.
-/// It keeps orbits and bounces from gaining energy, unlike explicit Euler.
-void integrate(ParticlePool& pool, vec3 acceleration, float dt);
-
-/// Flags particles whose age has reached their lifetime. Returns how many.
-std::uint32_t flag_expired(const ParticlePool& pool, ColumnRef lifetime, float now, std::span<std::uint8_t> dead);
 
 /// Keeps live particles inside the boundary, or flags those outside it for a
 /// kill boundary. Returns the number of particles that touched it.

@@ -6,23 +6,19 @@
 #include "mote/scene.hpp"
 
 #include <algorithm>
-#include <charconv>
 #include <cmath>
 
 #include <glm/geometric.hpp>
 
+#include "format_value.hpp"
+
 namespace mote {
 namespace {
 
-std::string format(float v) {
-    if (std::isnan(v)) return "nan";
-    if (std::isinf(v)) return v > 0 ? "inf" : "-inf";
-    char buffer[32];
-    const auto result = std::to_chars(buffer, buffer + sizeof buffer, v);
-    return std::string(buffer, result.ptr);
+template <typename T>
+std::string format(const T& v) {
+    return detail::format_value(v);
 }
-
-std::string format(vec3 v) { return "[" + format(v.x) + ", " + format(v.y) + ", " + format(v.z) + "]"; }
 
 bool is_finite(vec3 v) { return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z); }
 

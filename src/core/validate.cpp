@@ -5,24 +5,19 @@
 
 #include "mote/validate.hpp"
 
-#include <charconv>
 #include <cmath>
 #include <string>
 
+#include "format_value.hpp"
 #include "mote/world.hpp"
 
 namespace mote {
 namespace {
 
-std::string format(float v) {
-    if (std::isnan(v)) return "nan";
-    if (std::isinf(v)) return v > 0 ? "inf" : "-inf";
-    char buffer[32];
-    const auto result = std::to_chars(buffer, buffer + sizeof buffer, v);
-    return std::string(buffer, result.ptr);
+template <typename T>
+std::string format(const T& v) {
+    return detail::format_value(v);
 }
-
-std::string format(vec3 v) { return "[" + format(v.x) + ", " + format(v.y) + ", " + format(v.z) + "]"; }
 
 class Checker {
 public:

@@ -27,6 +27,23 @@ Placement cloud(std::uint32_t n, vec3 lo, vec3 hi, std::uint64_t seed) {
     return p;
 }
 
+EmitterDesc sphere_pile_desc(std::uint32_t n, float r, float restitution, vec3 box_min, vec3 box_max) {
+    EmitterDesc d;
+    d.spawning.mode = SpawnMode::single;
+    d.spawning.count = 0;
+    d.spawning.max_particles = n;
+    d.instantiation.lifetime.mode = Lifetime::Mode::infinite;
+    d.physics.collider.type = ColliderType::sphere;
+    d.physics.collider.radius = FloatValue::fixed(r);
+    d.physics.collider.restitution = FloatValue::fixed(restitution);
+    d.physics.collider.inter_collisions = true;
+    d.physics.boundary.type = BoundaryType::box;
+    d.physics.boundary.restitution = restitution;
+    d.physics.boundary.box_min = box_min;
+    d.physics.boundary.box_max = box_max;
+    return d;
+}
+
 EmitterId place(World& world, const EmitterDesc& desc, const Placement& placement) {
     world.create_emitter(std::make_shared<EmitterDesc>(desc));
     WorldState state = world.capture_state();

@@ -22,6 +22,10 @@ Placement lattice(std::uint32_t n, std::uint32_t columns, float spacing, vec3 or
 /// n particles uniformly inside [lo, hi].
 Placement cloud(std::uint32_t n, vec3 lo, vec3 hi, std::uint64_t seed);
 
+/// Room for n resting sphere colliders of radius r that collide with each other,
+/// in a box boundary from `box_min` to `box_max`, spawning nothing by themselves.
+EmitterDesc sphere_pile_desc(std::uint32_t n, float r, float restitution, vec3 box_min, vec3 box_max);
+
 /// Adds an instance of `desc` with exactly `placement`'s particles, playing.
 EmitterId place(World& world, const EmitterDesc& desc, const Placement& placement);
 

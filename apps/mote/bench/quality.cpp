@@ -40,20 +40,9 @@ Outcome settle(const Setting& s, const QualityOptions& options, std::uint32_t co
     wd.collision_substeps = s.substeps;
     World world(wd);
     const std::uint32_t n = columns * columns * layers;
-    EmitterDesc d;
-    d.spawning.mode = SpawnMode::single;
-    d.spawning.count = 0;
-    d.spawning.max_particles = n;
-    d.instantiation.lifetime.mode = Lifetime::Mode::infinite;
-    d.physics.collider.type = ColliderType::sphere;
-    d.physics.collider.radius = FloatValue::fixed(r);
-    d.physics.collider.restitution = FloatValue::fixed(0.3f);
-    d.physics.collider.inter_collisions = true;
-    d.physics.boundary.type = BoundaryType::box;
-    d.physics.boundary.restitution = 0.3f;
     const float width = float(columns) * 2.2f * r + 0.02f;  // the loose lattice fits
-    d.physics.boundary.box_min = {0.0f, 0.0f, 0.0f};
-    d.physics.boundary.box_max = {width, float(layers) * 2.0f * r * 3.0f, width};
+    const EmitterDesc d =
+        sphere_pile_desc(n, r, 0.3f, vec3{0.0f}, vec3{width, float(layers) * 2.0f * r * 3.0f, width});
     // Dropped from a loose lattice (gaps of a tenth of a diameter) so it has to
     // fall into place; the jitter is too small to make neighbours overlap, so
     // the start holds no energy that resolving an overlap would release.

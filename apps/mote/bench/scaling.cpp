@@ -31,22 +31,9 @@ struct Workload {
 // A dense box: sphere colliders of radius 0.05 stacked touching on a square
 // lattice, filling the bottom half of a box boundary, under gravity.
 EmitterDesc dense_box_desc(std::uint32_t n, std::uint32_t columns, float r) {
-    EmitterDesc d;
-    d.spawning.mode = SpawnMode::single;
-    d.spawning.count = 0;
-    d.spawning.max_particles = n;
-    d.instantiation.lifetime.mode = Lifetime::Mode::infinite;
-    d.physics.collider.type = ColliderType::sphere;
-    d.physics.collider.radius = FloatValue::fixed(r);
-    d.physics.collider.restitution = FloatValue::fixed(0.5f);
-    d.physics.collider.inter_collisions = true;
-    d.physics.boundary.type = BoundaryType::box;
-    d.physics.boundary.restitution = 0.5f;
     const float width = float(columns) * 2.0f * r;
     const float layers = std::ceil(float(n) / float(columns * columns));
-    d.physics.boundary.box_min = {0.0f, 0.0f, 0.0f};
-    d.physics.boundary.box_max = {width, 2.0f * layers * 2.0f * r, width};
-    return d;
+    return sphere_pile_desc(n, r, 0.5f, vec3{0.0f}, vec3{width, 2.0f * layers * 2.0f * r, width});
 }
 
 EmitterDesc free_fall_desc(std::uint32_t n) {

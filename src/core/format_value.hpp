@@ -1,0 +1,25 @@
+#pragma once
+// Values as validation messages print them: the shortest text that reads back
+// as the same float, "nan" and "inf" spelled out, vectors in brackets.
+
+#include <charconv>
+#include <cmath>
+#include <string>
+
+#include "mote/math.hpp"
+
+namespace mote::detail {
+
+inline std::string format_value(float v) {
+    if (std::isnan(v)) return "nan";
+    if (std::isinf(v)) return v > 0 ? "inf" : "-inf";
+    char buffer[32];
+    const auto result = std::to_chars(buffer, buffer + sizeof buffer, v);
+    return std::string(buffer, result.ptr);
+}
+
+inline std::string format_value(vec3 v) {
+    return "[" + format_value(v.x) + ", " + format_value(v.y) + ", " + format_value(v.z) + "]";
+}
+
+}  // namespace mote::detail
