@@ -9,6 +9,8 @@ packages=(
   libgtest-dev libbenchmark-dev
   # renderer: OpenGL through libepoxy, headless EGL on Mesa (llvmpipe without a GPU), stb for PNG
   libepoxy-dev libegl-dev libgl-dev libegl1-mesa-dev libgl1-mesa-dri libstb-dev
+  # editor: a GLFW window with Dear ImGui (its GLFW and OpenGL 3 backends are in libimgui.a); Xvfb for its smoke test
+  libglfw3-dev libimgui-dev xvfb xauth
 )
 
 missing=()

@@ -2,7 +2,7 @@ find_package(GTest REQUIRED)
 include(GoogleTest)
 
 # One folder per library, mirroring src/.
-foreach(area core io render cli)
+foreach(area core io render presets scenes cli editor)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${area}/CMakeLists.txt AND NOT area IN_LIST MOTE_SKIP)
     add_subdirectory(${area})
   endif()
