@@ -1,0 +1,203 @@
+#pragma once
+/// The editor without its window: the open document and its file, undo and
+/// redo, the selection, the world that plays it, the timeline, live reload
+/// and the profiler. Every change a user can make is a method here; the
+/// ImGui layer (apps/editor/ui) only draws this state and calls these
+/// methods, so all of it is tested without a window (tests/editor).
+
+#include <cstdint>
+#include <filesystem>
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "document.hpp"
+#include "file_watch.hpp"
+#include "history.hpp"
+#include "mote/io/format.hpp"
+#include "mote/render/camera.hpp"
+#include "profiler.hpp"
+#include "simulation.hpp"
+
+namespace mote::editor {
+
+/// What the open document was read from and is saved to.
+enum class FileKind {
+    scene,    ///< a scene file: every instance, the view
+    emitter,  ///< an emitter file, shown as a scene of its one instance
+};
+
+struct OpenFile {
+    std::filesystem::path path;  ///< empty for a new, never saved document
+    io::Format format = io::Format::json;
+    FileKind kind = FileKind::scene;
+};
+
+/// The scene's play state (the thesis's scene playback: play saves the
+/// scene, stop restores it).
+enum class ScenePlay { editing, playing, paused };
+
+class Editor {
+public:
+    /// An empty, untitled scene.
+    Editor();
+
+    // Document and file -------------------------------------------------
+    const Document& document() const { return history_.current(); }
+    const OpenFile& file() const { return file_; }
+    bool dirty() const { return history_.dirty(); }
+    /// "fountain.scene.json* - mote-editor" (the star marks unsaved changes).
+    std::string title() const;
+
+    /// A new, empty scene (no instance). Unsaved changes are the caller's
+    /// to ask about (dirty()).
+    void new_scene();
+    /// Opens a scene or emitter file, JSON or binary. On failure the open
+    /// document is kept and the message names every problem.
+    bool open(const std::filesystem::path& path, std::string* error = nullptr);
+    /// Saves to the open file; a new document needs save_as. A document with
+    /// problems is not saved (the message lists them): it would not load.
+    bool save(std::string* error = nullptr);
+    /// Saves to `path`, in JSON or binary by its extension (".bin": binary),
+    /// as a scene, or as an emitter file when `path` ends in .emitter.json or
+    /// .emitter.bin and the document has exactly one instance.
+    bool save_as(const std::filesystem::path& path, std::string* error = nullptr);
+
+    // Edits (each one undoable) ------------------------------------------
+    // Edits with the same `merge_key` one after another, with no seal()
+    // between, become one undo step: a slider's drag.
+    void edit_emitter(InstanceUid uid, const EmitterDesc& desc, const std::string& merge_key = {});
+    void edit_look(InstanceUid uid, const render::RenderDesc& look, const std::string& merge_key = {});
+    /// Transform, velocity and motion of the instance's parent.
+    void edit_placement(InstanceUid uid, const Transform& transform, vec3 velocity, const ParentMotion& motion,
+                        const std::string& merge_key = {});
+    void rename(InstanceUid uid, const std::string& name);
+    void edit_world(const SceneWorld& world, const std::string& merge_key = {});
+    void edit_view(const render::ViewDesc& view, const std::string& merge_key = {});
+    /// A new instance from an emitter preset (mote::presets) or a scene
+    /// preset's first emitter; returns its uid (0, with `error`, for an
+    /// unknown or broken preset) and selects it.
+    InstanceUid create_from_preset(const std::string& preset, std::string* error = nullptr);
+    /// A new instance of `desc`, selected.
+    InstanceUid create(const std::string& name, const EmitterDesc& desc, const render::RenderDesc& look);
+    /// A copy of the instance with its own desc and look, placed after it, selected.
+    InstanceUid duplicate(InstanceUid uid);
+    void remove(InstanceUid uid);
+    /// Ends the current gesture (see History::seal).
+    void seal() { history_.seal(); }
+
+    bool undo();
+    bool redo();
+    const History& history() const { return history_; }
+
+    /// Problems of the instance: its emitter's with the emitter's paths
+    /// ("physics.collider.radius.value"), its placement's ("transform.position",
+    /// "velocity", "motion.radius") and its look's ("render.size.scale").
+    std::vector<Problem> problems(InstanceUid uid) const;
+    /// Problems of the world settings ("fixed_dt") and of the view ("camera.distance").
+    std::vector<Problem> world_problems() const;
+    std::vector<Problem> view_problems() const;
+
+    // Selection ----------------------------------------------------------
+    InstanceUid selected() const { return selected_; }
+    void select(InstanceUid uid);  ///< 0 clears; an unknown uid clears
+    /// The first instance with that name, 0 when none.
+    InstanceUid find(const std::string& name) const;
+
+    // Playback -----------------------------------------------------------
+    ScenePlay scene_play() const { return play_; }
+    /// From editing: remembers the document (the scene is saved) and plays
+    /// every instance from the start. From paused: resumes.
+    void play();
+    void pause();
+    /// Back to editing: the document is what it was when play was pressed
+    /// (edits made while playing are dropped, also from undo) and the world
+    /// is rebuilt from it, every instance stopped.
+    void stop();
+
+    // Per instance, in any mode (a preview while editing).
+    void play(InstanceUid uid);
+    void pause(InstanceUid uid);
+    void stop(InstanceUid uid);
+    void restart(InstanceUid uid);
+
+    /// Multiplies wall time in update() (0 .. 16).
+    void set_speed(double speed);
+    double speed() const { return speed_; }
+
+    /// The timeline: to scene time `seconds` (rounded to a tick), re-simulated
+    /// from the nearest keyframe; identical to having played up to there.
+    void seek(double seconds);
+
+    /// Once per frame with the wall time since the last: advances the
+    /// simulation while playing (whole ticks), records the profiler, and
+    /// polls the open files for changes (at most every `poll_interval`).
+    void update(double wall_seconds);
+    /// Runs exactly `ticks` ticks whatever the wall clock (scripts, tests),
+    /// as update() would while playing.
+    void step(std::uint32_t ticks);
+
+    const Simulation& simulation() const { return simulation_; }
+    const Profiler& profiler() const { return profiler_; }
+
+    // Live reload --------------------------------------------------------
+    /// Files that make up the document (the scene and the emitter files it
+    /// names), as watched for changes.
+    const std::vector<std::filesystem::path>& watched_files() const { return watcher_.files(); }
+    /// Checks the watched files now (update() calls it every so often).
+    /// A changed file is reloaded at once when there are no unsaved changes
+    /// and the scene is not playing; otherwise the change waits in
+    /// external_change() for reload() or keep_mine(). Returns whether it reloaded.
+    bool poll_files();
+    /// A change on disk not yet taken in ("" when none): the file's name.
+    const std::string& external_change() const { return external_change_; }
+    /// Reloads the document from disk, keeping the camera and the selection
+    /// (by uid when the instance count is the same, by name otherwise). An
+    /// undo step: undo gives back what was there before.
+    bool reload(std::string* error = nullptr);
+    /// Ignores the pending change: what is open wins (and is unsaved).
+    void keep_mine();
+    double poll_interval = 0.25;  ///< seconds between polls in update()
+
+    // View ---------------------------------------------------------------
+    /// The viewport's camera. Not part of the document: orbiting marks
+    /// nothing unsaved. store_camera() writes it into the document's view.
+    render::OrbitCamera camera;
+    void store_camera();
+    /// Points the camera at the selected instance's particles (or its
+    /// position when it has none), at a distance that shows them all.
+    void frame_selection();
+
+    /// The last message for the status bar (a save, an error, a reload).
+    const std::string& status() const { return status_; }
+
+private:
+    void commit(std::string label, Document next, const std::string& merge_key = {});
+    void after_document_change();
+    void load_document(Document document, OpenFile file);
+    void watch_document_files();
+    bool save_to(const OpenFile& target, std::string* error);
+    std::filesystem::path emitter_file_path(const SceneEmitter& instance) const;
+    bool advancing() const;
+
+    History history_;
+    OpenFile file_;
+    Simulation simulation_;
+    Profiler profiler_;
+    FileWatcher watcher_;
+    InstanceUid selected_ = 0;
+    ScenePlay play_ = ScenePlay::editing;
+    std::optional<Document> saved_for_play_;
+    History::Mark play_mark_;
+    bool play_was_dirty_ = false;
+    double speed_ = 1.0;
+    double since_poll_ = 0.0;
+    std::string external_change_;
+    std::string status_;
+    /// The emitter files the scene names, as they are on disk: a save
+    /// rewrites only those that changed.
+    std::map<std::string, EmitterDesc> disk_emitters_;
+};
+
+}  // namespace mote::editor

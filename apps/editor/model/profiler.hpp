@@ -1,0 +1,53 @@
+#pragma once
+/// The last seconds of frames, for the profiler's graphs: per-phase
+/// milliseconds summed over the instances, particles alive, and the whole
+/// step. A fixed ring, so a long session uses no more memory.
+
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+#include "mote/stats.hpp"
+
+namespace mote {
+class World;
+}
+
+namespace mote::editor {
+
+struct FrameSample {
+    PhaseTimes phases;         ///< summed over the instances (unit: ms)
+    double step_ms = 0.0;      ///< wall time of the frame's simulation (unit: ms)
+    std::uint32_t alive = 0;   ///< particles alive, all instances
+    std::uint32_t collisions = 0;  ///< inter-collision pairs, all instances
+};
+
+class Profiler {
+public:
+    explicit Profiler(std::size_t capacity = 600);
+    /// A sample of `world` as it is after a frame that took `step_ms`.
+    void record(const World& world, double step_ms);
+    void record(const FrameSample& sample);
+    void clear();
+
+    std::size_t size() const { return count_; }
+    std::size_t capacity() const { return ring_.size(); }
+    /// The i-th oldest sample kept (0 .. size()-1).
+    const FrameSample& at(std::size_t i) const;
+    const FrameSample& latest() const { return at(count_ - 1); }
+
+    /// One value of every kept sample, oldest first, for ImGui::PlotLines.
+    template <typename Field>
+    std::vector<float> series(Field field) const {
+        std::vector<float> values(count_);
+        for (std::size_t i = 0; i < count_; ++i) values[i] = static_cast<float>(field(at(i)));
+        return values;
+    }
+
+private:
+    std::vector<FrameSample> ring_;
+    std::size_t next_ = 0;
+    std::size_t count_ = 0;
+};
+
+}  // namespace mote::editor
