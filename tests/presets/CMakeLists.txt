@@ -1,0 +1,10 @@
+# mote::presets: every preset is a valid Mote file under its name.
+if(NOT TARGET mote::presets OR NOT TARGET mote::io)
+  return()
+endif()
+find_package(nlohmann_json 3.10 REQUIRED)
+add_executable(mote_presets_tests presets_test.cpp)
+target_link_libraries(mote_presets_tests PRIVATE mote::presets mote::io nlohmann_json::nlohmann_json GTest::gtest_main)
+target_compile_definitions(mote_presets_tests PRIVATE MOTE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+mote_target_defaults(mote_presets_tests)
+gtest_discover_tests(mote_presets_tests TEST_PREFIX "presets." DISCOVERY_TIMEOUT 60)
