@@ -194,45 +194,42 @@ bool Editor::save_to(const OpenFile& target, std::string* error) {
         io::EmitterFile file{doc.file.scene.emitters.front().emitter, doc.file.looks.front()};
         saved = io::save_emitter(target.path, file, target.format);
     } else {
-        io::SceneFile scene = doc.file;
-        const bool same_folder = std::filesystem::absolute(target.path).parent_path() ==
-                                 std::filesystem::absolute(file_.path.empty() ? target.path : file_.path).parent_path();
+        const auto folder_of = [](const std::filesystem::path& p) { return std::filesystem::absolute(p).parent_path(); };
+        const bool same_folder = file_.path.empty() || folder_of(target.path) == folder_of(file_.path);
         const bool keeps_paths = target.format == io::Format::json && same_folder && file_.kind == FileKind::scene;
-        if (keeps_paths) {
-            // Emitter files the scene names are saved beside it, those that changed only.
-            std::map<std::string, std::size_t> first_use;
-            for (std::size_t k = 0; k < scene.scene.emitters.size(); ++k) {
-                const SceneEmitter& e = scene.scene.emitters[k];
-                if (e.emitter_path.empty() || first_use.contains(e.emitter_path)) continue;
-                first_use[e.emitter_path] = k;
-                const auto on_disk = disk_emitters_.find(e.emitter_path);
-                if (on_disk != disk_emitters_.end() && on_disk->second == *e.emitter) continue;
-                const std::filesystem::path path = target.path.parent_path() / std::filesystem::path(e.emitter_path);
-                io::Loaded<io::EmitterFile> old = io::load_emitter_file(path, editor_read_options());
-                io::EmitterFile file{e.emitter, scene.looks[k]};
-                if (file.render == nullptr && old.ok()) file.render = old.value->render;
-                const io::SaveResult emitter_saved = io::save_emitter(path, file, format_for(path));
-                if (!emitter_saved.ok()) {
-                    set(error, emitter_saved.error);
-                    status_ = emitter_saved.error;
-                    return false;
-                }
-                disk_emitters_[e.emitter_path] = *e.emitter;
-                watcher_.acknowledge(path);
-            }
-        } else {
-            // Elsewhere the relative paths would point at nothing: the scene
-            // takes its emitters inline.
-            for (SceneEmitter& e : scene.scene.emitters) e.emitter_path.clear();
-        }
-        saved = io::save_scene(target.path, scene, target.format);
-        if (saved.ok() && !keeps_paths) {
+        if (!keeps_paths && std::any_of(doc.file.scene.emitters.begin(), doc.file.scene.emitters.end(),
+                                        [](const SceneEmitter& e) { return !e.emitter_path.empty(); })) {
+            // Elsewhere, or in a binary file, the relative paths would point
+            // at nothing: the scene takes its emitters inline (an undo step).
             Document next = copy(doc);
             for (SceneEmitter& e : next.file.scene.emitters) e.emitter_path.clear();
-            history_.reset(std::move(next));
-            simulation_.sync(document());
+            commit("Store emitters in the scene", std::move(next));
+            history_.seal();
             disk_emitters_.clear();
         }
+        const io::SceneFile& scene = document().file;
+        std::map<std::string, bool> written;
+        for (std::size_t k = 0; k < scene.scene.emitters.size(); ++k) {
+            // Emitter files the scene names are saved beside it, those that changed only.
+            const SceneEmitter& e = scene.scene.emitters[k];
+            if (e.emitter_path.empty() || written.contains(e.emitter_path)) continue;
+            written[e.emitter_path] = true;
+            const auto on_disk = disk_emitters_.find(e.emitter_path);
+            if (on_disk != disk_emitters_.end() && on_disk->second == *e.emitter) continue;
+            const std::filesystem::path path = target.path.parent_path() / std::filesystem::path(e.emitter_path);
+            io::Loaded<io::EmitterFile> old = io::load_emitter_file(path, editor_read_options());
+            io::EmitterFile file{e.emitter, scene.looks[k]};
+            if (file.render == nullptr && old.ok()) file.render = old.value->render;
+            const io::SaveResult emitter_saved = io::save_emitter(path, file, format_for(path));
+            if (!emitter_saved.ok()) {
+                set(error, emitter_saved.error);
+                status_ = emitter_saved.error;
+                return false;
+            }
+            disk_emitters_[e.emitter_path] = *e.emitter;
+            watcher_.acknowledge(path);
+        }
+        saved = io::save_scene(target.path, scene, target.format);
     }
     if (!saved.ok()) {
         set(error, saved.error);
@@ -383,7 +380,8 @@ InstanceUid Editor::duplicate(InstanceUid uid) {
     const std::shared_ptr<render::RenderDesc> look = next.file.looks[*k];
     const InstanceUid copy_uid =
         next.insert(std::move(instance), look ? std::make_shared<render::RenderDesc>(*look) : nullptr, *k + 1);
-    commit("Duplicate " + next.file.scene.emitters[*k].name, std::move(next));
+    std::string label = "Duplicate " + next.file.scene.emitters[*k].name;
+    commit(std::move(label), std::move(next));
     selected_ = copy_uid;
     return copy_uid;
 }

@@ -111,14 +111,16 @@ PlaybackState Simulation::state(InstanceUid uid) const {
 
 std::uint32_t Simulation::advance(double seconds, double speed, std::uint32_t max_ticks) {
     carry_ += std::max(0.0, seconds * speed);
-    const double whole = std::floor(carry_ / tick_dt_);
+    // A frame time in double against a float tick: allow for rounding so that
+    // 1/60 s of wall time is one tick of 1/60 s, not 0.99999.
+    const double whole = std::floor(carry_ / tick_dt_ + 1e-6);
     std::uint32_t ticks = 0;
     if (whole > static_cast<double>(max_ticks)) {
         ticks = max_ticks;
         carry_ = 0.0;  // drop what a slow frame could not catch up
     } else {
         ticks = static_cast<std::uint32_t>(whole);
-        carry_ -= whole * tick_dt_;
+        carry_ = std::max(0.0, carry_ - whole * tick_dt_);
     }
     step_ticks(ticks);
     return ticks;
