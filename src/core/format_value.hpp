@@ -1,6 +1,7 @@
 #pragma once
 // Values as validation messages print them: the shortest text that reads back
-// as the same float, "nan" and "inf" spelled out, vectors in brackets.
+// as the same float, "nan" and "inf" spelled out, vectors in brackets. Plain
+// decimals from 1e-5 to 1e15 ("1000000000", not "1e+09"), exponents beyond.
 
 #include <charconv>
 #include <cmath>
@@ -13,8 +14,11 @@ namespace mote::detail {
 inline std::string format_value(float v) {
     if (std::isnan(v)) return "nan";
     if (std::isinf(v)) return v > 0 ? "inf" : "-inf";
-    char buffer[32];
-    const auto result = std::to_chars(buffer, buffer + sizeof buffer, v);
+    char buffer[64];
+    const float magnitude = std::fabs(v);
+    const bool plain = magnitude == 0.0f || (magnitude >= 1e-5f && magnitude < 1e15f);
+    const auto result = plain ? std::to_chars(buffer, buffer + sizeof buffer, v, std::chars_format::fixed)
+                              : std::to_chars(buffer, buffer + sizeof buffer, v);
     return std::string(buffer, result.ptr);
 }
 

@@ -76,7 +76,7 @@ TEST(LiveEdit, InvalidEditIsReportedAndTheLastValidDescKeepsRunning) {
     r.desc->spawning.rate = -5.0f;
     r.world.step(0.1f);
     ASSERT_EQ(r.world.emitter_problems(r.id).size(), 1u);
-    EXPECT_EQ(r.world.emitter_problems(r.id)[0].message(), "spawning.rate: must be in [0, 1e+09], got -5");
+    EXPECT_EQ(r.world.emitter_problems(r.id)[0].message(), "spawning.rate: must be in [0, 1000000000], got -5");
     EXPECT_EQ(r.world.stats(r.id).total_spawned, 20u);  // still spawning at the old rate
     r.desc->spawning.rate = 200.0f;
     r.world.step(0.1f);

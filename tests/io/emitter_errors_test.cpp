@@ -112,7 +112,7 @@ TEST(EmitterErrors, EveryProblemIsReportedAtOnce) {
     EXPECT_EQ(found, (Lines{"fx.json:2:27: playback.duration: must be a number, got \"x\"",
                             "fx.json:2:47: playback.start_delay: must be >= 0, got -1",
                             "fx.json:3:23: spawning.mode: must be one of \"single\", \"burst\", \"flow\", got 7",
-                            "fx.json:3:34: spawning.rate: must be in [0, 1e+09], got -5",
+                            "fx.json:3:34: spawning.rate: must be in [0, 1000000000], got -5",
                             "fx.json:4:12: warning: space.inherit: unknown field, ignored, got true"}));
 }
 
