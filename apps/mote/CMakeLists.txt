@@ -4,6 +4,15 @@ find_package(nlohmann_json REQUIRED)
 add_executable(mote
   main.cpp
   run_command.cpp
+  simulation.cpp
+  progress.cpp
+  export_command.cpp
+  export/exporter.cpp
+  export/csv_writer.cpp
+  export/ply_writer.cpp
+  export/vtk_writer.cpp
+  info_command.cpp
+  new_command.cpp
   render_command.cpp
   validate_command.cpp
   convert_command.cpp
@@ -16,7 +25,7 @@ add_executable(mote
   bench/lattice.cpp
   bench/svg_chart.cpp
 )
-target_link_libraries(mote PRIVATE mote::core mote::io CLI11::CLI11 nlohmann_json::nlohmann_json)
+target_link_libraries(mote PRIVATE mote::core mote::io mote::presets CLI11::CLI11 nlohmann_json::nlohmann_json)
 target_compile_definitions(mote PRIVATE MOTE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 mote_target_defaults(mote)
 if(TARGET mote::render)

@@ -1,7 +1,10 @@
 #pragma once
-// What `mote run` prints at the end: one row per emitter, as a table or JSON.
+// What `mote run` prints at the end: one row per emitter (particles, spawned,
+// killed, collisions, boundary hits, ms per step: median and worst), as a
+// table or JSON.
 
 #include <cstdint>
+#include <optional>
 #include <ostream>
 #include <string>
 #include <vector>
@@ -24,20 +27,35 @@ struct EmitterRecord {
     void observe(const EmitterStats& stats);
 };
 
+/// What the run exported, when it did.
+struct ExportSummary {
+    std::string dir;
+    std::string format;
+    std::int64_t every = 1;
+    std::size_t files = 0;
+};
+
 struct RunSummary {
     std::string scene;
-    int frames = 0;
+    std::int64_t frames = 0;      // frames this run stepped
+    std::int64_t first_frame = 0; // frames before it (a resumed run's snapshot)
     float dt = 0.0f;
     std::string_view mode;
+    std::string_view solver;
+    std::uint32_t threads = 1;
+    bool resumed = false;
     std::vector<double> step_ms;  // whole-world wall time per frame
     std::vector<EmitterRecord> emitters;
+    std::uint64_t peak_alive = 0; // most particles alive at once, all emitters together
     std::uint64_t state_hash = 0;
+    std::string snapshot;         // written at the end; empty: none
+    std::optional<ExportSummary> exported;
 };
 
 /// The median of `values` (0 when empty).
 double median(std::vector<double> values);
 
-void print_table(std::ostream& out, const RunSummary& summary, const World& world);
-void print_json(std::ostream& out, const RunSummary& summary, const World& world);
+void print_table(std::ostream& out, const RunSummary& summary);
+void print_json(std::ostream& out, const RunSummary& summary);
 
 }  // namespace mote::cli

@@ -1,110 +1,194 @@
 #include "run_command.hpp"
 
 #include <CLI/CLI.hpp>
+#include <nlohmann/json.hpp>
 
 #include <algorithm>
 #include <chrono>
-#include <cstdio>
+#include <cmath>
 #include <iostream>
 #include <memory>
 #include <vector>
 
-#include "default_scene.hpp"
-#include "mote/mote.hpp"
+#include "export/exporter.hpp"
+#include "mote/io/snapshot_file.hpp"
+#include "progress.hpp"
 #include "report.hpp"
-#include "validate_command.hpp"
 
 namespace mote::cli {
 namespace {
 
-std::optional<UpdateMode> parse_mode(const std::string& name) {
-    if (name == "engine" || name == "engine_par") return UpdateMode::engine_par;
-    if (name == "fixed-update" || name == "fixed_update") return UpdateMode::fixed_update;
-    if (name == "fixed-step" || name == "fixed_time_step") return UpdateMode::fixed_time_step;
-    return std::nullopt;
+constexpr std::int64_t kDefaultFrames = 600;
+constexpr std::int64_t kMaxFrames = 100'000'000;
+
+// --seconds S: ceil(S / dt) frames. A float dt is rarely the decimal it was
+// written as (0.7 is 0.699999988), so a quotient a hair above a whole number
+// counts as that number: 1.4 s of 0.7 s frames is 2 frames, not 3.
+std::int64_t frames_for(const RunOptions& o) {
+    if (o.frames) return *o.frames;
+    if (!o.seconds) return kDefaultFrames;
+    const double exact = *o.seconds / double(o.dt);
+    return std::clamp<std::int64_t>(static_cast<std::int64_t>(std::ceil(exact - exact * 1e-6)), 1, kMaxFrames);
+}
+
+void print_files(std::ostream& out, const exporting::Exporter& exporter, bool json) {
+    const std::vector<exporting::ExportedFile>& files = exporter.files();
+    if (json) {
+        nlohmann::ordered_json list = nlohmann::ordered_json::array();
+        for (const exporting::ExportedFile& f : files) {
+            list.push_back({{"frame", f.frame}, {"file", f.path}, {"particles", f.particles}});
+        }
+        nlohmann::ordered_json j;
+        j["dir"] = exporter.dir().string();
+        j["format"] = std::string(exporting::to_string(exporter.format()));
+        j["every"] = exporter.every();
+        j["files"] = std::move(list);
+        out << j.dump(2) << "\n";
+        return;
+    }
+    out << "mote export: wrote " << files.size() << " " << exporting::to_string(exporter.format()) << " file"
+        << (files.size() == 1 ? "" : "s") << " to " << exporter.dir().string();
+    if (!files.empty()) {
+        out << " (frames " << files.front().frame << " to " << files.back().frame << ", every " << exporter.every()
+            << "; " << files.back().particles << " particles in the last)";
+    }
+    out << "\n";
 }
 
 }  // namespace
+
+void add_stepping_options(CLI::App& cmd, RunOptions& o) {
+    auto* frames = cmd.add_option("--frames", o.frames, "Frames to simulate (default 600)")
+                       ->check(CLI::Range(std::int64_t{1}, kMaxFrames));
+    auto* seconds = cmd.add_option("--seconds", o.seconds, "Seconds to simulate: ceil(S / dt) frames")
+                        ->check(CLI::Range(1e-6, 1e7));
+    frames->excludes(seconds);
+    cmd.add_option("--dt", o.dt, "Frame time in seconds")->check(CLI::Range(1e-6f, 10.0f))->capture_default_str();
+    cmd.add_option("--mode", o.source.mode, "Update mode: engine, fixed-update or fixed-step (default: the scene's)")
+        ->check(CLI::IsMember({"engine", "fixed-update", "fixed-step"}));
+    cmd.add_option("--solver", o.source.solver, "Inter-collision solver: reference or grid (default: the scene's)")
+        ->check(CLI::IsMember({"reference", "grid"}));
+    cmd.add_option("--threads", o.source.threads, "Worker threads, the main one included; 0: one per core. "
+                                                  "Results are the same bits whatever the count")
+        ->check(CLI::Range(0, 256));
+    cmd.add_option("--seed", o.source.seed, "Seed for every emitter's random stream");
+    cmd.add_flag("--json", o.json, "Print the result as JSON on stdout (progress stays on stderr)");
+    cmd.add_option("--progress", o.progress,
+                   "Progress on stderr: auto (a bar on a terminal, a line every 2 s otherwise), bar, lines or none")
+        ->check(CLI::IsMember({"auto", "bar", "lines", "none"}))
+        ->capture_default_str();
+}
 
 void add_run_command(CLI::App& app, int& exit_code) {
-    auto options = std::make_shared<RunOptions>();
-    CLI::App* run = app.add_subcommand("run", "Simulate a scene headless and print what happened");
-    run->add_option("scene", options->scene, "Scene file, JSON or binary (default: the built-in fountain in a box)");
-    run->add_option("--frames", options->frames, "Frames to simulate")->check(CLI::Range(1, 100000000));
-    run->add_option("--dt", options->dt, "Frame time in seconds")->check(CLI::Range(1e-6f, 10.0f));
-    run->add_option("--mode", options->mode, "Update mode: engine, fixed-update or fixed-step")
-        ->check(CLI::IsMember({"engine", "fixed-update", "fixed-step"}));
-    run->add_option("--seed", options->seed, "Seed for every emitter's random stream");
-    run->add_flag("--json", options->json, "Print the summary as JSON");
-    run->callback([options, &exit_code] { exit_code = run_scene(*options); });
+    auto o = std::make_shared<RunOptions>();
+    CLI::App* cmd = app.add_subcommand("run", "Simulate a scene headless and print a summary per emitter");
+    auto* scene = cmd->add_option("scene", o->source.scene,
+                                  "Scene or emitter file, JSON or binary (default: the built-in fountain in a box)");
+    add_stepping_options(*cmd, *o);
+    auto* dir = cmd->add_option("--export", o->export_dir, "Also write particle states into DIR, one file per frame");
+    cmd->add_option("--every", o->every, "With --export: every K-th frame")
+        ->check(CLI::Range(std::int64_t{1}, kMaxFrames))
+        ->needs(dir);
+    cmd->add_option("--format", o->format, "With --export: csv, ply or vtk")
+        ->check(CLI::IsMember({"csv", "ply", "vtk"}))
+        ->needs(dir)
+        ->capture_default_str();
+    cmd->add_option("--snapshot", o->snapshot, "At the end, save the whole state to FILE (e.g. run.snapshot.bin)");
+    auto* resume = cmd->add_option("--resume", o->source.resume,
+                                   "Carry on from a snapshot instead of a scene, bit for bit (use the same --dt)");
+    resume->excludes(scene);
+    resume->excludes("--seed");
+    cmd->footer(
+        "Examples:\n"
+        "  mote run scenes/fountain.scene.json --seconds 10\n"
+        "  mote run scenes/fountain.scene.json --frames 300 --json > summary.json\n"
+        "  mote run scenes/fountain.scene.json --export out --every 10 --format ply\n"
+        "  mote run scenes/fountain.scene.json --frames 600 --snapshot half.snapshot.bin\n"
+        "  mote run --resume half.snapshot.bin --frames 600");
+    cmd->callback([o, &exit_code] { exit_code = run_scene("run", *o); });
 }
 
-namespace {
+int run_scene(const std::string& command, const RunOptions& options) {
+    std::optional<Simulation> opened = open_simulation(command, options.source, options.dt);
+    if (!opened) return 1;
+    Simulation& sim = *opened;
 
-/// The scene a run plays: a file's, or the built-in one as a SceneDesc.
-SceneDesc builtin_as_scene() {
-    const BuiltinScene builtin = default_scene();
-    SceneDesc scene;
-    scene.world = to_scene_world(builtin.world);
-    for (const NamedEmitter& e : builtin.emitters) {
-        SceneEmitter s;
-        s.name = e.name;
-        s.transform = e.transform;
-        s.emitter = e.desc;
-        scene.emitters.push_back(std::move(s));
-    }
-    return scene;
-}
-
-}  // namespace
-
-int run_scene(const RunOptions& options) {
-    SceneDesc scene;
-    if (options.scene.empty()) {
-        scene = builtin_as_scene();
-    } else {
-        std::optional<io::SceneFile> file = load_scene_for("run", options.scene);
-        if (!file) return 1;
-        scene = std::move(file->scene);
-    }
-    if (options.mode) scene.world.update_mode = *parse_mode(*options.mode);
-    if (options.seed) {
-        for (SceneEmitter& e : scene.emitters) {
-            if (e.emitter != nullptr) e.emitter->seed = *options.seed;
+    std::optional<exporting::Exporter> exporter;
+    if (!options.export_dir.empty()) {
+        exporter.emplace(options.export_dir, *exporting::parse_format(options.format), options.every);
+        std::string error;
+        if (!exporter->prepare(error)) {
+            std::cerr << "mote " << command << ": " << error << "\n";
+            return 1;
         }
     }
 
-    BuiltWorld built = build_world(scene);
-    if (!built.problems.empty()) {  // a file's problems were reported when read; these are the options'
-        for (const Problem& p : built.problems) std::cerr << "mote run: " << p.message() << "\n";
-        return 1;
-    }
-    World& world = built.world;
     std::vector<EmitterRecord> records;
-    for (std::size_t k = 0; k < built.ids.size(); ++k) {
-        records.push_back({scene.emitters[k].name, built.ids[k], {}, {}, 0, 0, 0, 0});
+    for (std::size_t k = 0; k < sim.built.ids.size(); ++k) {
+        records.push_back({sim.scene.emitters[k].name, sim.built.ids[k], {}, {}, 0, 0, 0, 0});
     }
-    world.play();
+    const std::int64_t frames = frames_for(options);
+    const std::int64_t first_frame = sim.frame;
+    Progress progress(Progress::choose(options.progress), command, frames);
 
     using Clock = std::chrono::steady_clock;
     std::vector<double> step_ms;
-    step_ms.reserve(options.frames);
-    double time = 0.0;  // the scene clock the parent motions follow (unit: s)
-    for (int frame = 0; frame < options.frames; ++frame) {
+    step_ms.reserve(static_cast<std::size_t>(std::min<std::int64_t>(frames, 1 << 24)));
+    std::uint64_t peak = 0;
+    for (std::int64_t k = 0; k < frames; ++k) {
         const Clock::time_point start = Clock::now();
-        apply_motion(world, scene, built.ids, time);
-        world.step(options.dt);
-        time += options.dt;
-        step_ms.push_back(std::chrono::duration<double, std::milli>(Clock::now() - start).count());
-        for (EmitterRecord& r : records) r.observe(world.stats(r.id));
+        sim.step(options.dt);
+        const double ms = std::chrono::duration<double, std::milli>(Clock::now() - start).count();
+        step_ms.push_back(ms);
+        for (EmitterRecord& r : records) r.observe(sim.world().stats(r.id));
+        const std::uint64_t alive = sim.alive();
+        peak = std::max(peak, alive);
+        if (exporter && exporter->due(sim.frame)) {
+            std::string error;
+            if (!exporter->write(sim, error)) {
+                progress.finish();
+                std::cerr << "mote " << command << ": " << error << "\n";
+                return 1;
+            }
+        }
+        progress.update(k + 1, alive, ms);
+    }
+    progress.finish();
+
+    if (!options.snapshot.empty()) {
+        const io::SaveResult saved = io::save_snapshot(options.snapshot, io::take_snapshot(sim.scene, sim.world(), sim.time));
+        if (!saved.ok()) {
+            std::cerr << "mote " << command << ": " << saved.error << "\n";
+            return 1;
+        }
     }
 
-    RunSummary summary{options.scene.empty() ? "built-in fountain" : options.scene, options.frames, options.dt,
-                       to_string(scene.world.update_mode), std::move(step_ms), std::move(records), world.state_hash()};
+    if (options.report == RunOptions::Report::files) {
+        print_files(std::cout, *exporter, options.json);
+        return 0;
+    }
+    RunSummary summary;
+    summary.scene = sim.label;
+    summary.frames = frames;
+    summary.first_frame = first_frame;
+    summary.dt = options.dt;
+    summary.mode = to_string(sim.scene.world.update_mode);
+    summary.solver = to_string(sim.scene.world.solver);
+    summary.threads = sim.threads;
+    summary.resumed = sim.resumed;
+    summary.step_ms = std::move(step_ms);
+    summary.emitters = std::move(records);
+    summary.peak_alive = peak;
+    summary.state_hash = sim.world().state_hash();
+    summary.snapshot = options.snapshot;
+    if (exporter) {
+        summary.exported = ExportSummary{exporter->dir().string(), std::string(exporting::to_string(exporter->format())),
+                                         exporter->every(), exporter->files().size()};
+    }
     if (options.json) {
-        print_json(std::cout, summary, world);
+        print_json(std::cout, summary);
     } else {
-        print_table(std::cout, summary, world);
+        print_table(std::cout, summary);
     }
     return 0;
 }

@@ -10,9 +10,10 @@ set(data ${CMAKE_CURRENT_SOURCE_DIR}/data)
 set(out ${CMAKE_CURRENT_BINARY_DIR}/out)
 file(MAKE_DIRECTORY ${out})
 
-# mote_cli_test(NAME EXIT code ARGS a b c [STDOUT regex] [STDERR regex] [FILE path])
+# mote_cli_test(NAME EXIT code ARGS a b c [STDOUT regex] [STDERR regex] [FILE path] [JSON])
+# JSON: stdout must be one JSON document and nothing else.
 function(mote_cli_test name)
-  cmake_parse_arguments(T "" "EXIT;STDOUT;STDERR;FILE" "ARGS" ${ARGN})
+  cmake_parse_arguments(T "JSON" "EXIT;STDOUT;STDERR;FILE" "ARGS" ${ARGN})
   list(JOIN T_ARGS "|" joined)
   set(defs -DMOTE=$<TARGET_FILE:mote> "-DARGS=${joined}" -DEXPECT_EXIT=${T_EXIT} -DWORKDIR=${out})
   if(DEFINED T_STDOUT)
@@ -24,17 +25,33 @@ function(mote_cli_test name)
   if(DEFINED T_FILE)
     list(APPEND defs "-DEXPECT_FILE=${T_FILE}" "-DREMOVE=${T_FILE}")
   endif()
+  if(T_JSON)
+    list(APPEND defs -DEXPECT_JSON=1)
+  endif()
   add_test(NAME cli.${name} COMMAND ${CMAKE_COMMAND} ${defs} -P ${check})
 endfunction()
 
 # mote run
 mote_cli_test(run_builtin EXIT 0 ARGS run --frames 30
               STDOUT "mote run: built-in fountain, 30 frames")
-# mote_same_hash_test(NAME A "a|b|c" B "d|e"): both runs end in the same state hash.
+# mote_same_hash_test(NAME A "a|b|c" B "d|e" [SETUP "f|g"]): both runs end in
+# the same state hash; SETUP runs first (and must succeed).
 function(mote_same_hash_test name)
-  cmake_parse_arguments(T "" "A;B" "" ${ARGN})
-  add_test(NAME cli.${name} COMMAND ${CMAKE_COMMAND} -DMOTE=$<TARGET_FILE:mote> "-DARGS_A=${T_A}" "-DARGS_B=${T_B}"
-                                    -DWORKDIR=${out} -P ${CMAKE_CURRENT_SOURCE_DIR}/same_hash.cmake)
+  cmake_parse_arguments(T "" "A;B;SETUP" "" ${ARGN})
+  set(defs -DMOTE=$<TARGET_FILE:mote> "-DARGS_A=${T_A}" "-DARGS_B=${T_B}" -DWORKDIR=${out})
+  if(DEFINED T_SETUP)
+    list(APPEND defs "-DSETUP=${T_SETUP}")
+  endif()
+  add_test(NAME cli.${name} COMMAND ${CMAKE_COMMAND} ${defs} -P ${CMAKE_CURRENT_SOURCE_DIR}/same_hash.cmake)
+endfunction()
+
+# mote_export_test(NAME SCENE file FORMAT f FRAMES n EVERY k): the files parse
+# and hold what `mote run --json` reports (check_export.cmake).
+function(mote_export_test name)
+  cmake_parse_arguments(T "" "SCENE;FORMAT;FRAMES;EVERY" "" ${ARGN})
+  add_test(NAME cli.${name} COMMAND ${CMAKE_COMMAND} -DMOTE=$<TARGET_FILE:mote> -DSCENE=${T_SCENE} -DFORMAT=${T_FORMAT}
+                                    -DFRAMES=${T_FRAMES} -DEVERY=${T_EVERY} -DDIR=${out}/${name}
+                                    -P ${CMAKE_CURRENT_SOURCE_DIR}/check_export.cmake)
 endfunction()
 
 # The sample scene is the built-in fountain: the same state hash.
@@ -85,3 +102,159 @@ if(TARGET mote::render)
   # as in tests/render. Mote's own leaks are caught by every other test.
   set_tests_properties(cli.render_sample_scene cli.render_moving_scene PROPERTIES ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0")
 endif()
+
+# Every subcommand: --help succeeds and names its usage; an unknown option is
+# bad usage (exit status 2, the complaint and a pointer to --help on stderr).
+foreach(command run export render validate convert info new bench)
+  mote_cli_test(${command}_help EXIT 0 ARGS ${command} --help STDOUT "Usage: mote ${command}")
+  mote_cli_test(${command}_unknown_option EXIT 2 ARGS ${command} --frobnicate STDERR "Run with --help")
+endforeach()
+mote_cli_test(help EXIT 0 ARGS --help
+              STDOUT "Usage: mote .*run.*export.*convert.*info.*new.*Exit status: 0 success, 1 a failed check.*2 bad usage")
+mote_cli_test(no_subcommand EXIT 2 ARGS STDERR "subcommand")
+
+# mote run: stepping options
+mote_cli_test(run_builtin_json EXIT 0 ARGS run --frames 30 --json JSON
+              STDOUT "\"scene\": \"built-in fountain\".*\"particles\": 300,.*\"state_hash\"")
+mote_cli_test(run_summary_columns EXIT 0 ARGS run ${scenes}/fountain.scene.json --frames 30 --progress none
+              STDOUT "emitter +particles +peak +spawned +killed +collisions +boundary +ms/step +ms/step\n.*per frame +per frame +median +worst\nfountain +300 +300 +300 +0 ")
+mote_same_hash_test(run_seconds_is_frames A "run|${scenes}/fountain.scene.json|--seconds|1" B "run|${scenes}/fountain.scene.json|--frames|60")
+mote_cli_test(run_seconds_rounds_up EXIT 0 ARGS run --seconds 0.51 --dt 0.1 --json STDOUT "\"frames\": 6,")
+mote_cli_test(run_frames_and_seconds EXIT 2 ARGS run --frames 10 --seconds 1 STDERR "excludes")
+mote_cli_test(run_bad_mode EXIT 2 ARGS run --mode warp STDERR "--mode")
+mote_cli_test(run_bad_solver EXIT 2 ARGS run --solver magic STDERR "--solver")
+mote_cli_test(run_bad_threads EXIT 2 ARGS run --threads -1 STDERR "--threads")
+mote_cli_test(run_reference_solver EXIT 0 ARGS run ${scenes}/fountain.scene.json --frames 20 --solver reference
+              --progress none STDOUT "solver reference")
+mote_cli_test(run_engine_mode EXIT 0 ARGS run --frames 20 --mode engine --json STDOUT "\"mode\": \"engine_par\"")
+# The bits do not depend on the number of threads.
+mote_same_hash_test(run_threads_same_hash A "run|${scenes}/fountain.scene.json|--frames|120|--threads|1"
+                    B "run|${scenes}/fountain.scene.json|--frames|120|--threads|2")
+mote_cli_test(run_threads_reported EXIT 0 ARGS run --frames 5 --threads 2 --json STDOUT "\"threads\": 2,")
+# An emitter file plays as a scene of one instance, named after the file.
+mote_cli_test(run_emitter_file EXIT 0 ARGS run ${data}/lit.emitter.json --frames 30 --progress none
+              STDOUT "lit.emitter.json, 30 frames.*\nlit +[0-9]+")
+mote_cli_test(run_broken_emitter EXIT 1 ARGS run ${data}/bad_rate.emitter.json
+              STDERR "spawning\\.rate: must be in \\[0, 1000000000\\], got -5")
+
+# Progress goes to stderr, never into stdout: JSON stays one document.
+mote_cli_test(run_progress_bar EXIT 0 ARGS run --frames 30 --progress bar
+              STDERR "\\[#+\\] frame 30/30  300 alive  [0-9.]+ ms/step  0:00 left")
+mote_cli_test(run_progress_bar_json EXIT 0 ARGS run --frames 30 --progress bar --json JSON STDERR "frame 30/30")
+# Without a terminal, a line every 2 s: a short run prints none.
+mote_cli_test(run_progress_lines_quiet EXIT 0 ARGS run --frames 30 STDERR "^$")
+mote_cli_test(run_bad_progress EXIT 2 ARGS run --progress loud STDERR "--progress")
+
+# Snapshots: 120 frames in one run, or 60, a snapshot, and 60 more resumed
+# from it, end in the same bits.
+mote_same_hash_test(run_resume_same_hash
+                    SETUP "run|${scenes}/fountain.scene.json|--frames|60|--snapshot|${out}/half.snapshot.bin|--progress|none"
+                    A "run|${scenes}/fountain.scene.json|--frames|120"
+                    B "run|--resume|${out}/half.snapshot.bin|--frames|60")
+mote_same_hash_test(run_resume_moving_scene
+                    SETUP "run|${data}/moving.scene.json|--frames|45|--snapshot|${out}/moving.snapshot.bin|--progress|none"
+                    A "run|${data}/moving.scene.json|--frames|90"
+                    B "run|--resume|${out}/moving.snapshot.bin|--frames|45")
+mote_cli_test(run_snapshot EXIT 0 ARGS run --frames 30 --snapshot ${out}/run.snapshot.bin --progress none
+              STDOUT "wrote snapshot .*run.snapshot.bin" FILE ${out}/run.snapshot.bin)
+mote_cli_test(run_resume_reports EXIT 0 ARGS run --resume ${out}/run.snapshot.bin --frames 10 --json JSON
+              STDOUT "\"frames\": 10,\n  \"first_frame\": 30,.*\"resumed\": true")
+set_tests_properties(cli.run_resume_reports PROPERTIES DEPENDS cli.run_snapshot)
+mote_cli_test(run_resume_and_scene EXIT 2 ARGS run ${scenes}/fountain.scene.json --resume ${out}/run.snapshot.bin
+              STDERR "excludes")
+mote_cli_test(run_resume_and_seed EXIT 2 ARGS run --resume ${out}/run.snapshot.bin --seed 3 STDERR "excludes")
+mote_cli_test(run_resume_missing EXIT 1 ARGS run --resume ${out}/no_such.snapshot.bin STDERR "cannot read the file")
+mote_cli_test(run_resume_truncated EXIT 1 ARGS run --resume ${data}/truncated.snapshot.bin STDERR "truncated")
+mote_cli_test(run_snapshot_unwritable EXIT 1 ARGS run --frames 2 --snapshot ${out}/no_such_folder/x.snapshot.bin
+              --progress none STDERR "cannot save")
+
+# mote export and mote run --export: CSV, PLY and VTK files that parse and
+# hold the particles `mote run` counts.
+mote_export_test(export_csv SCENE ${scenes}/fountain.scene.json FORMAT csv FRAMES 30 EVERY 10)
+mote_export_test(export_ply SCENE ${scenes}/fountain.scene.json FORMAT ply FRAMES 30 EVERY 15)
+mote_export_test(export_vtk SCENE ${scenes}/fountain.scene.json FORMAT vtk FRAMES 30 EVERY 30)
+mote_export_test(export_two_emitters_ply SCENE ${data}/moving.scene.json FORMAT ply FRAMES 20 EVERY 10)
+mote_export_test(export_two_emitters_vtk SCENE ${data}/moving.scene.json FORMAT vtk FRAMES 20 EVERY 20)
+mote_export_test(export_two_emitters_csv SCENE ${data}/moving.scene.json FORMAT csv FRAMES 20 EVERY 5)
+mote_cli_test(export_text EXIT 0 ARGS export -o ${out}/export_text --frames 12 --every 4 --progress none
+              STDOUT "mote export: wrote 3 csv files to .*export_text \\(frames 4 to 12, every 4; 120 particles in the last\\)")
+mote_cli_test(export_seconds EXIT 0 ARGS export -o ${out}/export_seconds --seconds 0.5 --every 10 --json JSON
+              STDOUT "\"frame\": 30,")
+mote_cli_test(export_no_output EXIT 2 ARGS export ${scenes}/fountain.scene.json STDERR "--output")
+mote_cli_test(export_bad_format EXIT 2 ARGS export -o ${out}/bad --format xls STDERR "--format")
+mote_cli_test(export_bad_every EXIT 2 ARGS export -o ${out}/bad --every 0 STDERR "--every")
+mote_cli_test(export_broken_scene EXIT 1 ARGS export ${data}/broken.scene.json -o ${out}/broken
+              STDERR "broken.scene.json:2:57: emitters\\[0\\]\\.emitter\\.render\\.size\\.scale")
+mote_cli_test(export_into_a_file EXIT 1 ARGS export -o ${data}/lit.emitter.json --frames 1 STDERR "cannot create the folder")
+mote_cli_test(run_every_needs_export EXIT 2 ARGS run --every 3 STDERR "--export")
+mote_cli_test(run_export_reported EXIT 0 ARGS run --frames 6 --export ${out}/run_export --every 3 --format vtk --json JSON
+              STDOUT "\"export\": {\n    \"dir\": \"[^\"]*run_export\",\n    \"format\": \"vtk\",\n    \"every\": 3,\n    \"files\": 2")
+
+# mote info
+mote_cli_test(info_scene EXIT 0 ARGS info ${scenes}/fountain.scene.json
+              STDOUT "fountain.scene.json: scene, JSON, version 1, [0-9]+ bytes\nworld: fixed_time_step, fixed dt 0.016666668 s.*solver grid.*\n1 emitter:\n  fountain: flow 600/s, max 3000 particles.*collider sphere r 0.04 m with inter-collisions, boundary box contain")
+mote_cli_test(info_scene_json EXIT 0 ARGS info ${scenes}/fountain.scene.json --json JSON
+              STDOUT "\"kind\": \"scene\",\n  \"encoding\": \"json\",\n  \"version\": 1,.*\"name\": \"fountain\",.*\"max_particles\": 3000")
+mote_cli_test(info_emitter EXIT 0 ARGS info ${data}/lit.emitter.json STDOUT "lit.emitter.json: emitter, JSON, version 1.*\nemitter: ")
+mote_cli_test(info_binary_scene EXIT 0 ARGS info ${out}/fountain.scene.bin STDOUT "fountain.scene.bin: scene, binary, version 1")
+set_tests_properties(cli.info_binary_scene PROPERTIES DEPENDS cli.convert_scene_to_binary)
+mote_cli_test(info_binary_emitter EXIT 0 ARGS info ${out}/lit.emitter.bin --json JSON STDOUT "\"encoding\": \"binary\"")
+set_tests_properties(cli.info_binary_emitter PROPERTIES DEPENDS cli.convert_emitter_to_binary)
+mote_cli_test(info_snapshot EXIT 0 ARGS info ${out}/run.snapshot.bin
+              STDOUT "run.snapshot.bin: snapshot, binary, version 1.*\ntime 0.5 s, 300 particles alive\n.*fountain: .*300 particles alive, playing")
+set_tests_properties(cli.info_snapshot PROPERTIES DEPENDS cli.run_snapshot)
+mote_cli_test(info_broken_scene EXIT 1 ARGS info ${data}/broken.scene.json
+              STDERR "mote info: [^\n]*broken.scene.json:2:57: emitters\\[0\\]\\.emitter\\.render\\.size\\.scale")
+mote_cli_test(info_truncated_snapshot EXIT 1 ARGS info ${data}/truncated.snapshot.bin STDERR "truncated")
+mote_cli_test(info_not_mote EXIT 1 ARGS info ${data}/not_mote.json STDERR "not a Mote file: format \"something.else\"")
+mote_cli_test(info_missing EXIT 1 ARGS info ${data}/no_such.scene.json STDERR "cannot read the file")
+mote_cli_test(info_no_file EXIT 2 ARGS info STDERR "file")
+mote_cli_test(info_two_files EXIT 2 ARGS info ${scenes}/fountain.scene.json ${data}/lit.emitter.json)
+
+# mote new: presets
+mote_cli_test(new_list EXIT 0 ARGS new --list STDOUT "continuous +emitter +a steady flow.*\nburst +emitter .*\nfountain +scene ")
+mote_cli_test(new_list_json EXIT 0 ARGS new --list --json JSON STDOUT "\"name\": \"continuous\",\n    \"kind\": \"emitter\"")
+mote_cli_test(new_burst EXIT 0 ARGS new --preset burst -o ${out}/new_burst.emitter.json
+              STDOUT "wrote .*new_burst.emitter.json" FILE ${out}/new_burst.emitter.json)
+mote_cli_test(new_burst_validates EXIT 0 ARGS validate ${out}/new_burst.emitter.json STDOUT "new_burst.emitter.json: ok")
+mote_cli_test(new_burst_exists EXIT 1 ARGS new --preset burst -o ${out}/new_burst.emitter.json STDERR "exists; --force")
+mote_cli_test(new_burst_force EXIT 0 ARGS new --preset burst -o ${out}/new_burst.emitter.json --force)
+set_tests_properties(cli.new_burst_validates cli.new_burst_exists PROPERTIES DEPENDS cli.new_burst)
+set_tests_properties(cli.new_burst_force PROPERTIES DEPENDS "cli.new_burst_validates;cli.new_burst_exists")
+mote_cli_test(new_default_name EXIT 0 ARGS new --preset continuous --force STDOUT "wrote continuous.emitter.json"
+              FILE ${out}/continuous.emitter.json)
+mote_cli_test(new_binary_scene EXIT 0 ARGS new --preset fountain -o ${out}/new_fountain.scene.bin
+              FILE ${out}/new_fountain.scene.bin)
+# The preset written in binary is the example scene: the same simulation.
+mote_same_hash_test(new_binary_scene_runs A "run|${out}/new_fountain.scene.bin|--frames|30"
+                    B "run|${scenes}/fountain.scene.json|--frames|30")
+set_tests_properties(cli.new_binary_scene_runs PROPERTIES DEPENDS cli.new_binary_scene)
+mote_cli_test(new_unknown_preset EXIT 2 ARGS new --preset nope STDERR "unknown preset 'nope'; the presets are: continuous, burst, fountain")
+mote_cli_test(new_nothing EXIT 2 ARGS new STDERR "--preset NAME")
+mote_cli_test(new_bad_extension EXIT 2 ARGS new --preset burst -o ${out}/burst.txt STDERR "must end in .json or .bin")
+mote_cli_test(new_wrong_kind EXIT 2 ARGS new --preset burst -o ${out}/burst.scene.json STDERR "an emitter preset")
+mote_cli_test(new_output_needs_preset EXIT 2 ARGS new --list -o ${out}/x.json STDERR "--preset")
+mote_cli_test(new_unwritable EXIT 1 ARGS new --preset burst -o ${out}/no_such_folder/b.emitter.json STDERR "cannot save")
+
+# mote validate: limits print as plain numbers.
+mote_cli_test(validate_readable_limits EXIT 1 ARGS validate ${data}/bad_rate.emitter.json
+              STDOUT "bad_rate.emitter.json: invalid"
+              STDERR "spawning\\.rate: must be in \\[0, 1000000000\\], got -5")
+mote_cli_test(validate_snapshot EXIT 0 ARGS validate ${out}/run.snapshot.bin STDOUT "run.snapshot.bin: ok")
+set_tests_properties(cli.validate_snapshot PROPERTIES DEPENDS cli.run_snapshot)
+mote_cli_test(validate_truncated_snapshot EXIT 1 ARGS validate ${data}/truncated.snapshot.bin STDOUT "invalid")
+mote_cli_test(convert_one_argument EXIT 2 ARGS convert ${data}/lit.emitter.json STDERR "out")
+
+# Every example scene, present and future: it validates, says what it holds,
+# runs 60 frames, gives the same bits on 1 and 2 threads, and exports.
+file(GLOB example_scenes CONFIGURE_DEPENDS ${scenes}/*.scene.json)
+foreach(scene ${example_scenes})
+  get_filename_component(name ${scene} NAME)
+  string(REPLACE ".scene.json" "" name ${name})
+  mote_cli_test(scene.${name}.validate EXIT 0 ARGS validate ${scene} STDOUT "${name}.scene.json: ok")
+  mote_cli_test(scene.${name}.info EXIT 0 ARGS info ${scene} STDOUT "${name}.scene.json: scene, JSON")
+  mote_cli_test(scene.${name}.run EXIT 0 ARGS run ${scene} --frames 60 --progress none
+                STDOUT "${name}.scene.json, 60 frames.*state hash [0-9a-f]+")
+  mote_same_hash_test(scene.${name}.threads A "run|${scene}|--frames|60|--threads|1" B "run|${scene}|--frames|60|--threads|2")
+  mote_export_test(scene.${name}.export SCENE ${scene} FORMAT csv FRAMES 10 EVERY 10)
+endforeach()

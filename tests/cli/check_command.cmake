@@ -2,6 +2,7 @@
 #   -DMOTE=path/to/mote  -DARGS="run|file.json|--frames|10"  ('|' separates arguments)
 #   -DEXPECT_EXIT=N  [-DEXPECT_STDOUT=regex] [-DEXPECT_STDERR=regex] [-DEXPECT_FILE=path]
 #   [-DWORKDIR=folder]  [-DREMOVE=path: deleted first, e.g. the image a test writes]
+#   [-DEXPECT_JSON=1: stdout is one JSON document and nothing else]
 string(REPLACE "|" ";" args "${ARGS}")
 if(DEFINED REMOVE)
   file(REMOVE_RECURSE "${REMOVE}")
@@ -24,4 +25,10 @@ if(DEFINED EXPECT_STDERR AND NOT err MATCHES "${EXPECT_STDERR}")
 endif()
 if(DEFINED EXPECT_FILE AND NOT EXISTS "${EXPECT_FILE}")
   message(FATAL_ERROR "expected ${EXPECT_FILE} to be written\n${shown}")
+endif()
+if(EXPECT_JSON)
+  string(JSON type ERROR_VARIABLE json_error TYPE "${out}")
+  if(json_error OR NOT (type STREQUAL "OBJECT" OR type STREQUAL "ARRAY"))
+    message(FATAL_ERROR "stdout is not one JSON document: ${json_error}\n${shown}")
+  endif()
 endif()

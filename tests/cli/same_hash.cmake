@@ -1,6 +1,16 @@
 # Runs mote twice (ARGS_A, ARGS_B: '|'-separated) and passes when both print
 # the same "state hash": two ways of describing one simulation give the same
 # bits, whatever those bits are after a change to the physics.
+# [-DSETUP="a|b"]: a command run first, which must succeed (e.g. the run
+# that writes the snapshot side B resumes from).
+if(DEFINED SETUP)
+  string(REPLACE "|" ";" args "${SETUP}")
+  execute_process(COMMAND ${MOTE} ${args} RESULT_VARIABLE status OUTPUT_VARIABLE output ERROR_VARIABLE errors
+                  WORKING_DIRECTORY ${WORKDIR})
+  if(NOT status EQUAL 0)
+    message(FATAL_ERROR "mote ${args}: exit ${status}\n${output}${errors}")
+  endif()
+endif()
 foreach(side A B)
   string(REPLACE "|" ";" args "${ARGS_${side}}")
   execute_process(COMMAND ${MOTE} ${args} RESULT_VARIABLE status OUTPUT_VARIABLE output ERROR_VARIABLE errors

@@ -1,0 +1,344 @@
+#include "info_command.hpp"
+
+#include <CLI/CLI.hpp>
+#include <nlohmann/json.hpp>
+
+#include <charconv>
+#include <cstdint>
+#include <fstream>
+#include <iostream>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "mote/io/emitter_file.hpp"
+#include "mote/io/limits.hpp"
+#include "mote/io/resource_cache.hpp"
+#include "mote/io/save.hpp"
+#include "mote/io/scene_file.hpp"
+#include "mote/io/snapshot_file.hpp"
+
+namespace mote::cli {
+namespace {
+
+using Json = nlohmann::ordered_json;
+
+struct InfoOptions {
+    std::string file;
+    bool json = false;
+};
+
+enum class Kind { emitter, scene, snapshot };
+
+/// What the first bytes say before anything is parsed.
+struct Header {
+    Kind kind = Kind::emitter;
+    bool binary = false;
+    std::optional<std::uint32_t> version;  // as written in the file
+    std::uintmax_t bytes = 0;
+};
+
+std::string_view kind_name(Kind k) {
+    switch (k) {
+        case Kind::emitter: return "emitter";
+        case Kind::scene: return "scene";
+        case Kind::snapshot: return "snapshot";
+    }
+    return "emitter";
+}
+
+// Enumerator names as files write them.
+std::string_view name(SpawnMode m) { return m == SpawnMode::single ? "single" : m == SpawnMode::burst ? "burst" : "flow"; }
+std::string_view name(ColliderType t) { return t == ColliderType::none ? "none" : t == ColliderType::point ? "point" : "sphere"; }
+std::string_view name(BoundaryEffect e) { return e == BoundaryEffect::contain ? "contain" : "kill"; }
+std::string_view name(SimulationSpace s) { return s == SimulationSpace::local ? "local" : "global"; }
+std::string_view name(BoundaryType t) {
+    switch (t) {
+        case BoundaryType::none: return "none";
+        case BoundaryType::plane: return "plane";
+        case BoundaryType::sphere: return "sphere";
+        case BoundaryType::box: return "box";
+    }
+    return "none";
+}
+std::string_view name(Lifetime::Mode m) {
+    return m == Lifetime::Mode::infinite ? "infinite" : m == Lifetime::Mode::fixed ? "fixed" : "random";
+}
+std::string_view name(IntervalMode m) {
+    return m == IntervalMode::none ? "none" : m == IntervalMode::intermittent ? "intermittent" : "custom";
+}
+std::string_view name(PlaybackState s) {
+    return s == PlaybackState::stopped ? "stopped" : s == PlaybackState::playing ? "playing" : "paused";
+}
+
+std::string number(float v) {
+    char buffer[32];
+    const auto result = std::to_chars(buffer, buffer + sizeof buffer, v);
+    return std::string(buffer, result.ptr);
+}
+
+std::string number(const FloatValue& v) {
+    return v.is_random() ? number(v.min) + ".." + number(v.max) : number(v.value);
+}
+
+// Kind, encoding and version from the first bytes: binary files name their
+// kind in the header; JSON files in "format" (the file's name when that
+// cannot be read, so that the loader can say what is wrong).
+std::optional<Header> read_header(const std::string& path, std::string& error) {
+    std::error_code ec;
+    Header h;
+    h.bytes = std::filesystem::file_size(path, ec);
+    if (ec) {
+        error = "cannot read the file: " + ec.message();
+        return std::nullopt;
+    }
+    std::ifstream in(path, std::ios::binary);
+    char start[12] = {};
+    in.read(start, sizeof start);
+    const std::string_view bytes(start, static_cast<std::size_t>(in.gcount()));
+    if (bytes.size() >= 4 && bytes.substr(0, 4) == "MOTE") {
+        h.binary = true;
+        if (bytes.size() < 12) {
+            error = "truncated: a binary file starts with a 32-byte header";
+            return std::nullopt;
+        }
+        const std::string_view tag = bytes.substr(4, 4);
+        if (tag == "EMTR") h.kind = Kind::emitter;
+        else if (tag == "SCNE") h.kind = Kind::scene;
+        else if (tag == "SNAP") h.kind = Kind::snapshot;
+        else {
+            error = "not a Mote file: unknown binary kind '" + std::string(tag) + "'";
+            return std::nullopt;
+        }
+        std::uint32_t version = 0;
+        for (int k = 3; k >= 0; --k) version = version << 8 | static_cast<unsigned char>(start[8 + k]);
+        h.version = version;
+        return h;
+    }
+    const io::FileContents text = io::read_file(path, io::kMaxJsonBytes);
+    const Json j = text.ok() ? Json::parse(text.bytes, nullptr, false) : Json();
+    const std::string format = j.is_object() && j.contains("format") && j["format"].is_string()
+                                   ? j["format"].get<std::string>()
+                                   : "";
+    if (j.is_object() && j.contains("version") && j["version"].is_number_unsigned()) {
+        h.version = j["version"].get<std::uint32_t>();
+    }
+    const std::string file_name = std::filesystem::path(path).filename().string();
+    if (format == "mote.scene") h.kind = Kind::scene;
+    else if (format == "mote.emitter") h.kind = Kind::emitter;
+    else if (file_name.find(".scene.") != std::string::npos) h.kind = Kind::scene;
+    else if (file_name.find(".emitter.") != std::string::npos) h.kind = Kind::emitter;
+    else if (!format.empty()) {
+        error = "not a Mote file: format \"" + format + "\" (mote.emitter or mote.scene)";
+        return std::nullopt;
+    } else {
+        error = "not a Mote file: neither a binary header nor JSON with \"format\" \"mote.emitter\" or \"mote.scene\"";
+        return std::nullopt;
+    }
+    return h;
+}
+
+// What one emitter resource does, as JSON; the text line is made from it.
+Json emitter_json(const EmitterDesc& d) {
+    const Spawning& s = d.spawning;
+    const Lifetime& l = d.instantiation.lifetime;
+    const Collider& c = d.physics.collider;
+    const Boundary& b = d.physics.boundary;
+    Json j;
+    j["spawn_mode"] = name(s.mode);
+    if (s.mode == SpawnMode::flow) j["rate"] = s.rate;
+    if (s.mode != SpawnMode::flow) j["count"] = s.count;
+    if (s.mode == SpawnMode::burst) j["burst_period"] = s.burst_period;
+    j["interval"] = name(s.interval.mode);
+    j["max_particles"] = s.max_particles;
+    j["lifetime"] = {{"mode", name(l.mode)}};
+    if (l.mode == Lifetime::Mode::fixed) j["lifetime"]["value"] = l.value;
+    if (l.mode == Lifetime::Mode::random) {
+        j["lifetime"]["min"] = l.min;
+        j["lifetime"]["max"] = l.max;
+    }
+    j["collider"] = {{"type", name(c.type)}, {"inter_collisions", c.inter_collisions}};
+    if (c.type == ColliderType::sphere) j["collider"]["radius"] = number(c.radius);
+    j["boundary"] = {{"type", name(b.type)}, {"effect", name(b.effect)}};
+    j["space"] = name(d.space.space);
+    j["seed"] = d.seed;
+    return j;
+}
+
+std::string emitter_line(const EmitterDesc& d) {
+    const Spawning& s = d.spawning;
+    std::string line;
+    switch (s.mode) {
+        case SpawnMode::flow: line = "flow " + number(s.rate) + "/s"; break;
+        case SpawnMode::burst:
+            line = "burst " + std::to_string(s.count) + " every " + number(s.burst_period) + " s";
+            break;
+        case SpawnMode::single: line = "single " + std::to_string(s.count) + " per cycle"; break;
+    }
+    if (s.interval.mode != IntervalMode::none) line += " (" + std::string(name(s.interval.mode)) + ")";
+    line += ", max " + std::to_string(s.max_particles) + " particles";
+    const Lifetime& l = d.instantiation.lifetime;
+    if (l.mode == Lifetime::Mode::infinite) line += ", lifetime infinite";
+    else if (l.mode == Lifetime::Mode::fixed) line += ", lifetime " + number(l.value) + " s";
+    else line += ", lifetime " + number(l.min) + ".." + number(l.max) + " s";
+    const Collider& c = d.physics.collider;
+    line += ", collider " + std::string(name(c.type));
+    if (c.type == ColliderType::sphere) line += " r " + number(c.radius) + " m";
+    if (c.type != ColliderType::none && c.inter_collisions) line += " with inter-collisions";
+    const Boundary& b = d.physics.boundary;
+    line += ", boundary " + std::string(name(b.type));
+    if (b.type != BoundaryType::none) line += " " + std::string(name(b.effect));
+    line += ", " + std::string(name(d.space.space)) + " space";
+    return line;
+}
+
+Json world_json(const SceneWorld& w) {
+    Json j;
+    j["update_mode"] = to_string(w.update_mode);
+    j["fixed_dt"] = w.fixed_dt;
+    j["max_substeps"] = w.max_substeps;
+    j["solver"] = to_string(w.solver);
+    j["collision_iterations"] = w.collision_iterations;
+    j["collision_substeps"] = w.collision_substeps;
+    j["collision_scheme"] = to_string(w.collision_scheme);
+    j["bounds_method"] = to_string(w.bounds_method);
+    j["threads"] = w.threads ? Json(*w.threads) : Json(nullptr);
+    return j;
+}
+
+std::string world_line(const SceneWorld& w) {
+    std::string line = "world: " + std::string(to_string(w.update_mode)) + ", fixed dt " + number(w.fixed_dt) +
+                       " s, at most " + std::to_string(w.max_substeps) + " substeps, solver " +
+                       std::string(to_string(w.solver)) + " (" + std::to_string(w.collision_iterations) +
+                       " iterations x " + std::to_string(w.collision_substeps) + " substeps, " +
+                       std::string(to_string(w.collision_scheme)) + "), bounds " +
+                       std::string(to_string(w.bounds_method)) + ", threads ";
+    line += w.threads ? (*w.threads == 0 ? "one per core" : std::to_string(*w.threads)) : "the host's";
+    return line;
+}
+
+void print_diagnostics(const std::vector<io::Diagnostic>& diagnostics) {
+    for (const io::Diagnostic& d : diagnostics) std::cerr << "mote info: " << d.message() << "\n";
+}
+
+// The scene's instances, with what a snapshot adds about each.
+Json scene_emitters(const SceneDesc& scene, const std::vector<std::shared_ptr<render::RenderDesc>>* looks,
+                    const WorldState* state) {
+    Json list = Json::array();
+    for (std::size_t k = 0; k < scene.emitters.size(); ++k) {
+        const SceneEmitter& e = scene.emitters[k];
+        Json j;
+        j["name"] = e.name;
+        j["source"] = e.emitter_path.empty() ? std::string("inline") : e.emitter_path;
+        if (e.emitter != nullptr) j.update(emitter_json(*e.emitter));
+        if (looks != nullptr && k < looks->size()) j["has_look"] = (*looks)[k] != nullptr;
+        if (state != nullptr && k < state->emitters.size()) {
+            j["state"] = name(state->emitters[k].state);
+            j["alive"] = state->emitters[k].particles.x.size();
+        }
+        list.push_back(std::move(j));
+    }
+    return list;
+}
+
+void print_text(const Json& info, const std::vector<std::string>& lines) {
+    std::cout << info["file"].get<std::string>() << ": " << info["kind"].get<std::string>() << ", "
+              << (info["encoding"] == "json" ? "JSON" : "binary") << ", version "
+              << (info["version"].is_null() ? std::string("?") : std::to_string(info["version"].get<std::uint32_t>()))
+              << ", " << info["bytes"].get<std::uintmax_t>() << " bytes\n";
+    for (const std::string& line : lines) std::cout << line << "\n";
+}
+
+int info(const InfoOptions& o) {
+    std::string error;
+    const std::optional<Header> header = read_header(o.file, error);
+    if (!header) {
+        std::cerr << "mote info: " << o.file << ": " << error << "\n";
+        return 1;
+    }
+    Json j;
+    j["file"] = o.file;
+    j["kind"] = kind_name(header->kind);
+    j["encoding"] = header->binary ? "binary" : "json";
+    j["version"] = header->version ? Json(*header->version) : Json(nullptr);
+    j["bytes"] = header->bytes;
+    std::vector<std::string> lines;
+
+    auto list_emitters = [&](const Json& emitters, const SceneDesc& scene, const WorldState* state) {
+        lines.push_back(std::to_string(scene.emitters.size()) + (scene.emitters.size() == 1 ? " emitter:" : " emitters:"));
+        for (std::size_t k = 0; k < scene.emitters.size(); ++k) {
+            const SceneEmitter& e = scene.emitters[k];
+            std::string line = "  " + (e.name.empty() ? std::string("(unnamed)") : e.name) + ": ";
+            if (e.emitter != nullptr) line += emitter_line(*e.emitter);
+            line += e.emitter_path.empty() ? ", inline" : ", from " + e.emitter_path;
+            if (state != nullptr && k < state->emitters.size()) {
+                line += "; " + std::to_string(emitters[k]["alive"].get<std::size_t>()) + " particles alive, " +
+                        emitters[k]["state"].get<std::string>();
+            }
+            lines.push_back(line);
+        }
+    };
+
+    switch (header->kind) {
+        case Kind::emitter: {
+            const io::Loaded<io::EmitterFile> loaded = io::load_emitter_file(o.file);
+            print_diagnostics(loaded.diagnostics);
+            if (!loaded.ok()) return 1;
+            const EmitterDesc& d = *loaded.value->emitter;
+            j["emitter"] = emitter_json(d);
+            j["emitter"]["has_look"] = loaded.value->render != nullptr;
+            lines.push_back("emitter: " + emitter_line(d));
+            lines.push_back(std::string("look: ") + (loaded.value->render != nullptr ? "given" : "none (the default)"));
+            break;
+        }
+        case Kind::scene: {
+            io::ResourceCache cache;
+            const io::Loaded<io::SceneFile> loaded = io::load_scene_file(o.file, cache);
+            print_diagnostics(loaded.diagnostics);
+            if (!loaded.ok()) return 1;
+            const io::SceneFile& file = *loaded.value;
+            j["world"] = world_json(file.scene.world);
+            j["has_view"] = file.has_view;
+            j["emitters"] = scene_emitters(file.scene, &file.looks, nullptr);
+            lines.push_back(world_line(file.scene.world));
+            lines.push_back(std::string("view: ") + (file.has_view ? "given" : "none (the default camera)"));
+            list_emitters(j["emitters"], file.scene, nullptr);
+            break;
+        }
+        case Kind::snapshot: {
+            const io::Loaded<io::Snapshot> loaded = io::load_snapshot(o.file);
+            print_diagnostics(loaded.diagnostics);
+            if (!loaded.ok()) return 1;
+            const io::Snapshot& s = *loaded.value;
+            std::size_t alive = 0;
+            for (const EmitterState& e : s.state.emitters) alive += e.particles.x.size();
+            j["time"] = s.time;
+            j["particles"] = alive;
+            j["world"] = world_json(s.scene.world);
+            j["emitters"] = scene_emitters(s.scene, nullptr, &s.state);
+            lines.push_back("time " + number(static_cast<float>(s.time)) + " s, " + std::to_string(alive) + " particles alive");
+            lines.push_back(world_line(s.scene.world));
+            list_emitters(j["emitters"], s.scene, &s.state);
+            break;
+        }
+    }
+    if (o.json) {
+        std::cout << j.dump(2) << "\n";
+    } else {
+        print_text(j, lines);
+    }
+    return 0;
+}
+
+}  // namespace
+
+void add_info_command(CLI::App& app, int& exit_code) {
+    auto o = std::make_shared<InfoOptions>();
+    CLI::App* cmd = app.add_subcommand("info", "Say what an emitter, scene or snapshot file holds, in a few lines");
+    cmd->add_option("file", o->file, "*.emitter.json/.bin, *.scene.json/.bin or *.snapshot.bin")->required();
+    cmd->add_flag("--json", o->json, "Print it as JSON");
+    cmd->callback([o, &exit_code] { exit_code = info(*o); });
+}
+
+}  // namespace mote::cli

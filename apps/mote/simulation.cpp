@@ -1,0 +1,145 @@
+#include "simulation.hpp"
+
+#include <cmath>
+#include <filesystem>
+#include <iostream>
+
+#include "default_scene.hpp"
+#include "mote/io/emitter_file.hpp"
+#include "mote/io/snapshot_file.hpp"
+#include "validate_command.hpp"
+
+namespace mote::cli {
+namespace {
+
+void print(const std::string& command, const std::vector<io::Diagnostic>& diagnostics) {
+    for (const io::Diagnostic& d : diagnostics) std::cerr << "mote " << command << ": " << d.message() << "\n";
+}
+
+void print(const std::string& command, const std::vector<Problem>& problems) {
+    for (const Problem& p : problems) std::cerr << "mote " << command << ": " << p.message() << "\n";
+}
+
+SceneDesc builtin_as_scene() {
+    const BuiltinScene builtin = default_scene();
+    SceneDesc scene;
+    scene.world = to_scene_world(builtin.world);
+    for (const NamedEmitter& e : builtin.emitters) {
+        SceneEmitter s;
+        s.name = e.name;
+        s.transform = e.transform;
+        s.emitter = e.desc;
+        scene.emitters.push_back(std::move(s));
+    }
+    return scene;
+}
+
+// An emitter file plays as a scene of one instance at the origin, named
+// after the file ("burst" for burst.emitter.json), in the default world.
+std::optional<SceneDesc> emitter_as_scene(const std::string& command, const std::string& path) {
+    io::Loaded<io::EmitterFile> loaded = io::load_emitter_file(path);
+    print(command, loaded.diagnostics);
+    if (!loaded.ok()) return std::nullopt;
+    SceneEmitter instance;
+    const std::string file = std::filesystem::path(path).filename().string();
+    instance.name = file.substr(0, file.find(".emitter."));
+    instance.emitter = loaded.value->emitter;
+    SceneDesc scene;
+    scene.emitters.push_back(std::move(instance));
+    return scene;
+}
+
+bool is_emitter_file(const std::string& path) {
+    return std::filesystem::path(path).filename().string().find(".emitter.") != std::string::npos;
+}
+
+void apply_world_overrides(const SimulationSource& source, SceneWorld& world) {
+    if (source.mode) world.update_mode = *parse_mode(*source.mode);
+    if (source.solver) world.solver = *source.solver == "reference" ? SolverKind::reference : SolverKind::grid;
+}
+
+}  // namespace
+
+std::optional<UpdateMode> parse_mode(const std::string& name) {
+    if (name == "engine" || name == "engine_par") return UpdateMode::engine_par;
+    if (name == "fixed-update" || name == "fixed_update") return UpdateMode::fixed_update;
+    if (name == "fixed-step" || name == "fixed_time_step") return UpdateMode::fixed_time_step;
+    return std::nullopt;
+}
+
+void Simulation::step(float dt) {
+    apply_motion(built.world, scene, built.ids, time);
+    built.world.step(dt);
+    time += dt;
+    ++frame;
+}
+
+std::uint64_t Simulation::alive() const {
+    std::uint64_t n = 0;
+    for (const EmitterId id : built.ids) n += built.world.stats(id).alive;
+    return n;
+}
+
+std::optional<Simulation> open_simulation(const std::string& command, const SimulationSource& source, float dt) {
+    Simulation sim;
+    if (source.threads) {
+        sim.threads = *source.threads == 0 ? ThreadPool::hardware_threads() : *source.threads;
+        sim.pool = std::make_unique<ThreadPool>(sim.threads);
+    }
+
+    if (!source.resume.empty()) {
+        if (source.seed) {
+            std::cerr << "mote " << command << ": --seed cannot change a resumed run (its streams are in the snapshot)\n";
+            return std::nullopt;
+        }
+        io::Loaded<io::Snapshot> loaded = io::load_snapshot(source.resume);
+        print(command, loaded.diagnostics);
+        if (!loaded.ok()) return std::nullopt;
+        io::Snapshot& snapshot = *loaded.value;
+        apply_world_overrides(source, snapshot.scene.world);
+        sim.built = io::resume(snapshot, sim.pool.get());
+        if (!sim.built.problems.empty()) {
+            print(command, sim.built.problems);
+            return std::nullopt;
+        }
+        sim.label = source.resume;
+        sim.scene = std::move(snapshot.scene);
+        sim.time = snapshot.time;
+        sim.frame = static_cast<std::int64_t>(std::llround(snapshot.time / double(dt)));
+        sim.resumed = true;
+    } else {
+        if (source.scene.empty()) {
+            sim.scene = builtin_as_scene();
+            sim.label = "built-in fountain";
+        } else if (is_emitter_file(source.scene)) {
+            std::optional<SceneDesc> scene = emitter_as_scene(command, source.scene);
+            if (!scene) return std::nullopt;
+            sim.scene = std::move(*scene);
+            sim.label = source.scene;
+        } else {
+            std::optional<io::SceneFile> file = load_scene_for(command, source.scene);
+            if (!file) return std::nullopt;
+            sim.scene = std::move(file->scene);
+            sim.label = source.scene;
+        }
+        apply_world_overrides(source, sim.scene.world);
+        if (source.seed) {
+            for (SceneEmitter& e : sim.scene.emitters) {
+                if (e.emitter != nullptr) e.emitter->seed = *source.seed;
+            }
+        }
+        sim.built = build_world(sim.scene, sim.pool.get());
+        if (!sim.built.problems.empty()) {  // a file's problems were reported when read; these are the options'
+            print(command, sim.built.problems);
+            return std::nullopt;
+        }
+        sim.built.world.play();
+    }
+    if (!source.threads) {
+        const std::uint32_t asked = sim.scene.world.threads.value_or(WorldDesc{}.threads);
+        sim.threads = asked == 0 ? ThreadPool::hardware_threads() : asked;
+    }
+    return sim;
+}
+
+}  // namespace mote::cli
