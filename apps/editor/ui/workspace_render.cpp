@@ -1,0 +1,147 @@
+// The Render tab: every field of render::RenderDesc, the instance's look.
+// Colour gradients and curves, opacity and size over lifetime are edited in
+// place with the curve editor. An instance without a look draws
+// RenderDesc{}; its first edit gives it one.
+
+#include <imgui.h>
+
+#include <string>
+
+#include "field_widgets.hpp"
+#include "windows.hpp"
+
+namespace mote::editor::ui {
+namespace {
+
+constexpr std::initializer_list<const char*> kDrivers = {"constant", "lifetime", "distance", "speed"};
+
+void driver_range(Form& f, const std::string& path, render::Driver driver, render::DriverRange& range) {
+    if (driver != render::Driver::distance && driver != render::Driver::speed) return;
+    const char* unit = driver == render::Driver::distance ? "m" : "m/s";
+    f.drag("Range from", path + ".from", range.from, {unit, "finite", "gives t = 0"}, 0.02f);
+    f.drag("Range to", path + ".to", range.to, {unit, "finite, != from", "gives t = 1"}, 0.02f);
+}
+
+void shape_and_orientation(Form& f, render::RenderDesc& r) {
+    section("Shape");
+    f.checkbox("Visible", "render.visible", r.visible, {"", "", "off draws nothing (debug geometry still draws)"});
+    f.combo("Shape", "render.shape", r.shape, {"quad", "cube", "sphere"},
+            {"", "", "quad: a textured sprite; cube, sphere: instanced meshes"});
+    f.combo("Orientation", "render.orientation.mode", r.orientation.mode,
+            {"billboard", "emitter", "custom", "velocity"},
+            {"", "", "billboard faces the camera; emitter: its axes; custom: +z to a direction; velocity: stretched along it"});
+    if (r.orientation.mode == render::Orientation::custom) {
+        f.drag("Direction", "render.orientation.direction", r.orientation.direction,
+               {"", "non-zero, world space", "where +z points"}, 0.01f);
+    }
+    if (r.orientation.mode == render::Orientation::velocity) {
+        f.drag("Stretch", "render.orientation.stretch", r.orientation.stretch,
+               {"s", ">= 0", "extra length along the velocity per unit of speed"}, 0.002f, 0.0f, 10.0f);
+    }
+}
+
+void size(Form& f, render::SizeDesc& s) {
+    section("Size");
+    f.drag("Scale", "render.size.scale", s.scale, {"m", "each > 0", "full size along x, y, z (quads use x and y)"},
+           0.005f, 0.0f, 100.0f);
+    f.checkbox("By collider", "render.size.by_collider", s.by_collider,
+               {"", "", "times the collider's diameter, so drawn spheres match simulated ones"});
+    f.curve("Size over lifetime", "render.size.over_lifetime", s.over_lifetime,
+            {"multiplier", ">= 0", "over age / lifetime; empty: 1"}, 0.0f, 2.0f);
+}
+
+void color(Form& f, render::ColorDesc& c) {
+    section("Colour");
+    f.combo("Colour driver", "render.color.driver", c.driver, kDrivers,
+            {"", "", "the parameter t the colour follows"});
+    const bool driven = c.driver != render::Driver::constant;
+    if (driven) {
+        f.combo("Source", "render.color.source", c.source, {"gradient", "curve"},
+                {"", "", "gradient: its colour at t; curve: the base colour times the curve at t"});
+    }
+    if (!driven || c.source == render::ColorSource::curve) {
+        f.color("Base colour", "render.color.base", c.base, {"linear RGB", "each >= 0"}, true);
+    }
+    if (driven && c.source == render::ColorSource::gradient) {
+        f.gradient("Gradient", "render.color.gradient", c.gradient, {"linear RGB over t", "at most 16 keys"});
+    }
+    if (driven && c.source == render::ColorSource::curve) {
+        f.curve("Colour curve", "render.color.curve", c.curve, {"multiplier", ">= 0", "over t"}, 0.0f, 2.0f);
+    }
+    driver_range(f, "render.color.range", c.driver, c.range);
+}
+
+void opacity(Form& f, render::OpacityDesc& o) {
+    section("Opacity");
+    f.combo("Opacity driver", "render.opacity.driver", o.driver, kDrivers, {"", "", "the parameter t opacity follows"});
+    f.slider("Base opacity", "render.opacity.base", o.base, {"", "0 .. 1"}, 0.0f, 1.0f);
+    if (o.driver != render::Driver::constant) {
+        f.curve("Opacity curve", "render.opacity.curve", o.curve, {"multiplier", "0 .. 1", "over t"}, 0.0f, 1.0f);
+        driver_range(f, "render.opacity.range", o.driver, o.range);
+        f.checkbox("Invert", "render.opacity.invert", o.invert, {"", "", "1 - base * curve: fade in instead of out"});
+    }
+}
+
+void texture_and_blending(Form& f, render::RenderDesc& r) {
+    section("Texture and blending");
+    if (r.shape == render::ParticleShape::quad) {
+        f.combo("Texture", "render.texture.kind", r.texture.kind, {"soft round", "png"},
+                {"", "", "quads only: a procedural soft disc or an image"});
+        if (r.texture.kind == render::TextureDesc::Kind::png) {
+            f.text("PNG file", "render.texture.path", r.texture.path,
+                   {"path", "non-empty", "relative to the scene file or the working folder"});
+        }
+    }
+    f.combo("Blending", "render.blending", r.blending, {"additive", "alpha"},
+            {"", "", "additive: colours add up (fire, sparks); alpha: over, sorted back to front"});
+}
+
+void light(Form& f, render::LightDesc& l) {
+    section("Light");
+    f.combo("Light", "render.light.mode", l.mode, {"none", "emitter", "per particle"},
+            {"", "", "lights the ground plane; at most 32 lights a frame for all emitters"});
+    if (l.mode == render::LightMode::none) return;
+    if (l.mode == render::LightMode::per_particle) {
+        f.checkbox("Particle colour", "render.light.use_particle_color", l.use_particle_color,
+                   {"", "", "each light takes its particle's colour"});
+    }
+    if (l.mode != render::LightMode::per_particle || !l.use_particle_color) {
+        f.color("Light colour", "render.light.color", l.color, {"linear RGB", "each >= 0"}, true);
+    }
+    f.drag("Intensity", "render.light.intensity", l.intensity,
+           {"", ">= 0", "per particle for per-particle lights: the total is kept whatever the count"}, 0.0005f, 0.0f,
+           1000.0f, "%.4f");
+    f.drag("Attenuation constant", "render.light.attenuation.constant", l.attenuation.constant,
+           {"", ">= 0", "intensity / (c + l d + q d^2); not all three 0"}, 0.01f, 0.0f, 100.0f);
+    f.drag("Attenuation linear", "render.light.attenuation.linear", l.attenuation.linear, {"1/m", ">= 0"}, 0.01f, 0.0f,
+           100.0f);
+    f.drag("Attenuation quadratic", "render.light.attenuation.quadratic", l.attenuation.quadratic, {"1/m^2", ">= 0"},
+           0.01f, 0.0f, 100.0f);
+    if (l.mode == render::LightMode::emitter) {
+        f.drag("Offset", "render.light.offset", l.offset, {"m", "finite", "from the emitter, in its frame"}, 0.01f);
+    }
+    if (l.mode == render::LightMode::per_particle) {
+        f.drag("Max lights", "render.light.max_lights", l.max_lights, {"lights", "1 .. 32", "evenly picked particles"},
+               0.2f, 1, render::kMaxLights);
+    }
+}
+
+}  // namespace
+
+void workspace_render(Context& c, InstanceUid uid) {
+    Editor& editor = c.editor;
+    const std::shared_ptr<render::RenderDesc> look = editor.document().look(uid);
+    render::RenderDesc draft = look ? *look : render::RenderDesc{};
+    Form form(editor.problems(uid));
+    if (!look) hint("No look of its own yet: it draws the defaults. Any edit gives it one.");
+    shape_and_orientation(form, draft);
+    size(form, draft.size);
+    color(form, draft.color);
+    opacity(form, draft.opacity);
+    texture_and_blending(form, draft);
+    light(form, draft.light);
+    apply(editor, form, [&](const std::string& key) { editor.edit_look(uid, draft, key); });
+    other_problems(form, {"render"});
+}
+
+}  // namespace mote::editor::ui

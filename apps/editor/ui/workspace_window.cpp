@@ -1,0 +1,61 @@
+// The "Emitter" window: the particle emitter workspace of thesis 5.3.3, its
+// fields in tabs (Spawning, Status, Physics, Render) on the selected instance.
+
+#include <imgui.h>
+
+#include <string>
+
+#include "layout.hpp"
+#include "windows.hpp"
+
+namespace mote::editor::ui {
+namespace {
+
+/// A tab's fields scroll under the tabs, which stay in view.
+void tab_contents(Context& c, InstanceUid uid, void (*tab)(Context&, InstanceUid)) {
+    if (ImGui::BeginChild("##tab_contents")) {
+        ImGui::PushItemWidth(ImGui::GetContentRegionAvail().x * 0.55f);
+        tab(c, uid);
+        ImGui::PopItemWidth();
+    }
+    ImGui::EndChild();
+}
+
+}  // namespace
+
+void workspace_window(Context& c) {
+    if (!c.ui.windows.workspace) return;
+    place_next_window(Pane::workspace, c.ui.reset_layout);
+    const InstanceUid uid = c.editor.selected();
+    const SceneEmitter* instance = c.editor.document().instance(uid);
+    // The name in the title, the ID after ### so the window keeps its place.
+    const std::string title =
+        (instance ? "Emitter: " + (instance->name.empty() ? std::string("(unnamed)") : instance->name) : std::string("Emitter")) +
+        "###workspace";
+    if (ImGui::Begin(title.c_str(), &c.ui.windows.workspace)) {
+        if (instance == nullptr || instance->emitter == nullptr) {
+            ImGui::TextDisabled("Select an instance in the Hierarchy to edit its emitter.");
+        } else if (ImGui::BeginTabBar("workspace_tabs")) {
+            if (ImGui::BeginTabItem("Spawning")) {
+                tab_contents(c, uid, workspace_spawning);
+                ImGui::EndTabItem();
+            }
+            if (ImGui::BeginTabItem("Status")) {
+                tab_contents(c, uid, workspace_status);
+                ImGui::EndTabItem();
+            }
+            if (ImGui::BeginTabItem("Physics")) {
+                tab_contents(c, uid, workspace_physics);
+                ImGui::EndTabItem();
+            }
+            if (ImGui::BeginTabItem("Render")) {
+                tab_contents(c, uid, workspace_render);
+                ImGui::EndTabItem();
+            }
+            ImGui::EndTabBar();
+        }
+    }
+    ImGui::End();
+}
+
+}  // namespace mote::editor::ui
