@@ -258,3 +258,31 @@ foreach(scene ${example_scenes})
   mote_same_hash_test(scene.${name}.threads A "run|${scene}|--frames|60|--threads|1" B "run|${scene}|--frames|60|--threads|2")
   mote_export_test(scene.${name}.export SCENE ${scene} FORMAT csv FRAMES 10 EVERY 10)
 endforeach()
+
+# Every preset of presets/catalog.json, present and future: `mote new` writes
+# it, in JSON and in binary, and both validate.
+set(catalog_path ${PROJECT_SOURCE_DIR}/presets/catalog.json)
+if(TARGET mote::presets AND EXISTS ${catalog_path})
+  set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${catalog_path})
+  file(READ ${catalog_path} catalog)
+  string(JSON preset_count LENGTH "${catalog}")
+  if(preset_count GREATER 0)
+    math(EXPR last "${preset_count} - 1")
+    foreach(k RANGE ${last})
+      string(JSON preset GET "${catalog}" ${k} name)
+      string(JSON preset_file GET "${catalog}" ${k} file)
+      get_filename_component(file_name ${preset_file} NAME)
+      string(REGEX REPLACE "\\.json$" ".bin" bin_name ${file_name})
+      set(dir ${out}/presets)
+      file(MAKE_DIRECTORY ${dir})
+      mote_cli_test(preset.${preset}.new EXIT 0 ARGS new --preset ${preset} -o ${dir}/${file_name} --force
+                    STDOUT "wrote .*${file_name}" FILE ${dir}/${file_name})
+      mote_cli_test(preset.${preset}.new_binary EXIT 0 ARGS new --preset ${preset} -o ${dir}/${bin_name} --force
+                    FILE ${dir}/${bin_name})
+      mote_cli_test(preset.${preset}.validate EXIT 0 ARGS validate --strict ${dir}/${file_name} ${dir}/${bin_name}
+                    STDOUT "${file_name}: ok\n.*${bin_name}: ok\n")
+      set_tests_properties(cli.preset.${preset}.validate PROPERTIES
+                           DEPENDS "cli.preset.${preset}.new;cli.preset.${preset}.new_binary")
+    endforeach()
+  endif()
+endif()
