@@ -198,6 +198,7 @@ int run_app(const AppOptions& options) {
     RecentFiles recent(RecentFiles::default_store());
     recent.load();
     UiState state;
+    state.workspace_tab = options.workspace_tab;
     Context context{editor, recent, state};
     if (!options.file.empty()) {
         if (!editor.open(options.file, &error)) {

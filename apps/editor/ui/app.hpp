@@ -17,6 +17,8 @@ struct AppOptions {
     std::optional<std::vector<ScriptCommand>> script;
     int width = 1280;
     int height = 800;
+    /// The emitter workspace's tab shown first: 0 Spawning, 1 Status, 2 Physics, 3 Render.
+    int workspace_tab = 0;
 };
 
 /// Runs the editor until it is closed. Returns the exit status: 0, or 1

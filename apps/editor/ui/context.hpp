@@ -42,6 +42,9 @@ struct PendingAction {
 struct UiState {
     WindowToggles windows;
     bool reset_layout = true;  ///< put every window at its default place this frame
+    /// The emitter workspace's tab to bring to the front (0 Spawning, 1
+    /// Status, 2 Physics, 3 Render); -1 once done.
+    int workspace_tab = -1;
     FileDialog dialog;
     PendingAction pending;
     /// The question's "Save" opened Save As for a new document: the pending

@@ -76,13 +76,17 @@ CurveEdit curve_editor(const char* id, render::Curve& curve, float lo, float hi)
     const bool hovered = ImGui::IsItemHovered();
     WidgetState state{ImGui::GetStateStorage(), ImGui::GetID(id)};
 
+    // Keys are placed inside an inset, so the ones at the ends stay whole.
+    const ImVec2 q0{p0.x + kPickRadius, p0.y + kPickRadius};
+    const ImVec2 inner{size.x - 2.0f * kPickRadius, size.y - 2.0f * kPickRadius};
+    const float bottom = q0.y + inner.y;
     auto to_screen = [&](float t, float v) {
-        return ImVec2{p0.x + std::clamp(t, 0.0f, 1.0f) * size.x, p1.y - (v - lo) / span * size.y};
+        return ImVec2{q0.x + std::clamp(t, 0.0f, 1.0f) * inner.x, bottom - (v - lo) / span * inner.y};
     };
     auto key_at = [&](std::size_t k) { return to_screen(keys[k].t, keys[k].value); };
     const ImVec2 mouse = ImGui::GetIO().MousePos;
-    const float mouse_t = std::clamp((mouse.x - p0.x) / size.x, 0.0f, 1.0f);
-    const float mouse_v = std::clamp(lo + (p1.y - mouse.y) / size.y * span, lo, hi);
+    const float mouse_t = std::clamp((mouse.x - q0.x) / inner.x, 0.0f, 1.0f);
+    const float mouse_v = std::clamp(lo + (bottom - mouse.y) / inner.y * span, lo, hi);
 
     // Interaction.
     const int under = hovered ? pick(keys.size(), mouse, key_at) : -1;
@@ -129,9 +133,9 @@ CurveEdit curve_editor(const char* id, render::Curve& curve, float lo, float hi)
     ImDrawList* draw = ImGui::GetWindowDrawList();
     draw->AddRectFilled(p0, p1, ImGui::GetColorU32(ImGuiCol_FrameBg), 3.0f);
     const ImU32 grid = ImGui::GetColorU32(ImGuiCol_Border);
-    for (int i = 1; i < 4; ++i) {
-        const float x = p0.x + size.x * static_cast<float>(i) / 4.0f;
-        const float y = p0.y + size.y * static_cast<float>(i) / 4.0f;
+    for (int i = 0; i <= 4; ++i) {
+        const float x = q0.x + inner.x * static_cast<float>(i) / 4.0f;
+        const float y = q0.y + inner.y * static_cast<float>(i) / 4.0f;
         draw->AddLine(ImVec2{x, p0.y}, ImVec2{x, p1.y}, grid);
         draw->AddLine(ImVec2{p0.x, y}, ImVec2{p1.x, y}, grid);
     }
@@ -202,11 +206,14 @@ CurveEdit gradient_editor(const char* id, render::Gradient& gradient) {
     const bool hovered = ImGui::IsItemHovered();
     WidgetState state{ImGui::GetStateStorage(), ImGui::GetID(id)};
 
+    // The strip is inset by half a marker, so the markers at t = 0 and 1 stay whole.
+    const float x0 = p0.x + marker * 0.5f;
+    const float width = size.x - marker;
     auto marker_at = [&](std::size_t k) {
-        return ImVec2{p0.x + std::clamp(keys[k].t, 0.0f, 1.0f) * size.x, p0.y + strip + marker * 0.5f};
+        return ImVec2{x0 + std::clamp(keys[k].t, 0.0f, 1.0f) * width, p0.y + strip + marker * 0.5f};
     };
     const ImVec2 mouse = ImGui::GetIO().MousePos;
-    const float mouse_t = std::clamp((mouse.x - p0.x) / size.x, 0.0f, 1.0f);
+    const float mouse_t = std::clamp((mouse.x - x0) / width, 0.0f, 1.0f);
     // Markers are picked by x alone anywhere over the widget: they are small.
     const int under = hovered ? pick(keys.size(), ImVec2{mouse.x, p0.y + strip + marker * 0.5f}, marker_at) : -1;
 
@@ -255,10 +262,10 @@ CurveEdit gradient_editor(const char* id, render::Gradient& gradient) {
         const float b = static_cast<float>(i + 1) / kSteps;
         const ImU32 ca = to_u32(render::evaluate(gradient, a));
         const ImU32 cb = to_u32(render::evaluate(gradient, b));
-        draw->AddRectFilledMultiColor(ImVec2{p0.x + a * size.x, p0.y}, ImVec2{p0.x + b * size.x, p0.y + strip}, ca, cb,
-                                      cb, ca);
+        draw->AddRectFilledMultiColor(ImVec2{x0 + a * width, p0.y}, ImVec2{x0 + b * width, p0.y + strip}, ca, cb, cb,
+                                      ca);
     }
-    draw->AddRect(p0, ImVec2{p1.x, p0.y + strip}, ImGui::GetColorU32(ImGuiCol_Border));
+    draw->AddRect(ImVec2{x0, p0.y}, ImVec2{x0 + width, p0.y + strip}, ImGui::GetColorU32(ImGuiCol_Border));
     const int selected = state.selected();
     for (std::size_t k = 0; k < keys.size(); ++k) {
         const ImVec2 c = marker_at(k);
@@ -295,8 +302,7 @@ CurveEdit gradient_editor(const char* id, render::Gradient& gradient) {
         edit.ended |= ImGui::IsItemDeactivatedAfterEdit();
         ImGui::PopID();
     } else {
-        ImGui::TextDisabled("%zu keys (at most %zu); click a marker to edit its colour", keys.size(),
-                            render::kMaxCurveKeys);
+        ImGui::TextDisabled("%zu keys (at most %zu)", keys.size(), render::kMaxCurveKeys);
     }
     return edit;
 }

@@ -85,8 +85,13 @@ void Form::decorate(const std::string& path, const FieldInfo& info) {
     const Problem* p = problem(path);
     if (ImGui::IsItemHovered(ImGuiHoveredFlags_AllowWhenDisabled)) tooltip(path, info, p);
     if (p) {
+        // Beside the field when it fits, else on the line under it.
+        const std::string text = describe(*p);
         ImGui::SameLine();
-        ImGui::TextColored(kProblemColor, "%s", describe(*p).c_str());
+        if (ImGui::GetContentRegionAvail().x < ImGui::CalcTextSize(text.c_str()).x) ImGui::NewLine();
+        ImGui::PushTextWrapPos(0.0f);
+        ImGui::TextColored(kProblemColor, "%s", text.c_str());
+        ImGui::PopTextWrapPos();
         if (ImGui::IsItemHovered()) tooltip(path, info, p);
     }
 }

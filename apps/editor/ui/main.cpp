@@ -4,6 +4,7 @@
 
 #include <charconv>
 #include <iostream>
+#include <map>
 #include <string>
 
 #include "app.hpp"
@@ -36,6 +37,11 @@ int main(int argc, char** argv) {
                        "Commands run one per frame, separated by ';': play, pause, stop, frames N, seek S, "
                        "select NAME, screenshot FILE.png, save [FILE], open FILE, undo, redo, quit");
     app.add_option("--size", size, "Window size in pixels")->capture_default_str()->type_name("WxH");
+    const std::map<std::string, int> tabs{{"spawning", 0}, {"status", 1}, {"physics", 2}, {"render", 3}};
+    int tab = 0;
+    app.add_option("--tab", tab, "The emitter workspace's tab shown first")
+        ->transform(CLI::CheckedTransformer(tabs, CLI::ignore_case))
+        ->type_name("spawning|status|physics|render");
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {
@@ -45,6 +51,7 @@ int main(int argc, char** argv) {
 
     mote::editor::ui::AppOptions options;
     options.file = file;
+    options.workspace_tab = tab;
     if (!parse_size(size, options.width, options.height)) {
         std::cerr << "mote-editor: --size must be WxH, each 64 .. 16384, e.g. 1280x720 (got \"" << size << "\")\n";
         return 2;

@@ -34,7 +34,7 @@ void profiler_window(Context& c) {
     place_next_window(Pane::profiler, c.ui.reset_layout);
     if (ImGui::Begin("Profiler", &c.ui.windows.profiler)) {
         const Profiler& p = c.editor.profiler();
-        ImGui::TextDisabled("%zu of the last %zu simulated frames", p.size(), p.capacity());
+        ImGui::TextDisabled("last %zu frames (of %zu)", p.size(), p.capacity());
         if (p.size() == 0) {
             ImGui::TextDisabled("Play the scene or an emitter to record.");
         } else {

@@ -36,22 +36,17 @@ void workspace_window(Context& c) {
         if (instance == nullptr || instance->emitter == nullptr) {
             ImGui::TextDisabled("Select an instance in the Hierarchy to edit its emitter.");
         } else if (ImGui::BeginTabBar("workspace_tabs")) {
-            if (ImGui::BeginTabItem("Spawning")) {
-                tab_contents(c, uid, workspace_spawning);
-                ImGui::EndTabItem();
+            constexpr const char* kTabs[] = {"Spawning", "Status", "Physics", "Render"};
+            constexpr void (*kContents[])(Context&, InstanceUid) = {workspace_spawning, workspace_status,
+                                                                    workspace_physics, workspace_render};
+            for (int k = 0; k < 4; ++k) {
+                const ImGuiTabItemFlags flags = c.ui.workspace_tab == k ? ImGuiTabItemFlags_SetSelected : 0;
+                if (ImGui::BeginTabItem(kTabs[k], nullptr, flags)) {
+                    tab_contents(c, uid, kContents[k]);
+                    ImGui::EndTabItem();
+                }
             }
-            if (ImGui::BeginTabItem("Status")) {
-                tab_contents(c, uid, workspace_status);
-                ImGui::EndTabItem();
-            }
-            if (ImGui::BeginTabItem("Physics")) {
-                tab_contents(c, uid, workspace_physics);
-                ImGui::EndTabItem();
-            }
-            if (ImGui::BeginTabItem("Render")) {
-                tab_contents(c, uid, workspace_render);
-                ImGui::EndTabItem();
-            }
+            c.ui.workspace_tab = -1;
             ImGui::EndTabBar();
         }
     }
