@@ -21,7 +21,7 @@ void graph(const Profiler& profiler, const char* label, const char* unit, Field 
     const float latest = values.empty() ? 0.0f : values.back();
     const float peak = values.empty() ? 0.0f : *std::max_element(values.begin(), values.end());
     char overlay[96];
-    std::snprintf(overlay, sizeof overlay, "%s %.3g %s (max %.3g)", label, static_cast<double>(latest), unit,
+    std::snprintf(overlay, sizeof overlay, "%s %.4g %s (max %.4g)", label, static_cast<double>(latest), unit,
                   static_cast<double>(peak));
     ImGui::PlotLines(("##" + std::string(label)).c_str(), values.data(), static_cast<int>(values.size()), 0, overlay,
                      0.0f, std::max(peak * 1.1f, 1e-3f), ImVec2{ImGui::GetContentRegionAvail().x, ImGui::GetFontSize() * 2.6f});
