@@ -5,6 +5,7 @@
 
 #include <glm/geometric.hpp>
 
+#include <algorithm>
 #include <numbers>
 
 #include "mote/diagnostics.hpp"

@@ -4,6 +4,8 @@
 
 #include <glm/geometric.hpp>
 
+#include <algorithm>
+
 #include "scene_run.hpp"
 
 namespace mote::scenes_test {
