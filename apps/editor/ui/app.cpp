@@ -129,6 +129,7 @@ public:
 int loop(GLFWwindow* window, Context& c, Viewport& viewport, ScriptRunner& script) {
     std::string title;
     double last = glfwGetTime();
+    double since_poll = 0.0;
     ImVec2 display{0.0f, 0.0f};
     while (true) {
         if (script.active() || animating(c.editor)) {
@@ -144,7 +145,14 @@ int loop(GLFWwindow* window, Context& c, Viewport& viewport, ScriptRunner& scrip
         const double now = glfwGetTime();
         c.ui.frame_ms = (now - last) * 1000.0;
         if (script.active()) {
+            // The simulation follows the script, not the clock; files are
+            // still watched on the clock.
             script.before_frame(c);
+            since_poll += now - last;
+            if (since_poll >= c.editor.poll_interval) {
+                since_poll = 0.0;
+                c.editor.poll_files();
+            }
         } else {
             c.editor.update(now - last);
         }

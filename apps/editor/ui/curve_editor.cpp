@@ -177,13 +177,13 @@ CurveEdit curve_editor(const char* id, render::Curve& curve, float lo, float hi)
         ImGui::PushID(id);
         const float width = ImGui::CalcItemWidth() * 0.5f;
         ImGui::SetNextItemWidth(width);
-        if (ImGui::DragFloat("t##key", &k.t, 0.005f, t_lo, t_hi, "t %.3f", ImGuiSliderFlags_AlwaysClamp)) {
+        if (ImGui::DragFloat("##key_t", &k.t, 0.005f, t_lo, t_hi, "t %.3f", ImGuiSliderFlags_AlwaysClamp)) {
             edit.changed = true;
         }
         edit.ended |= ImGui::IsItemDeactivatedAfterEdit();
         ImGui::SameLine();
         ImGui::SetNextItemWidth(width);
-        if (ImGui::DragFloat("value##key", &k.value, 0.005f, lo, hi, "value %.3f")) edit.changed = true;
+        if (ImGui::DragFloat("##key_value", &k.value, 0.005f, lo, hi, "value %.3f")) edit.changed = true;
         edit.ended |= ImGui::IsItemDeactivatedAfterEdit();
         ImGui::SameLine();
         ImGui::TextDisabled("key %d of %zu", selected + 1, keys.size());

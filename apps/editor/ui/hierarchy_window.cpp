@@ -46,10 +46,15 @@ void preset_menu_items(Editor& editor) {
     if (ImGui::MenuItem("Default emitter")) editor.create("emitter", EmitterDesc{}, render::RenderDesc{});
 }
 
-void instance_row(Editor& editor, std::size_t k) {
+/// One row of the list. Returns true when it changed the document (the
+/// caller stops drawing rows: the list it was walking is gone).
+bool instance_row(Editor& editor, std::size_t k) {
     const Document& doc = editor.document();
     const InstanceUid uid = doc.uids[k];
-    const SceneEmitter& instance = doc.file.scene.emitters[k];
+    // Copies: an edit below replaces the document these would point into.
+    const std::string name = doc.file.scene.emitters[k].name;
+    const std::string emitter_path = doc.file.scene.emitters[k].emitter_path;
+    bool changed = false;
     ImGui::PushID(static_cast<int>(uid));
     if (renaming.uid == uid) {
         if (renaming.focus) {
@@ -57,36 +62,46 @@ void instance_row(Editor& editor, std::size_t k) {
             renaming.focus = false;
         }
         ImGui::SetNextItemWidth(-1.0f);
-        const bool done = ImGui::InputText("##rename", &renaming.text,
-                                           ImGuiInputTextFlags_EnterReturnsTrue | ImGuiInputTextFlags_AutoSelectAll);
-        if (done) {
+        const bool enter = ImGui::InputText("##rename", &renaming.text,
+                                            ImGuiInputTextFlags_EnterReturnsTrue | ImGuiInputTextFlags_AutoSelectAll);
+        // Enter or a click elsewhere renames; Escape keeps the name.
+        const bool escape = ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Escape));
+        if (enter || (ImGui::IsItemDeactivated() && !escape)) {
             editor.rename(uid, renaming.text);
             renaming = {};
+            changed = true;
         } else if (ImGui::IsItemDeactivated()) {
-            renaming = {};  // Escape or a click elsewhere: the name stays
+            renaming = {};
         }
         ImGui::PopID();
-        return;
+        return changed;
     }
-    const std::string shared = instance.emitter_path.empty() ? std::string{} : "  (" + instance.emitter_path + ")";
-    const std::string label = (instance.name.empty() ? std::string("(unnamed)") : instance.name) + shared;
+    const std::string shared = emitter_path.empty() ? std::string{} : "  (" + emitter_path + ")";
+    const std::string label = (name.empty() ? std::string("(unnamed)") : name) + shared;
     if (ImGui::Selectable(label.c_str(), editor.selected() == uid, ImGuiSelectableFlags_AllowDoubleClick)) {
         editor.select(uid);
-        if (ImGui::IsMouseDoubleClicked(ImGuiMouseButton_Left)) start_rename(uid, instance.name);
+        if (ImGui::IsMouseDoubleClicked(ImGuiMouseButton_Left)) start_rename(uid, name);
+    }
+    if (ImGui::IsItemHovered() && !emitter_path.empty()) {
+        ImGui::SetTooltip("its emitter is the file %s, shared by every instance naming it", emitter_path.c_str());
     }
     if (ImGui::BeginPopupContextItem("row")) {
         editor.select(uid);
-        if (ImGui::MenuItem("Rename")) start_rename(uid, instance.name);
-        if (ImGui::MenuItem("Duplicate")) editor.duplicate(uid);
-        if (ImGui::MenuItem("Delete")) editor.remove(uid);
+        if (ImGui::MenuItem("Rename")) start_rename(uid, name);
+        if (ImGui::MenuItem("Duplicate")) {
+            editor.duplicate(uid);
+            changed = true;
+        }
+        if (ImGui::MenuItem("Delete")) {
+            editor.remove(uid);
+            changed = true;
+        }
         ImGui::Separator();
         if (ImGui::MenuItem("Frame", "F")) editor.frame_selection();
         ImGui::EndPopup();
     }
-    if (ImGui::IsItemHovered() && !instance.emitter_path.empty()) {
-        ImGui::SetTooltip("its emitter is the file %s, shared by every instance naming it", instance.emitter_path.c_str());
-    }
     ImGui::PopID();
+    return changed;
 }
 
 void instance_list(Editor& editor) {
@@ -107,7 +122,9 @@ void instance_list(Editor& editor) {
 
     const float rows = static_cast<float>(std::clamp<std::size_t>(editor.document().size(), 3, 8));
     if (ImGui::BeginListBox("##instances", ImVec2{-1.0f, rows * ImGui::GetTextLineHeightWithSpacing() + 6.0f})) {
-        for (std::size_t k = 0; k < editor.document().size(); ++k) instance_row(editor, k);
+        for (std::size_t k = 0; k < editor.document().size(); ++k) {
+            if (instance_row(editor, k)) break;
+        }
         ImGui::EndListBox();
     }
     if (editor.document().size() == 0) hint("No instances: Create adds one from a preset.");
@@ -173,7 +190,8 @@ void placement(Editor& editor, InstanceUid uid) {
     }
     ImGui::PopItemWidth();
     apply(editor, form, [&](const std::string& key) { editor.edit_placement(uid, transform, velocity, motion, key); });
-    space_summary(editor, uid, *instance);
+    instance = editor.document().instance(uid);  // the edit replaced the document
+    if (instance != nullptr) space_summary(editor, uid, *instance);
     other_problems(form, {"transform", "velocity", "motion", "emitter"});
 }
 
