@@ -164,7 +164,8 @@ void placement(Editor& editor, InstanceUid uid) {
     form.drag("Position", "transform.position", transform.position, {"m", "finite", "replaced by a motion when set"},
               0.02f);
     form.euler_degrees("Orientation", "transform.orientation", transform.orientation,
-                       {"degrees", "x, then y, then z about the world axes", "turns local-space particles and the spawn shape"});
+                       {"degrees", "x, then y, then z about the world axes",
+                        "turns local-space particles and the spawn shape"});
     form.combo("Motion", "motion.type", motion.type, {"none", "circle", "line"},
                {"", "", "a scripted parent motion on the scene clock"});
     switch (motion.type) {

@@ -29,7 +29,8 @@ Rect pane_rect(Pane pane) {
     const float right = std::clamp(display.x * 0.3f, 330.0f, 460.0f);
     const float center = std::max(display.x - left - right, 200.0f);
     // Two rows of widgets under a title bar.
-    const float strip = ImGui::GetFrameHeight() + 2.0f * ImGui::GetFrameHeightWithSpacing() + 2.0f * style.WindowPadding.y;
+    const float strip =
+        ImGui::GetFrameHeight() + 2.0f * ImGui::GetFrameHeightWithSpacing() + 2.0f * style.WindowPadding.y;
     const float split = height * 0.56f;
     switch (pane) {
         case Pane::hierarchy: return {0.0f, top, left, split};

@@ -1,4 +1,4 @@
-// mote-editor [FILE] [--script "play; frames 120; screenshot out.png; quit"] [--size WxH]
+// mote-editor [FILE] [--script "play; frames 120; screenshot out.png; quit"] [--size WxH] [--tab NAME]
 
 #include <CLI/CLI.hpp>
 

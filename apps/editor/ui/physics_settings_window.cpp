@@ -53,8 +53,8 @@ void physics_settings_window(Context& c) {
         w.threads = own_threads ? std::optional<std::uint32_t>(1u) : std::nullopt;
     }
     if (w.threads) {
-        f.drag("Threads", "threads", *w.threads, {"threads", "0 .. 256", "0: as many as the machine runs; results do not depend on it"},
-               0.1f, 0, 256);
+        f.drag("Threads", "threads", *w.threads,
+               {"threads", "0 .. 256", "0: as many as the machine runs; results do not depend on it"}, 0.1f, 0, 256);
     }
     ImGui::PopItemWidth();
     apply(editor, f, [&](const std::string& key) { editor.edit_world(w, key); });

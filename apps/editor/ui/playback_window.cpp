@@ -51,8 +51,8 @@ void scene_row(Editor& editor) {
     if (ImGui::SliderFloat("Speed", &speed, 0.0f, 4.0f, "%.2fx")) editor.set_speed(speed);
     if (ImGui::IsItemHovered()) ImGui::SetTooltip("wall time multiplier (0 .. 16; Ctrl+click to type)");
     ImGui::SameLine();
-    ImGui::TextDisabled("%s, %.2f s", play == ScenePlay::editing ? "editing" : play == ScenePlay::playing ? "playing" : "paused",
-                        editor.simulation().time());
+    const char* state = play == ScenePlay::editing ? "editing" : play == ScenePlay::playing ? "playing" : "paused";
+    ImGui::TextDisabled("%s, %.2f s", state, editor.simulation().time());
 }
 
 void instance_row(Editor& editor) {

@@ -23,8 +23,9 @@ void graph(const Profiler& profiler, const char* label, const char* unit, Field 
     char overlay[96];
     std::snprintf(overlay, sizeof overlay, "%s %.4g %s (max %.4g)", label, static_cast<double>(latest), unit,
                   static_cast<double>(peak));
+    const ImVec2 size{ImGui::GetContentRegionAvail().x, ImGui::GetFontSize() * 2.6f};
     ImGui::PlotLines(("##" + std::string(label)).c_str(), values.data(), static_cast<int>(values.size()), 0, overlay,
-                     0.0f, std::max(peak * 1.1f, 1e-3f), ImVec2{ImGui::GetContentRegionAvail().x, ImGui::GetFontSize() * 2.6f});
+                     0.0f, std::max(peak * 1.1f, 1e-3f), size);
 }
 
 }  // namespace
@@ -36,7 +37,7 @@ void profiler_window(Context& c) {
         const Profiler& p = c.editor.profiler();
         ImGui::TextDisabled("last %zu frames (of %zu)", p.size(), p.capacity());
         if (p.size() == 0) {
-            ImGui::TextDisabled("Play the scene or an emitter to record.");
+            ImGui::TextDisabled("Play to record.");
         } else {
             graph(p, "step", "ms", [](const FrameSample& s) { return s.step_ms; });
             graph(p, "particles", "", [](const FrameSample& s) { return s.alive; });

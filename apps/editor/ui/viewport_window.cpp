@@ -119,7 +119,8 @@ void Viewport::camera_input(Editor& editor, float height_pixels) {
             const glm::mat4 view = render::view_matrix(camera);
             const vec3 right{view[0][0], view[1][0], view[2][0]};
             const vec3 up{view[0][1], view[1][1], view[2][1]};
-            const float per_pixel = 2.0f * camera.distance * std::tan(0.5f * camera.fov_y) / std::max(height_pixels, 1.0f);
+            const float view_height = 2.0f * camera.distance * std::tan(0.5f * camera.fov_y);  // at the target (m)
+            const float per_pixel = view_height / std::max(height_pixels, 1.0f);
             camera.target += (-io.MouseDelta.x * right + io.MouseDelta.y * up) * per_pixel;
         }
     }
@@ -145,20 +146,22 @@ void Viewport::overlay(const Context& c, ImVec2 origin) const {
 void Viewport::draw(Context& c) {
     place_next_window(Pane::viewport, c.ui.reset_layout);
     ImGui::PushStyleVar(ImGuiStyleVar_WindowPadding, ImVec2{4.0f, 4.0f});
-    const bool open = ImGui::Begin("Viewport", nullptr, ImGuiWindowFlags_NoScrollbar | ImGuiWindowFlags_NoScrollWithMouse);
+    const bool open =
+        ImGui::Begin("Viewport", nullptr, ImGuiWindowFlags_NoScrollbar | ImGuiWindowFlags_NoScrollWithMouse);
     ImGui::PopStyleVar();
     if (!open) {
         ImGui::End();
         return;
     }
     toolbar(c);
+    // The image in points; the texture in framebuffer pixels (more on HiDPI screens).
     const ImVec2 avail = ImGui::GetContentRegionAvail();
-    const int width = std::max(static_cast<int>(avail.x), 1);
-    const int height = std::max(static_cast<int>(avail.y), 1);
-    render_scene(c.editor, width, height);
+    const ImVec2 size{std::max(std::floor(avail.x), 1.0f), std::max(std::floor(avail.y), 1.0f)};
+    const ImVec2 scale = ImGui::GetIO().DisplayFramebufferScale;
+    render_scene(c.editor, std::max(static_cast<int>(size.x * scale.x), 1),
+                 std::max(static_cast<int>(size.y * scale.y), 1));
 
     const ImVec2 origin = ImGui::GetCursorScreenPos();
-    const ImVec2 size{static_cast<float>(width), static_cast<float>(height)};
     ImGui::InvisibleButton("##scene", size,
                            ImGuiButtonFlags_MouseButtonLeft | ImGuiButtonFlags_MouseButtonRight |
                                ImGuiButtonFlags_MouseButtonMiddle);

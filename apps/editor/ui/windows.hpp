@@ -9,7 +9,7 @@ namespace mote::editor::ui {
 void menu_bar(Context& context);               // menu_bar.cpp
 void shortcuts(Context& context);              // menu_bar.cpp: Ctrl+Z, Ctrl+S, F...
 void status_bar(Context& context);             // status_bar.cpp: Editor::status() and the play state
-void reload_bar(Context& context);             // status_bar.cpp: "X changed on disk: Reload / Keep mine", in the menu bar
+void reload_bar(Context& context);             // status_bar.cpp: "X changed on disk: Reload / Keep mine"
 void hierarchy_window(Context& context);       // hierarchy_window.cpp
 void workspace_window(Context& context);       // workspace_window.cpp: the tabs below
 void playback_window(Context& context);        // playback_window.cpp

@@ -78,8 +78,8 @@ void collider(Form& f, Collider& c) {
     f.value("Mass", "physics.collider.mass", c.mass, {"kg", "> 0", "fixed, or drawn per particle from [min, max]"},
             0.01f, 0.0f, 1.0e6f);
     if (c.type == ColliderType::sphere) {
-        f.value("Radius", "physics.collider.radius", c.radius, {"m", "> 0", "fixed, or drawn per particle from [min, max]"},
-                0.002f, 0.0f, 100.0f);
+        f.value("Radius", "physics.collider.radius", c.radius,
+                {"m", "> 0", "fixed, or drawn per particle from [min, max]"}, 0.002f, 0.0f, 100.0f);
     }
     f.value("Restitution", "physics.collider.restitution", c.restitution,
             {"", "0 .. 1", "fixed, or drawn per particle from [min, max]"}, 0.01f, 0.0f, 1.0f);

@@ -29,7 +29,8 @@ void shape_and_orientation(Form& f, render::RenderDesc& r) {
             {"", "", "quad: a textured sprite; cube, sphere: instanced meshes"});
     f.combo("Orientation", "render.orientation.mode", r.orientation.mode,
             {"billboard", "emitter", "custom", "velocity"},
-            {"", "", "billboard faces the camera; emitter: its axes; custom: +z to a direction; velocity: stretched along it"});
+            {"", "",
+             "billboard faces the camera; emitter: its axes; custom: +z to a direction; velocity: stretched along it"});
     if (r.orientation.mode == render::Orientation::custom) {
         f.drag("Direction", "render.orientation.direction", r.orientation.direction,
                {"", "non-zero, world space", "where +z points"}, 0.01f);

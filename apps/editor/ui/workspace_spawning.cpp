@@ -52,8 +52,8 @@ void custom_durations(Form& f, std::vector<float>& durations) {
 
 void spawning(Form& f, Spawning& s) {
     section("Spawning");
-    f.drag("Max particles", "spawning.max_particles", s.max_particles, {"particles", "1 .. 100,000,000", "alive at most"},
-           10.0f, 1, kMaxParticlesLimit);
+    f.drag("Max particles", "spawning.max_particles", s.max_particles,
+           {"particles", "1 .. 100,000,000", "alive at most"}, 10.0f, 1, kMaxParticlesLimit);
     f.combo("Mode", "spawning.mode", s.mode, {"single", "burst", "flow"},
             {"", "", "single: one shot a cycle; burst: a shot every period; flow: a steady rate"});
     switch (s.mode) {

@@ -29,9 +29,10 @@ void workspace_window(Context& c) {
     const InstanceUid uid = c.editor.selected();
     const SceneEmitter* instance = c.editor.document().instance(uid);
     // The name in the title, the ID after ### so the window keeps its place.
-    const std::string title =
-        (instance ? "Emitter: " + (instance->name.empty() ? std::string("(unnamed)") : instance->name) : std::string("Emitter")) +
-        "###workspace";
+    const std::string name = instance == nullptr ? std::string{}
+                             : instance->name.empty() ? std::string("(unnamed)")
+                                                      : instance->name;
+    const std::string title = (name.empty() ? std::string("Emitter") : "Emitter: " + name) + "###workspace";
     if (ImGui::Begin(title.c_str(), &c.ui.windows.workspace)) {
         if (instance == nullptr || instance->emitter == nullptr) {
             ImGui::TextDisabled("Select an instance in the Hierarchy to edit its emitter.");
