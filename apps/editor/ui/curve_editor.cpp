@@ -289,13 +289,13 @@ CurveEdit gradient_editor(const char* id, render::Gradient& gradient) {
         float t_hi = 1.0f;
         neighbour_bounds(keys, static_cast<std::size_t>(selected), t_lo, t_hi);
         ImGui::PushID(id);
-        ImGui::SetNextItemWidth(ImGui::CalcItemWidth() * 0.35f);
+        ImGui::SetNextItemWidth(ImGui::GetFontSize() * 5.0f);
         if (ImGui::DragFloat("##t", &k.t, 0.005f, t_lo, t_hi, "t %.3f", ImGuiSliderFlags_AlwaysClamp)) {
             edit.changed = true;
         }
         edit.ended |= ImGui::IsItemDeactivatedAfterEdit();
         ImGui::SameLine();
-        ImGui::SetNextItemWidth(ImGui::CalcItemWidth() * 0.65f);
+        ImGui::SetNextItemWidth(ImGui::GetContentRegionAvail().x);
         if (ImGui::ColorEdit3("##color", &k.color.x, ImGuiColorEditFlags_Float | ImGuiColorEditFlags_HDR)) {
             edit.changed = true;
         }
