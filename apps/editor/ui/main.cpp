@@ -40,7 +40,7 @@ int main(int argc, char** argv) {
     const std::map<std::string, int> tabs{{"spawning", 0}, {"status", 1}, {"physics", 2}, {"render", 3}};
     int tab = 0;
     app.add_option("--tab", tab, "The emitter workspace's tab shown first")
-        ->transform(CLI::CheckedTransformer(tabs, CLI::ignore_case))
+        ->transform(CLI::CheckedTransformer(tabs, CLI::ignore_case).description(""))
         ->type_name("spawning|status|physics|render");
     try {
         app.parse(argc, argv);
