@@ -200,3 +200,34 @@ TEST(Edit, InvalidValuesAreKeptAndReportedByPath) {
 
 }  // namespace
 }  // namespace mote::editor
+
+namespace mote::editor {
+namespace {
+
+TEST(Edit, UndoingADeleteSelectsTheInstanceAgain) {
+    Editor editor = test::two_instance_editor();
+    const InstanceUid a = editor.find("a");
+    editor.select(a);
+    editor.remove(a);
+    EXPECT_EQ(editor.selected(), 0u);
+    editor.undo();
+    EXPECT_EQ(editor.selected(), a);
+}
+
+TEST(Edit, UndoLabelsNameTheField) {
+    Editor editor = test::two_instance_editor();
+    const InstanceUid a = editor.find("a");
+    EmitterDesc desc = *editor.document().instance(a)->emitter;
+    desc.physics.collider.radius = FloatValue::fixed(0.2f);
+    editor.edit_emitter(a, desc, "physics.collider.radius.value");
+    EXPECT_EQ(editor.history().undo_label(), "Edit collider radius");
+    SceneWorld world = editor.document().file.scene.world;
+    world.max_substeps = 3;
+    editor.edit_world(world);
+    EXPECT_EQ(editor.history().undo_label(), "Edit physics settings");
+    editor.rename(a, "sparks");
+    EXPECT_EQ(editor.history().undo_label(), "Rename a to sparks");
+}
+
+}  // namespace
+}  // namespace mote::editor

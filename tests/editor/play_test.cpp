@@ -121,3 +121,28 @@ TEST(Play, OpeningAFileWhilePlayingEndsPlay) {
 
 }  // namespace
 }  // namespace mote::editor
+
+namespace mote::editor {
+namespace {
+
+TEST(Play, InstancesThatJoinAPlayingSceneStart) {
+    Editor editor = test::two_instance_editor();
+    editor.play();
+    editor.step(5);
+    const InstanceUid created = editor.create("late", test::small_emitter(), {});
+    EXPECT_EQ(editor.simulation().state(created), PlaybackState::playing);
+    EmitterDesc manual = test::small_emitter();
+    manual.playback.start_on_play = false;
+    const InstanceUid waiting = editor.create("manual", manual, {});
+    EXPECT_EQ(editor.simulation().state(waiting), PlaybackState::stopped) << "it does not start on play";
+    const InstanceUid a = editor.find("a");
+    editor.remove(a);
+    editor.undo();
+    EXPECT_EQ(editor.simulation().state(a), PlaybackState::playing) << "a delete undone while playing";
+    editor.stop();
+    // While editing, new instances wait for play.
+    EXPECT_EQ(editor.simulation().state(editor.create("idle", test::small_emitter(), {})), PlaybackState::stopped);
+}
+
+}  // namespace
+}  // namespace mote::editor

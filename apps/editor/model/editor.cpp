@@ -46,6 +46,26 @@ std::string join_messages(const std::vector<io::Diagnostic>& diagnostics) {
     return text;
 }
 
+/// "Edit collider radius" for the merge key "physics.collider.radius.value":
+/// the last two meaningful parts of the field's path, in words.
+std::string edit_label(const std::string& merge_key, const std::string& fallback) {
+    if (merge_key.empty()) return "Edit " + fallback;
+    std::vector<std::string> parts;
+    std::string part;
+    for (const char c : merge_key + ".") {
+        if (c != '.') {
+            part += c == '_' ? ' ' : c;
+            continue;
+        }
+        const bool filler = part == "value" || part == "min" || part == "max" || part == "emitter" || part == "render" ||
+                            part == "physics" || part == "instantiation" || part.empty();
+        if (!filler || parts.empty()) parts.push_back(part);
+        part.clear();
+    }
+    std::string text = parts.size() >= 2 ? parts[parts.size() - 2] + " " + parts.back() : parts.back();
+    return "Edit " + (text.empty() ? fallback : text);
+}
+
 void set(std::string* out, const std::string& value) {
     if (out != nullptr) *out = value;
 }
@@ -262,7 +282,7 @@ void Editor::edit_emitter(InstanceUid uid, const EmitterDesc& desc, const std::s
     SceneEmitter& target = *next.instance(uid);
     if (target.emitter == nullptr) target.emitter = std::make_shared<EmitterDesc>();
     *target.emitter = desc;  // every instance sharing this desc changes with it
-    commit("Edit " + (merge_key.empty() ? std::string("emitter") : merge_key), std::move(next), merge_key);
+    commit(edit_label(merge_key, "emitter"), std::move(next), merge_key);
 }
 
 void Editor::edit_look(InstanceUid uid, const render::RenderDesc& look, const std::string& merge_key) {
@@ -274,7 +294,7 @@ void Editor::edit_look(InstanceUid uid, const render::RenderDesc& look, const st
     std::shared_ptr<render::RenderDesc>& target = next.file.looks[*k];
     if (target == nullptr) target = std::make_shared<render::RenderDesc>();
     *target = look;
-    commit("Edit " + (merge_key.empty() ? std::string("look") : merge_key), std::move(next), merge_key);
+    commit(edit_label(merge_key, "look"), std::move(next), merge_key);
 }
 
 void Editor::edit_placement(InstanceUid uid, const Transform& transform, vec3 velocity, const ParentMotion& motion,
@@ -305,7 +325,7 @@ void Editor::edit_world(const SceneWorld& world, const std::string& merge_key) {
     if (document().file.scene.world == world) return;
     Document next = copy(document());
     next.file.scene.world = world;
-    commit("Edit " + (merge_key.empty() ? std::string("physics settings") : merge_key), std::move(next), merge_key);
+    commit(edit_label(merge_key, "physics settings"), std::move(next), merge_key);
 }
 
 void Editor::edit_view(const render::ViewDesc& view, const std::string& merge_key) {
@@ -313,7 +333,7 @@ void Editor::edit_view(const render::ViewDesc& view, const std::string& merge_ke
     Document next = copy(document());
     next.file.view = view;
     next.file.has_view = true;
-    commit("Edit " + (merge_key.empty() ? std::string("view") : merge_key), std::move(next), merge_key);
+    commit(edit_label(merge_key, "view"), std::move(next), merge_key);
 }
 
 void Editor::store_camera() {
@@ -396,17 +416,33 @@ void Editor::remove(InstanceUid uid) {
 }
 
 bool Editor::undo() {
+    const std::string label = history_.undo_label();
+    const std::vector<InstanceUid> before = document().uids;
     if (!history_.undo()) return false;
     after_document_change();
-    status_ = "undone";
+    select_if_one_came_back(before);
+    status_ = "undid " + label;
     return true;
 }
 
 bool Editor::redo() {
+    const std::string label = history_.redo_label();
+    const std::vector<InstanceUid> before = document().uids;
     if (!history_.redo()) return false;
     after_document_change();
-    status_ = "redone";
+    select_if_one_came_back(before);
+    status_ = "redid " + label;
     return true;
+}
+
+void Editor::select_if_one_came_back(const std::vector<InstanceUid>& before) {
+    InstanceUid back = 0;
+    for (const InstanceUid uid : document().uids) {
+        if (std::find(before.begin(), before.end(), uid) != before.end()) continue;
+        if (back != 0) return;  // several: no obvious one
+        back = uid;
+    }
+    if (back != 0) selected_ = back;
 }
 
 std::vector<Problem> Editor::problems(InstanceUid uid) const {

@@ -108,7 +108,9 @@ public:
     // Playback -----------------------------------------------------------
     ScenePlay scene_play() const { return play_; }
     /// From editing: remembers the document (the scene is saved) and plays
-    /// every instance from the start. From paused: resumes.
+    /// every instance from the start. From paused: resumes. While the scene
+    /// plays, instances that join it (created, duplicated, a delete undone)
+    /// start at once when their desc starts on play.
     void play();
     void pause();
     /// Back to editing: the document is what it was when play was pressed
@@ -137,6 +139,9 @@ public:
     /// Runs exactly `ticks` ticks whatever the wall clock (scripts, tests),
     /// as update() would while playing.
     void step(std::uint32_t ticks);
+    /// Whether update() moves time on: the scene plays, or while editing an
+    /// instance is previewed. A window may sleep until input when it does not.
+    bool advancing() const;
 
     const Simulation& simulation() const { return simulation_; }
     const Profiler& profiler() const { return profiler_; }
@@ -179,7 +184,7 @@ private:
     void watch_document_files();
     bool save_to(const OpenFile& target, std::string* error);
     std::filesystem::path emitter_file_path(const SceneEmitter& instance) const;
-    bool advancing() const;
+    void select_if_one_came_back(const std::vector<InstanceUid>& before);
 
     History history_;
     OpenFile file_;

@@ -22,6 +22,7 @@ void Simulation::rebuild(const Document& document) {
     ids_.clear();
     tick_ = 0;
     carry_ = 0.0;
+    scene_playing_ = false;
     sync_instances();
     restart_timeline();
 }
@@ -54,6 +55,7 @@ void Simulation::sync_instances() {
         if (at == uids_.end()) {
             uids_.push_back(document_.uids[d]);
             ids_.push_back(world_.create_emitter(e.emitter));
+            if (scene_playing_ && e.emitter->playback.start_on_play) world_.play(ids_.back());
         } else {
             const EmitterId id = ids_[static_cast<std::size_t>(at - uids_.begin())];
             if (world_.emitter_desc(id) != e.emitter) world_.set_emitter_desc(id, e.emitter);
@@ -81,6 +83,7 @@ EmitterId Simulation::id(InstanceUid uid) const {
 
 void Simulation::play() {
     world_.play();
+    scene_playing_ = true;
     restart_timeline();
 }
 

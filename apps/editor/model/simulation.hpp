@@ -37,7 +37,8 @@ public:
     /// tick are dropped (the future they held was made by other values).
     void sync(const Document& document);
 
-    /// The scene's play: World::play(), instances set to start on play start.
+    /// The scene's play: World::play(), instances set to start on play
+    /// start, and so do those that join the world until the next rebuild.
     void play();
 
     // Playback of one instance (previews in edit mode too) ------------
@@ -94,6 +95,7 @@ private:
     std::uint64_t origin_ = 0;
     std::uint64_t furthest_ = 0;
     double carry_ = 0.0;            ///< wall time not yet stepped (unit: s)
+    bool scene_playing_ = false;    ///< play() was called since the last rebuild
     /// Keyframes kept at most; past it every other one goes and the spacing
     /// doubles, so an hour of play holds as many as a minute.
     static constexpr std::size_t kMaxKeyframes = 128;

@@ -34,15 +34,6 @@ void print_glfw_error(int code, const char* description) {
 }
 
 /// Whether anything moves on its own, so the loop must not wait for events.
-bool animating(const Editor& editor) {
-    if (editor.scene_play() == ScenePlay::playing) return true;
-    if (editor.scene_play() == ScenePlay::paused) return false;
-    for (const InstanceUid uid : editor.document().uids) {
-        if (editor.simulation().state(uid) == PlaybackState::playing) return true;
-    }
-    return false;
-}
-
 void style() {
     ImGui::StyleColorsDark();
     ImGuiStyle& s = ImGui::GetStyle();
@@ -132,7 +123,7 @@ int loop(GLFWwindow* window, Context& c, Viewport& viewport, ScriptRunner& scrip
     double since_poll = 0.0;
     ImVec2 display{0.0f, 0.0f};
     while (true) {
-        if (script.active() || animating(c.editor)) {
+        if (script.active() || c.editor.advancing()) {
             glfwPollEvents();
         } else {
             glfwWaitEventsTimeout(0.05);  // idle: redraw on input, and often enough to poll files
