@@ -10,12 +10,19 @@ set(data ${CMAKE_CURRENT_SOURCE_DIR}/data)
 set(out ${CMAKE_CURRENT_BINARY_DIR}/out)
 file(MAKE_DIRECTORY ${out})
 
+# json_check FILE: exactly one JSON object or array, nothing after it
+# (nlohmann::json::parse), for the tests marked JSON.
+find_package(nlohmann_json 3.10 REQUIRED)
+add_executable(mote_json_check json_check.cpp)
+target_link_libraries(mote_json_check PRIVATE nlohmann_json::nlohmann_json)
+mote_target_defaults(mote_json_check)
+
 # mote_cli_test(NAME EXIT code ARGS a b c [STDOUT regex] [STDERR regex] [FILE path] [JSON])
 # JSON: stdout must be one JSON document and nothing else.
 function(mote_cli_test name)
   cmake_parse_arguments(T "JSON" "EXIT;STDOUT;STDERR;FILE" "ARGS" ${ARGN})
   list(JOIN T_ARGS "|" joined)
-  set(defs -DMOTE=$<TARGET_FILE:mote> "-DARGS=${joined}" -DEXPECT_EXIT=${T_EXIT} -DWORKDIR=${out})
+  set(defs -DMOTE=$<TARGET_FILE:mote> "-DARGS=${joined}" -DEXPECT_EXIT=${T_EXIT} -DWORKDIR=${out} -DNAME=cli.${name})
   if(DEFINED T_STDOUT)
     list(APPEND defs "-DEXPECT_STDOUT=${T_STDOUT}")
   endif()
@@ -26,10 +33,27 @@ function(mote_cli_test name)
     list(APPEND defs "-DEXPECT_FILE=${T_FILE}" "-DREMOVE=${T_FILE}")
   endif()
   if(T_JSON)
-    list(APPEND defs -DEXPECT_JSON=1)
+    list(APPEND defs -DEXPECT_JSON=1 -DJSON_CHECK=$<TARGET_FILE:mote_json_check>)
   endif()
   add_test(NAME cli.${name} COMMAND ${CMAKE_COMMAND} ${defs} -P ${check})
 endfunction()
+
+# The JSON check itself, with `cmake -E echo TEXT` standing in for mote: one
+# document passes; text after it, a second document or a bare number fail.
+function(json_check_test name verdict text)
+  add_test(NAME cli.json_check.${name}
+           COMMAND ${CMAKE_COMMAND} -DMOTE=${CMAKE_COMMAND} "-DARGS=-E|echo|${text}" -DEXPECT_EXIT=0 -DEXPECT_JSON=1
+                   -DJSON_CHECK=$<TARGET_FILE:mote_json_check> -DWORKDIR=${out} -DNAME=cli.json_check.${name}
+                   -P ${check})
+  if(verdict STREQUAL "rejected")
+    set_tests_properties(cli.json_check.${name} PROPERTIES PASS_REGULAR_EXPRESSION "stdout is not one JSON document")
+  endif()
+endfunction()
+json_check_test(one_document accepted "{\"a\": [1, 2], \"b\": {}}")
+json_check_test(trailing_text rejected "{\"a\": 1} mote run: wrote x")
+json_check_test(two_documents rejected "{\"a\": 1} {\"b\": 2}")
+json_check_test(leading_text rejected "wrote x {\"a\": 1}")
+json_check_test(a_number rejected "42")
 
 # mote run
 mote_cli_test(run_builtin EXIT 0 ARGS run --frames 30
@@ -58,7 +82,7 @@ endfunction()
 mote_cli_test(run_sample_scene EXIT 0 ARGS run ${scenes}/fountain.scene.json --frames 120
               STDOUT "fountain.scene.json, 120 frames.*fountain .*state hash [0-9a-f]+")
 mote_same_hash_test(sample_scene_is_the_builtin A "run|${scenes}/fountain.scene.json|--frames|120" B "run|--frames|120")
-mote_cli_test(run_moving_scene EXIT 0 ARGS run ${data}/moving.scene.json --frames 60 --json
+mote_cli_test(run_moving_scene EXIT 0 ARGS run ${data}/moving.scene.json --frames 60 --json JSON
               STDOUT "\"emitters\"")
 mote_cli_test(run_broken_scene EXIT 1 ARGS run ${data}/broken.scene.json
               STDERR "broken.scene.json:2:57: emitters\\[0\\]\\.emitter\\.render\\.size\\.scale: each must be > 0, got \\[0\\.1, -1, 0\\.1\\]\nmote run: [^\n]*broken.scene.json:3:16: emitters\\[1\\]\\.emitter: cannot read \"missing\\.emitter\\.json\": No such file or directory\n")
@@ -119,18 +143,18 @@ mote_cli_test(run_builtin_json EXIT 0 ARGS run --frames 30 --json JSON
 mote_cli_test(run_summary_columns EXIT 0 ARGS run ${scenes}/fountain.scene.json --frames 30 --progress none
               STDOUT "emitter +particles +peak +spawned +killed +collisions +boundary +ms/step +ms/step\n.*per frame +per frame +median +worst\nfountain +300 +300 +300 +0 ")
 mote_same_hash_test(run_seconds_is_frames A "run|${scenes}/fountain.scene.json|--seconds|1" B "run|${scenes}/fountain.scene.json|--frames|60")
-mote_cli_test(run_seconds_rounds_up EXIT 0 ARGS run --seconds 0.51 --dt 0.1 --json STDOUT "\"frames\": 6,")
+mote_cli_test(run_seconds_rounds_up EXIT 0 ARGS run --seconds 0.51 --dt 0.1 --json JSON STDOUT "\"frames\": 6,")
 mote_cli_test(run_frames_and_seconds EXIT 2 ARGS run --frames 10 --seconds 1 STDERR "excludes")
 mote_cli_test(run_bad_mode EXIT 2 ARGS run --mode warp STDERR "--mode")
 mote_cli_test(run_bad_solver EXIT 2 ARGS run --solver magic STDERR "--solver")
 mote_cli_test(run_bad_threads EXIT 2 ARGS run --threads -1 STDERR "--threads")
 mote_cli_test(run_reference_solver EXIT 0 ARGS run ${scenes}/fountain.scene.json --frames 20 --solver reference
               --progress none STDOUT "solver reference")
-mote_cli_test(run_engine_mode EXIT 0 ARGS run --frames 20 --mode engine --json STDOUT "\"mode\": \"engine_par\"")
+mote_cli_test(run_engine_mode EXIT 0 ARGS run --frames 20 --mode engine --json JSON STDOUT "\"mode\": \"engine_par\"")
 # The bits do not depend on the number of threads.
 mote_same_hash_test(run_threads_same_hash A "run|${scenes}/fountain.scene.json|--frames|120|--threads|1"
                     B "run|${scenes}/fountain.scene.json|--frames|120|--threads|2")
-mote_cli_test(run_threads_reported EXIT 0 ARGS run --frames 5 --threads 2 --json STDOUT "\"threads\": 2,")
+mote_cli_test(run_threads_reported EXIT 0 ARGS run --frames 5 --threads 2 --json JSON STDOUT "\"threads\": 2,")
 # An emitter file plays as a scene of one instance, named after the file.
 mote_cli_test(run_emitter_file EXIT 0 ARGS run ${data}/lit.emitter.json --frames 30 --progress none
               STDOUT "lit.emitter.json, 30 frames.*\nlit +[0-9]+")

@@ -2,7 +2,9 @@
 #   -DMOTE=path/to/mote  -DARGS="run|file.json|--frames|10"  ('|' separates arguments)
 #   -DEXPECT_EXIT=N  [-DEXPECT_STDOUT=regex] [-DEXPECT_STDERR=regex] [-DEXPECT_FILE=path]
 #   [-DWORKDIR=folder]  [-DREMOVE=path: deleted first, e.g. the image a test writes]
-#   [-DEXPECT_JSON=1: stdout is one JSON document and nothing else]
+#   [-DEXPECT_JSON=1 -DJSON_CHECK=path/to/json_check: stdout is one JSON object or array and
+#    nothing else, as nlohmann::json::parse reads it; string(JSON) would ignore trailing text]
+#   [-DNAME=test name: names the file stdout is checked in]
 string(REPLACE "|" ";" args "${ARGS}")
 if(DEFINED REMOVE)
   file(REMOVE_RECURSE "${REMOVE}")
@@ -27,8 +29,17 @@ if(DEFINED EXPECT_FILE AND NOT EXISTS "${EXPECT_FILE}")
   message(FATAL_ERROR "expected ${EXPECT_FILE} to be written\n${shown}")
 endif()
 if(EXPECT_JSON)
-  string(JSON type ERROR_VARIABLE json_error TYPE "${out}")
-  if(json_error OR NOT (type STREQUAL "OBJECT" OR type STREQUAL "ARRAY"))
+  if(NOT JSON_CHECK)
+    message(FATAL_ERROR "EXPECT_JSON needs -DJSON_CHECK=path/to/json_check")
+  endif()
+  if(NOT DEFINED NAME)
+    string(SHA1 NAME "${ARGS}")
+  endif()
+  set(json_file "${WORKDIR}/${NAME}.stdout.json")
+  file(WRITE "${json_file}" "${out}")
+  execute_process(COMMAND "${JSON_CHECK}" "${json_file}" RESULT_VARIABLE json_code ERROR_VARIABLE json_error)
+  file(REMOVE "${json_file}")
+  if(NOT json_code STREQUAL "0")
     message(FATAL_ERROR "stdout is not one JSON document: ${json_error}\n${shown}")
   endif()
 endif()
