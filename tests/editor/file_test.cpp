@@ -150,3 +150,65 @@ TEST(File, NewSceneIsEmptyAndClean) {
 
 }  // namespace
 }  // namespace mote::editor
+
+namespace mote::editor {
+namespace {
+
+TEST(File, AnEmitterFileIsNotSavedWithOtherThanOneInstance) {
+    test::ScratchFolder folder;
+    std::filesystem::copy_file(test::source_path("tests/cli/data/lit.emitter.json"), folder / "lit.emitter.json");
+    const std::string original = test::read_text(folder / "lit.emitter.json");
+    Editor editor;
+    ASSERT_TRUE(editor.open(folder / "lit.emitter.json"));
+    editor.create("second", test::small_emitter(), {});
+    std::string error;
+    EXPECT_FALSE(editor.save(&error));
+    EXPECT_NE(error.find("one emitter; the scene has 2"), std::string::npos) << error;
+    EXPECT_TRUE(editor.dirty()) << "nothing was saved: the second instance is not lost on quit";
+    editor.undo();
+    editor.remove(editor.document().uids.front());
+    EXPECT_FALSE(editor.save(&error));
+    EXPECT_NE(error.find("the scene has 0"), std::string::npos) << error;
+    EXPECT_EQ(test::read_text(folder / "lit.emitter.json"), original);
+    ASSERT_TRUE(editor.save_as(folder / "empty.scene.json", &error)) << error;
+}
+
+TEST(File, NothingIsSavedWhileTheScenePlays) {
+    test::ScratchFolder folder;
+    Editor editor = test::two_instance_editor();
+    ASSERT_TRUE(editor.save_as(folder / "s.scene.json"));
+    const std::string saved = test::read_text(folder / "s.scene.json");
+    editor.play();
+    editor.rename(editor.find("a"), "tuned");
+    std::string error;
+    EXPECT_FALSE(editor.save(&error));
+    EXPECT_NE(error.find("stop first"), std::string::npos) << error;
+    EXPECT_FALSE(editor.save_as(folder / "other.scene.json", &error));
+    EXPECT_FALSE(std::filesystem::exists(folder / "other.scene.json"));
+    EXPECT_EQ(test::read_text(folder / "s.scene.json"), saved);
+    editor.stop();
+    EXPECT_FALSE(editor.dirty());
+}
+
+#ifdef MOTE_EDITOR_PRESETS
+TEST(File, AScenePresetAddsAllItsInstancesAsOneStep) {
+    Editor editor;
+    std::string error;
+    const InstanceUid first = editor.create_from_preset("moving_parent", &error);
+    ASSERT_NE(first, 0u) << error;
+    ASSERT_GE(editor.document().size(), 2u);
+    EXPECT_EQ(editor.selected(), first);
+    bool moving = false;
+    for (const SceneEmitter& e : editor.document().file.scene.emitters) {
+        moving = moving || e.motion.type != ParentMotion::Type::none;
+        EXPECT_TRUE(validate_placement(e).empty());
+    }
+    EXPECT_TRUE(moving) << "the preset's parent motion comes with its instances";
+    for (const auto& look : editor.document().file.looks) EXPECT_NE(look, nullptr);
+    editor.undo();
+    EXPECT_EQ(editor.document().size(), 0u) << "one undo step";
+}
+#endif
+
+}  // namespace
+}  // namespace mote::editor

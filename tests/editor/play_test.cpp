@@ -146,3 +146,37 @@ TEST(Play, InstancesThatJoinAPlayingSceneStart) {
 
 }  // namespace
 }  // namespace mote::editor
+
+namespace mote::editor {
+namespace {
+
+TEST(Play, RestartPlaysAgainAndStopStillRestoresTheFirstPlay) {
+    Editor editor = test::two_instance_editor();
+    const Document before = copy(editor.document());
+    editor.play();
+    editor.step(40);
+    const std::uint64_t at_40 = editor.simulation().world().state_hash();
+    editor.restart();
+    EXPECT_EQ(editor.simulation().tick(), 0u);
+    editor.step(40);
+    EXPECT_EQ(editor.simulation().world().state_hash(), at_40) << "the same run again";
+    editor.rename(editor.find("a"), "tuned");
+    editor.restart();
+    editor.stop();
+    EXPECT_TRUE(same_content(editor.document(), before));
+}
+
+TEST(Play, SeeksStayInTheTimeline) {
+    Editor editor = test::two_instance_editor();
+    editor.play();
+    editor.step(30);
+    editor.seek(1e30);  // must not overflow the tick count, nor simulate ages
+    EXPECT_EQ(editor.simulation().tick(), 30u);
+    editor.seek(0.25);
+    EXPECT_EQ(editor.simulation().tick(), 15u);
+    editor.seek(std::nan(""));
+    EXPECT_EQ(editor.simulation().tick(), 0u);
+}
+
+}  // namespace
+}  // namespace mote::editor

@@ -119,3 +119,28 @@ TEST(ReloadEmitterFile, AChangedEmitterFileOfASceneReloads) {
 
 }  // namespace
 }  // namespace mote::editor
+
+namespace mote::editor {
+namespace {
+
+TEST(ReloadWhilePlaying, WaitsForStop) {
+    test::ScratchFolder folder;
+    const std::filesystem::path path = folder / "fountain.scene.json";
+    std::filesystem::copy_file(test::source_path("scenes/fountain.scene.json"), path);
+    Editor editor;
+    ASSERT_TRUE(editor.open(path));
+    editor.play();
+    edit_on_disk(path, 46.0f);
+    EXPECT_FALSE(editor.poll_files());
+    EXPECT_EQ(editor.external_change(), "fountain.scene.json");
+    std::string error;
+    EXPECT_FALSE(editor.reload(&error));
+    EXPECT_NE(error.find("stop first"), std::string::npos) << error;
+    editor.stop();
+    ASSERT_TRUE(editor.reload(&error)) << error;
+    EXPECT_EQ(editor.document().file.scene.emitters.front().emitter->spawning.rate, 46.0f);
+    EXPECT_FALSE(editor.dirty());
+}
+
+}  // namespace
+}  // namespace mote::editor

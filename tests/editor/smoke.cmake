@@ -39,12 +39,20 @@ if(NOT CMAKE_SCRIPT_MODE_FILE)
       add_test(NAME editor.script_failure COMMAND ${CMAKE_COMMAND} ${common}
                "-DARGS=${scene}|--size|640x400" "-DSCRIPT=select nobody+quit"
                -DEXPECT_EXIT=1 "-DEXPECT_STDERR=no instance is named \"nobody\"" -P ${CMAKE_CURRENT_LIST_FILE})
-      # Play, stop: the scene is as it was; saved, it reads back.
+      # Play, stop: the scene is as it was, so saved it is the very bytes of
+      # the file opened (Mote writes every field), and it reads back.
       add_test(NAME editor.play_stop_save COMMAND ${CMAKE_COMMAND} ${common}
                "-DARGS=${scene}|--size|640x400"
                "-DSCRIPT=play+frames 10+stop+save ${editor_smoke_dir}/saved.scene.json+open ${editor_smoke_dir}/saved.scene.json+quit"
+               "-DEXPECT_SAME=${scene}|${editor_smoke_dir}/saved.scene.json"
                -DEXPECT_EXIT=0 -P ${CMAKE_CURRENT_LIST_FILE})
-      set(window_tests editor.smoke editor.script_failure editor.play_stop_save)
+      # A save while playing is refused (stop drops the play-time edits): exit 1, the file not written.
+      add_test(NAME editor.save_while_playing COMMAND ${CMAKE_COMMAND} ${common}
+               "-DARGS=${scene}|--size|640x400"
+               "-DSCRIPT=play+frames 2+save ${editor_smoke_dir}/never.scene.json+quit"
+               -DEXPECT_EXIT=1 "-DEXPECT_STDERR=stop first" "-DEXPECT_ABSENT=${editor_smoke_dir}/never.scene.json"
+               -P ${CMAKE_CURRENT_LIST_FILE})
+      set(window_tests editor.smoke editor.script_failure editor.play_stop_save editor.save_while_playing)
       # LIBGL_ALWAYS_SOFTWARE: llvmpipe whatever the machine has. The leak
       # check is off because Mesa and X leave allocations at exit that are
       # not ours (as for the render tests); our own leaks are caught by the
@@ -68,14 +76,28 @@ if(DEFINED SCRIPT)
   string(REPLACE "+" "\\;" script "${SCRIPT}")
   list(APPEND command --script "${script}")
 endif()
+set(status_file ${WORKDIR}/exit_status)
+file(REMOVE ${status_file})
 if(XVFB_RUN)
-  list(PREPEND command ${XVFB_RUN} -a -s "-screen 0 1280x800x24")  # not set(): it would expand the escaped ';'
+  # not set(): it would expand the escaped ';'
+  list(PREPEND command ${XVFB_RUN} -a -s "-screen 0 1280x800x24" sh ${CMAKE_CURRENT_LIST_DIR}/record_exit.sh ${status_file})
 endif()
 if(CHECK)
   file(REMOVE ${WORKDIR}/before.png ${WORKDIR}/after.png)
 endif()
+if(DEFINED EXPECT_SAME)
+  string(REPLACE "|" ";" same "${EXPECT_SAME}")
+  list(GET same 1 written)
+  file(REMOVE ${written})
+endif()
+if(DEFINED EXPECT_ABSENT)
+  file(REMOVE ${EXPECT_ABSENT})
+endif()
 execute_process(COMMAND ${command} WORKING_DIRECTORY ${WORKDIR} RESULT_VARIABLE status
                 OUTPUT_VARIABLE out ERROR_VARIABLE err TIMEOUT 540)
+if(EXISTS ${status_file})
+  file(STRINGS ${status_file} status LIMIT_COUNT 1)  # the editor's own, not xvfb-run's
+endif()
 message(STATUS "mote-editor ${ARGS} --script \"${SCRIPT}\"\nexit status ${status}\nstdout:\n${out}\nstderr:\n${err}")
 if(NOT "${status}" STREQUAL "${EXPECT_EXIT}")
   message(FATAL_ERROR "expected exit status ${EXPECT_EXIT}, got ${status}")
@@ -85,6 +107,16 @@ if(DEFINED EXPECT_STDERR)
   if(at EQUAL -1)
     message(FATAL_ERROR "stderr does not mention \"${EXPECT_STDERR}\"")
   endif()
+endif()
+if(DEFINED EXPECT_SAME)
+  list(GET same 0 original)
+  execute_process(COMMAND ${CMAKE_COMMAND} -E compare_files ${original} ${written} RESULT_VARIABLE differ)
+  if(NOT differ EQUAL 0)
+    message(FATAL_ERROR "${written} is not the same as ${original}")
+  endif()
+endif()
+if(DEFINED EXPECT_ABSENT AND EXISTS ${EXPECT_ABSENT})
+  message(FATAL_ERROR "${EXPECT_ABSENT} was written")
 endif()
 if(CHECK)
   # "mote-editor: wrote after.png (1280x800), viewport 260,64 632x553": the

@@ -178,21 +178,25 @@ bool Editor::save(std::string* error) {
 }
 
 bool Editor::save_as(const std::filesystem::path& path, std::string* error) {
-    OpenFile target{path, format_for(path), FileKind::scene};
-    if (names_emitter_file(path)) {
-        if (document().size() != 1) {
-            const std::string message = "an emitter file holds one emitter; the scene has " +
-                                        std::to_string(document().size()) + ": save it as a .scene.json or .scene.bin";
-            set(error, message);
-            status_ = "not saved: " + message;
-            return false;
-        }
-        target.kind = FileKind::emitter;
-    }
+    const OpenFile target{path, format_for(path), names_emitter_file(path) ? FileKind::emitter : FileKind::scene};
     return save_to(target, error);
 }
 
 bool Editor::save_to(const OpenFile& target, std::string* error) {
+    const auto refuse = [&](const std::string& message) {
+        set(error, message);
+        status_ = "not saved: " + message;
+        return false;
+    };
+    if (play_ != ScenePlay::editing) {
+        // Stop rewinds to the scene as play found it: a save now would put on
+        // disk values that the editor then drops.
+        return refuse("the scene is playing: stop first (edits made while playing are not kept)");
+    }
+    if (target.kind == FileKind::emitter && document().size() != 1) {
+        return refuse("an emitter file holds one emitter; the scene has " + std::to_string(document().size()) +
+                      ": save it as a .scene.json or .scene.bin");
+    }
     const Document& doc = document();
     std::vector<Problem> problems = validate(doc.file.scene);
     for (std::size_t k = 0; k < doc.size(); ++k) {
@@ -380,9 +384,21 @@ InstanceUid Editor::create_from_preset(const std::string& preset, std::string* e
         set(error, loaded.ok() ? "the preset has no emitter" : join_messages(loaded.diagnostics));
         return 0;
     }
-    const SceneEmitter& first = loaded.value->scene.emitters.front();
-    const render::RenderDesc look = loaded.value->looks.front() ? *loaded.value->looks.front() : render::RenderDesc{};
-    return create(first.name.empty() ? preset : first.name, *first.emitter, look);
+    // Every instance of the scene, with its placement, motion and look: a
+    // scene preset is a set of emitters that belong together (one undo step).
+    Document next = copy(document());
+    InstanceUid first = 0;
+    for (std::size_t k = 0; k < loaded.value->scene.emitters.size(); ++k) {
+        SceneEmitter instance = loaded.value->scene.emitters[k];
+        if (instance.name.empty()) instance.name = preset;
+        const std::shared_ptr<render::RenderDesc>& look = loaded.value->looks[k];
+        const InstanceUid uid = next.insert(std::move(instance), look ? look : std::make_shared<render::RenderDesc>(),
+                                            next.size());
+        if (first == 0) first = uid;
+    }
+    commit("Create " + preset, std::move(next));
+    selected_ = first;
+    return first;
 #else
     set(error, "this build has no presets (" + preset + ")");
     return 0;
@@ -491,6 +507,20 @@ void Editor::play() {
     status_ = "playing (stop restores the scene)";
 }
 
+void Editor::restart() {
+    if (play_ == ScenePlay::editing) {
+        play();
+        return;
+    }
+    // Play again from the start with the scene as it is now; stop still
+    // goes back to the scene as the first play found it.
+    simulation_.rebuild(document());
+    simulation_.play();
+    profiler_.clear();
+    play_ = ScenePlay::playing;
+    status_ = "restarted";
+}
+
 void Editor::pause() {
     if (play_ == ScenePlay::playing) play_ = ScenePlay::paused;
 }
@@ -518,7 +548,10 @@ void Editor::set_speed(double speed) { speed_ = std::clamp(std::isfinite(speed) 
 
 void Editor::seek(double seconds) {
     if (!std::isfinite(seconds) || seconds < 0.0) seconds = 0.0;
-    const double ticks = std::round(seconds / static_cast<double>(simulation_.tick_dt()));
+    // Clamped before the conversion: a tick count that fits, and a seek that
+    // never re-simulates more than was played.
+    const double end = static_cast<double>(simulation_.furthest_tick());
+    const double ticks = std::min(std::round(seconds / static_cast<double>(simulation_.tick_dt())), end);
     simulation_.seek(static_cast<std::uint64_t>(ticks));
 }
 
@@ -578,6 +611,12 @@ bool Editor::poll_files() {
 bool Editor::reload(std::string* error) {
     if (file_.path.empty()) {
         set(error, "the scene has no file");
+        return false;
+    }
+    if (play_ != ScenePlay::editing) {
+        // Stop would rewind past the reload and the change on disk would be
+        // lost from view: it waits until play stops.
+        set(error, "the scene is playing: stop first, then reload");
         return false;
     }
     const InstanceUid keep_selected = selected_;

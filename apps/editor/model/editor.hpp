@@ -56,8 +56,10 @@ public:
     /// Opens a scene or emitter file, JSON or binary. On failure the open
     /// document is kept and the message names every problem.
     bool open(const std::filesystem::path& path, std::string* error = nullptr);
-    /// Saves to the open file; a new document needs save_as. A document with
-    /// problems is not saved (the message lists them): it would not load.
+    /// Saves to the open file; a new document needs save_as. Refused, the
+    /// file untouched and the message saying why: a document with problems
+    /// (it would not load), an emitter file with other than one instance,
+    /// and any save while the scene plays (stop drops what was edited).
     bool save(std::string* error = nullptr);
     /// Saves to `path`, in JSON or binary by its extension (".bin": binary),
     /// as a scene, or as an emitter file when `path` ends in .emitter.json or
@@ -75,9 +77,10 @@ public:
     void rename(InstanceUid uid, const std::string& name);
     void edit_world(const SceneWorld& world, const std::string& merge_key = {});
     void edit_view(const render::ViewDesc& view, const std::string& merge_key = {});
-    /// A new instance from an emitter preset (mote::presets) or a scene
-    /// preset's first emitter; returns its uid (0, with `error`, for an
-    /// unknown or broken preset) and selects it.
+    /// New instances from a preset (mote::presets): one for an emitter
+    /// preset, every instance of a scene preset with its placement, motion
+    /// and look (one undo step). Returns the first's uid and selects it; 0,
+    /// with `error`, for an unknown or broken preset.
     InstanceUid create_from_preset(const std::string& preset, std::string* error = nullptr);
     /// A new instance of `desc`, selected.
     InstanceUid create(const std::string& name, const EmitterDesc& desc, const render::RenderDesc& look);
@@ -113,6 +116,8 @@ public:
     /// start at once when their desc starts on play.
     void play();
     void pause();
+    /// Plays the scene again from the start, as it is now (from editing: play()).
+    void restart();
     /// Back to editing: the document is what it was when play was pressed
     /// (edits made while playing are dropped, also from undo) and the world
     /// is rebuilt from it, every instance stopped.
@@ -130,6 +135,8 @@ public:
 
     /// The timeline: to scene time `seconds` (rounded to a tick), re-simulated
     /// from the nearest keyframe; identical to having played up to there.
+    /// Clamped to the timeline, [origin, furthest tick]: it scrubs what was
+    /// played (playing, or `frames` in a script, goes further).
     void seek(double seconds);
 
     /// Once per frame with the wall time since the last: advances the
@@ -157,6 +164,7 @@ public:
     bool poll_files();
     /// A change on disk not yet taken in ("" when none): the file's name.
     const std::string& external_change() const { return external_change_; }
+    /// Refused while the scene plays (the change waits for stop).
     /// Reloads the document from disk, keeping the camera and the selection
     /// (by uid when the instance count is the same, by name otherwise). An
     /// undo step: undo gives back what was there before.

@@ -28,8 +28,9 @@ public:
     explicit Simulation(float tick_dt = 1.0f / 60.0f, std::uint32_t keyframe_ticks = 30);
 
     /// A fresh world for `document`: instances stopped, tick 0, the timeline
-    /// cleared. Problems of the document are not an error here: instances
-    /// with an invalid desc are made when the desc becomes valid.
+    /// cleared. Problems of the document are not an error here: an instance
+    /// whose desc is invalid exists but simulates nothing until it is valid
+    /// (World keeps the last valid desc; a new instance has none).
     void rebuild(const Document& document);
     /// Brings the world in line with the document and keeps the particles:
     /// instances created and destroyed by uid, descs repointed, transforms,

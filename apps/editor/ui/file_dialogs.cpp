@@ -35,6 +35,7 @@ void FileDialog::show(Mode mode, const std::filesystem::path& folder, const std:
     folder_ = folder_.lexically_normal();
     folder_text_ = folder_.string();
     name_ = name;
+    replace_.clear();
     request_ = true;
     list_folder();
 }
@@ -137,8 +138,22 @@ std::optional<std::filesystem::path> FileDialog::draw() {
         open = false;
     }
     if (confirm && ready) {
-        result = chosen();
-        open = false;
+        const std::optional<std::filesystem::path> path = chosen();
+        std::error_code ec;
+        if (mode_ == Mode::save && path && std::filesystem::exists(*path, ec) && replace_ != *path) {
+            replace_ = *path;  // a user's file is never replaced without asking
+        } else {
+            result = path;
+            open = false;
+        }
+    }
+    if (open && mode_ == Mode::save && !replace_.empty() && chosen() == replace_) {
+        ImGui::TextColored(ImVec4{1.0f, 0.55f, 0.3f, 1.0f}, "%s exists.", replace_.filename().string().c_str());
+        ImGui::SameLine();
+        if (ImGui::Button("Replace it")) {
+            result = replace_;
+            open = false;
+        }
     }
     if (!open) {
         ImGui::CloseCurrentPopup();

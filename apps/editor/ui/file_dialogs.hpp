@@ -39,6 +39,7 @@ private:
     std::string name_;
     std::vector<Entry> entries_;
     std::string list_error_;
+    std::filesystem::path replace_;  ///< an existing file the user was asked about
 };
 
 enum class UnsavedChoice { none, save, discard, cancel };

@@ -46,6 +46,9 @@ void scene_row(Editor& editor) {
         ImGui::SetTooltip("back to editing: edits made while playing are dropped");
     }
     ImGui::SameLine();
+    if (ImGui::Button("Restart##scene")) editor.restart();
+    if (ImGui::IsItemHovered()) ImGui::SetTooltip("play again from the start, with the scene as it is now");
+    ImGui::SameLine();
     float speed = static_cast<float>(editor.speed());
     ImGui::SetNextItemWidth(ImGui::GetFontSize() * 8.0f);
     if (ImGui::SliderFloat("Speed", &speed, 0.0f, 4.0f, "%.2fx")) editor.set_speed(speed);

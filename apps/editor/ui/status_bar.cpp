@@ -66,11 +66,17 @@ void reload_bar(Context& c) {
                                               ImVec2{at.x + width, at.y + ImGui::GetFrameHeight()},
                                               IM_COL32(150, 105, 20, 255));
     ImGui::TextUnformatted(text);
+    const bool playing = editor.scene_play() != ScenePlay::editing;
+    ImGui::BeginDisabled(playing);
     if (ImGui::SmallButton("Reload")) {
         std::string error;
         if (!editor.reload(&error)) show_error("Cannot reload", error);
     }
-    if (ImGui::IsItemHovered()) ImGui::SetTooltip("take the file as it is on disk (an undo step)");
+    ImGui::EndDisabled();
+    if (ImGui::IsItemHovered(ImGuiHoveredFlags_AllowWhenDisabled)) {
+        ImGui::SetTooltip(playing ? "stop first: stop puts the scene back as play found it"
+                                  : "take the file as it is on disk (an undo step)");
+    }
     if (ImGui::SmallButton("Keep mine")) editor.keep_mine();
     if (ImGui::IsItemHovered()) ImGui::SetTooltip("keep what is open; saving will replace the file");
 }

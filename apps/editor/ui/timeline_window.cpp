@@ -19,13 +19,15 @@ void timeline_window(Context& c) {
         Editor& editor = c.editor;
         const Simulation& simulation = editor.simulation();
         const double dt = static_cast<double>(simulation.tick_dt());
+        const double start = static_cast<double>(simulation.origin_tick()) * dt;  // edits move the origin
         const double end = static_cast<double>(simulation.furthest_tick()) * dt;
         float time = static_cast<float>(simulation.time());
         char format[64];
         std::snprintf(format, sizeof format, "%%.2f s of %.2f s", end);
         ImGui::SetNextItemWidth(-1.0f);
-        ImGui::BeginDisabled(end <= 0.0);
-        if (ImGui::SliderFloat("##time", &time, 0.0f, static_cast<float>(std::max(end, dt)), format)) {
+        ImGui::BeginDisabled(end <= start);
+        if (ImGui::SliderFloat("##time", &time, static_cast<float>(start), static_cast<float>(std::max(end, start + dt)),
+                               format)) {
             editor.seek(static_cast<double>(time));
         }
         ImGui::EndDisabled();

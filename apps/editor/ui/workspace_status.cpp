@@ -41,8 +41,12 @@ void workspace_status(Context& c, InstanceUid uid) {
     const Simulation& simulation = c.editor.simulation();
     const EmitterId id = simulation.id(uid);
     if (id.is_null()) {
-        hint("This instance is not in the world: its emitter has problems (see the other tabs).");
+        hint("This instance is not in the world yet.");
         return;
+    }
+    if (!simulation.world().emitter_problems(id).empty()) {
+        hint("Its emitter has problems (see the other tabs): it simulates the last valid settings, or nothing "
+             "if it never had any.");
     }
     const EmitterStats& s = simulation.world().stats(id);
     if (!ImGui::BeginTable("status", 2, ImGuiTableFlags_RowBg | ImGuiTableFlags_BordersInnerV)) return;
