@@ -15,6 +15,7 @@ add_executable(mote
   new_command.cpp
   render_command.cpp
   validate_command.cpp
+  file_kind.cpp
   convert_command.cpp
   default_scene.cpp
   report.cpp

@@ -5,8 +5,10 @@
 #include <filesystem>
 #include <iostream>
 #include <memory>
+#include <optional>
 #include <string>
 
+#include "file_kind.hpp"
 #include "mote/io/emitter_file.hpp"
 #include "mote/io/resource_cache.hpp"
 #include "mote/io/scene_file.hpp"
@@ -26,9 +28,18 @@ int convert(const ConvertOptions& o) {
         return 2;
     }
     const io::Format format = extension == ".json" ? io::Format::json : io::Format::binary;
-    const bool scene = o.in.find(".scene.") != std::string::npos;
+    std::string error;
+    const std::optional<FileHeader> header = sniff_file(o.in, error);
+    if (!header) {
+        std::cerr << "mote convert: " << o.in << ": " << error << "\n";
+        return 1;
+    }
+    if (header->kind == FileKind::snapshot) {
+        std::cerr << "mote convert: " << o.in << ": a snapshot is binary only; convert reads emitter and scene files\n";
+        return 1;
+    }
     io::SaveResult saved;
-    if (scene) {
+    if (header->kind == FileKind::scene) {
         io::ResourceCache cache;
         io::Loaded<io::SceneFile> loaded = io::load_scene_file(o.in, cache);
         for (const io::Diagnostic& d : loaded.diagnostics) std::cerr << "mote convert: " << d.message() << "\n";
@@ -58,7 +69,8 @@ int convert(const ConvertOptions& o) {
 void add_convert_command(CLI::App& app, int& exit_code) {
     auto o = std::make_shared<ConvertOptions>();
     CLI::App* cmd = app.add_subcommand("convert", "Rewrite an emitter or scene file as JSON or binary (by OUT's extension)");
-    cmd->add_option("in", o->in, "*.emitter.json/.bin or *.scene.json/.bin")->required();
+    cmd->add_option("in", o->in, "An emitter or scene file, JSON or binary (the kind is read from the contents)")
+        ->required();
     cmd->add_option("out", o->out, "the file to write: .json or .bin")->required();
     cmd->callback([o, &exit_code] { exit_code = convert(*o); });
 }

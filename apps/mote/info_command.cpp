@@ -5,17 +5,15 @@
 
 #include <charconv>
 #include <cstdint>
-#include <fstream>
 #include <iostream>
 #include <memory>
 #include <optional>
 #include <string>
 #include <vector>
 
+#include "file_kind.hpp"
 #include "mote/io/emitter_file.hpp"
-#include "mote/io/limits.hpp"
 #include "mote/io/resource_cache.hpp"
-#include "mote/io/save.hpp"
 #include "mote/io/scene_file.hpp"
 #include "mote/io/snapshot_file.hpp"
 
@@ -28,25 +26,6 @@ struct InfoOptions {
     std::string file;
     bool json = false;
 };
-
-enum class Kind { emitter, scene, snapshot };
-
-/// What the first bytes say before anything is parsed.
-struct Header {
-    Kind kind = Kind::emitter;
-    bool binary = false;
-    std::optional<std::uint32_t> version;  // as written in the file
-    std::uintmax_t bytes = 0;
-};
-
-std::string_view kind_name(Kind k) {
-    switch (k) {
-        case Kind::emitter: return "emitter";
-        case Kind::scene: return "scene";
-        case Kind::snapshot: return "snapshot";
-    }
-    return "emitter";
-}
 
 // Enumerator names as files write them.
 std::string_view name(SpawnMode m) { return m == SpawnMode::single ? "single" : m == SpawnMode::burst ? "burst" : "flow"; }
@@ -80,63 +59,6 @@ std::string number(float v) {
 
 std::string number(const FloatValue& v) {
     return v.is_random() ? number(v.min) + ".." + number(v.max) : number(v.value);
-}
-
-// Kind, encoding and version from the first bytes: binary files name their
-// kind in the header; JSON files in "format" (the file's name when that
-// cannot be read, so that the loader can say what is wrong).
-std::optional<Header> read_header(const std::string& path, std::string& error) {
-    std::error_code ec;
-    Header h;
-    h.bytes = std::filesystem::file_size(path, ec);
-    if (ec) {
-        error = "cannot read the file: " + ec.message();
-        return std::nullopt;
-    }
-    std::ifstream in(path, std::ios::binary);
-    char start[12] = {};
-    in.read(start, sizeof start);
-    const std::string_view bytes(start, static_cast<std::size_t>(in.gcount()));
-    if (bytes.size() >= 4 && bytes.substr(0, 4) == "MOTE") {
-        h.binary = true;
-        if (bytes.size() < 12) {
-            error = "truncated: a binary file starts with a 32-byte header";
-            return std::nullopt;
-        }
-        const std::string_view tag = bytes.substr(4, 4);
-        if (tag == "EMTR") h.kind = Kind::emitter;
-        else if (tag == "SCNE") h.kind = Kind::scene;
-        else if (tag == "SNAP") h.kind = Kind::snapshot;
-        else {
-            error = "not a Mote file: unknown binary kind '" + std::string(tag) + "'";
-            return std::nullopt;
-        }
-        std::uint32_t version = 0;
-        for (int k = 3; k >= 0; --k) version = version << 8 | static_cast<unsigned char>(start[8 + k]);
-        h.version = version;
-        return h;
-    }
-    const io::FileContents text = io::read_file(path, io::kMaxJsonBytes);
-    const Json j = text.ok() ? Json::parse(text.bytes, nullptr, false) : Json();
-    const std::string format = j.is_object() && j.contains("format") && j["format"].is_string()
-                                   ? j["format"].get<std::string>()
-                                   : "";
-    if (j.is_object() && j.contains("version") && j["version"].is_number_unsigned()) {
-        h.version = j["version"].get<std::uint32_t>();
-    }
-    const std::string file_name = std::filesystem::path(path).filename().string();
-    if (format == "mote.scene") h.kind = Kind::scene;
-    else if (format == "mote.emitter") h.kind = Kind::emitter;
-    else if (file_name.find(".scene.") != std::string::npos) h.kind = Kind::scene;
-    else if (file_name.find(".emitter.") != std::string::npos) h.kind = Kind::emitter;
-    else if (!format.empty()) {
-        error = "not a Mote file: format \"" + format + "\" (mote.emitter or mote.scene)";
-        return std::nullopt;
-    } else {
-        error = "not a Mote file: neither a binary header nor JSON with \"format\" \"mote.emitter\" or \"mote.scene\"";
-        return std::nullopt;
-    }
-    return h;
 }
 
 // What one emitter resource does, as JSON; the text line is made from it.
@@ -252,14 +174,14 @@ void print_text(const Json& info, const std::vector<std::string>& lines) {
 
 int info(const InfoOptions& o) {
     std::string error;
-    const std::optional<Header> header = read_header(o.file, error);
+    const std::optional<FileHeader> header = sniff_file(o.file, error);
     if (!header) {
         std::cerr << "mote info: " << o.file << ": " << error << "\n";
         return 1;
     }
     Json j;
     j["file"] = o.file;
-    j["kind"] = kind_name(header->kind);
+    j["kind"] = to_string(header->kind);
     j["encoding"] = header->binary ? "binary" : "json";
     j["version"] = header->version ? Json(*header->version) : Json(nullptr);
     j["bytes"] = header->bytes;
@@ -281,7 +203,7 @@ int info(const InfoOptions& o) {
     };
 
     switch (header->kind) {
-        case Kind::emitter: {
+        case FileKind::emitter: {
             const io::Loaded<io::EmitterFile> loaded = io::load_emitter_file(o.file);
             print_diagnostics(loaded.diagnostics);
             if (!loaded.ok()) return 1;
@@ -292,7 +214,7 @@ int info(const InfoOptions& o) {
             lines.push_back(std::string("look: ") + (loaded.value->render != nullptr ? "given" : "none (the default)"));
             break;
         }
-        case Kind::scene: {
+        case FileKind::scene: {
             io::ResourceCache cache;
             const io::Loaded<io::SceneFile> loaded = io::load_scene_file(o.file, cache);
             print_diagnostics(loaded.diagnostics);
@@ -306,7 +228,7 @@ int info(const InfoOptions& o) {
             list_emitters(j["emitters"], file.scene, nullptr);
             break;
         }
-        case Kind::snapshot: {
+        case FileKind::snapshot: {
             const io::Loaded<io::Snapshot> loaded = io::load_snapshot(o.file);
             print_diagnostics(loaded.diagnostics);
             if (!loaded.ok()) return 1;

@@ -5,6 +5,7 @@
 #include <iostream>
 
 #include "default_scene.hpp"
+#include "file_kind.hpp"
 #include "mote/io/emitter_file.hpp"
 #include "mote/io/snapshot_file.hpp"
 #include "validate_command.hpp"
@@ -41,16 +42,37 @@ std::optional<SceneDesc> emitter_as_scene(const std::string& command, const std:
     print(command, loaded.diagnostics);
     if (!loaded.ok()) return std::nullopt;
     SceneEmitter instance;
-    const std::string file = std::filesystem::path(path).filename().string();
-    instance.name = file.substr(0, file.find(".emitter."));
+    const std::filesystem::path file = std::filesystem::path(path).filename();
+    const std::string name = file.string();
+    const std::size_t suffix = name.find(".emitter.");
+    instance.name = suffix != std::string::npos ? name.substr(0, suffix) : file.stem().string();
     instance.emitter = loaded.value->emitter;
     SceneDesc scene;
     scene.emitters.push_back(std::move(instance));
     return scene;
 }
 
-bool is_emitter_file(const std::string& path) {
-    return std::filesystem::path(path).filename().string().find(".emitter.") != std::string::npos;
+// A scene or an emitter file, told apart by its contents, not its name.
+std::optional<SceneDesc> scene_from_file(const std::string& command, const std::string& path) {
+    std::string error;
+    const std::optional<FileHeader> header = sniff_file(path, error);
+    if (!header) {
+        std::cerr << "mote " << command << ": " << path << ": " << error << "\n";
+        return std::nullopt;
+    }
+    switch (header->kind) {
+        case FileKind::emitter: return emitter_as_scene(command, path);
+        case FileKind::scene: {
+            std::optional<io::SceneFile> file = load_scene_for(command, path);
+            if (!file) return std::nullopt;
+            return std::move(file->scene);
+        }
+        case FileKind::snapshot:
+            std::cerr << "mote " << command << ": " << path << " is a snapshot: carry on from it with --resume " << path
+                      << "\n";
+            return std::nullopt;
+    }
+    return std::nullopt;
 }
 
 void apply_world_overrides(const SimulationSource& source, SceneWorld& world) {
@@ -111,15 +133,10 @@ std::optional<Simulation> open_simulation(const std::string& command, const Simu
         if (source.scene.empty()) {
             sim.scene = builtin_as_scene();
             sim.label = "built-in fountain";
-        } else if (is_emitter_file(source.scene)) {
-            std::optional<SceneDesc> scene = emitter_as_scene(command, source.scene);
+        } else {
+            std::optional<SceneDesc> scene = scene_from_file(command, source.scene);
             if (!scene) return std::nullopt;
             sim.scene = std::move(*scene);
-            sim.label = source.scene;
-        } else {
-            std::optional<io::SceneFile> file = load_scene_for(command, source.scene);
-            if (!file) return std::nullopt;
-            sim.scene = std::move(file->scene);
             sim.label = source.scene;
         }
         apply_world_overrides(source, sim.scene.world);

@@ -6,6 +6,7 @@
 #include <memory>
 #include <vector>
 
+#include "file_kind.hpp"
 #include "mote/io/emitter_file.hpp"
 #include "mote/io/resource_cache.hpp"
 #include "mote/io/snapshot_file.hpp"
@@ -17,10 +18,48 @@ void print(const std::string& command, const std::vector<io::Diagnostic>& diagno
     for (const io::Diagnostic& d : diagnostics) std::cerr << "mote " << command << ": " << d.message() << "\n";
 }
 
-// Scenes and emitters are told apart by name: their contents differ in
-// "format" (JSON) or kind (binary), and each loader says so when wrong.
-bool is_scene(const std::string& path) { return path.find(".scene.") != std::string::npos; }
-bool is_snapshot(const std::string& path) { return path.find(".snapshot.") != std::string::npos; }
+/// One file's verdict: its kind (empty when it could not be told) and every problem.
+struct Checked {
+    std::string file;
+    std::optional<FileKind> kind;
+    bool ok = false;
+    std::vector<io::Diagnostic> diagnostics;
+};
+
+// The kind comes from the contents (sniff_file), not the name; each loader
+// then reports what is wrong inside.
+Checked check(const std::string& path, const io::ReadOptions& options) {
+    Checked c{path, std::nullopt, false, {}};
+    std::string error;
+    const std::optional<FileHeader> header = sniff_file(path, error);
+    if (!header) {
+        c.diagnostics.push_back({io::Severity::error, path, 0, 0, "", error, ""});
+        return c;
+    }
+    c.kind = header->kind;
+    switch (header->kind) {
+        case FileKind::snapshot: {
+            io::Loaded<io::Snapshot> loaded = io::load_snapshot(path, options);
+            c.ok = loaded.ok();
+            c.diagnostics = std::move(loaded.diagnostics);
+            break;
+        }
+        case FileKind::scene: {
+            io::ResourceCache cache;
+            io::Loaded<io::SceneFile> loaded = io::load_scene_file(path, cache, options);
+            c.ok = loaded.ok();
+            c.diagnostics = std::move(loaded.diagnostics);
+            break;
+        }
+        case FileKind::emitter: {
+            io::Loaded<io::EmitterFile> loaded = io::load_emitter_file(path, options);
+            c.ok = loaded.ok();
+            c.diagnostics = std::move(loaded.diagnostics);
+            break;
+        }
+    }
+    return c;
+}
 
 }  // namespace
 
@@ -35,30 +74,19 @@ void add_validate_command(CLI::App& app, int& exit_code) {
     auto files = std::make_shared<std::vector<std::string>>();
     auto strict = std::make_shared<bool>(false);
     CLI::App* cmd = app.add_subcommand("validate", "Check emitter, scene and snapshot files (JSON or binary) and print every problem");
-    cmd->add_option("files", *files, "*.emitter.json/.bin, *.scene.json/.bin or *.snapshot.bin files")->required();
+    cmd->add_option("files", *files,
+                    "Emitter, scene or snapshot files, JSON or binary (the kind is read from the contents)")
+        ->required();
     cmd->add_flag("--strict", *strict, "Unknown fields are errors, not warnings");
     cmd->callback([files, strict, &exit_code] {
         io::ReadOptions options;
         options.strict = *strict;
         int failed = 0;
         for (const std::string& path : *files) {
-            bool ok = false;
-            if (is_snapshot(path)) {
-                io::Loaded<io::Snapshot> loaded = io::load_snapshot(path, options);
-                print("validate", loaded.diagnostics);
-                ok = loaded.ok();
-            } else if (is_scene(path)) {
-                io::ResourceCache cache;
-                io::Loaded<io::SceneFile> loaded = io::load_scene_file(path, cache, options);
-                print("validate", loaded.diagnostics);
-                ok = loaded.ok();
-            } else {
-                io::Loaded<io::EmitterFile> loaded = io::load_emitter_file(path, options);
-                print("validate", loaded.diagnostics);
-                ok = loaded.ok();
-            }
-            if (!ok) ++failed;
-            std::cout << path << (ok ? ": ok" : ": invalid") << "\n";
+            const Checked c = check(path, options);
+            if (!c.ok) ++failed;
+            print("validate", c.diagnostics);
+            std::cout << path << (c.ok ? ": ok" : ": invalid") << "\n";
         }
         exit_code = failed == 0 ? 0 : 1;
     });

@@ -269,6 +269,29 @@ set_tests_properties(cli.validate_snapshot PROPERTIES DEPENDS cli.run_snapshot)
 mote_cli_test(validate_truncated_snapshot EXIT 1 ARGS validate ${data}/truncated.snapshot.bin STDOUT "invalid")
 mote_cli_test(convert_one_argument EXIT 2 ARGS convert ${data}/lit.emitter.json STDERR "out")
 
+# A file's kind comes from its contents (the binary header's kind, JSON's
+# "format"), not its name: a scene and an emitter copied to plain names.
+add_test(NAME cli.plain_names.scene COMMAND ${CMAKE_COMMAND} -E copy ${scenes}/ring.scene.json ${out}/myring.json)
+add_test(NAME cli.plain_names.emitter COMMAND ${CMAKE_COMMAND} -E copy ${data}/lit.emitter.json ${out}/lit_copy.json)
+set_tests_properties(cli.plain_names.scene cli.plain_names.emitter PROPERTIES FIXTURES_SETUP plain_names)
+mote_cli_test(validate_plain_names EXIT 0 ARGS validate ${out}/myring.json ${out}/lit_copy.json
+              STDOUT "myring.json: ok\n.*lit_copy.json: ok\n")
+mote_cli_test(convert_plain_scene EXIT 0 ARGS convert ${out}/myring.json ${out}/myring.bin FILE ${out}/myring.bin)
+mote_cli_test(run_plain_emitter EXIT 0 ARGS run ${out}/lit_copy.json --frames 10 --progress none
+              STDOUT "lit_copy.json, 10 frames.*\nlit_copy +[0-9]+")
+set_tests_properties(cli.validate_plain_names cli.convert_plain_scene cli.run_plain_emitter
+                     PROPERTIES FIXTURES_REQUIRED plain_names)
+mote_cli_test(info_plain_binary_scene EXIT 0 ARGS info ${out}/myring.bin STDOUT "myring.bin: scene, binary")
+mote_same_hash_test(run_plain_binary_scene A "run|${out}/myring.bin|--frames|30" B "run|${scenes}/ring.scene.json|--frames|30")
+set_tests_properties(cli.info_plain_binary_scene cli.run_plain_binary_scene PROPERTIES DEPENDS cli.convert_plain_scene)
+mote_cli_test(validate_not_mote EXIT 1 ARGS validate ${data}/not_mote.json STDOUT "not_mote.json: invalid"
+              STDERR "not_mote.json: not a Mote file: format \"something.else\"")
+mote_cli_test(run_a_snapshot EXIT 1 ARGS run ${out}/run.snapshot.bin
+              STDERR "run.snapshot.bin is a snapshot: carry on from it with --resume ")
+mote_cli_test(convert_a_snapshot EXIT 1 ARGS convert ${out}/run.snapshot.bin ${out}/run.snapshot.json
+              STDERR "a snapshot is binary only")
+set_tests_properties(cli.run_a_snapshot cli.convert_a_snapshot PROPERTIES DEPENDS cli.run_snapshot)
+
 # Every example scene, present and future: it validates, says what it holds,
 # runs 60 frames, gives the same bits on 1 and 2 threads, and exports.
 file(GLOB example_scenes CONFIGURE_DEPENDS ${scenes}/*.scene.json)
