@@ -292,6 +292,26 @@ mote_cli_test(convert_a_snapshot EXIT 1 ARGS convert ${out}/run.snapshot.bin ${o
               STDERR "a snapshot is binary only")
 set_tests_properties(cli.run_a_snapshot cli.convert_a_snapshot PROPERTIES DEPENDS cli.run_snapshot)
 
+# mote validate --json: one document, every problem in it and none on stderr;
+# the exit status as without --json. (An unbalanced \\[ in an argument would
+# swallow the arguments after it, as CMake lists go: "." stands in for one.)
+mote_cli_test(validate_json_ok EXIT 0 ARGS validate --json ${scenes}/fountain.scene.json ${data}/lit.emitter.json JSON
+              STDOUT "^{\n  \"files\": \\[\n    {\n      \"file\": \"[^\"]*fountain.scene.json\",\n      \"kind\": \"scene\",\n      \"ok\": true,\n      \"problems\": \\[\\]\n    },\n    {\n      \"file\": \"[^\"]*lit.emitter.json\",\n      \"kind\": \"emitter\",\n      \"ok\": true,\n      \"problems\": \\[\\]\n    }\n  \\],\n  \"ok\": true\n}\n$"
+              STDERR "^$")
+mote_cli_test(validate_json_broken EXIT 1 ARGS validate --json ${scenes}/fountain.scene.json ${data}/broken.scene.json JSON
+              STDOUT "\"kind\": \"scene\",\n      \"ok\": false,\n      \"problems\": .\n        {\n          \"file\": \"[^\"]*broken.scene.json\",\n          \"line\": 2,\n          \"column\": 57,\n          \"path\": \"emitters\\[0\\]\\.emitter\\.render\\.size\\.scale\",\n          \"rule\": \"each must be > 0\",\n          \"value\": \"\\[0\\.1, -1, 0\\.1\\]\",\n          \"message\": \"[^\"]*broken.scene.json:2:57: emitters\\[0\\]\\.emitter\\.render\\.size\\.scale: each must be > 0, got \\[0\\.1, -1, 0\\.1\\]\",\n          \"severity\": \"error\"\n        },.*\n  \"ok\": false\n}\n$"
+              STDERR "^$")
+mote_cli_test(validate_json_missing EXIT 1 ARGS validate --json ${data}/no_such.scene.json JSON
+              STDOUT "\"kind\": null,\n      \"ok\": false,.*\"line\": null,\n          \"column\": null,\n          \"path\": \"\",\n          \"rule\": \"cannot read the file: [^\"]+\",\n          \"value\": null,")
+# A warning leaves the file valid; --strict makes it an error.
+mote_cli_test(validate_json_warning EXIT 0 ARGS validate --json ${data}/unknown_field.emitter.json JSON
+              STDOUT "\"ok\": true,.*\"path\": \"sparkle\",\n          \"rule\": \"unknown field, ignored\",\n          \"value\": \"true\",.*\"severity\": \"warning\".*\n  \"ok\": true\n}\n$")
+mote_cli_test(validate_json_strict EXIT 1 ARGS validate --json --strict ${data}/unknown_field.emitter.json JSON
+              STDOUT "\"ok\": false,.*\"path\": \"sparkle\",.*\"severity\": \"error\".*\n  \"ok\": false\n}\n$")
+mote_cli_test(validate_json_plain_name EXIT 0 ARGS validate --json ${out}/myring.json JSON
+              STDOUT "\"kind\": \"scene\",\n      \"ok\": true")
+set_tests_properties(cli.validate_json_plain_name PROPERTIES FIXTURES_REQUIRED plain_names)
+
 # Every example scene, present and future: it validates, says what it holds,
 # runs 60 frames, gives the same bits on 1 and 2 threads, and exports.
 file(GLOB example_scenes CONFIGURE_DEPENDS ${scenes}/*.scene.json)
