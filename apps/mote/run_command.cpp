@@ -6,8 +6,11 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <iostream>
 #include <memory>
+#include <optional>
+#include <string>
 #include <vector>
 
 #include "export/exporter.hpp"
@@ -23,12 +26,24 @@ constexpr std::int64_t kMaxFrames = 100'000'000;
 
 // --seconds S: ceil(S / dt) frames. A float dt is rarely the decimal it was
 // written as (0.7 is 0.699999988), so a quotient a hair above a whole number
-// counts as that number: 1.4 s of 0.7 s frames is 2 frames, not 3.
-std::int64_t frames_for(const RunOptions& o) {
+// counts as that number: 1.4 s of 0.7 s frames is 2 frames, not 3. More
+// frames than --frames allows is bad usage: empty, with `error` set.
+std::optional<std::int64_t> frames_for(const RunOptions& o, std::string& error) {
     if (o.frames) return *o.frames;
     if (!o.seconds) return kDefaultFrames;
     const double exact = *o.seconds / double(o.dt);
-    return std::clamp<std::int64_t>(static_cast<std::int64_t>(std::ceil(exact - exact * 1e-6)), 1, kMaxFrames);
+    const double frames = std::max(1.0, std::ceil(exact - exact * 1e-6));
+    if (frames > double(kMaxFrames)) {
+        char text[256];
+        std::snprintf(text, sizeof text,
+                      "--seconds %.15g is %.15g frames of %.9g s (--dt), over the limit of %lld frames "
+                      "(%.10g s at this --dt)",
+                      *o.seconds, frames, double(o.dt), static_cast<long long>(kMaxFrames),
+                      double(kMaxFrames) * double(o.dt));
+        error = text;
+        return std::nullopt;
+    }
+    return static_cast<std::int64_t>(frames);
 }
 
 void print_files(std::ostream& out, const exporting::Exporter& exporter, bool json) {
@@ -60,7 +75,8 @@ void print_files(std::ostream& out, const exporting::Exporter& exporter, bool js
 void add_stepping_options(CLI::App& cmd, RunOptions& o) {
     auto* frames = cmd.add_option("--frames", o.frames, "Frames to simulate (default 600)")
                        ->check(CLI::Range(std::int64_t{1}, kMaxFrames));
-    auto* seconds = cmd.add_option("--seconds", o.seconds, "Seconds to simulate: ceil(S / dt) frames")
+    auto* seconds = cmd.add_option("--seconds", o.seconds,
+                                   "Seconds to simulate: ceil(S / dt) frames, no more than --frames allows")
                         ->check(CLI::Range(1e-6, 1e7));
     frames->excludes(seconds);
     cmd.add_option("--dt", o.dt, "Frame time in seconds")->check(CLI::Range(1e-6f, 10.0f))->capture_default_str();
@@ -109,6 +125,14 @@ void add_run_command(CLI::App& app, int& exit_code) {
 }
 
 int run_scene(const std::string& command, const RunOptions& options) {
+    std::string error;
+    const std::optional<std::int64_t> counted = frames_for(options, error);
+    if (!counted) {
+        std::cerr << "mote " << command << ": " << error << "\n";
+        return 2;
+    }
+    const std::int64_t frames = *counted;
+
     std::optional<Simulation> opened = open_simulation(command, options.source, options.dt);
     if (!opened) return 1;
     Simulation& sim = *opened;
@@ -116,7 +140,6 @@ int run_scene(const std::string& command, const RunOptions& options) {
     std::optional<exporting::Exporter> exporter;
     if (!options.export_dir.empty()) {
         exporter.emplace(options.export_dir, *exporting::parse_format(options.format), options.every);
-        std::string error;
         if (!exporter->prepare(error)) {
             std::cerr << "mote " << command << ": " << error << "\n";
             return 1;
@@ -127,7 +150,6 @@ int run_scene(const std::string& command, const RunOptions& options) {
     for (std::size_t k = 0; k < sim.built.ids.size(); ++k) {
         records.push_back({sim.scene.emitters[k].name, sim.built.ids[k], {}, {}, 0, 0, 0, 0});
     }
-    const std::int64_t frames = frames_for(options);
     const std::int64_t first_frame = sim.frame;
     Progress progress(Progress::choose(options.progress), command, frames);
 
@@ -144,7 +166,6 @@ int run_scene(const std::string& command, const RunOptions& options) {
         const std::uint64_t alive = sim.alive();
         peak = std::max(peak, alive);
         if (exporter && exporter->due(sim.frame)) {
-            std::string error;
             if (!exporter->write(sim, error)) {
                 progress.finish();
                 std::cerr << "mote " << command << ": " << error << "\n";

@@ -39,7 +39,8 @@ void add_run_command(CLI::App& app, int& exit_code);
 /// --solver, --threads, --seed, --json, --progress.
 void add_stepping_options(CLI::App& command, RunOptions& options);
 
-/// Runs and prints; the exit status (0, 1 for a file or a write that failed).
+/// Runs and prints; the exit status (0, 1 for a file or a write that failed,
+/// 2 for --seconds that make more frames than --frames allows).
 int run_scene(const std::string& command, const RunOptions& options);
 
 }  // namespace mote::cli

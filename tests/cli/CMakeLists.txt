@@ -144,6 +144,14 @@ mote_cli_test(run_summary_columns EXIT 0 ARGS run ${scenes}/fountain.scene.json 
               STDOUT "emitter +particles +peak +spawned +killed +collisions +boundary +ms/step +ms/step\n.*per frame +per frame +median +worst\nfountain +300 +300 +300 +0 ")
 mote_same_hash_test(run_seconds_is_frames A "run|${scenes}/fountain.scene.json|--seconds|1" B "run|${scenes}/fountain.scene.json|--frames|60")
 mote_cli_test(run_seconds_rounds_up EXIT 0 ARGS run --seconds 0.51 --dt 0.1 --json JSON STDOUT "\"frames\": 6,")
+# More frames than --frames allows is bad usage, not a quiet clamp (which
+# would run 100000000 frames: the timeout fails it).
+mote_cli_test(run_seconds_over_limit EXIT 2 ARGS run --seconds 101 --dt 0.000001
+              STDERR "^mote run: --seconds 101 is [0-9]+ frames of 9.99999997e-07 s \\(--dt\\), over the limit of 100000000 frames \\([0-9.]+ s at this --dt\\)\n$")
+set_tests_properties(cli.run_seconds_over_limit PROPERTIES TIMEOUT 60)
+mote_cli_test(export_seconds_over_limit EXIT 2 ARGS export -o ${out}/over_limit --seconds 2000000 --every 100000000
+              STDERR "mote export: --seconds 2000000 is [0-9]+ frames of 0.0166666675 s \\(--dt\\), over the limit of 100000000 frames")
+set_tests_properties(cli.export_seconds_over_limit PROPERTIES TIMEOUT 60)
 mote_cli_test(run_frames_and_seconds EXIT 2 ARGS run --frames 10 --seconds 1 STDERR "excludes")
 mote_cli_test(run_bad_mode EXIT 2 ARGS run --mode warp STDERR "--mode")
 mote_cli_test(run_bad_solver EXIT 2 ARGS run --solver magic STDERR "--solver")
