@@ -16,6 +16,7 @@ add_executable(mote
   render_command.cpp
   validate_command.cpp
   file_kind.cpp
+  writable.cpp
   convert_command.cpp
   default_scene.cpp
   report.cpp

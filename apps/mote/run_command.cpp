@@ -17,6 +17,7 @@
 #include "mote/io/snapshot_file.hpp"
 #include "progress.hpp"
 #include "report.hpp"
+#include "writable.hpp"
 
 namespace mote::cli {
 namespace {
@@ -142,6 +143,14 @@ int run_scene(const std::string& command, const RunOptions& options) {
         exporter.emplace(options.export_dir, *exporting::parse_format(options.format), options.every);
         if (!exporter->prepare(error)) {
             std::cerr << "mote " << command << ": " << error << "\n";
+            return 1;
+        }
+    }
+    // The snapshot is saved after the last frame: a folder it cannot go in
+    // is found now, not at the end of a long run.
+    if (!options.snapshot.empty()) {
+        if (const std::optional<std::string> why = cannot_save_to(options.snapshot)) {
+            std::cerr << "mote " << command << ": --snapshot " << options.snapshot << ": " << *why << "\n";
             return 1;
         }
     }

@@ -197,8 +197,22 @@ mote_cli_test(run_resume_and_scene EXIT 2 ARGS run ${scenes}/fountain.scene.json
 mote_cli_test(run_resume_and_seed EXIT 2 ARGS run --resume ${out}/run.snapshot.bin --seed 3 STDERR "excludes")
 mote_cli_test(run_resume_missing EXIT 1 ARGS run --resume ${out}/no_such.snapshot.bin STDERR "cannot read the file")
 mote_cli_test(run_resume_truncated EXIT 1 ARGS run --resume ${data}/truncated.snapshot.bin STDERR "truncated")
-mote_cli_test(run_snapshot_unwritable EXIT 1 ARGS run --frames 2 --snapshot ${out}/no_such_folder/x.snapshot.bin
-              --progress none STDERR "cannot save")
+# A snapshot or export folder that cannot take the files fails before the
+# first frame: with a progress bar, nothing but the complaint on stderr.
+mote_cli_test(run_snapshot_unwritable EXIT 1 ARGS run --frames 3 --snapshot ${out}/no_such_folder/x.snapshot.bin
+              --progress bar
+              STDERR "^mote run: --snapshot [^\n]*no_such_folder/x.snapshot.bin: the folder [^\n]*no_such_folder does not exist\n$")
+mote_cli_test(run_snapshot_in_a_file EXIT 1 ARGS run --frames 3 --snapshot ${data}/lit.emitter.json/x.snapshot.bin
+              --progress bar STDERR "^mote run: --snapshot [^\n]*: [^\n]*lit.emitter.json is not a folder\n$")
+mote_cli_test(run_snapshot_a_folder EXIT 1 ARGS run --frames 3 --snapshot ${out} --progress bar
+              STDERR "^mote run: --snapshot [^\n]*out: [^\n]*out is a folder\n$")
+# Linux's /proc/self is a folder that refuses new files, whoever runs the test.
+if(CMAKE_SYSTEM_NAME STREQUAL "Linux")
+  mote_cli_test(run_snapshot_refused EXIT 1 ARGS run --frames 3 --snapshot /proc/self/x.snapshot.bin --progress bar
+                STDERR "^mote run: --snapshot /proc/self/x.snapshot.bin: cannot create a file in the folder /proc/self: [^\n]+\n$")
+  mote_cli_test(run_export_refused EXIT 1 ARGS run --frames 3 --export /proc/self --every 3 --progress bar
+                STDERR "^mote run: cannot create a file in the folder /proc/self: [^\n]+\n$")
+endif()
 
 # mote export and mote run --export: CSV, PLY and VTK files that parse and
 # hold the particles `mote run` counts.

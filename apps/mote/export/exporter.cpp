@@ -8,6 +8,7 @@
 #include "mote/io/save.hpp"
 #include "ply_writer.hpp"
 #include "vtk_writer.hpp"
+#include "../writable.hpp"
 
 namespace mote::cli::exporting {
 
@@ -35,6 +36,11 @@ bool Exporter::prepare(std::string& error) const {
     std::filesystem::create_directories(dir_, ec);
     if (ec) {
         error = "cannot create the folder '" + dir_.string() + "': " + ec.message();
+        return false;
+    }
+    // Every frame's file goes here: a folder that takes none fails now, before the run.
+    if (const std::optional<std::string> why = cannot_write_in(dir_)) {
+        error = *why;
         return false;
     }
     return true;

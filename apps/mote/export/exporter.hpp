@@ -31,7 +31,8 @@ class Exporter {
 public:
     Exporter(std::filesystem::path dir, Format format, std::int64_t every);
 
-    /// Creates the folder; false with `error` set when it cannot.
+    /// Creates the folder and makes sure a file can be created in it; false
+    /// with `error` set when not.
     bool prepare(std::string& error) const;
     /// Whether frame `frame` (frames stepped so far) is one to write: every K-th.
     bool due(std::int64_t frame) const { return frame % every_ == 0; }
