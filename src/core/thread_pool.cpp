@@ -28,6 +28,17 @@ namespace {
 
 constexpr int kSpins = 20000;  // about 100 microseconds of pause instructions
 
+// One spin of a wait. Every 64th gives the core away: with more threads than
+// cores (a busy machine, or a pool larger than it), a spinning thread would
+// otherwise hold the core that the thread it waits for needs to run.
+inline void spin_once(int spin) {
+    if ((spin & 63) == 63) {
+        std::this_thread::yield();
+    } else {
+        MOTE_PAUSE();
+    }
+}
+
 }  // namespace
 
 struct ThreadPool::Shared {
@@ -57,7 +68,7 @@ struct ThreadPool::Shared {
         for (;;) {
             std::uint64_t current = job.load(std::memory_order_acquire);
             for (int spin = 0; current == seen && spin < kSpins && !stopping.load(std::memory_order_relaxed); ++spin) {
-                MOTE_PAUSE();
+                spin_once(spin);
                 current = job.load(std::memory_order_acquire);
             }
             if (current == seen) {
@@ -112,7 +123,7 @@ void ThreadPool::run(std::uint32_t range_count, RangeTask task, void* context) {
     }
     s.wake.notify_all();
     s.work(0);
-    for (int spin = 0; s.workers_busy.load(std::memory_order_acquire) != 0 && spin < kSpins; ++spin) MOTE_PAUSE();
+    for (int spin = 0; s.workers_busy.load(std::memory_order_acquire) != 0 && spin < kSpins; ++spin) spin_once(spin);
     if (s.workers_busy.load(std::memory_order_acquire) != 0) {
         std::unique_lock lock(s.mutex);
         s.done.wait(lock, [&] { return s.workers_busy.load() == 0; });
