@@ -2,25 +2,18 @@
 // Collects validation problems with field paths, as the core's validate()
 // reports them ("color.gradient.keys[2].t: must be in [0, 1], got 1.5").
 
-#include <charconv>
-#include <cmath>
 #include <string>
 #include <vector>
 
+#include "../core/format_value.hpp"
 #include "mote/math.hpp"
 #include "mote/validate.hpp"
 
 namespace mote::render::detail {
 
-inline std::string format(float v) {
-    if (std::isnan(v)) return "nan";
-    if (std::isinf(v)) return v > 0 ? "inf" : "-inf";
-    char buffer[32];
-    const auto result = std::to_chars(buffer, buffer + sizeof buffer, v);
-    return std::string(buffer, result.ptr);
-}
-
-inline std::string format(vec3 v) { return "[" + format(v.x) + ", " + format(v.y) + ", " + format(v.z) + "]"; }
+// The core's formatter, so render messages read like the core's ("1000000000", not "1e+09").
+inline std::string format(float v) { return mote::detail::format_value(v); }
+inline std::string format(vec3 v) { return mote::detail::format_value(v); }
 
 class Checker {
 public:
