@@ -47,9 +47,6 @@ std::string_view name(Lifetime::Mode m) {
 std::string_view name(IntervalMode m) {
     return m == IntervalMode::none ? "none" : m == IntervalMode::intermittent ? "intermittent" : "custom";
 }
-std::string_view name(PlaybackState s) {
-    return s == PlaybackState::stopped ? "stopped" : s == PlaybackState::playing ? "playing" : "paused";
-}
 
 std::string number(float v) {
     char buffer[32];
@@ -156,7 +153,7 @@ Json scene_emitters(const SceneDesc& scene, const std::vector<std::shared_ptr<re
         if (e.emitter != nullptr) j.update(emitter_json(*e.emitter));
         if (looks != nullptr && k < looks->size()) j["has_look"] = (*looks)[k] != nullptr;
         if (state != nullptr && k < state->emitters.size()) {
-            j["state"] = name(state->emitters[k].state);
+            j["state"] = to_string(state->emitters[k].state);
             j["alive"] = state->emitters[k].particles.x.size();
         }
         list.push_back(std::move(j));

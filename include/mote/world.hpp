@@ -46,6 +46,7 @@ std::string_view to_string(UpdateMode mode);
 std::string_view to_string(BoundsMethod method);
 std::string_view to_string(SolverKind kind);
 std::string_view to_string(CollisionScheme scheme);
+std::string_view to_string(PlaybackState state);
 
 struct WorldDesc {
     UpdateMode update_mode = UpdateMode::fixed_time_step;

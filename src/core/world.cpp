@@ -46,6 +46,15 @@ std::string_view to_string(CollisionScheme scheme) {
     return "?";
 }
 
+std::string_view to_string(PlaybackState state) {
+    switch (state) {
+        case PlaybackState::stopped: return "stopped";
+        case PlaybackState::playing: return "playing";
+        case PlaybackState::paused: return "paused";
+    }
+    return "?";
+}
+
 World::World(const WorldDesc& desc) : impl_(std::make_unique<Impl>()) {
     const std::vector<Problem> problems = validate(desc);
     MOTE_CHECK(problems.empty(), "World: invalid WorldDesc (see validate(WorldDesc))");

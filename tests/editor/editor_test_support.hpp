@@ -4,11 +4,9 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
-#include <fstream>
-#include <random>
-#include <sstream>
 #include <string>
 
+#include "../io/temp_folder.hpp"
 #include "editor.hpp"
 
 namespace mote::editor::test {
@@ -17,38 +15,11 @@ inline std::filesystem::path source_path(const std::string& relative) {
     return std::filesystem::path(MOTE_SOURCE_DIR) / relative;
 }
 
-/// A folder of its own for each test, removed after it.
-class ScratchFolder {
-public:
-    ScratchFolder() {
-        const ::testing::TestInfo* info = ::testing::UnitTest::GetInstance()->current_test_info();
-        path_ = std::filesystem::temp_directory_path() /
-                ("mote_editor_" + std::string(info->test_suite_name()) + "_" + info->name() + "_" +
-                 std::to_string(std::random_device{}()));
-        std::filesystem::create_directories(path_);
-    }
-    ~ScratchFolder() {
-        std::error_code ignored;
-        std::filesystem::remove_all(path_, ignored);
-    }
-    const std::filesystem::path& path() const { return path_; }
-    std::filesystem::path operator/(const std::string& name) const { return path_ / name; }
-
-private:
-    std::filesystem::path path_;
-};
-
-inline std::string read_text(const std::filesystem::path& path) {
-    std::ifstream in(path, std::ios::binary);
-    std::stringstream text;
-    text << in.rdbuf();
-    return text.str();
-}
-
-inline void write_text(const std::filesystem::path& path, const std::string& text) {
-    std::ofstream out(path, std::ios::binary | std::ios::trunc);
-    out << text;
-}
+/// A folder of its own for each test, removed after it; its files read and
+/// written whole (shared with the io tests).
+using ScratchFolder = io::testing::TempFolder;
+using io::testing::read_text;
+using io::testing::write_text;
 
 /// A small emitter that spawns at once: a steady flow with sphere colliders
 /// that collide with each other, in a box.

@@ -25,11 +25,11 @@ TEST(File, OpenSaveAndOpenAgainGivesTheSameDocument) {
 
     for (const char* name : {"copy.scene.json", "copy.scene.bin"}) {
         std::string error;
-        ASSERT_TRUE(editor.save_as(folder / name, &error)) << error;
+        ASSERT_TRUE(editor.save_as(folder.path() / name, &error)) << error;
         EXPECT_FALSE(editor.dirty());
-        EXPECT_EQ(editor.file().path, folder / name);
+        EXPECT_EQ(editor.file().path, folder.path() / name);
         Editor reopened;
-        ASSERT_TRUE(reopened.open(folder / name, &error)) << error;
+        ASSERT_TRUE(reopened.open(folder.path() / name, &error)) << error;
         EXPECT_TRUE(reopened.document().file.scene == editor.document().file.scene) << name;
         EXPECT_TRUE(reopened.document().file.view == editor.document().file.view) << name;
         ASSERT_NE(reopened.document().file.looks.front(), nullptr);
@@ -45,21 +45,21 @@ TEST(File, SaveNeedsAPathAndRefusesProblems) {
     EXPECT_FALSE(editor.save(&error));
     EXPECT_NE(error.find("Save As"), std::string::npos);
 
-    ASSERT_TRUE(editor.save_as(folder / "scene.scene.json", &error)) << error;
-    const std::string saved = test::read_text(folder / "scene.scene.json");
+    ASSERT_TRUE(editor.save_as(folder.path() / "scene.scene.json", &error)) << error;
+    const std::string saved = test::read_text(folder.path() / "scene.scene.json");
     EmitterDesc desc = *editor.document().instance(editor.find("a"))->emitter;
     desc.spawning.rate = -5.0f;
     editor.edit_emitter(editor.find("a"), desc);
     EXPECT_FALSE(editor.save(&error));
     EXPECT_NE(error.find("emitters[0].emitter.spawning.rate: must be"), std::string::npos) << error;
-    EXPECT_EQ(test::read_text(folder / "scene.scene.json"), saved) << "the file on disk is untouched";
+    EXPECT_EQ(test::read_text(folder.path() / "scene.scene.json"), saved) << "the file on disk is untouched";
     EXPECT_TRUE(editor.dirty());
 }
 
 TEST(File, UnsavedChangesFollowUndoToTheSavedState) {
     ScratchFolder folder;
     Editor editor = test::two_instance_editor();
-    ASSERT_TRUE(editor.save_as(folder / "s.scene.json"));
+    ASSERT_TRUE(editor.save_as(folder.path() / "s.scene.json"));
     EXPECT_FALSE(editor.dirty());
     editor.rename(editor.find("a"), "x");
     EXPECT_TRUE(editor.dirty());
@@ -90,39 +90,39 @@ TEST(File, EmitterFilesOpenAsOneInstanceAndSaveAsEmitterFiles) {
     EmitterDesc desc = *editor.document().instance(uid)->emitter;
     desc.instantiation.lifetime.value = 2.5f;
     editor.edit_emitter(uid, desc);
-    ASSERT_TRUE(editor.save_as(folder / "lit.emitter.json", &error)) << error;
-    io::Loaded<io::EmitterFile> loaded = io::load_emitter_file(folder / "lit.emitter.json");
+    ASSERT_TRUE(editor.save_as(folder.path() / "lit.emitter.json", &error)) << error;
+    io::Loaded<io::EmitterFile> loaded = io::load_emitter_file(folder.path() / "lit.emitter.json");
     ASSERT_TRUE(loaded.ok()) << loaded.report();
     EXPECT_TRUE(*loaded.value->emitter == desc);
 
     editor.create("second", test::small_emitter(), {});
-    EXPECT_FALSE(editor.save_as(folder / "two.emitter.json", &error));
+    EXPECT_FALSE(editor.save_as(folder.path() / "two.emitter.json", &error));
     EXPECT_NE(error.find("one emitter"), std::string::npos) << error;
 }
 
 TEST(File, AScenesEmitterFilesAreSavedBesideItWhenChanged) {
     ScratchFolder folder;
-    std::filesystem::copy_file(test::source_path("tests/cli/data/moving.scene.json"), folder / "moving.scene.json");
-    std::filesystem::copy_file(test::source_path("tests/cli/data/lit.emitter.json"), folder / "lit.emitter.json");
-    const std::string emitter_text = test::read_text(folder / "lit.emitter.json");
+    std::filesystem::copy_file(test::source_path("tests/cli/data/moving.scene.json"), folder.path() / "moving.scene.json");
+    std::filesystem::copy_file(test::source_path("tests/cli/data/lit.emitter.json"), folder.path() / "lit.emitter.json");
+    const std::string emitter_text = test::read_text(folder.path() / "lit.emitter.json");
     Editor editor;
-    ASSERT_TRUE(editor.open(folder / "moving.scene.json"));
+    ASSERT_TRUE(editor.open(folder.path() / "moving.scene.json"));
     ASSERT_EQ(editor.watched_files().size(), 2u) << "the scene and the emitter file it names";
 
     editor.rename(editor.find("circling"), "orbiting");
     ASSERT_TRUE(editor.save());
-    EXPECT_EQ(test::read_text(folder / "lit.emitter.json"), emitter_text) << "unchanged: not rewritten";
+    EXPECT_EQ(test::read_text(folder.path() / "lit.emitter.json"), emitter_text) << "unchanged: not rewritten";
 
     EmitterDesc desc = *editor.document().instance(editor.find("orbiting"))->emitter;
     desc.spawning.rate = 77.0f;
     editor.edit_emitter(editor.find("orbiting"), desc);
     ASSERT_TRUE(editor.save());
-    io::Loaded<io::EmitterFile> emitter = io::load_emitter_file(folder / "lit.emitter.json");
+    io::Loaded<io::EmitterFile> emitter = io::load_emitter_file(folder.path() / "lit.emitter.json");
     ASSERT_TRUE(emitter.ok());
     EXPECT_EQ(emitter.value->emitter->spawning.rate, 77.0f);
     EXPECT_NE(emitter.value->render, nullptr) << "the file's look is kept";
     io::ResourceCache cache;
-    io::Loaded<io::SceneFile> scene = io::load_scene_file(folder / "moving.scene.json", cache);
+    io::Loaded<io::SceneFile> scene = io::load_scene_file(folder.path() / "moving.scene.json", cache);
     ASSERT_TRUE(scene.ok()) << scene.report();
     EXPECT_EQ(scene.value->scene.emitters[0].name, "orbiting");
     EXPECT_EQ(scene.value->scene.emitters[0].emitter_path, "lit.emitter.json");
@@ -156,10 +156,10 @@ namespace {
 
 TEST(File, AnEmitterFileIsNotSavedWithOtherThanOneInstance) {
     test::ScratchFolder folder;
-    std::filesystem::copy_file(test::source_path("tests/cli/data/lit.emitter.json"), folder / "lit.emitter.json");
-    const std::string original = test::read_text(folder / "lit.emitter.json");
+    std::filesystem::copy_file(test::source_path("tests/cli/data/lit.emitter.json"), folder.path() / "lit.emitter.json");
+    const std::string original = test::read_text(folder.path() / "lit.emitter.json");
     Editor editor;
-    ASSERT_TRUE(editor.open(folder / "lit.emitter.json"));
+    ASSERT_TRUE(editor.open(folder.path() / "lit.emitter.json"));
     editor.create("second", test::small_emitter(), {});
     std::string error;
     EXPECT_FALSE(editor.save(&error));
@@ -169,23 +169,23 @@ TEST(File, AnEmitterFileIsNotSavedWithOtherThanOneInstance) {
     editor.remove(editor.document().uids.front());
     EXPECT_FALSE(editor.save(&error));
     EXPECT_NE(error.find("the scene has 0"), std::string::npos) << error;
-    EXPECT_EQ(test::read_text(folder / "lit.emitter.json"), original);
-    ASSERT_TRUE(editor.save_as(folder / "empty.scene.json", &error)) << error;
+    EXPECT_EQ(test::read_text(folder.path() / "lit.emitter.json"), original);
+    ASSERT_TRUE(editor.save_as(folder.path() / "empty.scene.json", &error)) << error;
 }
 
 TEST(File, NothingIsSavedWhileTheScenePlays) {
     test::ScratchFolder folder;
     Editor editor = test::two_instance_editor();
-    ASSERT_TRUE(editor.save_as(folder / "s.scene.json"));
-    const std::string saved = test::read_text(folder / "s.scene.json");
+    ASSERT_TRUE(editor.save_as(folder.path() / "s.scene.json"));
+    const std::string saved = test::read_text(folder.path() / "s.scene.json");
     editor.play();
     editor.rename(editor.find("a"), "tuned");
     std::string error;
     EXPECT_FALSE(editor.save(&error));
     EXPECT_NE(error.find("stop first"), std::string::npos) << error;
-    EXPECT_FALSE(editor.save_as(folder / "other.scene.json", &error));
-    EXPECT_FALSE(std::filesystem::exists(folder / "other.scene.json"));
-    EXPECT_EQ(test::read_text(folder / "s.scene.json"), saved);
+    EXPECT_FALSE(editor.save_as(folder.path() / "other.scene.json", &error));
+    EXPECT_FALSE(std::filesystem::exists(folder.path() / "other.scene.json"));
+    EXPECT_EQ(test::read_text(folder.path() / "s.scene.json"), saved);
     editor.stop();
     EXPECT_FALSE(editor.dirty());
 }

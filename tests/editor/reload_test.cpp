@@ -28,7 +28,7 @@ void edit_on_disk(const std::filesystem::path& path, float rate) {
 class Reload : public ::testing::Test {
 protected:
     void SetUp() override {
-        path_ = folder_ / "fountain.scene.json";
+        path_ = folder_.path() / "fountain.scene.json";
         std::filesystem::copy_file(test::source_path("scenes/fountain.scene.json"), path_);
         ASSERT_TRUE(editor_.open(path_));
     }
@@ -102,15 +102,15 @@ TEST_F(Reload, AHalfWrittenFileIsReportedAndTheDocumentKept) {
 
 TEST(ReloadEmitterFile, AChangedEmitterFileOfASceneReloads) {
     ScratchFolder folder;
-    std::filesystem::copy_file(test::source_path("tests/cli/data/moving.scene.json"), folder / "moving.scene.json");
-    std::filesystem::copy_file(test::source_path("tests/cli/data/lit.emitter.json"), folder / "lit.emitter.json");
+    std::filesystem::copy_file(test::source_path("tests/cli/data/moving.scene.json"), folder.path() / "moving.scene.json");
+    std::filesystem::copy_file(test::source_path("tests/cli/data/lit.emitter.json"), folder.path() / "lit.emitter.json");
     Editor editor;
-    ASSERT_TRUE(editor.open(folder / "moving.scene.json"));
-    io::Loaded<io::EmitterFile> file = io::load_emitter_file(folder / "lit.emitter.json");
+    ASSERT_TRUE(editor.open(folder.path() / "moving.scene.json"));
+    io::Loaded<io::EmitterFile> file = io::load_emitter_file(folder.path() / "lit.emitter.json");
     ASSERT_TRUE(file.ok());
     file.value->emitter->spawning.rate = 31.0f;
-    ASSERT_TRUE(io::save_emitter(folder / "lit.emitter.json", *file.value).ok());
-    std::filesystem::last_write_time(folder / "lit.emitter.json",
+    ASSERT_TRUE(io::save_emitter(folder.path() / "lit.emitter.json", *file.value).ok());
+    std::filesystem::last_write_time(folder.path() / "lit.emitter.json",
                                      std::filesystem::file_time_type::clock::now() + std::chrono::seconds(2));
     EXPECT_TRUE(editor.poll_files());
     EXPECT_EQ(editor.document().file.scene.emitters[0].emitter->spawning.rate, 31.0f);
@@ -125,7 +125,7 @@ namespace {
 
 TEST(ReloadWhilePlaying, WaitsForStop) {
     test::ScratchFolder folder;
-    const std::filesystem::path path = folder / "fountain.scene.json";
+    const std::filesystem::path path = folder.path() / "fountain.scene.json";
     std::filesystem::copy_file(test::source_path("scenes/fountain.scene.json"), path);
     Editor editor;
     ASSERT_TRUE(editor.open(path));

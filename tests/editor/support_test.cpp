@@ -35,34 +35,34 @@ TEST(Profiler, TheEditorRecordsEveryStep) {
 
 TEST(RecentFiles, NewestFirstWithoutDuplicatesAndKeptOnDisk) {
     test::ScratchFolder folder;
-    RecentFiles recent(folder / "config" / "recent.json", 3);
-    EXPECT_EQ(recent.add(folder / "a.scene.json"), "");
-    recent.add(folder / "b.scene.json");
-    recent.add(folder / "a.scene.json");
-    recent.add(folder / "c.scene.json");
-    recent.add(folder / "d.scene.json");
+    RecentFiles recent(folder.path() / "config" / "recent.json", 3);
+    EXPECT_EQ(recent.add(folder.path() / "a.scene.json"), "");
+    recent.add(folder.path() / "b.scene.json");
+    recent.add(folder.path() / "a.scene.json");
+    recent.add(folder.path() / "c.scene.json");
+    recent.add(folder.path() / "d.scene.json");
     ASSERT_EQ(recent.files().size(), 3u);
     EXPECT_EQ(recent.files()[0].filename(), "d.scene.json");
     EXPECT_EQ(recent.files()[2].filename(), "a.scene.json");
-    RecentFiles again(folder / "config" / "recent.json", 3);
+    RecentFiles again(folder.path() / "config" / "recent.json", 3);
     again.load();
     EXPECT_EQ(again.files(), recent.files());
-    test::write_text(folder / "config" / "recent.json", "{ not json");
+    test::write_text(folder.path() / "config" / "recent.json", "{ not json");
     again.load();
     EXPECT_TRUE(again.files().empty());
 }
 
 TEST(FileWatcher, ReportsEachChangeOnce) {
     test::ScratchFolder folder;
-    const std::filesystem::path file = folder / "x.json";
+    const std::filesystem::path file = folder.path() / "x.json";
     test::write_text(file, "1");
     FileWatcher watcher;
-    watcher.watch({file, folder / "absent.json"});
+    watcher.watch({file, folder.path() / "absent.json"});
     EXPECT_TRUE(watcher.poll().empty());
     test::write_text(file, "22");
     EXPECT_EQ(watcher.poll(), std::vector<std::filesystem::path>{file});
     EXPECT_TRUE(watcher.poll().empty());
-    test::write_text(folder / "absent.json", "{}");
+    test::write_text(folder.path() / "absent.json", "{}");
     EXPECT_EQ(watcher.poll().size(), 1u) << "a file that appears counts";
     test::write_text(file, "333");
     watcher.acknowledge(file);

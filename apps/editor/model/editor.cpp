@@ -83,7 +83,35 @@ io::SceneFile scene_of_emitter(const std::filesystem::path& path, io::EmitterFil
     return scene;
 }
 
+/// The document `file` holds, or nullopt with every error in `error`.
+std::optional<Document> read_document(const OpenFile& file, std::string* error) {
+    if (file.kind == FileKind::emitter) {
+        io::Loaded<io::EmitterFile> loaded = io::load_emitter_file(file.path, editor_read_options());
+        if (!loaded.ok()) {
+            set(error, join_messages(loaded.diagnostics));
+            return std::nullopt;
+        }
+        return make_document(scene_of_emitter(file.path, std::move(*loaded.value)));
+    }
+    io::ResourceCache cache;
+    io::Loaded<io::SceneFile> loaded = io::load_scene_file(file.path, cache, editor_read_options());
+    if (!loaded.ok()) {
+        set(error, join_messages(loaded.diagnostics));
+        return std::nullopt;
+    }
+    return make_document(std::move(*loaded.value));
+}
+
 }  // namespace
+
+std::string_view to_string(ScenePlay play) {
+    switch (play) {
+        case ScenePlay::editing: return "editing";
+        case ScenePlay::playing: return "playing";
+        case ScenePlay::paused: return "paused";
+    }
+    return "?";
+}
 
 Editor::Editor() : history_(Document{}) { simulation_.rebuild(document()); }
 
@@ -101,28 +129,13 @@ void Editor::new_scene() {
 }
 
 bool Editor::open(const std::filesystem::path& path, std::string* error) {
-    const bool as_emitter = names_emitter_file(path);
-    OpenFile target{path, format_for(path), as_emitter ? FileKind::emitter : FileKind::scene};
-    Document document;
-    if (as_emitter) {
-        io::Loaded<io::EmitterFile> loaded = io::load_emitter_file(path, editor_read_options());
-        if (!loaded.ok()) {
-            set(error, join_messages(loaded.diagnostics));
-            status_ = "cannot open " + path.string();
-            return false;
-        }
-        document = make_document(scene_of_emitter(path, std::move(*loaded.value)));
-    } else {
-        io::ResourceCache cache;
-        io::Loaded<io::SceneFile> loaded = io::load_scene_file(path, cache, editor_read_options());
-        if (!loaded.ok()) {
-            set(error, join_messages(loaded.diagnostics));
-            status_ = "cannot open " + path.string();
-            return false;
-        }
-        document = make_document(std::move(*loaded.value));
+    OpenFile target{path, format_for(path), names_emitter_file(path) ? FileKind::emitter : FileKind::scene};
+    std::optional<Document> document = read_document(target, error);
+    if (!document) {
+        status_ = "cannot open " + path.string();
+        return false;
     }
-    load_document(std::move(document), std::move(target));
+    load_document(std::move(*document), std::move(target));
     camera = this->document().file.view.camera;
     select(this->document().size() > 0 ? this->document().uids.front() : 0);
     status_ = "opened " + path.string();
@@ -625,23 +638,9 @@ bool Editor::reload(std::string* error) {
     const render::OrbitCamera keep_camera = camera;
     const OpenFile keep_file = file_;
 
-    Document reloaded;
-    if (file_.kind == FileKind::emitter) {
-        io::Loaded<io::EmitterFile> loaded = io::load_emitter_file(file_.path, editor_read_options());
-        if (!loaded.ok()) {
-            set(error, join_messages(loaded.diagnostics));
-            return false;
-        }
-        reloaded = make_document(scene_of_emitter(file_.path, std::move(*loaded.value)));
-    } else {
-        io::ResourceCache cache;
-        io::Loaded<io::SceneFile> loaded = io::load_scene_file(file_.path, cache, editor_read_options());
-        if (!loaded.ok()) {
-            set(error, join_messages(loaded.diagnostics));
-            return false;
-        }
-        reloaded = make_document(std::move(*loaded.value));
-    }
+    std::optional<Document> read = read_document(file_, error);
+    if (!read) return false;
+    Document reloaded = std::move(*read);
     // The same instances keep their uids (and so the selection and their
     // particles) when the file still has as many; otherwise they are new.
     if (reloaded.size() == before.size()) {

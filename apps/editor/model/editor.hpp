@@ -10,6 +10,7 @@
 #include <map>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "document.hpp"
@@ -37,6 +38,7 @@ struct OpenFile {
 /// The scene's play state (the thesis's scene playback: play saves the
 /// scene, stop restores it).
 enum class ScenePlay { editing, playing, paused };
+std::string_view to_string(ScenePlay play);
 
 class Editor {
 public:

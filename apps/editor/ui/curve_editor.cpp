@@ -44,6 +44,31 @@ void neighbour_bounds(const std::vector<Key>& keys, std::size_t k, float& lo, fl
 }
 
 /// The key nearest `mouse` on screen within the pick radius, or -1.
+/// The clicks curves and gradients share: a double-click on empty space adds
+/// `new_key()` in t order (at most kMaxCurveKeys), a click on key `under`
+/// starts dragging it, a right-click deletes it. Call while hovered.
+template <typename Key, typename NewKey>
+void key_clicks(std::vector<Key>& keys, int under, WidgetState& state, CurveEdit& edit, NewKey new_key) {
+    if (ImGui::IsMouseDoubleClicked(ImGuiMouseButton_Left) && under < 0 && keys.size() < render::kMaxCurveKeys) {
+        const Key key = new_key();
+        const auto at =
+            std::upper_bound(keys.begin(), keys.end(), key.t, [](float t, const Key& k) { return t < k.t; });
+        const auto inserted = keys.insert(at, key);
+        state.set_selected(static_cast<int>(inserted - keys.begin()));
+        state.set_dragging(-1);
+        edit.changed = edit.ended = true;
+    } else if (ImGui::IsMouseClicked(ImGuiMouseButton_Left) && under >= 0) {
+        state.set_dragging(under);
+        state.set_selected(under);
+        state.set_moved(false);
+    } else if (ImGui::IsMouseClicked(ImGuiMouseButton_Right) && under >= 0) {
+        keys.erase(keys.begin() + under);
+        state.set_selected(-1);
+        state.set_dragging(-1);
+        edit.changed = edit.ended = true;
+    }
+}
+
 template <typename Position>
 int pick(std::size_t count, ImVec2 mouse, Position position) {
     int best = -1;
@@ -90,24 +115,7 @@ CurveEdit curve_editor(const char* id, render::Curve& curve, float lo, float hi)
 
     // Interaction.
     const int under = hovered ? pick(keys.size(), mouse, key_at) : -1;
-    if (hovered && ImGui::IsMouseDoubleClicked(ImGuiMouseButton_Left) && under < 0 &&
-        keys.size() < render::kMaxCurveKeys) {
-        const auto at = std::upper_bound(keys.begin(), keys.end(), mouse_t,
-                                         [](float t, const render::CurveKey& k) { return t < k.t; });
-        const auto inserted = keys.insert(at, render::CurveKey{mouse_t, mouse_v});
-        state.set_selected(static_cast<int>(inserted - keys.begin()));
-        state.set_dragging(-1);
-        edit.changed = edit.ended = true;
-    } else if (hovered && ImGui::IsMouseClicked(ImGuiMouseButton_Left) && under >= 0) {
-        state.set_dragging(under);
-        state.set_selected(under);
-        state.set_moved(false);
-    } else if (hovered && ImGui::IsMouseClicked(ImGuiMouseButton_Right) && under >= 0) {
-        keys.erase(keys.begin() + under);
-        state.set_selected(-1);
-        state.set_dragging(-1);
-        edit.changed = edit.ended = true;
-    }
+    if (hovered) key_clicks(keys, under, state, edit, [&] { return render::CurveKey{mouse_t, mouse_v}; });
     const int dragging = state.dragging();
     if (dragging >= 0 && dragging < static_cast<int>(keys.size())) {
         if (ImGui::IsMouseDown(ImGuiMouseButton_Left)) {
@@ -217,24 +225,9 @@ CurveEdit gradient_editor(const char* id, render::Gradient& gradient) {
     // Markers are picked by x alone anywhere over the widget: they are small.
     const int under = hovered ? pick(keys.size(), ImVec2{mouse.x, p0.y + strip + marker * 0.5f}, marker_at) : -1;
 
-    if (hovered && ImGui::IsMouseDoubleClicked(ImGuiMouseButton_Left) && under < 0 &&
-        keys.size() < render::kMaxCurveKeys) {
-        const glm::vec3 here = render::evaluate(gradient, mouse_t);
-        const auto at = std::upper_bound(keys.begin(), keys.end(), mouse_t,
-                                         [](float t, const render::GradientKey& k) { return t < k.t; });
-        const auto inserted = keys.insert(at, render::GradientKey{mouse_t, here});
-        state.set_selected(static_cast<int>(inserted - keys.begin()));
-        state.set_dragging(-1);
-        edit.changed = edit.ended = true;
-    } else if (hovered && ImGui::IsMouseClicked(ImGuiMouseButton_Left) && under >= 0) {
-        state.set_dragging(under);
-        state.set_selected(under);
-        state.set_moved(false);
-    } else if (hovered && ImGui::IsMouseClicked(ImGuiMouseButton_Right) && under >= 0) {
-        keys.erase(keys.begin() + under);
-        state.set_selected(-1);
-        state.set_dragging(-1);
-        edit.changed = edit.ended = true;
+    if (hovered) {
+        key_clicks(keys, under, state, edit,
+                   [&] { return render::GradientKey{mouse_t, render::evaluate(gradient, mouse_t)}; });
     }
     const int dragging = state.dragging();
     if (dragging >= 0 && dragging < static_cast<int>(keys.size())) {

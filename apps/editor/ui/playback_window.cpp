@@ -14,15 +14,6 @@
 namespace mote::editor::ui {
 namespace {
 
-const char* state_name(PlaybackState state) {
-    switch (state) {
-        case PlaybackState::stopped: return "stopped";
-        case PlaybackState::playing: return "playing";
-        case PlaybackState::paused: return "paused";
-    }
-    return "";
-}
-
 void scene_row(Editor& editor) {
     const ScenePlay play = editor.scene_play();
     ImGui::AlignTextToFramePadding();
@@ -54,8 +45,8 @@ void scene_row(Editor& editor) {
     if (ImGui::SliderFloat("Speed", &speed, 0.0f, 4.0f, "%.2fx")) editor.set_speed(speed);
     if (ImGui::IsItemHovered()) ImGui::SetTooltip("wall time multiplier (0 .. 16; Ctrl+click to type)");
     ImGui::SameLine();
-    const char* state = play == ScenePlay::editing ? "editing" : play == ScenePlay::playing ? "playing" : "paused";
-    ImGui::TextDisabled("%s, %.2f s", state, editor.simulation().time());
+    const std::string_view state = to_string(play);
+    ImGui::TextDisabled("%.*s, %.2f s", static_cast<int>(state.size()), state.data(), editor.simulation().time());
 }
 
 void instance_row(Editor& editor) {
@@ -94,7 +85,8 @@ void instance_row(Editor& editor) {
     const EmitterId id = editor.simulation().id(uid);
     const double total = id.is_null() ? 0.0 : editor.simulation().world().stats(id).total_time;
     ImGui::SameLine();
-    ImGui::TextDisabled("%s, %.2f s", state_name(state), total);
+    const std::string_view name = to_string(state);
+    ImGui::TextDisabled("%.*s, %.2f s", static_cast<int>(name.size()), name.data(), total);
 }
 
 }  // namespace

@@ -19,15 +19,6 @@ constexpr ImGuiWindowFlags kBarFlags = ImGuiWindowFlags_NoDecoration | ImGuiWind
                                        ImGuiWindowFlags_NoSavedSettings | ImGuiWindowFlags_NoFocusOnAppearing |
                                        ImGuiWindowFlags_NoBringToFrontOnFocus | ImGuiWindowFlags_NoNav;
 
-const char* play_text(ScenePlay play) {
-    switch (play) {
-        case ScenePlay::editing: return "editing";
-        case ScenePlay::playing: return "playing";
-        case ScenePlay::paused: return "paused";
-    }
-    return "";
-}
-
 }  // namespace
 
 void status_bar(Context& c) {
@@ -37,7 +28,8 @@ void status_bar(Context& c) {
     if (ImGui::Begin("##status_bar", nullptr, kBarFlags)) {
         const Editor& editor = c.editor;
         char right[128];
-        std::snprintf(right, sizeof right, "%s   t %.2f s   %s", play_text(editor.scene_play()),
+        const std::string_view play = to_string(editor.scene_play());
+        std::snprintf(right, sizeof right, "%.*s   t %.2f s   %s", static_cast<int>(play.size()), play.data(),
                       editor.simulation().time(), editor.dirty() ? "unsaved changes" : "saved");
         ImGui::TextUnformatted(editor.status().c_str());
         if (ImGui::IsItemHovered() && !editor.status().empty()) ImGui::SetTooltip("%s", editor.status().c_str());

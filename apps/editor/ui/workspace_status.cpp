@@ -11,15 +11,6 @@
 namespace mote::editor::ui {
 namespace {
 
-const char* state_name(PlaybackState state) {
-    switch (state) {
-        case PlaybackState::stopped: return "stopped";
-        case PlaybackState::playing: return "playing";
-        case PlaybackState::paused: return "paused";
-    }
-    return "";
-}
-
 void row(const char* label, const char* tooltip, const char* format, ...) IM_FMTARGS(3);
 void row(const char* label, const char* tooltip, const char* format, ...) {
     ImGui::TableNextRow();
@@ -52,7 +43,9 @@ void workspace_status(Context& c, InstanceUid uid) {
     if (!ImGui::BeginTable("status", 2, ImGuiTableFlags_RowBg | ImGuiTableFlags_BordersInnerV)) return;
     ImGui::TableSetupColumn("what", ImGuiTableColumnFlags_WidthFixed, ImGui::GetFontSize() * 11.0f);
     ImGui::TableSetupColumn("value", ImGuiTableColumnFlags_WidthStretch);
-    row("State", "the instance's playback", "%s%s", state_name(s.state), s.emitting ? ", emitting" : "");
+    const std::string_view state = to_string(s.state);
+    row("State", "the instance's playback", "%.*s%s", static_cast<int>(state.size()), state.data(),
+        s.emitting ? ", emitting" : "");
     row("Particles", "alive now", "%u", s.alive);
     row("Max distance", "furthest particle from the emitter (m)", "%.3f m", d(s.max_distance));
     row("Max speed", "fastest particle (m/s)", "%.3f m/s", d(s.max_speed));

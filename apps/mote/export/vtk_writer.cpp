@@ -44,6 +44,16 @@ void scalars(std::string& out, const Frame& frame, const char* name, const char*
     });
 }
 
+// "x y z\n": one point or vector of a VTK block.
+void append_line(std::string& out, vec3 v) {
+    append_number(out, v.x);
+    out += ' ';
+    append_number(out, v.y);
+    out += ' ';
+    append_number(out, v.z);
+    out += '\n';
+}
+
 }  // namespace
 
 std::string write_vtk(const Frame& frame) {
@@ -51,14 +61,7 @@ std::string write_vtk(const Frame& frame) {
     std::string out = "# vtk DataFile Version 3.0\n" + title(frame) + "\nASCII\nDATASET POLYDATA\n";
     out.reserve(out.size() + frame.size() * 128);
     out += "POINTS " + n + " float\n";
-    each_row(frame, [&](std::size_t, const Row& r) {
-        append_number(out, r.position.x);
-        out += ' ';
-        append_number(out, r.position.y);
-        out += ' ';
-        append_number(out, r.position.z);
-        out += '\n';
-    });
+    each_row(frame, [&](std::size_t, const Row& r) { append_line(out, r.position); });
     out += "VERTICES " + n + " " + std::to_string(2 * frame.size()) + "\n";
     for (std::uint64_t i = 0; i < frame.size(); ++i) {
         out += "1 ";
@@ -66,14 +69,7 @@ std::string write_vtk(const Frame& frame) {
         out += '\n';
     }
     out += "POINT_DATA " + n + "\nVECTORS velocity float\n";
-    each_row(frame, [&](std::size_t, const Row& r) {
-        append_number(out, r.velocity.x);
-        out += ' ';
-        append_number(out, r.velocity.y);
-        out += ' ';
-        append_number(out, r.velocity.z);
-        out += '\n';
-    });
+    each_row(frame, [&](std::size_t, const Row& r) { append_line(out, r.velocity); });
     scalars(out, frame, "age", "float", [](std::string& o, std::size_t, const Row& r) { append_number(o, r.age); });
     scalars(out, frame, "lifetime", "float", [](std::string& o, std::size_t, const Row& r) {
         append_number(o, std::isinf(r.lifetime) ? -1.0f : r.lifetime);
