@@ -100,7 +100,9 @@ void scene_json(const std::uint8_t* data, std::size_t size) {
 void emitter_binary(const std::uint8_t* data, std::size_t size) {
     for (const std::string& bytes : {std::string(text(data, size)), with_fixed_header(text(data, size))}) {
         for (const bool validate : {true, false}) {
-            const Loaded<EmitterDesc> loaded = decode_emitter(bytes, "fuzz.bin", with(false, validate));
+            // The whole file, look included: the EmitterDesc-only reader drops
+            // a "render" section, so only the file's encoder can give its bytes back.
+            const Loaded<EmitterFile> loaded = decode_emitter_file(bytes, "fuzz.bin", with(false, validate));
             require(loaded.ok() == !loaded.has_errors());
             // An accepted file is canonical: encoding it again gives its bytes.
             if (loaded.ok()) require(encode_emitter(*loaded.value) == bytes);
