@@ -1,7 +1,8 @@
 // Microbenchmarks of the per-update kernels on synthetic particles:
 // integrate (the fused free pass without a boundary), the box boundary in the
-// fused pass, the grid build (counting sort and reorder), and one collision
-// sweep over a dense lattice. Items per second are particles per second.
+// fused pass, the grid solver's build (sort, reorder, pair lists), and one
+// position pass and one velocity pass over a dense lattice. Items per second
+// are particles per second.
 
 #include <benchmark/benchmark.h>
 
@@ -47,18 +48,38 @@ ParticlePool lattice_pool(std::uint32_t n, float r) {
     return pool;
 }
 
-CollisionParticles view_of(ParticlePool& pool, std::vector<std::uint8_t>& dead, float r) {
+struct Lattice {
+    ParticlePool pool;
+    std::vector<std::uint8_t> dead;
+    std::vector<float> mx, my, mz;
+    Aabb bounds;
+};
+
+Lattice lattice(std::uint32_t n, float r) {
+    Lattice l{lattice_pool(n, r), std::vector<std::uint8_t>(n, 0), {}, {}, {}, {}};
+    l.mx.assign(n, 0.0f), l.my.assign(n, 0.0f), l.mz.assign(n, 0.0f);
+    l.bounds = {{0.0f, 0.0f, 0.0f}, {l.pool.x[n - 1], l.pool.y[n - 1], l.pool.z[n - 1]}};
+    for (std::uint32_t i = 0; i < n; ++i) {
+        l.bounds.max = glm::max(l.bounds.max, vec3{l.pool.x[i], l.pool.y[i], l.pool.z[i]});
+    }
+    return l;
+}
+
+CollisionParticles view_of(Lattice& l, float r) {
+    ParticlePool& pool = l.pool;
     CollisionParticles c;
+    c.mx = l.mx.data(), c.my = l.my.data(), c.mz = l.mz.data();
     c.count = pool.size;
     c.x = pool.x.data(), c.y = pool.y.data(), c.z = pool.z.data();
     c.vx = pool.vx.data(), c.vy = pool.vy.data(), c.vz = pool.vz.data();
     c.radius = {nullptr, r};
     c.inv_mass = {nullptr, 1.0f};
     c.restitution = {nullptr, 0.5f};
-    c.dead = dead.data();
+    c.dead = l.dead.data();
     c.max_radius = r;
-    c.inverse_dt = 60.0f;
+    c.dt = 1.0f / 60.0f;
     c.max_depenetration_speed = 10.0f;
+    c.may_die = false;
     return c;
 }
 
@@ -98,34 +119,49 @@ BENCHMARK(BoxBoundary)->Arg(1 << 16)->Arg(1 << 20)->Arg(1 << 23);
 void GridBuild(benchmark::State& state) {
     const auto n = static_cast<std::uint32_t>(state.range(0));
     const float r = 0.05f;
-    ParticlePool pool = lattice_pool(n, r);
-    std::vector<std::uint8_t> dead(n, 0);
+    Lattice l = lattice(n, r);
     SerialTaskSystem serial;
+    PoolReorder reorder;
     auto solver = make_solver(SolverKind::grid);
-    for (auto _ : state) solver->prepare(pool, dead, view_of(pool, dead, r), serial);
+    for (auto _ : state) {
+        PoolColumns columns{l.pool, l.dead, {{&l.mx, &l.my, &l.mz}, {}}};
+        solver->build(columns, reorder, view_of(l, r), l.bounds, 0.0f, serial);
+    }
     state.SetItemsProcessed(state.iterations() * n);
 }
 BENCHMARK(GridBuild)->Arg(1 << 14)->Arg(1 << 17)->Arg(1 << 20);
 
-void CollideSweep(benchmark::State& state) {
+// One pass of the solver over the lattice (the same overlaps every time).
+template <bool Positions>
+void ContactPass(benchmark::State& state) {
     const auto n = static_cast<std::uint32_t>(state.range(0));
     const float r = 0.05f;
-    ParticlePool pool = lattice_pool(n, r);
-    std::vector<std::uint8_t> dead(n, 0);
+    Lattice l = lattice(n, r);
     SerialTaskSystem serial;
+    PoolReorder reorder;
     auto solver = make_solver(SolverKind::grid);
-    solver->prepare(pool, dead, view_of(pool, dead, r), serial);
-    const ParticlePool start = pool;
+    PoolColumns columns{l.pool, l.dead, {{&l.mx, &l.my, &l.mz}, {}}};
+    solver->build(columns, reorder, view_of(l, r), l.bounds, 0.0f, serial);
+    solver->begin_substep();
+    CollisionParticles first = view_of(l, r);
+    solver->solve_positions(first, serial);
+    const Lattice start = l;
     for (auto _ : state) {
         state.PauseTiming();
-        pool = start;  // the same overlaps every time
+        l = start;
+        if (Positions) solver->begin_substep();
         state.ResumeTiming();
-        CollisionParticles c = view_of(pool, dead, r);
-        benchmark::DoNotOptimize(solver->sweep(c, serial));
+        CollisionParticles c = view_of(l, r);
+        if (Positions) {
+            benchmark::DoNotOptimize(solver->solve_positions(c, serial));
+        } else {
+            solver->solve_velocities(c, serial);
+        }
     }
     state.SetItemsProcessed(state.iterations() * n);
 }
-BENCHMARK(CollideSweep)->Arg(1 << 14)->Arg(1 << 17)->Arg(1 << 20);
+BENCHMARK(ContactPass<true>)->Name("PositionPass")->Arg(1 << 14)->Arg(1 << 17)->Arg(1 << 20);
+BENCHMARK(ContactPass<false>)->Name("VelocityPass")->Arg(1 << 14)->Arg(1 << 17)->Arg(1 << 20);
 
 }  // namespace
 }  // namespace mote::detail

@@ -9,12 +9,15 @@ add_library(mote_core
   spawn_shape.cpp
   spawn.cpp
   free_update.cpp
-  boundary.cpp
+  contact_passes.cpp
+  contact_update.cpp
   measure.cpp
   desc_sync.cpp
   emitter_update.cpp
+  solvers/pool_reorder.cpp
   solvers/reference_solver.cpp
-  solvers/grid.cpp
+  solvers/row_grid.cpp
+  solvers/pair_lists.cpp
   solvers/grid_solver.cpp
   thread_pool.cpp
   state_hash.cpp

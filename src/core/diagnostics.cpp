@@ -33,7 +33,13 @@ ReadOnlyView collision_view(const detail::EmitterInstance& i) {
     c.inv_mass = detail::column_ref(pool.inv_mass, detail::constant_inv_mass(d));
     c.restitution = detail::column_ref(pool.restitution, detail::constant_restitution(d));
     c.dead = r.alive_flags.data();
-    c.max_radius = d.physics.collider.type == ColliderType::sphere ? d.physics.collider.radius.highest() : 0.0f;
+    // Cells from the radii the particles have (a restored state or a live edit
+    // may hold radii outside the desc's range).
+    c.max_radius = c.radius.constant;
+    if (c.radius.data != nullptr) {
+        c.max_radius = 0.0f;
+        for (std::uint32_t k = 0; k < pool.size; ++k) c.max_radius = std::max(c.max_radius, c.radius.data[k]);
+    }
     c.contact_margin = 0.0f;
     return r;
 }

@@ -12,9 +12,19 @@
 #include "mote/validate.hpp"
 #include "mote/world.hpp"
 #include "particle_pool.hpp"
+#include "solvers/pool_reorder.hpp"
 #include "solvers/solver.hpp"
 
 namespace mote::detail {
+
+/// Per-particle scratch of the updates with inter-collisions: the motion the
+/// contacts made in the substep, and which walls the particle touched.
+struct ContactScratch {
+    std::vector<float> mx, my, mz;
+    std::vector<std::uint8_t> hits;
+    /// Makes room for `capacity` particles (contents are rewritten every substep).
+    void fit(std::uint32_t capacity);
+};
 
 struct EmitterInstance {
     std::shared_ptr<EmitterDesc> desc;  // shared and editable by the host
@@ -36,6 +46,8 @@ struct EmitterInstance {
 
     ParticlePool pool;
     std::vector<std::uint8_t> dead;  // scratch: flags of the current update
+    ContactScratch contacts;
+    PoolReorder reorder;
     std::unique_ptr<Solver> solver;
     EmitterStats stats;
 };

@@ -1,38 +1,24 @@
 // One physics update of one emitter instance, in the order the thesis's
-// pipeline runs it: spawn, forces and integration, age and kill,
-// inter-collisions, boundary, removal of the dead, measurements.
+// pipeline runs it, as a short sequence of phases:
+//   begin   the desc's edits applied; nothing to do unless playing
+//   frame   the update's times, forces and switches, worked out once
+//   spawn   the particles due in the update                        (spawn.cpp)
+//   motion  without inter-collisions: the fused pass               (free_update.cpp)
+//           with them: substeps of position-based dynamics         (contact_update.cpp)
+//   remove  the dead out of the pool, keeping the order of the rest (solvers/pool_reorder.cpp)
+//   stats   counts, max distance and speed, bounds, measured in the motion's last pass
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
-#include <cstring>
-#include <limits>
 
 #include "emission.hpp"
 #include "emitter_instance.hpp"
 #include "emitter_spawn.hpp"
 #include "free_update.hpp"
-#include "kernels.hpp"
-#include "measure.hpp"
-#include "mote/tasks.hpp"
-#include "solvers/solver.hpp"
+#include "update_frame.hpp"
 
 namespace mote::detail {
 namespace {
-
-using Clock = std::chrono::steady_clock;
-
-class PhaseTimer {
-public:
-    void lap(double& into) {
-        const Clock::time_point now = Clock::now();
-        into += std::chrono::duration<double, std::milli>(now - last_).count();
-        last_ = now;
-    }
-
-private:
-    Clock::time_point last_ = Clock::now();
-};
 
 vec3 world_acceleration(const Forces& f) {
     vec3 a{0.0f};
@@ -41,40 +27,84 @@ vec3 world_acceleration(const Forces& f) {
     return a;
 }
 
-CollisionParticles collision_view(EmitterInstance& instance, const UpdateSettings& settings, float dt) {
-    const EmitterDesc& d = instance.active;
-    ParticlePool& pool = instance.pool;
-    CollisionParticles c;
-    c.count = pool.size;
-    c.x = pool.x.data(), c.y = pool.y.data(), c.z = pool.z.data();
-    c.vx = pool.vx.data(), c.vy = pool.vy.data(), c.vz = pool.vz.data();
-    c.inv_mass = column_ref(pool.inv_mass, constant_inv_mass(d));
-    c.radius = column_ref(pool.radius, constant_radius(d));
-    c.restitution = column_ref(pool.restitution, constant_restitution(d));
-    c.dead = instance.dead.data();
-    c.restitution_threshold = settings.restitution_threshold;
-    c.inverse_dt = dt > 0.0f ? 1.0f / dt : 0.0f;
-    c.max_depenetration_speed = settings.max_depenetration_speed;
-    c.may_die = d.physics.boundary.type != BoundaryType::none && d.physics.boundary.effect == BoundaryEffect::kill;
-    c.scheme = settings.collision_scheme;
-    c.max_radius = d.physics.collider.type == ColliderType::sphere ? d.physics.collider.radius.highest() : 0.0f;
-    c.contact_margin = d.physics.collider.type == ColliderType::point ? d.physics.collider.point_contact_distance : 0.0f;
-    return c;
+bool begin_update(EmitterInstance& instance) {
+    if (instance.state != PlaybackState::playing) return false;
+    sync_desc(instance);
+    return instance.has_active;
 }
 
-std::uint32_t spawn_due(EmitterInstance& instance, double t0, double t1) {
+UpdateFrame frame_of(const EmitterInstance& instance, float dt, const UpdateSettings& settings) {
+    const EmitterDesc& d = instance.active;
+    const bool local = d.space.space == SimulationSpace::local;
+    UpdateFrame f;
+    f.t0 = instance.clock;
+    f.t1 = f.t0 + double(dt) * double(d.playback.time_multiplier);
+    f.step = static_cast<float>(f.t1 - f.t0);
+    f.acceleration = world_acceleration(d.physics.forces);
+    if (local) f.acceleration = glm::inverse(instance.transform.orientation) * f.acceleration;
+    f.collides = d.physics.collider.type != ColliderType::none;
+    f.inter = f.collides && d.physics.collider.inter_collisions;
+    f.ages = d.instantiation.lifetime.mode != Lifetime::Mode::infinite;
+    f.kill_boundary = f.collides && d.physics.boundary.type != BoundaryType::none &&
+                      d.physics.boundary.effect == BoundaryEffect::kill;
+    f.origin = local ? vec3{0.0f} : instance.transform.position;
+    f.substeps = f.inter ? settings.collision_substeps : 1;
+    return f;
+}
+
+void spawn_phase(EmitterInstance& instance, const UpdateFrame& f) {
     const EmitterDesc& d = instance.active;
     const double delay = d.playback.start_delay;
-    const std::uint64_t due = particles_due(d, t0 - delay, t1 - delay, instance.flow_carry);
-    const std::uint64_t room = d.spawning.max_particles - std::min(d.spawning.max_particles, instance.pool.size);
-    return static_cast<std::uint32_t>(std::min(due, room));
+    const std::uint64_t due = particles_due(d, f.t0 - delay, f.t1 - delay, instance.flow_carry);
+    const std::uint32_t cap = d.spawning.max_particles;
+    const auto born = static_cast<std::uint32_t>(std::min<std::uint64_t>(due, cap - std::min(cap, instance.pool.size)));
+    spawn_particles(instance, born, static_cast<float>(f.t0));
+    instance.stats.spawned += born;
+    instance.stats.total_spawned += born;
+    if (instance.dead.size() < instance.pool.capacity()) instance.dead.resize(instance.pool.capacity(), 0);
 }
 
-// Fills max distance, max speed and bounds from `e`, measured in the
-// simulation space around `origin` (with e.box when the method is exact).
-void set_extent_stats(EmitterInstance& instance, const Extent& e, BoundsMethod method) {
+// Integrate, age, boundary and measurements in one pass over the particles.
+MotionOutcome free_phase(EmitterInstance& instance, const UpdateFrame& f, const UpdateSettings& settings) {
+    const EmitterDesc& d = instance.active;
+    ParticlePool& pool = instance.pool;
+    FreeUpdate pass;
+    pass.acceleration = f.acceleration;
+    pass.dt = f.step;
+    pass.ages = f.ages;
+    pass.now = static_cast<float>(f.t1);
+    pass.restitution_threshold = settings.restitution_threshold;
+    pass.boundary = f.collides && d.physics.boundary.type != BoundaryType::none ? &d.physics.boundary : nullptr;
+    pass.measure = true;
+    pass.exact_box = settings.bounds_method == BoundsMethod::exact;
+    pass.origin = f.origin;
+    pass.lifetime = column_ref(pool.lifetime, constant_lifetime(d));
+    pass.radius = column_ref(pool.radius, constant_radius(d));
+    const FreeUpdateResult r = run_free_update(pool, pass, instance.dead, *settings.tasks);
+    MotionOutcome out;
+    out.expired = r.expired;
+    out.boundary_hits = r.boundary_hits;
+    out.dead_left = r.expired > 0 || (f.kill_boundary && r.boundary_hits > 0);
+    out.extent = r.extent;
+    return out;
+}
+
+void remove_phase(EmitterInstance& instance, const MotionOutcome& motion, const UpdateSettings& settings) {
+    instance.stats.killed += motion.removed;
+    if (!motion.dead_left) return;
+    PoolColumns columns{instance.pool, instance.dead, {}};
+    instance.stats.killed += instance.reorder.remove_dead(columns, *settings.tasks);
+}
+
+// Fills max distance, max speed and bounds from the motion's measurements,
+// made in the simulation space around the emitter (with the box when the
+// method is exact).
+void stats_phase(EmitterInstance& instance, const MotionOutcome& motion, BoundsMethod method) {
     const EmitterDesc& d = instance.active;
     EmitterStats& s = instance.stats;
+    s.inter_collisions = motion.inter_collisions;
+    s.boundary_collisions = motion.boundary_hits;
+    const Extent& e = motion.extent;
     const bool local = d.space.space == SimulationSpace::local;
     const vec3 origin = local ? vec3{0.0f} : instance.transform.position;
     s.max_distance = std::sqrt(e.max_distance2);
@@ -100,104 +130,25 @@ void set_extent_stats(EmitterInstance& instance, const Extent& e, BoundsMethod m
         }
     }
     s.bounds = local ? transform_box(box, instance.transform) : box;
+    ++s.updates;
 }
 
 }  // namespace
 
 void update_emitter(EmitterInstance& instance, float dt, const UpdateSettings& settings) {
-    if (instance.state != PlaybackState::playing) return;
-    sync_desc(instance);
-    if (!instance.has_active) return;
-    const EmitterDesc& d = instance.active;
-    ParticlePool& pool = instance.pool;
-    EmitterStats& stats = instance.stats;
+    if (!begin_update(instance)) return;
     PhaseTimer timer;
-
-    const double local_dt = double(dt) * double(d.playback.time_multiplier);
-    const double t0 = instance.clock;
-    const double t1 = t0 + local_dt;
-    const float step = static_cast<float>(local_dt);
-
-    // Spawn
-    const std::uint32_t born = spawn_due(instance, t0, t1);
-    spawn_particles(instance, born, static_cast<float>(t0));
-    stats.spawned += born;
-    stats.total_spawned += born;
-    if (instance.dead.size() < pool.capacity()) instance.dead.resize(pool.capacity(), 0);
-    if (pool.size > 0) std::memset(instance.dead.data(), 0, pool.size);
+    EmitterStats& stats = instance.stats;
+    const UpdateFrame frame = frame_of(instance, dt, settings);
+    spawn_phase(instance, frame);
     timer.lap(stats.phases.spawn_ms);
-
-    // Forces, integration and age in one pass over the particles. Without
-    // inter-collisions the boundary and the measurements join the same pass.
-    const bool collides = d.physics.collider.type != ColliderType::none;
-    const bool inter = collides && d.physics.collider.inter_collisions;
-    const bool local = d.space.space == SimulationSpace::local;
-    TaskSystem& tasks = *settings.tasks;
-    const std::uint32_t substeps = inter ? settings.collision_substeps : 1;
-    const float sub_dt = step / float(substeps);
-    FreeUpdate pass;
-    pass.acceleration = world_acceleration(d.physics.forces);
-    if (local) pass.acceleration = glm::inverse(instance.transform.orientation) * pass.acceleration;
-    pass.dt = sub_dt;
-    pass.ages = d.instantiation.lifetime.mode != Lifetime::Mode::infinite;
-    pass.now = static_cast<float>(t1);
-    pass.restitution_threshold = settings.restitution_threshold;
-    if (!inter) {
-        pass.boundary = collides && d.physics.boundary.type != BoundaryType::none ? &d.physics.boundary : nullptr;
-        pass.measure = true;
-        pass.exact_box = settings.bounds_method == BoundsMethod::exact;
-        pass.origin = local ? vec3{0.0f} : instance.transform.position;
-    }
-    std::uint32_t expired = 0;
-    FreeUpdateResult free;
-    stats.inter_collisions = 0;
-    stats.boundary_collisions = 0;
-    for (std::uint32_t sub = 0; sub < substeps; ++sub) {
-        // Columns move when a solver reorders the pool: refresh them every substep.
-        pass.lifetime = column_ref(pool.lifetime, constant_lifetime(d));
-        pass.radius = column_ref(pool.radius, constant_radius(d));
-        free = run_free_update(pool, pass, instance.dead, tasks);
-        expired += free.expired;
-        pass.ages = false;  // ageing once per update: the first substep flags the expired
-        if (!inter) stats.boundary_collisions = free.boundary_hits;
-        timer.lap(stats.phases.integrate_ms);
-        if (!inter) break;
-
-        // Inter-collisions, each pass followed by the boundary so a pile pushed
-        // into a wall is put back before the next pass.
-        instance.solver->prepare(pool, instance.dead, collision_view(instance, settings, sub_dt), tasks);
-        timer.lap(stats.phases.collide_ms);
-        for (std::uint32_t pass_index = 0; pass_index < settings.collision_iterations; ++pass_index) {
-            CollisionParticles view = collision_view(instance, settings, sub_dt);  // after prepare's reorder
-            const std::uint32_t touching = instance.solver->sweep(view, tasks);
-            timer.lap(stats.phases.collide_ms);
-            const std::uint32_t hits = apply_boundary(pool, d.physics.boundary, column_ref(pool.radius, constant_radius(d)),
-                                                      settings.restitution_threshold, instance.dead);
-            timer.lap(stats.phases.boundary_ms);
-            if (pass_index == 0) {  // the busiest substep's first pass: a resting contact counts once
-                stats.inter_collisions = std::max(stats.inter_collisions, touching);
-                stats.boundary_collisions = std::max(stats.boundary_collisions, hits);
-            }
-        }
-    }
-    instance.clock = t1;
-
-    // Remove the dead
-    const bool kill_boundary = collides && d.physics.boundary.effect == BoundaryEffect::kill &&
-                               d.physics.boundary.type != BoundaryType::none;
-    if (expired > 0 || (kill_boundary && stats.boundary_collisions > 0)) {
-        stats.killed += pool.remove_flagged({instance.dead.data(), pool.size});
-    }
+    const MotionOutcome motion = frame.inter ? contact_phase(instance, frame, settings, timer)
+                                             : free_phase(instance, frame, settings);
+    if (!frame.inter) timer.lap(stats.phases.integrate_ms);
+    instance.clock = frame.t1;
+    remove_phase(instance, motion, settings);
     timer.lap(stats.phases.compact_ms);
-
-    if (inter) {
-        const vec3 origin = local ? vec3{0.0f} : instance.transform.position;
-        set_extent_stats(instance, measure(pool, origin, settings.bounds_method == BoundsMethod::exact),
-                         settings.bounds_method);
-    } else {
-        set_extent_stats(instance, free.extent, settings.bounds_method);
-    }
-    ++stats.updates;
+    stats_phase(instance, motion, settings.bounds_method);
     timer.lap(stats.phases.stats_ms);
     refresh_passive_stats(instance);
 }

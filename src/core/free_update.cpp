@@ -10,6 +10,7 @@
 #include <limits>
 #include <vector>
 
+#include "boundary_shapes.hpp"
 #include "mote/tasks.hpp"
 
 namespace mote::detail {
@@ -54,8 +55,7 @@ void range_pass(ParticlePool& pool, const FreeUpdate& u, std::uint8_t* __restric
     const float lifetime_constant = u.lifetime.constant, radius_constant = u.radius.constant;
     const Boundary b = Shape == BoundaryType::none ? Boundary{} : *u.boundary;
     const float e = b.restitution;
-    const float plane_length = glm::length(b.plane_normal);
-    const vec3 n = plane_length > 0.0f ? b.plane_normal / plane_length : vec3{0.0f, 1.0f, 0.0f};
+    const vec3 n = plane_unit_normal(b);
     const vec3 o = u.origin;
 
     std::uint32_t expired = 0, hits = 0;
@@ -80,7 +80,7 @@ void range_pass(ParticlePool& pool, const FreeUpdate& u, std::uint8_t* __restric
         const float r = RadiusColumn ? radius[i] : radius_constant;
         std::uint32_t hit = 0;
         if constexpr (Shape == BoundaryType::plane) {
-            const float s = n.x * px + n.y * py + n.z * pz - (b.plane_distance + r);
+            const float s = plane_clearance(n, b.plane_distance, px, py, pz, r);
             const float vn = n.x * ux + n.y * uy + n.z * uz;
             const bool inside = s >= 0.0f;
             hit = static_cast<std::uint32_t>(!inside);
@@ -93,7 +93,7 @@ void range_pass(ParticlePool& pool, const FreeUpdate& u, std::uint8_t* __restric
                 ux += dv * n.x, uy += dv * n.y, uz += dv * n.z;
             }
         } else if constexpr (Shape == BoundaryType::sphere) {
-            const float room = std::max(0.0f, b.sphere_radius - r);
+            const float room = sphere_room(b, r);
             const float dx = px - b.sphere_center.x, dy = py - b.sphere_center.y, dz = pz - b.sphere_center.z;
             const float dd = dx * dx + dy * dy + dz * dz;
             const bool inside = dd <= room * room;
@@ -113,9 +113,10 @@ void range_pass(ParticlePool& pool, const FreeUpdate& u, std::uint8_t* __restric
                 ux += dv * nx, uy += dv * ny, uz += dv * nz;
             }
         } else if constexpr (Shape == BoundaryType::box) {
-            const float lx = b.box_min.x + r, ly = b.box_min.y + r, lz = b.box_min.z + r;
-            const float hx = std::max(b.box_max.x - r, lx), hy = std::max(b.box_max.y - r, ly),
-                        hz = std::max(b.box_max.z - r, lz);
+            const AxisRange ax = box_axis_range(b.box_min.x, b.box_max.x, r);
+            const AxisRange ay = box_axis_range(b.box_min.y, b.box_max.y, r);
+            const AxisRange az = box_axis_range(b.box_min.z, b.box_max.z, r);
+            const float lx = ax.lo, ly = ay.lo, lz = az.lo, hx = ax.hi, hy = ay.hi, hz = az.hi;
             if constexpr (Kill) {
                 hit = static_cast<std::uint32_t>((px < lx) | (px > hx) | (py < ly) | (py > hy) | (pz < lz) | (pz > hz));
             } else {

@@ -12,6 +12,7 @@
 #include <span>
 
 #include "kernels.hpp"
+#include "mote/emitter_desc.hpp"
 #include "measure.hpp"
 
 namespace mote {

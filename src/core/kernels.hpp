@@ -1,12 +1,9 @@
 #pragma once
-// The boundary kernel applied between collision passes, and the view of an
-// optional column the kernels read (integration and ageing live in the fused
-// pass, free_update.cpp).
+// The view of an optional column the kernels read: the stored values, or one
+// constant for every particle.
 
 #include <cstdint>
-#include <span>
 
-#include "mote/emitter_desc.hpp"
 #include "particle_pool.hpp"
 
 namespace mote::detail {
@@ -21,11 +18,5 @@ struct ColumnRef {
 inline ColumnRef column_ref(const OptionalColumn& column, float constant) {
     return {column.stored ? column.data.data() : nullptr, constant};
 }
-
-/// Keeps live particles inside the boundary, or flags those outside it for a
-/// kill boundary. Returns the number of particles that touched it.
-/// Hits closing slower than `restitution_threshold` do not bounce.
-std::uint32_t apply_boundary(ParticlePool& pool, const Boundary& boundary, ColumnRef radius,
-                             float restitution_threshold, std::span<std::uint8_t> dead);
 
 }  // namespace mote::detail

@@ -1,6 +1,7 @@
 #pragma once
 // Per-update measurements of an emitter's particles: the thesis's max distance
-// and max speed (kept squared until the end, as the thesis did) and the bounds.
+// and max speed (kept squared until the end, as the thesis did) and the bounds,
+// taken by the last pass of an update's motion (free_update.cpp, contact_passes.cpp).
 
 #include "mote/math.hpp"
 #include "particle_pool.hpp"
@@ -12,9 +13,6 @@ struct Extent {
     float max_speed2 = 0.0f;
     Aabb box;                    // of the positions; empty pool: min > max
 };
-
-/// `exact_box`: also compute the box of the positions (BoundsMethod::exact).
-Extent measure(const ParticlePool& pool, vec3 origin, bool exact_box);
 
 /// The world-space box of a simulation-space box under `transform`.
 Aabb transform_box(const Aabb& box, const Transform& transform);

@@ -174,12 +174,19 @@ TEST_P(Collision, PointsTouchOnlyWithinTheContactDistance) {
     EXPECT_EQ(far_pair.world.stats(far_pair.id).inter_collisions, 0u);
 }
 
-TEST_P(Collision, CoincidentParticlesSeparate) {
+TEST_P(Collision, CoincidentParticlesPartAtTheDepenetrationSpeedWithoutBeingFiredOff) {
+    // An overlap older than the substep is not motion: it is pushed apart at
+    // up to max_depenetration_speed per pass (10 m/s, 2 passes of 0.01 s: 0.2 m
+    // per step), along +y for coincident particles, and leaves no velocity.
     Scene s(colliding(0.5f), {{{1, 1, 1}, {0, 0, 0}}, {{1, 1, 1}, {0, 0, 0}}}, GetParam());
     s.world.step(0.01f);
+    EXPECT_NEAR(glm::distance(s.world.particles(s.id).position(0), s.world.particles(s.id).position(1)), 0.2f, 1e-5f);
+    for (int i = 0; i < 4; ++i) s.world.step(0.01f);
     const ParticleView p = s.world.particles(s.id);
     ASSERT_TRUE(test::all_finite(p));
     EXPECT_NEAR(glm::distance(p.position(0), p.position(1)), 1.0f, 1e-5f);
+    EXPECT_NEAR(p.position(by_id(p, 0)).y - p.position(by_id(p, 1)).y, 1.0f, 1e-5f);
+    for (std::size_t i = 0; i < p.size(); ++i) EXPECT_EQ(glm::length(p.velocity(i)), 0.0f);
 }
 
 INSTANTIATE_TEST_SUITE_P(Solvers, Collision, ::testing::Values(SolverKind::reference, SolverKind::grid),

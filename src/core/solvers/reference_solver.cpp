@@ -1,9 +1,12 @@
 // The thesis's inter-collision loop (5.2.1, 5.2.2): every pair i < j once,
 // resolved in place in index order, so later pairs see the corrections of
 // earlier ones (Gauss-Seidel). O(n^2): kept small and obviously right, as the
-// oracle that the grid solver is tested against.
+// oracle that the grid solver is tested against. The pairs that touched in a
+// substep are remembered, in the order they first touched, for the velocity pass.
 
-#include "solvers/pair_response.hpp"
+#include <unordered_map>
+
+#include "solvers/pair_constraints.hpp"
 #include "solvers/solver.hpp"
 
 namespace mote::detail {
@@ -18,29 +21,74 @@ public:
 
     void find_contacts(const CollisionParticles& p, std::vector<Contact>& contacts, TaskSystem&) override {
         contacts.clear();
-        PairResponse r;
         for (std::uint32_t i = 0; i < p.count; ++i) {
             if (p.dead[i]) continue;
             for (std::uint32_t j = i + 1; j < p.count; ++j) {
-                if (!p.dead[j] && pair_response(p, i, j, r)) contacts.push_back({i, j});
+                if (!p.dead[j] && pair_touches(p, i, j)) contacts.push_back({i, j});
             }
         }
     }
 
-    void prepare(ParticlePool&, std::vector<std::uint8_t>&, const CollisionParticles&, TaskSystem&) override {}
-
-    std::uint32_t sweep(CollisionParticles& p, TaskSystem&) override {
-        std::uint32_t touching = 0;
-        for (std::uint32_t i = 0; i < p.count; ++i) {
-            // The thesis checked only the first particle of a pair for death;
-            // both are checked here, so the dead never collide.
-            if (p.dead[i]) continue;
-            for (std::uint32_t j = i + 1; j < p.count; ++j) {
-                if (!p.dead[j]) touching += resolve_pair_in_place(p, i, j);
-            }
-        }
-        return touching;
+    std::uint32_t build(PoolColumns& columns, PoolReorder& reorder, const CollisionParticles&, const Aabb&, float,
+                        TaskSystem& tasks) override {
+        return reorder.remove_dead(columns, tasks);
     }
+
+    const float* anchor(int) const override { return nullptr; }
+
+    void begin_substep() override {
+        touched_.clear();
+        index_.clear();
+    }
+
+    std::uint32_t solve_positions(CollisionParticles& p, TaskSystem&) override {
+        CollisionParticles c = p;
+        c.may_die = true;  // the dead stay in place between passes: always checked
+        return with_pair_traits(c, [&](auto traits) {
+            using T = decltype(traits);
+            std::uint32_t touching = 0;
+            for (std::uint32_t i = 0; i < c.count; ++i) {
+                // The thesis checked only the first particle of a pair for death;
+                // both are checked here, so the dead never collide.
+                if (c.dead[i]) continue;
+                for (std::uint32_t j = i + 1; j < c.count; ++j) {
+                    float incoming = kNoContact;
+                    if (solve_pair_position<T, false>(c, i, j, incoming) == 0) continue;
+                    ++touching;
+                    remember(i, j, incoming);
+                }
+            }
+            return touching;
+        });
+    }
+
+    void solve_velocities(CollisionParticles& p, TaskSystem&) override {
+        CollisionParticles c = p;
+        c.may_die = true;
+        with_pair_traits(c, [&](auto traits) {
+            using T = decltype(traits);
+            for (const Touched& t : touched_) solve_pair_velocity<T>(c, t.a, t.b, t.incoming);
+        });
+    }
+
+private:
+    struct Touched {
+        std::uint32_t a, b;
+        float incoming;
+    };
+
+    void remember(std::uint32_t a, std::uint32_t b, float incoming) {
+        const std::uint64_t key = std::uint64_t{a} << 32 | b;
+        const auto [slot, added] = index_.try_emplace(key, static_cast<std::uint32_t>(touched_.size()));
+        if (added) {
+            touched_.push_back({a, b, incoming});
+        } else {
+            touched_[slot->second].incoming = std::min(touched_[slot->second].incoming, incoming);
+        }
+    }
+
+    std::vector<Touched> touched_;
+    std::unordered_map<std::uint64_t, std::uint32_t> index_;
 };
 
 }  // namespace

@@ -2,18 +2,27 @@
 // The inter-collision phase behind one interface, so the world can swap the
 // reference all-pairs loop for a broad-phase solver without touching the rest
 // of the update. A solver instance belongs to one emitter instance and keeps
-// its scratch memory (a grid) between updates.
+// its scratch memory (a grid, pair lists) between updates.
 //
-// An update calls prepare() once, then sweep() once per collision iteration,
-// with the boundary applied after each sweep.
+// One substep of an update with inter-collisions (contact_update.cpp):
+//   predict            v += a h; x += v h; motion m = 0        (contact_passes.cpp)
+//   build              broad phase, at most once per substep: every substep of
+//                      the first, later only when a particle moved past the skin
+//   solve_positions    collision_iterations times, each followed by the boundary
+//   derive             v += m / h, with the boundary's restitution
+//   solve_velocities   restitution and resting contacts of the pairs that touched
+// so velocities are the particles' motion (position-based dynamics, Mueller et
+// al. 2007), and bounces come from the velocities before the substep.
 
 #include <cstdint>
 #include <memory>
+#include <span>
 #include <vector>
 
 #include "kernels.hpp"
 #include "mote/world.hpp"
 #include "particle_pool.hpp"
+#include "solvers/pool_reorder.hpp"
 
 namespace mote {
 class TaskSystem;
@@ -27,25 +36,34 @@ struct CollisionParticles {
     float* x = nullptr;
     float* y = nullptr;
     float* z = nullptr;
+    /// During the position solve: the velocities predicted for the substep
+    /// (read only); after `derive`: the particles' motion.
     float* vx = nullptr;
     float* vy = nullptr;
     float* vz = nullptr;
+    /// The motion the contacts made in the substep: the part of each
+    /// correction that undoes an approach, which `derive` turns into velocity.
+    /// The rest of a correction (old overlap pushed apart, a separating pair)
+    /// moves the particle without making it move faster. Kept apart from the
+    /// positions so that it stays exact far from the origin. May be null for
+    /// find_contacts.
+    float* mx = nullptr;
+    float* my = nullptr;
+    float* mz = nullptr;
     ColumnRef inv_mass;
     ColumnRef radius;
     ColumnRef restitution;
     const std::uint8_t* dead = nullptr;  ///< non-zero: the particle takes no part
     /// Added to the sum of two radii to decide contact (points' contact distance).
     float contact_margin = 0.0f;
-    /// Pairs closing slower than this get restitution 0 (WorldDesc::restitution_threshold).
+    /// Pairs closing slower than this do not bounce (WorldDesc::restitution_threshold).
     float restitution_threshold = 0.0f;
-    /// The largest radius any particle may have, so a broad phase can size its cells.
+    /// The largest radius of any live particle, so a broad phase can size its cells.
     float max_radius = 0.0f;
     CollisionScheme scheme = CollisionScheme::gauss_seidel;
-    /// 1 / the update's dt: slow contacts turn their position correction into
-    /// velocity (position-based dynamics) instead of an impulse. 0 disables.
-    float inverse_dt = 0.0f;
-    /// The fastest two resting particles may separate when an overlap is
-    /// turned into velocity (WorldDesc::max_depenetration_speed).
+    float dt = 0.0f;  ///< the substep (unit: s)
+    /// Old overlap (beyond what the substep's approach made) is pushed apart at
+    /// most this fast (WorldDesc::max_depenetration_speed; unit: m/s).
     float max_depenetration_speed = 0.0f;
     /// Particles may die between two passes (a kill boundary): sweeps must check `dead`.
     bool may_die = true;
@@ -68,14 +86,27 @@ public:
     /// sorted, without changing anything. The oracle test compares solvers with it.
     virtual void find_contacts(const CollisionParticles& particles, std::vector<Contact>& contacts, TaskSystem& tasks) = 0;
 
-    /// Called once per update before the sweeps. May reorder the pool (and
-    /// `dead` with it), so build the CollisionParticles view after it.
-    virtual void prepare(ParticlePool& pool, std::vector<std::uint8_t>& dead, const CollisionParticles& particles,
-                         TaskSystem& tasks) = 0;
+    /// Finds the pairs the next passes consider, for positions that may move
+    /// by up to half of `skin` before build() is called again; `bounds` holds
+    /// every live particle. Removes the particles flagged dead (every column
+    /// moves with the rest) and may reorder the pool; returns how many were
+    /// removed. Build the CollisionParticles view again after it.
+    virtual std::uint32_t build(PoolColumns& columns, PoolReorder& reorder, const CollisionParticles& particles,
+                                const Aabb& bounds, float skin, TaskSystem& tasks) = 0;
 
-    /// One pass over every touching pair: separate them and apply the
-    /// restitution impulse to those approaching. Returns the pairs touching.
-    virtual std::uint32_t sweep(CollisionParticles& particles, TaskSystem& tasks) = 0;
+    /// Positions at the last build(), to measure how far particles moved
+    /// since (null: the solver needs no rebuild).
+    virtual const float* anchor(int axis) const = 0;
+
+    /// Starts a substep: the next solve_positions() is its first.
+    virtual void begin_substep() = 0;
+
+    /// One pass over every touching pair: separate them. Returns the pairs touching.
+    virtual std::uint32_t solve_positions(CollisionParticles& particles, TaskSystem& tasks) = 0;
+
+    /// After the velocities were derived: restitution for the pairs that
+    /// touched in the substep's position passes, and no resting pair left approaching.
+    virtual void solve_velocities(CollisionParticles& particles, TaskSystem& tasks) = 0;
 };
 
 std::unique_ptr<Solver> make_solver(SolverKind kind);

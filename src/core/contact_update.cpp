@@ -1,0 +1,114 @@
+// An update of an emitter whose particles collide with each other, as
+// `collision_substeps` substeps of position-based dynamics (the order is in
+// solvers/solver.hpp). The broad phase is built on the first substep and
+// reused by the later ones while no particle has moved half its skin since.
+
+#include <algorithm>
+
+#include "contact_passes.hpp"
+#include "update_frame.hpp"
+
+namespace mote::detail {
+namespace {
+
+// Extra reach of the broad phase when substeps can reuse it, as a fraction of
+// the contact distance: wider lists cost more per pass, narrower ones are
+// rebuilt sooner.
+constexpr float kSkinFraction = 0.25f;
+
+CollisionParticles collision_view(EmitterInstance& instance, const UpdateSettings& settings, float h) {
+    const EmitterDesc& d = instance.active;
+    ParticlePool& pool = instance.pool;
+    ContactScratch& s = instance.contacts;
+    CollisionParticles c;
+    c.count = pool.size;
+    c.x = pool.x.data(), c.y = pool.y.data(), c.z = pool.z.data();
+    c.vx = pool.vx.data(), c.vy = pool.vy.data(), c.vz = pool.vz.data();
+    c.mx = s.mx.data(), c.my = s.my.data(), c.mz = s.mz.data();
+    c.inv_mass = column_ref(pool.inv_mass, constant_inv_mass(d));
+    c.radius = column_ref(pool.radius, constant_radius(d));
+    c.restitution = column_ref(pool.restitution, constant_restitution(d));
+    c.dead = instance.dead.data();
+    c.restitution_threshold = settings.restitution_threshold;
+    c.dt = h;
+    c.max_depenetration_speed = settings.max_depenetration_speed;
+    c.may_die = d.physics.boundary.type != BoundaryType::none && d.physics.boundary.effect == BoundaryEffect::kill;
+    c.scheme = settings.collision_scheme;
+    c.max_radius = constant_radius(d);
+    c.contact_margin = d.physics.collider.type == ColliderType::point ? d.physics.collider.point_contact_distance : 0.0f;
+    return c;
+}
+
+}  // namespace
+
+void ContactScratch::fit(std::uint32_t capacity) {
+    if (mx.size() >= capacity) return;
+    for (std::vector<float>* column : {&mx, &my, &mz}) column->resize(capacity);
+    hits.resize(capacity);
+}
+
+MotionOutcome contact_phase(EmitterInstance& instance, const UpdateFrame& frame, const UpdateSettings& settings,
+                            PhaseTimer& timer) {
+    const EmitterDesc& d = instance.active;
+    ParticlePool& pool = instance.pool;
+    EmitterStats& stats = instance.stats;
+    TaskSystem& tasks = *settings.tasks;
+    Solver& solver = *instance.solver;
+    ContactScratch& scratch = instance.contacts;
+    scratch.fit(pool.capacity());
+    PoolColumns columns{pool, instance.dead, {{&scratch.mx, &scratch.my, &scratch.mz}, {&scratch.hits}}};
+    const float h = frame.step / float(frame.substeps);
+    const BoundaryPass boundary{frame.collides && d.physics.boundary.type != BoundaryType::none ? &d.physics.boundary
+                                                                                               : nullptr,
+                                settings.restitution_threshold};
+    MotionOutcome out;
+    for (std::uint32_t sub = 0; sub < frame.substeps; ++sub) {
+        CollisionParticles view = collision_view(instance, settings, h);
+        PredictPass predict_pass;
+        predict_pass.acceleration = frame.acceleration;
+        predict_pass.first = sub == 0;
+        predict_pass.ages = frame.ages;
+        predict_pass.now = static_cast<float>(frame.t1);
+        predict_pass.lifetime = column_ref(pool.lifetime, constant_lifetime(d));
+        predict_pass.birth_time = pool.birth_time.data();
+        for (int a = 0; a < 3 && sub > 0; ++a) predict_pass.anchor[a] = solver.anchor(a);
+        const PredictResult moved = predict(view, instance.dead.data(), scratch.hits.data(), predict_pass, tasks);
+        if (sub == 0) out.expired = moved.expired;
+        timer.lap(stats.phases.integrate_ms);
+
+        // The broad phase: on the first substep, then only when some particle
+        // could have come within reach of one the lists do not pair it with.
+        view.max_radius = moved.max_radius;
+        const float reach = 2.0f * view.max_radius + view.contact_margin;
+        const float skin = frame.substeps > 1 ? kSkinFraction * reach : 0.0f;
+        if (sub == 0 || moved.max_displacement2 >= 0.25f * skin * skin) {
+            out.removed += solver.build(columns, instance.reorder, view, moved.bounds, skin, tasks);
+            view = collision_view(instance, settings, h);
+            view.max_radius = moved.max_radius;
+        }
+        solver.begin_substep();
+        for (std::uint32_t pass = 0; pass < settings.collision_iterations; ++pass) {
+            const std::uint32_t touching = solver.solve_positions(view, tasks);
+            if (pass == 0) out.inter_collisions = std::max(out.inter_collisions, touching);
+            timer.lap(stats.phases.collide_ms);
+            if (pass + 1 < settings.collision_iterations) {
+                project_boundary(view, instance.dead.data(), scratch.hits.data(), boundary, tasks);
+                timer.lap(stats.phases.boundary_ms);
+            }
+        }
+        DerivePass derive_pass;
+        derive_pass.boundary = boundary;
+        derive_pass.measure = sub + 1 == frame.substeps;
+        derive_pass.origin = frame.origin;
+        const DeriveResult derived = derive(view, instance.dead.data(), scratch.hits.data(), derive_pass, tasks);
+        out.boundary_hits = std::max(out.boundary_hits, derived.boundary_hits);
+        if (derive_pass.measure) out.extent = derived.extent;
+        timer.lap(stats.phases.boundary_ms);
+        solver.solve_velocities(view, tasks);
+        timer.lap(stats.phases.collide_ms);
+    }
+    out.dead_left = frame.kill_boundary;
+    return out;
+}
+
+}  // namespace mote::detail

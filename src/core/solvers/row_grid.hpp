@@ -1,0 +1,64 @@
+#pragma once
+// The broad phase of the grid solver: a uniform grid of cells at least one
+// contact distance (plus the skin) wide, over the box the live particles
+// occupy, stored as *rows*. A row is the line of cells along the particles'
+// longest axis (the minor axis); rows are indexed densely by their cell along
+// the two other axes, the row axis and the layer axis (the second longest), so
+// a cell's neighbours are found by index arithmetic, with no hashing:
+//   row = layer * rows_per_layer + row_cell
+// and within a row the particles are sorted by their minor cell.
+//
+// Built by a counting sort by layer (per-range histograms combined in range
+// order, so any number of threads gives the same order), then, layer by layer
+// in parallel, a counting sort by row and a sort by minor cell within each row.
+// Both are stable and the pool is kept in the last build's order, so a build
+// moves few particles.
+//
+// The pairs owned by a layer's cells reach only that layer and the next one
+// (see pair_lists.hpp): layers two apart never share a particle, so the even
+// layers, then the odd ones, are independent work for any number of threads.
+
+#include <cstdint>
+#include <span>
+#include <vector>
+
+#include "solvers/solver.hpp"
+
+namespace mote::detail {
+
+class RowGrid {
+public:
+    /// Sorts the live particles of `p` (those inside `bounds`, every live one
+    /// if `bounds` covers them) into cells at least `cell` (> 0) wide.
+    void build(const CollisionParticles& p, const Aabb& bounds, float cell, TaskSystem& tasks);
+
+    /// Sorted position -> particle index; live particles only.
+    std::span<const std::uint32_t> order() const { return order_; }
+    std::uint32_t live() const { return static_cast<std::uint32_t>(order_.size()); }
+    std::uint32_t layers() const { return cells_[2]; }
+    std::uint32_t rows_per_layer() const { return cells_[1]; }
+    /// Sorted positions [row_begin(row), row_begin(row + 1)) are the row's.
+    std::uint32_t row_begin(std::uint32_t row) const { return row_start_[row]; }
+    /// Per sorted position: the particle's cell along its row.
+    const std::uint32_t* minor() const { return minor_.data(); }
+
+private:
+    void choose_cells(const Aabb& bounds, float cell, std::uint32_t live);
+    void sort_layer(std::uint32_t layer);
+
+    int axis_[3] = {0, 1, 2};           // world axis of the minor, row and layer directions
+    float origin_[3] = {0, 0, 0};
+    float inverse_[3] = {1, 1, 1};      // 1 / cell size per direction
+    std::uint32_t cells_[3] = {1, 1, 1};
+    std::vector<std::uint32_t> layer_of_;   // per particle; kDead for the dead
+    std::vector<std::uint64_t> cell_of_;    // per particle: row cell << 32 | minor cell
+    std::vector<std::uint32_t> histogram_;  // per (range, layer)
+    std::vector<std::uint32_t> by_layer_;   // particle indices sorted by layer
+    std::vector<std::uint32_t> layer_start_;
+    std::vector<std::uint32_t> row_start_;
+    std::vector<std::uint32_t> cursor_;
+    std::vector<std::uint32_t> order_;
+    std::vector<std::uint32_t> minor_;
+};
+
+}  // namespace mote::detail
