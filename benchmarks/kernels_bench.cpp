@@ -51,13 +51,13 @@ ParticlePool lattice_pool(std::uint32_t n, float r) {
 struct Lattice {
     ParticlePool pool;
     std::vector<std::uint8_t> dead;
-    std::vector<float> mx, my, mz;
+    std::vector<float> sx, sy, sz;
     Aabb bounds;
 };
 
 Lattice lattice(std::uint32_t n, float r) {
     Lattice l{lattice_pool(n, r), std::vector<std::uint8_t>(n, 0), {}, {}, {}, {}};
-    l.mx.assign(n, 0.0f), l.my.assign(n, 0.0f), l.mz.assign(n, 0.0f);
+    l.sx = l.pool.x, l.sy = l.pool.y, l.sz = l.pool.z;
     l.bounds = {{0.0f, 0.0f, 0.0f}, {l.pool.x[n - 1], l.pool.y[n - 1], l.pool.z[n - 1]}};
     for (std::uint32_t i = 0; i < n; ++i) {
         l.bounds.max = glm::max(l.bounds.max, vec3{l.pool.x[i], l.pool.y[i], l.pool.z[i]});
@@ -68,7 +68,7 @@ Lattice lattice(std::uint32_t n, float r) {
 CollisionParticles view_of(Lattice& l, float r) {
     ParticlePool& pool = l.pool;
     CollisionParticles c;
-    c.mx = l.mx.data(), c.my = l.my.data(), c.mz = l.mz.data();
+    c.sx = l.sx.data(), c.sy = l.sy.data(), c.sz = l.sz.data();
     c.count = pool.size;
     c.x = pool.x.data(), c.y = pool.y.data(), c.z = pool.z.data();
     c.vx = pool.vx.data(), c.vy = pool.vy.data(), c.vz = pool.vz.data();
@@ -124,7 +124,7 @@ void GridBuild(benchmark::State& state) {
     PoolReorder reorder;
     auto solver = make_solver(SolverKind::grid);
     for (auto _ : state) {
-        PoolColumns columns{l.pool, l.dead, {{&l.mx, &l.my, &l.mz}, {}}};
+        PoolColumns columns{l.pool, l.dead, {{&l.sx, &l.sy, &l.sz}, {}}};
         solver->build(columns, reorder, view_of(l, r), l.bounds, 0.0f, serial);
     }
     state.SetItemsProcessed(state.iterations() * n);
@@ -140,7 +140,7 @@ void ContactPass(benchmark::State& state) {
     SerialTaskSystem serial;
     PoolReorder reorder;
     auto solver = make_solver(SolverKind::grid);
-    PoolColumns columns{l.pool, l.dead, {{&l.mx, &l.my, &l.mz}, {}}};
+    PoolColumns columns{l.pool, l.dead, {{&l.sx, &l.sy, &l.sz}, {}}};
     solver->build(columns, reorder, view_of(l, r), l.bounds, 0.0f, serial);
     solver->begin_substep();
     CollisionParticles first = view_of(l, r);

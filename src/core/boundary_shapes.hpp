@@ -9,6 +9,7 @@
 #include <cmath>
 
 #include "mote/emitter_desc.hpp"
+#include "select.hpp"
 
 namespace mote::detail {
 
@@ -24,7 +25,7 @@ inline float plane_clearance(vec3 n, float distance, float px, float py, float p
 }
 
 /// How far a centre may be from the sphere's centre.
-inline float sphere_room(const Boundary& b, float r) { return std::max(0.0f, b.sphere_radius - r); }
+inline float sphere_room(const Boundary& b, float r) { return greater(0.0f, b.sphere_radius - r); }
 
 /// The range a centre may take along one box axis (never empty).
 struct AxisRange {
@@ -32,7 +33,7 @@ struct AxisRange {
 };
 inline AxisRange box_axis_range(float box_min, float box_max, float r) {
     const float lo = box_min + r;
-    return {lo, std::max(box_max - r, lo)};
+    return {lo, greater(box_max - r, lo)};
 }
 
 }  // namespace mote::detail

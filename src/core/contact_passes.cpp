@@ -14,6 +14,7 @@
 #include "boundary_shapes.hpp"
 #include "dispatch.hpp"
 #include "mote/tasks.hpp"
+#include "select.hpp"
 
 namespace mote::detail {
 namespace {
@@ -22,9 +23,9 @@ constexpr std::uint32_t kRange = 1u << 14;  // particles per range: fixed, whate
 constexpr float kInf = std::numeric_limits<float>::infinity();
 
 // Walls a particle touched in the substep, one bit each.
-constexpr std::uint8_t kHitLow[3] = {1, 2, 4};   // box: the min side of x, y, z
-constexpr std::uint8_t kHitHigh[3] = {8, 16, 32};
-constexpr std::uint8_t kHitSurface = 1;         // plane, sphere
+constexpr std::uint32_t kHitLow[3] = {1, 2, 4};   // box: the min side of x, y, z
+constexpr std::uint32_t kHitHigh[3] = {8, 16, 32};
+constexpr std::uint32_t kHitSurface = 1;          // plane, sphere
 
 template <class Out, class Fn>
 void run_ranges(std::uint32_t n, TaskSystem& tasks, std::vector<Out>& outs, Fn&& fn) {
@@ -53,9 +54,9 @@ void predict_range(CollisionParticles& p, std::uint8_t* __restrict dead, std::ui
     float* __restrict vx = p.vx;
     float* __restrict vy = p.vy;
     float* __restrict vz = p.vz;
-    float* __restrict mx = p.mx;
-    float* __restrict my = p.my;
-    float* __restrict mz = p.mz;
+    float* __restrict sx = p.sx;
+    float* __restrict sy = p.sy;
+    float* __restrict sz = p.sz;
     const float* __restrict birth = u.birth_time;
     const float* __restrict lifetime = u.lifetime.data;
     const float* __restrict radius = p.radius.data;
@@ -64,38 +65,40 @@ void predict_range(CollisionParticles& p, std::uint8_t* __restrict dead, std::ui
     const float* __restrict az = u.anchor[2];
     const float h = p.dt, now = u.now, life_constant = u.lifetime.constant;
     const float dvx = u.acceleration.x * h, dvy = u.acceleration.y * h, dvz = u.acceleration.z * h;
-    std::uint32_t expired = 0;
     float lox = kInf, loy = kInf, loz = kInf, hix = -kInf, hiy = -kInf, hiz = -kInf;
     float max_radius = 0.0f, displacement2 = 0.0f;
-#pragma omp simd reduction(+ : expired) reduction(min : lox, loy, loz) reduction(max : hix, hiy, hiz, max_radius, displacement2)
-    for (std::uint32_t i = begin; i < end; ++i) {
-        const float qx = x[i], qy = y[i], qz = z[i];
-        mx[i] = 0.0f, my[i] = 0.0f, mz[i] = 0.0f;
+#pragma omp simd reduction(min : lox, loy, loz) reduction(max : hix, hiy, hiz, max_radius, displacement2)
+    for (std::size_t i = begin; i < end; ++i) {
         const float ux = vx[i] + dvx, uy = vy[i] + dvy, uz = vz[i] + dvz;
-        const float nx = qx + ux * h, ny = qy + uy * h, nz = qz + uz * h;
+        const float nx = x[i] + ux * h, ny = y[i] + uy * h, nz = z[i] + uz * h;
         x[i] = nx, y[i] = ny, z[i] = nz;
+        sx[i] = nx, sy[i] = ny, sz[i] = nz;
         vx[i] = ux, vy[i] = uy, vz[i] = uz;
         hits[i] = 0;
+        // Only the first substep's particles may be dead here (the expired,
+        // until the broad phase removes them); a kill boundary's later deaths
+        // may count in the bounds and the displacement, which only makes them
+        // larger.
         bool live = true;
         if constexpr (First) {
-            std::uint32_t gone = 0;
             if constexpr (Ages) {
                 const float life = LifetimeColumn ? lifetime[i] : life_constant;
-                gone = static_cast<std::uint32_t>(now - birth[i] >= life);
-                expired += gone;
+                live = now - birth[i] < life;
             }
-            dead[i] = static_cast<std::uint8_t>(gone);
-            live = gone == 0;
-        } else {
-            live = dead[i] == 0;
+            dead[i] = live ? 0 : 1;
         }
-        lox = std::min(lox, live ? nx : kInf), loy = std::min(loy, live ? ny : kInf), loz = std::min(loz, live ? nz : kInf);
-        hix = std::max(hix, live ? nx : -kInf), hiy = std::max(hiy, live ? ny : -kInf), hiz = std::max(hiz, live ? nz : -kInf);
-        if constexpr (RadiusColumn) max_radius = std::max(max_radius, live ? radius[i] : 0.0f);
+        lox = lesser(lox, live ? nx : kInf), loy = lesser(loy, live ? ny : kInf), loz = lesser(loz, live ? nz : kInf);
+        hix = greater(hix, live ? nx : -kInf), hiy = greater(hiy, live ? ny : -kInf), hiz = greater(hiz, live ? nz : -kInf);
+        if constexpr (RadiusColumn) max_radius = greater(max_radius, live ? radius[i] : 0.0f);
         if constexpr (Anchored) {
             const float ex = nx - ax[i], ey = ny - ay[i], ez = nz - az[i];
-            displacement2 = std::max(displacement2, live ? ex * ex + ey * ey + ez * ez : 0.0f);
+            displacement2 = greater(displacement2, live ? ex * ex + ey * ey + ez * ez : 0.0f);
         }
+    }
+    // Counted apart: a count in the loop above keeps it from vectorising.
+    std::uint32_t expired = 0;
+    if constexpr (First && Ages) {
+        for (std::size_t i = begin; i < end; ++i) expired += dead[i];
     }
     out.expired = expired;
     out.lo[0] = lox, out.lo[1] = loy, out.lo[2] = loz, out.hi[0] = hix, out.hi[1] = hiy, out.hi[2] = hiz;
@@ -104,92 +107,87 @@ void predict_range(CollisionParticles& p, std::uint8_t* __restrict dead, std::ui
 
 // ---------------------------------------------------------------- the boundary as positions
 
-// Geometry fixed for a pass, and one particle's state as the boundary sees it.
+// Geometry fixed for a pass.
 struct Walls {
     Boundary b;
     vec3 n{0.0f, 1.0f, 0.0f};  // plane
-    float e = 0.0f, threshold = 0.0f, dt = 0.0f;
+    float e = 0.0f, threshold = 0.0f;
 };
 
-struct Body {
-    float q[3], m[3], v[3];  // position, the contacts' motion, velocity before the substep
-    std::uint8_t hit;
-};
-
-// Puts the centre back by `depth` along the inward normal n; the push is motion.
-inline void push_inside(Body& s, float nx, float ny, float nz, float depth) {
-    s.q[0] += nx * depth, s.q[1] += ny * depth, s.q[2] += nz * depth;
-    s.m[0] += nx * depth, s.m[1] += ny * depth, s.m[2] += nz * depth;
+// One axis of a box: clamps q into [lo, hi]; returns the wall bits touched.
+inline std::uint32_t clamp_axis(float& q, AxisRange range, std::uint32_t low_bit, std::uint32_t high_bit) {
+    const bool below = q < range.lo, above = q > range.hi;
+    q = below ? range.lo : (above ? range.hi : q);
+    return (below ? low_bit : 0u) | (above ? high_bit : 0u);
 }
 
-// Returns whether the centre was outside; for contain boundaries, moves it in.
+// Moves a centre inside the boundary (contain), or says it is outside (kill).
+// Returns the wall bits touched; for a kill boundary, 1 if outside.
 template <BoundaryType Shape, bool Kill>
-inline bool project(const Walls& w, float r, Body& s) {
+inline std::uint32_t project(const Walls& w, float r, float& qx, float& qy, float& qz) {
     if constexpr (Shape == BoundaryType::plane) {
-        const float c = plane_clearance(w.n, w.b.plane_distance, s.q[0], s.q[1], s.q[2], r);
+        const float c = plane_clearance(w.n, w.b.plane_distance, qx, qy, qz, r);
         const bool outside = c < 0.0f;
         if constexpr (!Kill) {
-            push_inside(s, w.n.x, w.n.y, w.n.z, outside ? -c : 0.0f);
-            s.hit |= outside ? kHitSurface : 0;
+            const float push = outside ? -c : 0.0f;
+            qx += w.n.x * push, qy += w.n.y * push, qz += w.n.z * push;
         }
-        return outside;
+        return outside ? kHitSurface : 0u;
     } else if constexpr (Shape == BoundaryType::sphere) {
         const float room = sphere_room(w.b, r);
-        const float dx = s.q[0] - w.b.sphere_center.x, dy = s.q[1] - w.b.sphere_center.y, dz = s.q[2] - w.b.sphere_center.z;
+        const float dx = qx - w.b.sphere_center.x, dy = qy - w.b.sphere_center.y, dz = qz - w.b.sphere_center.z;
         const float dd = dx * dx + dy * dy + dz * dz;
         const bool outside = dd > room * room;
         if constexpr (!Kill) {
             const float d = std::sqrt(dd);
-            const float inv = d > 0.0f ? 1.0f / d : 0.0f;
-            push_inside(s, -dx * inv, -dy * inv, -dz * inv, outside ? d - room : 0.0f);
-            s.hit |= outside ? kHitSurface : 0;
+            const float scale = outside ? room / d : 1.0f;  // outside: d > room >= 0
+            qx = w.b.sphere_center.x + dx * scale, qy = w.b.sphere_center.y + dy * scale,
+            qz = w.b.sphere_center.z + dz * scale;
         }
-        return outside;
+        return outside ? kHitSurface : 0u;
     } else if constexpr (Shape == BoundaryType::box) {
-        const vec3& lo = w.b.box_min;
-        const vec3& hi = w.b.box_max;
-        bool outside = false;
-        for (int a = 0; a < 3; ++a) {
-            const AxisRange range = box_axis_range(lo[a], hi[a], r);
-            const bool below = s.q[a] < range.lo, above = s.q[a] > range.hi;
-            outside |= below | above;
-            if constexpr (!Kill) {
-                const float depth = below ? range.lo - s.q[a] : (above ? s.q[a] - range.hi : 0.0f);
-                s.q[a] = below ? range.lo : (above ? range.hi : s.q[a]);
-                s.m[a] += below ? depth : (above ? -depth : 0.0f);
-                s.hit |= below ? kHitLow[a] : 0;
-                s.hit |= above ? kHitHigh[a] : 0;
-            }
+        const AxisRange rx = box_axis_range(w.b.box_min.x, w.b.box_max.x, r);
+        const AxisRange ry = box_axis_range(w.b.box_min.y, w.b.box_max.y, r);
+        const AxisRange rz = box_axis_range(w.b.box_min.z, w.b.box_max.z, r);
+        if constexpr (Kill) {
+            const bool outside = (qx < rx.lo) | (qx > rx.hi) | (qy < ry.lo) | (qy > ry.hi) | (qz < rz.lo) | (qz > rz.hi);
+            return outside ? 1u : 0u;
+        } else {
+            return clamp_axis(qx, rx, kHitLow[0], kHitHigh[0]) | clamp_axis(qy, ry, kHitLow[1], kHitHigh[1]) |
+                   clamp_axis(qz, rz, kHitLow[2], kHitHigh[2]);
         }
-        return outside;
     } else {
-        return false;
+        return 0u;
     }
 }
 
-inline float radius_of(const CollisionParticles& p, bool column, std::uint32_t i) {
-    return column ? p.radius.data[i] : p.radius.constant;
-}
-
+// Only a kill boundary makes particles die between passes (the expired are
+// removed by the broad phase before the first pass), so only then do the
+// boundary passes read the flags: reading them keeps the loop from vectorising.
 template <BoundaryType Shape, bool Kill, bool RadiusColumn>
 void project_range(CollisionParticles& p, std::uint8_t* __restrict dead, std::uint8_t* __restrict hits, const Walls& w,
                    std::uint32_t begin, std::uint32_t end, std::uint32_t& out) {
-    std::uint32_t count = 0;
+    float* __restrict x = p.x;
+    float* __restrict y = p.y;
+    float* __restrict z = p.z;
+    const float* __restrict radius = p.radius.data;
+    const float radius_constant = p.radius.constant;
+    float count = 0.0f;  // a float: see predict_range
 #pragma omp simd reduction(+ : count)
-    for (std::uint32_t i = begin; i < end; ++i) {
-        const bool live = dead[i] == 0;
-        Body s{{p.x[i], p.y[i], p.z[i]}, {p.mx[i], p.my[i], p.mz[i]}, {p.vx[i], p.vy[i], p.vz[i]}, hits[i]};
-        const bool outside = project<Shape, Kill>(w, radius_of(p, RadiusColumn, i), s);
-        count += static_cast<std::uint32_t>(live & outside);
+    for (std::size_t i = begin; i < end; ++i) {
+        const bool live = Kill ? dead[i] == 0 : true;
+        float qx = x[i], qy = y[i], qz = z[i];
+        const float r = RadiusColumn ? radius[i] : radius_constant;
+        const std::uint32_t touched = project<Shape, Kill>(w, r, qx, qy, qz);
+        count += live & (touched != 0) ? 1.0f : 0.0f;
         if constexpr (Kill) {
-            dead[i] = static_cast<std::uint8_t>(dead[i] | (live & outside));
+            dead[i] = static_cast<std::uint8_t>(dead[i] | static_cast<std::uint8_t>(touched != 0));
         } else {
-            p.x[i] = live ? s.q[0] : p.x[i], p.y[i] = live ? s.q[1] : p.y[i], p.z[i] = live ? s.q[2] : p.z[i];
-            p.mx[i] = live ? s.m[0] : p.mx[i], p.my[i] = live ? s.m[1] : p.my[i], p.mz[i] = live ? s.m[2] : p.mz[i];
-            hits[i] = live ? s.hit : hits[i];
+            x[i] = live ? qx : x[i], y[i] = live ? qy : y[i], z[i] = live ? qz : z[i];
+            hits[i] = static_cast<std::uint8_t>(hits[i] | (live ? touched : 0u));
         }
     }
-    out = count;
+    out = static_cast<std::uint32_t>(count);
 }
 
 // ---------------------------------------------------------------- derive
@@ -199,31 +197,40 @@ void project_range(CollisionParticles& p, std::uint8_t* __restrict dead, std::ui
 // e (from the faster of the velocity it came in with and its motion now); a
 // slower one ends neither closing nor leaving faster than it came.
 inline float off_wall(float before, float now, float e, float threshold) {
-    const float closing = std::min(before, now);
-    return closing < -threshold ? -e * closing : std::min(std::max(now, 0.0f), std::max(before, 0.0f));
+    const float closing = lesser(before, now);
+    return closing < -threshold ? -e * closing : lesser(greater(now, 0.0f), greater(before, 0.0f));
 }
 
+// One box axis: the velocity after touching its min side, its max side, or
+// neither (wall bits in `touched`; no bool, which would keep the loop scalar).
+// The max side is the min side seen with the axis turned round.
+inline float box_axis_velocity(float before, float now, std::uint32_t touched, int axis, const Walls& w) {
+    const float side = (touched & kHitHigh[axis]) != 0 ? -1.0f : 1.0f;
+    const float away = side * off_wall(side * before, side * now, w.e, w.threshold);
+    return (touched & (kHitLow[axis] | kHitHigh[axis])) != 0 ? away : now;
+}
+
+// The walls' restitution on the derived velocity (v*), from the velocity
+// before the substep (b*), for a particle at q that touched the walls `touched`.
 template <BoundaryType Shape>
-inline void bounce(const Walls& w, const float* before, const Body& s, float* v) {
+inline void bounce(const Walls& w, std::uint32_t touched, float qx, float qy, float qz, float bx, float by, float bz,
+                   float& vx, float& vy, float& vz) {
     if constexpr (Shape == BoundaryType::box) {
-        for (int a = 0; a < 3; ++a) {
-            const bool low = (s.hit & kHitLow[a]) != 0, high = (s.hit & kHitHigh[a]) != 0;
-            const float up = off_wall(before[a], v[a], w.e, w.threshold);
-            const float down = -off_wall(-before[a], -v[a], w.e, w.threshold);
-            v[a] = low ? up : (high ? down : v[a]);
-        }
+        vx = box_axis_velocity(bx, vx, touched, 0, w);
+        vy = box_axis_velocity(by, vy, touched, 1, w);
+        vz = box_axis_velocity(bz, vz, touched, 2, w);
     } else if constexpr (Shape == BoundaryType::plane || Shape == BoundaryType::sphere) {
         float nx = w.n.x, ny = w.n.y, nz = w.n.z;
-        if constexpr (Shape == BoundaryType::sphere) {
-            const float dx = w.b.sphere_center.x - s.q[0], dy = w.b.sphere_center.y - s.q[1], dz = w.b.sphere_center.z - s.q[2];
+        if constexpr (Shape == BoundaryType::sphere) {  // inward, at the particle
+            const float dx = w.b.sphere_center.x - qx, dy = w.b.sphere_center.y - qy, dz = w.b.sphere_center.z - qz;
             const float d = std::sqrt(dx * dx + dy * dy + dz * dz);
             const float inv = d > 0.0f ? 1.0f / d : 0.0f;
             nx = dx * inv, ny = dy * inv, nz = dz * inv;
         }
-        const float un = nx * v[0] + ny * v[1] + nz * v[2];
-        const float ub = nx * before[0] + ny * before[1] + nz * before[2];
-        const float change = (s.hit & kHitSurface) != 0 ? off_wall(ub, un, w.e, w.threshold) - un : 0.0f;
-        v[0] += nx * change, v[1] += ny * change, v[2] += nz * change;
+        const float un = nx * vx + ny * vy + nz * vz;
+        const float ub = nx * bx + ny * by + nz * bz;
+        const float change = touched != 0 ? off_wall(ub, un, w.e, w.threshold) - un : 0.0f;
+        vx += nx * change, vy += ny * change, vz += nz * change;
     }
 }
 
@@ -236,42 +243,53 @@ struct DeriveOut {
 template <BoundaryType Shape, bool Kill, bool RadiusColumn, bool Measure>
 void derive_range(CollisionParticles& p, std::uint8_t* __restrict dead, std::uint8_t* __restrict hits, const Walls& w,
                   vec3 origin, std::uint32_t begin, std::uint32_t end, DeriveOut& out) {
+    float* __restrict x = p.x;
+    float* __restrict y = p.y;
+    float* __restrict z = p.z;
+    float* __restrict vx = p.vx;
+    float* __restrict vy = p.vy;
+    float* __restrict vz = p.vz;
+    const float* __restrict sx = p.sx;
+    const float* __restrict sy = p.sy;
+    const float* __restrict sz = p.sz;
+    const float* __restrict radius = p.radius.data;
+    const float radius_constant = p.radius.constant;
     const float inverse_dt = p.dt > 0.0f ? 1.0f / p.dt : 0.0f;
-    std::uint32_t touched = 0;
+    float count = 0.0f;  // a float: see predict_range
     float d2 = 0.0f, s2 = 0.0f;
     float lox = kInf, loy = kInf, loz = kInf, hix = -kInf, hiy = -kInf, hiz = -kInf;
-#pragma omp simd reduction(+ : touched) reduction(max : d2, s2, hix, hiy, hiz) reduction(min : lox, loy, loz)
-    for (std::uint32_t i = begin; i < end; ++i) {
-        Body s{{p.x[i], p.y[i], p.z[i]}, {p.mx[i], p.my[i], p.mz[i]}, {p.vx[i], p.vy[i], p.vz[i]}, hits[i]};
-        const bool outside = project<Shape, Kill>(w, radius_of(p, RadiusColumn, i), s);
-        bool live = dead[i] == 0;
+#pragma omp simd reduction(+ : count) reduction(max : d2, s2, hix, hiy, hiz) reduction(min : lox, loy, loz)
+    for (std::size_t i = begin; i < end; ++i) {
+        float qx = x[i], qy = y[i], qz = z[i];
+        const float r = RadiusColumn ? radius[i] : radius_constant;
+        const std::uint32_t now_touched = project<Shape, Kill>(w, r, qx, qy, qz);
+        bool live = Kill ? dead[i] == 0 : true;  // see project_range
+        const float bx = vx[i], by = vy[i], bz = vz[i];
+        float ux = bx + (qx - sx[i]) * inverse_dt, uy = by + (qy - sy[i]) * inverse_dt, uz = bz + (qz - sz[i]) * inverse_dt;
         if constexpr (Kill) {
-            dead[i] = static_cast<std::uint8_t>(dead[i] | (live & outside));
-            touched += static_cast<std::uint32_t>(live & outside);
-            live = live & !outside;
+            dead[i] = static_cast<std::uint8_t>(dead[i] | static_cast<std::uint8_t>(now_touched != 0));
+            count += live & (now_touched != 0) ? 1.0f : 0.0f;
+            live = live & (now_touched == 0);
         } else {
-            touched += static_cast<std::uint32_t>(live & (s.hit != 0));
+            const std::uint32_t touched = hits[i] | now_touched;
+            count += live & (touched != 0) ? 1.0f : 0.0f;
+            bounce<Shape>(w, touched, qx, qy, qz, bx, by, bz, ux, uy, uz);
         }
-        float v[3] = {s.v[0] + s.m[0] * inverse_dt, s.v[1] + s.m[1] * inverse_dt, s.v[2] + s.m[2] * inverse_dt};
-        if constexpr (!Kill) bounce<Shape>(w, s.v, s, v);
-        p.x[i] = live ? s.q[0] : p.x[i], p.y[i] = live ? s.q[1] : p.y[i], p.z[i] = live ? s.q[2] : p.z[i];
-        p.vx[i] = live ? v[0] : p.vx[i], p.vy[i] = live ? v[1] : p.vy[i], p.vz[i] = live ? v[2] : p.vz[i];
-        hits[i] = live ? s.hit : hits[i];
+        x[i] = live ? qx : x[i], y[i] = live ? qy : y[i], z[i] = live ? qz : z[i];
+        vx[i] = live ? ux : bx, vy[i] = live ? uy : by, vz[i] = live ? uz : bz;
         if constexpr (Measure) {
-            const float ox = s.q[0] - origin.x, oy = s.q[1] - origin.y, oz = s.q[2] - origin.z;
-            d2 = std::max(d2, live ? ox * ox + oy * oy + oz * oz : 0.0f);
-            s2 = std::max(s2, live ? v[0] * v[0] + v[1] * v[1] + v[2] * v[2] : 0.0f);
-            lox = std::min(lox, live ? s.q[0] : kInf), loy = std::min(loy, live ? s.q[1] : kInf),
-            loz = std::min(loz, live ? s.q[2] : kInf);
-            hix = std::max(hix, live ? s.q[0] : -kInf), hiy = std::max(hiy, live ? s.q[1] : -kInf),
-            hiz = std::max(hiz, live ? s.q[2] : -kInf);
+            const float ox = qx - origin.x, oy = qy - origin.y, oz = qz - origin.z;
+            d2 = greater(d2, live ? ox * ox + oy * oy + oz * oz : 0.0f);
+            s2 = greater(s2, live ? ux * ux + uy * uy + uz * uz : 0.0f);
+            lox = lesser(lox, live ? qx : kInf), loy = lesser(loy, live ? qy : kInf), loz = lesser(loz, live ? qz : kInf);
+            hix = greater(hix, live ? qx : -kInf), hiy = greater(hiy, live ? qy : -kInf), hiz = greater(hiz, live ? qz : -kInf);
         }
     }
-    out.hits = touched, out.d2 = d2, out.s2 = s2;
+    out.hits = static_cast<std::uint32_t>(count), out.d2 = d2, out.s2 = s2;
     out.lo[0] = lox, out.lo[1] = loy, out.lo[2] = loz, out.hi[0] = hix, out.hi[1] = hiy, out.hi[2] = hiz;
 }
 
-Walls walls_of(const BoundaryPass& pass, float dt) {
+Walls walls_of(const BoundaryPass& pass) {
     Walls w;
     if (pass.boundary != nullptr) {
         w.b = *pass.boundary;
@@ -279,7 +297,6 @@ Walls walls_of(const BoundaryPass& pass, float dt) {
         w.e = w.b.restitution;
     }
     w.threshold = pass.restitution_threshold;
-    w.dt = dt;
     return w;
 }
 
@@ -330,8 +347,8 @@ PredictResult predict(CollisionParticles& p, std::uint8_t* dead, std::uint8_t* h
         r.expired += o.expired;
         r.bounds.min = glm::min(r.bounds.min, vec3{o.lo[0], o.lo[1], o.lo[2]});
         r.bounds.max = glm::max(r.bounds.max, vec3{o.hi[0], o.hi[1], o.hi[2]});
-        if (p.radius.data != nullptr) r.max_radius = std::max(r.max_radius, o.max_radius);
-        r.max_displacement2 = std::max(r.max_displacement2, o.displacement2);
+        if (p.radius.data != nullptr) r.max_radius = greater(r.max_radius, o.max_radius);
+        r.max_displacement2 = greater(r.max_displacement2, o.displacement2);
     }
     if (p.radius.data != nullptr && outs.empty()) r.max_radius = 0.0f;
     return r;
@@ -348,7 +365,7 @@ std::uint32_t project_boundary(CollisionParticles& p, std::uint8_t* dead, std::u
         constexpr bool Kill = decltype(kill)::value;
         fn = p.radius.data != nullptr ? &project_range<Shape, Kill, true> : &project_range<Shape, Kill, false>;
     });
-    const Walls w = walls_of(pass, p.dt);
+    const Walls w = walls_of(pass);
     thread_local std::vector<std::uint32_t> outs;
     run_ranges(p.count, tasks, outs, [&](std::uint32_t begin, std::uint32_t end, std::uint32_t& out) {
         fn(p, dead, hits, w, begin, end, out);
@@ -371,7 +388,7 @@ DeriveResult derive(CollisionParticles& p, std::uint8_t* dead, std::uint8_t* hit
             },
             p.radius.data != nullptr, pass.measure);
     });
-    const Walls w = walls_of(pass.boundary, p.dt);
+    const Walls w = walls_of(pass.boundary);
     thread_local std::vector<DeriveOut> outs;
     run_ranges(p.count, tasks, outs, [&](std::uint32_t begin, std::uint32_t end, DeriveOut& out) {
         fn(p, dead, hits, w, pass.origin, begin, end, out);
@@ -380,8 +397,8 @@ DeriveResult derive(CollisionParticles& p, std::uint8_t* dead, std::uint8_t* hit
     r.extent.box = {vec3{kInf}, vec3{-kInf}};
     for (const DeriveOut& o : outs) {
         r.boundary_hits += o.hits;
-        r.extent.max_distance2 = std::max(r.extent.max_distance2, o.d2);
-        r.extent.max_speed2 = std::max(r.extent.max_speed2, o.s2);
+        r.extent.max_distance2 = greater(r.extent.max_distance2, o.d2);
+        r.extent.max_speed2 = greater(r.extent.max_speed2, o.s2);
         r.extent.box.min = glm::min(r.extent.box.min, vec3{o.lo[0], o.lo[1], o.lo[2]});
         r.extent.box.max = glm::max(r.extent.box.max, vec3{o.hi[0], o.hi[1], o.hi[2]});
     }

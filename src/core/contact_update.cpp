@@ -24,7 +24,7 @@ CollisionParticles collision_view(EmitterInstance& instance, const UpdateSetting
     c.count = pool.size;
     c.x = pool.x.data(), c.y = pool.y.data(), c.z = pool.z.data();
     c.vx = pool.vx.data(), c.vy = pool.vy.data(), c.vz = pool.vz.data();
-    c.mx = s.mx.data(), c.my = s.my.data(), c.mz = s.mz.data();
+    c.sx = s.sx.data(), c.sy = s.sy.data(), c.sz = s.sz.data();
     c.inv_mass = column_ref(pool.inv_mass, constant_inv_mass(d));
     c.radius = column_ref(pool.radius, constant_radius(d));
     c.restitution = column_ref(pool.restitution, constant_restitution(d));
@@ -42,8 +42,8 @@ CollisionParticles collision_view(EmitterInstance& instance, const UpdateSetting
 }  // namespace
 
 void ContactScratch::fit(std::uint32_t capacity) {
-    if (mx.size() >= capacity) return;
-    for (std::vector<float>* column : {&mx, &my, &mz}) column->resize(capacity);
+    if (sx.size() >= capacity) return;
+    for (std::vector<float>* column : {&sx, &sy, &sz}) column->resize(capacity);
     hits.resize(capacity);
 }
 
@@ -56,7 +56,7 @@ MotionOutcome contact_phase(EmitterInstance& instance, const UpdateFrame& frame,
     Solver& solver = *instance.solver;
     ContactScratch& scratch = instance.contacts;
     scratch.fit(pool.capacity());
-    PoolColumns columns{pool, instance.dead, {{&scratch.mx, &scratch.my, &scratch.mz}, {&scratch.hits}}};
+    PoolColumns columns{pool, instance.dead, {{&scratch.sx, &scratch.sy, &scratch.sz}, {&scratch.hits}}};
     const float h = frame.step / float(frame.substeps);
     const BoundaryPass boundary{frame.collides && d.physics.boundary.type != BoundaryType::none ? &d.physics.boundary
                                                                                                : nullptr,

@@ -17,10 +17,10 @@
 
 namespace mote::detail {
 
-/// Per-particle scratch of the updates with inter-collisions: the motion the
-/// contacts made in the substep, and which walls the particle touched.
+/// Per-particle scratch of the updates with inter-collisions: the positions
+/// predicted for the substep, and which walls the particle touched.
 struct ContactScratch {
-    std::vector<float> mx, my, mz;
+    std::vector<float> sx, sy, sz;
     std::vector<std::uint8_t> hits;
     /// Makes room for `capacity` particles (contents are rewritten every substep).
     void fit(std::uint32_t capacity);

@@ -12,6 +12,7 @@
 
 #include "boundary_shapes.hpp"
 #include "mote/tasks.hpp"
+#include "select.hpp"
 
 namespace mote::detail {
 namespace {
@@ -31,7 +32,7 @@ inline void box_axis(float& p, float& v, float lo, float hi, float restitution, 
     const bool out_moving = (below & (v < 0.0f)) | (above & (v > 0.0f));
     const float e = std::abs(v) < threshold ? 0.0f : restitution;
     const float wall = below ? lo : hi;
-    const float depth = std::min(std::abs(p - wall), hi - lo);
+    const float depth = lesser(std::abs(p - wall), hi - lo);
     const float mirrored = below ? lo + e * depth : hi - e * depth;
     p = out_moving ? mirrored : (below ? lo : (above ? hi : p));
     v = out_moving ? -e * v : v;
@@ -66,7 +67,7 @@ void range_pass(ParticlePool& pool, const FreeUpdate& u, std::uint8_t* __restric
     // min, max and + reductions are exact in any order, so vectorising them
     // changes no result; the pragma lets the compiler do so without fast-math.
 #pragma omp simd reduction(+ : expired, hits) reduction(max : d2max, s2max, hix, hiy, hiz) reduction(min : lox, loy, loz)
-    for (std::uint32_t i = begin; i < end; ++i) {
+    for (std::size_t i = begin; i < end; ++i) {
         float px = x[i], py = y[i], pz = z[i];
         float ux = vx[i] + dvx, uy = vy[i] + dvy, uz = vz[i] + dvz;
         px += ux * dt, py += uy * dt, pz += uz * dt;
@@ -105,7 +106,7 @@ void range_pass(ParticlePool& pool, const FreeUpdate& u, std::uint8_t* __restric
                 const float vn = nx * ux + ny * uy + nz * uz;
                 const bool into = (!inside) & (vn < 0.0f);
                 const float ev = -vn < threshold ? 0.0f : e;
-                const float target = into ? room - std::min(ev * (d - room), room) : room;
+                const float target = into ? room - lesser(ev * (d - room), room) : room;
                 const float scale = inside ? 1.0f : target * inv;
                 px = b.sphere_center.x + dx * scale, py = b.sphere_center.y + dy * scale,
                 pz = b.sphere_center.z + dz * scale;
@@ -136,11 +137,11 @@ void range_pass(ParticlePool& pool, const FreeUpdate& u, std::uint8_t* __restric
         if constexpr (Measure) {  // the dead are left out
             const bool live = gone == 0;
             const float ox = px - o.x, oy = py - o.y, oz = pz - o.z;
-            d2max = std::max(d2max, live ? ox * ox + oy * oy + oz * oz : 0.0f);
-            s2max = std::max(s2max, live ? ux * ux + uy * uy + uz * uz : 0.0f);
-            lox = std::min(lox, live ? px : inf), loy = std::min(loy, live ? py : inf), loz = std::min(loz, live ? pz : inf);
-            hix = std::max(hix, live ? px : -inf), hiy = std::max(hiy, live ? py : -inf),
-            hiz = std::max(hiz, live ? pz : -inf);
+            d2max = greater(d2max, live ? ox * ox + oy * oy + oz * oz : 0.0f);
+            s2max = greater(s2max, live ? ux * ux + uy * uy + uz * uz : 0.0f);
+            lox = lesser(lox, live ? px : inf), loy = lesser(loy, live ? py : inf), loz = lesser(loz, live ? pz : inf);
+            hix = greater(hix, live ? px : -inf), hiy = greater(hiy, live ? py : -inf),
+            hiz = greater(hiz, live ? pz : -inf);
         }
     }
     out.expired = expired, out.hits = hits, out.d2 = d2max, out.s2 = s2max;
@@ -212,8 +213,8 @@ FreeUpdateResult run_free_update(ParticlePool& pool, const FreeUpdate& u, std::s
     for (const RangeOut& o : outs) {
         result.expired += o.expired;
         result.boundary_hits += o.hits;
-        result.extent.max_distance2 = std::max(result.extent.max_distance2, o.d2);
-        result.extent.max_speed2 = std::max(result.extent.max_speed2, o.s2);
+        result.extent.max_distance2 = greater(result.extent.max_distance2, o.d2);
+        result.extent.max_speed2 = greater(result.extent.max_speed2, o.s2);
         result.extent.box.min = glm::min(result.extent.box.min, vec3{o.lo[0], o.lo[1], o.lo[2]});
         result.extent.box.max = glm::max(result.extent.box.max, vec3{o.hi[0], o.hi[1], o.hi[2]});
     }

@@ -186,7 +186,8 @@ TEST_P(Collision, CoincidentParticlesPartAtTheDepenetrationSpeedWithoutBeingFire
     ASSERT_TRUE(test::all_finite(p));
     EXPECT_NEAR(glm::distance(p.position(0), p.position(1)), 1.0f, 1e-5f);
     EXPECT_NEAR(p.position(by_id(p, 0)).y - p.position(by_id(p, 1)).y, 1.0f, 1e-5f);
-    for (std::size_t i = 0; i < p.size(); ++i) EXPECT_EQ(glm::length(p.velocity(i)), 0.0f);
+    // Not fired off: what is left is the rounding of positions near 1 m over a 0.01 s step.
+    for (std::size_t i = 0; i < p.size(); ++i) EXPECT_LT(glm::length(p.velocity(i)), 1e-4f);
 }
 
 INSTANTIATE_TEST_SUITE_P(Solvers, Collision, ::testing::Values(SolverKind::reference, SolverKind::grid),

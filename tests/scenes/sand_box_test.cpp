@@ -51,7 +51,12 @@ TEST(SandBox, GrainsPourIntoTheBoxAndSettleIntoAPile) {
     EXPECT_LT(speed, 0.01);
     ASSERT_GE(kinetic.size(), 4u);
     EXPECT_LT(kinetic.back(), 0.1 * kinetic.front());
-    for (std::size_t k = 1; k < kinetic.size(); ++k) EXPECT_LT(kinetic[k], 3.0 * kinetic[k - 1]) << "stirred up again";
+    // Never stirred up again: a frictionless pile may still let a grain slide
+    // down its side (a few mJ), but nothing brings back a fifth of what the
+    // pour left moving.
+    for (std::size_t k = 1; k < kinetic.size(); ++k) {
+        EXPECT_LT(kinetic[k], std::max(3.0 * kinetic[k - 1], 0.2 * kinetic.front())) << "stirred up again";
+    }
 
     // Packed, not crushed: touching grains overlap by a few percent at most.
     const ContactStats contacts = contact_stats(run->world(), id);

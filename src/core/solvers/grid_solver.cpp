@@ -27,6 +27,9 @@ namespace mote::detail {
 namespace {
 
 constexpr std::uint32_t kParticlesPerRange = 16384;
+// Emitters with at least this many particles are reordered by cell at every
+// build; smaller ones fit in the cache and are only sorted through an index.
+constexpr std::uint32_t kReorderFrom = 16384;
 
 float contact_distance(const CollisionParticles& p) { return 2.0f * p.max_radius + p.contact_margin; }
 
@@ -38,51 +41,47 @@ public:
         contacts.clear();
         const float cell = contact_distance(p);
         if (!(cell > 0.0f) || p.count < 2) return;
-        // Sorted copies of the positions and radii, so the pool is left as it is.
-        Aabb bounds = live_bounds(p);
-        grid_.build(p, bounds, cell, tasks);
-        const std::span<const std::uint32_t> order = grid_.order();
-        const auto live = static_cast<std::uint32_t>(order.size());
-        sorted_.assign(4 * std::size_t{live}, 0.0f);
-        float* sx = sorted_.data();
-        float* sy = sx + live;
-        float* sz = sy + live;
-        float* sr = sz + live;
-        for (std::uint32_t k = 0; k < live; ++k) {
-            sx[k] = p.x[order[k]], sy[k] = p.y[order[k]], sz[k] = p.z[order[k]], sr[k] = p.radius[order[k]];
-        }
-        CollisionParticles s = p;
-        s.count = live;
-        s.x = sx, s.y = sy, s.z = sz;
-        s.radius = {p.radius.data != nullptr ? sr : nullptr, p.radius.constant};
-        lists_.build(s, grid_, 0.0f, tasks);
+        grid_.build(p, live_bounds(p), cell, tasks);
+        lists_.build(sorted_copies(p, grid_.order(), true), grid_, 0.0f, tasks);
         for (std::uint32_t layer = 0; layer < lists_.layers(); ++layer) {
-            for (const Pair& pair : lists_.pairs(layer)) {
-                const std::uint32_t a = order[pair.a], b = order[pair.b];
-                contacts.push_back({std::min(a, b), std::max(a, b)});
-            }
+            for (const Pair& pair : lists_.pairs(layer)) contacts.push_back({std::min(pair.a, pair.b), std::max(pair.a, pair.b)});
         }
         std::sort(contacts.begin(), contacts.end());
     }
 
     std::uint32_t build(PoolColumns& columns, PoolReorder& reorder, const CollisionParticles& p, const Aabb& bounds,
                         float skin, TaskSystem& tasks) override {
-        const std::uint32_t before = columns.pool.size;
         const float cell = contact_distance(p) + skin;
         enabled_ = cell > 0.0f;
         if (!enabled_) return reorder.remove_dead(columns, tasks);
         grid_.build(p, bounds, cell, tasks);
-        reorder.permute(columns, grid_.order(), tasks);
-        const std::uint32_t live = columns.pool.size;
-        anchor_[0].assign(columns.pool.x.begin(), columns.pool.x.begin() + live);
-        anchor_[1].assign(columns.pool.y.begin(), columns.pool.y.begin() + live);
-        anchor_[2].assign(columns.pool.z.begin(), columns.pool.z.begin() + live);
-        CollisionParticles sorted = p;
-        sorted.count = live;
-        sorted.x = columns.pool.x.data(), sorted.y = columns.pool.y.data(), sorted.z = columns.pool.z.data();
-        sorted.radius = column_ref(columns.pool.radius, p.radius.constant);
-        lists_.build(sorted, grid_, skin, tasks);
-        return before - live;
+        std::uint32_t removed = 0;
+        bool indexed = true;
+        if (p.count >= kReorderFrom) {
+            // Large emitters are kept in grid order, so the passes read
+            // neighbours from nearby memory; the dead are dropped on the way.
+            removed = p.count - grid_.live();
+            reorder.permute(columns, grid_.order(), tasks);
+            indexed = false;
+        } else {
+            // remove_dead() moves the columns (p's pointers go stale): map the
+            // grid's order to the indices after it first.
+            remap_order(p);
+            removed = reorder.remove_dead(columns, tasks);
+        }
+        const ParticlePool& pool = columns.pool;
+        const std::uint32_t n = pool.size;
+        for (int a = 0; a < 3; ++a) {
+            const std::vector<float>& column = a == 0 ? pool.x : (a == 1 ? pool.y : pool.z);
+            anchor_[a].assign(column.begin(), column.begin() + n);
+        }
+        CollisionParticles now = p;
+        now.count = n;
+        now.x = columns.pool.x.data(), now.y = columns.pool.y.data(), now.z = columns.pool.z.data();
+        now.radius = column_ref(columns.pool.radius, p.radius.constant);
+        lists_.build(sorted_copies(now, indexed ? std::span<const std::uint32_t>(order_) : grid_.order(), indexed),
+                     grid_, skin, tasks);
+        return removed;
     }
 
     const float* anchor(int axis) const override { return enabled_ ? anchor_[axis].data() : nullptr; }
@@ -97,10 +96,10 @@ public:
             using T = decltype(traits);
             if (p.scheme == CollisionScheme::jacobi) return jacobi_pass<T>(p, first, tasks);
             return each_layer(tasks, [&](std::uint32_t layer) {
-                const std::vector<Pair>& pairs = lists_.pairs(layer);
+                const PairList& pairs = lists_.pairs(layer);
                 float* incoming = lists_.incoming(layer).data();
                 std::uint32_t touching = 0;
-                const auto n = static_cast<std::uint32_t>(pairs.size());
+                const std::uint32_t n = pairs.size();
                 if (first) {
                     for (std::uint32_t k = 0; k < n; ++k) touching += solve_pair_position<T, true>(p, pairs[k].a, pairs[k].b, incoming[k]);
                 } else {
@@ -116,9 +115,9 @@ public:
         with_pair_traits(p, [&](auto traits) {
             using T = decltype(traits);
             each_layer(tasks, [&](std::uint32_t layer) {
-                const std::vector<Pair>& pairs = lists_.pairs(layer);
+                const PairList& pairs = lists_.pairs(layer);
                 const float* incoming = lists_.incoming(layer).data();
-                const auto n = static_cast<std::uint32_t>(pairs.size());
+                const std::uint32_t n = pairs.size();
                 for (std::uint32_t k = 0; k < n; ++k) solve_pair_velocity<T>(p, pairs[k].a, pairs[k].b, incoming[k]);
                 return 0u;
             });
@@ -126,6 +125,45 @@ public:
     }
 
 private:
+    // Positions and radii in grid order, padded for the lister (pair_lists.hpp).
+    SortedParticles sorted_copies(const CollisionParticles& p, std::span<const std::uint32_t> order, bool indexed) {
+        const auto n = static_cast<std::uint32_t>(order.size());
+        const std::size_t stride = std::size_t{n} + kSortedPadding;
+        sorted_.resize(4 * stride);
+        float* sx = sorted_.data();
+        float* sy = sx + stride;
+        float* sz = sy + stride;
+        float* sr = sz + stride;
+        const bool radii = p.radius.data != nullptr;
+        for (std::uint32_t k = 0; k < n; ++k) {
+            const std::uint32_t i = indexed ? order[k] : k;
+            sx[k] = p.x[i], sy[k] = p.y[i], sz[k] = p.z[i];
+            if (radii) sr[k] = p.radius.data[i];
+        }
+        for (std::size_t k = n; k < stride; ++k) sx[k] = sy[k] = sz[k] = sr[k] = 0.0f;
+        SortedParticles s;
+        s.x = sx, s.y = sy, s.z = sz;
+        s.radius = radii ? sr : nullptr;
+        s.radius_constant = p.radius.constant;
+        s.contact_margin = p.contact_margin;
+        s.index = indexed ? order.data() : nullptr;
+        return s;
+    }
+
+    // The grid's order (of live particles only) with every particle index
+    // moved down past the dead before it, as remove_dead() will move them.
+    void remap_order(const CollisionParticles& p) {
+        const std::span<const std::uint32_t> order = grid_.order();
+        shift_.resize(p.count);
+        std::uint32_t dead = 0;
+        for (std::uint32_t i = 0; i < p.count; ++i) {
+            shift_[i] = i - dead;
+            dead += p.dead[i] != 0 ? 1u : 0u;
+        }
+        order_.resize(order.size());
+        for (std::size_t k = 0; k < order.size(); ++k) order_[k] = shift_[order[k]];
+    }
+
     static Aabb live_bounds(const CollisionParticles& p) {
         Aabb box{vec3{0.0f}, vec3{-1.0f}};
         bool any = false;
@@ -164,10 +202,10 @@ private:
         contacts_.assign(n, 0);
         for (auto* a : {&dx_, &dy_, &dz_}) a->assign(n, 0.0f);
         const std::uint32_t touching = each_layer(tasks, [&](std::uint32_t layer) {
-            const std::vector<Pair>& pairs = lists_.pairs(layer);
+            const PairList& pairs = lists_.pairs(layer);
             float* incoming = lists_.incoming(layer).data();
             std::uint32_t count = 0;
-            for (std::size_t k = 0; k < pairs.size(); ++k) {
+            for (std::uint32_t k = 0; k < pairs.size(); ++k) {
                 const std::uint32_t a = pairs[k].a, b = pairs[k].b;
                 bool touches = false;
                 PairPush c;
@@ -201,7 +239,6 @@ private:
             const std::uint32_t begin = range * kParticlesPerRange, end = std::min(n, begin + kParticlesPerRange);
             for (std::uint32_t i = begin; i < end; ++i) {
                 p.x[i] += dx_[i], p.y[i] += dy_[i], p.z[i] += dz_[i];
-                p.mx[i] += dx_[i], p.my[i] += dy_[i], p.mz[i] += dz_[i];
             }
         });
         return touching;
@@ -213,6 +250,7 @@ private:
     bool first_ = true;
     std::vector<float> anchor_[3];
     std::vector<float> sorted_;
+    std::vector<std::uint32_t> order_, shift_;
     std::vector<std::uint32_t> layer_result_;
     std::vector<std::uint32_t> contacts_;
     std::vector<float> dx_, dy_, dz_;

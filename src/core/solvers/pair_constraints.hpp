@@ -5,8 +5,8 @@
 //
 // Position pass: a pair closer than r_a + r_b (+ the points' margin) is pushed
 // apart along the line between their centres by the minimum translation
-// distance, shared by inverse mass. The push is motion (added to m, which
-// derive() turns into velocity), so a particle resting on another stops. What
+// distance, shared by inverse mass. The push is motion (derive() turns it into
+// velocity), so a particle resting on another stops. What
 // the substep's approach made is pushed apart at once; an older overlap (a
 // crowded spawn) at most max_depenetration_speed x dt per pass, so particles
 // spawned into each other part at that speed instead of jumping.
@@ -54,6 +54,23 @@ struct PairTraits {
     static constexpr bool may_die = MayDie;
 };
 
+/// The shares of a correction a and b take: their inverse mass over the
+/// pair's. False if neither can move. Equal masses share exactly half.
+template <class T>
+inline bool shares(const CollisionParticles& p, std::uint32_t a, std::uint32_t b, float& ka, float& kb) {
+    if constexpr (T::mass_column) {
+        const float wa = p.inv_mass.data[a], wb = p.inv_mass.data[b];
+        const float w = wa + wb;
+        if (!(w > 0.0f)) return false;
+        ka = wa / w;
+        kb = wb / w;
+        return true;
+    } else {
+        ka = kb = 0.5f;
+        return p.inv_mass.constant > 0.0f;
+    }
+}
+
 /// The correction of one overlapping pair, along n (from b to a).
 struct PairPush {
     float nx, ny, nz;
@@ -83,14 +100,10 @@ inline bool pair_push(const CollisionParticles& p, std::uint32_t a, std::uint32_
     out.ny = dist > 0.0f ? dy * inv : 1.0f;
     out.nz = dist > 0.0f ? dz * inv : 0.0f;
     out.vn = (p.vx[a] - p.vx[b]) * out.nx + (p.vy[a] - p.vy[b]) * out.ny + (p.vz[a] - p.vz[b]) * out.nz;
-    const float wa = read<T::mass_column>(p.inv_mass, a), wb = read<T::mass_column>(p.inv_mass, b);
-    const float w = wa + wb;
-    if (!(w > 0.0f)) return false;
+    if (!shares<T>(p, a, b, out.ka, out.kb)) return false;
     const float depth = reach - dist;
     const float approach = std::max(-out.vn, 0.0f) * p.dt;
     out.push = std::min(depth, approach + p.max_depenetration_speed * p.dt);
-    out.ka = wa / w;
-    out.kb = wb / w;
     return true;
 }
 
@@ -118,8 +131,6 @@ inline std::uint32_t solve_pair_position(CollisionParticles& p, std::uint32_t a,
     const float sa = c.push * c.ka, sb = c.push * c.kb;
     p.x[a] += c.nx * sa, p.y[a] += c.ny * sa, p.z[a] += c.nz * sa;
     p.x[b] -= c.nx * sb, p.y[b] -= c.ny * sb, p.z[b] -= c.nz * sb;
-    p.mx[a] += c.nx * sa, p.my[a] += c.ny * sa, p.mz[a] += c.nz * sa;
-    p.mx[b] -= c.nx * sb, p.my[b] -= c.ny * sb, p.mz[b] -= c.nz * sb;
     return 1;
 }
 
@@ -146,12 +157,9 @@ inline void solve_pair_velocity(CollisionParticles& p, std::uint32_t a, std::uin
         target = -e * closing;
     }
     const float dv = target - vn;
-    if (dv == 0.0f) return;
-    const float wa = read<T::mass_column>(p.inv_mass, a), wb = read<T::mass_column>(p.inv_mass, b);
-    const float w = wa + wb;
-    if (!(w > 0.0f)) return;
-    const float j = dv / w;
-    const float ja = j * wa, jb = j * wb;
+    float ka = 0.0f, kb = 0.0f;
+    if (dv == 0.0f || !shares<T>(p, a, b, ka, kb)) return;
+    const float ja = dv * ka, jb = dv * kb;
     p.vx[a] += nx * ja, p.vy[a] += ny * ja, p.vz[a] += nz * ja;
     p.vx[b] -= nx * jb, p.vy[b] -= ny * jb, p.vz[b] -= nz * jb;
 }

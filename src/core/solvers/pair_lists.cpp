@@ -1,6 +1,11 @@
 #include "solvers/pair_lists.hpp"
 
 #include <algorithm>
+#include <bit>
+
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
 
 #include "mote/tasks.hpp"
 #include "solvers/pair_constraints.hpp"
@@ -8,60 +13,126 @@
 namespace mote::detail {
 namespace {
 
-// A window of one neighbouring row: the sorted positions whose minor cell is
-// within one of the current particle's. Particles of a row come in minor-cell
-// order, so the window only ever moves forward.
+// Tests particle k against the candidates [lo, hi) four at a time, writing
+// every pair in reach at `slot` (room for hi - lo); returns how many. The same
+// sums in the same order as one at a time, so the same pairs.
+template <bool RadiusColumn>
+inline std::uint32_t test_range(const SortedParticles& s, std::uint32_t k, const float* own, float reach_k,
+                                float fixed_reach2, std::uint32_t lo, std::uint32_t hi, Pair* __restrict slot) {
+    std::uint32_t kept = 0;
+    const std::uint32_t a = s.index != nullptr ? s.index[k] : k;
+    auto keep = [&](std::uint32_t j) { slot[kept++] = {a, s.index != nullptr ? s.index[j] : j}; };
+#if defined(__SSE2__)
+    const __m128 px = _mm_set1_ps(own[0]), py = _mm_set1_ps(own[1]), pz = _mm_set1_ps(own[2]);
+    const __m128 fixed = _mm_set1_ps(fixed_reach2), reach_own = _mm_set1_ps(reach_k);
+    for (std::uint32_t j = lo; j < hi; j += 4) {
+        const __m128 dx = _mm_sub_ps(px, _mm_loadu_ps(s.x + j));
+        const __m128 dy = _mm_sub_ps(py, _mm_loadu_ps(s.y + j));
+        const __m128 dz = _mm_sub_ps(pz, _mm_loadu_ps(s.z + j));
+        const __m128 d2 = _mm_add_ps(_mm_add_ps(_mm_mul_ps(dx, dx), _mm_mul_ps(dy, dy)), _mm_mul_ps(dz, dz));
+        __m128 reach2 = fixed;
+        if constexpr (RadiusColumn) {
+            const __m128 reach = _mm_add_ps(reach_own, _mm_loadu_ps(s.radius + j));
+            reach2 = _mm_mul_ps(reach, reach);
+        }
+        const std::uint32_t left = hi - j;
+        const unsigned lanes = left >= 4 ? 15u : (1u << left) - 1u;
+        // Pairs in reach are few: a loop over the set bits, not a store per lane.
+        for (unsigned in = static_cast<unsigned>(_mm_movemask_ps(_mm_cmplt_ps(d2, reach2))) & lanes; in != 0;
+             in &= in - 1) {
+            keep(j + static_cast<std::uint32_t>(std::countr_zero(in)));
+        }
+    }
+#else
+    for (std::uint32_t j = lo; j < hi; ++j) {
+        const float dx = own[0] - s.x[j], dy = own[1] - s.y[j], dz = own[2] - s.z[j];
+        float reach2 = fixed_reach2;
+        if constexpr (RadiusColumn) {
+            const float reach = reach_k + s.radius[j];
+            reach2 = reach * reach;
+        }
+        if (dx * dx + dy * dy + dz * dz < reach2) keep(j);
+    }
+#endif
+    return kept;
+}
+
+// The candidates of a run of particles of a row in some neighbouring rows: the
+// sorted positions whose minor cell is within one of the particle's. Rows are
+// in minor-cell order, so a window only moves forward as the particle does.
+// When the rows are short they are taken whole instead: testing a few more
+// candidates costs less than finding the window's ends, which the branch
+// predictor cannot guess.
 struct Window {
-    std::uint32_t lo, end;
+    std::uint32_t lo, hi, end;
 };
 
+constexpr std::uint32_t kWhole = 16;
+
+// Moves `w` to particle k's minor cell m.
+inline void slide(Window& w, const std::uint32_t* minor, std::uint32_t m) {
+    while (w.lo < w.end && minor[w.lo] + 1 < m) ++w.lo;
+    if (w.hi < w.lo) w.hi = w.lo;
+    while (w.hi < w.end && minor[w.hi] <= m + 1) ++w.hi;
+}
+
 template <bool RadiusColumn>
-void list_layer(const CollisionParticles& p, const RowGrid& grid, std::uint32_t layer, float skin, std::vector<Pair>& out) {
+void list_layer(const SortedParticles& s, const RowGrid& grid, std::uint32_t layer, float skin, PairList& out) {
     out.clear();
     const std::uint32_t per_layer = grid.rows_per_layer();
     const std::uint32_t* minor = grid.minor();
-    const float* __restrict x = p.x;
-    const float* __restrict y = p.y;
-    const float* __restrict z = p.z;
-    const float* __restrict radius = p.radius.data;
-    const float fixed_reach = 2.0f * p.radius.constant + p.contact_margin + skin;
+    const float fixed_reach = 2.0f * s.radius_constant + s.contact_margin + skin;
     const float fixed_reach2 = fixed_reach * fixed_reach;
-    const float extra = p.contact_margin + skin;
-    auto candidate = [&](std::uint32_t k, std::uint32_t j) {
-        const float dx = x[k] - x[j], dy = y[k] - y[j], dz = z[k] - z[j];
-        const float d2 = dx * dx + dy * dy + dz * dz;
-        float reach2 = fixed_reach2;
-        if constexpr (RadiusColumn) {
-            const float reach = radius[k] + radius[j] + extra;
-            reach2 = reach * reach;
-        }
-        if (d2 < reach2) out.push_back({k, j});
-    };
+    const float extra = s.contact_margin + skin;
     const bool next_layer = layer + 1 < grid.layers();
     for (std::uint32_t r = 0; r < per_layer; ++r) {
         const std::uint32_t row = layer * per_layer + r;
         const std::uint32_t begin = grid.row_begin(row), end = grid.row_begin(row + 1);
         if (begin == end) continue;
-        Window windows[4];
-        int count = 0;
-        auto add = [&](std::uint32_t other) {
-            const std::uint32_t b = grid.row_begin(other), e = grid.row_begin(other + 1);
-            if (b != e) windows[count++] = {b, e};
-        };
-        if (r + 1 < per_layer) add(row + 1);
-        if (next_layer) {
-            const std::uint32_t above = row + per_layer;
-            if (r > 0) add(above - 1);
-            add(above);
-            if (r + 1 < per_layer) add(above + 1);
+        // Rows next to each other in a layer are next to each other in the
+        // sorted order: the row and the next one make one range, and the
+        // three rows of the next layer another.
+        const bool has_next = r + 1 < per_layer;
+        const std::uint32_t near_end = grid.row_begin(has_next ? row + 2 : row + 1);
+        const std::uint32_t above = row + per_layer;
+        const std::uint32_t up_lo = next_layer ? grid.row_begin(r > 0 ? above - 1 : above) : 0;
+        const std::uint32_t up_hi = next_layer ? grid.row_begin(has_next ? above + 2 : above + 1) : 0;
+        const bool near_whole = near_end - begin <= kWhole, up_whole = up_hi - up_lo <= kWhole;
+        // Windows of the long rows: the row, the next, and the three above.
+        Window windows[5];
+        windows[0] = {begin, begin, end};
+        windows[1] = {end, end, near_end};
+        std::uint32_t up_row = r > 0 ? above - 1 : above;
+        for (int w = 2; w < 5; ++w, ++up_row) {
+            const bool exists = next_layer && up_row < above + (has_next ? 2u : 1u);
+            const std::uint32_t b = exists ? grid.row_begin(up_row) : 0, e = exists ? grid.row_begin(up_row + 1) : 0;
+            windows[w] = {b, b, e};
         }
         for (std::uint32_t k = begin; k < end; ++k) {
             const std::uint32_t m = minor[k];
-            for (std::uint32_t j = k + 1; j < end && minor[j] <= m + 1; ++j) candidate(k, j);
-            for (int w = 0; w < count; ++w) {
-                Window& win = windows[w];
-                while (win.lo < win.end && minor[win.lo] + 1 < m) ++win.lo;
-                for (std::uint32_t j = win.lo; j < win.end && minor[j] <= m + 1; ++j) candidate(k, j);
+            const float own[3] = {s.x[k], s.y[k], s.z[k]};
+            const float reach_k = RadiusColumn ? s.radius[k] + extra : 0.0f;
+            auto test = [&](std::uint32_t lo, std::uint32_t hi) {
+                if (lo >= hi) return;
+                Pair* slot = out.room(hi - lo);
+                out.keep(test_range<RadiusColumn>(s, k, own, reach_k, fixed_reach2, lo, hi, slot));
+            };
+            if (near_whole) {
+                test(k + 1, near_end);
+            } else {
+                windows[0].lo = k + 1;
+                for (int w = 0; w < 2; ++w) {
+                    slide(windows[w], minor, m);
+                    test(windows[w].lo, windows[w].hi);
+                }
+            }
+            if (up_whole) {
+                test(up_lo, up_hi);
+            } else {
+                for (int w = 2; w < 5; ++w) {
+                    slide(windows[w], minor, m);
+                    test(windows[w].lo, windows[w].hi);
+                }
             }
         }
     }
@@ -69,18 +140,25 @@ void list_layer(const CollisionParticles& p, const RowGrid& grid, std::uint32_t 
 
 }  // namespace
 
-void PairLists::build(const CollisionParticles& p, const RowGrid& grid, float skin, TaskSystem& tasks) {
+void PairList::grow(std::uint32_t needed) {
+    const std::uint32_t capacity = std::max(needed, capacity_ + capacity_ / 2 + 256);
+    std::unique_ptr<Pair[]> data(new Pair[capacity]);
+    std::copy(data_.get(), data_.get() + size_, data.get());
+    data_ = std::move(data);
+    capacity_ = capacity;
+}
+
+void PairLists::build(const SortedParticles& s, const RowGrid& grid, float skin, TaskSystem& tasks) {
     layers_ = grid.layers();
     if (pairs_.size() < layers_) {
         pairs_.resize(layers_);
         incoming_.resize(layers_);
     }
-    const bool radius_column = p.radius.data != nullptr;
     tasks.for_each_range(layers_, [&](std::uint32_t layer, std::uint32_t) {
-        if (radius_column) {
-            list_layer<true>(p, grid, layer, skin, pairs_[layer]);
+        if (s.radius != nullptr) {
+            list_layer<true>(s, grid, layer, skin, pairs_[layer]);
         } else {
-            list_layer<false>(p, grid, layer, skin, pairs_[layer]);
+            list_layer<false>(s, grid, layer, skin, pairs_[layer]);
         }
         incoming_[layer].resize(pairs_[layer].size());
     });

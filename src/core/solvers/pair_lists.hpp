@@ -13,6 +13,7 @@
 // then the odd layers', with the same result whatever the number of threads.
 
 #include <cstdint>
+#include <memory>
 #include <vector>
 
 #include "solvers/row_grid.hpp"
@@ -25,13 +26,56 @@ struct Pair {
     std::uint32_t b;
 };
 
+/// A growable array of pairs that hands out room before it is filled, so the
+/// lister can write every candidate and keep only those in reach, without a
+/// branch per candidate (which the distance test would mispredict).
+class PairList {
+public:
+    void clear() { size_ = 0; }
+    /// At least `count` writable pairs after the last kept one.
+    Pair* room(std::uint32_t count) {
+        if (size_ + count > capacity_) grow(size_ + count);
+        return data_.get() + size_;
+    }
+    /// Keeps `count` pairs written into room().
+    void keep(std::uint32_t count) { size_ += count; }
+    std::uint32_t size() const { return size_; }
+    const Pair* data() const { return data_.get(); }
+    const Pair& operator[](std::uint32_t k) const { return data_[k]; }
+    const Pair* begin() const { return data_.get(); }
+    const Pair* end() const { return data_.get() + size_; }
+
+private:
+    void grow(std::uint32_t needed);
+    std::unique_ptr<Pair[]> data_;
+    std::uint32_t size_ = 0;
+    std::uint32_t capacity_ = 0;
+};
+
+/// The particles in the grid's order, as the lister reads them: positions and
+/// radii by sorted position, readable 4 floats past the last one (padding, so
+/// short windows are tested 4 at a time without a branch per candidate).
+struct SortedParticles {
+    const float* x = nullptr;
+    const float* y = nullptr;
+    const float* z = nullptr;
+    const float* radius = nullptr;  ///< null: every particle has `radius_constant`
+    float radius_constant = 0.0f;
+    float contact_margin = 0.0f;
+    /// Sorted position -> particle index, the index pairs are listed by
+    /// (null: the same, the pool being in grid order).
+    const std::uint32_t* index = nullptr;
+};
+
+/// Floats a SortedParticles array must have readable past its last particle.
+inline constexpr std::uint32_t kSortedPadding = 4;
+
 class PairLists {
 public:
-    /// Lists the pairs of `p`, whose particle k is at the grid's sorted position k.
-    void build(const CollisionParticles& p, const RowGrid& grid, float skin, TaskSystem& tasks);
+    void build(const SortedParticles& p, const RowGrid& grid, float skin, TaskSystem& tasks);
 
     std::uint32_t layers() const { return layers_; }
-    const std::vector<Pair>& pairs(std::uint32_t layer) const { return pairs_[layer]; }
+    const PairList& pairs(std::uint32_t layer) const { return pairs_[layer]; }
     /// Per pair: its lowest normal velocity before the substep while touching,
     /// kNoContact if it has not touched (pair_constraints.hpp).
     std::vector<float>& incoming(std::uint32_t layer) { return incoming_[layer]; }
@@ -39,7 +83,7 @@ public:
 
 private:
     std::uint32_t layers_ = 0;
-    std::vector<std::vector<Pair>> pairs_;
+    std::vector<PairList> pairs_;
     std::vector<std::vector<float>> incoming_;
 };
 

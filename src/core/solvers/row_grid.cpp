@@ -20,9 +20,11 @@ std::uint32_t cells_along(float extent, float size) {
 }
 
 // The cell of coordinate q; NaN and far-away values land in the outermost
-// cells, where they are still checked exactly, only less efficiently.
+// cells, where they are still checked exactly, only less efficiently. The
+// conversion truncates, which is the floor for the non-negative values left
+// after the clamp (std::floor is a library call without SSE4.1).
 std::uint32_t cell_index(float q, float origin, float inverse, std::uint32_t cells) {
-    const float c = std::floor((q - origin) * inverse);
+    const float c = (q - origin) * inverse;
     const float top = float(cells - 1);
     const float clamped = c >= 0.0f ? (c < top ? c : top) : 0.0f;
     return static_cast<std::uint32_t>(clamped);
@@ -36,11 +38,12 @@ void RowGrid::choose_cells(const Aabb& bounds, float cell, std::uint32_t live) {
         const float e = bounds.max[a] - bounds.min[a];
         extent[a] = e > 0.0f ? e : 0.0f;  // also an empty box, or NaN
     }
-    // Minor: the longest axis (long rows, few of them); layer: the second
-    // longest (many independent layers for threads); row: the shortest.
+    // Minor: the shortest axis, so rows are short where particles lie flat (a
+    // floor, a pile) and the lister can test whole rows; layer: the longest
+    // (many independent layers for threads); row: the other.
     int by_extent[3] = {0, 1, 2};
     std::stable_sort(by_extent, by_extent + 3, [&](int a, int b) { return extent[a] > extent[b]; });
-    axis_[0] = by_extent[0], axis_[2] = by_extent[1], axis_[1] = by_extent[2];
+    axis_[2] = by_extent[0], axis_[1] = by_extent[1], axis_[0] = by_extent[2];
 
     float size[3] = {cell, cell, cell};
     // Very long rows: coarser minor cells (never finer than `cell`, so the
@@ -68,31 +71,75 @@ void RowGrid::choose_cells(const Aabb& bounds, float cell, std::uint32_t live) {
 void RowGrid::build(const CollisionParticles& p, const Aabb& bounds, float cell, TaskSystem& tasks) {
     const std::uint32_t n = p.count;
     choose_cells(bounds, cell, n);
-    const std::uint32_t layers = cells_[2];
-    const float* coordinate[3] = {p.x, p.y, p.z};
-    const float* q0 = coordinate[axis_[0]];
-    const float* q1 = coordinate[axis_[1]];
-    const float* q2 = coordinate[axis_[2]];
     layer_of_.resize(n);
-    cell_of_.resize(n);
+    row_of_.resize(n);
+    minor_of_.resize(n);
     const std::uint32_t ranges = (n + kRange - 1) / kRange;
-    histogram_.assign(std::size_t{ranges} * layers, 0);
+    tasks.for_each_range(ranges, [&](std::uint32_t range, std::uint32_t) {
+        const std::uint32_t begin = range * kRange, end = std::min(n, begin + kRange);
+        compute_cells(p, begin, end);
+    });
+    if (ranges <= 1) {
+        sort_small(n);
+    } else {
+        sort_large(n, ranges, tasks);
+    }
+}
 
-    // Cells, and how many particles of each range fall in each layer.
+// The cells of particles [begin, end): no branch, so the loop vectorises.
+void RowGrid::compute_cells(const CollisionParticles& p, std::uint32_t begin, std::uint32_t end) {
+    const float* coordinate[3] = {p.x, p.y, p.z};
+    const float* __restrict q0 = coordinate[axis_[0]];
+    const float* __restrict q1 = coordinate[axis_[1]];
+    const float* __restrict q2 = coordinate[axis_[2]];
+    const std::uint8_t* __restrict dead = p.dead;
+    std::uint32_t* __restrict layer_of = layer_of_.data();
+    std::uint32_t* __restrict row_of = row_of_.data();
+    std::uint32_t* __restrict minor_of = minor_of_.data();
+    const std::uint32_t per_layer = cells_[1];
+    for (std::size_t i = begin; i < end; ++i) {
+        const std::uint32_t c0 = cell_index(q0[i], origin_[0], inverse_[0], cells_[0]);
+        const std::uint32_t c1 = cell_index(q1[i], origin_[1], inverse_[1], cells_[1]);
+        const std::uint32_t c2 = cell_index(q2[i], origin_[2], inverse_[2], cells_[2]);
+        const bool gone = dead[i] != 0;
+        layer_of[i] = gone ? kDead : c2;
+        row_of[i] = gone ? kDead : c2 * per_layer + c1;
+        minor_of[i] = c0;
+    }
+}
+
+// One counting sort by row, then each row by minor cell.
+void RowGrid::sort_small(std::uint32_t n) {
+    const std::size_t rows = std::size_t{cells_[1]} * cells_[2];
+    row_start_.assign(rows + 1, 0);
+    for (std::uint32_t i = 0; i < n; ++i) {
+        if (row_of_[i] != kDead) ++row_start_[row_of_[i] + 1];
+    }
+    for (std::size_t r = 0; r < rows; ++r) row_start_[r + 1] += row_start_[r];
+    const std::uint32_t live = row_start_[rows];
+    cursor_.assign(row_start_.begin(), row_start_.end() - 1);
+    order_.resize(live);
+    minor_.resize(live);
+    for (std::uint32_t i = 0; i < n; ++i) {
+        const std::uint32_t row = row_of_[i];
+        if (row == kDead) continue;
+        const std::uint32_t at = cursor_[row]++;
+        order_[at] = i;
+        minor_[at] = minor_of_[i];
+    }
+    for (std::size_t r = 0; r < rows; ++r) sort_row(row_start_[r], row_start_[r + 1]);
+}
+
+// Per-range histograms by layer combined in range order, then layer by layer
+// in parallel a counting sort by row and a sort by minor cell within each row.
+void RowGrid::sort_large(std::uint32_t n, std::uint32_t ranges, TaskSystem& tasks) {
+    const std::uint32_t layers = cells_[2];
+    histogram_.assign(std::size_t{ranges} * layers, 0);
     tasks.for_each_range(ranges, [&](std::uint32_t range, std::uint32_t) {
         const std::uint32_t begin = range * kRange, end = std::min(n, begin + kRange);
         std::uint32_t* count = &histogram_[std::size_t{range} * layers];
         for (std::uint32_t i = begin; i < end; ++i) {
-            if (p.dead[i]) {
-                layer_of_[i] = kDead;
-                continue;
-            }
-            const std::uint32_t c0 = cell_index(q0[i], origin_[0], inverse_[0], cells_[0]);
-            const std::uint32_t c1 = cell_index(q1[i], origin_[1], inverse_[1], cells_[1]);
-            const std::uint32_t c2 = cell_index(q2[i], origin_[2], inverse_[2], cells_[2]);
-            layer_of_[i] = c2;
-            cell_of_[i] = std::uint64_t{c1} << 32 | c0;
-            ++count[c2];
+            if (layer_of_[i] != kDead) ++count[layer_of_[i]];
         }
     });
 
@@ -129,14 +176,43 @@ void RowGrid::build(const CollisionParticles& p, const Aabb& bounds, float cell,
     row_start_[rows] = live;
 }
 
+// Sorts the sorted positions [begin, end) of one row by minor cell, moving
+// order_ with minor_. Stable: equal cells keep the particles' index order.
+void RowGrid::sort_row(std::uint32_t begin, std::uint32_t end) {
+    if (end - begin < 2) return;
+    std::uint32_t* key = minor_.data();
+    std::uint32_t* index = order_.data();
+    bool sorted = true;
+    for (std::uint32_t k = begin + 1; k < end && sorted; ++k) sorted = key[k - 1] <= key[k];
+    if (sorted) return;
+    if (end - begin <= kInsertionSortLimit) {
+        for (std::uint32_t k = begin + 1; k < end; ++k) {
+            const std::uint32_t moving_key = key[k], moving = index[k];
+            std::uint32_t j = k;
+            for (; j > begin && key[j - 1] > moving_key; --j) key[j] = key[j - 1], index[j] = index[j - 1];
+            key[j] = moving_key, index[j] = moving;
+        }
+        return;
+    }
+    // Ties by index: the same order a stable sort gives.
+    scratch_.resize(end - begin);
+    for (std::uint32_t k = begin; k < end; ++k) scratch_[k - begin] = std::uint64_t{key[k]} << 32 | index[k];
+    std::sort(scratch_.begin(), scratch_.end());
+    for (std::uint32_t k = begin; k < end; ++k) {
+        key[k] = static_cast<std::uint32_t>(scratch_[k - begin] >> 32);
+        index[k] = static_cast<std::uint32_t>(scratch_[k - begin]);
+    }
+}
+
 // Counting sort of one layer's particles by row, then each row by minor cell.
-// Both keep the order of equal keys, which is the particles' index order.
+// The counting sort keeps the order of equal rows, which is the particles' index order.
 void RowGrid::sort_layer(std::uint32_t layer) {
     const std::uint32_t begin = layer_start_[layer], end = layer_start_[layer + 1];
     const std::uint32_t per_layer = cells_[1];
-    std::uint32_t* start = &row_start_[std::size_t{layer} * per_layer];
-    std::uint32_t* cursor = &cursor_[std::size_t{layer} * per_layer];
-    for (std::uint32_t k = begin; k < end; ++k) ++start[cell_of_[by_layer_[k]] >> 32];
+    const std::uint32_t first_row = layer * per_layer;
+    std::uint32_t* start = &row_start_[first_row];
+    std::uint32_t* cursor = &cursor_[first_row];
+    for (std::uint32_t k = begin; k < end; ++k) ++start[row_of_[by_layer_[k]] - first_row];
     std::uint32_t running = begin;
     for (std::uint32_t r = 0; r < per_layer; ++r) {
         const std::uint32_t count = start[r];
@@ -145,34 +221,11 @@ void RowGrid::sort_layer(std::uint32_t layer) {
     }
     for (std::uint32_t k = begin; k < end; ++k) {
         const std::uint32_t i = by_layer_[k];
-        order_[cursor[cell_of_[i] >> 32]++] = i;
+        const std::uint32_t at = cursor[row_of_[i] - first_row]++;
+        order_[at] = i;
+        minor_[at] = minor_of_[i];
     }
-    auto minor_of = [&](std::uint32_t i) { return static_cast<std::uint32_t>(cell_of_[i]); };
-    for (std::uint32_t r = 0; r < per_layer; ++r) {
-        std::uint32_t* first = order_.data() + start[r];
-        std::uint32_t* last = order_.data() + (r + 1 < per_layer ? start[r + 1] : end);
-        const bool sorted = std::is_sorted(first, last, [&](std::uint32_t a, std::uint32_t b) {
-            return minor_of(a) < minor_of(b);
-        });
-        if (!sorted) {
-            if (last - first <= std::ptrdiff_t{kInsertionSortLimit}) {
-                for (std::uint32_t* k = first + 1; k < last; ++k) {
-                    const std::uint32_t moving = *k;
-                    const std::uint32_t key = minor_of(moving);
-                    std::uint32_t* j = k;
-                    for (; j > first && minor_of(*(j - 1)) > key; --j) *j = *(j - 1);
-                    *j = moving;
-                }
-            } else {
-                // Ties by index: the same order a stable sort gives.
-                std::sort(first, last, [&](std::uint32_t a, std::uint32_t b) {
-                    const std::uint32_t ka = minor_of(a), kb = minor_of(b);
-                    return ka != kb ? ka < kb : a < b;
-                });
-            }
-        }
-        for (std::uint32_t* k = first; k < last; ++k) minor_[k - order_.data()] = minor_of(*k);
-    }
+    for (std::uint32_t r = 0; r < per_layer; ++r) sort_row(start[r], r + 1 < per_layer ? start[r + 1] : end);
 }
 
 }  // namespace mote::detail

@@ -1,16 +1,17 @@
 #pragma once
 // The broad phase of the grid solver: a uniform grid of cells at least one
 // contact distance (plus the skin) wide, over the box the live particles
-// occupy, stored as *rows*. A row is the line of cells along the particles'
-// longest axis (the minor axis); rows are indexed densely by their cell along
-// the two other axes, the row axis and the layer axis (the second longest), so
+// occupy, stored as *rows*. A row is the line of cells along the box's
+// shortest axis (the minor axis); rows are indexed densely by their cell along
+// the two other axes, the row axis and the layer axis (the longest), so
 // a cell's neighbours are found by index arithmetic, with no hashing:
 //   row = layer * rows_per_layer + row_cell
 // and within a row the particles are sorted by their minor cell.
 //
 // Built by a counting sort by layer (per-range histograms combined in range
 // order, so any number of threads gives the same order), then, layer by layer
-// in parallel, a counting sort by row and a sort by minor cell within each row.
+// in parallel, a counting sort by row and a sort by minor cell within each row
+// (a few thousand particles: one counting sort by row).
 // Both are stable and the pool is kept in the last build's order, so a build
 // moves few particles.
 //
@@ -44,14 +45,19 @@ public:
 
 private:
     void choose_cells(const Aabb& bounds, float cell, std::uint32_t live);
+    void compute_cells(const CollisionParticles& p, std::uint32_t begin, std::uint32_t end);
+    void sort_small(std::uint32_t n);
+    void sort_large(std::uint32_t n, std::uint32_t ranges, TaskSystem& tasks);
     void sort_layer(std::uint32_t layer);
+    void sort_row(std::uint32_t begin, std::uint32_t end);
 
     int axis_[3] = {0, 1, 2};           // world axis of the minor, row and layer directions
     float origin_[3] = {0, 0, 0};
     float inverse_[3] = {1, 1, 1};      // 1 / cell size per direction
     std::uint32_t cells_[3] = {1, 1, 1};
     std::vector<std::uint32_t> layer_of_;   // per particle; kDead for the dead
-    std::vector<std::uint64_t> cell_of_;    // per particle: row cell << 32 | minor cell
+    std::vector<std::uint32_t> row_of_;     // per particle; kDead for the dead
+    std::vector<std::uint32_t> minor_of_;   // per particle
     std::vector<std::uint32_t> histogram_;  // per (range, layer)
     std::vector<std::uint32_t> by_layer_;   // particle indices sorted by layer
     std::vector<std::uint32_t> layer_start_;
@@ -59,6 +65,7 @@ private:
     std::vector<std::uint32_t> cursor_;
     std::vector<std::uint32_t> order_;
     std::vector<std::uint32_t> minor_;
+    std::vector<std::uint64_t> scratch_;
 };
 
 }  // namespace mote::detail

@@ -5,11 +5,11 @@
 // its scratch memory (a grid, pair lists) between updates.
 //
 // One substep of an update with inter-collisions (contact_update.cpp):
-//   predict            v += a h; x += v h; motion m = 0        (contact_passes.cpp)
+//   predict            v += a h; x += v h; s = x               (contact_passes.cpp)
 //   build              broad phase, at most once per substep: every substep of
 //                      the first, later only when a particle moved past the skin
 //   solve_positions    collision_iterations times, each followed by the boundary
-//   derive             v += m / h, with the boundary's restitution
+//   derive             v += (x - s) / h, with the boundary's restitution
 //   solve_velocities   restitution and resting contacts of the pairs that touched
 // so velocities are the particles' motion (position-based dynamics, Mueller et
 // al. 2007), and bounces come from the velocities before the substep.
@@ -41,15 +41,13 @@ struct CollisionParticles {
     float* vx = nullptr;
     float* vy = nullptr;
     float* vz = nullptr;
-    /// The motion the contacts made in the substep: the part of each
-    /// correction that undoes an approach, which `derive` turns into velocity.
-    /// The rest of a correction (old overlap pushed apart, a separating pair)
-    /// moves the particle without making it move faster. Kept apart from the
-    /// positions so that it stays exact far from the origin. May be null for
-    /// find_contacts.
-    float* mx = nullptr;
-    float* my = nullptr;
-    float* mz = nullptr;
+    /// The positions predicted for the substep, before the position passes:
+    /// `derive` adds (x - predicted) / dt, the motion the contacts made, to
+    /// the velocity, so a particle nothing touched keeps its velocity exactly.
+    /// May be null for find_contacts.
+    float* sx = nullptr;
+    float* sy = nullptr;
+    float* sz = nullptr;
     ColumnRef inv_mass;
     ColumnRef radius;
     ColumnRef restitution;
