@@ -46,7 +46,7 @@ struct PredictOut {
 };
 
 template <bool First, bool Ages, bool LifetimeColumn, bool RadiusColumn, bool Anchored>
-void predict_range(CollisionParticles& p, std::uint8_t* __restrict dead, std::uint8_t* __restrict hits,
+void predict_range(CollisionParticles& p, std::uint8_t* __restrict dead, std::uint32_t* __restrict hits,
                    const PredictPass& u, std::uint32_t begin, std::uint32_t end, PredictOut& out) {
     float* __restrict x = p.x;
     float* __restrict y = p.y;
@@ -114,35 +114,69 @@ struct Walls {
     float e = 0.0f, threshold = 0.0f;
 };
 
+// A particle as the boundary sees it: where it is (q), what moved it without
+// motion this substep (t, valid if `carried`) and its velocity before the
+// substep (v).
+struct Moving {
+    float qx, qy, qz;
+    float tx, ty, tz;
+    float vx, vy, vz;
+    bool carried;  // an impact moved it this substep
+};
+
+// The part of a push back inside by `depth` that is not motion, as for a pair
+// (pair_constraints.hpp): all of it for an impact (closing faster than the
+// threshold: the wall's bounce comes in derive) or a particle an impact has
+// moved this substep, none otherwise. The boundary always pushes the whole depth.
+inline float teleport_of(float depth, bool impact) { return impact ? depth : 0.0f; }
+
 // One axis of a box: clamps q into [lo, hi]; returns the wall bits touched.
-inline std::uint32_t clamp_axis(float& q, AxisRange range, std::uint32_t low_bit, std::uint32_t high_bit) {
+inline std::uint32_t clamp_axis(float& q, float& t, float v, bool carried, float threshold, AxisRange range,
+                                std::uint32_t low_bit, std::uint32_t high_bit) {
     const bool below = q < range.lo, above = q > range.hi;
+    const float depth = below ? range.lo - q : (above ? q - range.hi : 0.0f);
+    const bool impact = carried | (below ? -v > threshold : v > threshold);
+    const float teleport = teleport_of(depth, impact);
     q = below ? range.lo : (above ? range.hi : q);
-    return (below ? low_bit : 0u) | (above ? high_bit : 0u);
+    t = (carried ? t : 0.0f) + (below ? teleport : (above ? -teleport : 0.0f));
+    return (below ? low_bit : 0u) | (above ? high_bit : 0u) | ((below | above) & impact ? kTeleported : 0u);
 }
 
 // Moves a centre inside the boundary (contain), or says it is outside (kill).
 // Returns the wall bits touched; for a kill boundary, 1 if outside.
 template <BoundaryType Shape, bool Kill>
-inline std::uint32_t project(const Walls& w, float r, float& qx, float& qy, float& qz) {
+inline std::uint32_t project(const Walls& w, float r, Moving& m) {
     if constexpr (Shape == BoundaryType::plane) {
-        const float c = plane_clearance(w.n, w.b.plane_distance, qx, qy, qz, r);
+        const float c = plane_clearance(w.n, w.b.plane_distance, m.qx, m.qy, m.qz, r);
         const bool outside = c < 0.0f;
         if constexpr (!Kill) {
             const float push = outside ? -c : 0.0f;
-            qx += w.n.x * push, qy += w.n.y * push, qz += w.n.z * push;
+            const bool impact = m.carried | (-(w.n.x * m.vx + w.n.y * m.vy + w.n.z * m.vz) > w.threshold);
+            const float teleport = teleport_of(push, impact);
+            m.qx += w.n.x * push, m.qy += w.n.y * push, m.qz += w.n.z * push;
+            const float keep = m.carried ? 1.0f : 0.0f;
+            m.tx = keep * m.tx + w.n.x * teleport, m.ty = keep * m.ty + w.n.y * teleport,
+            m.tz = keep * m.tz + w.n.z * teleport;
+            return outside ? kHitSurface | (impact ? kTeleported : 0u) : 0u;
         }
         return outside ? kHitSurface : 0u;
     } else if constexpr (Shape == BoundaryType::sphere) {
+        const vec3 c = w.b.sphere_center;
         const float room = sphere_room(w.b, r);
-        const float dx = qx - w.b.sphere_center.x, dy = qy - w.b.sphere_center.y, dz = qz - w.b.sphere_center.z;
+        const float dx = m.qx - c.x, dy = m.qy - c.y, dz = m.qz - c.z;
         const float dd = dx * dx + dy * dy + dz * dz;
         const bool outside = dd > room * room;
         if constexpr (!Kill) {
             const float d = std::sqrt(dd);
-            const float scale = outside ? room / d : 1.0f;  // outside: d > room >= 0
-            qx = w.b.sphere_center.x + dx * scale, qy = w.b.sphere_center.y + dy * scale,
-            qz = w.b.sphere_center.z + dz * scale;
+            const float inv = d > 0.0f ? 1.0f / d : 0.0f;
+            const bool impact = m.carried | ((dx * m.vx + dy * m.vy + dz * m.vz) * inv > w.threshold);  // outward speed
+            const float teleport = outside ? teleport_of(d - room, impact) : 0.0f;
+            const float scale = outside ? room * inv : 1.0f;  // outside: d > room >= 0
+            m.qx = c.x + dx * scale, m.qy = c.y + dy * scale, m.qz = c.z + dz * scale;
+            const float keep = m.carried ? 1.0f : 0.0f;
+            m.tx = keep * m.tx - dx * inv * teleport, m.ty = keep * m.ty - dy * inv * teleport,
+            m.tz = keep * m.tz - dz * inv * teleport;
+            return outside ? kHitSurface | (impact ? kTeleported : 0u) : 0u;
         }
         return outside ? kHitSurface : 0u;
     } else if constexpr (Shape == BoundaryType::box) {
@@ -150,11 +184,13 @@ inline std::uint32_t project(const Walls& w, float r, float& qx, float& qy, floa
         const AxisRange ry = box_axis_range(w.b.box_min.y, w.b.box_max.y, r);
         const AxisRange rz = box_axis_range(w.b.box_min.z, w.b.box_max.z, r);
         if constexpr (Kill) {
-            const bool outside = (qx < rx.lo) | (qx > rx.hi) | (qy < ry.lo) | (qy > ry.hi) | (qz < rz.lo) | (qz > rz.hi);
+            const bool outside =
+                (m.qx < rx.lo) | (m.qx > rx.hi) | (m.qy < ry.lo) | (m.qy > ry.hi) | (m.qz < rz.lo) | (m.qz > rz.hi);
             return outside ? 1u : 0u;
         } else {
-            return clamp_axis(qx, rx, kHitLow[0], kHitHigh[0]) | clamp_axis(qy, ry, kHitLow[1], kHitHigh[1]) |
-                   clamp_axis(qz, rz, kHitLow[2], kHitHigh[2]);
+            return clamp_axis(m.qx, m.tx, m.vx, m.carried, w.threshold, rx, kHitLow[0], kHitHigh[0]) |
+                   clamp_axis(m.qy, m.ty, m.vy, m.carried, w.threshold, ry, kHitLow[1], kHitHigh[1]) |
+                   clamp_axis(m.qz, m.tz, m.vz, m.carried, w.threshold, rz, kHitLow[2], kHitHigh[2]);
         }
     } else {
         return 0u;
@@ -165,40 +201,45 @@ inline std::uint32_t project(const Walls& w, float r, float& qx, float& qy, floa
 // removed by the broad phase before the first pass), so only then do the
 // boundary passes read the flags: reading them keeps the loop from vectorising.
 template <BoundaryType Shape, bool Kill, bool RadiusColumn>
-void project_range(CollisionParticles& p, std::uint8_t* __restrict dead, std::uint8_t* __restrict hits, const Walls& w,
+void project_range(CollisionParticles& p, std::uint8_t* __restrict dead, std::uint32_t* __restrict hits, const Walls& w,
                    std::uint32_t begin, std::uint32_t end, std::uint32_t& out) {
     float* __restrict x = p.x;
     float* __restrict y = p.y;
     float* __restrict z = p.z;
+    float* __restrict tx = p.tx;
+    float* __restrict ty = p.ty;
+    float* __restrict tz = p.tz;
+    const float* __restrict vx = p.vx;
+    const float* __restrict vy = p.vy;
+    const float* __restrict vz = p.vz;
     const float* __restrict radius = p.radius.data;
     const float radius_constant = p.radius.constant;
-    float count = 0.0f;  // a float: see predict_range
+    std::uint32_t count = 0;
 #pragma omp simd reduction(+ : count)
     for (std::size_t i = begin; i < end; ++i) {
         const bool live = Kill ? dead[i] == 0 : true;
-        float qx = x[i], qy = y[i], qz = z[i];
+        Moving m{x[i], y[i], z[i], tx[i], ty[i], tz[i], vx[i], vy[i], vz[i], (hits[i] & kTeleported) != 0};
         const float r = RadiusColumn ? radius[i] : radius_constant;
-        const std::uint32_t touched = project<Shape, Kill>(w, r, qx, qy, qz);
-        count += live & (touched != 0) ? 1.0f : 0.0f;
+        const std::uint32_t touched = project<Shape, Kill>(w, r, m);
+        count += live & ((touched & kWallBits) != 0) ? 1u : 0u;
         if constexpr (Kill) {
             dead[i] = static_cast<std::uint8_t>(dead[i] | static_cast<std::uint8_t>(touched != 0));
         } else {
-            x[i] = live ? qx : x[i], y[i] = live ? qy : y[i], z[i] = live ? qz : z[i];
-            hits[i] = static_cast<std::uint8_t>(hits[i] | (live ? touched : 0u));
+            x[i] = m.qx, y[i] = m.qy, z[i] = m.qz;
+            tx[i] = m.tx, ty[i] = m.ty, tz[i] = m.tz;
+            hits[i] = hits[i] | touched;
         }
     }
-    out = static_cast<std::uint32_t>(count);
+    out = count;
 }
 
 // ---------------------------------------------------------------- derive
 
 // The velocity away from a wall after the substep, as for a pair
-// (pair_constraints.hpp): a hit closing faster than the threshold bounces with
-// e (from the faster of the velocity it came in with and its motion now); a
-// slower one ends neither closing nor leaving faster than it came.
+// (pair_constraints.hpp): closing faster than the threshold, it bounces with
+// e; slower, it ends neither closing nor leaving faster than it came.
 inline float off_wall(float before, float now, float e, float threshold) {
-    const float closing = lesser(before, now);
-    return closing < -threshold ? -e * closing : lesser(greater(now, 0.0f), greater(before, 0.0f));
+    return now < -threshold ? -e * now : lesser(greater(now, 0.0f), greater(before, 0.0f));
 }
 
 // One box axis: the velocity after touching its min side, its max side, or
@@ -229,7 +270,7 @@ inline void bounce(const Walls& w, std::uint32_t touched, float qx, float qy, fl
         }
         const float un = nx * vx + ny * vy + nz * vz;
         const float ub = nx * bx + ny * by + nz * bz;
-        const float change = touched != 0 ? off_wall(ub, un, w.e, w.threshold) - un : 0.0f;
+        const float change = (touched & kWallBits) != 0 ? off_wall(ub, un, w.e, w.threshold) - un : 0.0f;
         vx += nx * change, vy += ny * change, vz += nz * change;
     }
 }
@@ -241,7 +282,7 @@ struct DeriveOut {
 };
 
 template <BoundaryType Shape, bool Kill, bool RadiusColumn, bool Measure>
-void derive_range(CollisionParticles& p, std::uint8_t* __restrict dead, std::uint8_t* __restrict hits, const Walls& w,
+void derive_range(CollisionParticles& p, std::uint8_t* __restrict dead, std::uint32_t* __restrict hits, const Walls& w,
                   vec3 origin, std::uint32_t begin, std::uint32_t end, DeriveOut& out) {
     float* __restrict x = p.x;
     float* __restrict y = p.y;
@@ -252,27 +293,35 @@ void derive_range(CollisionParticles& p, std::uint8_t* __restrict dead, std::uin
     const float* __restrict sx = p.sx;
     const float* __restrict sy = p.sy;
     const float* __restrict sz = p.sz;
+    const float* __restrict tx = p.tx;
+    const float* __restrict ty = p.ty;
+    const float* __restrict tz = p.tz;
     const float* __restrict radius = p.radius.data;
     const float radius_constant = p.radius.constant;
     const float inverse_dt = p.dt > 0.0f ? 1.0f / p.dt : 0.0f;
-    float count = 0.0f;  // a float: see predict_range
     float d2 = 0.0f, s2 = 0.0f;
     float lox = kInf, loy = kInf, loz = kInf, hix = -kInf, hiy = -kInf, hiz = -kInf;
-#pragma omp simd reduction(+ : count) reduction(max : d2, s2, hix, hiy, hiz) reduction(min : lox, loy, loz)
+#pragma omp simd reduction(max : d2, s2, hix, hiy, hiz) reduction(min : lox, loy, loz)
     for (std::size_t i = begin; i < end; ++i) {
-        float qx = x[i], qy = y[i], qz = z[i];
-        const float r = RadiusColumn ? radius[i] : radius_constant;
-        const std::uint32_t now_touched = project<Shape, Kill>(w, r, qx, qy, qz);
-        bool live = Kill ? dead[i] == 0 : true;  // see project_range
         const float bx = vx[i], by = vy[i], bz = vz[i];
-        float ux = bx + (qx - sx[i]) * inverse_dt, uy = by + (qy - sy[i]) * inverse_dt, uz = bz + (qz - sz[i]) * inverse_dt;
+        Moving m{x[i], y[i], z[i], tx[i], ty[i], tz[i], bx, by, bz, (hits[i] & kTeleported) != 0};
+        const float r = RadiusColumn ? radius[i] : radius_constant;
+        const std::uint32_t now_touched = project<Shape, Kill>(w, r, m);
+        bool live = Kill ? dead[i] == 0 : true;  // see project_range
+        const float qx = m.qx, qy = m.qy, qz = m.qz;
+        // The motion the contacts made: all they moved it by, but the moves that were no motion.
+        const bool moved_without_motion = ((hits[i] | now_touched) & kTeleported) != 0;
+        const float ex = moved_without_motion ? m.tx : 0.0f, ey = moved_without_motion ? m.ty : 0.0f,
+                    ez = moved_without_motion ? m.tz : 0.0f;
+        float ux = bx + (qx - sx[i] - ex) * inverse_dt, uy = by + (qy - sy[i] - ey) * inverse_dt,
+              uz = bz + (qz - sz[i] - ez) * inverse_dt;
         if constexpr (Kill) {
             dead[i] = static_cast<std::uint8_t>(dead[i] | static_cast<std::uint8_t>(now_touched != 0));
-            count += live & (now_touched != 0) ? 1.0f : 0.0f;
+            hits[i] = live & (now_touched != 0) ? 1u : 0u;  // killed now
             live = live & (now_touched == 0);
         } else {
             const std::uint32_t touched = hits[i] | now_touched;
-            count += live & (touched != 0) ? 1.0f : 0.0f;
+            hits[i] = touched;
             bounce<Shape>(w, touched, qx, qy, qz, bx, by, bz, ux, uy, uz);
         }
         x[i] = live ? qx : x[i], y[i] = live ? qy : y[i], z[i] = live ? qz : z[i];
@@ -285,7 +334,10 @@ void derive_range(CollisionParticles& p, std::uint8_t* __restrict dead, std::uin
             hix = greater(hix, live ? qx : -kInf), hiy = greater(hiy, live ? qy : -kInf), hiz = greater(hiz, live ? qz : -kInf);
         }
     }
-    out.hits = static_cast<std::uint32_t>(count), out.d2 = d2, out.s2 = s2;
+    // Counted apart: a count in the loop above keeps it from vectorising.
+    std::uint32_t count = 0;
+    for (std::size_t i = begin; i < end; ++i) count += (hits[i] & kWallBits) != 0 ? 1u : 0u;
+    out.hits = count, out.d2 = d2, out.s2 = s2;
     out.lo[0] = lox, out.lo[1] = loy, out.lo[2] = loz, out.hi[0] = hix, out.hi[1] = hiy, out.hi[2] = hiz;
 }
 
@@ -325,9 +377,9 @@ void with_boundary(const BoundaryPass& pass, F&& f) {
 
 }  // namespace
 
-PredictResult predict(CollisionParticles& p, std::uint8_t* dead, std::uint8_t* hits, const PredictPass& pass,
+PredictResult predict(CollisionParticles& p, std::uint8_t* dead, std::uint32_t* hits, const PredictPass& pass,
                       TaskSystem& tasks) {
-    using Fn = void (*)(CollisionParticles&, std::uint8_t*, std::uint8_t*, const PredictPass&, std::uint32_t,
+    using Fn = void (*)(CollisionParticles&, std::uint8_t*, std::uint32_t*, const PredictPass&, std::uint32_t,
                         std::uint32_t, PredictOut&);
     const Fn fn = with_bools(
         [](auto first, auto ages, auto lifetime_column, auto radius_column, auto anchored) -> Fn {
@@ -354,10 +406,10 @@ PredictResult predict(CollisionParticles& p, std::uint8_t* dead, std::uint8_t* h
     return r;
 }
 
-std::uint32_t project_boundary(CollisionParticles& p, std::uint8_t* dead, std::uint8_t* hits, const BoundaryPass& pass,
+std::uint32_t project_boundary(CollisionParticles& p, std::uint8_t* dead, std::uint32_t* hits, const BoundaryPass& pass,
                                TaskSystem& tasks) {
     if (pass.boundary == nullptr || pass.boundary->type == BoundaryType::none) return 0;
-    using Fn = void (*)(CollisionParticles&, std::uint8_t*, std::uint8_t*, const Walls&, std::uint32_t, std::uint32_t,
+    using Fn = void (*)(CollisionParticles&, std::uint8_t*, std::uint32_t*, const Walls&, std::uint32_t, std::uint32_t,
                         std::uint32_t&);
     Fn fn = nullptr;
     with_boundary(pass, [&](auto shape, auto kill) {
@@ -375,9 +427,9 @@ std::uint32_t project_boundary(CollisionParticles& p, std::uint8_t* dead, std::u
     return touched;
 }
 
-DeriveResult derive(CollisionParticles& p, std::uint8_t* dead, std::uint8_t* hits, const DerivePass& pass,
+DeriveResult derive(CollisionParticles& p, std::uint8_t* dead, std::uint32_t* hits, const DerivePass& pass,
                     TaskSystem& tasks) {
-    using Fn = void (*)(CollisionParticles&, std::uint8_t*, std::uint8_t*, const Walls&, vec3, std::uint32_t,
+    using Fn = void (*)(CollisionParticles&, std::uint8_t*, std::uint32_t*, const Walls&, vec3, std::uint32_t,
                         std::uint32_t, DeriveOut&);
     Fn fn = nullptr;
     with_boundary(pass.boundary, [&](auto shape, auto kill) {

@@ -40,8 +40,8 @@ struct PredictResult {
     float max_displacement2 = 0.0f; ///< squared, from the anchors
 };
 
-/// `hits` gets cleared; `dead` is read, and written on the first substep.
-PredictResult predict(CollisionParticles& p, std::uint8_t* dead, std::uint8_t* hits, const PredictPass& pass,
+/// `hits` (walls touched in the substep) gets cleared; `dead` is written on the first substep.
+PredictResult predict(CollisionParticles& p, std::uint8_t* dead, std::uint32_t* hits, const PredictPass& pass,
                       TaskSystem& tasks);
 
 struct BoundaryPass {
@@ -51,7 +51,7 @@ struct BoundaryPass {
 
 /// Projects the live particles inside the boundary (or flags those outside a
 /// kill boundary dead). Returns how many touched it.
-std::uint32_t project_boundary(CollisionParticles& p, std::uint8_t* dead, std::uint8_t* hits, const BoundaryPass& pass,
+std::uint32_t project_boundary(CollisionParticles& p, std::uint8_t* dead, std::uint32_t* hits, const BoundaryPass& pass,
                                TaskSystem& tasks);
 
 struct DeriveResult {
@@ -65,7 +65,7 @@ struct DerivePass {
     vec3 origin{0.0f};  ///< max distance is measured from here
 };
 
-DeriveResult derive(CollisionParticles& p, std::uint8_t* dead, std::uint8_t* hits, const DerivePass& pass,
+DeriveResult derive(CollisionParticles& p, std::uint8_t* dead, std::uint32_t* hits, const DerivePass& pass,
                     TaskSystem& tasks);
 
 }  // namespace mote::detail

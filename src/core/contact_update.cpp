@@ -25,6 +25,8 @@ CollisionParticles collision_view(EmitterInstance& instance, const UpdateSetting
     c.x = pool.x.data(), c.y = pool.y.data(), c.z = pool.z.data();
     c.vx = pool.vx.data(), c.vy = pool.vy.data(), c.vz = pool.vz.data();
     c.sx = s.sx.data(), c.sy = s.sy.data(), c.sz = s.sz.data();
+    c.tx = s.tx.data(), c.ty = s.ty.data(), c.tz = s.tz.data();
+    c.flags = s.hits.data();
     c.inv_mass = column_ref(pool.inv_mass, constant_inv_mass(d));
     c.radius = column_ref(pool.radius, constant_radius(d));
     c.restitution = column_ref(pool.restitution, constant_restitution(d));
@@ -43,7 +45,7 @@ CollisionParticles collision_view(EmitterInstance& instance, const UpdateSetting
 
 void ContactScratch::fit(std::uint32_t capacity) {
     if (sx.size() >= capacity) return;
-    for (std::vector<float>* column : {&sx, &sy, &sz}) column->resize(capacity);
+    for (std::vector<float>* column : {&sx, &sy, &sz, &tx, &ty, &tz}) column->resize(capacity);
     hits.resize(capacity);
 }
 
@@ -56,7 +58,7 @@ MotionOutcome contact_phase(EmitterInstance& instance, const UpdateFrame& frame,
     Solver& solver = *instance.solver;
     ContactScratch& scratch = instance.contacts;
     scratch.fit(pool.capacity());
-    PoolColumns columns{pool, instance.dead, {{&scratch.sx, &scratch.sy, &scratch.sz}, {&scratch.hits}}};
+    PoolColumns columns{pool, instance.dead, {{&scratch.sx, &scratch.sy, &scratch.sz}, {}}};
     const float h = frame.step / float(frame.substeps);
     const BoundaryPass boundary{frame.collides && d.physics.boundary.type != BoundaryType::none ? &d.physics.boundary
                                                                                                : nullptr,

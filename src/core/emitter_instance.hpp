@@ -18,10 +18,13 @@
 namespace mote::detail {
 
 /// Per-particle scratch of the updates with inter-collisions: the positions
-/// predicted for the substep, and which walls the particle touched.
+/// predicted for the substep (moved with the particles by a solver's
+/// reorder), and for the substep only what moved them without motion and
+/// which walls they touched.
 struct ContactScratch {
     std::vector<float> sx, sy, sz;
-    std::vector<std::uint8_t> hits;
+    std::vector<float> tx, ty, tz;  // valid where hits has kTeleported
+    std::vector<std::uint32_t> hits;  // cleared by every substep's predict: never moved with the particles
     /// Makes room for `capacity` particles (contents are rewritten every substep).
     void fit(std::uint32_t capacity);
 };

@@ -12,6 +12,7 @@ add_executable(mote_core_tests
   world_test.cpp
   spawn_shape_test.cpp
   grid_solver_test.cpp
+  contact_physics_test.cpp
 )
 target_link_libraries(mote_core_tests PRIVATE mote::core GTest::gtest_main)
 # Internal headers: some tests exercise a kernel directly.

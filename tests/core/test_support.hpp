@@ -56,6 +56,15 @@ inline bool all_finite(const ParticleView& p) {
     return true;
 }
 
+/// Pairs of particles of radius r closer than 2 r (all pairs: small sets only).
+inline std::size_t touching_pairs(const ParticleView& p, float r) {
+    std::size_t n = 0;
+    for (std::size_t i = 0; i < p.size(); ++i) {
+        for (std::size_t j = i + 1; j < p.size(); ++j) n += glm::distance(p.position(i), p.position(j)) < 2.0f * r;
+    }
+    return n;
+}
+
 inline void run(World& world, int steps, float dt) {
     for (int i = 0; i < steps; ++i) world.step(dt);
 }

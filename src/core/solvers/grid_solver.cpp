@@ -200,7 +200,7 @@ private:
     std::uint32_t jacobi_pass(CollisionParticles& p, bool first, TaskSystem& tasks) {
         const std::uint32_t n = p.count;
         contacts_.assign(n, 0);
-        for (auto* a : {&dx_, &dy_, &dz_}) a->assign(n, 0.0f);
+        for (auto* a : {&dx_, &dy_, &dz_, &tx_, &ty_, &tz_}) a->assign(n, 0.0f);
         const std::uint32_t touching = each_layer(tasks, [&](std::uint32_t layer) {
             const PairList& pairs = lists_.pairs(layer);
             float* incoming = lists_.incoming(layer).data();
@@ -229,6 +229,9 @@ private:
                 if (!pair_push<T>(p, a, b, touches, c)) continue;
                 const float share = 1.0f / float(std::max(contacts_[a], contacts_[b]));
                 const float sa = c.push * c.ka * share, sb = c.push * c.kb * share;
+                const float ta = c.teleport * c.ka * share, tb = c.teleport * c.kb * share;
+                tx_[a] += c.nx * ta, ty_[a] += c.ny * ta, tz_[a] += c.nz * ta;
+                tx_[b] -= c.nx * tb, ty_[b] -= c.ny * tb, tz_[b] -= c.nz * tb;
                 dx_[a] += c.nx * sa, dy_[a] += c.ny * sa, dz_[a] += c.nz * sa;
                 dx_[b] -= c.nx * sb, dy_[b] -= c.ny * sb, dz_[b] -= c.nz * sb;
             }
@@ -239,6 +242,7 @@ private:
             const std::uint32_t begin = range * kParticlesPerRange, end = std::min(n, begin + kParticlesPerRange);
             for (std::uint32_t i = begin; i < end; ++i) {
                 p.x[i] += dx_[i], p.y[i] += dy_[i], p.z[i] += dz_[i];
+                if (tx_[i] != 0.0f || ty_[i] != 0.0f || tz_[i] != 0.0f) add_teleport(p, i, tx_[i], ty_[i], tz_[i]);
             }
         });
         return touching;
@@ -253,7 +257,7 @@ private:
     std::vector<std::uint32_t> order_, shift_;
     std::vector<std::uint32_t> layer_result_;
     std::vector<std::uint32_t> contacts_;
-    std::vector<float> dx_, dy_, dz_;
+    std::vector<float> dx_, dy_, dz_, tx_, ty_, tz_;
 };
 
 }  // namespace

@@ -5,19 +5,25 @@
 //
 // Position pass: a pair closer than r_a + r_b (+ the points' margin) is pushed
 // apart along the line between their centres by the minimum translation
-// distance, shared by inverse mass. The push is motion (derive() turns it into
-// velocity), so a particle resting on another stops. What
-// the substep's approach made is pushed apart at once; an older overlap (a
-// crowded spawn) at most max_depenetration_speed x dt per pass, so particles
-// spawned into each other part at that speed instead of jumping.
+// distance, shared by inverse mass. The overlap the substep made (beyond what
+// the pair had at its start, s - v dt) is pushed apart at once; an older one
+// (a crowded spawn) at most max_depenetration_speed x dt per pass, so
+// particles spawned into each other part instead of jumping. A push is motion
+// (derive() turns it into velocity), so a particle resting on another stops.
 //
-// Velocity pass, for each pair that touched during the substep, with v_n its
-// normal velocity now and v_b the lowest before the substep: if it closed
-// faster than the restitution threshold (min(v_b, v_n) < -threshold), Newton's
-// law sets v_n to -e min(v_b, v_n), e = (e_a + e_b) / 2. Otherwise it ends
-// neither closing nor separating faster than before the substep: v_n is
-// clamped to [0, max(v_b, 0)], so the velocity the pushes made (an overlap
-// undone, a pair pushed together by its neighbours) never adds energy. The
+// An impact (closing faster than the restitution threshold before the
+// substep) is pushed apart without motion: it moves s too. Its bounce comes
+// from the velocity pass, and the pushes on what it moved (a Newton's cradle,
+// a gas ball hit while touching another) are no motion either, so those
+// particles' speeds come from the velocity pass's impulses in turn.
+//
+// Velocity pass, for each pair that touched during the substep, in the same
+// order, with v_n its normal velocity now and v_b the lowest before the
+// substep: if it closes faster than the restitution threshold, Newton's law
+// sets v_n to -e v_n, e = (e_a + e_b) / 2 (an impulse in turn, as sequential
+// impulses do, so momentum hands on along a chain). Otherwise it ends neither
+// closing nor separating faster than before the substep: v_n is clamped to
+// [0, max(v_b, 0)], so the velocity the pushes made never adds energy. The
 // impulse is shared by inverse mass, so momentum is conserved either way.
 
 #include <algorithm>
@@ -28,6 +34,15 @@
 #include "solvers/solver.hpp"
 
 namespace mote::detail {
+
+/// Two particles farther apart than this (a fraction of their contact
+/// distance, past rounding) at the start of a substep were not touching.
+inline constexpr float kApartSlop = 1e-4f;
+/// An old overlap up to this (a fraction of the contact distance: what an
+/// unconverged pass leaves in a pile) is pushed apart as motion, as position-
+/// based dynamics does; a deeper one (particles spawned into each other) only
+/// moves the particles.
+inline constexpr float kOverlapSlop = 0.1f;
 
 /// "The pair did not touch in this substep", in a pair's `incoming` slot.
 inline constexpr float kNoContact = std::numeric_limits<float>::infinity();
@@ -76,6 +91,7 @@ struct PairPush {
     float nx, ny, nz;
     float vn;        ///< normal velocity before the substep: < 0 closing
     float push;      ///< separation this pass
+    float teleport;  ///< the part of `push` that is not motion (an impact's)
     float ka, kb;    ///< shares of a and b (inverse mass over the pair's)
 };
 
@@ -102,9 +118,38 @@ inline bool pair_push(const CollisionParticles& p, std::uint32_t a, std::uint32_
     out.vn = (p.vx[a] - p.vx[b]) * out.nx + (p.vy[a] - p.vy[b]) * out.ny + (p.vz[a] - p.vz[b]) * out.nz;
     if (!shares<T>(p, a, b, out.ka, out.kb)) return false;
     const float depth = reach - dist;
-    const float approach = std::max(-out.vn, 0.0f) * p.dt;
-    out.push = std::min(depth, approach + p.max_depenetration_speed * p.dt);
+    // Where the pair started the substep: the predicted position less the
+    // substep's motion.
+    const float h = p.dt;
+    const float sx = (p.sx[a] - p.vx[a] * h) - (p.sx[b] - p.vx[b] * h);
+    const float sy = (p.sy[a] - p.vy[a] * h) - (p.sy[b] - p.vy[b] * h);
+    const float sz = (p.sz[a] - p.vz[a] * h) - (p.sz[b] - p.vz[b] * h);
+    const float gap = std::sqrt(sx * sx + sy * sy + sz * sz) - reach;  // at the start; < 0: overlapping
+    const float old = std::max(-gap, 0.0f);
+    const float made = std::max(depth - old, 0.0f);
+    out.push = std::min(depth, made + p.max_depenetration_speed * h);
+    // An impact (closing faster than the threshold) is pushed apart without
+    // motion: the velocity pass gives the pair its bounce from its velocity,
+    // which the push must not have changed. So is a pair that was apart at
+    // the start and that such a push has brought together (a Newton's
+    // cradle): what an impact pushes on gets its speed from the velocity pass
+    // too. Other pushes are motion, but for an old overlap deeper than a slop
+    // (particles spawned into each other), which is pushed apart without
+    // being turned into speed, so they are not fired off.
+    const bool impact = out.vn < -p.restitution_threshold;
+    const bool carried = ((p.flags[a] | p.flags[b]) & kTeleported) != 0 && gap > kApartSlop * reach;
+    const float motion = old <= kOverlapSlop * reach ? out.push : std::min(out.push, made);
+    out.teleport = impact || carried ? out.push : out.push - motion;
     return true;
+}
+
+/// Adds a move that is no motion to particle i's t (starting it at the first).
+inline void add_teleport(CollisionParticles& p, std::uint32_t i, float dx, float dy, float dz) {
+    const bool first = (p.flags[i] & kTeleported) == 0;
+    p.tx[i] = (first ? 0.0f : p.tx[i]) + dx;
+    p.ty[i] = (first ? 0.0f : p.ty[i]) + dy;
+    p.tz[i] = (first ? 0.0f : p.tz[i]) + dz;
+    p.flags[i] |= kTeleported;
 }
 
 /// Gauss-Seidel position pass of one pair: applies the push at once.
@@ -131,6 +176,10 @@ inline std::uint32_t solve_pair_position(CollisionParticles& p, std::uint32_t a,
     const float sa = c.push * c.ka, sb = c.push * c.kb;
     p.x[a] += c.nx * sa, p.y[a] += c.ny * sa, p.z[a] += c.nz * sa;
     p.x[b] -= c.nx * sb, p.y[b] -= c.ny * sb, p.z[b] -= c.nz * sb;
+    if (c.teleport > 0.0f) {
+        add_teleport(p, a, c.nx * c.teleport * c.ka, c.ny * c.teleport * c.ka, c.nz * c.teleport * c.ka);
+        add_teleport(p, b, -c.nx * c.teleport * c.kb, -c.ny * c.teleport * c.kb, -c.nz * c.teleport * c.kb);
+    }
     return 1;
 }
 
@@ -150,11 +199,10 @@ inline void solve_pair_velocity(CollisionParticles& p, std::uint32_t a, std::uin
     const float ny = dist > 0.0f ? dy * inv : 1.0f;
     const float nz = dist > 0.0f ? dz * inv : 0.0f;
     const float vn = (p.vx[a] - p.vx[b]) * nx + (p.vy[a] - p.vy[b]) * ny + (p.vz[a] - p.vz[b]) * nz;
-    const float closing = std::min(incoming, vn);
     float target = std::min(std::max(vn, 0.0f), std::max(incoming, 0.0f));
-    if (closing < -p.restitution_threshold) {
+    if (vn < -p.restitution_threshold) {
         const float e = combine_restitution(p.restitution[a], p.restitution[b]);
-        target = -e * closing;
+        target = -e * vn;
     }
     const float dv = target - vn;
     float ka = 0.0f, kb = 0.0f;

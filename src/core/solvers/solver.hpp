@@ -42,12 +42,19 @@ struct CollisionParticles {
     float* vy = nullptr;
     float* vz = nullptr;
     /// The positions predicted for the substep, before the position passes:
-    /// `derive` adds (x - predicted) / dt, the motion the contacts made, to
-    /// the velocity, so a particle nothing touched keeps its velocity exactly.
+    /// `derive` adds (x - s - t) / dt, the motion the contacts made, to the
+    /// velocity, so a particle nothing touched keeps its velocity exactly.
     /// May be null for find_contacts.
     float* sx = nullptr;
     float* sy = nullptr;
     float* sz = nullptr;
+    /// What the pushes that are no motion moved the particle by in the
+    /// substep; meaningful only where `flags` has kTeleported.
+    float* tx = nullptr;
+    float* ty = nullptr;
+    float* tz = nullptr;
+    /// Per particle, for the substep: the walls touched, and kTeleported.
+    std::uint32_t* flags = nullptr;
     ColumnRef inv_mass;
     ColumnRef radius;
     ColumnRef restitution;
@@ -66,6 +73,12 @@ struct CollisionParticles {
     /// Particles may die between two passes (a kill boundary): sweeps must check `dead`.
     bool may_die = true;
 };
+
+/// In CollisionParticles::flags: the particle was moved this substep by a
+/// push that is no motion (an impact's; the amount is in t); the walls take
+/// the low bits.
+inline constexpr std::uint32_t kTeleported = 1u << 31;
+inline constexpr std::uint32_t kWallBits = 63;
 
 /// Two touching particles, by index, a < b.
 struct Contact {
