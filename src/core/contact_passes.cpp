@@ -57,6 +57,9 @@ void predict_range(CollisionParticles& p, std::uint8_t* __restrict dead, std::ui
     float* __restrict sx = p.sx;
     float* __restrict sy = p.sy;
     float* __restrict sz = p.sz;
+    float* __restrict tx = p.tx;
+    float* __restrict ty = p.ty;
+    float* __restrict tz = p.tz;
     const float* __restrict birth = u.birth_time;
     const float* __restrict lifetime = u.lifetime.data;
     const float* __restrict radius = p.radius.data;
@@ -73,6 +76,7 @@ void predict_range(CollisionParticles& p, std::uint8_t* __restrict dead, std::ui
         const float nx = x[i] + ux * h, ny = y[i] + uy * h, nz = z[i] + uz * h;
         x[i] = nx, y[i] = ny, z[i] = nz;
         sx[i] = nx, sy[i] = ny, sz[i] = nz;
+        tx[i] = 0.0f, ty[i] = 0.0f, tz[i] = 0.0f;
         vx[i] = ux, vy[i] = uy, vz[i] = uz;
         hits[i] = 0;
         // Only the first substep's particles may be dead here (the expired,
@@ -115,31 +119,30 @@ struct Walls {
 };
 
 // A particle as the boundary sees it: where it is (q), what moved it without
-// motion this substep (t, valid if `carried`) and its velocity before the
-// substep (v).
+// motion this substep (t) and its velocity before the substep (v).
 struct Moving {
     float qx, qy, qz;
     float tx, ty, tz;
     float vx, vy, vz;
-    bool carried;  // an impact moved it this substep
+    std::uint32_t flags;  // kTeleported: an impact moved it this substep
 };
 
-// The part of a push back inside by `depth` that is not motion, as for a pair
-// (pair_constraints.hpp): all of it for an impact (closing faster than the
-// threshold: the wall's bounce comes in derive) or a particle an impact has
-// moved this substep, none otherwise. The boundary always pushes the whole depth.
-inline float teleport_of(float depth, bool impact) { return impact ? depth : 0.0f; }
+// A push back inside is motion, as for a pair (pair_constraints.hpp), but for
+// an impact (closing faster than the threshold: the wall's bounce comes in
+// derive) or a particle an impact has moved this substep, whose push goes to
+// t instead. The boundary always pushes the whole depth.
 
 // One axis of a box: clamps q into [lo, hi]; returns the wall bits touched.
 inline std::uint32_t clamp_axis(float& q, float& t, float v, bool carried, float threshold, AxisRange range,
                                 std::uint32_t low_bit, std::uint32_t high_bit) {
     const bool below = q < range.lo, above = q > range.hi;
     const float depth = below ? range.lo - q : (above ? q - range.hi : 0.0f);
-    const bool impact = carried | (below ? -v > threshold : v > threshold);
-    const float teleport = teleport_of(depth, impact);
+    const float outward = below ? -v : v;
+    const bool impact = carried | (outward > threshold);
+    const float teleport = impact ? depth : 0.0f;
     q = below ? range.lo : (above ? range.hi : q);
-    t = (carried ? t : 0.0f) + (below ? teleport : (above ? -teleport : 0.0f));
-    return (below ? low_bit : 0u) | (above ? high_bit : 0u) | ((below | above) & impact ? kTeleported : 0u);
+    t += below ? teleport : -teleport;  // 0 unless outside
+    return (below ? low_bit : 0u) | (above ? high_bit : 0u) | (teleport > 0.0f ? kTeleported : 0u);
 }
 
 // Moves a centre inside the boundary (contain), or says it is outside (kill).
@@ -151,13 +154,11 @@ inline std::uint32_t project(const Walls& w, float r, Moving& m) {
         const bool outside = c < 0.0f;
         if constexpr (!Kill) {
             const float push = outside ? -c : 0.0f;
-            const bool impact = m.carried | (-(w.n.x * m.vx + w.n.y * m.vy + w.n.z * m.vz) > w.threshold);
-            const float teleport = teleport_of(push, impact);
+            const bool impact = (m.flags & kTeleported) != 0 || -(w.n.x * m.vx + w.n.y * m.vy + w.n.z * m.vz) > w.threshold;
+            const float teleport = impact ? push : 0.0f;
             m.qx += w.n.x * push, m.qy += w.n.y * push, m.qz += w.n.z * push;
-            const float keep = m.carried ? 1.0f : 0.0f;
-            m.tx = keep * m.tx + w.n.x * teleport, m.ty = keep * m.ty + w.n.y * teleport,
-            m.tz = keep * m.tz + w.n.z * teleport;
-            return outside ? kHitSurface | (impact ? kTeleported : 0u) : 0u;
+            m.tx += w.n.x * teleport, m.ty += w.n.y * teleport, m.tz += w.n.z * teleport;
+            return (outside ? kHitSurface : 0u) | (teleport > 0.0f ? kTeleported : 0u);
         }
         return outside ? kHitSurface : 0u;
     } else if constexpr (Shape == BoundaryType::sphere) {
@@ -169,14 +170,12 @@ inline std::uint32_t project(const Walls& w, float r, Moving& m) {
         if constexpr (!Kill) {
             const float d = std::sqrt(dd);
             const float inv = d > 0.0f ? 1.0f / d : 0.0f;
-            const bool impact = m.carried | ((dx * m.vx + dy * m.vy + dz * m.vz) * inv > w.threshold);  // outward speed
-            const float teleport = outside ? teleport_of(d - room, impact) : 0.0f;
+            const bool impact = (m.flags & kTeleported) != 0 || (dx * m.vx + dy * m.vy + dz * m.vz) * inv > w.threshold;
+            const float teleport = outside && impact ? d - room : 0.0f;
             const float scale = outside ? room * inv : 1.0f;  // outside: d > room >= 0
             m.qx = c.x + dx * scale, m.qy = c.y + dy * scale, m.qz = c.z + dz * scale;
-            const float keep = m.carried ? 1.0f : 0.0f;
-            m.tx = keep * m.tx - dx * inv * teleport, m.ty = keep * m.ty - dy * inv * teleport,
-            m.tz = keep * m.tz - dz * inv * teleport;
-            return outside ? kHitSurface | (impact ? kTeleported : 0u) : 0u;
+            m.tx -= dx * inv * teleport, m.ty -= dy * inv * teleport, m.tz -= dz * inv * teleport;
+            return (outside ? kHitSurface : 0u) | (teleport > 0.0f ? kTeleported : 0u);
         }
         return outside ? kHitSurface : 0u;
     } else if constexpr (Shape == BoundaryType::box) {
@@ -188,9 +187,10 @@ inline std::uint32_t project(const Walls& w, float r, Moving& m) {
                 (m.qx < rx.lo) | (m.qx > rx.hi) | (m.qy < ry.lo) | (m.qy > ry.hi) | (m.qz < rz.lo) | (m.qz > rz.hi);
             return outside ? 1u : 0u;
         } else {
-            return clamp_axis(m.qx, m.tx, m.vx, m.carried, w.threshold, rx, kHitLow[0], kHitHigh[0]) |
-                   clamp_axis(m.qy, m.ty, m.vy, m.carried, w.threshold, ry, kHitLow[1], kHitHigh[1]) |
-                   clamp_axis(m.qz, m.tz, m.vz, m.carried, w.threshold, rz, kHitLow[2], kHitHigh[2]);
+            const bool carried = (m.flags & kTeleported) != 0;
+            return clamp_axis(m.qx, m.tx, m.vx, carried, w.threshold, rx, kHitLow[0], kHitHigh[0]) |
+                   clamp_axis(m.qy, m.ty, m.vy, carried, w.threshold, ry, kHitLow[1], kHitHigh[1]) |
+                   clamp_axis(m.qz, m.tz, m.vz, carried, w.threshold, rz, kHitLow[2], kHitHigh[2]);
         }
     } else {
         return 0u;
@@ -218,7 +218,7 @@ void project_range(CollisionParticles& p, std::uint8_t* __restrict dead, std::ui
 #pragma omp simd reduction(+ : count)
     for (std::size_t i = begin; i < end; ++i) {
         const bool live = Kill ? dead[i] == 0 : true;
-        Moving m{x[i], y[i], z[i], tx[i], ty[i], tz[i], vx[i], vy[i], vz[i], (hits[i] & kTeleported) != 0};
+        Moving m{x[i], y[i], z[i], tx[i], ty[i], tz[i], vx[i], vy[i], vz[i], hits[i]};
         const float r = RadiusColumn ? radius[i] : radius_constant;
         const std::uint32_t touched = project<Shape, Kill>(w, r, m);
         count += live & ((touched & kWallBits) != 0) ? 1u : 0u;
@@ -304,17 +304,14 @@ void derive_range(CollisionParticles& p, std::uint8_t* __restrict dead, std::uin
 #pragma omp simd reduction(max : d2, s2, hix, hiy, hiz) reduction(min : lox, loy, loz)
     for (std::size_t i = begin; i < end; ++i) {
         const float bx = vx[i], by = vy[i], bz = vz[i];
-        Moving m{x[i], y[i], z[i], tx[i], ty[i], tz[i], bx, by, bz, (hits[i] & kTeleported) != 0};
+        Moving m{x[i], y[i], z[i], tx[i], ty[i], tz[i], bx, by, bz, hits[i]};
         const float r = RadiusColumn ? radius[i] : radius_constant;
         const std::uint32_t now_touched = project<Shape, Kill>(w, r, m);
         bool live = Kill ? dead[i] == 0 : true;  // see project_range
         const float qx = m.qx, qy = m.qy, qz = m.qz;
         // The motion the contacts made: all they moved it by, but the moves that were no motion.
-        const bool moved_without_motion = ((hits[i] | now_touched) & kTeleported) != 0;
-        const float ex = moved_without_motion ? m.tx : 0.0f, ey = moved_without_motion ? m.ty : 0.0f,
-                    ez = moved_without_motion ? m.tz : 0.0f;
-        float ux = bx + (qx - sx[i] - ex) * inverse_dt, uy = by + (qy - sy[i] - ey) * inverse_dt,
-              uz = bz + (qz - sz[i] - ez) * inverse_dt;
+        float ux = bx + (qx - sx[i] - m.tx) * inverse_dt, uy = by + (qy - sy[i] - m.ty) * inverse_dt,
+              uz = bz + (qz - sz[i] - m.tz) * inverse_dt;
         if constexpr (Kill) {
             dead[i] = static_cast<std::uint8_t>(dead[i] | static_cast<std::uint8_t>(now_touched != 0));
             hits[i] = live & (now_touched != 0) ? 1u : 0u;  // killed now

@@ -23,7 +23,7 @@ namespace mote::detail {
 /// which walls they touched.
 struct ContactScratch {
     std::vector<float> sx, sy, sz;
-    std::vector<float> tx, ty, tz;  // valid where hits has kTeleported
+    std::vector<float> tx, ty, tz;
     std::vector<std::uint32_t> hits;  // cleared by every substep's predict: never moved with the particles
     /// Makes room for `capacity` particles (contents are rewritten every substep).
     void fit(std::uint32_t capacity);

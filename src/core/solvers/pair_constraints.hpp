@@ -143,12 +143,9 @@ inline bool pair_push(const CollisionParticles& p, std::uint32_t a, std::uint32_
     return true;
 }
 
-/// Adds a move that is no motion to particle i's t (starting it at the first).
+/// Adds a move that is no motion to particle i's t.
 inline void add_teleport(CollisionParticles& p, std::uint32_t i, float dx, float dy, float dz) {
-    const bool first = (p.flags[i] & kTeleported) == 0;
-    p.tx[i] = (first ? 0.0f : p.tx[i]) + dx;
-    p.ty[i] = (first ? 0.0f : p.ty[i]) + dy;
-    p.tz[i] = (first ? 0.0f : p.tz[i]) + dz;
+    p.tx[i] += dx, p.ty[i] += dy, p.tz[i] += dz;
     p.flags[i] |= kTeleported;
 }
 

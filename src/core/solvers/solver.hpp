@@ -49,7 +49,7 @@ struct CollisionParticles {
     float* sy = nullptr;
     float* sz = nullptr;
     /// What the pushes that are no motion moved the particle by in the
-    /// substep; meaningful only where `flags` has kTeleported.
+    /// substep (cleared by predict).
     float* tx = nullptr;
     float* ty = nullptr;
     float* tz = nullptr;
