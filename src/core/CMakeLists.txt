@@ -22,6 +22,7 @@ add_library(mote_core
   thread_pool.cpp
   state_hash.cpp
   world.cpp
+  world_update.cpp
   world_state.cpp
   diagnostics.cpp
   scene.cpp

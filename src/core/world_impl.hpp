@@ -62,12 +62,9 @@ struct World::Impl {
         }
     }
 
-    void update_all(float dt) {
-        const detail::UpdateSettings settings{desc.bounds_method, desc.restitution_threshold, desc.max_depenetration_speed,
-                                              desc.collision_iterations,
-                                              desc.collision_substeps, desc.collision_scheme, &tasks()};
-        for_each([&](detail::EmitterInstance& instance) { detail::update_emitter(instance, dt, settings); });
-    }
+    /// One physics update of every instance (world_update.cpp).
+    void update_all(float dt);
+    std::vector<detail::EmitterInstance*> large, small;  // scratch of update_all
 };
 
 }  // namespace mote

@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include "mote/thread_pool.hpp"
 #include "test_support.hpp"
 
 namespace mote {
@@ -40,6 +41,51 @@ std::uint64_t run_hash(std::uint64_t seed, int frames) {
         world.step(1.0f / 50.0f);
     }
     return world.state_hash();
+}
+
+// Thirty small effects and one large one: the world runs the small ones side
+// by side, one per thread, and the large one across the threads.
+std::uint64_t many_emitters_hash(WorldDesc w) {
+    World world(w);
+    std::vector<EmitterId> ids;
+    for (int k = 0; k < 30; ++k) {
+        ids.push_back(world.create_emitter(std::make_shared<EmitterDesc>(busy(std::uint64_t(k) + 1)),
+                                           {vec3{3.0f * float(k % 6), 0, 3.0f * float(k / 6)}, quat{1, 0, 0, 0}}));
+    }
+    EmitterDesc large = busy(99);
+    large.spawning.rate = 40000.0f;
+    large.spawning.max_particles = 20000;
+    large.instantiation.lifetime = {Lifetime::Mode::infinite, 1.0f, 1.0f, 1.0f};
+    large.physics.boundary.box_min = vec3{-3.0f};
+    large.physics.boundary.box_max = vec3{3.0f};
+    ids.push_back(world.create_emitter(std::make_shared<EmitterDesc>(large)));
+    world.play();
+    for (int i = 0; i < 40; ++i) world.step(1.0f / 60.0f);
+    EXPECT_GE(world.stats(ids.back()).alive, 16384u);  // large enough to be run across the threads
+    return world.state_hash();
+}
+
+// Runs the ranges backwards: a result that depended on the order would show.
+class BackwardsTasks final : public TaskSystem {
+public:
+    std::uint32_t worker_count() const override { return 3; }
+    void run(std::uint32_t range_count, RangeTask task, void* context) override {
+        for (std::uint32_t r = range_count; r-- > 0;) task(context, r, r % 3);
+    }
+};
+
+TEST(Determinism, ManyEmittersSameBitsWithAnyNumberOfThreads) {
+    WorldDesc one;
+    const std::uint64_t expected = many_emitters_hash(one);
+    for (std::uint32_t threads : {2u, 8u}) {
+        WorldDesc w;
+        w.threads = threads;
+        EXPECT_EQ(many_emitters_hash(w), expected) << threads << " threads";
+    }
+    BackwardsTasks backwards;
+    WorldDesc host;
+    host.tasks = &backwards;
+    EXPECT_EQ(many_emitters_hash(host), expected) << "ranges run backwards";
 }
 
 TEST(Determinism, SameSeedSameBits) {
