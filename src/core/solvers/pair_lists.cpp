@@ -13,26 +13,34 @@
 namespace mote::detail {
 namespace {
 
-// Tests particle k against the candidates [lo, hi) four at a time, writing
+// Particle k as the lister tests it: its index, position and reach, once in
+// scalars and once broadcast to four lanes.
+struct Probe {
+    std::uint32_t index;
+    float x, y, z, reach;
+#if defined(__SSE2__)
+    __m128 px, py, pz, pr;
+#endif
+};
+
+// Tests the probe against the candidates [lo, hi) four at a time, writing
 // every pair in reach at `slot` (room for hi - lo); returns how many. The same
 // sums in the same order as one at a time, so the same pairs.
 template <bool RadiusColumn>
-inline std::uint32_t test_range(const SortedParticles& s, std::uint32_t k, const float* own, float reach_k,
-                                float fixed_reach2, std::uint32_t lo, std::uint32_t hi, Pair* __restrict slot) {
+inline std::uint32_t test_range(const SortedParticles& s, const Probe& k, float fixed_reach2, std::uint32_t lo,
+                                std::uint32_t hi, Pair* __restrict slot) {
     std::uint32_t kept = 0;
-    const std::uint32_t a = s.index != nullptr ? s.index[k] : k;
-    auto keep = [&](std::uint32_t j) { slot[kept++] = {a, s.index != nullptr ? s.index[j] : j}; };
+    auto keep = [&](std::uint32_t j) { slot[kept++] = {k.index, s.index != nullptr ? s.index[j] : j}; };
 #if defined(__SSE2__)
-    const __m128 px = _mm_set1_ps(own[0]), py = _mm_set1_ps(own[1]), pz = _mm_set1_ps(own[2]);
-    const __m128 fixed = _mm_set1_ps(fixed_reach2), reach_own = _mm_set1_ps(reach_k);
+    const __m128 fixed = _mm_set1_ps(fixed_reach2);
     for (std::uint32_t j = lo; j < hi; j += 4) {
-        const __m128 dx = _mm_sub_ps(px, _mm_loadu_ps(s.x + j));
-        const __m128 dy = _mm_sub_ps(py, _mm_loadu_ps(s.y + j));
-        const __m128 dz = _mm_sub_ps(pz, _mm_loadu_ps(s.z + j));
+        const __m128 dx = _mm_sub_ps(k.px, _mm_loadu_ps(s.x + j));
+        const __m128 dy = _mm_sub_ps(k.py, _mm_loadu_ps(s.y + j));
+        const __m128 dz = _mm_sub_ps(k.pz, _mm_loadu_ps(s.z + j));
         const __m128 d2 = _mm_add_ps(_mm_add_ps(_mm_mul_ps(dx, dx), _mm_mul_ps(dy, dy)), _mm_mul_ps(dz, dz));
         __m128 reach2 = fixed;
         if constexpr (RadiusColumn) {
-            const __m128 reach = _mm_add_ps(reach_own, _mm_loadu_ps(s.radius + j));
+            const __m128 reach = _mm_add_ps(k.pr, _mm_loadu_ps(s.radius + j));
             reach2 = _mm_mul_ps(reach, reach);
         }
         const std::uint32_t left = hi - j;
@@ -45,10 +53,10 @@ inline std::uint32_t test_range(const SortedParticles& s, std::uint32_t k, const
     }
 #else
     for (std::uint32_t j = lo; j < hi; ++j) {
-        const float dx = own[0] - s.x[j], dy = own[1] - s.y[j], dz = own[2] - s.z[j];
+        const float dx = k.x - s.x[j], dy = k.y - s.y[j], dz = k.z - s.z[j];
         float reach2 = fixed_reach2;
         if constexpr (RadiusColumn) {
-            const float reach = reach_k + s.radius[j];
+            const float reach = k.reach + s.radius[j];
             reach2 = reach * reach;
         }
         if (dx * dx + dy * dy + dz * dz < reach2) keep(j);
@@ -100,22 +108,32 @@ void list_layer(const SortedParticles& s, const RowGrid& grid, std::uint32_t lay
         const bool near_whole = near_end - begin <= kWhole, up_whole = up_hi - up_lo <= kWhole;
         // Windows of the long rows: the row, the next, and the three above.
         Window windows[5];
-        windows[0] = {begin, begin, end};
-        windows[1] = {end, end, near_end};
-        std::uint32_t up_row = r > 0 ? above - 1 : above;
-        for (int w = 2; w < 5; ++w, ++up_row) {
-            const bool exists = next_layer && up_row < above + (has_next ? 2u : 1u);
-            const std::uint32_t b = exists ? grid.row_begin(up_row) : 0, e = exists ? grid.row_begin(up_row + 1) : 0;
-            windows[w] = {b, b, e};
+        if (!near_whole) {
+            windows[0] = {begin, begin, end};
+            windows[1] = {end, end, near_end};
+        }
+        if (!up_whole) {
+            std::uint32_t up_row = r > 0 ? above - 1 : above;
+            for (int w = 2; w < 5; ++w, ++up_row) {
+                const bool exists = next_layer && up_row < above + (has_next ? 2u : 1u);
+                const std::uint32_t b = exists ? grid.row_begin(up_row) : 0, e = exists ? grid.row_begin(up_row + 1) : 0;
+                windows[w] = {b, b, e};
+            }
         }
         for (std::uint32_t k = begin; k < end; ++k) {
             const std::uint32_t m = minor[k];
-            const float own[3] = {s.x[k], s.y[k], s.z[k]};
-            const float reach_k = RadiusColumn ? s.radius[k] + extra : 0.0f;
+            Probe probe;
+            probe.index = s.index != nullptr ? s.index[k] : k;
+            probe.x = s.x[k], probe.y = s.y[k], probe.z = s.z[k];
+            probe.reach = RadiusColumn ? s.radius[k] + extra : 0.0f;
+#if defined(__SSE2__)
+            probe.px = _mm_set1_ps(probe.x), probe.py = _mm_set1_ps(probe.y), probe.pz = _mm_set1_ps(probe.z);
+            probe.pr = _mm_set1_ps(probe.reach);
+#endif
             auto test = [&](std::uint32_t lo, std::uint32_t hi) {
                 if (lo >= hi) return;
                 Pair* slot = out.room(hi - lo);
-                out.keep(test_range<RadiusColumn>(s, k, own, reach_k, fixed_reach2, lo, hi, slot));
+                out.keep(test_range<RadiusColumn>(s, probe, fixed_reach2, lo, hi, slot));
             };
             if (near_whole) {
                 test(k + 1, near_end);
