@@ -72,10 +72,10 @@ struct WorldDesc {
     /// of jittering from the speed gravity adds every update (Box2D's and
     /// PhysX's bounce threshold). 0 bounces everything. (unit: m/s, >= 0)
     float restitution_threshold = 0.25f;
-    /// Resting contacts turn their overlap into velocity (position-based
-    /// dynamics); a deep overlap, such as particles spawned into each other,
-    /// separates no faster than this (Unity's "max depenetration velocity").
-    /// (unit: m/s, > 0)
+    /// A deep overlap that a contact had at the start of a substep, such as
+    /// particles spawned into each other, is pushed apart at most this fast,
+    /// without turning into speed (Unity's "max depenetration velocity";
+    /// docs/physics.md). (unit: m/s, > 0)
     float max_depenetration_speed = 10.0f;
     /// The host's job system. Not owned; must outlive the world. When null,
     /// the world runs a ThreadPool of `threads` threads of its own.
