@@ -125,7 +125,7 @@ void GridBuild(benchmark::State& state) {
     auto solver = make_solver(SolverKind::grid);
     for (auto _ : state) {
         PoolColumns columns{l.pool, l.dead, {{&l.sx, &l.sy, &l.sz}, {}}};
-        solver->build(columns, reorder, view_of(l, r), l.bounds, 0.0f, serial);
+        solver->build(columns, reorder, view_of(l, r), {l.bounds, 0.0f, true}, serial);
     }
     state.SetItemsProcessed(state.iterations() * n);
 }
@@ -141,7 +141,7 @@ void ContactPass(benchmark::State& state) {
     PoolReorder reorder;
     auto solver = make_solver(SolverKind::grid);
     PoolColumns columns{l.pool, l.dead, {{&l.sx, &l.sy, &l.sz}, {}}};
-    solver->build(columns, reorder, view_of(l, r), l.bounds, 0.0f, serial);
+    solver->build(columns, reorder, view_of(l, r), {l.bounds, 0.0f, true}, serial);
     solver->begin_substep();
     CollisionParticles first = view_of(l, r);
     solver->solve_positions(first, serial);

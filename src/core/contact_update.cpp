@@ -84,7 +84,7 @@ MotionOutcome contact_phase(EmitterInstance& instance, const UpdateFrame& frame,
         const float reach = 2.0f * view.max_radius + view.contact_margin;
         const float skin = frame.substeps > 1 ? kSkinFraction * reach : 0.0f;
         if (sub == 0 || moved.max_displacement2 >= 0.25f * skin * skin) {
-            out.removed += solver.build(columns, instance.reorder, view, moved.bounds, skin, tasks);
+            out.removed += solver.build(columns, instance.reorder, view, {moved.bounds, skin, sub == 0}, tasks);
             view = collision_view(instance, settings, h);
             view.max_radius = moved.max_radius;
         }

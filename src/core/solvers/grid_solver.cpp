@@ -27,8 +27,9 @@ namespace mote::detail {
 namespace {
 
 constexpr std::uint32_t kParticlesPerRange = 16384;
-// Emitters with at least this many particles are reordered by cell at every
-// build; smaller ones fit in the cache and are only sorted through an index.
+// Emitters with at least this many particles are reordered by cell at the
+// first build of an update; smaller ones fit in the cache, and later builds
+// move few particles, so they are only sorted through an index.
 constexpr std::uint32_t kReorderFrom = 16384;
 
 float contact_distance(const CollisionParticles& p) { return 2.0f * p.max_radius + p.contact_margin; }
@@ -49,15 +50,16 @@ public:
         std::sort(contacts.begin(), contacts.end());
     }
 
-    std::uint32_t build(PoolColumns& columns, PoolReorder& reorder, const CollisionParticles& p, const Aabb& bounds,
-                        float skin, TaskSystem& tasks) override {
+    std::uint32_t build(PoolColumns& columns, PoolReorder& reorder, const CollisionParticles& p,
+                        const BuildRequest& request, TaskSystem& tasks) override {
+        const float skin = request.skin;
         const float cell = contact_distance(p) + skin;
         enabled_ = cell > 0.0f;
         if (!enabled_) return reorder.remove_dead(columns, tasks);
-        grid_.build(p, bounds, cell, tasks);
+        grid_.build(p, request.bounds, cell, tasks);
         std::uint32_t removed = 0;
         bool indexed = true;
-        if (p.count >= kReorderFrom) {
+        if (request.reorder && p.count >= kReorderFrom) {
             // Large emitters are kept in grid order, so the passes read
             // neighbours from nearby memory; the dead are dropped on the way.
             removed = p.count - grid_.live();

@@ -29,7 +29,7 @@ public:
         }
     }
 
-    std::uint32_t build(PoolColumns& columns, PoolReorder& reorder, const CollisionParticles&, const Aabb&, float,
+    std::uint32_t build(PoolColumns& columns, PoolReorder& reorder, const CollisionParticles&, const BuildRequest&,
                         TaskSystem& tasks) override {
         return reorder.remove_dead(columns, tasks);
     }

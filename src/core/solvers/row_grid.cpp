@@ -194,13 +194,15 @@ void RowGrid::sort_row(std::uint32_t begin, std::uint32_t end) {
         }
         return;
     }
-    // Ties by index: the same order a stable sort gives.
-    scratch_.resize(end - begin);
-    for (std::uint32_t k = begin; k < end; ++k) scratch_[k - begin] = std::uint64_t{key[k]} << 32 | index[k];
-    std::sort(scratch_.begin(), scratch_.end());
+    // Ties by index: the same order a stable sort gives. Rows of layers are
+    // sorted in parallel, so the scratch is the call's own (a long row out
+    // of order is rare: the pool is kept in the last build's order).
+    std::vector<std::uint64_t> both(end - begin);
+    for (std::uint32_t k = begin; k < end; ++k) both[k - begin] = std::uint64_t{key[k]} << 32 | index[k];
+    std::sort(both.begin(), both.end());
     for (std::uint32_t k = begin; k < end; ++k) {
-        key[k] = static_cast<std::uint32_t>(scratch_[k - begin] >> 32);
-        index[k] = static_cast<std::uint32_t>(scratch_[k - begin]);
+        key[k] = static_cast<std::uint32_t>(both[k - begin] >> 32);
+        index[k] = static_cast<std::uint32_t>(both[k - begin]);
     }
 }
 

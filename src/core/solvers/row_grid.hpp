@@ -65,7 +65,6 @@ private:
     std::vector<std::uint32_t> cursor_;
     std::vector<std::uint32_t> order_;
     std::vector<std::uint32_t> minor_;
-    std::vector<std::uint64_t> scratch_;
 };
 
 }  // namespace mote::detail

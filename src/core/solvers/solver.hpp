@@ -88,6 +88,12 @@ struct Contact {
     auto operator<=>(const Contact&) const = default;
 };
 
+struct BuildRequest {
+    Aabb bounds;         ///< holds every live particle
+    float skin = 0.0f;   ///< positions may move by up to half of it before the next build
+    bool reorder = true; ///< the pool may be reordered (the update's first build)
+};
+
 class Solver {
 public:
     virtual ~Solver() = default;
@@ -97,13 +103,12 @@ public:
     /// sorted, without changing anything. The oracle test compares solvers with it.
     virtual void find_contacts(const CollisionParticles& particles, std::vector<Contact>& contacts, TaskSystem& tasks) = 0;
 
-    /// Finds the pairs the next passes consider, for positions that may move
-    /// by up to half of `skin` before build() is called again; `bounds` holds
-    /// every live particle. Removes the particles flagged dead (every column
-    /// moves with the rest) and may reorder the pool; returns how many were
-    /// removed. Build the CollisionParticles view again after it.
+    /// Finds the pairs the next passes consider. Removes the particles
+    /// flagged dead (every column moves with the rest) and may reorder the
+    /// pool if `request.reorder`; returns how many were removed. Build the
+    /// CollisionParticles view again after it.
     virtual std::uint32_t build(PoolColumns& columns, PoolReorder& reorder, const CollisionParticles& particles,
-                                const Aabb& bounds, float skin, TaskSystem& tasks) = 0;
+                                const BuildRequest& request, TaskSystem& tasks) = 0;
 
     /// Positions at the last build(), to measure how far particles moved
     /// since (null: the solver needs no rebuild).
