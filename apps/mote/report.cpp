@@ -69,9 +69,12 @@ double median(std::vector<double> values) {
 
 void print_table(std::ostream& out, const RunSummary& s) {
     const long long frames = s.frames;
-    out << format("mote run: %s, %lld frames of %.4f s (%.2f s), %.*s, solver %.*s, %u thread%s", s.scene.c_str(),
-                  frames, s.dt, double(s.dt) * double(s.frames), int(s.mode.size()), s.mode.data(),
-                  int(s.solver.size()), s.solver.data(), s.threads, s.threads == 1 ? "" : "s");
+    out << format("mote run: %s, %lld frames of %.4f s (%.2f s), %.*s, solver %.*s (%u iteration%s x %u substep%s, "
+                  "%.*s), %u thread%s",
+                  s.scene.c_str(), frames, s.dt, double(s.dt) * double(s.frames), int(s.mode.size()), s.mode.data(),
+                  int(s.solver.size()), s.solver.data(), s.collision_iterations, s.collision_iterations == 1 ? "" : "s",
+                  s.collision_substeps, s.collision_substeps == 1 ? "" : "s", int(s.collision_scheme.size()),
+                  s.collision_scheme.data(), s.threads, s.threads == 1 ? "" : "s");
     if (s.resumed) out << format(", resumed at frame %lld", static_cast<long long>(s.first_frame));
     out << "\n";
 
@@ -130,6 +133,9 @@ void print_json(std::ostream& out, const RunSummary& s) {
     j["simulated_seconds"] = double(s.dt) * double(s.frames);
     j["mode"] = std::string(s.mode);
     j["solver"] = std::string(s.solver);
+    j["collision_iterations"] = s.collision_iterations;
+    j["collision_substeps"] = s.collision_substeps;
+    j["collision_scheme"] = std::string(s.collision_scheme);
     j["threads"] = s.threads;
     j["resumed"] = s.resumed;
     j["particles"] = total_alive(s);

@@ -42,6 +42,9 @@ struct RunSummary {
     float dt = 0.0f;
     std::string_view mode;
     std::string_view solver;
+    std::uint32_t collision_iterations = 1;  // the world's quality settings, overrides applied
+    std::uint32_t collision_substeps = 1;
+    std::string_view collision_scheme;
     std::uint32_t threads = 1;
     bool resumed = false;
     std::vector<double> step_ms;  // whole-world wall time per frame

@@ -85,6 +85,14 @@ void add_stepping_options(CLI::App& cmd, RunOptions& o) {
         ->check(CLI::IsMember({"engine", "fixed-update", "fixed-step"}));
     cmd.add_option("--solver", o.source.solver, "Inter-collision solver: reference or grid (default: the scene's)")
         ->check(CLI::IsMember({"reference", "grid"}));
+    cmd.add_option("--iterations", o.source.iterations, "Collision passes per update (quality; default: the scene's)")
+        ->check(CLI::Range(1, 64));
+    cmd.add_option("--substeps", o.source.substeps, "Collision substeps per update (quality; default: the scene's)")
+        ->check(CLI::Range(1, 64));
+    cmd.add_option("--scheme", o.source.scheme,
+                   "Collision scheme: gauss_seidel or jacobi (the reference solver is always Gauss-Seidel; "
+                   "default: the scene's)")
+        ->check(CLI::IsMember({"gauss_seidel", "jacobi"}));
     cmd.add_option("--threads", o.source.threads, "Worker threads, the main one included; 0: one per core. "
                                                   "Results are the same bits whatever the count")
         ->check(CLI::Range(0, 256));
@@ -119,6 +127,7 @@ void add_run_command(CLI::App& app, int& exit_code) {
         "Examples:\n"
         "  mote run scenes/fountain.scene.json --seconds 10\n"
         "  mote run scenes/fountain.scene.json --frames 300 --json > summary.json\n"
+        "  mote run scenes/fountain.scene.json --iterations 1 --substeps 2 --scheme jacobi\n"
         "  mote run scenes/fountain.scene.json --export out --every 10 --format ply\n"
         "  mote run scenes/fountain.scene.json --frames 600 --snapshot half.snapshot.bin\n"
         "  mote run --resume half.snapshot.bin --frames 600");
@@ -204,6 +213,9 @@ int run_scene(const std::string& command, const RunOptions& options) {
     summary.dt = options.dt;
     summary.mode = to_string(sim.scene.world.update_mode);
     summary.solver = to_string(sim.scene.world.solver);
+    summary.collision_iterations = sim.scene.world.collision_iterations;
+    summary.collision_substeps = sim.scene.world.collision_substeps;
+    summary.collision_scheme = to_string(sim.scene.world.collision_scheme);
     summary.threads = sim.threads;
     summary.resumed = sim.resumed;
     summary.step_ms = std::move(step_ms);

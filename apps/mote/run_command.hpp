@@ -36,7 +36,8 @@ struct RunOptions {
 void add_run_command(CLI::App& app, int& exit_code);
 
 /// The options `run` and `export` share: --frames/--seconds, --dt, --mode,
-/// --solver, --threads, --seed, --json, --progress.
+/// --solver, --iterations, --substeps, --scheme, --threads, --seed, --json,
+/// --progress.
 void add_stepping_options(CLI::App& command, RunOptions& options);
 
 /// Runs and prints; the exit status (0, 1 for a file or a write that failed,

@@ -78,6 +78,11 @@ std::optional<SceneDesc> scene_from_file(const std::string& command, const std::
 void apply_world_overrides(const SimulationSource& source, SceneWorld& world) {
     if (source.mode) world.update_mode = *parse_mode(*source.mode);
     if (source.solver) world.solver = *source.solver == "reference" ? SolverKind::reference : SolverKind::grid;
+    if (source.iterations) world.collision_iterations = *source.iterations;
+    if (source.substeps) world.collision_substeps = *source.substeps;
+    if (source.scheme) {
+        world.collision_scheme = *source.scheme == "jacobi" ? CollisionScheme::jacobi : CollisionScheme::gauss_seidel;
+    }
 }
 
 }  // namespace
