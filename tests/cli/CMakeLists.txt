@@ -68,13 +68,25 @@ function(mote_same_hash_test name)
   endif()
   add_test(NAME cli.${name} COMMAND ${CMAKE_COMMAND} ${defs} -P ${CMAKE_CURRENT_SOURCE_DIR}/same_hash.cmake)
 endfunction()
+# mote_different_hash_test(NAME A "a|b" B "c|d" [SETUP "e|f"]): the two runs end
+# in different state hashes (what changes the simulation does change it).
+function(mote_different_hash_test name)
+  cmake_parse_arguments(T "" "A;B;SETUP" "" ${ARGN})
+  set(defs -DMOTE=$<TARGET_FILE:mote> "-DARGS_A=${T_A}" "-DARGS_B=${T_B}" -DWORKDIR=${out} -DEXPECT_DIFFERENT=1)
+  if(DEFINED T_SETUP)
+    list(APPEND defs "-DSETUP=${T_SETUP}")
+  endif()
+  add_test(NAME cli.${name} COMMAND ${CMAKE_COMMAND} ${defs} -P ${CMAKE_CURRENT_SOURCE_DIR}/same_hash.cmake)
+endfunction()
 
-# mote_export_test(NAME SCENE file FORMAT f FRAMES n EVERY k): the files parse
-# and hold what `mote run --json` reports (check_export.cmake).
+# mote_export_test(NAME SCENE file FORMAT f FRAMES n EVERY k [ARGS a b]): the
+# files parse and hold what `mote run --json` reports (check_export.cmake);
+# ARGS, more stepping options for every command, must change the last file.
 function(mote_export_test name)
-  cmake_parse_arguments(T "" "SCENE;FORMAT;FRAMES;EVERY" "" ${ARGN})
+  cmake_parse_arguments(T "" "SCENE;FORMAT;FRAMES;EVERY" "ARGS" ${ARGN})
+  list(JOIN T_ARGS "|" joined)
   add_test(NAME cli.${name} COMMAND ${CMAKE_COMMAND} -DMOTE=$<TARGET_FILE:mote> -DSCENE=${T_SCENE} -DFORMAT=${T_FORMAT}
-                                    -DFRAMES=${T_FRAMES} -DEVERY=${T_EVERY} -DDIR=${out}/${name}
+                                    -DFRAMES=${T_FRAMES} -DEVERY=${T_EVERY} -DDIR=${out}/${name} "-DARGS=${joined}"
                                     -P ${CMAKE_CURRENT_SOURCE_DIR}/check_export.cmake)
 endfunction()
 
@@ -163,6 +175,52 @@ mote_cli_test(run_engine_mode EXIT 0 ARGS run --frames 20 --mode engine --json J
 mote_same_hash_test(run_threads_same_hash A "run|${scenes}/fountain.scene.json|--frames|120|--threads|1"
                     B "run|${scenes}/fountain.scene.json|--frames|120|--threads|2")
 mote_cli_test(run_threads_reported EXIT 0 ARGS run --frames 5 --threads 2 --json JSON STDOUT "\"threads\": 2,")
+# Quality: --iterations, --substeps and --scheme override the scene's world
+# settings (and a snapshot's), are reported, and change the bits, the same
+# bits every time.
+set(fountain ${scenes}/fountain.scene.json)
+mote_cli_test(run_quality_json EXIT 0
+              ARGS run ${fountain} --frames 30 --iterations 1 --substeps 2 --json JSON
+              STDOUT "\"solver\": \"grid\",\n  \"collision_iterations\": 1,\n  \"collision_substeps\": 2,\n  \"collision_scheme\": \"gauss_seidel\",")
+mote_cli_test(run_quality_table EXIT 0 ARGS run ${fountain} --frames 30 --substeps 1 --scheme jacobi --progress none
+              STDOUT "solver grid \\(2 iterations x 1 substep, jacobi\\), 1 thread\n")
+mote_cli_test(run_quality_scene_reported EXIT 0 ARGS run ${fountain} --frames 5 --json JSON
+              STDOUT "\"collision_iterations\": 2,\n  \"collision_substeps\": 8,\n  \"collision_scheme\": \"gauss_seidel\",")
+mote_different_hash_test(run_quality_changes_hash A "run|${fountain}|--frames|30|--iterations|1|--substeps|1"
+                         B "run|${fountain}|--frames|30")
+mote_same_hash_test(run_quality_same_hash A "run|${fountain}|--frames|30|--iterations|1|--substeps|1"
+                    B "run|${fountain}|--frames|30|--iterations|1|--substeps|1")
+# The scene's own values, given on the command line, change nothing.
+mote_same_hash_test(run_quality_scene_values A "run|${fountain}|--frames|30|--iterations|2|--substeps|8|--scheme|gauss_seidel"
+                    B "run|${fountain}|--frames|30")
+mote_different_hash_test(run_scheme_changes_hash A "run|${fountain}|--frames|30|--scheme|jacobi"
+                         B "run|${fountain}|--frames|30|--scheme|gauss_seidel")
+mote_same_hash_test(run_scheme_same_hash A "run|${fountain}|--frames|30|--scheme|jacobi"
+                    B "run|${fountain}|--frames|30|--scheme|jacobi")
+# A snapshot keeps the quality it was run with; --resume can change it.
+mote_same_hash_test(run_quality_resume
+                    SETUP "run|${fountain}|--frames|30|--iterations|1|--substeps|1|--snapshot|${out}/quality.snapshot.bin|--progress|none"
+                    A "run|${fountain}|--frames|60|--iterations|1|--substeps|1"
+                    B "run|--resume|${out}/quality.snapshot.bin|--frames|30")
+mote_different_hash_test(run_quality_resume_override
+                         SETUP "run|${fountain}|--frames|30|--iterations|1|--substeps|1|--snapshot|${out}/quality_override.snapshot.bin|--progress|none"
+                         A "run|--resume|${out}/quality_override.snapshot.bin|--frames|30|--iterations|2|--substeps|8"
+                         B "run|--resume|${out}/quality_override.snapshot.bin|--frames|30")
+mote_export_test(export_substeps SCENE ${fountain} FORMAT csv FRAMES 30 EVERY 10 ARGS --substeps 2)
+mote_export_test(export_quality_ply SCENE ${fountain} FORMAT ply FRAMES 30 EVERY 15
+                 ARGS --iterations 1 --substeps 1 --scheme jacobi)
+mote_cli_test(run_help_quality EXIT 0 ARGS run --help
+              STDOUT "--iterations [^\n]*\n +Collision passes per update.*--substeps [^\n]*\n +Collision substeps per update.*--scheme [^\n]*\n +Collision scheme: gauss_seidel or jacobi")
+mote_cli_test(export_help_quality EXIT 0 ARGS export --help STDOUT "--iterations .*--substeps .*--scheme ")
+# Bad values are bad usage, the option and the value named.
+mote_cli_test(run_bad_iterations_zero EXIT 2 ARGS run --iterations 0 STDERR "--iterations[^\n]*0")
+mote_cli_test(run_bad_iterations_high EXIT 2 ARGS run --iterations 65 STDERR "--iterations[^\n]*65")
+mote_cli_test(run_bad_substeps EXIT 2 ARGS run --substeps abc STDERR "--substeps[^\n]*abc")
+mote_cli_test(run_bad_scheme EXIT 2 ARGS run --scheme foo STDERR "--scheme[^\n]*foo")
+mote_cli_test(export_bad_iterations EXIT 2 ARGS export -o ${out}/bad --iterations 0 STDERR "--iterations[^\n]*0")
+mote_cli_test(export_bad_substeps EXIT 2 ARGS export -o ${out}/bad --substeps 65 STDERR "--substeps[^\n]*65")
+mote_cli_test(export_bad_scheme EXIT 2 ARGS export -o ${out}/bad --scheme foo STDERR "--scheme[^\n]*foo")
+
 # An emitter file plays as a scene of one instance, named after the file.
 mote_cli_test(run_emitter_file EXIT 0 ARGS run ${data}/lit.emitter.json --frames 30 --progress none
               STDOUT "lit.emitter.json, 30 frames.*\nlit +[0-9]+")

@@ -4,6 +4,9 @@ cmake_minimum_required(VERSION 3.25)
 #   -DMOTE=path/to/mote -DSCENE=file -DFORMAT=csv|ply|vtk -DFRAMES=N -DEVERY=K -DDIR=folder
 # `mote export` writes DIR/export, `mote run --export` DIR/run: both must
 # write the same files, byte for byte.
+# [-DARGS="--substeps|2"]: more stepping options ('|' separates them), given
+# to every command; an export without them (DIR/plain) must then end in a
+# different last file.
 function(mote)
   execute_process(COMMAND ${MOTE} ${ARGN} RESULT_VARIABLE status OUTPUT_VARIABLE output ERROR_VARIABLE errors)
   if(NOT status EQUAL 0)
@@ -13,7 +16,8 @@ function(mote)
 endfunction()
 
 file(REMOVE_RECURSE ${DIR})
-set(stepping --frames ${FRAMES} --progress none)
+string(REPLACE "|" ";" extra "${ARGS}")
+set(stepping --frames ${FRAMES} --progress none ${extra})
 mote(run ${SCENE} ${stepping} --json)
 string(JSON particles GET "${output}" particles)
 string(JSON emitter_count LENGTH "${output}" emitters)
@@ -168,5 +172,14 @@ elseif(FORMAT STREQUAL "vtk")
   endif()
 else()
   message(FATAL_ERROR "unknown FORMAT ${FORMAT}")
+endif()
+if(extra)
+  mote(export ${SCENE} -o ${DIR}/plain --format ${FORMAT} --every ${EVERY} --frames ${FRAMES} --progress none)
+  get_filename_component(name ${file} NAME)
+  file(SHA256 ${file} a)
+  file(SHA256 ${DIR}/plain/${name} b)
+  if(a STREQUAL b)
+    message(FATAL_ERROR "${ARGS} changed nothing: ${name} is the same without them")
+  endif()
 endif()
 message(STATUS "${file}: ${particles} particles, ${count} files")

@@ -1,6 +1,8 @@
 # Runs mote twice (ARGS_A, ARGS_B: '|'-separated) and passes when both print
 # the same "state hash": two ways of describing one simulation give the same
 # bits, whatever those bits are after a change to the physics.
+# [-DEXPECT_DIFFERENT=1]: passes when the hashes differ instead (an option
+# that changes the simulation does change it).
 # [-DSETUP="a|b"]: a command run first, which must succeed (e.g. the run
 # that writes the snapshot side B resumes from).
 if(DEFINED SETUP)
@@ -23,6 +25,13 @@ foreach(side A B)
   endif()
   set(hash_${side} ${CMAKE_MATCH_1})
 endforeach()
+if(EXPECT_DIFFERENT)
+  if(hash_A STREQUAL hash_B)
+    message(FATAL_ERROR "the same state hash ${hash_A} from ${ARGS_A} and ${ARGS_B}")
+  endif()
+  message(STATUS "state hashes ${hash_A} and ${hash_B}")
+  return()
+endif()
 if(NOT hash_A STREQUAL hash_B)
   message(FATAL_ERROR "state hashes differ: ${hash_A} (${ARGS_A}) and ${hash_B} (${ARGS_B})")
 endif()
