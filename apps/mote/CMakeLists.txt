@@ -24,6 +24,7 @@ add_executable(mote
   bench/testing_grounds.cpp
   bench/scaling.cpp
   bench/quality.cpp
+  bench/emitters.cpp
   bench/lattice.cpp
   bench/svg_chart.cpp
 )

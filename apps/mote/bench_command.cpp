@@ -12,6 +12,7 @@
 #include <string>
 #include <thread>
 
+#include "bench/emitters.hpp"
 #include "bench/scaling.hpp"
 #include "bench/svg_chart.hpp"
 #include "bench/testing_grounds.hpp"
@@ -116,7 +117,8 @@ int run_grounds(const GroundsOptions& o) {
 }  // namespace
 
 void add_bench_command(CLI::App& app, int& exit_code) {
-    CLI::App* bench = app.add_subcommand("bench", "Measure Mote: the thesis's testing grounds, scaling, quality");
+    CLI::App* bench =
+        app.add_subcommand("bench", "Measure Mote: the thesis's testing grounds, scaling, quality, many emitters");
     bench->require_subcommand(1);
 
     auto g = std::make_shared<GroundsOptions>();
@@ -143,6 +145,23 @@ void add_bench_command(CLI::App& app, int& exit_code) {
     scaling->add_option("--json", s->json_path, "Write the results as JSON");
     scaling->add_flag("--quick", s->quick, "Small counts only (a smoke test)");
     scaling->callback([s, &exit_code] { exit_code = bench::run_scaling(*s); });
+
+    auto e = std::make_shared<bench::EmittersOptions>();
+    e->scene = std::string(MOTE_SOURCE_DIR) + "/scenes/fountain.scene.json";
+    CLI::App* emitters = bench->add_subcommand(
+        "emitters", "Many small effects: K fountains in one world, ms per frame on 1 thread and on N, same bits");
+    emitters->add_option("--copies", e->copies, "Copies of the fountain, 5 m apart on a square grid (default 400)")
+        ->check(CLI::Range(1, 100000));
+    emitters->add_option("--threads", e->threads, "Threads to compare with one (default 2)")->check(CLI::Range(1, 256));
+    emitters->add_option("--warmup", e->warmup, "Frames before timing (default 180, 3 s)")
+        ->check(CLI::Range(0, 100000));
+    emitters->add_option("--frames", e->frames, "Timed frames (default 60)")->check(CLI::Range(1, 100000));
+    emitters->add_option("--json", e->json_path, "Write the results as JSON");
+    emitters->add_flag("--quick", e->quick, "16 copies, 30 warm-up and 10 timed frames (a smoke test)");
+    emitters->footer(
+        "Exit status 1 when the state hash after the run differs between 1 and N threads, or when a copy's particles\n"
+        "leave its 5 m square (the copies must not touch).");
+    emitters->callback([e, &exit_code] { exit_code = bench::run_emitters(*e); });
 
     auto q = std::make_shared<bench::QualityOptions>();
     CLI::App* quality = bench->add_subcommand("quality", "How each collision setting settles a pile 20 deep");

@@ -1,5 +1,5 @@
 #pragma once
-// `mote bench`: the testing grounds, the scaling run and the quality run.
+// `mote bench`: the testing grounds, the scaling run, the quality run and many emitters.
 
 namespace CLI {
 class App;

@@ -133,6 +133,14 @@ foreach(command run export render validate convert info new bench)
   mote_cli_test(${command}_help EXIT 0 ARGS ${command} --help STDOUT "Usage: mote ${command}")
   mote_cli_test(${command}_unknown_option EXIT 2 ARGS ${command} --frobnicate STDERR "Run with --help")
 endforeach()
+# mote bench: the --quick smoke runs. Each writes its --json file, which must
+# be one JSON document.
+mote_cli_test(bench_emitters_quick EXIT 0 ARGS bench emitters --quick --threads 2 --json ${out}/bench_emitters.json
+              STDOUT "mote bench emitters: 16 copies of .*fountain.scene.json.*speed-up, 2 threads over 1.*state hash: the same on 1 and 2 threads"
+              FILE ${out}/bench_emitters.json)
+add_test(NAME cli.bench_emitters_quick_json COMMAND mote_json_check ${out}/bench_emitters.json)
+set_tests_properties(cli.bench_emitters_quick_json PROPERTIES DEPENDS cli.bench_emitters_quick)
+
 mote_cli_test(help EXIT 0 ARGS --help
               STDOUT "Usage: mote .*run.*export.*convert.*info.*new.*Exit status: 0 success, 1 a failed check.*2 bad usage")
 mote_cli_test(no_subcommand EXIT 2 ARGS STDERR "subcommand")
