@@ -144,6 +144,8 @@ void add_bench_command(CLI::App& app, int& exit_code) {
     scaling->add_option("--substeps", s->substeps, "Collision substeps per update (quality)")->check(CLI::Range(1, 64));
     scaling->add_option("--json", s->json_path, "Write the results as JSON");
     scaling->add_flag("--quick", s->quick, "Small counts only (a smoke test)");
+    scaling->add_flag("--no-triad", s->no_triad,
+                      "Skip the memory-bandwidth floor (a STREAM triad over 3 x 64 MiB) measured first");
     scaling->callback([s, &exit_code] { exit_code = bench::run_scaling(*s); });
 
     auto e = std::make_shared<bench::EmittersOptions>();

@@ -140,6 +140,14 @@ mote_cli_test(bench_emitters_quick EXIT 0 ARGS bench emitters --quick --threads 
               FILE ${out}/bench_emitters.json)
 add_test(NAME cli.bench_emitters_quick_json COMMAND mote_json_check ${out}/bench_emitters.json)
 set_tests_properties(cli.bench_emitters_quick_json PROPERTIES DEPENDS cli.bench_emitters_quick)
+mote_cli_test(bench_scaling_quick EXIT 0 ARGS bench scaling --quick --threads 2 --json ${out}/bench_scaling.json
+              STDOUT "memory floor: STREAM triad [^\n]*\ntriad: [0-9.]+ GB/s on 1 thread, [0-9.]+ GB/s on 2 threads\n.*x floor\n.*free fall, points, box boundary +50000 .* [0-9.]+ +[0-9.]+ +[0-9.]+ +[0-9.]+\n"
+              FILE ${out}/bench_scaling.json)
+add_test(NAME cli.bench_scaling_quick_json COMMAND mote_json_check ${out}/bench_scaling.json)
+set_tests_properties(cli.bench_scaling_quick_json PROPERTIES DEPENDS cli.bench_scaling_quick)
+# --no-triad: the table straight after the title, without the floor's columns.
+mote_cli_test(bench_scaling_no_triad EXIT 0 ARGS bench scaling --quick --threads 2 --no-triad
+              STDOUT "^mote bench scaling: [^\n]*\nworkload [^\n]* speed-up\n")
 
 mote_cli_test(help EXIT 0 ARGS --help
               STDOUT "Usage: mote .*run.*export.*convert.*info.*new.*Exit status: 0 success, 1 a failed check.*2 bad usage")

@@ -1,6 +1,7 @@
 #pragma once
 // `mote bench scaling`: milliseconds per step against particle count, and the
-// speed-up of N threads over one, measured side by side in one run.
+// speed-up of N threads over one, measured side by side in one run; first a
+// STREAM-style triad gives the memory-bandwidth floor of the free-fall rows.
 // `mote bench quality`: how well each collision setting settles a deep pile.
 
 #include <cstdint>
@@ -14,6 +15,7 @@ struct ScalingOptions {
     std::uint32_t substeps = 0;    // 0: WorldDesc's default
     std::string json_path;
     bool quick = false;  // smaller counts, for smoke tests
+    bool no_triad = false;  // skip the memory-bandwidth floor measured before the workloads
 };
 
 int run_scaling(const ScalingOptions& options);
