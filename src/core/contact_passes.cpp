@@ -42,7 +42,7 @@ void run_ranges(std::uint32_t n, TaskSystem& tasks, std::vector<Out>& outs, Fn&&
 struct PredictOut {
     std::uint32_t expired = 0;
     float lo[3] = {kInf, kInf, kInf}, hi[3] = {-kInf, -kInf, -kInf};
-    float max_radius = 0.0f, displacement2 = 0.0f;
+    float max_radius = 0.0f, displacement2 = 0.0f, speed2 = 0.0f;
 };
 
 template <bool First, bool Ages, bool LifetimeColumn, bool RadiusColumn, bool Anchored>
@@ -69,8 +69,8 @@ void predict_range(CollisionParticles& p, std::uint8_t* __restrict dead, std::ui
     const float h = p.dt, now = u.now, life_constant = u.lifetime.constant;
     const float dvx = u.acceleration.x * h, dvy = u.acceleration.y * h, dvz = u.acceleration.z * h;
     float lox = kInf, loy = kInf, loz = kInf, hix = -kInf, hiy = -kInf, hiz = -kInf;
-    float max_radius = 0.0f, displacement2 = 0.0f;
-#pragma omp simd reduction(min : lox, loy, loz) reduction(max : hix, hiy, hiz, max_radius, displacement2)
+    float max_radius = 0.0f, displacement2 = 0.0f, speed2 = 0.0f;
+#pragma omp simd reduction(min : lox, loy, loz) reduction(max : hix, hiy, hiz, max_radius, displacement2, speed2)
     for (std::size_t i = begin; i < end; ++i) {
         const float ux = vx[i] + dvx, uy = vy[i] + dvy, uz = vz[i] + dvz;
         const float nx = x[i] + ux * h, ny = y[i] + uy * h, nz = z[i] + uz * h;
@@ -93,6 +93,7 @@ void predict_range(CollisionParticles& p, std::uint8_t* __restrict dead, std::ui
         }
         lox = lesser(lox, live ? nx : kInf), loy = lesser(loy, live ? ny : kInf), loz = lesser(loz, live ? nz : kInf);
         hix = greater(hix, live ? nx : -kInf), hiy = greater(hiy, live ? ny : -kInf), hiz = greater(hiz, live ? nz : -kInf);
+        speed2 = greater(speed2, live ? ux * ux + uy * uy + uz * uz : 0.0f);
         if constexpr (RadiusColumn) max_radius = greater(max_radius, live ? radius[i] : 0.0f);
         if constexpr (Anchored) {
             const float ex = nx - ax[i], ey = ny - ay[i], ez = nz - az[i];
@@ -106,7 +107,7 @@ void predict_range(CollisionParticles& p, std::uint8_t* __restrict dead, std::ui
     }
     out.expired = expired;
     out.lo[0] = lox, out.lo[1] = loy, out.lo[2] = loz, out.hi[0] = hix, out.hi[1] = hiy, out.hi[2] = hiz;
-    out.max_radius = max_radius, out.displacement2 = displacement2;
+    out.max_radius = max_radius, out.displacement2 = displacement2, out.speed2 = speed2;
 }
 
 // ---------------------------------------------------------------- the boundary as positions
@@ -398,6 +399,7 @@ PredictResult predict(CollisionParticles& p, std::uint8_t* dead, std::uint32_t* 
         r.bounds.max = glm::max(r.bounds.max, vec3{o.hi[0], o.hi[1], o.hi[2]});
         if (p.radius.data != nullptr) r.max_radius = greater(r.max_radius, o.max_radius);
         r.max_displacement2 = greater(r.max_displacement2, o.displacement2);
+        r.max_speed2 = greater(r.max_speed2, o.speed2);
     }
     if (p.radius.data != nullptr && outs.empty()) r.max_radius = 0.0f;
     return r;

@@ -4,6 +4,7 @@
 // reused by the later ones while no particle has moved half its skin since.
 
 #include <algorithm>
+#include <cmath>
 
 #include "contact_passes.hpp"
 #include "update_frame.hpp"
@@ -11,10 +12,21 @@
 namespace mote::detail {
 namespace {
 
-// Extra reach of the broad phase when substeps can reuse it, as a fraction of
-// the contact distance: wider lists cost more per pass, narrower ones are
-// rebuilt sooner.
-constexpr float kSkinFraction = 0.25f;
+// Extra reach of the broad phase, as a fraction of the contact distance. The
+// lists are kept while no particle has moved half of it, so a wide skin lets
+// later substeps reuse them; it also holds the pairs that a pass pushes into
+// contact. When the fastest particle would use up the wide skin within two
+// substeps, the lists are rebuilt every substep anyway, and the narrow skin
+// costs less per pass and per build.
+constexpr float kWideSkin = 0.25f;
+constexpr float kNarrowSkin = 0.1f;
+
+float skin_for(const UpdateFrame& frame, float reach, float h, float max_speed2) {
+    if (frame.substeps <= 1) return 0.0f;
+    const float wide = kWideSkin * reach;
+    const float travel = std::sqrt(max_speed2) * h;  // per substep
+    return 4.0f * travel <= wide ? wide : kNarrowSkin * reach;
+}
 
 CollisionParticles collision_view(EmitterInstance& instance, const UpdateSettings& settings, float h) {
     const EmitterDesc& d = instance.active;
@@ -64,6 +76,7 @@ MotionOutcome contact_phase(EmitterInstance& instance, const UpdateFrame& frame,
                                                                                                : nullptr,
                                 settings.restitution_threshold};
     MotionOutcome out;
+    float skin = 0.0f;  // of the lists built last
     for (std::uint32_t sub = 0; sub < frame.substeps; ++sub) {
         CollisionParticles view = collision_view(instance, settings, h);
         PredictPass predict_pass;
@@ -82,8 +95,8 @@ MotionOutcome contact_phase(EmitterInstance& instance, const UpdateFrame& frame,
         // could have come within reach of one the lists do not pair it with.
         view.max_radius = moved.max_radius;
         const float reach = 2.0f * view.max_radius + view.contact_margin;
-        const float skin = frame.substeps > 1 ? kSkinFraction * reach : 0.0f;
         if (sub == 0 || moved.max_displacement2 >= 0.25f * skin * skin) {
+            skin = skin_for(frame, reach, h, moved.max_speed2);
             out.removed += solver.build(columns, instance.reorder, view, {moved.bounds, skin, sub == 0}, tasks);
             view = collision_view(instance, settings, h);
             view.max_radius = moved.max_radius;
