@@ -9,6 +9,7 @@ add_library(mote_core
   spawn_shape.cpp
   spawn.cpp
   free_update.cpp
+  simd.cpp
   contact_passes.cpp
   contact_update.cpp
   measure.cpp
