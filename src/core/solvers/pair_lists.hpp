@@ -29,7 +29,10 @@ struct Pair {
 /// A growable array of pairs that hands out room before it is filled, so the
 /// lister can write every candidate and keep only those in reach, without a
 /// branch per candidate (which the distance test would mispredict).
-class PairList {
+// Aligned to a cache line: the lists of neighbouring layers are filled by
+// different threads, and their sizes sharing a line would bounce it between
+// cores on every kept pair (it doubled the lister's time on 2 threads).
+class alignas(64) PairList {
 public:
     void clear() { size_ = 0; }
     /// At least `count` writable pairs after the last kept one.
