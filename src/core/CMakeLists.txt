@@ -19,6 +19,7 @@ add_library(mote_core
   solvers/reference_solver.cpp
   solvers/row_grid.cpp
   solvers/pair_lists.cpp
+  solvers/pair_batches.cpp
   solvers/grid_solver.cpp
   thread_pool.cpp
   state_hash.cpp

@@ -5,15 +5,19 @@
 //    own passes (fixed ranges of particles, layers of the grid);
 //  - then the small ones side by side, one instance per range, each on one
 //    thread: a scene of many small effects keeps every thread busy without
-//    paying for fork-joins inside effects of a few thousand particles.
+//    paying for fork-joins inside effects of a few thousand particles. A
+//    lone small effect of some thousands still shares its passes, since
+//    nothing else would use the other threads.
 
 #include "world_impl.hpp"
 
 namespace mote {
 namespace {
 
-// Below this many particles an emitter's passes are too short to share.
+// Below this many particles an emitter's passes are too short to share...
 constexpr std::uint32_t kShareFrom = 16384;
+// ...unless it is the only small one, so that the other threads would idle.
+constexpr std::uint32_t kShareAloneFrom = 4096;
 
 }  // namespace
 
@@ -28,6 +32,10 @@ void World::Impl::update_all(float dt) {
         if (instance.state != PlaybackState::playing) return;
         (instance.pool.size >= kShareFrom || all.worker_count() == 1 ? large : small).push_back(&instance);
     });
+    if (small.size() == 1 && small.front()->pool.size >= kShareAloneFrom) {
+        large.push_back(small.front());
+        small.clear();
+    }
     for (detail::EmitterInstance* instance : large) detail::update_emitter(*instance, dt, settings);
     if (small.empty()) return;
     detail::EmitterInstance* const* each = small.data();

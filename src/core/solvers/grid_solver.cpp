@@ -18,6 +18,7 @@
 #include <algorithm>
 
 #include "mote/tasks.hpp"
+#include "solvers/pair_batches.hpp"
 #include "solvers/pair_constraints.hpp"
 #include "solvers/pair_lists.hpp"
 #include "solvers/row_grid.hpp"
@@ -29,8 +30,12 @@ namespace {
 constexpr std::uint32_t kParticlesPerRange = 16384;
 // Emitters with at least this many particles are reordered by cell at the
 // first build of an update; smaller ones fit in the cache, and later builds
-// move few particles, so they are only sorted through an index.
-constexpr std::uint32_t kReorderFrom = 16384;
+// move few particles, so they are only sorted through an index. From the size
+// at which the world lets an emitter's passes share the threads (world_update.cpp)
+// the reorder also keeps the layers that threads solve side by side in
+// different cache lines: unordered, they shared lines, and 10,000 spheres
+// took 3x longer on 2 threads than on 1.
+constexpr std::uint32_t kReorderFrom = 4096;
 
 float contact_distance(const CollisionParticles& p) { return 2.0f * p.max_radius + p.contact_margin; }
 
@@ -45,7 +50,11 @@ public:
         grid_.build(p, live_bounds(p), cell, tasks);
         lists_.build(sorted_copies(p, grid_.order(), true), grid_, 0.0f, tasks);
         for (std::uint32_t layer = 0; layer < lists_.layers(); ++layer) {
-            for (const Pair& pair : lists_.pairs(layer)) contacts.push_back({std::min(pair.a, pair.b), std::max(pair.a, pair.b)});
+            const LayerPairs pairs = lists_.pairs(layer);
+            for (std::uint32_t k = 0; k < pairs.size(); ++k) {
+                const Pair pair = pairs.pairs[k];
+                if (pair.a != kNoParticle) contacts.push_back({std::min(pair.a, pair.b), std::max(pair.a, pair.b)});
+            }
         }
         std::sort(contacts.begin(), contacts.end());
     }
@@ -98,16 +107,10 @@ public:
             using T = decltype(traits);
             if (p.scheme == CollisionScheme::jacobi) return jacobi_pass<T>(p, first, tasks);
             return each_layer(tasks, [&](std::uint32_t layer) {
-                const PairList& pairs = lists_.pairs(layer);
-                float* incoming = lists_.incoming(layer).data();
-                std::uint32_t touching = 0;
-                const std::uint32_t n = pairs.size();
-                if (first) {
-                    for (std::uint32_t k = 0; k < n; ++k) touching += solve_pair_position<T, true>(p, pairs[k].a, pairs[k].b, incoming[k]);
-                } else {
-                    for (std::uint32_t k = 0; k < n; ++k) touching += solve_pair_position<T, false>(p, pairs[k].a, pairs[k].b, incoming[k]);
-                }
-                return touching;
+                const LayerPairs pairs = lists_.pairs(layer);
+                float* incoming = lists_.incoming(layer);
+                return first ? solve_batched_positions<T, true>(p, pairs, incoming)
+                             : solve_batched_positions<T, false>(p, pairs, incoming);
             });
         });
     }
@@ -117,10 +120,7 @@ public:
         with_pair_traits(p, [&](auto traits) {
             using T = decltype(traits);
             each_layer(tasks, [&](std::uint32_t layer) {
-                const PairList& pairs = lists_.pairs(layer);
-                const float* incoming = lists_.incoming(layer).data();
-                const std::uint32_t n = pairs.size();
-                for (std::uint32_t k = 0; k < n; ++k) solve_pair_velocity<T>(p, pairs[k].a, pairs[k].b, incoming[k]);
+                solve_batched_velocities<T>(p, lists_.pairs(layer), lists_.incoming(layer));
                 return 0u;
             });
         });
@@ -204,15 +204,14 @@ private:
         contacts_.assign(n, 0);
         for (auto* a : {&dx_, &dy_, &dz_, &tx_, &ty_, &tz_}) a->assign(n, 0.0f);
         const std::uint32_t touching = each_layer(tasks, [&](std::uint32_t layer) {
-            const PairList& pairs = lists_.pairs(layer);
-            float* incoming = lists_.incoming(layer).data();
+            const LayerPairs pairs = lists_.pairs(layer);
+            float* incoming = lists_.incoming(layer);
             std::uint32_t count = 0;
             for (std::uint32_t k = 0; k < pairs.size(); ++k) {
-                const std::uint32_t a = pairs[k].a, b = pairs[k].b;
-                bool touches = false;
-                PairPush c;
-                if (!(T::may_die && (p.dead[a] | p.dead[b]))) pair_push<T>(p, a, b, touches, c);
-                if (!touches) {
+                const std::uint32_t a = pairs.pairs[k].a, b = pairs.pairs[k].b;
+                if (a == kNoParticle) continue;
+                const PairPush c = pair_push<T>(p, a, b);
+                if (!c.touching) {
                     if (first) incoming[k] = kNoContact;
                     continue;
                 }
@@ -223,12 +222,12 @@ private:
             return count;
         });
         each_layer(tasks, [&](std::uint32_t layer) {
-            for (const Pair& pair : lists_.pairs(layer)) {
-                const std::uint32_t a = pair.a, b = pair.b;
-                if (T::may_die && (p.dead[a] | p.dead[b])) continue;
-                bool touches = false;
-                PairPush c;
-                if (!pair_push<T>(p, a, b, touches, c)) continue;
+            const LayerPairs pairs = lists_.pairs(layer);
+            for (std::uint32_t k = 0; k < pairs.size(); ++k) {
+                const std::uint32_t a = pairs.pairs[k].a, b = pairs.pairs[k].b;
+                if (a == kNoParticle) continue;
+                const PairPush c = pair_push<T>(p, a, b);
+                if (!c.moves) continue;
                 const float share = 1.0f / float(std::max(contacts_[a], contacts_[b]));
                 const float sa = c.push * c.ka * share, sb = c.push * c.kb * share;
                 const float ta = c.teleport * c.ka * share, tb = c.teleport * c.kb * share;

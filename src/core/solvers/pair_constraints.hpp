@@ -31,7 +31,18 @@
 #include <cstdint>
 #include <limits>
 
+#include "select.hpp"
 #include "solvers/solver.hpp"
+
+// The pair kernels run millions of times a frame; a call per pair (GCC keeps
+// pair_push out of line otherwise) passes every result through memory.
+#if defined(__GNUC__) || defined(__clang__)
+#define MOTE_PAIR_INLINE inline __attribute__((always_inline))
+#elif defined(_MSC_VER)
+#define MOTE_PAIR_INLINE __forceinline
+#else
+#define MOTE_PAIR_INLINE inline
+#endif
 
 namespace mote::detail {
 
@@ -70,54 +81,67 @@ struct PairTraits {
 };
 
 /// The shares of a correction a and b take: their inverse mass over the
-/// pair's. False if neither can move. Equal masses share exactly half.
+/// pair's. False if neither can move (both shares are then 0). Equal masses
+/// share exactly half. No branch: see pair_push().
 template <class T>
-inline bool shares(const CollisionParticles& p, std::uint32_t a, std::uint32_t b, float& ka, float& kb) {
+MOTE_PAIR_INLINE bool shares(const CollisionParticles& p, std::uint32_t a, std::uint32_t b, float& ka, float& kb) {
     if constexpr (T::mass_column) {
         const float wa = p.inv_mass.data[a], wb = p.inv_mass.data[b];
         const float w = wa + wb;
-        if (!(w > 0.0f)) return false;
-        ka = wa / w;
-        kb = wb / w;
-        return true;
+        const bool moves = w > 0.0f;
+        const float divisor = moves ? w : 1.0f;
+        ka = moves ? wa / divisor : 0.0f;
+        kb = moves ? wb / divisor : 0.0f;
+        return moves;
     } else {
-        ka = kb = 0.5f;
-        return p.inv_mass.constant > 0.0f;
+        const bool moves = p.inv_mass.constant > 0.0f;
+        ka = kb = moves ? 0.5f : 0.0f;
+        return moves;
     }
 }
 
-/// The correction of one overlapping pair, along n (from b to a).
+/// The correction of one pair, along n (from b to a), computed with selects
+/// rather than branches, as the batched kernels compute it in SIMD lanes.
 struct PairPush {
-    float nx, ny, nz;
-    float vn;        ///< normal velocity before the substep: < 0 closing
-    float push;      ///< separation this pass
-    float teleport;  ///< the part of `push` that is not motion (an impact's)
-    float ka, kb;    ///< shares of a and b (inverse mass over the pair's)
+    float nx, ny, nz;  ///< 0 unless `moves`
+    float vn;          ///< normal velocity before the substep: < 0 closing
+    float push;        ///< separation this pass; 0 unless `moves`
+    float teleport;    ///< the part of `push` that is not motion (an impact's)
+    float ka, kb;      ///< shares of a and b (inverse mass over the pair's)
+    bool touching;     ///< a live pair that overlaps
+    bool moves;        ///< touching, and one of them can move
 };
 
 template <class T>
-inline float pair_reach(const CollisionParticles& p, std::uint32_t a, std::uint32_t b) {
+MOTE_PAIR_INLINE float pair_reach(const CollisionParticles& p, std::uint32_t a, std::uint32_t b) {
     return read<T::radius_column>(p.radius, a) + read<T::radius_column>(p.radius, b) + p.contact_margin;
 }
 
-/// Whether a and b overlap; if they do (and have mass), fills `out`.
-/// `touching` is set when they overlap at all.
+/// Whether a and b overlap: pair_push()'s test, for loops that skip far pairs.
 template <class T>
-inline bool pair_push(const CollisionParticles& p, std::uint32_t a, std::uint32_t b, bool& touching, PairPush& out) {
+MOTE_PAIR_INLINE bool pair_in_reach(const CollisionParticles& p, std::uint32_t a, std::uint32_t b) {
+    const float reach = pair_reach<T>(p, a, b);
+    const float dx = p.x[a] - p.x[b], dy = p.y[a] - p.y[b], dz = p.z[a] - p.z[b];
+    return dx * dx + dy * dy + dz * dz < reach * reach;
+}
+
+/// Whether a and b overlap and how far to push them apart.
+template <class T>
+MOTE_PAIR_INLINE PairPush pair_push(const CollisionParticles& p, std::uint32_t a, std::uint32_t b) {
+    PairPush out;
     const float reach = pair_reach<T>(p, a, b);
     const float dx = p.x[a] - p.x[b], dy = p.y[a] - p.y[b], dz = p.z[a] - p.z[b];
     const float d2 = dx * dx + dy * dy + dz * dz;
-    touching = d2 < reach * reach;  // squared: no root for the pairs apart
-    if (!touching) return false;
+    bool live = true;
+    if constexpr (T::may_die) live = (p.dead[a] | p.dead[b]) == 0;
+    out.touching = live & (d2 < reach * reach);  // squared: the root only serves the pairs that touch
+    out.moves = shares<T>(p, a, b, out.ka, out.kb) & out.touching;
     const float dist = std::sqrt(d2);
     // Coincident particles separate along +y, a on top, so the result is deterministic.
-    const float inv = dist > 0.0f ? 1.0f / dist : 0.0f;
-    out.nx = dist > 0.0f ? dx * inv : 0.0f;
-    out.ny = dist > 0.0f ? dy * inv : 1.0f;
-    out.nz = dist > 0.0f ? dz * inv : 0.0f;
-    out.vn = (p.vx[a] - p.vx[b]) * out.nx + (p.vy[a] - p.vy[b]) * out.ny + (p.vz[a] - p.vz[b]) * out.nz;
-    if (!shares<T>(p, a, b, out.ka, out.kb)) return false;
-    const float depth = reach - dist;
+    const bool apart = dist > 0.0f;
+    const float inv = 1.0f / (apart ? dist : 1.0f);
+    const float nx = apart ? dx * inv : 0.0f, ny = apart ? dy * inv : 1.0f, nz = apart ? dz * inv : 0.0f;
+    out.vn = (p.vx[a] - p.vx[b]) * nx + (p.vy[a] - p.vy[b]) * ny + (p.vz[a] - p.vz[b]) * nz;
     // Where the pair started the substep: the predicted position less the
     // substep's motion.
     const float h = p.dt;
@@ -125,9 +149,10 @@ inline bool pair_push(const CollisionParticles& p, std::uint32_t a, std::uint32_
     const float sy = (p.sy[a] - p.vy[a] * h) - (p.sy[b] - p.vy[b] * h);
     const float sz = (p.sz[a] - p.vz[a] * h) - (p.sz[b] - p.vz[b] * h);
     const float gap = std::sqrt(sx * sx + sy * sy + sz * sz) - reach;  // at the start; < 0: overlapping
-    const float old = std::max(-gap, 0.0f);
-    const float made = std::max(depth - old, 0.0f);
-    out.push = std::min(depth, made + p.max_depenetration_speed * h);
+    const float depth = reach - dist;
+    const float old = greater(-gap, 0.0f);
+    const float made = greater(depth - old, 0.0f);
+    const float push = lesser(depth, made + p.max_depenetration_speed * h);
     // An impact (closing faster than the threshold) is pushed apart without
     // motion: the velocity pass gives the pair its bounce from its velocity,
     // which the push must not have changed. So is a pair that was apart at
@@ -138,13 +163,18 @@ inline bool pair_push(const CollisionParticles& p, std::uint32_t a, std::uint32_
     // being turned into speed, so they are not fired off.
     const bool impact = out.vn < -p.restitution_threshold;
     const bool carried = ((p.flags[a] | p.flags[b]) & kTeleported) != 0 && gap > kApartSlop * reach;
-    const float motion = old <= kOverlapSlop * reach ? out.push : std::min(out.push, made);
-    out.teleport = impact || carried ? out.push : out.push - motion;
-    return true;
+    const float motion = old <= kOverlapSlop * reach ? push : lesser(push, made);
+    const float teleport = impact || carried ? push : push - motion;
+    // Selects, not products with a mask: a far pair's garbage (NaN, infinity)
+    // never reaches a particle.
+    out.nx = out.moves ? nx : 0.0f, out.ny = out.moves ? ny : 0.0f, out.nz = out.moves ? nz : 0.0f;
+    out.push = out.moves ? push : 0.0f;
+    out.teleport = out.moves ? teleport : 0.0f;
+    return out;
 }
 
 /// Adds a move that is no motion to particle i's t.
-inline void add_teleport(CollisionParticles& p, std::uint32_t i, float dx, float dy, float dz) {
+MOTE_PAIR_INLINE void add_teleport(CollisionParticles& p, std::uint32_t i, float dx, float dy, float dz) {
     p.tx[i] += dx, p.ty[i] += dy, p.tz[i] += dz;
     p.flags[i] |= kTeleported;
 }
@@ -152,30 +182,21 @@ inline void add_teleport(CollisionParticles& p, std::uint32_t i, float dx, float
 /// Gauss-Seidel position pass of one pair: applies the push at once.
 /// `incoming` keeps the pair's lowest normal velocity before the substep
 /// (kNoContact while it has not touched); `first`: the substep's first pass,
-/// which writes it for every pair. Returns 1 if they touched.
+/// which writes it for every pair. Returns 1 if they touched. The batched
+/// kernels (pair_batch_kernel.inl) do the same, lane by lane.
 template <class T, bool First>
-inline std::uint32_t solve_pair_position(CollisionParticles& p, std::uint32_t a, std::uint32_t b, float& incoming) {
-    if constexpr (T::may_die) {
-        if (p.dead[a] | p.dead[b]) {
-            if constexpr (First) incoming = kNoContact;
-            return 0;
-        }
-    }
-    bool touching = false;
-    PairPush c;
-    const bool moves = pair_push<T>(p, a, b, touching, c);
-    if (!touching) {
-        if constexpr (First) incoming = kNoContact;
-        return 0;
-    }
-    incoming = First ? c.vn : std::min(incoming, c.vn);
-    if (!moves) return 1;
+MOTE_PAIR_INLINE std::uint32_t solve_pair_position(CollisionParticles& p, std::uint32_t a, std::uint32_t b, float& incoming) {
+    const PairPush c = pair_push<T>(p, a, b);
+    const float before = First ? kNoContact : incoming;
+    incoming = c.touching ? lesser(before, c.vn) : before;
+    if (!c.moves) return c.touching ? 1u : 0u;
     const float sa = c.push * c.ka, sb = c.push * c.kb;
     p.x[a] += c.nx * sa, p.y[a] += c.ny * sa, p.z[a] += c.nz * sa;
     p.x[b] -= c.nx * sb, p.y[b] -= c.ny * sb, p.z[b] -= c.nz * sb;
     if (c.teleport > 0.0f) {
-        add_teleport(p, a, c.nx * c.teleport * c.ka, c.ny * c.teleport * c.ka, c.nz * c.teleport * c.ka);
-        add_teleport(p, b, -c.nx * c.teleport * c.kb, -c.ny * c.teleport * c.kb, -c.nz * c.teleport * c.kb);
+        const float ta = c.teleport * c.ka, tb = c.teleport * c.kb;
+        add_teleport(p, a, c.nx * ta, c.ny * ta, c.nz * ta);
+        add_teleport(p, b, -(c.nx * tb), -(c.ny * tb), -(c.nz * tb));
     }
     return 1;
 }
@@ -183,27 +204,23 @@ inline std::uint32_t solve_pair_position(CollisionParticles& p, std::uint32_t a,
 /// Velocity pass of one pair that touched in this substep (`incoming` <
 /// kNoContact): restitution if it closed fast, else no closing left.
 template <class T>
-inline void solve_pair_velocity(CollisionParticles& p, std::uint32_t a, std::uint32_t b, float incoming) {
-    if (!(incoming < kNoContact)) return;
-    if constexpr (T::may_die) {
-        if (p.dead[a] | p.dead[b]) return;
-    }
+MOTE_PAIR_INLINE void solve_pair_velocity(CollisionParticles& p, std::uint32_t a, std::uint32_t b, float incoming) {
+    bool touched = incoming < kNoContact;
+    if constexpr (T::may_die) touched = touched & ((p.dead[a] | p.dead[b]) == 0);
+    if (!touched) return;
     const float dx = p.x[a] - p.x[b], dy = p.y[a] - p.y[b], dz = p.z[a] - p.z[b];
     const float d2 = dx * dx + dy * dy + dz * dz;
     const float dist = std::sqrt(d2);
-    const float inv = dist > 0.0f ? 1.0f / dist : 0.0f;
-    const float nx = dist > 0.0f ? dx * inv : 0.0f;
-    const float ny = dist > 0.0f ? dy * inv : 1.0f;
-    const float nz = dist > 0.0f ? dz * inv : 0.0f;
+    const bool apart = dist > 0.0f;
+    const float inv = 1.0f / (apart ? dist : 1.0f);
+    const float nx = apart ? dx * inv : 0.0f, ny = apart ? dy * inv : 1.0f, nz = apart ? dz * inv : 0.0f;
     const float vn = (p.vx[a] - p.vx[b]) * nx + (p.vy[a] - p.vy[b]) * ny + (p.vz[a] - p.vz[b]) * nz;
-    float target = std::min(std::max(vn, 0.0f), std::max(incoming, 0.0f));
-    if (vn < -p.restitution_threshold) {
-        const float e = combine_restitution(p.restitution[a], p.restitution[b]);
-        target = -e * vn;
-    }
-    const float dv = target - vn;
+    const float e = combine_restitution(p.restitution[a], p.restitution[b]);
+    const float kept = lesser(greater(vn, 0.0f), greater(incoming, 0.0f));
+    const float target = vn < -p.restitution_threshold ? -e * vn : kept;
     float ka = 0.0f, kb = 0.0f;
-    if (dv == 0.0f || !shares<T>(p, a, b, ka, kb)) return;
+    if (!shares<T>(p, a, b, ka, kb)) return;
+    const float dv = target - vn;
     const float ja = dv * ka, jb = dv * kb;
     p.vx[a] += nx * ja, p.vy[a] += ny * ja, p.vz[a] += nz * ja;
     p.vx[b] -= nx * jb, p.vy[b] -= ny * jb, p.vz[b] -= nz * jb;

@@ -156,6 +156,71 @@ void list_layer(const SortedParticles& s, const RowGrid& grid, std::uint32_t lay
     }
 }
 
+// Batches being filled while a layer's list is dealt, and the particles in each.
+struct OpenBatch {
+    alignas(16) std::uint32_t ids[2 * kBatch];
+    Pair pairs[kBatch];
+    std::uint32_t count;
+};
+constexpr std::uint32_t kOpenBatches = 8;
+
+// Whether particle a or b is in the batch (its unused ids are kNoParticle).
+inline bool holds_either(const OpenBatch& batch, std::uint32_t a, std::uint32_t b) {
+#if defined(__SSE2__)
+    const __m128i va = _mm_set1_epi32(static_cast<int>(a)), vb = _mm_set1_epi32(static_cast<int>(b));
+    __m128i hit = _mm_setzero_si128();
+    for (std::uint32_t k = 0; k < 2 * kBatch; k += 4) {
+        const __m128i ids = _mm_load_si128(reinterpret_cast<const __m128i*>(batch.ids + k));
+        hit = _mm_or_si128(hit, _mm_or_si128(_mm_cmpeq_epi32(ids, va), _mm_cmpeq_epi32(ids, vb)));
+    }
+    return _mm_movemask_epi8(hit) != 0;
+#else
+    bool hit = false;
+    for (std::uint32_t id : batch.ids) hit |= id == a || id == b;
+    return hit;
+#endif
+}
+
+// Deals `listed` into batches of kBatch pairs without a particle in common
+// (greedily, in list order: each pair joins the first open batch that holds
+// neither of its particles), so most batches are whole. The pairs no open
+// batch could take, and the batches left unfilled, end the list as batches
+// with holes, solved pair by pair.
+void deal_into_batches(const PairList& listed, std::vector<Pair>& batched, std::vector<std::uint8_t>& whole,
+                       std::vector<Pair>& left) {
+    batched.clear();
+    whole.clear();
+    left.clear();
+    OpenBatch open[kOpenBatches];
+    for (OpenBatch& batch : open) {
+        std::fill(std::begin(batch.ids), std::end(batch.ids), kNoParticle);
+        batch.count = 0;
+    }
+    for (const Pair& pair : listed) {
+        bool placed = false;
+        for (OpenBatch& batch : open) {
+            if (holds_either(batch, pair.a, pair.b)) continue;
+            batch.ids[2 * batch.count] = pair.a, batch.ids[2 * batch.count + 1] = pair.b;
+            batch.pairs[batch.count++] = pair;
+            if (batch.count == kBatch) {
+                batched.insert(batched.end(), batch.pairs, batch.pairs + kBatch);
+                whole.push_back(1);
+                std::fill(std::begin(batch.ids), std::end(batch.ids), kNoParticle);
+                batch.count = 0;
+            }
+            placed = true;
+            break;
+        }
+        if (!placed) left.push_back(pair);
+    }
+    for (const OpenBatch& batch : open) left.insert(left.end(), batch.pairs, batch.pairs + batch.count);
+    const Pair hole{kNoParticle, kNoParticle};
+    for (std::size_t k = 0; k < left.size(); k += kBatch) {
+        for (std::size_t lane = 0; lane < kBatch; ++lane) batched.push_back(k + lane < left.size() ? left[k + lane] : hole);
+        whole.push_back(0);
+    }
+}
+
 }  // namespace
 
 void PairList::grow(std::uint32_t needed) {
@@ -168,23 +233,22 @@ void PairList::grow(std::uint32_t needed) {
 
 void PairLists::build(const SortedParticles& s, const RowGrid& grid, float skin, TaskSystem& tasks) {
     layers_ = grid.layers();
-    if (pairs_.size() < layers_) {
-        pairs_.resize(layers_);
-        incoming_.resize(layers_);
-    }
+    if (layers_data_.size() < layers_) layers_data_.resize(layers_);
     tasks.for_each_range(layers_, [&](std::uint32_t layer, std::uint32_t) {
+        Layer& l = layers_data_[layer];
         if (s.radius != nullptr) {
-            list_layer<true>(s, grid, layer, skin, pairs_[layer]);
+            list_layer<true>(s, grid, layer, skin, l.listed);
         } else {
-            list_layer<false>(s, grid, layer, skin, pairs_[layer]);
+            list_layer<false>(s, grid, layer, skin, l.listed);
         }
-        incoming_[layer].resize(pairs_[layer].size());
+        deal_into_batches(l.listed, l.batched, l.whole, l.left);
+        l.incoming.resize(l.batched.size());
     });
 }
 
 std::uint64_t PairLists::total() const {
     std::uint64_t n = 0;
-    for (std::uint32_t l = 0; l < layers_; ++l) n += pairs_[l].size();
+    for (std::uint32_t l = 0; l < layers_; ++l) n += layers_data_[l].listed.size();
     return n;
 }
 

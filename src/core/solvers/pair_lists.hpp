@@ -11,6 +11,10 @@
 // other 13 neighbours meeting it, each pair is listed once. A layer's pairs reach only
 // that layer and the next: the even layers' lists can be solved in parallel,
 // then the odd layers', with the same result whatever the number of threads.
+//
+// Each layer's list is then dealt into batches of kBatch pairs for the SIMD
+// passes (pair_batches.hpp), greedily, so that most batches' pairs share no
+// particle: those are "whole" and are solved in lanes; the others pair by pair.
 
 #include <cstdint>
 #include <memory>
@@ -55,6 +59,18 @@ private:
     std::uint32_t capacity_ = 0;
 };
 
+inline constexpr std::uint32_t kBatch = 8;
+/// A hole in the last batches of a layer.
+inline constexpr std::uint32_t kNoParticle = ~0u;
+
+/// One layer's pairs in batches of kBatch, in the order the passes solve them.
+struct LayerPairs {
+    const Pair* pairs = nullptr;         ///< batches * kBatch; holes are {kNoParticle, kNoParticle}
+    const std::uint8_t* whole = nullptr; ///< per batch: its pairs have 2 kBatch different particles
+    std::uint32_t batches = 0;
+    std::uint32_t size() const { return batches * kBatch; }
+};
+
 /// The particles in the grid's order, as the lister reads them: positions and
 /// radii by sorted position, readable 4 floats past the last one (padding, so
 /// short windows are tested 4 at a time without a branch per candidate).
@@ -78,16 +94,27 @@ public:
     void build(const SortedParticles& p, const RowGrid& grid, float skin, TaskSystem& tasks);
 
     std::uint32_t layers() const { return layers_; }
-    const PairList& pairs(std::uint32_t layer) const { return pairs_[layer]; }
-    /// Per pair: its lowest normal velocity before the substep while touching,
-    /// kNoContact if it has not touched (pair_constraints.hpp).
-    std::vector<float>& incoming(std::uint32_t layer) { return incoming_[layer]; }
+    LayerPairs pairs(std::uint32_t layer) const {
+        const Layer& l = layers_data_[layer];
+        return {l.batched.data(), l.whole.data(), static_cast<std::uint32_t>(l.whole.size())};
+    }
+    /// Per pair slot (as pairs()): its lowest normal velocity before the
+    /// substep while touching, kNoContact if it has not touched (pair_constraints.hpp).
+    float* incoming(std::uint32_t layer) { return layers_data_[layer].incoming.data(); }
+    /// Pairs listed, holes not counted.
     std::uint64_t total() const;
 
 private:
+    // Aligned to a cache line: neighbouring layers are filled by different threads.
+    struct alignas(64) Layer {
+        PairList listed;
+        std::vector<Pair> batched;
+        std::vector<std::uint8_t> whole;
+        std::vector<Pair> left;  // scratch of the dealing
+        std::vector<float> incoming;
+    };
     std::uint32_t layers_ = 0;
-    std::vector<PairList> pairs_;
-    std::vector<std::vector<float>> incoming_;
+    std::vector<Layer> layers_data_;
 };
 
 }  // namespace mote::detail

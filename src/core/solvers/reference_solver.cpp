@@ -52,6 +52,7 @@ public:
                 // both are checked here, so the dead never collide.
                 if (c.dead[i]) continue;
                 for (std::uint32_t j = i + 1; j < c.count; ++j) {
+                    if (!pair_in_reach<T>(c, i, j)) continue;  // the pass's own test, without its work
                     float incoming = kNoContact;
                     if (solve_pair_position<T, false>(c, i, j, incoming) == 0) continue;
                     ++touching;
