@@ -96,8 +96,7 @@ std::vector<Pair> chain_pairs() {
 
 template <class T>
 void run_passes(Chain& c, const std::vector<Pair>& pairs, bool lanes, std::uint32_t& touching) {
-    std::vector<std::uint8_t> whole(pairs.size() / kBatch, lanes ? 1 : 0);
-    whole.back() = 0;  // it has holes
+    std::vector<std::uint8_t> whole(pairs.size() / kBatch, lanes ? 1 : 0);  // the last has holes
     const LayerPairs l{pairs.data(), whole.data(), static_cast<std::uint32_t>(whole.size())};
     std::vector<float> incoming(pairs.size());
     CollisionParticles p = c.view(T::radius_column, T::mass_column);

@@ -149,6 +149,7 @@ private:
         s.radius_constant = p.radius.constant;
         s.contact_margin = p.contact_margin;
         s.index = indexed ? order.data() : nullptr;
+        s.particles = p.count;
         return s;
     }
 

@@ -1,7 +1,7 @@
 // The batched pair passes, included by pair_batches.cpp once per instruction
 // set: KERNEL_ATTR (the target attribute), KERNEL_NAME (the suffix) and
 // KERNEL_LANES (the lane pack, lanes.hpp). A batch of kBatch pairs with no
-// particle in common is computed in lanes, kBatch / width packs one after the
+// particle in common (holes allowed) is computed in lanes, kBatch / width packs one after the
 // other; any other batch pair by pair with the scalar functions of
 // pair_constraints.hpp, which do the same operations. Either way a batch
 // gives what its pairs give one at a time, in order, to the bit.
@@ -32,17 +32,20 @@ KERNEL_ATTR inline typename KERNEL_LANES::V KERNEL_NAME(lane_shares)(const Colli
     }
 }
 
+/// Lanes that take part: no hole, and (if particles may die) neither dead.
+/// Holes read particle 0 (`ia`, `ib` are set so) and are masked here.
 template <class T>
-KERNEL_ATTR inline typename KERNEL_LANES::V KERNEL_NAME(lane_live)(const CollisionParticles& p, const std::uint32_t* ia,
-                                                                  const std::uint32_t* ib) {
+KERNEL_ATTR inline typename KERNEL_LANES::V KERNEL_NAME(lane_live)(const CollisionParticles& p, const Pair* pairs,
+                                                                  std::uint32_t* ia, std::uint32_t* ib) {
     using L = KERNEL_LANES;
-    if constexpr (T::may_die) {
-        std::uint32_t dead[L::width];
-        for (int i = 0; i < L::width; ++i) dead[i] = KERNEL_NAME(either_dead)<T>(p, ia[i], ib[i]);
-        return L::zero(dead);
-    } else {
-        return L::all();
+    std::uint32_t blocked[L::width];
+    for (int i = 0; i < L::width; ++i) {
+        const bool hole = pairs[i].a == kNoParticle;
+        ia[i] = hole ? 0u : pairs[i].a, ib[i] = hole ? 0u : pairs[i].b;
+        blocked[i] = hole ? 1u : 0u;
+        if constexpr (T::may_die) blocked[i] |= KERNEL_NAME(either_dead)<T>(p, ia[i], ib[i]);
     }
+    return L::zero(blocked);
 }
 
 /// One pack of a whole batch's position pass: pair_push() and
@@ -53,8 +56,7 @@ KERNEL_ATTR inline std::uint32_t KERNEL_NAME(position_lanes)(CollisionParticles&
     using V = typename L::V;
     constexpr int W = L::width;
     std::uint32_t ia[W], ib[W];
-    for (int i = 0; i < W; ++i) ia[i] = pairs[i].a, ib[i] = pairs[i].b;
-
+    const V live = KERNEL_NAME(lane_live)<T>(p, pairs, ia, ib);
     V reach;
     if constexpr (T::radius_column) {
         reach = L::add(L::add(L::gather(p.radius.data, ia), L::gather(p.radius.data, ib)), L::set(p.contact_margin));
@@ -64,7 +66,7 @@ KERNEL_ATTR inline std::uint32_t KERNEL_NAME(position_lanes)(CollisionParticles&
     const V xa = L::gather(p.x, ia), ya = L::gather(p.y, ia), za = L::gather(p.z, ia);
     const V dx = L::sub(xa, L::gather(p.x, ib)), dy = L::sub(ya, L::gather(p.y, ib)), dz = L::sub(za, L::gather(p.z, ib));
     const V d2 = L::add(L::add(L::mul(dx, dx), L::mul(dy, dy)), L::mul(dz, dz));
-    const V touching = L::both(KERNEL_NAME(lane_live)<T>(p, ia, ib), L::lt(d2, L::mul(reach, reach)));
+    const V touching = L::both(live, L::lt(d2, L::mul(reach, reach)));
     V ka, kb;
     const V moves = L::both(KERNEL_NAME(lane_shares)<T>(p, ia, ib, ka, kb), touching);
     const V dist = L::sqrt(d2);
@@ -135,8 +137,7 @@ KERNEL_ATTR inline void KERNEL_NAME(velocity_lanes)(CollisionParticles& p, const
     const V touched_any = L::lt(before, L::set(kNoContact));
     if (L::bits(touched_any) == 0) return;  // common: pairs in the skin that never touched
     std::uint32_t ia[W], ib[W];
-    for (int i = 0; i < W; ++i) ia[i] = pairs[i].a, ib[i] = pairs[i].b;
-    const V touched = L::both(touched_any, KERNEL_NAME(lane_live)<T>(p, ia, ib));
+    const V touched = L::both(touched_any, KERNEL_NAME(lane_live)<T>(p, pairs, ia, ib));
     const V dx = L::sub(L::gather(p.x, ia), L::gather(p.x, ib));
     const V dy = L::sub(L::gather(p.y, ia), L::gather(p.y, ib));
     const V dz = L::sub(L::gather(p.z, ia), L::gather(p.z, ib));

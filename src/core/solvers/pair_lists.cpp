@@ -156,69 +156,69 @@ void list_layer(const SortedParticles& s, const RowGrid& grid, std::uint32_t lay
     }
 }
 
-// Batches being filled while a layer's list is dealt, and the particles in each.
-struct OpenBatch {
-    alignas(16) std::uint32_t ids[2 * kBatch];
-    Pair pairs[kBatch];
-    std::uint32_t count;
-};
-constexpr std::uint32_t kOpenBatches = 8;
+// Deals `listed` into batches of kBatch pairs without a particle in common,
+// greedily in list order: each pair joins the lowest of kSlots open batches
+// that holds neither of its particles (`slots_of`: per particle, the open
+// batches holding it, all clear between layers), and a batch is emitted when
+// full. The batches still open at the end are emitted with holes; the rare
+// pair whose particles are in every open batch ends the list, pair by pair.
+constexpr std::uint32_t kSlots = 32;
 
-// Whether particle a or b is in the batch (its unused ids are kNoParticle).
-inline bool holds_either(const OpenBatch& batch, std::uint32_t a, std::uint32_t b) {
-#if defined(__SSE2__)
-    const __m128i va = _mm_set1_epi32(static_cast<int>(a)), vb = _mm_set1_epi32(static_cast<int>(b));
-    __m128i hit = _mm_setzero_si128();
-    for (std::uint32_t k = 0; k < 2 * kBatch; k += 4) {
-        const __m128i ids = _mm_load_si128(reinterpret_cast<const __m128i*>(batch.ids + k));
-        hit = _mm_or_si128(hit, _mm_or_si128(_mm_cmpeq_epi32(ids, va), _mm_cmpeq_epi32(ids, vb)));
-    }
-    return _mm_movemask_epi8(hit) != 0;
-#else
-    bool hit = false;
-    for (std::uint32_t id : batch.ids) hit |= id == a || id == b;
-    return hit;
-#endif
-}
-
-// Deals `listed` into batches of kBatch pairs without a particle in common
-// (greedily, in list order: each pair joins the first open batch that holds
-// neither of its particles), so most batches are whole. The pairs no open
-// batch could take, and the batches left unfilled, end the list as batches
-// with holes, solved pair by pair.
-void deal_into_batches(const PairList& listed, std::vector<Pair>& batched, std::vector<std::uint8_t>& whole,
-                       std::vector<Pair>& left) {
-    batched.clear();
-    whole.clear();
-    left.clear();
-    OpenBatch open[kOpenBatches];
-    for (OpenBatch& batch : open) {
-        std::fill(std::begin(batch.ids), std::end(batch.ids), kNoParticle);
-        batch.count = 0;
-    }
-    for (const Pair& pair : listed) {
-        bool placed = false;
-        for (OpenBatch& batch : open) {
-            if (holds_either(batch, pair.a, pair.b)) continue;
-            batch.ids[2 * batch.count] = pair.a, batch.ids[2 * batch.count + 1] = pair.b;
-            batch.pairs[batch.count++] = pair;
-            if (batch.count == kBatch) {
-                batched.insert(batched.end(), batch.pairs, batch.pairs + kBatch);
-                whole.push_back(1);
-                std::fill(std::begin(batch.ids), std::end(batch.ids), kNoParticle);
-                batch.count = 0;
-            }
-            placed = true;
-            break;
+void deal_into_batches(const PairList& listed, std::uint32_t* slots_of, std::vector<Pair>& batched,
+                       std::vector<std::uint8_t>& whole, std::vector<Pair>& left) {
+    const std::uint32_t n = listed.size();
+    // At most: every batch full, the open ones with holes, and the left pairs in batches of their own.
+    batched.resize((std::size_t{n / kBatch} + kSlots + 1) * kBatch + n);
+    whole.resize(batched.size() / kBatch);
+    left.resize(n);
+    Pair* out = batched.data();
+    std::uint8_t* out_whole = whole.data();
+    std::size_t left_count = 0;
+    Pair open[kSlots][kBatch];
+    std::uint32_t count[kSlots] = {};
+    // The pairs come grouped by their first particle: its slots stay in a
+    // register while its pairs are dealt (a chain through memory otherwise).
+    std::uint32_t current = kNoParticle, current_slots = 0;
+    auto emit = [&](std::uint32_t slot) {
+        const std::uint32_t clear = ~(1u << slot);
+        for (std::uint32_t k = 0; k < count[slot]; ++k) {
+            const Pair pair = open[slot][k];
+            slots_of[pair.a] &= clear;
+            slots_of[pair.b] &= clear;
+            current_slots &= pair.a == current || pair.b == current ? clear : ~0u;
+            *out++ = pair;
         }
-        if (!placed) left.push_back(pair);
+        for (std::uint32_t k = count[slot]; k < kBatch; ++k) *out++ = Pair{kNoParticle, kNoParticle};
+        *out_whole++ = 1;
+        count[slot] = 0;
+    };
+    for (const Pair& pair : listed) {
+        if (pair.a != current) {
+            if (current != kNoParticle) slots_of[current] = current_slots;
+            current = pair.a;
+            current_slots = slots_of[current];
+        }
+        const std::uint32_t taken = current_slots | slots_of[pair.b];
+        if (taken == ~0u) {
+            left[left_count++] = pair;
+            continue;
+        }
+        const auto slot = static_cast<std::uint32_t>(std::countr_one(taken));
+        open[slot][count[slot]++] = pair;
+        current_slots |= 1u << slot;
+        slots_of[pair.b] |= 1u << slot;
+        if (count[slot] == kBatch) emit(slot);
     }
-    for (const OpenBatch& batch : open) left.insert(left.end(), batch.pairs, batch.pairs + batch.count);
-    const Pair hole{kNoParticle, kNoParticle};
-    for (std::size_t k = 0; k < left.size(); k += kBatch) {
-        for (std::size_t lane = 0; lane < kBatch; ++lane) batched.push_back(k + lane < left.size() ? left[k + lane] : hole);
-        whole.push_back(0);
+    if (current != kNoParticle) slots_of[current] = current_slots;
+    for (std::uint32_t slot = 0; slot < kSlots; ++slot) {
+        if (count[slot] > 0) emit(slot);
     }
+    for (std::size_t k = 0; k < left_count; k += kBatch) {
+        for (std::size_t lane = 0; lane < kBatch; ++lane) *out++ = k + lane < left_count ? left[k + lane] : Pair{kNoParticle, kNoParticle};
+        *out_whole++ = 0;
+    }
+    batched.resize(static_cast<std::size_t>(out - batched.data()));
+    whole.resize(static_cast<std::size_t>(out_whole - whole.data()));
 }
 
 }  // namespace
@@ -234,14 +234,16 @@ void PairList::grow(std::uint32_t needed) {
 void PairLists::build(const SortedParticles& s, const RowGrid& grid, float skin, TaskSystem& tasks) {
     layers_ = grid.layers();
     if (layers_data_.size() < layers_) layers_data_.resize(layers_);
-    tasks.for_each_range(layers_, [&](std::uint32_t layer, std::uint32_t) {
+    slots_of_.resize(tasks.worker_count());
+    for (std::vector<std::uint32_t>& slots : slots_of_) slots.assign(s.particles, 0u);
+    tasks.for_each_range(layers_, [&](std::uint32_t layer, std::uint32_t worker) {
         Layer& l = layers_data_[layer];
         if (s.radius != nullptr) {
             list_layer<true>(s, grid, layer, skin, l.listed);
         } else {
             list_layer<false>(s, grid, layer, skin, l.listed);
         }
-        deal_into_batches(l.listed, l.batched, l.whole, l.left);
+        deal_into_batches(l.listed, slots_of_[worker].data(), l.batched, l.whole, l.left);
         l.incoming.resize(l.batched.size());
     });
 }

@@ -13,8 +13,9 @@
 // then the odd layers', with the same result whatever the number of threads.
 //
 // Each layer's list is then dealt into batches of kBatch pairs for the SIMD
-// passes (pair_batches.hpp), greedily, so that most batches' pairs share no
-// particle: those are "whole" and are solved in lanes; the others pair by pair.
+// passes (pair_batches.hpp), greedily, so that almost every batch's pairs
+// share no particle: those are "whole" and are solved in lanes; the others
+// pair by pair.
 
 #include <cstdint>
 #include <memory>
@@ -66,7 +67,7 @@ inline constexpr std::uint32_t kNoParticle = ~0u;
 /// One layer's pairs in batches of kBatch, in the order the passes solve them.
 struct LayerPairs {
     const Pair* pairs = nullptr;         ///< batches * kBatch; holes are {kNoParticle, kNoParticle}
-    const std::uint8_t* whole = nullptr; ///< per batch: its pairs have 2 kBatch different particles
+    const std::uint8_t* whole = nullptr; ///< per batch: no particle in two of its pairs (holes aside)
     std::uint32_t batches = 0;
     std::uint32_t size() const { return batches * kBatch; }
 };
@@ -84,6 +85,7 @@ struct SortedParticles {
     /// Sorted position -> particle index, the index pairs are listed by
     /// (null: the same, the pool being in grid order).
     const std::uint32_t* index = nullptr;
+    std::uint32_t particles = 0;  ///< particle indices are below this
 };
 
 /// Floats a SortedParticles array must have readable past its last particle.
@@ -115,6 +117,7 @@ private:
     };
     std::uint32_t layers_ = 0;
     std::vector<Layer> layers_data_;
+    std::vector<std::vector<std::uint32_t>> slots_of_;  // per worker, per particle (the dealing's)
 };
 
 }  // namespace mote::detail
