@@ -7,6 +7,7 @@
 #include <random>
 
 #include "mote/thread_pool.hpp"
+#include "solvers/row_grid.hpp"
 #include "solvers/solver.hpp"
 #include "test_support.hpp"
 
@@ -67,6 +68,30 @@ TEST(GridSolver, FindsExactlyTheReferencePairsForPoints) {
     detail::make_solver(SolverKind::grid)->find_contacts(c.view(0.0f, 0.01f), found, serial);
     ASSERT_GT(expected.size(), 10u);
     EXPECT_EQ(found, expected);
+}
+
+// Both kinds of grid (row_grid.hpp), each with its small (one thread's) and
+// large (per-layer) sort: a compact cloud gets a dense grid, a spread one rows.
+TEST(GridSolver, FindsExactlyTheReferencePairsInDenseAndSparseGrids) {
+    ThreadPool pool(2);
+    SerialTaskSystem serial;
+    struct Case {
+        std::uint32_t n;
+        float extent;
+        bool dense;
+    };
+    for (const Case& k : {Case{3000, 0.6f, true}, Case{3000, 1.2f, false}, Case{20000, 1.2f, true}, Case{20000, 3.0f, false}}) {
+        Cloud c = random_cloud(k.n, k.extent, 0.02f, 0.03f, 11);
+        const detail::CollisionParticles p = c.view(0.03f);
+        detail::RowGrid grid;
+        grid.build(p, {vec3{-k.extent}, vec3{k.extent}}, 0.06f, pool);
+        EXPECT_EQ(grid.dense(), k.dense) << k.n << " particles over " << k.extent;
+        std::vector<detail::Contact> expected, found;
+        detail::make_solver(SolverKind::reference)->find_contacts(p, expected, serial);
+        detail::make_solver(SolverKind::grid)->find_contacts(p, found, pool);
+        ASSERT_GT(expected.size(), 100u);
+        EXPECT_EQ(found, expected) << k.n << " particles over " << k.extent;
+    }
 }
 
 TEST(GridSolver, FarAwayParticlesAreStillFound) {

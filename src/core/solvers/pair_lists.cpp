@@ -156,6 +156,53 @@ void list_layer(const SortedParticles& s, const RowGrid& grid, std::uint32_t lay
     }
 }
 
+// list_layer() for a dense grid: the windows come from the cell starts.
+template <bool RadiusColumn>
+void list_layer_dense(const SortedParticles& s, const RowGrid& grid, std::uint32_t layer, float skin, PairList& out) {
+    out.clear();
+    const std::uint32_t per_layer = grid.rows_per_layer();
+    const std::uint32_t cells = grid.minor_cells();
+    const std::uint32_t* minor = grid.minor();
+    const float fixed_reach = 2.0f * s.radius_constant + s.contact_margin + skin;
+    const float fixed_reach2 = fixed_reach * fixed_reach;
+    const float extra = s.contact_margin + skin;
+    const bool next_layer = layer + 1 < grid.layers();
+    for (std::uint32_t r = 0; r < per_layer; ++r) {
+        const std::uint32_t row = layer * per_layer + r;
+        const std::uint32_t begin = grid.row_begin(row), end = grid.row_begin(row + 1);
+        if (begin == end) continue;
+        // The neighbour rows this row's cells meet forward (pair_lists.hpp).
+        std::uint32_t neighbours[4];
+        std::uint32_t count = 0;
+        if (r + 1 < per_layer) neighbours[count++] = row + 1;
+        if (next_layer) {
+            const std::uint32_t above = row + per_layer;
+            if (r > 0) neighbours[count++] = above - 1;
+            neighbours[count++] = above;
+            if (r + 1 < per_layer) neighbours[count++] = above + 1;
+        }
+        for (std::uint32_t k = begin; k < end; ++k) {
+            const std::uint32_t m = minor[k];
+            const std::uint32_t lo = m > 0 ? m - 1 : 0, hi = m + 2 < cells ? m + 2 : cells;
+            Probe probe;
+            probe.index = s.index != nullptr ? s.index[k] : k;
+            probe.x = s.x[k], probe.y = s.y[k], probe.z = s.z[k];
+            probe.reach = RadiusColumn ? s.radius[k] + extra : 0.0f;
+#if defined(__SSE2__)
+            probe.px = _mm_set1_ps(probe.x), probe.py = _mm_set1_ps(probe.y), probe.pz = _mm_set1_ps(probe.z);
+            probe.pr = _mm_set1_ps(probe.reach);
+#endif
+            auto test = [&](std::uint32_t from, std::uint32_t to) {
+                if (from >= to) return;
+                Pair* slot = out.room(to - from);
+                out.keep(test_range<RadiusColumn>(s, probe, fixed_reach2, from, to, slot));
+            };
+            test(k + 1, grid.cell_begin(row, hi));
+            for (std::uint32_t n = 0; n < count; ++n) test(grid.cell_begin(neighbours[n], lo), grid.cell_begin(neighbours[n], hi));
+        }
+    }
+}
+
 // Deals `listed` into batches of kBatch pairs without a particle in common,
 // greedily in list order: each pair joins the lowest of kSlots open batches
 // that holds neither of its particles (`slots_of`: per particle, the open
@@ -238,10 +285,11 @@ void PairLists::build(const SortedParticles& s, const RowGrid& grid, float skin,
     for (std::vector<std::uint32_t>& slots : slots_of_) slots.assign(s.particles, 0u);
     tasks.for_each_range(layers_, [&](std::uint32_t layer, std::uint32_t worker) {
         Layer& l = layers_data_[layer];
-        if (s.radius != nullptr) {
-            list_layer<true>(s, grid, layer, skin, l.listed);
+        const bool radii = s.radius != nullptr;
+        if (grid.dense()) {
+            radii ? list_layer_dense<true>(s, grid, layer, skin, l.listed) : list_layer_dense<false>(s, grid, layer, skin, l.listed);
         } else {
-            list_layer<false>(s, grid, layer, skin, l.listed);
+            radii ? list_layer<true>(s, grid, layer, skin, l.listed) : list_layer<false>(s, grid, layer, skin, l.listed);
         }
         deal_into_batches(l.listed, slots_of_[worker].data(), l.batched, l.whole, l.left);
         l.incoming.resize(l.batched.size());

@@ -13,6 +13,10 @@ constexpr std::uint32_t kRange = 16384;          // particles per parallel range
 constexpr std::uint32_t kMaxMinorCells = 1u << 24;
 constexpr std::uint32_t kMaxLayers = 4096;       // keeps the per-range histograms small
 constexpr std::uint32_t kInsertionSortLimit = 48;
+// A grid is dense (one counting sort by cell, cell starts for the lister)
+// when it has at most this many cells per live particle, or this few cells.
+constexpr double kDenseCellsPerParticle = 4.0;
+constexpr double kDenseCellsAlways = 4096.0;
 
 std::uint32_t cells_along(float extent, float size) {
     const float n = std::floor(extent / size) + 1.0f;
@@ -66,6 +70,8 @@ void RowGrid::choose_cells(const Aabb& bounds, float cell, std::uint32_t live) {
         origin_[d] = bounds.min[a] <= bounds.max[a] ? bounds.min[a] : 0.0f;
         inverse_[d] = 1.0f / size[d];
     }
+    const double cells = double(cells_[1]) * cells_[2] * (cells_[0] + 1.0);
+    dense_ = cells <= std::max<double>(kDenseCellsPerParticle * live, kDenseCellsAlways);
 }
 
 void RowGrid::build(const CollisionParticles& p, const Aabb& bounds, float cell, TaskSystem& tasks) {
@@ -108,9 +114,31 @@ void RowGrid::compute_cells(const CollisionParticles& p, std::uint32_t begin, st
     }
 }
 
-// One counting sort by row, then each row by minor cell.
+// One counting sort by row, then each row by minor cell (dense grids: one
+// counting sort by cell).
 void RowGrid::sort_small(std::uint32_t n) {
     const std::size_t rows = std::size_t{cells_[1]} * cells_[2];
+    if (dense_) {
+        const std::size_t stride = cells_[0] + 1, cells = rows * stride;
+        cell_start_.assign(cells + 1, 0);
+        for (std::uint32_t i = 0; i < n; ++i) {
+            if (row_of_[i] != kDead) ++cell_start_[row_of_[i] * stride + minor_of_[i] + 1];
+        }
+        for (std::size_t c = 0; c < cells; ++c) cell_start_[c + 1] += cell_start_[c];
+        const std::uint32_t live = cell_start_[cells];
+        cursor_.assign(cell_start_.begin(), cell_start_.end() - 1);
+        order_.resize(live);
+        minor_.resize(live);
+        for (std::uint32_t i = 0; i < n; ++i) {
+            if (row_of_[i] == kDead) continue;
+            const std::uint32_t at = cursor_[row_of_[i] * stride + minor_of_[i]]++;
+            order_[at] = i;
+            minor_[at] = minor_of_[i];
+        }
+        row_start_.resize(rows + 1);
+        for (std::size_t r = 0; r <= rows; ++r) row_start_[r] = cell_start_[r * stride];
+        return;
+    }
     row_start_.assign(rows + 1, 0);
     for (std::uint32_t i = 0; i < n; ++i) {
         if (row_of_[i] != kDead) ++row_start_[row_of_[i] + 1];
@@ -169,10 +197,19 @@ void RowGrid::sort_large(std::uint32_t n, std::uint32_t ranges, TaskSystem& task
 
     const std::size_t rows = std::size_t{cells_[1]} * layers;
     row_start_.assign(rows + 1, 0);
-    cursor_.resize(rows);
     order_.resize(live);
     minor_.resize(live);
-    tasks.for_each_range(layers, [&](std::uint32_t layer, std::uint32_t) { sort_layer(layer); });
+    if (dense_) {
+        const std::size_t stride = cells_[0] + 1;
+        cell_start_.resize(rows * stride + 1);
+        cursor_.resize(rows * stride);
+        tasks.for_each_range(layers, [&](std::uint32_t layer, std::uint32_t) { sort_layer_by_cell(layer); });
+        cell_start_[rows * stride] = live;
+        for (std::size_t r = 0; r < rows; ++r) row_start_[r] = cell_start_[r * stride];
+    } else {
+        cursor_.resize(rows);
+        tasks.for_each_range(layers, [&](std::uint32_t layer, std::uint32_t) { sort_layer(layer); });
+    }
     row_start_[rows] = live;
 }
 
@@ -228,6 +265,34 @@ void RowGrid::sort_layer(std::uint32_t layer) {
         minor_[at] = minor_of_[i];
     }
     for (std::uint32_t r = 0; r < per_layer; ++r) sort_row(start[r], r + 1 < per_layer ? start[r + 1] : end);
+}
+
+// Counting sort of one layer's particles by cell (row, then minor cell): the
+// dense grid's cell starts, and the same order as sort_layer().
+void RowGrid::sort_layer_by_cell(std::uint32_t layer) {
+    const std::uint32_t begin = layer_start_[layer], end = layer_start_[layer + 1];
+    const std::size_t stride = cells_[0] + 1;
+    const std::size_t first_row = std::size_t{layer} * cells_[1];
+    const std::size_t cells = cells_[1] * stride;
+    std::uint32_t* start = &cell_start_[first_row * stride];
+    std::uint32_t* cursor = &cursor_[first_row * stride];
+    std::fill(start, start + cells, 0u);
+    for (std::uint32_t k = begin; k < end; ++k) {
+        const std::uint32_t i = by_layer_[k];
+        ++start[(row_of_[i] - first_row) * stride + minor_of_[i]];
+    }
+    std::uint32_t running = begin;
+    for (std::size_t c = 0; c < cells; ++c) {
+        const std::uint32_t count = start[c];
+        start[c] = cursor[c] = running;
+        running += count;
+    }
+    for (std::uint32_t k = begin; k < end; ++k) {
+        const std::uint32_t i = by_layer_[k];
+        const std::uint32_t at = cursor[(row_of_[i] - first_row) * stride + minor_of_[i]]++;
+        order_[at] = i;
+        minor_[at] = minor_of_[i];
+    }
 }
 
 }  // namespace mote::detail
