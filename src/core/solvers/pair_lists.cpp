@@ -211,13 +211,22 @@ void list_layer_dense(const SortedParticles& s, const RowGrid& grid, std::uint32
 // pair whose particles are in every open batch ends the list, pair by pair.
 constexpr std::uint32_t kSlots = 32;
 
-void deal_into_batches(const PairList& listed, std::uint32_t* slots_of, std::vector<Pair>& batched,
-                       std::vector<std::uint8_t>& whole, std::vector<Pair>& left) {
+// Grows `v` to at least `n` elements; never shrinks it, so a build after the
+// first writes no element twice.
+template <class V>
+void grow_to(V& v, std::size_t n) {
+    if (v.size() < n) v.resize(std::max(n, v.size() + v.size() / 2));
+}
+
+// Returns the number of batches.
+std::uint32_t deal_into_batches(const PairList& listed, std::uint32_t* slots_of, std::vector<Pair>& batched,
+                                std::vector<std::uint8_t>& whole, std::vector<Pair>& left) {
     const std::uint32_t n = listed.size();
     // At most: every batch full, the open ones with holes, and the left pairs in batches of their own.
-    batched.resize((std::size_t{n / kBatch} + kSlots + 1) * kBatch + n);
-    whole.resize(batched.size() / kBatch);
-    left.resize(n);
+    const std::size_t most = std::size_t{n} + (kBatch - 1) * std::min(n, kSlots) + n + kBatch;
+    grow_to(batched, most);
+    grow_to(whole, most / kBatch + 1);
+    grow_to(left, n);
     Pair* out = batched.data();
     std::uint8_t* out_whole = whole.data();
     std::size_t left_count = 0;
@@ -264,8 +273,7 @@ void deal_into_batches(const PairList& listed, std::uint32_t* slots_of, std::vec
         for (std::size_t lane = 0; lane < kBatch; ++lane) *out++ = k + lane < left_count ? left[k + lane] : Pair{kNoParticle, kNoParticle};
         *out_whole++ = 0;
     }
-    batched.resize(static_cast<std::size_t>(out - batched.data()));
-    whole.resize(static_cast<std::size_t>(out_whole - whole.data()));
+    return static_cast<std::uint32_t>(out_whole - whole.data());
 }
 
 }  // namespace
@@ -291,8 +299,8 @@ void PairLists::build(const SortedParticles& s, const RowGrid& grid, float skin,
         } else {
             radii ? list_layer<true>(s, grid, layer, skin, l.listed) : list_layer<false>(s, grid, layer, skin, l.listed);
         }
-        deal_into_batches(l.listed, slots_of_[worker].data(), l.batched, l.whole, l.left);
-        l.incoming.resize(l.batched.size());
+        l.batches = deal_into_batches(l.listed, slots_of_[worker].data(), l.batched, l.whole, l.left);
+        grow_to(l.incoming, std::size_t{l.batches} * kBatch);
     });
 }
 

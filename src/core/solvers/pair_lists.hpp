@@ -98,7 +98,7 @@ public:
     std::uint32_t layers() const { return layers_; }
     LayerPairs pairs(std::uint32_t layer) const {
         const Layer& l = layers_data_[layer];
-        return {l.batched.data(), l.whole.data(), static_cast<std::uint32_t>(l.whole.size())};
+        return {l.batched.data(), l.whole.data(), l.batches};
     }
     /// Per pair slot (as pairs()): its lowest normal velocity before the
     /// substep while touching, kNoContact if it has not touched (pair_constraints.hpp).
@@ -110,7 +110,8 @@ private:
     // Aligned to a cache line: neighbouring layers are filled by different threads.
     struct alignas(64) Layer {
         PairList listed;
-        std::vector<Pair> batched;
+        std::uint32_t batches = 0;
+        std::vector<Pair> batched;  // grown, never shrunk: the first `batches` batches are this build's
         std::vector<std::uint8_t> whole;
         std::vector<Pair> left;  // scratch of the dealing
         std::vector<float> incoming;
