@@ -16,16 +16,18 @@ namespace {
 // lists are kept while no particle has moved half of it, so a wide skin lets
 // later substeps reuse them; it also holds the pairs that a pass pushes into
 // contact. When the fastest particle would use up the wide skin within two
-// substeps, the lists are rebuilt every substep anyway, and the narrow skin
-// costs less per pass and per build.
+// substeps, the lists are rebuilt every substep anyway: then they hold only
+// the pairs touching after the prediction, the cheapest lists to build and to
+// solve (a fountain's spray: 30% less time than with a skin of a tenth, and
+// an elastic gas at 5 m/s keeps its energy better, -0.7% over 10 s instead
+// of +3.5%).
 constexpr float kWideSkin = 0.25f;
-constexpr float kNarrowSkin = 0.1f;
 
 float skin_for(const UpdateFrame& frame, float reach, float h, float max_speed2) {
     if (frame.substeps <= 1) return 0.0f;
     const float wide = kWideSkin * reach;
     const float travel = std::sqrt(max_speed2) * h;  // per substep
-    return 4.0f * travel <= wide ? wide : kNarrowSkin * reach;
+    return 4.0f * travel <= wide ? wide : 0.0f;
 }
 
 CollisionParticles collision_view(EmitterInstance& instance, const UpdateSettings& settings, float h) {

@@ -78,12 +78,10 @@ std::vector<test::Body> gas(float speed, unsigned seed) {
     return bodies;
 }
 
-// The tolerance on the gas's kinetic energy over 10 s, by speed: 1% at
-// 1 m/s; at 5 m/s, where three or more balls often meet within one substep,
-// it rises by about 3.5% (docs/physics.md: what an unconverged pass leaves in
-// a crowd is pushed apart as motion). The old solver gained 2x from 1 m/s
-// and 1,260x from 5 m/s.
-double gas_tolerance(float speed) { return speed <= 1.0f ? 0.01 : 0.05; }
+// The gas's kinetic energy stays within 1% over 10 s, at 1 m/s (+0.09%
+// measured) and at 5 m/s, where three or more balls often meet within one
+// substep (-0.74%). The old solver gained 2x from 1 m/s and 1,260x from 5 m/s.
+double gas_tolerance(float) { return 0.01; }
 
 class ElasticGas : public ::testing::TestWithParam<float> {};
 
