@@ -36,6 +36,8 @@ constexpr std::uint32_t kParticlesPerRange = 16384;
 // different cache lines: unordered, they shared lines, and 10,000 spheres
 // took 3x longer on 2 threads than on 1.
 constexpr std::uint32_t kReorderFrom = 4096;
+// ...unless at most one in this many particles is out of the grid's order.
+constexpr std::uint32_t kDisplacedShare = 16;
 
 float contact_distance(const CollisionParticles& p) { return 2.0f * p.max_radius + p.contact_margin; }
 
@@ -68,7 +70,7 @@ public:
         grid_.build(p, request.bounds, cell, tasks);
         std::uint32_t removed = 0;
         bool indexed = true;
-        if (request.reorder && p.count >= kReorderFrom) {
+        if (request.reorder && p.count >= kReorderFrom && !mostly_in_order(p)) {
             // Large emitters are kept in grid order, so the passes read
             // neighbours from nearby memory; the dead are dropped on the way.
             removed = p.count - grid_.live();
@@ -151,6 +153,17 @@ private:
         s.index = indexed ? order.data() : nullptr;
         s.particles = p.count;
         return s;
+    }
+
+    // Whether the pool is in the grid's order but for a few particles (a pile
+    // that barely moved since the last reorder): then sorting it again would
+    // move every column for little gain in locality.
+    bool mostly_in_order(const CollisionParticles& p) const {
+        const std::span<const std::uint32_t> order = grid_.order();
+        if (order.size() != p.count) return false;  // some died: the reorder drops them
+        std::uint32_t displaced = 0;
+        for (std::uint32_t k = 0; k < p.count; ++k) displaced += order[k] != k ? 1u : 0u;
+        return displaced <= p.count / kDisplacedShare;
     }
 
     // The grid's order (of live particles only) with every particle index
