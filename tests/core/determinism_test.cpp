@@ -89,19 +89,23 @@ TEST(Determinism, ManyEmittersSameBitsWithAnyNumberOfThreads) {
     EXPECT_EQ(many_emitters_hash(host), expected) << "ranges run backwards";
 }
 
-// Free points through every boundary shape, with and without random
-// lifetimes and radii: the kernels compiled for SSE2 and for AVX2 must agree.
-std::uint64_t free_points_hash(BoundaryType shape, BoundaryEffect effect, bool random_columns) {
+// Every boundary shape and effect, with and without random lifetimes and
+// radii, free and colliding: the kernels compiled for SSE2 and for AVX2 must agree.
+std::uint64_t simd_scene_hash(BoundaryType shape, BoundaryEffect effect, bool random_columns, bool inter) {
     World world;
     EmitterDesc d = busy(17);
-    d.physics.collider.inter_collisions = false;
-    d.physics.collider.type = random_columns ? ColliderType::sphere : ColliderType::point;
-    if (!random_columns) d.instantiation.lifetime = {Lifetime::Mode::infinite, 1.0f, 1.0f, 1.0f};
+    d.physics.collider.inter_collisions = inter;
+    d.physics.collider.type = random_columns || inter ? ColliderType::sphere : ColliderType::point;
+    if (!random_columns) {
+        d.instantiation.lifetime = {Lifetime::Mode::infinite, 1.0f, 1.0f, 1.0f};
+        d.physics.collider.radius = FloatValue::fixed(0.05f);
+        d.physics.collider.mass = FloatValue::fixed(1.0f);
+    }
     d.physics.boundary.type = shape;
     d.physics.boundary.effect = effect;
     d.physics.boundary.restitution = 0.7f;
-    d.spawning.rate = 20000.0f;
-    d.spawning.max_particles = 3000;
+    d.spawning.rate = inter ? 2000.0f : 20000.0f;
+    d.spawning.max_particles = inter ? 600 : 3000;
     world.create_emitter(std::make_shared<EmitterDesc>(d));
     world.play();
     for (int i = 0; i < 90; ++i) world.step(1.0f / 60.0f);
@@ -113,13 +117,15 @@ TEST(Determinism, SameBitsWithSse2AndAvx2Kernels) {
     for (BoundaryType shape : {BoundaryType::none, BoundaryType::plane, BoundaryType::box, BoundaryType::sphere}) {
         for (BoundaryEffect effect : {BoundaryEffect::contain, BoundaryEffect::kill}) {
             for (bool random_columns : {false, true}) {
-                const std::uint64_t avx2 = free_points_hash(shape, effect, random_columns);
-                detail::force_simd(detail::Simd::sse2);
-                ASSERT_EQ(detail::simd(), detail::Simd::sse2);
-                const std::uint64_t sse2 = free_points_hash(shape, effect, random_columns);
-                detail::force_simd(std::nullopt);
-                EXPECT_EQ(sse2, avx2) << "boundary " << int(shape) << ", effect " << int(effect) << ", random columns "
-                                      << random_columns;
+                for (bool inter : {false, true}) {
+                    const std::uint64_t avx2 = simd_scene_hash(shape, effect, random_columns, inter);
+                    detail::force_simd(detail::Simd::sse2);
+                    ASSERT_EQ(detail::simd(), detail::Simd::sse2);
+                    const std::uint64_t sse2 = simd_scene_hash(shape, effect, random_columns, inter);
+                    detail::force_simd(std::nullopt);
+                    EXPECT_EQ(sse2, avx2) << "boundary " << int(shape) << ", effect " << int(effect)
+                                          << ", random columns " << random_columns << ", inter " << inter;
+                }
             }
         }
     }
@@ -127,7 +133,7 @@ TEST(Determinism, SameBitsWithSse2AndAvx2Kernels) {
     detail::force_simd(detail::Simd::sse2);
     const std::uint64_t sse2 = run_hash(7, 120);
     detail::force_simd(std::nullopt);
-    EXPECT_EQ(sse2, avx2) << "colliding scene";
+    EXPECT_EQ(sse2, avx2) << "two emitters, moved";
 }
 
 TEST(Determinism, SameSeedSameBits) {
