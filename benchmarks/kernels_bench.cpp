@@ -52,12 +52,16 @@ struct Lattice {
     ParticlePool pool;
     std::vector<std::uint8_t> dead;
     std::vector<float> sx, sy, sz;
+    std::vector<float> tx, ty, tz;  // the pushes that are no motion: none here
+    std::vector<std::uint32_t> flags;
     Aabb bounds;
 };
 
 Lattice lattice(std::uint32_t n, float r) {
-    Lattice l{lattice_pool(n, r), std::vector<std::uint8_t>(n, 0), {}, {}, {}, {}};
+    Lattice l{lattice_pool(n, r), std::vector<std::uint8_t>(n, 0), {}, {}, {}, {}, {}, {}, {}, {}};
     l.sx = l.pool.x, l.sy = l.pool.y, l.sz = l.pool.z;
+    l.tx.assign(n, 0.0f), l.ty.assign(n, 0.0f), l.tz.assign(n, 0.0f);
+    l.flags.assign(n, 0u);
     l.bounds = {{0.0f, 0.0f, 0.0f}, {l.pool.x[n - 1], l.pool.y[n - 1], l.pool.z[n - 1]}};
     for (std::uint32_t i = 0; i < n; ++i) {
         l.bounds.max = glm::max(l.bounds.max, vec3{l.pool.x[i], l.pool.y[i], l.pool.z[i]});
@@ -72,6 +76,8 @@ CollisionParticles view_of(Lattice& l, float r) {
     c.count = pool.size;
     c.x = pool.x.data(), c.y = pool.y.data(), c.z = pool.z.data();
     c.vx = pool.vx.data(), c.vy = pool.vy.data(), c.vz = pool.vz.data();
+    c.tx = l.tx.data(), c.ty = l.ty.data(), c.tz = l.tz.data();
+    c.flags = l.flags.data();
     c.radius = {nullptr, r};
     c.inv_mass = {nullptr, 1.0f};
     c.restitution = {nullptr, 0.5f};
@@ -124,7 +130,7 @@ void GridBuild(benchmark::State& state) {
     PoolReorder reorder;
     auto solver = make_solver(SolverKind::grid);
     for (auto _ : state) {
-        PoolColumns columns{l.pool, l.dead, {{&l.sx, &l.sy, &l.sz}, {}}};
+        PoolColumns columns{l.pool, l.dead, {{&l.sx, &l.sy, &l.sz}}};
         solver->build(columns, reorder, view_of(l, r), {l.bounds, 0.0f, true}, serial);
     }
     state.SetItemsProcessed(state.iterations() * n);
@@ -140,7 +146,7 @@ void ContactPass(benchmark::State& state) {
     SerialTaskSystem serial;
     PoolReorder reorder;
     auto solver = make_solver(SolverKind::grid);
-    PoolColumns columns{l.pool, l.dead, {{&l.sx, &l.sy, &l.sz}, {}}};
+    PoolColumns columns{l.pool, l.dead, {{&l.sx, &l.sy, &l.sz}}};
     solver->build(columns, reorder, view_of(l, r), {l.bounds, 0.0f, true}, serial);
     solver->begin_substep();
     CollisionParticles first = view_of(l, r);

@@ -14,6 +14,7 @@
 #include "boundary_shapes.hpp"
 #include "dispatch.hpp"
 #include "mote/tasks.hpp"
+#include "refill.hpp"
 #include "select.hpp"
 #include "simd.hpp"
 
@@ -31,7 +32,7 @@ constexpr std::uint32_t kHitSurface = 1;          // plane, sphere
 template <class Out, class Fn>
 void run_ranges(std::uint32_t n, TaskSystem& tasks, std::vector<Out>& outs, Fn&& fn) {
     const std::uint32_t ranges = (n + kRange - 1) / kRange;
-    outs.assign(ranges, Out{});
+    refill(outs, ranges, Out{});
     Out* results = outs.data();
     tasks.for_each_range(ranges, [&, results](std::uint32_t r, std::uint32_t) {
         fn(r * kRange, std::min(n, (r + 1) * kRange), results[r]);

@@ -72,7 +72,7 @@ MotionOutcome contact_phase(EmitterInstance& instance, const UpdateFrame& frame,
     Solver& solver = *instance.solver;
     ContactScratch& scratch = instance.contacts;
     scratch.fit(pool.capacity());
-    PoolColumns columns{pool, instance.dead, {{&scratch.sx, &scratch.sy, &scratch.sz}, {}}};
+    PoolColumns columns{pool, instance.dead, {{&scratch.sx, &scratch.sy, &scratch.sz}}};
     const float h = frame.step / float(frame.substeps);
     const BoundaryPass boundary{frame.collides && d.physics.boundary.type != BoundaryType::none ? &d.physics.boundary
                                                                                                : nullptr,

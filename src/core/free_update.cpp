@@ -12,6 +12,7 @@
 
 #include "boundary_shapes.hpp"
 #include "mote/tasks.hpp"
+#include "refill.hpp"
 #include "select.hpp"
 #include "simd.hpp"
 
@@ -99,7 +100,7 @@ FreeUpdateResult run_free_update(ParticlePool& pool, const FreeUpdate& u, std::s
     const std::uint32_t n = pool.size;
     const std::uint32_t ranges = (n + kRange - 1) / kRange;
     thread_local std::vector<RangeOut> outs;  // reused: no allocation per update once warm
-    outs.assign(ranges, RangeOut{});
+    refill(outs, ranges, RangeOut{});
     const RangeFn fn = select(u);
     // Workers get the caller's buffer by pointer: naming a thread_local inside
     // the task would reach each worker's own, empty, copy.

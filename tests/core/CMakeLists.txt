@@ -20,3 +20,9 @@ target_link_libraries(mote_core_tests PRIVATE mote::core GTest::gtest_main)
 target_include_directories(mote_core_tests PRIVATE ${PROJECT_SOURCE_DIR}/src/core)
 mote_target_defaults(mote_core_tests)
 gtest_discover_tests(mote_core_tests DISCOVERY_TIMEOUT 60)
+
+# Its own executable: the counting operator new it installs covers no other test.
+add_executable(mote_core_alloc_tests warm_step_alloc_test.cpp)
+target_link_libraries(mote_core_alloc_tests PRIVATE mote::core GTest::gtest_main)
+mote_target_defaults(mote_core_alloc_tests)
+gtest_discover_tests(mote_core_alloc_tests DISCOVERY_TIMEOUT 60)

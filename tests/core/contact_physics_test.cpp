@@ -241,5 +241,80 @@ TEST(Contacts, CellsFollowTheRadiiTheParticlesHave) {
     for (std::size_t i = 1; i < x.size(); ++i) EXPECT_GE(x[i] - x[i - 1], 0.4f - 1e-3f) << "pair " << i;
 }
 
+// A kill box with a colliding pile pushed into it (issue 12): a particle the
+// pair passes push out in any pass of any substep dies in that update, with
+// either solver, so no live particle is ever found outside after an update.
+TEST(Contacts, AKillBoxTakesThoseAnyPassPushesOut) {
+    for (const SolverKind solver : {SolverKind::grid, SolverKind::reference}) {
+        const float r = 0.05f;
+        EmitterDesc d = spheres(r, 0.3f);
+        d.physics.boundary.type = BoundaryType::box;
+        d.physics.boundary.effect = BoundaryEffect::kill;
+        d.physics.boundary.box_min = vec3{-1.0f};
+        d.physics.boundary.box_max = vec3{1.0f};
+        std::vector<test::Body> bodies;
+        std::mt19937 rng(7);
+        std::uniform_real_distribution<float> jitter(-0.01f, 0.01f);
+        for (int i = 0; i < 6; ++i) {  // a 6 x 6 x 6 block, tightly packed, against the +x wall
+            for (int j = 0; j < 6; ++j) {
+                for (int k = 0; k < 6; ++k) {
+                    const vec3 at{0.9f - 0.095f * float(i) + jitter(rng), -0.25f + 0.095f * float(j), -0.25f + 0.095f * float(k)};
+                    bodies.push_back({at, {3.0f + jitter(rng), jitter(rng), jitter(rng)}});
+                }
+            }
+        }
+        for (int i = 0; i < 40; ++i) {  // a piston of fast balls from behind
+            bodies.push_back({{-0.6f - 0.11f * float(i % 4), -0.2f + 0.1f * float(i / 8), -0.2f + 0.1f * float((i / 4) % 2)},
+                              {12.0f, 0.0f, 0.0f}});
+        }
+        WorldDesc w = default_quality(solver);
+        Scene s(d, bodies, w);
+        std::uint64_t killed = 0;
+        for (int frame = 0; frame < 40; ++frame) {
+            s.world.step(1.0f / 60.0f);
+            killed += s.world.stats(s.id).killed;
+            const ParticleView p = s.particles();
+            ASSERT_TRUE(test::all_finite(p));
+            for (std::size_t i = 0; i < p.size(); ++i) {
+                const vec3 q = p.position(i);
+                ASSERT_TRUE(glm::all(glm::greaterThanEqual(q, vec3{-1.0f + r})) &&
+                            glm::all(glm::lessThanEqual(q, vec3{1.0f - r})))
+                    << to_string(solver) << ": particle " << p.id[i] << " alive outside at frame " << frame << ": "
+                    << q.x << ", " << q.y << ", " << q.z;
+            }
+            ASSERT_EQ(p.size() + killed, bodies.size());
+        }
+        EXPECT_GT(killed, 100u) << to_string(solver);
+    }
+}
+
+// The same with one particle pushed out by its neighbour in a later pass,
+// when the first pass of the substep found nothing outside: it dies in that
+// update (it used to be left flagged, unflagged by the next update and live).
+TEST(Contacts, AKillBoxTakesOneALaterPassPushesOut) {
+    for (const SolverKind solver : {SolverKind::grid, SolverKind::reference}) {
+        for (const std::uint32_t substeps : {1u, 8u}) {
+            const float r = 0.05f;
+            EmitterDesc d = spheres(r, 0.3f);
+            d.physics.boundary.type = BoundaryType::box;
+            d.physics.boundary.effect = BoundaryEffect::kill;
+            d.physics.boundary.box_min = vec3{-1.0f};
+            d.physics.boundary.box_max = vec3{1.0f};
+            // A rests 1 mm inside the +x wall's room; B overlaps it by half a radius from inside.
+            const std::vector<test::Body> bodies = {{{1.0f - r - 0.001f, 0.0f, 0.0f}, {0.0f, 0.0f, 0.0f}},
+                                                    {{1.0f - 2.5f * r, 0.0f, 0.0f}, {0.0f, 0.0f, 0.0f}}};
+            WorldDesc w = default_quality(solver);
+            w.collision_substeps = substeps;
+            Scene s(d, bodies, w);
+            s.world.step(1.0f / 60.0f);
+            const ParticleView p = s.particles();
+            ASSERT_EQ(p.size(), 1u) << to_string(solver) << ", substeps " << substeps;
+            EXPECT_EQ(p.id[0], 1u);
+            EXPECT_EQ(s.world.stats(s.id).killed, 1u);
+            EXPECT_LE(p.x[0], 1.0f - r);
+        }
+    }
+}
+
 }  // namespace
 }  // namespace mote

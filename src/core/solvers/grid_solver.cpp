@@ -18,6 +18,7 @@
 #include <algorithm>
 
 #include "mote/tasks.hpp"
+#include "refill.hpp"
 #include "solvers/pair_batches.hpp"
 #include "solvers/pair_constraints.hpp"
 #include "solvers/pair_lists.hpp"
@@ -86,7 +87,7 @@ public:
         const std::uint32_t n = pool.size;
         for (int a = 0; a < 3; ++a) {
             const std::vector<float>& column = a == 0 ? pool.x : (a == 1 ? pool.y : pool.z);
-            anchor_[a].assign(column.begin(), column.begin() + n);
+            refill_from(anchor_[a], column.begin(), column.begin() + n);
         }
         CollisionParticles now = p;
         now.count = n;
@@ -197,7 +198,7 @@ private:
     template <class F>
     std::uint32_t each_layer(TaskSystem& tasks, F&& f) {
         const std::uint32_t layers = lists_.layers();
-        layer_result_.assign(layers, 0);
+        refill(layer_result_, layers, 0);
         for (std::uint32_t parity = 0; parity < 2; ++parity) {
             const std::uint32_t count = (layers + 1 - parity) / 2;
             tasks.for_each_range(count, [&](std::uint32_t range, std::uint32_t) {
@@ -215,8 +216,8 @@ private:
     template <class T>
     std::uint32_t jacobi_pass(CollisionParticles& p, bool first, TaskSystem& tasks) {
         const std::uint32_t n = p.count;
-        contacts_.assign(n, 0);
-        for (auto* a : {&dx_, &dy_, &dz_, &tx_, &ty_, &tz_}) a->assign(n, 0.0f);
+        refill(contacts_, n, 0);
+        for (auto* a : {&dx_, &dy_, &dz_, &tx_, &ty_, &tz_}) refill(*a, n, 0.0f);
         const std::uint32_t touching = each_layer(tasks, [&](std::uint32_t layer) {
             const LayerPairs pairs = lists_.pairs(layer);
             float* incoming = lists_.incoming(layer);

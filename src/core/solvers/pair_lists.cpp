@@ -2,12 +2,14 @@
 
 #include <algorithm>
 #include <bit>
+#include <span>
 
 #if defined(__SSE2__)
 #include <emmintrin.h>
 #endif
 
 #include "mote/tasks.hpp"
+#include "refill.hpp"
 #include "solvers/pair_constraints.hpp"
 
 namespace mote::detail {
@@ -86,7 +88,6 @@ inline void slide(Window& w, const std::uint32_t* minor, std::uint32_t m) {
 
 template <bool RadiusColumn>
 void list_layer(const SortedParticles& s, const RowGrid& grid, std::uint32_t layer, float skin, PairList& out) {
-    out.clear();
     const std::uint32_t per_layer = grid.rows_per_layer();
     const std::uint32_t* minor = grid.minor();
     const float fixed_reach = 2.0f * s.radius_constant + s.contact_margin + skin;
@@ -159,7 +160,6 @@ void list_layer(const SortedParticles& s, const RowGrid& grid, std::uint32_t lay
 // list_layer() for a dense grid: the windows come from the cell starts.
 template <bool RadiusColumn>
 void list_layer_dense(const SortedParticles& s, const RowGrid& grid, std::uint32_t layer, float skin, PairList& out) {
-    out.clear();
     const std::uint32_t per_layer = grid.rows_per_layer();
     const std::uint32_t cells = grid.minor_cells();
     const std::uint32_t* minor = grid.minor();
@@ -211,24 +211,27 @@ void list_layer_dense(const SortedParticles& s, const RowGrid& grid, std::uint32
 // pair whose particles are in every open batch ends the list, pair by pair.
 constexpr std::uint32_t kSlots = 32;
 
-// Grows `v` to at least `n` elements; never shrinks it, so a build after the
-// first writes no element twice.
+// Pair slots the dealing of n listed pairs may write: every batch full, the
+// open ones with holes, and the left pairs in batches of their own.
+std::size_t most_slots(std::uint32_t n) { return std::size_t{n} + (kBatch - 1) * std::min(n, kSlots) + n + kBatch; }
+
+// Grows `v` to at least `n` elements, and then to at least `hint` (the
+// previous build's total, so a worker's share of a steady scene fits without
+// another growth); never shrinks it, so a build after the first writes no
+// element twice.
 template <class V>
-void grow_to(V& v, std::size_t n) {
-    if (v.size() < n) v.resize(std::max(n, v.size() + v.size() / 2));
+void grow_to(V& v, std::size_t n, std::size_t hint) {
+    if (v.size() < n) v.resize(std::max({n, v.size() + v.size() / 2, hint}));
 }
 
-// Returns the number of batches.
-std::uint32_t deal_into_batches(const PairList& listed, std::uint32_t* slots_of, std::vector<Pair>& batched,
-                                std::vector<std::uint8_t>& whole, std::vector<Pair>& left) {
-    const std::uint32_t n = listed.size();
-    // At most: every batch full, the open ones with holes, and the left pairs in batches of their own.
-    const std::size_t most = std::size_t{n} + (kBatch - 1) * std::min(n, kSlots) + n + kBatch;
-    grow_to(batched, most);
-    grow_to(whole, most / kBatch + 1);
-    grow_to(left, n);
-    Pair* out = batched.data();
-    std::uint8_t* out_whole = whole.data();
+// Deals the n pairs at `listed` into batches at `batched` and `whole` (room
+// for most_slots(n) pairs), with `left` room for n pairs. Returns the number
+// of batches.
+std::uint32_t deal_into_batches(const Pair* listed, std::uint32_t n, std::uint32_t* slots_of, Pair* batched,
+                                std::uint8_t* whole, Pair* left) {
+    const std::uint8_t* const whole_begin = whole;
+    Pair* out = batched;
+    std::uint8_t* out_whole = whole;
     std::size_t left_count = 0;
     Pair open[kSlots][kBatch];
     std::uint32_t count[kSlots] = {};
@@ -248,7 +251,7 @@ std::uint32_t deal_into_batches(const PairList& listed, std::uint32_t* slots_of,
         *out_whole++ = 1;
         count[slot] = 0;
     };
-    for (const Pair& pair : listed) {
+    for (const Pair& pair : std::span<const Pair>(listed, n)) {
         if (pair.a != current) {
             if (current != kNoParticle) slots_of[current] = current_slots;
             current = pair.a;
@@ -273,13 +276,13 @@ std::uint32_t deal_into_batches(const PairList& listed, std::uint32_t* slots_of,
         for (std::size_t lane = 0; lane < kBatch; ++lane) *out++ = k + lane < left_count ? left[k + lane] : Pair{kNoParticle, kNoParticle};
         *out_whole++ = 0;
     }
-    return static_cast<std::uint32_t>(out_whole - whole.data());
+    return static_cast<std::uint32_t>(out_whole - whole_begin);
 }
 
 }  // namespace
 
 void PairList::grow(std::uint32_t needed) {
-    const std::uint32_t capacity = std::max(needed, capacity_ + capacity_ / 2 + 256);
+    const std::uint32_t capacity = std::max({needed, capacity_ + capacity_ / 2 + 256, growth_hint_});
     std::unique_ptr<Pair[]> data(new Pair[capacity]);
     std::copy(data_.get(), data_.get() + size_, data.get());
     data_ = std::move(data);
@@ -289,25 +292,47 @@ void PairList::grow(std::uint32_t needed) {
 void PairLists::build(const SortedParticles& s, const RowGrid& grid, float skin, TaskSystem& tasks) {
     layers_ = grid.layers();
     if (layers_data_.size() < layers_) layers_data_.resize(layers_);
-    slots_of_.resize(tasks.worker_count());
-    for (std::vector<std::uint32_t>& slots : slots_of_) slots.assign(s.particles, 0u);
+    const std::uint32_t workers = tasks.worker_count();
+    if (arenas_.size() < workers) arenas_.resize(workers);
+    // A worker takes any share of the layers, up to all of them: an arena
+    // that must grow is grown to the most pairs any build has listed, so a
+    // steady scene's arenas stop growing whichever layers each worker gets
+    // (the totals swing with the skin, so the peak, not the last).
+    peak_ = std::max(peak_, total_);
+    const auto hint = static_cast<std::uint32_t>(std::min<std::uint64_t>(peak_, ~0u >> 1));
+    // Slots of the batches of `hint` pairs dealt over every layer, at most.
+    const std::size_t hint_slots = 2 * std::size_t{hint} + std::size_t{layers_} * ((kBatch - 1) * kSlots + 2 * kBatch);
+    for (std::uint32_t w = 0; w < workers; ++w) {
+        Arena& a = arenas_[w];
+        a.listed.clear();
+        a.listed.set_growth_hint(hint);
+        a.batches = 0;
+        refill(a.slots_of, s.particles, 0u);
+    }
     tasks.for_each_range(layers_, [&](std::uint32_t layer, std::uint32_t worker) {
+        Arena& a = arenas_[worker];
         Layer& l = layers_data_[layer];
+        const std::uint32_t begin = a.listed.size();
         const bool radii = s.radius != nullptr;
         if (grid.dense()) {
-            radii ? list_layer_dense<true>(s, grid, layer, skin, l.listed) : list_layer_dense<false>(s, grid, layer, skin, l.listed);
+            radii ? list_layer_dense<true>(s, grid, layer, skin, a.listed) : list_layer_dense<false>(s, grid, layer, skin, a.listed);
         } else {
-            radii ? list_layer<true>(s, grid, layer, skin, l.listed) : list_layer<false>(s, grid, layer, skin, l.listed);
+            radii ? list_layer<true>(s, grid, layer, skin, a.listed) : list_layer<false>(s, grid, layer, skin, a.listed);
         }
-        l.batches = deal_into_batches(l.listed, slots_of_[worker].data(), l.batched, l.whole, l.left);
-        grow_to(l.incoming, std::size_t{l.batches} * kBatch);
+        const std::uint32_t n = a.listed.size() - begin;
+        const std::size_t first = a.batches;
+        const std::size_t slots = first * kBatch + most_slots(n);
+        grow_to(a.batched, slots, hint_slots);
+        grow_to(a.whole, slots / kBatch + 1, hint_slots / kBatch + 1);
+        grow_to(a.left, n, hint);
+        const std::uint32_t batches = deal_into_batches(a.listed.data() + begin, n, a.slots_of.data(),
+                                                        a.batched.data() + first * kBatch, a.whole.data() + first, a.left.data());
+        grow_to(a.incoming, (first + batches) * kBatch, hint_slots);
+        l = {worker, static_cast<std::uint32_t>(first), batches, n};
+        a.batches += batches;
     });
-}
-
-std::uint64_t PairLists::total() const {
-    std::uint64_t n = 0;
-    for (std::uint32_t l = 0; l < layers_; ++l) n += layers_data_[l].listed.size();
-    return n;
+    total_ = 0;
+    for (std::uint32_t layer = 0; layer < layers_; ++layer) total_ += layers_data_[layer].listed;
 }
 
 }  // namespace mote::detail

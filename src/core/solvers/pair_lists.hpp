@@ -40,6 +40,8 @@ struct Pair {
 class alignas(64) PairList {
 public:
     void clear() { size_ = 0; }
+    /// A growth takes at least this many pairs.
+    void set_growth_hint(std::uint32_t pairs) { growth_hint_ = pairs; }
     /// At least `count` writable pairs after the last kept one.
     Pair* room(std::uint32_t count) {
         if (size_ + count > capacity_) grow(size_ + count);
@@ -58,6 +60,7 @@ private:
     std::unique_ptr<Pair[]> data_;
     std::uint32_t size_ = 0;
     std::uint32_t capacity_ = 0;
+    std::uint32_t growth_hint_ = 0;
 };
 
 inline constexpr std::uint32_t kBatch = 8;
@@ -98,27 +101,45 @@ public:
     std::uint32_t layers() const { return layers_; }
     LayerPairs pairs(std::uint32_t layer) const {
         const Layer& l = layers_data_[layer];
-        return {l.batched.data(), l.whole.data(), l.batches};
+        const Arena& a = arenas_[l.worker];
+        return {a.batched.data() + std::size_t{l.first_batch} * kBatch, a.whole.data() + l.first_batch, l.batches};
     }
     /// Per pair slot (as pairs()): its lowest normal velocity before the
     /// substep while touching, kNoContact if it has not touched (pair_constraints.hpp).
-    float* incoming(std::uint32_t layer) { return layers_data_[layer].incoming.data(); }
+    float* incoming(std::uint32_t layer) {
+        const Layer& l = layers_data_[layer];
+        return arenas_[l.worker].incoming.data() + std::size_t{l.first_batch} * kBatch;
+    }
     /// Pairs listed, holes not counted.
-    std::uint64_t total() const;
+    std::uint64_t total() const { return total_; }
 
 private:
-    // Aligned to a cache line: neighbouring layers are filled by different threads.
-    struct alignas(64) Layer {
-        PairList listed;
+    // Where a layer's batches are: in the arena of the worker that listed it.
+    struct Layer {
+        std::uint32_t worker = 0;
+        std::uint32_t first_batch = 0;
         std::uint32_t batches = 0;
-        std::vector<Pair> batched;  // grown, never shrunk: the first `batches` batches are this build's
+        std::uint32_t listed = 0;  // pairs, holes not counted
+    };
+    // Per worker, the layers it listed one after another. Storage by worker,
+    // not by layer: a layer's pair count swings as a pile moves through it,
+    // a worker's share much less, so a warm world grows none of them (no
+    // allocation in a steady step). Aligned to a cache line: the workers
+    // fill theirs side by side.
+    struct alignas(64) Arena {
+        PairList listed;
+        std::uint32_t batches = 0;  // this build's, from the start of batched
+        std::vector<Pair> batched;  // grown, never shrunk
         std::vector<std::uint8_t> whole;
         std::vector<Pair> left;  // scratch of the dealing
         std::vector<float> incoming;
+        std::vector<std::uint32_t> slots_of;  // per particle (the dealing's)
     };
     std::uint32_t layers_ = 0;
+    std::uint64_t total_ = 0;
+    std::uint64_t peak_ = 0;  // the most pairs a build has listed
     std::vector<Layer> layers_data_;
-    std::vector<std::vector<std::uint32_t>> slots_of_;  // per worker, per particle (the dealing's)
+    std::vector<Arena> arenas_;
 };
 
 }  // namespace mote::detail

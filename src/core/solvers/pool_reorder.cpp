@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "mote/tasks.hpp"
+#include "refill.hpp"
 
 namespace mote::detail {
 namespace {
@@ -34,16 +35,17 @@ void PoolReorder::permute(PoolColumns& c, std::span<const std::uint32_t> source,
     for (auto* column : {&pool.lifetime, &pool.inv_mass, &pool.radius, &pool.restitution}) {
         if (column->stored) gather(column->data, floats_, source, tasks);
     }
-    for (std::vector<float>* column : c.scratch.floats) gather(*column, floats_, source, tasks);
+    for (std::vector<float>* column : c.scratch.floats) {
+        if (column != nullptr) gather(*column, floats_, source, tasks);
+    }
     gather(c.dead, bytes_, source, tasks);
-    for (std::vector<std::uint8_t>* column : c.scratch.bytes) gather(*column, bytes_, source, tasks);
     pool.size = static_cast<std::uint32_t>(source.size());
 }
 
 std::uint32_t PoolReorder::remove_dead(PoolColumns& c, TaskSystem& tasks) {
     const std::uint32_t n = c.pool.size;
     const std::uint32_t ranges = (n + kRange - 1) / kRange;
-    range_live_.assign(ranges + 1, 0);
+    refill(range_live_, ranges + 1, 0);
     const std::uint8_t* dead = c.dead.data();
     tasks.for_each_range(ranges, [&](std::uint32_t range, std::uint32_t) {
         const std::uint32_t begin = range * kRange, end = std::min(n, begin + kRange);

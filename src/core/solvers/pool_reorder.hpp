@@ -4,6 +4,7 @@
 // solver sorts the pool by cell with it (dropping the dead on the way), and the
 // update removes the dead with it, keeping the order of the living.
 
+#include <array>
 #include <cstdint>
 #include <span>
 #include <vector>
@@ -18,8 +19,8 @@ namespace mote::detail {
 
 /// The columns of one emitter besides the pool's own that move with its particles.
 struct ScratchColumns {
-    std::vector<std::vector<float>*> floats;
-    std::vector<std::vector<std::uint8_t>*> bytes;
+    // Fixed arrays, not vectors: a step names its columns without the heap.
+    std::array<std::vector<float>*, 6> floats{};  ///< unused slots null
 };
 
 /// An emitter's particles, with every column that moves with them.

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "mote/tasks.hpp"
+#include "refill.hpp"
 
 namespace mote::detail {
 namespace {
@@ -46,7 +47,10 @@ void RowGrid::choose_cells(const Aabb& bounds, float cell, std::uint32_t live) {
     // floor, a pile) and the lister can test whole rows; layer: the longest
     // (many independent layers for threads); row: the other.
     int by_extent[3] = {0, 1, 2};
-    std::stable_sort(by_extent, by_extent + 3, [&](int a, int b) { return extent[a] > extent[b]; });
+    // Ties keep the axis order (std::sort with the index as the tie-break:
+    // std::stable_sort would take a temporary buffer from the heap).
+    std::sort(by_extent, by_extent + 3,
+              [&](int a, int b) { return extent[a] > extent[b] || (extent[a] == extent[b] && a < b); });
     axis_[2] = by_extent[0], axis_[1] = by_extent[1], axis_[0] = by_extent[2];
 
     float size[3] = {cell, cell, cell};
@@ -120,13 +124,13 @@ void RowGrid::sort_small(std::uint32_t n) {
     const std::size_t rows = std::size_t{cells_[1]} * cells_[2];
     if (dense_) {
         const std::size_t stride = cells_[0] + 1, cells = rows * stride;
-        cell_start_.assign(cells + 1, 0);
+        refill(cell_start_, cells + 1, 0);
         for (std::uint32_t i = 0; i < n; ++i) {
             if (row_of_[i] != kDead) ++cell_start_[row_of_[i] * stride + minor_of_[i] + 1];
         }
         for (std::size_t c = 0; c < cells; ++c) cell_start_[c + 1] += cell_start_[c];
         const std::uint32_t live = cell_start_[cells];
-        cursor_.assign(cell_start_.begin(), cell_start_.end() - 1);
+        refill_from(cursor_, cell_start_.begin(), cell_start_.end() - 1);
         order_.resize(live);
         minor_.resize(live);
         for (std::uint32_t i = 0; i < n; ++i) {
@@ -139,13 +143,13 @@ void RowGrid::sort_small(std::uint32_t n) {
         for (std::size_t r = 0; r <= rows; ++r) row_start_[r] = cell_start_[r * stride];
         return;
     }
-    row_start_.assign(rows + 1, 0);
+    refill(row_start_, rows + 1, 0);
     for (std::uint32_t i = 0; i < n; ++i) {
         if (row_of_[i] != kDead) ++row_start_[row_of_[i] + 1];
     }
     for (std::size_t r = 0; r < rows; ++r) row_start_[r + 1] += row_start_[r];
     const std::uint32_t live = row_start_[rows];
-    cursor_.assign(row_start_.begin(), row_start_.end() - 1);
+    refill_from(cursor_, row_start_.begin(), row_start_.end() - 1);
     order_.resize(live);
     minor_.resize(live);
     for (std::uint32_t i = 0; i < n; ++i) {
@@ -155,14 +159,15 @@ void RowGrid::sort_small(std::uint32_t n) {
         order_[at] = i;
         minor_[at] = minor_of_[i];
     }
-    for (std::size_t r = 0; r < rows; ++r) sort_row(row_start_[r], row_start_[r + 1]);
+    if (row_scratch_.empty()) row_scratch_.resize(1);
+    for (std::size_t r = 0; r < rows; ++r) sort_row(row_start_[r], row_start_[r + 1], row_scratch_[0]);
 }
 
 // Per-range histograms by layer combined in range order, then layer by layer
 // in parallel a counting sort by row and a sort by minor cell within each row.
 void RowGrid::sort_large(std::uint32_t n, std::uint32_t ranges, TaskSystem& tasks) {
     const std::uint32_t layers = cells_[2];
-    histogram_.assign(std::size_t{ranges} * layers, 0);
+    refill(histogram_, std::size_t{ranges} * layers, 0);
     tasks.for_each_range(ranges, [&](std::uint32_t range, std::uint32_t) {
         const std::uint32_t begin = range * kRange, end = std::min(n, begin + kRange);
         std::uint32_t* count = &histogram_[std::size_t{range} * layers];
@@ -196,7 +201,7 @@ void RowGrid::sort_large(std::uint32_t n, std::uint32_t ranges, TaskSystem& task
     });
 
     const std::size_t rows = std::size_t{cells_[1]} * layers;
-    row_start_.assign(rows + 1, 0);
+    refill(row_start_, rows + 1, 0);
     order_.resize(live);
     minor_.resize(live);
     if (dense_) {
@@ -208,14 +213,17 @@ void RowGrid::sort_large(std::uint32_t n, std::uint32_t ranges, TaskSystem& task
         for (std::size_t r = 0; r < rows; ++r) row_start_[r] = cell_start_[r * stride];
     } else {
         cursor_.resize(rows);
-        tasks.for_each_range(layers, [&](std::uint32_t layer, std::uint32_t) { sort_layer(layer); });
+        if (row_scratch_.size() < tasks.worker_count()) row_scratch_.resize(tasks.worker_count());
+        tasks.for_each_range(layers, [&](std::uint32_t layer, std::uint32_t worker) {
+            sort_layer(layer, row_scratch_[worker]);
+        });
     }
     row_start_[rows] = live;
 }
 
 // Sorts the sorted positions [begin, end) of one row by minor cell, moving
 // order_ with minor_. Stable: equal cells keep the particles' index order.
-void RowGrid::sort_row(std::uint32_t begin, std::uint32_t end) {
+void RowGrid::sort_row(std::uint32_t begin, std::uint32_t end, std::vector<std::uint64_t>& both) {
     if (end - begin < 2) return;
     std::uint32_t* key = minor_.data();
     std::uint32_t* index = order_.data();
@@ -232,11 +240,11 @@ void RowGrid::sort_row(std::uint32_t begin, std::uint32_t end) {
         return;
     }
     // Ties by index: the same order a stable sort gives. Rows of layers are
-    // sorted in parallel, so the scratch is the call's own (a long row out
-    // of order is rare: the pool is kept in the last build's order).
-    std::vector<std::uint64_t> both(end - begin);
+    // sorted in parallel, so the scratch is the worker's own, grown to the
+    // live count (no row is longer) and never shrunk: a warm step allocates nothing.
+    if (both.size() < end - begin) both.resize(std::max<std::size_t>(end - begin, order_.size()));
     for (std::uint32_t k = begin; k < end; ++k) both[k - begin] = std::uint64_t{key[k]} << 32 | index[k];
-    std::sort(both.begin(), both.end());
+    std::sort(both.begin(), both.begin() + (end - begin));
     for (std::uint32_t k = begin; k < end; ++k) {
         key[k] = static_cast<std::uint32_t>(both[k - begin] >> 32);
         index[k] = static_cast<std::uint32_t>(both[k - begin]);
@@ -245,7 +253,7 @@ void RowGrid::sort_row(std::uint32_t begin, std::uint32_t end) {
 
 // Counting sort of one layer's particles by row, then each row by minor cell.
 // The counting sort keeps the order of equal rows, which is the particles' index order.
-void RowGrid::sort_layer(std::uint32_t layer) {
+void RowGrid::sort_layer(std::uint32_t layer, std::vector<std::uint64_t>& scratch) {
     const std::uint32_t begin = layer_start_[layer], end = layer_start_[layer + 1];
     const std::uint32_t per_layer = cells_[1];
     const std::uint32_t first_row = layer * per_layer;
@@ -264,7 +272,7 @@ void RowGrid::sort_layer(std::uint32_t layer) {
         order_[at] = i;
         minor_[at] = minor_of_[i];
     }
-    for (std::uint32_t r = 0; r < per_layer; ++r) sort_row(start[r], r + 1 < per_layer ? start[r + 1] : end);
+    for (std::uint32_t r = 0; r < per_layer; ++r) sort_row(start[r], r + 1 < per_layer ? start[r + 1] : end, scratch);
 }
 
 // Counting sort of one layer's particles by cell (row, then minor cell): the

@@ -63,8 +63,8 @@ private:
     void compute_cells(const CollisionParticles& p, std::uint32_t begin, std::uint32_t end);
     void sort_small(std::uint32_t n);
     void sort_large(std::uint32_t n, std::uint32_t ranges, TaskSystem& tasks);
-    void sort_layer(std::uint32_t layer);
-    void sort_row(std::uint32_t begin, std::uint32_t end);
+    void sort_layer(std::uint32_t layer, std::vector<std::uint64_t>& scratch);
+    void sort_row(std::uint32_t begin, std::uint32_t end, std::vector<std::uint64_t>& scratch);
     void sort_layer_by_cell(std::uint32_t layer);
 
     int axis_[3] = {0, 1, 2};           // world axis of the minor, row and layer directions
@@ -83,6 +83,7 @@ private:
     std::vector<std::uint32_t> cursor_;
     std::vector<std::uint32_t> order_;
     std::vector<std::uint32_t> minor_;
+    std::vector<std::vector<std::uint64_t>> row_scratch_;  // per worker: sort_row's
 };
 
 }  // namespace mote::detail

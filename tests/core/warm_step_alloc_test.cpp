@@ -1,0 +1,137 @@
+// A warmed-up world steps without touching the heap: once its pools, grids,
+// pair lists and batches have grown to the scene, World::step allocates
+// nothing, counted with a replacing operator new (every form Mote's code can
+// reach: plain and aligned). Its own executable, so the replacement covers no
+// other test.
+
+#include <gtest/gtest.h>
+
+#include <atomic>
+#include <cstdlib>
+#include <new>
+
+#include "test_support.hpp"
+
+// AddressSanitizer brings its own operator new and delete in every form;
+// replacing only some of them would pair its allocations with our frees, so
+// its builds count nothing (and the test says so).
+#if defined(__SANITIZE_ADDRESS__)
+#define MOTE_COUNT_ALLOCATIONS 0
+#else
+#define MOTE_COUNT_ALLOCATIONS 1
+#endif
+
+namespace {
+std::atomic<bool> counting{false};
+std::atomic<long> allocations{0};
+
+void count() {
+    if (counting.load(std::memory_order_relaxed)) allocations.fetch_add(1, std::memory_order_relaxed);
+}
+}  // namespace
+
+#if MOTE_COUNT_ALLOCATIONS
+// The other forms of new (nothrow, arrays) call these two, so every pair
+// matches; GCC cannot see that and warns that free meets memory from new.
+#if defined(__GNUC__) && !defined(__clang__)
+#pragma GCC diagnostic ignored "-Wmismatched-new-delete"
+#endif
+
+void* operator new(std::size_t size) {
+    count();
+    if (void* p = std::malloc(size == 0 ? 1 : size)) return p;
+    throw std::bad_alloc();
+}
+void operator delete(void* p) noexcept { std::free(p); }
+void operator delete(void* p, std::size_t) noexcept { std::free(p); }
+
+void* operator new(std::size_t size, std::align_val_t align) {
+    count();
+    const auto a = static_cast<std::size_t>(align);
+    if (void* p = std::aligned_alloc(a, (size + a - 1) / a * a)) return p;
+    throw std::bad_alloc();
+}
+void operator delete(void* p, std::align_val_t) noexcept { std::free(p); }
+void operator delete(void* p, std::size_t, std::align_val_t) noexcept { std::free(p); }
+#endif
+
+namespace mote {
+namespace {
+
+// The example fountain's emitter: 600 spheres a second living 4-6 s, with
+// inter-collisions in a box, so after 7 s it is in its steady state.
+EmitterDesc fountain() {
+    EmitterDesc d;
+    d.spawning.max_particles = 3000;
+    d.spawning.mode = SpawnMode::flow;
+    d.spawning.rate = 600.0f;
+    d.instantiation.lifetime = {Lifetime::Mode::random, 5.0f, 4.0f, 6.0f};
+    d.instantiation.shape.type = ShapeType::circle;
+    d.instantiation.shape.radius = 0.15f;
+    d.instantiation.velocity.mode = InitialVelocity::Mode::per_axis;
+    d.instantiation.velocity.per_axis = {FloatValue::random(-1.2f, 1.2f), FloatValue::random(6.0f, 8.0f),
+                                         FloatValue::random(-1.2f, 1.2f)};
+    d.physics.forces.mode = ForceMode::gravity;
+    d.physics.boundary.type = BoundaryType::box;
+    d.physics.boundary.box_min = {-2.0f, 0.0f, -2.0f};
+    d.physics.boundary.box_max = {2.0f, 4.0f, 2.0f};
+    d.physics.boundary.restitution = 0.6f;
+    d.physics.collider.type = ColliderType::sphere;
+    d.physics.collider.radius = FloatValue::random(0.03f, 0.05f);
+    d.physics.collider.mass = FloatValue::random(0.5f, 2.0f);
+    d.physics.collider.inter_collisions = true;
+    return d;
+}
+
+// Rain: points without inter-collisions dying in a kill sphere.
+EmitterDesc rain() {
+    EmitterDesc d;
+    d.spawning.max_particles = 5000;
+    d.spawning.rate = 1500.0f;
+    d.instantiation.lifetime = {Lifetime::Mode::fixed, 3.0f, 1.0f, 2.0f};
+    d.instantiation.shape.type = ShapeType::box;
+    d.instantiation.shape.position = {0.0f, 5.0f, 0.0f};
+    d.instantiation.shape.box_size = {8.0f, 0.5f, 8.0f};
+    d.physics.forces.mode = ForceMode::gravity;
+    d.physics.boundary.type = BoundaryType::sphere;
+    d.physics.boundary.effect = BoundaryEffect::kill;
+    d.physics.boundary.sphere_radius = 5.5f;
+    d.physics.collider.type = ColliderType::point;
+    return d;
+}
+
+long allocations_in_warm_steps(const std::vector<EmitterDesc>& descs, std::uint32_t threads, int copies) {
+    WorldDesc w;
+    w.threads = threads;
+    World world(w);
+    for (int k = 0; k < copies; ++k) {
+        for (const EmitterDesc& d : descs) {
+            EmitterDesc shifted = d;
+            const vec3 offset{12.0f * float(k), 0.0f, 0.0f};
+            shifted.physics.boundary.box_min += offset, shifted.physics.boundary.box_max += offset;
+            shifted.physics.boundary.sphere_center += offset;
+            Transform t;
+            t.position = offset;
+            world.play(world.create_emitter(std::make_shared<EmitterDesc>(shifted), t));
+        }
+    }
+    test::run(world, 420, 1.0f / 60.0f);  // 7 s: past the first deaths, in the steady state
+    allocations = 0;
+    counting = true;
+    test::run(world, 60, 1.0f / 60.0f);
+    counting = false;
+    return allocations.load();
+}
+
+TEST(WarmStep, AllocatesNothing) {
+    if (!MOTE_COUNT_ALLOCATIONS) GTEST_SKIP() << "AddressSanitizer replaces operator new: nothing is counted";
+    for (const std::uint32_t threads : {1u, 2u}) {
+        EXPECT_EQ(allocations_in_warm_steps({fountain()}, threads, 1), 0) << "the fountain, threads " << threads;
+        EXPECT_EQ(allocations_in_warm_steps({rain()}, threads, 1), 0) << "rain, threads " << threads;
+        // Small emitters side by side on the threads, each with its own solver.
+        EXPECT_EQ(allocations_in_warm_steps({fountain(), rain()}, threads, 4), 0) << "4 of each, threads " << threads;
+    }
+}
+
+}  // namespace
+}  // namespace mote
