@@ -34,7 +34,10 @@ find_package(glm REQUIRED)
 
 add_subdirectory(src/core)
 foreach(library presets io render)
-  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/src/${library}/CMakeLists.txt AND NOT library IN_LIST MOTE_SKIP)
+  # src/render always: its GL-free half (mote::render_data) is what io reads
+  # and writes; MOTE_SKIP=render leaves out only the OpenGL half.
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/src/${library}/CMakeLists.txt AND
+     (library STREQUAL "render" OR NOT library IN_LIST MOTE_SKIP))
     add_subdirectory(src/${library})
   endif()
 endforeach()

@@ -25,18 +25,9 @@ add_library(mote::io ALIAS mote_io)
 target_include_directories(mote_io
   PUBLIC ${PROJECT_SOURCE_DIR}/include
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-# Files hold render settings (RenderDesc, ViewDesc): the GL-free half of the
-# renderer. src/render defines it; when the render library is left out of
-# the build (MOTE_SKIP), its GL-free sources are built here instead.
-if("render" IN_LIST MOTE_SKIP)
-  set(render_src ${PROJECT_SOURCE_DIR}/src/render)
-  add_library(mote_render_data
-    ${render_src}/validate_render.cpp ${render_src}/camera.cpp ${render_src}/debug_lines.cpp ${render_src}/particle_look.cpp)
-  add_library(mote::render_data ALIAS mote_render_data)
-  target_include_directories(mote_render_data PRIVATE ${render_src})
-  target_link_libraries(mote_render_data PUBLIC mote::core)
-  mote_target_defaults(mote_render_data)
-endif()
+# Files hold render settings (RenderDesc, ViewDesc): mote::render_data, the
+# GL-free half of the renderer, built by src/render even when MOTE_SKIP leaves
+# out its OpenGL half.
 target_link_libraries(mote_io PUBLIC mote::core mote::render_data PRIVATE nlohmann_json::nlohmann_json)
 target_compile_features(mote_io PUBLIC cxx_std_20)
 mote_target_defaults(mote_io)

@@ -2,9 +2,6 @@
 # loads GL and EGL entry points at run time (it dlopens libEGL), EGL gives
 # headless contexts, stb reads and writes PNG (Debian's libstb ships the
 # compiled implementations).
-find_package(PkgConfig REQUIRED)
-pkg_check_modules(EPOXY REQUIRED IMPORTED_TARGET epoxy)
-pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
 
 # The GL-free half: RenderDesc, ViewDesc, curves, the camera, debug geometry
 # and per-particle looks, with their validation. The io library (to read and
@@ -20,7 +17,13 @@ target_include_directories(mote_render_data PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(mote_render_data PUBLIC mote::core)
 mote_target_defaults(mote_render_data)
 
-# The OpenGL half.
+# The OpenGL half, unless MOTE_SKIP names render.
+if("render" IN_LIST MOTE_SKIP)
+  return()
+endif()
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(EPOXY REQUIRED IMPORTED_TARGET epoxy)
+pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
 add_library(mote_render
   image.cpp
   egl_context.cpp

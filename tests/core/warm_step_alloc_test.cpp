@@ -12,10 +12,11 @@
 
 #include "test_support.hpp"
 
-// AddressSanitizer brings its own operator new and delete in every form;
-// replacing only some of them would pair its allocations with our frees, so
-// its builds count nothing (and the test says so).
-#if defined(__SANITIZE_ADDRESS__)
+// AddressSanitizer and ThreadSanitizer bring their own operator new and
+// delete in every form; replacing only some of them would pair their
+// allocations with our frees, so their builds count nothing (and the test
+// says so).
+#if defined(__SANITIZE_ADDRESS__) || defined(__SANITIZE_THREAD__)
 #define MOTE_COUNT_ALLOCATIONS 0
 #else
 #define MOTE_COUNT_ALLOCATIONS 1
@@ -124,7 +125,7 @@ long allocations_in_warm_steps(const std::vector<EmitterDesc>& descs, std::uint3
 }
 
 TEST(WarmStep, AllocatesNothing) {
-    if (!MOTE_COUNT_ALLOCATIONS) GTEST_SKIP() << "AddressSanitizer replaces operator new: nothing is counted";
+    if (!MOTE_COUNT_ALLOCATIONS) GTEST_SKIP() << "a sanitizer replaces operator new: nothing is counted";
     for (const std::uint32_t threads : {1u, 2u}) {
         EXPECT_EQ(allocations_in_warm_steps({fountain()}, threads, 1), 0) << "the fountain, threads " << threads;
         EXPECT_EQ(allocations_in_warm_steps({rain()}, threads, 1), 0) << "rain, threads " << threads;
