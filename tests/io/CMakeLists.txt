@@ -28,15 +28,6 @@ target_compile_definitions(mote_io_tests PRIVATE MOTE_SOURCE_DIR="${PROJECT_SOUR
 mote_target_defaults(mote_io_tests)
 gtest_discover_tests(mote_io_tests TEST_PREFIX "io." DISCOVERY_TIMEOUT 60)
 
-# The sample files of every version, validated against the JSON Schemas when
-# python3-jsonschema is installed (skipped otherwise).
-find_package(Python3 COMPONENTS Interpreter)
-if(Python3_Interpreter_FOUND)
-  add_test(NAME io.schema_validates_samples
-           COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/validate_samples.py ${PROJECT_SOURCE_DIR})
-  set_tests_properties(io.schema_validates_samples PROPERTIES SKIP_RETURN_CODE 77)
-endif()
-
 # Writes the sample files of the current version (see samples.hpp).
 add_executable(mote_io_make_samples make_samples.cpp)
 target_link_libraries(mote_io_make_samples PRIVATE mote::io)

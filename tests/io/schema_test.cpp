@@ -1,6 +1,7 @@
 // The JSON Schemas (schema/) and the format document (docs/file-format.md)
 // describe exactly the fields the writers write: no field missing, none left
-// over. (tests/io/validate_samples.py checks the samples against the schemas.)
+// over. (tests/schema/check_schemas.py checks the samples against the schemas, and
+// the schemas' ranges against `mote validate`.)
 
 #include <gtest/gtest.h>
 
