@@ -1,6 +1,6 @@
 """The ranges docs/file-format.md states, in its field tables' "allowed" column, must be in the
 schemas: the same keyword and bound at the same field, conditional exactly when the column
-names the modes that use the field (after its ';').
+names the modes that use the field (after its ';'), on those very modes.
 
 Rules between fields (">= min", "> near_plane") and "finite" are the C++ validation's alone:
 JSON Schema cannot state them (and JSON has no infinities).
@@ -94,6 +94,33 @@ def instance_paths(field):
     return [("emitter", parts), ("scene", ("emitters", 0, "emitter") + parts)]
 
 
+def allowed_values(if_schema):
+    """The values each property an if names may take, nested objects' too: [set]."""
+    out = []
+    for rule in if_schema.get("properties", {}).values():
+        if "properties" in rule:
+            out += allowed_values(rule)
+        else:
+            out.append(set([rule["const"]] if "const" in rule else rule.get("enum", [])))
+    return out
+
+
+def modes_disagree(modes, conditions):
+    """Why the modes a row names are not the values the schema's conditions allow, or "".
+
+    Each named mode must be a value a condition allows, and a mode property the row names
+    at all must be named whole (a row may leave a property implicit: the boundary's type
+    for its restitution)."""
+    named = set(modes)
+    allowed = [values for c in conditions for values in allowed_values(c.schema)]
+    if not named <= set().union(*allowed):
+        return f"the schema's conditions allow {sorted(set().union(*allowed))}"
+    for values in allowed:
+        if named & values and not values <= named:
+            return f"the schema's condition allows {sorted(values)}"
+    return ""
+
+
 def same_bound(a, b):
     if b is None:
         return True
@@ -127,8 +154,16 @@ def check(doc_text, ranges_by_kind, fail):
                     fail(f"docs/file-format.md: {name}: {keyword} {bound} ({allowed}) is not in the {kind} schema")
                     continue
                 conditional = all(r.conditions for r in found)
-                if bool(modes.strip()) != conditional and (name, keyword) not in UNCONDITIONAL:
+                if (name, keyword) in UNCONDITIONAL:
+                    continue
+                if bool(modes.strip()) != conditional:
                     fail(f"docs/file-format.md: {name}: {keyword} {bound} is "
                          f"{'conditional' if conditional else 'unconditional'} in the {kind} schema, "
                          f"the document says {allowed!r}")
+                elif re.fullmatch(r"[a-z_]+(, [a-z_]+)*", modes.strip()):  # not "unless constant"
+                    for r in found:
+                        why = modes_disagree(modes.strip().split(", "), r.conditions)
+                        if why:
+                            fail(f"docs/file-format.md: {name}: {keyword} {bound} applies in {modes.strip()}, "
+                                 f"but {why} ({r.location})")
     return count
