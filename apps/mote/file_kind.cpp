@@ -4,12 +4,84 @@
 
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <system_error>
 
 #include "mote/io/limits.hpp"
-#include "mote/io/save.hpp"
 
 namespace mote::cli {
+namespace {
+
+// What a JSON file's top-level "format" and "version" say, when they say it.
+struct JsonHeader {
+    std::optional<std::string> format;
+    std::optional<std::uint64_t> version;
+};
+
+// Listens to nlohmann's SAX parser for the top level's "format" and
+// "version", building nothing: the parse stops as soon as both are known,
+// when the top level is not an object, at the first syntax error, or at the
+// loader's own limits (depth, values), so sniffing a huge or hostile file
+// reads only what it needs and costs no memory. The loader reports what is
+// wrong with the file afterwards.
+class HeaderListener {
+public:
+    using Json = nlohmann::json;
+    JsonHeader header;
+
+    bool null() { return value(); }
+    bool boolean(bool) { return value(); }
+    bool number_integer(Json::number_integer_t) { return value(); }
+    bool number_unsigned(Json::number_unsigned_t v) {
+        if (top_member("version") && !header.version) header.version = v;
+        return value();
+    }
+    bool number_float(Json::number_float_t, const std::string&) { return value(); }
+    bool string(std::string& v) {
+        if (top_member("format") && !header.format) header.format = std::move(v);
+        return value();
+    }
+    bool binary(Json::binary_t&) { return false; }
+    bool start_object(std::size_t) { return open(); }
+    bool start_array(std::size_t) { return depth_ > 0 && open(); }  // a top-level array has no "format"
+    bool key(std::string& k) {
+        if (depth_ == 1) key_ = std::move(k);
+        return true;
+    }
+    bool end_object() { return close(); }
+    bool end_array() { return close(); }
+    bool parse_error(std::size_t, const std::string&, const nlohmann::detail::exception&) { return false; }
+
+private:
+    bool top_member(std::string_view name) const { return depth_ == 1 && key_ == name; }
+    bool done() const { return header.format.has_value() && header.version.has_value(); }
+    bool value() { return ++values_ <= io::kMaxJsonValues && !done(); }
+    bool open() {
+        if (!value()) return false;
+        return ++depth_ <= io::kMaxJsonDepth;
+    }
+    bool close() {
+        --depth_;
+        key_.clear();
+        return depth_ > 0 && !done();
+    }
+
+    std::uint32_t depth_ = 0;
+    std::uint64_t values_ = 0;
+    std::string key_;  // the last key of the top-level object
+};
+
+JsonHeader sniff_json_header(const std::string& path) {
+    std::ifstream in(path, std::ios::binary);
+    HeaderListener listener;
+    if (in) {
+        nlohmann::json::sax_parse(in, &listener, nlohmann::json::input_format_t::json, /*strict=*/false,
+                                  /*ignore_comments=*/false);
+    }
+    return listener.header;
+}
+
+}  // namespace
 
 std::string_view to_string(FileKind kind) {
     switch (kind) {
@@ -55,12 +127,11 @@ std::optional<FileHeader> sniff_file(const std::string& path, std::string& error
         h.version = version;
         return h;
     }
-    const io::FileContents text = io::read_file(path, io::kMaxJsonBytes);
-    const nlohmann::json j = text.ok() ? nlohmann::json::parse(text.bytes, nullptr, false) : nlohmann::json();
-    const std::string format =
-        j.is_object() && j.contains("format") && j["format"].is_string() ? j["format"].get<std::string>() : "";
-    if (j.is_object() && j.contains("version") && j["version"].is_number_unsigned()) {
-        h.version = j["version"].get<std::uint32_t>();
+    in.close();
+    const JsonHeader json = h.bytes <= io::kMaxJsonBytes ? sniff_json_header(path) : JsonHeader{};
+    const std::string format = json.format.value_or("");
+    if (json.version && *json.version <= std::numeric_limits<std::uint32_t>::max()) {
+        h.version = static_cast<std::uint32_t>(*json.version);
     }
     const std::string file_name = std::filesystem::path(path).filename().string();
     if (format == "mote.scene") h.kind = FileKind::scene;

@@ -46,24 +46,31 @@ bool ends_token(char c) {
 }
 
 struct Scan {
+    bool record = false;           // false: only count the values and check the limits
+    std::uint64_t count = 0;       // values seen
     std::vector<Position> values;  // where each value starts, in document order
     std::vector<Position> keys;    // keys[n]: the key of values[n], {0, 0} if none
 };
 
-// Records value and key starts. Meaningful only on valid JSON, but safe on
-// anything: every step consumes at least one byte, and it stops at the limits.
+// Counts the values, or records where values and keys start. Meaningful only
+// on valid JSON, but safe on anything: every step consumes at least one
+// byte, and it stops at the limits. Run once to count (which checks the
+// limits with no memory at all), then to record into vectors of the exact size.
 bool scan(std::string_view text, Scan& out, DiagnosticSink& sink) {
     Cursor c(text);
     std::vector<char> open;  // '{' or '['
     bool expect_key = false;
     Position pending_key;
     auto value_starts = [&](Position at) {
-        if (out.values.size() >= kMaxJsonValues) {
+        if (out.count >= kMaxJsonValues) {
             sink.error(at, "", "too many values: the limit is " + std::to_string(kMaxJsonValues));
             return false;
         }
-        out.values.push_back(at);
-        out.keys.push_back(pending_key);
+        ++out.count;
+        if (out.record) {
+            out.values.push_back(at);
+            out.keys.push_back(pending_key);
+        }
         pending_key = {};
         return true;
     };
@@ -285,6 +292,12 @@ std::optional<JsonDocument> JsonDocument::parse(std::string_view text, Diagnosti
     }
     Scan found;
     if (!scan(text, found, sink)) return std::nullopt;
+    found.values.reserve(found.count);
+    found.keys.reserve(found.count);
+    found.record = true;
+    found.count = 0;
+    DiagnosticSink unused(sink.file());  // the first pass reported any limit already
+    scan(text, found, unused);
 
     JsonDocument doc;
     doc.root_ = std::make_unique<Json>();
@@ -297,11 +310,16 @@ std::optional<JsonDocument> JsonDocument::parse(std::string_view text, Diagnosti
         return std::nullopt;
     }
     Indexer indexer(found.values, found.keys, sink);
+    indexer.index.reserve(found.values.size());
     indexer.walk(*doc.root_, kFnvOffset, true);
     if (!indexer.aligned()) indexer.index.clear();  // cannot happen on text nlohmann accepted
     doc.index_ = std::move(indexer.index);
-    std::stable_sort(doc.index_.begin(), doc.index_.end(),
-                     [](const Entry& a, const Entry& b) { return a.path_hash < b.path_hash; });
+    // In place (stable_sort would take a buffer half the index's size): within
+    // one hash, positions grow in document order, so the first stays first.
+    std::sort(doc.index_.begin(), doc.index_.end(), [](const Entry& a, const Entry& b) {
+        if (a.path_hash != b.path_hash) return a.path_hash < b.path_hash;
+        return a.value.line != b.value.line ? a.value.line < b.value.line : a.value.column < b.value.column;
+    });
     return doc;
 }
 

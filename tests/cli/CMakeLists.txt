@@ -449,3 +449,12 @@ if(TARGET mote::presets AND EXISTS ${catalog_path})
     endforeach()
   endif()
 endif()
+
+# JSON past the limits: refused with the limit's message in bounded memory
+# (ulimit -v), on generated 60 MiB files. Not under the sanitizers, whose
+# shadow memory no such limit allows.
+if(NOT MOTE_SANITIZE)
+  add_test(NAME cli.json_limits_in_bounded_memory
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/json_limits.sh $<TARGET_FILE:mote> ${out}/json_limits)
+  set_tests_properties(cli.json_limits_in_bounded_memory PROPERTIES TIMEOUT 240)
+endif()
