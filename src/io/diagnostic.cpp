@@ -30,27 +30,43 @@ void DiagnosticSink::append(const std::vector<Diagnostic>& diagnostics) {
 
 void DiagnosticSink::push(Diagnostic d) {
     if (d.severity == Severity::error) ++errors_;
-    if (diagnostics_.size() < kMaxDiagnostics) {
-        diagnostics_.push_back(std::move(d));
-    } else {
-        ++dropped_;
+    diagnostics_.push_back({std::move(d), added_++});
+    if (diagnostics_.size() >= 2 * kMaxDiagnostics) keep_first(kMaxDiagnostics);
+}
+
+// File order: this file's by position, then those of the files it refers to
+// as they came.
+bool DiagnosticSink::before(const Kept& a, const Kept& b) const {
+    const bool own_a = a.diagnostic.file == file_, own_b = b.diagnostic.file == file_;
+    if (own_a != own_b) return own_a;
+    if (own_a && a.diagnostic.line != b.diagnostic.line) return a.diagnostic.line < b.diagnostic.line;
+    if (own_a && a.diagnostic.column != b.diagnostic.column) return a.diagnostic.column < b.diagnostic.column;
+    return a.order < b.order;
+}
+
+void DiagnosticSink::keep_first(std::size_t n) {
+    const auto less = [this](const Kept& a, const Kept& b) { return before(a, b); };
+    if (diagnostics_.size() > n) {
+        std::nth_element(diagnostics_.begin(), diagnostics_.begin() + static_cast<std::ptrdiff_t>(n),
+                         diagnostics_.end(), less);
+        dropped_ += diagnostics_.size() - n;
+        diagnostics_.resize(n);
     }
+    std::sort(diagnostics_.begin(), diagnostics_.end(), less);
 }
 
 std::vector<Diagnostic> DiagnosticSink::take() {
-    // In file order: this file's by position, then those of files it refers to.
-    std::stable_sort(diagnostics_.begin(), diagnostics_.end(), [&](const Diagnostic& a, const Diagnostic& b) {
-        const bool own_a = a.file == file_, own_b = b.file == file_;
-        if (own_a != own_b) return own_a;
-        if (!own_a) return false;
-        return a.line != b.line ? a.line < b.line : a.column < b.column;
-    });
+    keep_first(kMaxDiagnostics);
+    std::vector<Diagnostic> out;
+    out.reserve(diagnostics_.size() + 1);
+    for (Kept& k : diagnostics_) out.push_back(std::move(k.diagnostic));
+    diagnostics_.clear();
     if (dropped_ > 0) {
-        diagnostics_.push_back({has_errors() ? Severity::error : Severity::warning, file_, 0, 0, "",
-                                std::to_string(dropped_) + " more problems not shown", ""});
+        out.push_back({has_errors() ? Severity::error : Severity::warning, file_, 0, 0, "",
+                       std::to_string(dropped_) + " more problems not shown", ""});
         dropped_ = 0;
     }
-    return std::move(diagnostics_);
+    return out;
 }
 
 }  // namespace detail

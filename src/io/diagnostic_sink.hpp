@@ -1,6 +1,9 @@
 #pragma once
 // Collects the diagnostics of one file, capped at kMaxDiagnostics so that a
-// file with a million bad values cannot flood memory or the terminal.
+// file with a million bad values cannot flood memory or the terminal. The
+// ones kept are the first in file order, whatever order they were found in
+// (a reader reports a field's type, then validate() its range, then unknown
+// fields): at most twice the cap is held, and cut back to the first ones.
 
 #include <cstdint>
 #include <string>
@@ -36,10 +39,17 @@ public:
     std::vector<Diagnostic> take();
 
 private:
+    struct Kept {
+        Diagnostic diagnostic;
+        std::size_t order;  // when it was added: ties and other files' keep it
+    };
     void push(Diagnostic d);
+    bool before(const Kept& a, const Kept& b) const;
+    void keep_first(std::size_t n);
 
     std::string file_;
-    std::vector<Diagnostic> diagnostics_;
+    std::vector<Kept> diagnostics_;
+    std::size_t added_ = 0;
     std::size_t errors_ = 0;
     std::size_t dropped_ = 0;
 };

@@ -13,7 +13,9 @@ namespace {
 // Columns count code points: every byte but UTF-8 continuation bytes.
 class Cursor {
 public:
-    explicit Cursor(std::string_view text) : text_(text) {}
+    // A UTF-8 byte-order mark is no character of the document: nlohmann skips
+    // it, and so does the cursor, so that positions stay the editor's.
+    explicit Cursor(std::string_view text) : text_(text), i_(text.starts_with("\xEF\xBB\xBF") ? 3 : 0) {}
 
     bool done() const { return i_ >= text_.size(); }
     char peek() const { return text_[i_]; }
@@ -31,7 +33,7 @@ public:
 
 private:
     std::string_view text_;
-    std::size_t i_ = 0;
+    std::size_t i_;
     std::uint32_t line_ = 1;
     std::uint32_t column_ = 1;
 };
@@ -211,8 +213,16 @@ std::uint64_t continue_hash(std::uint64_t h, std::string_view bytes) {
     return h;
 }
 
-std::string shown_key(std::string_view key) {
-    return key.size() <= 60 ? std::string(key) : std::string(key.substr(0, 57)) + "...";
+constexpr std::size_t kShownKey = 60;  // bytes of a key shown in a message
+
+bool needs_quotes(std::string_view key) {
+    return key.empty() || key.find_first_of(".[]") != std::string_view::npos;
+}
+
+// The hash of member_key_path(parent, key) from the hash of `parent`.
+std::uint64_t member_hash(std::uint64_t parent, std::string_view key, bool parent_is_root) {
+    if (needs_quotes(key)) return continue_hash(parent, member_key_path("", key));
+    return continue_hash(continue_hash(parent, parent_is_root ? "" : "."), key);
 }
 
 // Walks the tree in document order, filing each value's position under its
@@ -240,9 +250,10 @@ public:
             std::unordered_set<std::string_view> seen;  // used for large objects only
             for (std::size_t k = 0; k < members.size(); ++k) {
                 const auto& [key, child] = *(members.begin() + static_cast<std::ptrdiff_t>(k));
-                path_.push_back((is_root ? "" : ".") + shown_key(key));
+                path_.push_back(member_key_path("", key, kShownKey));
+                if (!is_root && path_.back().front() != '[') path_.back().insert(0, ".");
                 if (is_duplicate(members, k, seen)) report_duplicate();
-                walk(child, continue_hash(continue_hash(hash, is_root ? "" : "."), key), false);
+                walk(child, member_hash(hash, key, is_root), false);
                 path_.pop_back();
             }
         }
@@ -277,6 +288,13 @@ private:
 };
 
 }  // namespace
+
+std::string member_key_path(std::string_view parent, std::string_view key, std::size_t shown) {
+    const bool quoted = needs_quotes(key);
+    const std::string text = key.size() <= shown ? std::string(key) : std::string(key.substr(0, shown - 3)) + "...";
+    if (quoted) return std::string(parent) + "[" + Json(text).dump(-1, ' ', false, Json::error_handler_t::replace) + "]";
+    return parent.empty() ? text : std::string(parent) + "." + text;
+}
 
 Position position_at(std::string_view text, std::size_t offset) {
     Cursor c(text);

@@ -17,6 +17,7 @@
 #include <cstdint>
 #include <memory>
 #include <optional>
+#include <string>
 #include <string_view>
 #include <vector>
 
@@ -55,6 +56,15 @@ private:
     std::unique_ptr<Json> root_;
     std::vector<Entry> index_;  // sorted by path_hash, first occurrence first
 };
+
+/// The path of the member `key` of the value at `parent`: "parent.key" ("key"
+/// at the top level), or parent["key"], the key quoted as in JSON, when it
+/// holds a '.', '[' or ']' or is empty: a key such as
+/// "instantiation.shape.radius" must not read as the path of the field
+/// nested under that name. Keys longer than `shown` bytes are cut ("...")
+/// for messages; whether to quote depends on the whole key.
+std::string member_key_path(std::string_view parent, std::string_view key,
+                            std::size_t shown = std::string_view::npos);
 
 /// The line and column of byte `offset` of `text`.
 Position position_at(std::string_view text, std::size_t offset);

@@ -11,9 +11,7 @@ bool under(std::string_view path, std::string_view prefix) {
     return path.size() == prefix.size() || path[prefix.size()] == '.' || path[prefix.size()] == '[';
 }
 
-std::string shown(std::string_view key) {
-    return key.size() <= 60 ? std::string(key) : std::string(key.substr(0, 57)) + "...";
-}
+constexpr std::size_t kShownKey = 60;  // bytes of an unknown key shown in a message
 
 }  // namespace
 
@@ -26,6 +24,9 @@ std::string element_path(const std::string& parent, std::size_t index) {
 }
 
 std::string describe_value(const Json& value) {
+    // nlohmann reads "-0" as the signed integer 0 (and "0" as unsigned):
+    // show what the file says rather than a 0 that looks right.
+    if (value.is_number_integer() && !value.is_number_unsigned() && value.get<std::int64_t>() == 0) return "-0";
     std::string text = value.dump(-1, ' ', false, Json::error_handler_t::replace);
     if (text.size() > 60) text = text.substr(0, 57) + "...";
     return text;
@@ -43,9 +44,11 @@ const Json* JsonReader::member(std::string_view name) {
 void JsonReader::report_unknown(const Frame& frame) {
     for (const auto& [key, value] : frame.node->get_ref<const Json::object_t&>()) {
         if (std::find(frame.known.begin(), frame.known.end(), key) != frame.known.end()) continue;
-        const std::string path = member_path(frame.path, shown(key));
+        // Quoted when the key could be read as a path, so that neither its
+        // position nor its name is mistaken for a field's nested there.
+        const std::string path = member_key_path(frame.path, key, kShownKey);
         const Severity severity = options_.strict ? Severity::error : Severity::warning;
-        sink_.add(severity, doc_.key_position(member_path(frame.path, key)), path,
+        sink_.add(severity, doc_.key_position(member_key_path(frame.path, key)), path,
                   options_.strict ? "unknown field" : "unknown field, ignored", describe_value(value));
     }
 }

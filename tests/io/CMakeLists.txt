@@ -19,6 +19,7 @@ add_executable(mote_io_tests
   fuzz_corpus_test.cpp
   layout_test.cpp
   render_settings_test.cpp
+  json_messages_test.cpp
   ${PROJECT_SOURCE_DIR}/tests/fuzz/fuzz_targets.cpp
 )
 target_link_libraries(mote_io_tests PRIVATE mote::io nlohmann_json::nlohmann_json GTest::gtest_main)
