@@ -5,6 +5,7 @@
 
 #include "mote/validate.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 
@@ -27,14 +28,16 @@ public:
         problems_.push_back({prefix_.empty() ? path : prefix_ + "." + path, rule, value});
     }
 
+    // A field is checked for finiteness once on its own and again by its
+    // range rule: its problem is reported the first time only.
     bool finite(const std::string& path, float v) {
         if (std::isfinite(v)) return true;
-        fail(path, "must be finite", format(v));
+        if (first_non_finite(path)) fail(path, "must be finite", format(v));
         return false;
     }
     bool finite(const std::string& path, vec3 v) {
         if (std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z)) return true;
-        fail(path, "must be finite", format(v));
+        if (first_non_finite(path)) fail(path, "must be finite", format(v));
         return false;
     }
     void positive(const std::string& path, float v) {
@@ -77,8 +80,15 @@ public:
     std::vector<Problem> take() { return std::move(problems_); }
 
 private:
+    bool first_non_finite(const std::string& field) {
+        if (std::find(non_finite_.begin(), non_finite_.end(), field) != non_finite_.end()) return false;
+        non_finite_.push_back(field);
+        return true;
+    }
+
     std::string prefix_;
     std::vector<Problem> problems_;
+    std::vector<std::string> non_finite_;  // fields reported as not finite (searched: few per desc)
 };
 
 constexpr float kMinBurstPeriod = 1e-4f;

@@ -22,6 +22,14 @@ double round_to_decimals(double v, int decimals) {
     return std::round(v * scale) / scale;
 }
 
+// x and z as documented, in (-180, 180]: -180 is the same angle as 180,
+// which writers give instead.
+vec3 in_written_range(vec3 degrees) {
+    if (degrees.x == -180.0f) degrees.x = 180.0f;
+    if (degrees.z == -180.0f) degrees.z = 180.0f;
+    return degrees + vec3{0.0f};  // -0 reads as 0
+}
+
 bool same_quat(quat a, quat b) { return a.w == b.w && a.x == b.x && a.y == b.y && a.z == b.z; }
 bool same_rotation(quat a, quat b) { return same_quat(a, b) || same_quat(a, -b); }
 
@@ -63,13 +71,16 @@ vec3 euler_degrees_from_quat(quat q) {
     }
     const double exact[3] = {ex / kDegreesToRadians, ey / kDegreesToRadians, ez / kDegreesToRadians};
 
+    // Angles of -180 (atan2 gives -pi, or rounding reaches it) become 180:
+    // when that changes the quaternion's last bits, the search goes on, and
+    // the triple given at worst is the same rotation within a float's precision.
     for (int decimals = 0; decimals <= 6; ++decimals) {
-        const vec3 candidate{static_cast<float>(round_to_decimals(exact[0], decimals)),
-                             static_cast<float>(round_to_decimals(exact[1], decimals)),
-                             static_cast<float>(round_to_decimals(exact[2], decimals))};
-        if (same_rotation(quat_from_euler_degrees(candidate), q)) return candidate + vec3{0.0f};  // -0 reads as 0
+        const vec3 candidate = in_written_range({static_cast<float>(round_to_decimals(exact[0], decimals)),
+                                                 static_cast<float>(round_to_decimals(exact[1], decimals)),
+                                                 static_cast<float>(round_to_decimals(exact[2], decimals))});
+        if (same_rotation(quat_from_euler_degrees(candidate), q)) return candidate;
     }
-    return {static_cast<float>(exact[0]), static_cast<float>(exact[1]), static_cast<float>(exact[2])};
+    return in_written_range({static_cast<float>(exact[0]), static_cast<float>(exact[1]), static_cast<float>(exact[2])});
 }
 
 float radians_from_degrees(float degrees) { return static_cast<float>(kDegreesToRadians * degrees); }

@@ -94,7 +94,14 @@ public:
         return true;
     }
 
+    /// The next byte, not consumed; empty at the end or after a failure.
+    std::optional<std::uint8_t> peek() const {
+        if (failed() || remaining() == 0) return std::nullopt;
+        return static_cast<std::uint8_t>(bytes_[at_]);
+    }
     std::size_t remaining() const { return bytes_.size() - at_; }
+    /// Where the next read starts, from the start of the file.
+    std::size_t offset() const { return base_ + at_; }
     bool failed() const { return error_.has_value(); }
     const std::optional<ByteError>& error() const { return error_; }
 

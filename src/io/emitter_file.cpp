@@ -99,19 +99,14 @@ Loaded<EmitterFile> decode_emitter_file(std::string_view bytes, const std::strin
     BinaryReader reader(in);
     EmitterFile file{std::make_shared<EmitterDesc>(), nullptr};
     reader.get(*file.emitter);
-    if (!in.failed() && in.remaining() > 0) {
-        // Writers add the byte only before a look: a 0 is not a file they wrote.
+    // Writers put a 1 before a look and nothing else after the emitter: any
+    // other byte starts bytes no writer wrote, reported as trailing bytes
+    // rather than as a problem of a look the file does not have.
+    if (in.peek() == std::uint8_t{1}) {
         bool has_render = false;
         reader.field("render", has_render);
-        if (!in.failed() && !has_render) {
-            in.push("render");
-            in.fail("must be 1, a look following, or left out", "0");
-            in.pop();
-        }
-        if (has_render) {
-            file.render = std::make_shared<render::RenderDesc>();
-            reader.field("render", *file.render);
-        }
+        file.render = std::make_shared<render::RenderDesc>();
+        reader.field("render", *file.render);
     }
     report_payload(in, sink);
     if (options.validate && !sink.has_errors()) {

@@ -15,10 +15,13 @@ ResolvedEmitter ResourceCache::emitter(const std::filesystem::path& path, const 
     const std::string k = key(path);
     if (const auto cached = by_file_.find(k); cached != by_file_.end()) return {cached->second.desc, {}, {}, cached->second.render};
 
+    // The system's own reason when the file cannot even be looked at (a loop
+    // of symbolic links, no permission on a folder), not a guess.
     std::error_code error;
-    if (!std::filesystem::is_regular_file(path, error)) {
-        return {nullptr, {}, std::filesystem::exists(path, error) ? "not a regular file" : "No such file or directory", nullptr};
-    }
+    const std::filesystem::file_status status = std::filesystem::status(path, error);
+    if (status.type() == std::filesystem::file_type::not_found) return {nullptr, {}, "No such file or directory", nullptr};
+    if (error) return {nullptr, {}, error.message(), nullptr};
+    if (status.type() != std::filesystem::file_type::regular) return {nullptr, {}, "not a regular file", nullptr};
     Loaded<EmitterFile> loaded = load_emitter_file(path, options);
     ResolvedEmitter result{nullptr, std::move(loaded.diagnostics), {}, nullptr};
     if (loaded.ok()) {

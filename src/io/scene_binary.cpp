@@ -151,7 +151,12 @@ void write_scene_render(BinaryWriter& out, const SceneFile& file) {
 bool read_scene_render(BinaryReader& in, SceneFile& file) {
     ByteReader& bytes = in.bytes();
     file.looks.assign(file.scene.emitters.size(), nullptr);
-    if (bytes.remaining() == 0) return true;  // a scene without render settings
+    // A scene without render settings ends here. Bytes that cannot start
+    // them (has_view is 0 or 1; then a look count and one index per
+    // instance) are no part of the file: left for the caller to report as
+    // trailing bytes, not as a problem of render settings the file lacks.
+    const std::size_t smallest = 1 + 4 + 4 * file.scene.emitters.size();
+    if (bytes.remaining() < smallest || bytes.peek() > std::uint8_t{1}) return true;
     in.field("has_view", file.has_view);
     if (file.has_view) in.field("view", file.view);
     if (bytes.failed()) return false;

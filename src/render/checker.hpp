@@ -2,6 +2,7 @@
 // Collects validation problems with field paths, as the core's validate()
 // reports them ("color.gradient.keys[2].t: must be in [0, 1], got 1.5").
 
+#include <algorithm>
 #include <string>
 #include <vector>
 
@@ -24,14 +25,16 @@ public:
     void fail(const std::string& field, const std::string& rule, const std::string& value) {
         problems_.push_back({path(field), rule, value});
     }
+    // A field is checked for finiteness once on its own and again by its
+    // range rule: its problem is reported the first time only.
     bool finite(const std::string& field, float v) {
         if (std::isfinite(v)) return true;
-        fail(field, "must be finite", format(v));
+        if (first_non_finite(field)) fail(field, "must be finite", format(v));
         return false;
     }
     bool finite(const std::string& field, vec3 v) {
         if (std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z)) return true;
-        fail(field, "must be finite", format(v));
+        if (first_non_finite(field)) fail(field, "must be finite", format(v));
         return false;
     }
     void positive(const std::string& field, float v) {
@@ -66,8 +69,15 @@ public:
     std::vector<Problem> take() { return std::move(problems_); }
 
 private:
+    bool first_non_finite(const std::string& field) {
+        if (std::find(non_finite_.begin(), non_finite_.end(), field) != non_finite_.end()) return false;
+        non_finite_.push_back(field);
+        return true;
+    }
+
     std::string prefix_;
     std::vector<Problem> problems_;
+    std::vector<std::string> non_finite_;  // fields reported as not finite (searched: few per desc)
 };
 
 }  // namespace mote::render::detail

@@ -20,6 +20,7 @@ add_executable(mote_io_tests
   layout_test.cpp
   render_settings_test.cpp
   json_messages_test.cpp
+  file_messages_test.cpp
   ${PROJECT_SOURCE_DIR}/tests/fuzz/fuzz_targets.cpp
 )
 target_link_libraries(mote_io_tests PRIVATE mote::io nlohmann_json::nlohmann_json GTest::gtest_main)

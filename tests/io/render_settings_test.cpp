@@ -189,11 +189,11 @@ TEST(RenderSettings, BinaryValidationNamesTheRenderField) {
 TEST(RenderSettings, BinaryLooksAreCheckedLikeTheRest) {
     std::string payload = encode_emitter(EmitterDesc{}).substr(detail::kHeaderSize);
     const std::string look = encode_emitter(with_look(EmitterDesc{}, render::RenderDesc{})).substr(detail::kHeaderSize);
-    // The byte before a look is 1; writers never write a 0 there.
+    // The byte before a look is 1; writers never write a 0 there: it is no look.
     const std::string zero = payload + std::string(1, '\0');
     EXPECT_EQ(messages(decode_emitter_file(detail::wrap_payload(detail::emitter_kind(), zero), "e.bin").diagnostics),
-              "e.bin: render: must be 1, a look following, or left out (at byte " +
-                  std::to_string(detail::kHeaderSize + zero.size()) + "), got 0\n");
+              "e.bin: trailing bytes: the payload ends 1 bytes early (at byte " +
+                  std::to_string(detail::kHeaderSize + payload.size()) + ")\n");
     // Cut inside the look: truncated, named by field.
     const std::string cut = look.substr(0, payload.size() + 3);
     EXPECT_NE(messages(decode_emitter_file(detail::wrap_payload(detail::emitter_kind(), cut), "e.bin").diagnostics)
