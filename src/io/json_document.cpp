@@ -13,7 +13,9 @@ namespace {
 // Columns count code points: every byte but UTF-8 continuation bytes.
 class Cursor {
 public:
-    explicit Cursor(std::string_view text) : text_(text) {}
+    // A UTF-8 byte-order mark is no character of the document: nlohmann skips
+    // it, and so does the cursor, so that positions stay the editor's.
+    explicit Cursor(std::string_view text) : text_(text), i_(text.starts_with("\xEF\xBB\xBF") ? 3 : 0) {}
 
     bool done() const { return i_ >= text_.size(); }
     char peek() const { return text_[i_]; }
@@ -31,7 +33,7 @@ public:
 
 private:
     std::string_view text_;
-    std::size_t i_ = 0;
+    std::size_t i_;
     std::uint32_t line_ = 1;
     std::uint32_t column_ = 1;
 };
@@ -46,24 +48,31 @@ bool ends_token(char c) {
 }
 
 struct Scan {
+    bool record = false;           // false: only count the values and check the limits
+    std::uint64_t count = 0;       // values seen
     std::vector<Position> values;  // where each value starts, in document order
     std::vector<Position> keys;    // keys[n]: the key of values[n], {0, 0} if none
 };
 
-// Records value and key starts. Meaningful only on valid JSON, but safe on
-// anything: every step consumes at least one byte, and it stops at the limits.
+// Counts the values, or records where values and keys start. Meaningful only
+// on valid JSON, but safe on anything: every step consumes at least one
+// byte, and it stops at the limits. Run once to count (which checks the
+// limits with no memory at all), then to record into vectors of the exact size.
 bool scan(std::string_view text, Scan& out, DiagnosticSink& sink) {
     Cursor c(text);
     std::vector<char> open;  // '{' or '['
     bool expect_key = false;
     Position pending_key;
     auto value_starts = [&](Position at) {
-        if (out.values.size() >= kMaxJsonValues) {
+        if (out.count >= kMaxJsonValues) {
             sink.error(at, "", "too many values: the limit is " + std::to_string(kMaxJsonValues));
             return false;
         }
-        out.values.push_back(at);
-        out.keys.push_back(pending_key);
+        ++out.count;
+        if (out.record) {
+            out.values.push_back(at);
+            out.keys.push_back(pending_key);
+        }
         pending_key = {};
         return true;
     };
@@ -204,8 +213,16 @@ std::uint64_t continue_hash(std::uint64_t h, std::string_view bytes) {
     return h;
 }
 
-std::string shown_key(std::string_view key) {
-    return key.size() <= 60 ? std::string(key) : std::string(key.substr(0, 57)) + "...";
+constexpr std::size_t kShownKey = 60;  // bytes of a key shown in a message
+
+bool needs_quotes(std::string_view key) {
+    return key.empty() || key.find_first_of(".[]") != std::string_view::npos;
+}
+
+// The hash of member_key_path(parent, key) from the hash of `parent`.
+std::uint64_t member_hash(std::uint64_t parent, std::string_view key, bool parent_is_root) {
+    if (needs_quotes(key)) return continue_hash(parent, member_key_path("", key));
+    return continue_hash(continue_hash(parent, parent_is_root ? "" : "."), key);
 }
 
 // Walks the tree in document order, filing each value's position under its
@@ -233,9 +250,10 @@ public:
             std::unordered_set<std::string_view> seen;  // used for large objects only
             for (std::size_t k = 0; k < members.size(); ++k) {
                 const auto& [key, child] = *(members.begin() + static_cast<std::ptrdiff_t>(k));
-                path_.push_back((is_root ? "" : ".") + shown_key(key));
+                path_.push_back(member_key_path("", key, kShownKey));
+                if (!is_root && path_.back().front() != '[') path_.back().insert(0, ".");
                 if (is_duplicate(members, k, seen)) report_duplicate();
-                walk(child, continue_hash(continue_hash(hash, is_root ? "" : "."), key), false);
+                walk(child, member_hash(hash, key, is_root), false);
                 path_.pop_back();
             }
         }
@@ -271,6 +289,13 @@ private:
 
 }  // namespace
 
+std::string member_key_path(std::string_view parent, std::string_view key, std::size_t shown) {
+    const bool quoted = needs_quotes(key);
+    const std::string text = key.size() <= shown ? std::string(key) : std::string(key.substr(0, shown - 3)) + "...";
+    if (quoted) return std::string(parent) + "[" + Json(text).dump(-1, ' ', false, Json::error_handler_t::replace) + "]";
+    return parent.empty() ? text : std::string(parent) + "." + text;
+}
+
 Position position_at(std::string_view text, std::size_t offset) {
     Cursor c(text);
     while (!c.done() && c.offset() < offset) c.advance();
@@ -285,6 +310,12 @@ std::optional<JsonDocument> JsonDocument::parse(std::string_view text, Diagnosti
     }
     Scan found;
     if (!scan(text, found, sink)) return std::nullopt;
+    found.values.reserve(found.count);
+    found.keys.reserve(found.count);
+    found.record = true;
+    found.count = 0;
+    DiagnosticSink unused(sink.file());  // the first pass reported any limit already
+    scan(text, found, unused);
 
     JsonDocument doc;
     doc.root_ = std::make_unique<Json>();
@@ -297,11 +328,16 @@ std::optional<JsonDocument> JsonDocument::parse(std::string_view text, Diagnosti
         return std::nullopt;
     }
     Indexer indexer(found.values, found.keys, sink);
+    indexer.index.reserve(found.values.size());
     indexer.walk(*doc.root_, kFnvOffset, true);
     if (!indexer.aligned()) indexer.index.clear();  // cannot happen on text nlohmann accepted
     doc.index_ = std::move(indexer.index);
-    std::stable_sort(doc.index_.begin(), doc.index_.end(),
-                     [](const Entry& a, const Entry& b) { return a.path_hash < b.path_hash; });
+    // In place (stable_sort would take a buffer half the index's size): within
+    // one hash, positions grow in document order, so the first stays first.
+    std::sort(doc.index_.begin(), doc.index_.end(), [](const Entry& a, const Entry& b) {
+        if (a.path_hash != b.path_hash) return a.path_hash < b.path_hash;
+        return a.value.line != b.value.line ? a.value.line < b.value.line : a.value.column < b.value.column;
+    });
     return doc;
 }
 
