@@ -70,6 +70,16 @@ int create_temporary(const std::filesystem::path& folder, const std::string& nam
 
 }  // namespace
 
+std::string describe_file_type(unsigned mode) {
+    if (S_ISDIR(mode)) return "a folder";
+    if (S_ISCHR(mode)) return "a character device";
+    if (S_ISBLK(mode)) return "a block device";
+    if (S_ISFIFO(mode)) return "a FIFO (named pipe)";
+    if (S_ISSOCK(mode)) return "a socket";
+    if (S_ISREG(mode)) return "a regular file";
+    return "a special file";
+}
+
 SaveResult save_file(const std::filesystem::path& path, std::string_view bytes) {
     const std::string name = path.string();
     auto failed = [&](const std::string& step) { return SaveResult{"cannot save " + name + ": " + step + ": " + reason()}; };
@@ -79,6 +89,13 @@ SaveResult save_file(const std::filesystem::path& path, std::string_view bytes) 
     const std::filesystem::path target =
         std::filesystem::is_symlink(path, error) ? std::filesystem::weakly_canonical(path, error) : path;
     const std::filesystem::path folder = target.has_parent_path() ? target.parent_path() : std::filesystem::path(".");
+    // Only a regular file is replaced: renaming over a device (/dev/null for
+    // root), a FIFO or a socket would put a plain file in its place.
+    struct stat existing {};
+    if (::stat(target.c_str(), &existing) == 0 && !S_ISREG(existing.st_mode)) {
+        return SaveResult{"cannot save " + name + ": it is " + describe_file_type(existing.st_mode) +
+                          ", not a regular file; Mote replaces only regular files"};
+    }
     std::string temp;
     FileDescriptor fd(create_temporary(folder, target.filename().string(), temp));
     if (fd.get() < 0) return failed("cannot create a temporary file in " + folder.string());
@@ -89,7 +106,6 @@ SaveResult save_file(const std::filesystem::path& path, std::string_view bytes) 
         ::unlink(temp.c_str());
         return result;
     };
-    struct stat existing {};
     if (::stat(target.c_str(), &existing) == 0 && S_ISREG(existing.st_mode) &&
         ::fchmod(fd.get(), existing.st_mode & 07777) != 0) {
         return abandon("chmod");

@@ -87,16 +87,41 @@ TEST(Save, AFailedWriteLeavesTheOldFileUntouched) {
     EXPECT_EQ(entries(folder.path()), std::vector<std::string>{"scene.json"});  // no temporary file left
 }
 
-TEST(Save, AFailedRenameLeavesTheOldEntryUntouched) {
-    // rename() cannot put a file over a non-empty folder, whoever asks.
+TEST(Save, AFolderInTheWayIsRefusedAndLeftUntouched) {
     const testing::TempFolder folder;
     const auto target = folder.path() / "taken";
     std::filesystem::create_directories(target / "inside");
     const SaveResult result = save_emitter(target, EmitterDesc{});
-    EXPECT_FALSE(result.ok());
-    EXPECT_EQ(result.error.rfind("cannot save " + target.string() + ": rename: ", 0), 0u) << result.error;
+    EXPECT_EQ(result.error, "cannot save " + target.string() +
+                                ": it is a folder, not a regular file; Mote replaces only regular files");
     EXPECT_TRUE(std::filesystem::is_directory(target / "inside"));
     EXPECT_EQ(entries(folder.path()), std::vector<std::string>{"taken"});
+}
+
+// A rename over a FIFO (or, for root, over /dev/null) would succeed and put a
+// plain file where the special one was; a save must refuse it instead. FIFOs
+// stand in for devices here: any user can make one, and no test touches /dev.
+TEST(Save, RefusesAFifoAndLeavesItInPlace) {
+    const testing::TempFolder folder;
+    const auto fifo = folder.path() / "pipe.snapshot.bin";
+    ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
+    const SaveResult result = save_file(fifo, "data");
+    EXPECT_EQ(result.error, "cannot save " + fifo.string() +
+                                ": it is a FIFO (named pipe), not a regular file; Mote replaces only regular files");
+    EXPECT_TRUE(std::filesystem::is_fifo(fifo));
+    EXPECT_EQ(entries(folder.path()), std::vector<std::string>{"pipe.snapshot.bin"});  // no temporary file left
+}
+
+TEST(Save, RefusesALinkToAFifoAndKeepsBoth) {
+    const testing::TempFolder folder;
+    const auto fifo = folder.path() / "pipe";
+    const auto link = folder.path() / "a.scene.json";
+    ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
+    std::filesystem::create_symlink(fifo, link);
+    EXPECT_FALSE(save_file(link, "data").ok());
+    EXPECT_TRUE(std::filesystem::is_symlink(link));
+    EXPECT_TRUE(std::filesystem::is_fifo(fifo));
+    EXPECT_EQ(entries(folder.path()), (std::vector<std::string>{"a.scene.json", "pipe"}));
 }
 
 TEST(Save, ReadFileRefusesFilesOverTheLimit) {

@@ -19,8 +19,14 @@ struct SaveResult {
 
 /// Replaces (or creates) the file at `path` with `bytes`, atomically. The
 /// replaced file's permissions are kept; through a symbolic link, the file
-/// it points to is replaced and the link kept.
+/// it points to is replaced and the link kept. Only a regular file is ever
+/// replaced: a path that is (or links to) a device, a FIFO, a socket or a
+/// folder is refused before anything is written, whoever runs it.
 SaveResult save_file(const std::filesystem::path& path, std::string_view bytes);
+
+/// What a `stat` file mode is, in words: "a character device", "a FIFO
+/// (named pipe)", "a folder", "a regular file"...
+std::string describe_file_type(unsigned mode);
 
 struct FileContents {
     std::string bytes;
