@@ -17,6 +17,7 @@ add_executable(mote
   validate_command.cpp
   file_kind.cpp
   writable.cpp
+  number_checks.cpp
   convert_command.cpp
   default_scene.cpp
   report.cpp

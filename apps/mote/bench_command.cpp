@@ -17,6 +17,7 @@
 #include "bench/svg_chart.hpp"
 #include "bench/testing_grounds.hpp"
 #include "mote/mote.hpp"
+#include "number_checks.hpp"
 
 #ifndef MOTE_SOURCE_DIR
 #define MOTE_SOURCE_DIR "."
@@ -125,13 +126,19 @@ void add_bench_command(CLI::App& app, int& exit_code) {
     CLI::App* grounds = bench->add_subcommand("testing-grounds", "The thesis's twelve simulations (Table 9)");
     grounds->add_option("--config", g->config, "Testing-grounds configuration file")->check(CLI::ExistingFile);
     grounds->add_option("--solver", g->solver, "reference or grid")->check(CLI::IsMember({"reference", "grid"}));
-    grounds->add_option("--threads", g->threads, "Threads (1 = the calling thread only)")->check(CLI::Range(1, 256));
-    grounds->add_option("--iterations", g->iterations, "Collision passes per update (quality)")->check(CLI::Range(1, 64));
-    grounds->add_option("--substeps", g->substeps, "Collision substeps per update (quality)")->check(CLI::Range(1, 64));
+    grounds->add_option("--threads", g->threads, "Threads (1 = the calling thread only)")
+        ->transform(whole_number(1, 256));
+    grounds->add_option("--iterations", g->iterations, "Collision passes per update (quality)")
+        ->transform(whole_number(1, 64));
+    grounds->add_option("--substeps", g->substeps, "Collision substeps per update (quality)")
+        ->transform(whole_number(1, 64));
     grounds->add_option("--scheme", g->scheme, "gauss_seidel or jacobi")->check(CLI::IsMember({"gauss_seidel", "jacobi"}));
-    grounds->add_option("--budget-ms", g->budget_ms, "Update budget in milliseconds")->check(CLI::Range(0.1, 10000.0));
-    grounds->add_option("--time-limit", g->time_limit_s, "Seconds at most per simulation")->check(CLI::Range(1.0, 1e6));
-    grounds->add_option("--only", g->only, "Run only these configuration ids");
+    grounds->add_option("--budget-ms", g->budget_ms, "Update budget in milliseconds")
+        ->transform(real_number(0.1, 10000.0));
+    grounds->add_option("--time-limit", g->time_limit_s, "Seconds at most per simulation")
+        ->transform(real_number(1.0, 1e6));
+    grounds->add_option("--only", g->only, "Run only these configuration ids")
+        ->transform(whole_number(1, 1000));
     grounds->add_option("--json", g->json_path, "Write the results as JSON");
     grounds->add_option("--chart", g->chart_path, "Write an SVG bar chart");
     grounds->callback([g, &exit_code] { exit_code = run_grounds(*g); });
@@ -139,9 +146,11 @@ void add_bench_command(CLI::App& app, int& exit_code) {
     auto s = std::make_shared<bench::ScalingOptions>();
     s->threads = std::max(2u, std::thread::hardware_concurrency());
     CLI::App* scaling = bench->add_subcommand("scaling", "ms per step against particle count, N threads against 1");
-    scaling->add_option("--threads", s->threads, "Threads to compare with one")->check(CLI::Range(1, 256));
-    scaling->add_option("--iterations", s->iterations, "Collision passes per update (quality)")->check(CLI::Range(1, 64));
-    scaling->add_option("--substeps", s->substeps, "Collision substeps per update (quality)")->check(CLI::Range(1, 64));
+    scaling->add_option("--threads", s->threads, "Threads to compare with one")->transform(whole_number(1, 256));
+    scaling->add_option("--iterations", s->iterations, "Collision passes per update (quality)")
+        ->transform(whole_number(1, 64));
+    scaling->add_option("--substeps", s->substeps, "Collision substeps per update (quality)")
+        ->transform(whole_number(1, 64));
     scaling->add_option("--json", s->json_path, "Write the results as JSON");
     scaling->add_flag("--quick", s->quick, "Small counts only (a smoke test)");
     scaling->add_flag("--no-triad", s->no_triad,
@@ -153,11 +162,12 @@ void add_bench_command(CLI::App& app, int& exit_code) {
     CLI::App* emitters = bench->add_subcommand(
         "emitters", "Many small effects: K fountains in one world, ms per frame on 1 thread and on N, same bits");
     emitters->add_option("--copies", e->copies, "Copies of the fountain, 5 m apart on a square grid (default 400)")
-        ->check(CLI::Range(1, 100000));
-    emitters->add_option("--threads", e->threads, "Threads to compare with one (default 2)")->check(CLI::Range(1, 256));
+        ->transform(whole_number(1, 100000));
+    emitters->add_option("--threads", e->threads, "Threads to compare with one (default 2)")
+        ->transform(whole_number(1, 256));
     emitters->add_option("--warmup", e->warmup, "Frames before timing (default 180, 3 s)")
-        ->check(CLI::Range(0, 100000));
-    emitters->add_option("--frames", e->frames, "Timed frames (default 60)")->check(CLI::Range(1, 100000));
+        ->transform(whole_number(0, 100000));
+    emitters->add_option("--frames", e->frames, "Timed frames (default 60)")->transform(whole_number(1, 100000));
     emitters->add_option("--json", e->json_path, "Write the results as JSON");
     emitters->add_flag("--quick", e->quick, "16 copies, 30 warm-up and 10 timed frames (a smoke test)");
     emitters->footer(
@@ -167,12 +177,13 @@ void add_bench_command(CLI::App& app, int& exit_code) {
 
     auto q = std::make_shared<bench::QualityOptions>();
     CLI::App* quality = bench->add_subcommand("quality", "How each collision setting settles a pile 20 deep");
-    quality->add_option("--threads", q->threads, "Threads")->check(CLI::Range(1, 256));
+    quality->add_option("--threads", q->threads, "Threads")->transform(whole_number(1, 256));
     quality->add_option("--json", q->json_path, "Write the results as JSON");
     quality->add_flag("--quick", q->quick, "A small pile only (a smoke test)");
     quality->add_option("--depenetration", q->max_depenetration_speed, "Max depenetration speed in m/s")
-        ->check(CLI::Range(0.001f, 1000.0f));
-    quality->add_option("--only", q->only, "One setting, as scheme:iterations:substeps (e.g. gauss_seidel:2:8)");
+        ->transform(real_number(0.001, 1000.0));
+    quality->add_option("--only", q->only,
+                        "One setting, as scheme:iterations:substeps, the counts in [1, 64] (e.g. gauss_seidel:2:8)");
     quality->callback([q, &exit_code] { exit_code = bench::run_quality(*q); });
 }
 

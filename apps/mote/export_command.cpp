@@ -4,6 +4,7 @@
 
 #include <memory>
 
+#include "number_checks.hpp"
 #include "run_command.hpp"
 
 namespace mote::cli {
@@ -19,7 +20,7 @@ void add_export_command(CLI::App& app, int& exit_code) {
         ->check(CLI::IsMember({"csv", "ply", "vtk"}))
         ->capture_default_str();
     cmd->add_option("--every", o->every, "Write every K-th frame")
-        ->check(CLI::Range(std::int64_t{1}, std::int64_t{100'000'000}))
+        ->transform(whole_number(1, 100'000'000))
         ->capture_default_str();
     add_stepping_options(*cmd, *o);
     cmd->add_option("--resume", o->source.resume, "Carry on from a snapshot instead of a scene (use the same --dt)")

@@ -8,6 +8,7 @@
 
 #ifdef MOTE_WITH_RENDER
 
+#include <charconv>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -15,12 +16,15 @@
 #include <memory>
 #include <numbers>
 #include <string>
+#include <string_view>
+#include <system_error>
 #include <vector>
 
 #include "default_scene.hpp"
 #include "mote/mote.hpp"
 #include "mote/render/renderer.hpp"
 #include "mote/scene.hpp"
+#include "number_checks.hpp"
 #include "validate_command.hpp"
 
 namespace mote::cli {
@@ -29,6 +33,9 @@ namespace {
 namespace fs = std::filesystem;
 using render::RenderDesc;
 using render::ViewDesc;
+
+constexpr int kMaxFrame = 10'000'000;  // --frame N and --frames A:B: a long render, never an endless one
+constexpr int kMaxImageSide = 16384;   // --size, pixels: what GL implementations take
 
 /// What one render needs: the scene to simulate and how to look at it.
 struct RenderScene {
@@ -92,18 +99,28 @@ std::optional<RenderScene> load_render_scene(const std::string& path) {
     return r;
 }
 
+// A whole number in [min, max] written in decimal digits and nothing else:
+// sscanf's %d would take " 12" and wrap a number past INT_MAX back into
+// range (4294967297 reads as 1).
+bool parse_whole(std::string_view text, int min, int max, int& value) {
+    if (text.empty() || text.find_first_not_of("0123456789") != std::string_view::npos) return false;
+    const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), value);
+    return error == std::errc{} && end == text.data() + text.size() && value >= min && value <= max;
+}
+
+// "A<separator>B", both whole numbers in [min, max].
+bool parse_pair(std::string_view text, std::string_view separators, int min, int max, int& a, int& b) {
+    const std::size_t split = text.find_first_of(separators);
+    return split != std::string_view::npos && parse_whole(text.substr(0, split), min, max, a) &&
+           parse_whole(text.substr(split + 1), min, max, b);
+}
+
 bool parse_size(const std::string& text, int& width, int& height) {
-    char x = 0;
-    char rest = 0;
-    return std::sscanf(text.c_str(), "%d%c%d%c", &width, &x, &height, &rest) == 3 && (x == 'x' || x == 'X') &&
-           width > 0 && height > 0 && width <= 16384 && height <= 16384;
+    return parse_pair(text, "xX", 1, kMaxImageSide, width, height);
 }
 
 bool parse_range(const std::string& text, int& first, int& last) {
-    char colon = 0;
-    char rest = 0;
-    return std::sscanf(text.c_str(), "%d%c%d%c", &first, &colon, &last, &rest) == 3 && colon == ':' && first >= 0 &&
-           last >= first;
+    return parse_pair(text, ":", 0, kMaxFrame, first, last) && last >= first;
 }
 
 // Debug switches from names; "none" clears them all.
@@ -153,35 +170,42 @@ int encode_video(const fs::path& dir, int first, float dt, const std::string& vi
 void add_render_command(CLI::App& app, int& exit_code) {
     auto o = std::make_shared<RenderOptions>();
     CLI::App* cmd = app.add_subcommand("render", "Simulate a scene headless and write frames as PNG images");
-    cmd->add_option("scene", o->scene, "Scene file, JSON or binary, with its view and looks (default: the built-in fountain)");
+    cmd->add_option("scene", o->scene,
+                    "Scene file, JSON or binary, with its view and looks (default: the built-in fountain)");
     auto* frame = cmd->add_option("--frame", o->frame, "The frame to render: the image after N steps (default 120)")
-                      ->check(CLI::Range(0, 10000000));
-    auto* frames = cmd->add_option("--frames", o->frames, "Frames A:B, both included, as a numbered PNG sequence");
+                      ->transform(whole_number(0, kMaxFrame));
+    auto* frames = cmd->add_option("--frames", o->frames,
+                                   "Frames A:B, both included, as a numbered PNG sequence (0 <= A <= B <= 10000000)");
     frame->excludes(frames);
-    cmd->add_option("--size", o->size, "Image size WxH in pixels")->capture_default_str();
+    cmd->add_option("--size", o->size, "Image size WxH in pixels, each in [1, 16384]")->capture_default_str();
     auto* output = cmd->add_option("-o,--output", o->output, "PNG file for one frame (default mote.png)");
     cmd->add_option("--out", o->out_dir, "Folder for the images, named frame_00042.png");
     output->excludes(frames);
     cmd->add_option("--video", o->video, "With --frames: also encode FILE.mp4 (needs ffmpeg)")->needs(frames);
-    cmd->add_option("--dt", o->dt, "Frame time in seconds")->check(CLI::Range(1e-6f, 10.0f))->capture_default_str();
-    cmd->add_option("--samples", o->samples, "Multisampling (1: off)")->check(CLI::Range(1, 16))->capture_default_str();
+    cmd->add_option("--dt", o->dt, "Frame time in seconds")->transform(real_number(1e-6, 10.0))->capture_default_str();
+    cmd->add_option("--samples", o->samples, "Multisampling (1: off)")
+        ->transform(whole_number(1, 16))->capture_default_str();
     cmd->add_option("--debug", o->debug, "Debug geometry: colliders, boundary, shape, bounds, grid, axes, or none")
         ->delimiter(',');
-    cmd->add_option("--yaw", o->yaw, "Camera yaw about +y in degrees (0: looking along -z)");
-    cmd->add_option("--pitch", o->pitch, "Camera elevation in degrees")->check(CLI::Range(-89.0f, 89.0f));
-    cmd->add_option("--distance", o->distance, "Camera distance from its target in metres")->check(CLI::PositiveNumber);
+    cmd->add_option("--yaw", o->yaw, "Camera yaw about +y in degrees (0: looking along -z)")
+        ->transform(real_number(-360.0, 360.0));
+    cmd->add_option("--pitch", o->pitch, "Camera elevation in degrees")->transform(real_number(-89.0, 89.0));
+    cmd->add_option("--distance", o->distance, "Camera distance from its target in metres")
+        ->transform(real_number(1e-3, 1e6));
     cmd->callback([o, &exit_code] { exit_code = render_scene(*o); });
 }
 
 int render_scene(const RenderOptions& options) {
     int width = 0, height = 0;
     if (!parse_size(options.size, width, height)) {
-        std::cerr << "mote render: --size must be WxH with positive numbers, got '" << options.size << "'\n";
+        std::cerr << "mote render: --size must be WxH, whole numbers in [1, " << kMaxImageSide << "], got '"
+                  << options.size << "'\n";
         return 2;
     }
     int first = options.frame.value_or(120), last = first;
     if (options.frames && !parse_range(*options.frames, first, last)) {
-        std::cerr << "mote render: --frames must be A:B with 0 <= A <= B, got '" << *options.frames << "'\n";
+        std::cerr << "mote render: --frames must be A:B, whole numbers with 0 <= A <= B <= " << kMaxFrame << ", got '"
+                  << *options.frames << "'\n";
         return 2;
     }
     const bool sequence = options.frames.has_value();

@@ -8,6 +8,7 @@
 #include <cmath>
 #include <cstdio>
 #include <iostream>
+#include <limits>
 #include <memory>
 #include <optional>
 #include <string>
@@ -15,6 +16,7 @@
 
 #include "export/exporter.hpp"
 #include "mote/io/snapshot_file.hpp"
+#include "number_checks.hpp"
 #include "progress.hpp"
 #include "report.hpp"
 #include "writable.hpp"
@@ -75,28 +77,29 @@ void print_files(std::ostream& out, const exporting::Exporter& exporter, bool js
 
 void add_stepping_options(CLI::App& cmd, RunOptions& o) {
     auto* frames = cmd.add_option("--frames", o.frames, "Frames to simulate (default 600)")
-                       ->check(CLI::Range(std::int64_t{1}, kMaxFrames));
+                       ->transform(whole_number(1, kMaxFrames));
     auto* seconds = cmd.add_option("--seconds", o.seconds,
                                    "Seconds to simulate: ceil(S / dt) frames, no more than --frames allows")
-                        ->check(CLI::Range(1e-6, 1e7));
+                        ->transform(real_number(1e-6, 1e7));
     frames->excludes(seconds);
-    cmd.add_option("--dt", o.dt, "Frame time in seconds")->check(CLI::Range(1e-6f, 10.0f))->capture_default_str();
+    cmd.add_option("--dt", o.dt, "Frame time in seconds")->transform(real_number(1e-6, 10.0))->capture_default_str();
     cmd.add_option("--mode", o.source.mode, "Update mode: engine, fixed-update or fixed-step (default: the scene's)")
         ->check(CLI::IsMember({"engine", "fixed-update", "fixed-step"}));
     cmd.add_option("--solver", o.source.solver, "Inter-collision solver: reference or grid (default: the scene's)")
         ->check(CLI::IsMember({"reference", "grid"}));
     cmd.add_option("--iterations", o.source.iterations, "Collision passes per update (quality; default: the scene's)")
-        ->check(CLI::Range(1, 64));
+        ->transform(whole_number(1, 64));
     cmd.add_option("--substeps", o.source.substeps, "Collision substeps per update (quality; default: the scene's)")
-        ->check(CLI::Range(1, 64));
+        ->transform(whole_number(1, 64));
     cmd.add_option("--scheme", o.source.scheme,
                    "Collision scheme: gauss_seidel or jacobi (the reference solver is always Gauss-Seidel; "
                    "default: the scene's)")
         ->check(CLI::IsMember({"gauss_seidel", "jacobi"}));
     cmd.add_option("--threads", o.source.threads, "Worker threads, the main one included; 0: one per core. "
                                                   "Results are the same bits whatever the count")
-        ->check(CLI::Range(0, 256));
-    cmd.add_option("--seed", o.source.seed, "Seed for every emitter's random stream");
+        ->transform(whole_number(0, 256));
+    cmd.add_option("--seed", o.source.seed, "Seed for every emitter's random stream")
+        ->transform(whole_number(0, std::numeric_limits<std::uint64_t>::max()));
     cmd.add_flag("--json", o.json, "Print the result as JSON on stdout (progress stays on stderr)");
     cmd.add_option("--progress", o.progress,
                    "Progress on stderr: auto (a bar on a terminal, a line every 2 s otherwise), bar, lines or none")
@@ -112,7 +115,7 @@ void add_run_command(CLI::App& app, int& exit_code) {
     add_stepping_options(*cmd, *o);
     auto* dir = cmd->add_option("--export", o->export_dir, "Also write particle states into DIR, one file per frame");
     cmd->add_option("--every", o->every, "With --export: every K-th frame")
-        ->check(CLI::Range(std::int64_t{1}, kMaxFrames))
+        ->transform(whole_number(1, kMaxFrames))
         ->needs(dir);
     cmd->add_option("--format", o->format, "With --export: csv, ply or vtk")
         ->check(CLI::IsMember({"csv", "ply", "vtk"}))

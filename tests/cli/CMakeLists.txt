@@ -449,3 +449,6 @@ if(TARGET mote::presets AND EXISTS ${catalog_path})
     endforeach()
   endif()
 endif()
+
+# Issue 12's hardening of the command line: numeric values, output files.
+include(${CMAKE_CURRENT_SOURCE_DIR}/option_values.cmake)

@@ -5,9 +5,13 @@
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
+#include <charconv>
 #include <chrono>
 #include <cstdio>
 #include <fstream>
+#include <optional>
+#include <string_view>
+#include <system_error>
 #include <vector>
 
 #include "lattice.hpp"
@@ -22,6 +26,30 @@ struct Setting {
     std::uint32_t iterations;
     std::uint32_t substeps = 1;
 };
+
+// A count of --only: decimal digits in [1, 64], as --iterations and --substeps
+// take (sscanf's %u read "-1" as 4294967295 passes).
+bool parse_count(std::string_view text, std::uint32_t& count) {
+    if (text.empty() || text.find_first_not_of("0123456789") != std::string_view::npos) return false;
+    const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), count);
+    return error == std::errc{} && end == text.data() + text.size() && count >= 1 && count <= 64;
+}
+
+// --only's "scheme:iterations:substeps"; empty unless every part is valid.
+std::optional<Setting> parse_setting(std::string_view text) {
+    const std::size_t first = text.find(':');
+    const std::size_t second = first == std::string_view::npos ? first : text.find(':', first + 1);
+    if (second == std::string_view::npos) return std::nullopt;
+    Setting setting{CollisionScheme::gauss_seidel, 1, 1};
+    const std::string_view scheme = text.substr(0, first);
+    if (scheme == "jacobi") setting.scheme = CollisionScheme::jacobi;
+    else if (scheme != "gauss_seidel") return std::nullopt;
+    if (!parse_count(text.substr(first + 1, second - first - 1), setting.iterations) ||
+        !parse_count(text.substr(second + 1), setting.substeps)) {
+        return std::nullopt;
+    }
+    return setting;
+}
 
 struct Outcome {
     double mean_overlap = 0.0, max_overlap = 0.0;
@@ -87,15 +115,15 @@ int run_quality(const QualityOptions& options) {
     };
     if (options.quick) settings = {{CollisionScheme::gauss_seidel, 1, 1}, {CollisionScheme::jacobi, 2, 2}};
     if (!options.only.empty()) {
-        Setting one{CollisionScheme::gauss_seidel, 1, 1};
-        char scheme[32] = {};
-        if (std::sscanf(options.only.c_str(), "%31[a-z_]:%u:%u", scheme, &one.iterations, &one.substeps) != 3) {
-            std::fprintf(stderr, "mote bench quality: --only: expected scheme:iterations:substeps, got %s\n",
+        const std::optional<Setting> one = parse_setting(options.only);
+        if (!one) {
+            std::fprintf(stderr,
+                         "mote bench quality: --only: must be scheme:iterations:substeps, the scheme gauss_seidel or "
+                         "jacobi, the counts whole numbers in [1, 64], got %s\n",
                          options.only.c_str());
             return 2;
         }
-        one.scheme = std::string(scheme) == "jacobi" ? CollisionScheme::jacobi : CollisionScheme::gauss_seidel;
-        settings = {one};
+        settings = {*one};
     }
     const WorldDesc defaults;
     std::printf("mote bench quality: a pile %u deep (%u x %u x %u spheres, r = 0.05 m), %d steps of 1/60 s, %u thread(s), "
