@@ -17,6 +17,7 @@ add_executable(mote
   validate_command.cpp
   file_kind.cpp
   writable.cpp
+  input_files.cpp
   number_checks.cpp
   convert_command.cpp
   default_scene.cpp
@@ -28,6 +29,7 @@ add_executable(mote
   bench/emitters.cpp
   bench/lattice.cpp
   bench/svg_chart.cpp
+  bench/result_files.cpp
 )
 target_link_libraries(mote PRIVATE mote::core mote::io mote::presets CLI11::CLI11 nlohmann_json::nlohmann_json)
 target_compile_definitions(mote PRIVATE MOTE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -4,7 +4,6 @@
 #include <nlohmann/json.hpp>
 
 #include <cstdio>
-#include <fstream>
 #include <iostream>
 #include <memory>
 #include <optional>
@@ -13,6 +12,7 @@
 #include <thread>
 
 #include "bench/emitters.hpp"
+#include "bench/result_files.hpp"
 #include "bench/scaling.hpp"
 #include "bench/svg_chart.hpp"
 #include "bench/testing_grounds.hpp"
@@ -25,6 +25,8 @@
 
 namespace mote::cli {
 namespace {
+
+const std::string kGrounds = "mote bench testing-grounds";
 
 struct GroundsOptions {
     std::string config = std::string(MOTE_SOURCE_DIR) + "/bench/testing-grounds.json";
@@ -105,12 +107,13 @@ int run_grounds(const GroundsOptions& o) {
             {"budget_ms", o.budget_ms},
             {"stop_rule", "the run ends after 3 consecutive updates over budget (a single slow update is ignored)"},
             {"results", rows}};
-        std::ofstream(o.json_path) << root.dump(2) << "\n";
+        if (bench::write_result_file(kGrounds, o.json_path, root.dump(2) + "\n") != 0) return 1;
     }
     if (!o.chart_path.empty()) {
-        std::ofstream(o.chart_path) << bench::testing_grounds_svg(
+        const std::string chart = bench::testing_grounds_svg(
             results, "Testing grounds: particles per " + std::to_string(int(o.budget_ms + 0.5)) + " ms update, " +
                          std::to_string(o.threads) + " thread(s), " + o.solver + " solver");
+        if (bench::write_result_file(kGrounds, o.chart_path, chart) != 0) return 1;
     }
     return 0;
 }
@@ -141,7 +144,11 @@ void add_bench_command(CLI::App& app, int& exit_code) {
         ->transform(whole_number(1, 1000));
     grounds->add_option("--json", g->json_path, "Write the results as JSON");
     grounds->add_option("--chart", g->chart_path, "Write an SVG bar chart");
-    grounds->callback([g, &exit_code] { exit_code = run_grounds(*g); });
+    grounds->callback([g, &exit_code] {
+        exit_code =
+            bench::check_result_files(kGrounds, {{"--json", g->json_path}, {"--chart", g->chart_path}}, {g->config});
+        if (exit_code == 0) exit_code = run_grounds(*g);
+    });
 
     auto s = std::make_shared<bench::ScalingOptions>();
     s->threads = std::max(2u, std::thread::hardware_concurrency());
@@ -155,7 +162,10 @@ void add_bench_command(CLI::App& app, int& exit_code) {
     scaling->add_flag("--quick", s->quick, "Small counts only (a smoke test)");
     scaling->add_flag("--no-triad", s->no_triad,
                       "Skip the memory-bandwidth floor (a STREAM triad over 3 x 64 MiB) measured first");
-    scaling->callback([s, &exit_code] { exit_code = bench::run_scaling(*s); });
+    scaling->callback([s, &exit_code] {
+        exit_code = bench::check_result_files("mote bench scaling", {{"--json", s->json_path}}, {});
+        if (exit_code == 0) exit_code = bench::run_scaling(*s);
+    });
 
     auto e = std::make_shared<bench::EmittersOptions>();
     e->scene = std::string(MOTE_SOURCE_DIR) + "/scenes/fountain.scene.json";
@@ -173,7 +183,10 @@ void add_bench_command(CLI::App& app, int& exit_code) {
     emitters->footer(
         "Exit status 1 when the state hash after the run differs between 1 and N threads, or when a copy's particles\n"
         "leave its 5 m square (the copies must not touch).");
-    emitters->callback([e, &exit_code] { exit_code = bench::run_emitters(*e); });
+    emitters->callback([e, &exit_code] {
+        exit_code = bench::check_result_files("mote bench emitters", {{"--json", e->json_path}}, {e->scene});
+        if (exit_code == 0) exit_code = bench::run_emitters(*e);
+    });
 
     auto q = std::make_shared<bench::QualityOptions>();
     CLI::App* quality = bench->add_subcommand("quality", "How each collision setting settles a pile 20 deep");
@@ -184,7 +197,10 @@ void add_bench_command(CLI::App& app, int& exit_code) {
         ->transform(real_number(0.001, 1000.0));
     quality->add_option("--only", q->only,
                         "One setting, as scheme:iterations:substeps, the counts in [1, 64] (e.g. gauss_seidel:2:8)");
-    quality->callback([q, &exit_code] { exit_code = bench::run_quality(*q); });
+    quality->callback([q, &exit_code] {
+        exit_code = bench::check_result_files("mote bench quality", {{"--json", q->json_path}}, {});
+        if (exit_code == 0) exit_code = bench::run_quality(*q);
+    });
 }
 
 }  // namespace mote::cli

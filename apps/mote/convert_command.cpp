@@ -9,6 +9,7 @@
 #include <string>
 
 #include "file_kind.hpp"
+#include "input_files.hpp"
 #include "mote/io/emitter_file.hpp"
 #include "mote/io/resource_cache.hpp"
 #include "mote/io/scene_file.hpp"
@@ -28,6 +29,12 @@ int convert(const ConvertOptions& o) {
         return 2;
     }
     const io::Format format = extension == ".json" ? io::Format::json : io::Format::binary;
+    InputFiles inputs;
+    inputs.add(o.in, "the file read");
+    if (const std::optional<std::string> clash = inputs.overwritten_by("OUT", o.out)) {
+        std::cerr << "mote convert: " << *clash << "\n";
+        return 2;
+    }
     std::string error;
     const std::optional<FileHeader> header = sniff_file(o.in, error);
     if (!header) {
@@ -44,6 +51,11 @@ int convert(const ConvertOptions& o) {
         io::Loaded<io::SceneFile> loaded = io::load_scene_file(o.in, cache);
         for (const io::Diagnostic& d : loaded.diagnostics) std::cerr << "mote convert: " << d.message() << "\n";
         if (!loaded.ok()) return 1;
+        inputs.add_emitter_files(o.in, loaded.value->scene);
+        if (const std::optional<std::string> clash = inputs.overwritten_by("OUT", o.out)) {
+            std::cerr << "mote convert: " << *clash << "\n";
+            return 2;
+        }
         // A JSON scene keeps its emitter paths; they are relative to the
         // scene, so a scene written elsewhere would lose them: write them inline.
         if (format == io::Format::json) {

@@ -21,11 +21,13 @@
 #include <vector>
 
 #include "default_scene.hpp"
+#include "input_files.hpp"
 #include "mote/mote.hpp"
 #include "mote/render/renderer.hpp"
 #include "mote/scene.hpp"
 #include "number_checks.hpp"
 #include "validate_command.hpp"
+#include "writable.hpp"
 
 namespace mote::cli {
 namespace {
@@ -165,6 +167,44 @@ int encode_video(const fs::path& dir, int first, float dt, const std::string& vi
     return 0;
 }
 
+bool is_png_frame_name(const std::string& name) {
+    return name.rfind("frame_", 0) == 0 && fs::path(name).extension() == ".png";
+}
+
+std::string single_image_path(const RenderOptions& options) {
+    return options.output.empty() ? "mote.png" : options.output;
+}
+
+// Before the first frame: no image or video may replace a file the render
+// reads (the scene, its emitter files, a look's texture: exit status 2), nor
+// anything that is not a regular file (exit status 1). 0 when all is well.
+int check_outputs(const RenderOptions& options, const RenderScene& r, const fs::path& dir, bool sequence) {
+    InputFiles inputs;
+    if (!options.scene.empty()) {
+        inputs.add(options.scene, "the scene read");
+        inputs.add_emitter_files(options.scene, r.scene);
+    }
+    for (std::size_t k = 0; k < r.looks.size(); ++k) {
+        inputs.add(r.looks[k].texture.path, "the texture of instance '" + r.scene.emitters[k].name + "'");
+    }
+    std::optional<std::string> clash;
+    if (dir.empty()) clash = inputs.overwritten_by("-o", single_image_path(options));
+    else clash = inputs.in_folder(options.out_dir.empty() ? "the frames folder" : "--out", dir, is_png_frame_name);
+    if (!clash && sequence && !options.video.empty()) clash = inputs.overwritten_by("--video", options.video);
+    if (clash) {
+        std::cerr << "mote render: " << *clash << "\n";
+        return 2;
+    }
+    std::optional<std::string> why;
+    if (dir.empty()) why = cannot_save_to(single_image_path(options));
+    if (!why && sequence && !options.video.empty()) why = cannot_save_to(options.video);
+    if (why) {
+        std::cerr << "mote render: " << *why << "\n";
+        return 1;
+    }
+    return 0;
+}
+
 }  // namespace
 
 void add_render_command(CLI::App& app, int& exit_code) {
@@ -246,6 +286,8 @@ int render_scene(const RenderOptions& options) {
         return 2;
     }
 
+    if (const int refused = check_outputs(options, r, dir, sequence); refused != 0) return refused;
+
     BuiltWorld built = build_world(r.scene);
     if (!built.problems.empty()) {
         for (const Problem& p : built.problems) std::cerr << "mote render: " << p.message() << "\n";
@@ -271,8 +313,12 @@ int render_scene(const RenderOptions& options) {
                 draws[k] = render::emitter_draw(world, built.ids[k], r.looks[k]);
             }
             renderer->render(r.view, draws, image);
-            const std::string path = dir.empty() ? (options.output.empty() ? "mote.png" : options.output)
-                                                 : frame_file(dir, frame);
+            const std::string path = dir.empty() ? single_image_path(options) : frame_file(dir, frame);
+            // PNGs are written in place: a FIFO there would block, a device take the bytes.
+            if (const std::optional<std::string> why = not_a_regular_file(path)) {
+                std::cerr << "mote render: " << *why << "\n";
+                return 1;
+            }
             if (std::string why = render::write_png(path, image); !why.empty()) {
                 std::cerr << "mote render: " << why << "\n";
                 return 1;

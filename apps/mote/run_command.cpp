@@ -150,6 +150,18 @@ int run_scene(const std::string& command, const RunOptions& options) {
     if (!opened) return 1;
     Simulation& sim = *opened;
 
+    // Bad usage first: no output may replace a file the run read.
+    const std::string export_option = options.report == RunOptions::Report::files ? "-o" : "--export";
+    std::optional<std::string> clash;
+    if (!options.snapshot.empty()) clash = sim.inputs.overwritten_by("--snapshot", options.snapshot);
+    if (!clash && !options.export_dir.empty()) {
+        clash = sim.inputs.in_folder(export_option, options.export_dir, exporting::is_frame_file_name);
+    }
+    if (clash) {
+        std::cerr << "mote " << command << ": " << *clash << "\n";
+        return 2;
+    }
+
     std::optional<exporting::Exporter> exporter;
     if (!options.export_dir.empty()) {
         exporter.emplace(options.export_dir, *exporting::parse_format(options.format), options.every);

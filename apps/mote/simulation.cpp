@@ -130,6 +130,7 @@ std::optional<Simulation> open_simulation(const std::string& command, const Simu
             return std::nullopt;
         }
         sim.label = source.resume;
+        sim.inputs.add(source.resume, "the snapshot resumed");
         sim.scene = std::move(snapshot.scene);
         sim.time = snapshot.time;
         sim.frame = static_cast<std::int64_t>(std::llround(snapshot.time / double(dt)));
@@ -143,6 +144,8 @@ std::optional<Simulation> open_simulation(const std::string& command, const Simu
             if (!scene) return std::nullopt;
             sim.scene = std::move(*scene);
             sim.label = source.scene;
+            sim.inputs.add(source.scene, "the file read");
+            sim.inputs.add_emitter_files(source.scene, sim.scene);
         }
         apply_world_overrides(source, sim.scene.world);
         if (source.seed) {

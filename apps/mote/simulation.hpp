@@ -8,6 +8,7 @@
 #include <optional>
 #include <string>
 
+#include "input_files.hpp"
 #include "mote/mote.hpp"
 
 namespace mote::cli {
@@ -36,6 +37,7 @@ struct Simulation {
     std::int64_t frame = 0;      ///< frames stepped, those before the snapshot included
     std::uint32_t threads = 1;   ///< threads stepping the world
     bool resumed = false;
+    InputFiles inputs;           ///< the files read: no output may replace one
 
     World& world() { return built.world; }
     const World& world() const { return built.world; }

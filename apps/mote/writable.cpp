@@ -1,6 +1,7 @@
 #include "writable.hpp"
 
 #include <fcntl.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <atomic>
@@ -8,6 +9,8 @@
 #include <cstdio>
 #include <cstring>
 #include <system_error>
+
+#include "mote/io/save.hpp"
 
 namespace mote::cli {
 
@@ -36,9 +39,17 @@ std::optional<std::string> cannot_write_in(const fs::path& folder) {
     return "cannot create a file in the folder " + folder.string();
 }
 
+std::optional<std::string> not_a_regular_file(const fs::path& path) {
+    struct stat info {};
+    if (::stat(path.c_str(), &info) != 0 || S_ISREG(info.st_mode)) return std::nullopt;  // absent or regular
+    return path.string() + " is " + io::describe_file_type(info.st_mode) +
+           ", not a regular file; Mote replaces only regular files";
+}
+
 std::optional<std::string> cannot_save_to(const fs::path& path) {
     std::error_code ec;
     if (fs::is_directory(path, ec)) return path.string() + " is a folder";
+    if (std::optional<std::string> why = not_a_regular_file(path)) return why;
     return cannot_write_in(path.has_parent_path() ? path.parent_path() : fs::path("."));
 }
 

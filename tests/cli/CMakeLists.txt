@@ -452,3 +452,4 @@ endif()
 
 # Issue 12's hardening of the command line: numeric values, output files.
 include(${CMAKE_CURRENT_SOURCE_DIR}/option_values.cmake)
+include(${CMAKE_CURRENT_SOURCE_DIR}/output_safety.cmake)

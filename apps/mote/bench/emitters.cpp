@@ -8,7 +8,6 @@
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
-#include <fstream>
 #include <iostream>
 #include <memory>
 #include <string>
@@ -17,6 +16,7 @@
 #include "mote/io/resource_cache.hpp"
 #include "mote/io/scene_file.hpp"
 #include "mote/mote.hpp"
+#include "result_files.hpp"
 
 namespace mote::bench {
 namespace {
@@ -209,7 +209,7 @@ int run_emitters(const EmittersOptions& o) {
                                        {"speedup", speedup},
                                        {"same_state_hash", same},
                                        {"copies_apart", apart}};
-        std::ofstream(o.json_path) << root.dump(2) << "\n";
+        if (write_result_file("mote bench emitters", o.json_path, root.dump(2) + "\n") != 0) return 1;
     }
     return same && apart ? 0 : 1;
 }

@@ -8,7 +8,6 @@
 #include <charconv>
 #include <chrono>
 #include <cstdio>
-#include <fstream>
 #include <optional>
 #include <string_view>
 #include <system_error>
@@ -16,6 +15,7 @@
 
 #include "lattice.hpp"
 #include "mote/mote.hpp"
+#include "result_files.hpp"
 #include "scaling.hpp"
 
 namespace mote::bench {
@@ -152,7 +152,7 @@ int run_quality(const QualityOptions& options) {
     }
     if (!options.json_path.empty()) {
         nlohmann::ordered_json root = {{"benchmark", "quality"}, {"pile_depth", layers}, {"results", rows}};
-        std::ofstream(options.json_path) << root.dump(2) << "\n";
+        return write_result_file("mote bench quality", options.json_path, root.dump(2) + "\n");
     }
     return 0;
 }

@@ -8,7 +8,6 @@
 #include <cmath>
 #include <cstddef>
 #include <cstdio>
-#include <fstream>
 #include <limits>
 #include <memory>
 #include <thread>
@@ -16,6 +15,7 @@
 
 #include "lattice.hpp"
 #include "mote/mote.hpp"
+#include "result_files.hpp"
 
 namespace mote::bench {
 namespace {
@@ -267,7 +267,7 @@ int run_scaling(const ScalingOptions& o) {
             root["floor_rule"] = "free-fall rows: 48 bytes per particle-step at the triad's GB/s for that thread count";
         }
         root["results"] = rows;
-        std::ofstream(o.json_path) << root.dump(2) << "\n";
+        return write_result_file("mote bench scaling", o.json_path, root.dump(2) + "\n");
     }
     return 0;
 }

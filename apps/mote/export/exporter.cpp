@@ -28,6 +28,12 @@ std::string_view to_string(Format format) {
     return "csv";
 }
 
+bool is_frame_file_name(const std::string& file_name) {
+    if (file_name.rfind("frame_", 0) != 0) return false;
+    const std::size_t dot = file_name.rfind('.');
+    return dot != std::string::npos && parse_format(std::string_view(file_name).substr(dot + 1)).has_value();
+}
+
 Exporter::Exporter(std::filesystem::path dir, Format format, std::int64_t every)
     : dir_(std::move(dir)), format_(format), every_(every < 1 ? 1 : every) {}
 

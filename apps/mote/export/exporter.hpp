@@ -21,6 +21,9 @@ enum class Format { csv, ply, vtk };
 std::optional<Format> parse_format(std::string_view name);
 std::string_view to_string(Format format);
 
+/// Whether `file_name` is one an export writes (frame_000120.csv, .ply or .vtk).
+bool is_frame_file_name(const std::string& file_name);
+
 struct ExportedFile {
     std::string path;
     std::int64_t frame = 0;

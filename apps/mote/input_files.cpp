@@ -1,0 +1,53 @@
+#include "input_files.hpp"
+
+#include <system_error>
+
+namespace mote::cli {
+
+namespace fs = std::filesystem;
+
+bool same_file(const fs::path& a, const fs::path& b) {
+    std::error_code ec;
+    if (fs::exists(a, ec) && fs::exists(b, ec)) return fs::equivalent(a, b, ec);
+    std::error_code ea, eb;
+    const fs::path ca = fs::weakly_canonical(fs::absolute(a, ea), ea);
+    const fs::path cb = fs::weakly_canonical(fs::absolute(b, eb), eb);
+    return !ea && !eb && ca == cb;
+}
+
+void InputFiles::add(const fs::path& path, std::string what) {
+    if (!path.empty()) inputs_.push_back({path, std::move(what)});
+}
+
+void InputFiles::add_emitter_files(const fs::path& scene_file, const SceneDesc& scene) {
+    const fs::path folder = scene_file.parent_path();
+    for (const SceneEmitter& e : scene.emitters) {
+        if (e.emitter_path.empty()) continue;
+        add(folder / fs::path(e.emitter_path), "the emitter file instance '" + e.name + "' names");
+    }
+}
+
+std::optional<std::string> InputFiles::overwritten_by(const std::string& option, const fs::path& output) const {
+    for (const Input& input : inputs_) {
+        if (same_file(input.path, output)) {
+            return option + " " + output.string() + " is " + input.what + " (" + input.path.string() +
+                   "): it would be replaced; write to another file";
+        }
+    }
+    return std::nullopt;
+}
+
+std::optional<std::string> InputFiles::in_folder(const std::string& option, const fs::path& folder,
+                                                 bool (*matches)(const std::string& file_name)) const {
+    std::error_code ec;
+    for (const Input& input : inputs_) {
+        const fs::path parent = input.path.has_parent_path() ? input.path.parent_path() : fs::path(".");
+        if (matches(input.path.filename().string()) && fs::exists(folder, ec) && fs::equivalent(parent, folder, ec)) {
+            return option + " " + folder.string() + " would write over " + input.what + " (" + input.path.string() +
+                   "); write to another folder";
+        }
+    }
+    return std::nullopt;
+}
+
+}  // namespace mote::cli
