@@ -458,3 +458,7 @@ if(NOT MOTE_SANITIZE)
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/json_limits.sh $<TARGET_FILE:mote> ${out}/json_limits)
   set_tests_properties(cli.json_limits_in_bounded_memory PROPERTIES TIMEOUT 240)
 endif()
+
+# Issue 12's hardening of the command line: numeric values, output files.
+include(${CMAKE_CURRENT_SOURCE_DIR}/option_values.cmake)
+include(${CMAKE_CURRENT_SOURCE_DIR}/output_safety.cmake)
