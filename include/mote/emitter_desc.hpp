@@ -16,11 +16,27 @@ namespace mote {
 /// 40 bytes a particle this is 4 GB, the most a single effect should ask for.
 inline constexpr std::uint32_t kMaxParticlesLimit = 100'000'000u;
 
+/// Longest emission cycle, playback.duration (unit: s; about 31 years). Keeps
+/// the shots of one cycle countable exactly: duration / burst period < 2^53.
+inline constexpr float kMaxDuration = 1e9f;
+/// Largest playback.time_multiplier: past it one update's emitter time is
+/// longer than any lifetime, and the motion is one huge step.
+inline constexpr float kMaxTimeMultiplier = 1000.0f;
+
+/// The work of one update of one emitter is bounded whatever its dt, time
+/// multiplier and burst period: it walks at most this many emission cycles...
+inline constexpr std::uint64_t kMaxCyclesPerUpdate = 100'000;
+/// ... and examines at most this many burst shot instants. The emission time
+/// past either cap is skipped (not owed to the next update) and reported in
+/// EmitterStats::dropped_time, as World::step reports the time the substep
+/// cap drops in StepResult::dropped_time.
+inline constexpr std::uint64_t kMaxShotsPerUpdate = 100'000;
+
 struct Playback {
     bool loop = true;             ///< restart the emission cycle when it reaches duration
-    float duration = 5.0f;        ///< length of one emission cycle (unit: s, > 0); the thesis's max time
+    float duration = 5.0f;        ///< one emission cycle, the thesis's max time (unit: s, > 0, <= kMaxDuration)
     float start_delay = 0.0f;     ///< emitter time before the first spawn after play (unit: s, >= 0)
-    float time_multiplier = 1.0f; ///< scales the emitter's clock (>= 0)
+    float time_multiplier = 1.0f; ///< scales the emitter's clock (0 .. kMaxTimeMultiplier)
     bool start_on_play = true;    ///< World::play() starts this instance
     bool operator==(const Playback&) const = default;
 };

@@ -30,6 +30,9 @@ struct EmitterStats {
     std::uint32_t spawned = 0;               ///< spawned during the last step (all its updates)
     std::uint32_t killed = 0;                ///< died during the last step (lifetime, kill boundary, max particles)
     std::uint64_t total_spawned = 0;         ///< since the last play from stopped
+    /// Emission time the per-update caps skipped during the last step, in the
+    /// emitter's clock (kMaxCyclesPerUpdate, kMaxShotsPerUpdate; unit: s)
+    double dropped_time = 0.0;
     std::uint32_t updates = 0;               ///< updates the last step ran for this instance
     std::uint32_t inter_collisions = 0;      ///< touching pairs resolved in the last update
     std::uint32_t boundary_collisions = 0;   ///< boundary hits (bounces and kills) in the last update

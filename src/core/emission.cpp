@@ -1,15 +1,13 @@
 #include "emission.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <numeric>
 
 namespace mote::detail {
 namespace {
 
-// A burst emitter overtaken by a huge dt could otherwise walk millions of
-// cycles; past this many in one update the rest are skipped.
-constexpr std::uint64_t kMaxCyclesPerUpdate = 100'000;
 // Flow counts are floored after this slack, so 7.5/s over 120 steps of 1/60 s
 // gives 15 and not 14 when the sum of dts lands a hair under 2 s.
 constexpr double kFlowSlack = 1e-7;
@@ -52,23 +50,46 @@ double pattern_cumulative(const SpawnInterval& interval, double p) {
     return periods * pattern_on_per_period(interval) + partial_on(interval, p - periods * period);
 }
 
-bool pattern_on(const SpawnInterval& interval, double p) {
-    const double period = pattern_period(interval);
-    if (interval.mode == IntervalMode::none || period <= 0.0) return true;
-    const double r = p - std::floor(p / period) * period;
-    if (interval.mode == IntervalMode::intermittent) return r < interval.on;
-    double start = 0.0;
-    for (std::size_t i = 0; i < interval.durations.size(); ++i) {
-        const double end = start + interval.durations[i];
-        if (r < end) return i % 2 == 0;
-        start = end;
+// Whether the interval pattern is on at pattern time p, worked out once per
+// update and asked for every shot instant: a custom pattern's ends are summed
+// once, in the walk's order (the same bits), and searched, so one instant costs
+// a binary search instead of a walk over up to 1024 durations.
+class Pattern {
+public:
+    explicit Pattern(const SpawnInterval& interval) : interval_(interval), period_(pattern_period(interval)) {
+        if (interval.mode != IntervalMode::custom) return;
+        count_ = std::min(interval.durations.size(), ends_.size());  // validate() allows at most 1024
+        double start = 0.0;
+        for (std::size_t i = 0; i < count_; ++i) ends_[i] = start = start + interval.durations[i];
     }
-    return false;
+
+    bool on(double p) const {
+        if (interval_.mode == IntervalMode::none || period_ <= 0.0) return true;
+        const double r = p - std::floor(p / period_) * period_;
+        if (interval_.mode == IntervalMode::intermittent) return r < interval_.on;
+        // The first duration that ends after r; durations are >= 0, so the ends never decrease.
+        const double* end = std::upper_bound(ends_.data(), ends_.data() + count_, r);
+        const auto i = static_cast<std::size_t>(end - ends_.data());
+        return i < count_ && i % 2 == 0;
+    }
+
+private:
+    const SpawnInterval& interval_;
+    double period_;
+    std::size_t count_ = 0;
+    std::array<double, 1024> ends_;
+};
+
+// Emission time t as time into its cycle.
+double cycle_time(const EmitterDesc& desc, double t) {
+    const double length = desc.playback.duration;
+    return desc.playback.loop ? t - std::floor(t / length) * length : t;
 }
 
 // On-time within one cycle, from cycle time 0 to c.
 double cycle_on(const EmitterDesc& desc, double c) {
     const SpawnInterval& interval = desc.spawning.interval;
+    const Pattern pattern(interval);
     const double offset = interval.offset;
     return pattern_cumulative(interval, c + offset) - pattern_cumulative(interval, offset);
 }
@@ -86,58 +107,73 @@ double cumulative_on_time(const EmitterDesc& desc, double t) {
 }
 
 bool interval_on_at(const EmitterDesc& desc, double t) {
-    const double length = cycle_length(desc);
-    const double c = desc.playback.loop ? t - std::floor(t / length) * length : t;
-    return pattern_on(desc.spawning.interval, c + desc.spawning.interval.offset);
+    return Pattern(desc.spawning.interval).on(cycle_time(desc, t) + desc.spawning.interval.offset);
 }
 
 bool emission_active_at(const EmitterDesc& desc, double t) {
     return t >= 0.0 && (desc.playback.loop || t < cycle_length(desc));
 }
 
-std::uint64_t shots_between(const EmitterDesc& desc, double from, double to) {
+Shots shots_between(const EmitterDesc& desc, double from, double to) {
     from = std::max(from, 0.0);
-    if (to <= from) return 0;
+    Shots shots;
+    if (to <= from) return shots;
     const double length = cycle_length(desc);
     const bool single = desc.spawning.mode == SpawnMode::single;
     const double period = desc.spawning.burst_period;
+    const SpawnInterval& interval = desc.spawning.interval;
+    const Pattern pattern(interval);
 
+    // The caps bound the work of one update whatever the dt, the time
+    // multiplier and the period (kMaxCyclesPerUpdate, kMaxShotsPerUpdate):
+    // emission time from the first cycle or shot instant left unexamined to
+    // `to` is skipped and reported, as the substep cap reports its time.
     const double first_cycle = std::floor(from / length);
     const double last_cycle = desc.playback.loop ? std::floor(to / length) : 0.0;
-    std::uint64_t shots = 0;
     std::uint64_t cycles_walked = 0;
-    for (double cycle = first_cycle; cycle <= last_cycle && cycles_walked < kMaxCyclesPerUpdate;
-         cycle += 1.0, ++cycles_walked) {
+    std::uint64_t instants = 0;
+    for (double cycle = first_cycle; cycle <= last_cycle; cycle += 1.0, ++cycles_walked) {
         const double base = cycle * length;
+        if (cycles_walked == kMaxCyclesPerUpdate) {
+            shots.dropped_time = to - std::max(base, from);
+            return shots;
+        }
         // Shot instants of this cycle that lie in [from, to) and inside the cycle.
         const double lo = from - base;
         const double hi = std::min(to - base, length);
-        if (hi <= 0.0) continue;
+        if (hi <= 0.0 || lo >= hi) continue;
         if (single) {
-            if (lo <= 0.0 && 0.0 < hi && interval_on_at(desc, base)) ++shots;
+            if (lo <= 0.0 && pattern.on(cycle_time(desc, base) + interval.offset)) ++shots.count;
             continue;
         }
+        // validate() keeps length / period under 2^53, so k counts exactly.
         double k = std::max(0.0, std::ceil(lo / period) - 1.0);
         while (k * period < lo) k += 1.0;
-        for (; k * period < hi; k += 1.0) {
-            if (desc.spawning.interval.mode == IntervalMode::none ||
-                pattern_on(desc.spawning.interval, k * period + desc.spawning.interval.offset)) {
-                ++shots;
+        for (; k * period < hi; k += 1.0, ++instants) {
+            if (instants == kMaxShotsPerUpdate) {
+                shots.dropped_time = to - (base + k * period);
+                return shots;
+            }
+            if (interval.mode == IntervalMode::none || pattern.on(k * period + interval.offset)) {
+                ++shots.count;
             }
         }
     }
     return shots;
 }
 
-std::uint64_t particles_due(const EmitterDesc& desc, double from, double to, double& carry) {
+Emission particles_due(const EmitterDesc& desc, double from, double to, double& carry) {
     const Spawning& spawning = desc.spawning;
-    if (spawning.mode != SpawnMode::flow) return shots_between(desc, from, to) * spawning.count;
+    if (spawning.mode != SpawnMode::flow) {
+        const Shots shots = shots_between(desc, from, to);
+        return {shots.count * spawning.count, shots.dropped_time};
+    }
     const double on_time = cumulative_on_time(desc, to) - cumulative_on_time(desc, from);
     carry += double(spawning.rate) * on_time;
     const double whole = std::floor(carry + kFlowSlack);
-    if (whole <= 0.0) return 0;
+    if (whole <= 0.0) return {};
     carry -= whole;
-    return static_cast<std::uint64_t>(std::min(whole, 1e18));
+    return {static_cast<std::uint64_t>(std::min(whole, 1e18)), 0.0};
 }
 
 }  // namespace mote::detail

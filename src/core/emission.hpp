@@ -25,11 +25,22 @@ bool interval_on_at(const EmitterDesc& desc, double t);
 /// non-looping cycle has ended).
 bool emission_active_at(const EmitterDesc& desc, double t);
 
-/// Burst or single shots with an instant in [from, to).
-std::uint64_t shots_between(const EmitterDesc& desc, double from, double to);
+struct Shots {
+    std::uint64_t count = 0;
+    double dropped_time = 0.0;  ///< emission time past the per-update caps, not examined (unit: s)
+};
+
+/// Burst or single shots with an instant in [from, to), walking at most
+/// kMaxCyclesPerUpdate cycles and kMaxShotsPerUpdate shot instants.
+Shots shots_between(const EmitterDesc& desc, double from, double to);
+
+struct Emission {
+    std::uint64_t particles = 0;
+    double dropped_time = 0.0;  ///< as Shots::dropped_time; 0 for flow, counted in closed form
+};
 
 /// Particles due between emission times `from` and `to`. `carry` holds the
 /// fraction of a flow particle owed from earlier updates.
-std::uint64_t particles_due(const EmitterDesc& desc, double from, double to, double& carry);
+Emission particles_due(const EmitterDesc& desc, double from, double to, double& carry);
 
 }  // namespace mote::detail

@@ -55,9 +55,11 @@ UpdateFrame frame_of(const EmitterInstance& instance, float dt, const UpdateSett
 void spawn_phase(EmitterInstance& instance, const UpdateFrame& f) {
     const EmitterDesc& d = instance.active;
     const double delay = d.playback.start_delay;
-    const std::uint64_t due = particles_due(d, f.t0 - delay, f.t1 - delay, instance.flow_carry);
+    const Emission due = particles_due(d, f.t0 - delay, f.t1 - delay, instance.flow_carry);
+    instance.stats.dropped_time += due.dropped_time;
     const std::uint32_t cap = d.spawning.max_particles;
-    const auto born = static_cast<std::uint32_t>(std::min<std::uint64_t>(due, cap - std::min(cap, instance.pool.size)));
+    const std::uint32_t room = cap - std::min(cap, instance.pool.size);
+    const auto born = static_cast<std::uint32_t>(std::min<std::uint64_t>(due.particles, room));
     spawn_particles(instance, born, static_cast<float>(f.t0));
     instance.stats.spawned += born;
     instance.stats.total_spawned += born;

@@ -86,8 +86,11 @@ constexpr std::size_t kMaxCustomDurations = 1024;
 
 void check_playback(Checker& c, const Playback& p) {
     c.positive("playback.duration", p.duration);
+    if (std::isfinite(p.duration) && p.duration > kMaxDuration) {
+        c.fail("playback.duration", "must be <= " + format(kMaxDuration), format(p.duration));
+    }
     c.non_negative("playback.start_delay", p.start_delay);
-    c.non_negative("playback.time_multiplier", p.time_multiplier);
+    c.in_range("playback.time_multiplier", p.time_multiplier, 0.0f, kMaxTimeMultiplier);
 }
 
 void check_spawning(Checker& c, const Spawning& s) {

@@ -194,6 +194,7 @@ StepResult World::step(float dt) {
     w.for_each([](EmitterInstance& instance) {
         EmitterStats& s = instance.stats;
         s.spawned = s.killed = s.updates = 0;
+        s.dropped_time = 0.0;
         s.phases = {};
     });
 

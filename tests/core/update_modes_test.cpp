@@ -75,5 +75,87 @@ TEST(UpdateModes, FixedModesGiveTheSameTimeWhateverTheFrameRate) {
     EXPECT_EQ(run_mode(UpdateMode::fixed_time_step, slow, 1.0f / 60.0f).updates, 300u);
 }
 
+// The work of one update is bounded whatever the time multiplier and period:
+// at the largest a file may hold, a burst of 1e-4 s shots has 166,667 instants
+// in one 1/60 s update; past kMaxShotsPerUpdate the rest of the update's
+// emission time is skipped and reported, summed over the step's updates.
+EmitterDesc fastest_burst() {
+    EmitterDesc d = test::quiet_desc();
+    d.spawning.mode = SpawnMode::burst;
+    d.spawning.count = 1;
+    d.spawning.burst_period = 1e-4f;
+    d.spawning.max_particles = 1'000'000;
+    d.playback.duration = kMaxDuration;
+    d.playback.time_multiplier = kMaxTimeMultiplier;
+    return d;
+}
+
+// Emitter time of one update of `dt` at the largest multiplier, less the
+// instants the cap lets through.
+double dropped_per_update(float dt, float period, std::uint64_t cap) {
+    return double(dt) * double(kMaxTimeMultiplier) - double(cap) * double(period);
+}
+
+TEST(UpdateModes, ShotCapBoundsAnUpdateAndReportsTheDroppedTime) {
+    const float dt = 1.0f / 60.0f;
+    World world(test::engine_par_world());
+    const EmitterId id = world.create_emitter(std::make_shared<EmitterDesc>(fastest_burst()));
+    world.play(id);
+    world.step(dt);
+    EXPECT_EQ(world.stats(id).spawned, kMaxShotsPerUpdate);
+    EXPECT_NEAR(world.stats(id).dropped_time, dropped_per_update(dt, 1e-4f, kMaxShotsPerUpdate), 1e-6);
+    EXPECT_NEAR(world.stats(id).total_time, double(dt) * kMaxTimeMultiplier, 1e-9);  // the clock is not held back
+    world.step(dt);  // the skipped time is not owed to the next update
+    EXPECT_EQ(world.stats(id).spawned, kMaxShotsPerUpdate);
+    EXPECT_EQ(world.stats(id).total_spawned, 2 * kMaxShotsPerUpdate);
+    world.step(0.0f);  // a step reports its own updates only
+    EXPECT_EQ(world.stats(id).dropped_time, 0.0);
+}
+
+TEST(UpdateModes, ShotCapAppliesToEachFixedStep) {
+    WorldDesc w;
+    w.update_mode = UpdateMode::fixed_time_step;
+    w.fixed_dt = 1.0f / 60.0f;
+    World world(w);
+    const EmitterId id = world.create_emitter(std::make_shared<EmitterDesc>(fastest_burst()));
+    world.play(id);
+    world.step(2.5f / 60.0f);
+    EXPECT_EQ(world.stats(id).updates, 2u);
+    EXPECT_EQ(world.stats(id).spawned, 2 * kMaxShotsPerUpdate);
+    // The second update's first instant is up to one period after its start.
+    EXPECT_NEAR(world.stats(id).dropped_time, 2.0 * dropped_per_update(w.fixed_dt, 1e-4f, kMaxShotsPerUpdate), 1e-4);
+}
+
+TEST(UpdateModes, CycleCapBoundsAnUpdateAndReportsTheDroppedTime) {
+    EmitterDesc d = test::quiet_desc();
+    d.spawning.count = 1;  // single: one shot per cycle
+    d.spawning.max_particles = 1'000'000;
+    d.playback.loop = true;
+    d.playback.duration = 1e-4f;
+    d.playback.time_multiplier = kMaxTimeMultiplier;
+    World world(test::engine_par_world());
+    const EmitterId id = world.create_emitter(std::make_shared<EmitterDesc>(d));
+    world.play(id);
+    world.step(1.0f / 60.0f);
+    EXPECT_EQ(world.stats(id).spawned, kMaxCyclesPerUpdate);
+    EXPECT_NEAR(world.stats(id).dropped_time, dropped_per_update(1.0f / 60.0f, 1e-4f, kMaxCyclesPerUpdate), 1e-6);
+}
+
+// A host may step by any finite dt: one engine_par update of 1e30 s holds 1e13
+// shot instants of the longest cycle, walked one by one before the cap; once
+// the clock is past the cycle nothing is left to walk.
+TEST(UpdateModes, HugeHostStepFinishesAtOnce) {
+    EmitterDesc d = fastest_burst();
+    d.playback.time_multiplier = 1.0f;
+    World world(test::engine_par_world());
+    const EmitterId id = world.create_emitter(std::make_shared<EmitterDesc>(d));
+    world.play(id);
+    world.step(1e30f);
+    EXPECT_EQ(world.stats(id).spawned, kMaxShotsPerUpdate);
+    world.step(1e30f);
+    EXPECT_EQ(world.stats(id).spawned, 0u);
+    EXPECT_EQ(world.stats(id).dropped_time, 0.0);
+}
+
 }  // namespace
 }  // namespace mote

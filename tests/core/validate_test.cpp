@@ -103,6 +103,24 @@ TEST(Validate, HiddenFieldsDoNotBlock) {
     EXPECT_TRUE(validate(d).empty());
 }
 
+// A file that validates never hangs an update: a cycle so long that its shot
+// counter would pass 2^53, or a multiplier that turns a frame into days, is
+// refused (the emitter: period 1e-4 s, duration 1e30 s, multiplier 1e8).
+TEST(Validate, PlaybackRangesBoundTheWorkOfAnUpdate) {
+    EmitterDesc d;
+    d.spawning.mode = SpawnMode::burst;
+    d.spawning.burst_period = 1e-4f;
+    d.playback.duration = 1e30f;
+    d.playback.time_multiplier = 1e8f;
+    EXPECT_EQ(messages(d), (std::vector<std::string>{
+                               "playback.duration: must be <= 1000000000, got 1e+30",
+                               "playback.time_multiplier: must be in [0, 1000], got 100000000",
+                           }));
+    d.playback.duration = kMaxDuration;
+    d.playback.time_multiplier = kMaxTimeMultiplier;
+    EXPECT_TRUE(validate(d).empty());
+}
+
 TEST(Validate, WorldSettings) {
     WorldDesc w;
     w.fixed_dt = 0.0f;

@@ -15,12 +15,12 @@ namespace {
 void playback(Form& f, Playback& p) {
     section("Playback");
     f.checkbox("Loop", "playback.loop", p.loop, {"", "", "restart the emission cycle when it reaches the duration"});
-    f.drag("Duration", "playback.duration", p.duration, {"s", "> 0", "length of one emission cycle"}, 0.05f, 0.0f,
-           3600.0f);
+    f.drag("Duration", "playback.duration", p.duration, {"s", "> 0, <= 1e9", "length of one emission cycle"}, 0.05f,
+           0.0f, 3600.0f);
     f.drag("Start delay", "playback.start_delay", p.start_delay,
            {"s", ">= 0", "emitter time before the first spawn after play"}, 0.02f, 0.0f, 3600.0f);
     f.drag("Time multiplier", "playback.time_multiplier", p.time_multiplier,
-           {"", ">= 0", "scales the emitter's clock"}, 0.01f, 0.0f, 100.0f);
+           {"", "0 .. 1000", "scales the emitter's clock"}, 0.01f, 0.0f, 100.0f);
     f.checkbox("Start on play", "playback.start_on_play", p.start_on_play,
                {"", "", "the scene's Play starts this instance"});
 }
