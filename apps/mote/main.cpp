@@ -2,6 +2,9 @@
 
 #include <CLI/CLI.hpp>
 
+#include <iostream>
+#include <new>
+
 #include "bench_command.hpp"
 #include "convert_command.hpp"
 #include "export_command.hpp"
@@ -45,6 +48,14 @@ int main(int argc, char** argv) {
     } catch (const CLI::ParseError& e) {
         const int code = app.exit(e);
         return code == 0 ? 0 : 2;  // bad usage is exit status 2
+    } catch (const std::bad_alloc&) {
+        // A broken run, not a crash: saves happen at the end and atomically, so
+        // the files it was to write are neither created nor harmed.
+        const std::vector<CLI::App*> parsed = app.get_subcommands();
+        std::cerr << "mote" << (parsed.empty() ? "" : " " + parsed.front()->get_name())
+                  << ": out of memory: an allocation failed and the command stopped (files still to be saved were "
+                     "not written); lower spawning.max_particles or the spawn rates, or allow more memory\n";
+        return 1;
     }
     return exit_code;
 }

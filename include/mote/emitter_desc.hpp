@@ -15,6 +15,10 @@ namespace mote {
 /// The most particles one emitter may hold (validate() enforces it). At about
 /// 40 bytes a particle this is 4 GB, the most a single effect should ask for.
 inline constexpr std::uint32_t kMaxParticlesLimit = 100'000'000u;
+/// The most particles a scene's emitters may hold together: the sum of their
+/// spawning.max_particles (validate(SceneDesc) enforces it), so that a file of
+/// a few lines cannot ask for more memory than one maximal effect.
+inline constexpr std::uint64_t kMaxWorldParticles = 100'000'000u;
 
 /// Longest emission cycle, playback.duration (unit: s; about 31 years). Keeps
 /// the shots of one cycle countable exactly: duration / burst period < 2^53.

@@ -104,8 +104,11 @@ std::vector<Problem> validate(const ParentMotion& motion, const std::string& pre
 /// Problems of one instance except its emitter's: a missing emitter, a
 /// non-finite transform or velocity, a non-unit orientation, its motion.
 std::vector<Problem> validate_placement(const SceneEmitter& emitter, const std::string& prefix = "");
-/// Every problem of the scene: world, placements and emitters, with paths as
-/// in a scene file ("world.fixed_dt", "emitters[2].emitter.spawning.rate").
+/// Problems of the emitters taken together: their spawning.max_particles
+/// must sum to at most kMaxWorldParticles (path "emitters").
+std::vector<Problem> validate_totals(const SceneDesc& scene);
+/// Every problem of the scene: world, placements, emitters and their totals,
+/// with paths as in a scene file ("world.fixed_dt", "emitters[2].emitter.spawning.rate").
 std::vector<Problem> validate(const SceneDesc& scene);
 
 /// Where a parent is and how fast it moves at one time.

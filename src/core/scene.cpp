@@ -145,6 +145,18 @@ std::vector<Problem> validate_placement(const SceneEmitter& e, const std::string
     return problems;
 }
 
+std::vector<Problem> validate_totals(const SceneDesc& scene) {
+    // Each instance has a pool of its own, so a desc shared by n instances counts n times.
+    std::uint64_t total = 0;
+    for (const SceneEmitter& e : scene.emitters) {
+        if (e.emitter != nullptr) total += e.emitter->spawning.max_particles;
+    }
+    if (total <= kMaxWorldParticles) return {};
+    return {{"emitters",
+             "spawning.max_particles summed over every emitter must be <= " + std::to_string(kMaxWorldParticles),
+             std::to_string(total) + " (" + std::to_string(scene.emitters.size()) + " emitters)"}};
+}
+
 std::vector<Problem> validate(const SceneDesc& scene) {
     std::vector<Problem> problems = validate(scene.world, "world");
     for (std::size_t k = 0; k < scene.emitters.size(); ++k) {
@@ -155,6 +167,7 @@ std::vector<Problem> validate(const SceneDesc& scene) {
             for (Problem& p : validate(*e.emitter, prefix + ".emitter")) problems.push_back(std::move(p));
         }
     }
+    for (Problem& p : validate_totals(scene)) problems.push_back(std::move(p));
     return problems;
 }
 

@@ -44,6 +44,7 @@ public:
                 if (file.looks[k] != nullptr) r_.report(render::validate(*file.looks[k], path + ".emitter.render"));
             }
         }
+        r_.report(validate_totals(scene));
     }
 
 private:

@@ -449,3 +449,20 @@ if(TARGET mote::presets AND EXISTS ${catalog_path})
     endforeach()
   endif()
 endif()
+
+# Limits on what a run may ask for (docs/file-format.md, "Limits of a run").
+# Two emitters at the per-emitter limit are over the world's total: refused
+# when read, with the file, line:column, the field and the total.
+set(total_message "too_many_particles.scene.json:4:15: emitters: spawning.max_particles summed over every emitter must be <= 100000000, got 200000000 \\(2 emitters\\)")
+mote_cli_test(validate_too_many_particles EXIT 1 ARGS validate ${data}/too_many_particles.scene.json
+              STDERR "${total_message}")
+mote_cli_test(run_too_many_particles EXIT 1 ARGS run ${data}/too_many_particles.scene.json STDERR "${total_message}")
+# One emitter at the limit is valid but needs gigabytes: under a memory limit
+# the run exits 1 with a message, not 134 from std::bad_alloc, and the snapshot
+# it was to save is not created. (AddressSanitizer cannot run under ulimit -v.)
+if(NOT MOTE_SANITIZE)
+  add_test(NAME cli.run_out_of_memory
+           COMMAND ${CMAKE_COMMAND} -DMOTE=$<TARGET_FILE:mote> -DLIMIT_KB=400000 -DWORKDIR=${out}
+                   "-DARGS=run|${data}/most_particles.emitter.json|--frames|3|--progress|none|--snapshot|${out}/out_of_memory.snapshot.bin"
+                   -DUNSAVED=${out}/out_of_memory.snapshot.bin -P ${CMAKE_CURRENT_SOURCE_DIR}/check_memory_limit.cmake)
+endif()

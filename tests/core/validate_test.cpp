@@ -121,6 +121,29 @@ TEST(Validate, PlaybackRangesBoundTheWorkOfAnUpdate) {
     EXPECT_TRUE(validate(d).empty());
 }
 
+SceneDesc scene_of(std::size_t emitters, std::uint32_t max_particles) {
+    auto desc = std::make_shared<EmitterDesc>();
+    desc->spawning.max_particles = max_particles;
+    SceneDesc scene;
+    scene.emitters.resize(emitters);
+    for (SceneEmitter& e : scene.emitters) e.emitter = desc;  // shared, but each instance has its own pool
+    return scene;
+}
+
+// 100 emitters of 1e8 particles each validated one by one and ended in
+// std::bad_alloc; their total is refused with the field and the sum.
+TEST(Validate, SceneParticleTotal) {
+    const std::vector<Problem> problems = validate(scene_of(100, kMaxParticlesLimit));
+    ASSERT_EQ(problems.size(), 1u);
+    EXPECT_EQ(problems[0].message(),
+              "emitters: spawning.max_particles summed over every emitter must be <= 100000000, "
+              "got 10000000000 (100 emitters)");
+    EXPECT_EQ(validate_totals(scene_of(100, kMaxParticlesLimit)), problems);
+    EXPECT_TRUE(validate(scene_of(4, kMaxWorldParticles / 4)).empty());
+    EXPECT_EQ(validate(scene_of(4, kMaxWorldParticles / 4 + 1)).size(), 1u);
+    EXPECT_FALSE(build_world(scene_of(2, kMaxParticlesLimit)).problems.empty());
+}
+
 TEST(Validate, WorldSettings) {
     WorldDesc w;
     w.fixed_dt = 0.0f;
