@@ -6,14 +6,19 @@
 // caller included) claims the next range from an atomic counter, so uneven
 // ranges balance themselves. Which thread runs a range never changes a result:
 // callers write per-range outputs and combine them in range order.
+// An exception a range throws (std::bad_alloc when memory runs out) is kept,
+// the ranges not yet started are skipped, and run() rethrows it once every
+// thread is done with the job: a worker never ends the process with it.
 
 #include "mote/thread_pool.hpp"
 
 #include <algorithm>
 #include <atomic>
 #include <condition_variable>
+#include <exception>
 #include <mutex>
 #include <thread>
+#include <utility>
 #include <vector>
 
 #if defined(__x86_64__) || defined(__i386__)
@@ -54,12 +59,20 @@ struct ThreadPool::Shared {
     std::uint32_t range_count = 0;
     std::atomic<std::uint32_t> next_range{0};
     std::atomic<std::uint32_t> workers_busy{0};
+    std::mutex error_mutex;
+    std::exception_ptr error;  // the job's first exception, rethrown by run()
 
     void work(std::uint32_t worker) {
         for (;;) {
             const std::uint32_t range = next_range.fetch_add(1, std::memory_order_relaxed);
             if (range >= range_count) return;
-            task(context, range, worker);
+            try {
+                task(context, range, worker);
+            } catch (...) {
+                std::lock_guard lock(error_mutex);
+                if (!error) error = std::current_exception();
+                next_range.store(range_count, std::memory_order_relaxed);  // no range starts after it
+            }
         }
     }
 
@@ -128,6 +141,7 @@ void ThreadPool::run(std::uint32_t range_count, RangeTask task, void* context) {
         std::unique_lock lock(s.mutex);
         s.done.wait(lock, [&] { return s.workers_busy.load() == 0; });
     }
+    if (s.error) std::rethrow_exception(std::exchange(s.error, nullptr));
 }
 
 std::uint32_t ThreadPool::hardware_threads() { return std::max(1u, std::thread::hardware_concurrency()); }

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <new>
 #include <random>
 
 #include "mote/thread_pool.hpp"
@@ -201,6 +202,26 @@ TEST(ThreadPool, RunsEveryRangeOnce) {
             });
             ASSERT_EQ(std::count(hits.begin(), hits.end(), 1), 1000);
         }
+    }
+}
+
+// An exception in a range (std::bad_alloc when memory runs out) reaches the
+// caller once the job is over, instead of ending the process from a worker.
+TEST(ThreadPool, PassesARangesExceptionToTheCaller) {
+    for (std::uint32_t threads : {2u, 5u}) {
+        ThreadPool pool(threads);
+        for (std::uint32_t thrower : {0u, 17u, 500u, 999u}) {
+            for (int job = 0; job < 20; ++job) {
+                EXPECT_THROW(pool.for_each_range(1000,
+                                                 [&](std::uint32_t r, std::uint32_t) {
+                                                     if (r == thrower) throw std::bad_alloc();
+                                                 }),
+                             std::bad_alloc);
+            }
+        }
+        std::vector<int> hits(100, 0);  // the pool still works
+        pool.for_each_range(100, [&](std::uint32_t r, std::uint32_t) { ++hits[r]; });
+        EXPECT_EQ(std::count(hits.begin(), hits.end(), 1), 100);
     }
 }
 
