@@ -26,6 +26,7 @@ add_library(mote_core
   world.cpp
   world_update.cpp
   world_state.cpp
+  validate_state.cpp
   diagnostics.cpp
   scene.cpp
 )

@@ -3,6 +3,7 @@
 #include <string>
 
 #include "emitter_instance.hpp"
+#include "mote/validate_state.hpp"
 #include "mote/world.hpp"
 #include "world_impl.hpp"
 
@@ -22,38 +23,6 @@ void load(detail::OptionalColumn& column, const OptionalFloats& from, std::uint3
     column.stored = from.stored;
     column.data = from.stored ? from.values : std::vector<float>{};
     if (from.stored) column.data.resize(capacity);
-}
-
-void check_sizes(const EmitterState& e, const std::string& path, std::vector<Problem>& problems) {
-    const ParticleState& p = e.particles;
-    const std::size_t n = p.x.size();
-    auto same = [&](std::size_t size, const char* name) {
-        if (size != n) {
-            problems.push_back({path + ".particles." + name, "must have as many values as x",
-                                std::to_string(size) + " values for " + std::to_string(n) + " particles"});
-        }
-    };
-    same(p.y.size(), "y"), same(p.z.size(), "z"), same(p.vx.size(), "vx"), same(p.vy.size(), "vy");
-    same(p.vz.size(), "vz"), same(p.birth_time.size(), "birth_time"), same(p.id.size(), "id");
-    const OptionalFloats* optional[] = {&p.lifetime, &p.inv_mass, &p.radius, &p.restitution};
-    const char* names[] = {"lifetime", "inv_mass", "radius", "restitution"};
-    for (int k = 0; k < 4; ++k) {
-        if (optional[k]->stored) same(optional[k]->values.size(), names[k]);
-        else if (!optional[k]->values.empty()) {
-            problems.push_back({path + ".particles." + names[k], "must be empty when not stored",
-                                std::to_string(optional[k]->values.size()) + " values"});
-        }
-    }
-    if (e.desc == nullptr) problems.push_back({path + ".desc", "must not be null", "null"});
-    // The active desc is simulated as it is, without the validation a live
-    // edit goes through, so an invalid one is refused here.
-    if (e.has_active) {
-        for (Problem& problem : validate(e.active, path + ".active")) problems.push_back(std::move(problem));
-    }
-    if (e.has_active && n > e.active.spawning.max_particles) {
-        problems.push_back({path + ".particles", "must not exceed max_particles",
-                            std::to_string(n) + " > " + std::to_string(e.active.spawning.max_particles)});
-    }
 }
 
 }  // namespace
@@ -89,10 +58,8 @@ WorldState World::capture_state() const {
 }
 
 std::vector<Problem> World::restore_state(const WorldState& state, std::vector<EmitterId>* ids) {
-    std::vector<Problem> problems;
-    for (std::size_t k = 0; k < state.emitters.size(); ++k) {
-        check_sizes(state.emitters[k], "emitters[" + std::to_string(k) + "]", problems);
-    }
+    // The same rules as `mote validate`: what passes them restores and runs.
+    std::vector<Problem> problems = validate(state);
     if (!problems.empty()) return problems;
 
     Impl& w = *impl_;

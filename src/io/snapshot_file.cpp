@@ -10,6 +10,9 @@
 
 #include "mote/io/snapshot_file.hpp"
 
+#include <charconv>
+#include <cmath>
+
 #include "binary_header.hpp"
 #include "file_access.hpp"
 #include "loading.hpp"
@@ -24,6 +27,14 @@ namespace {
 
 constexpr std::size_t kParticleBytes = 8 * 4;   // seven f32 columns and the u32 id
 constexpr std::size_t kMinEmitterStateBytes = 100;  // far below any real one
+
+std::string format_seconds(double v) {
+    if (std::isnan(v)) return "nan";
+    if (std::isinf(v)) return v > 0 ? "inf" : "-inf";
+    char buffer[64];
+    const auto result = std::to_chars(buffer, buffer + sizeof buffer, v);
+    return std::string(buffer, result.ptr);
+}
 
 void put_column(BinaryWriter& out, const std::vector<float>& values) {
     for (float v : values) out.put(v);
@@ -125,6 +136,26 @@ bool read_state(BinaryReader& in, EmitterState& e, const std::vector<std::shared
 
 }  // namespace
 
+std::vector<Problem> validate(const Snapshot& snapshot) {
+    std::vector<Problem> problems = validate(snapshot.scene);
+    const double time = snapshot.time;
+    if (!std::isfinite(time)) {
+        problems.push_back({"time", "must be finite", format_seconds(time)});
+    } else if (!(time >= 0.0 && time <= kMaxStateTime)) {
+        problems.push_back({"time", "must be in [0, " + std::to_string(std::int64_t(kMaxStateTime)) + "]", format_seconds(time)});
+    }
+    // resume() gives ids[k] to scene.emitters[k], which the scene's motion and
+    // every report follow: a state without its instance, or the reverse,
+    // would be read past the end.
+    const std::size_t states = snapshot.state.emitters.size(), instances = snapshot.scene.emitters.size();
+    if (states != instances) {
+        problems.push_back({"state.emitters", "must hold one state per scene instance (" + std::to_string(instances) + ")",
+                            std::to_string(states) + " states"});
+    }
+    for (Problem& problem : validate(snapshot.state, "state")) problems.push_back(std::move(problem));
+    return problems;
+}
+
 Snapshot take_snapshot(const SceneDesc& scene, const World& world, double time) {
     return {scene, world.capture_state(), time};
 }
@@ -180,14 +211,7 @@ Loaded<Snapshot> decode_snapshot(std::string_view bytes, const std::string& file
         }
     }
     report_payload(in, sink);
-    if (options.validate && !sink.has_errors()) {
-        report_problems(validate(snapshot.scene), sink);
-        // The version an instance simulates is trusted by the core as it runs.
-        for (std::size_t k = 0; k < snapshot.state.emitters.size(); ++k) {
-            const EmitterState& e = snapshot.state.emitters[k];
-            if (e.has_active) report_problems(validate(e.active, "state.emitters[" + std::to_string(k) + "].active"), sink);
-        }
-    }
+    if (options.validate && !sink.has_errors()) report_problems(validate(snapshot), sink);
     return finish<Snapshot>(sink, std::move(snapshot));
 }
 
@@ -207,7 +231,7 @@ SaveResult save_snapshot(const std::filesystem::path& path, const Snapshot& snap
 }
 
 BuiltWorld resume(const Snapshot& snapshot, TaskSystem* tasks) {
-    std::vector<Problem> problems = validate(snapshot.scene.world, "world");
+    std::vector<Problem> problems = validate(snapshot);
     if (!problems.empty()) return {World{}, {}, std::move(problems)};
     BuiltWorld built{World{to_world_desc(snapshot.scene.world, tasks)}, {}, {}};
     built.problems = built.world.restore_state(snapshot.state, &built.ids);

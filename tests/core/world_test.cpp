@@ -2,8 +2,10 @@
 
 #include <gtest/gtest.h>
 
+#include <limits>
 #include <stdexcept>
 
+#include "mote/validate_state.hpp"
 #include "test_support.hpp"
 
 namespace mote {
@@ -86,6 +88,27 @@ TEST(World, RestoreRefusesAnInvalidActiveDesc) {
     ASSERT_EQ(problems.size(), 1u);
     EXPECT_EQ(problems[0].message(), "emitters[0].active.physics.collider.radius.value: must be > 0, got -1");
     EXPECT_TRUE(world.is_valid(id));  // nothing changed
+}
+
+// restore_state keeps the rules of validate(WorldState), which `mote
+// validate` reads snapshots with: a NaN position would spread through the
+// next update.
+TEST(World, RestoreRefusesImpossibleValues) {
+    World world;
+    EmitterDesc d;
+    d.spawning.rate = 100.0f;
+    const EmitterId id = world.create_emitter(std::make_shared<EmitterDesc>(d));
+    world.play(id);
+    world.step(0.5f);
+    WorldState state = world.capture_state();
+    ASSERT_GT(state.emitters[0].particles.x.size(), 3u);
+    state.emitters[0].particles.z[2] = std::numeric_limits<float>::quiet_NaN();
+    EXPECT_EQ(validate(state).size(), 1u);
+    const std::vector<Problem> problems = world.restore_state(state);
+    ASSERT_EQ(problems.size(), 1u);
+    EXPECT_EQ(problems[0].message(), "emitters[0].particles.z[2]: must be finite, got nan");
+    EXPECT_TRUE(world.is_valid(id));  // nothing changed
+    EXPECT_TRUE(validate(world.capture_state()).empty());
 }
 
 TEST(World, PhaseTimesAreMeasured) {

@@ -11,6 +11,7 @@ add_executable(mote_io_tests
   scene_test.cpp
   motion_test.cpp
   snapshot_test.cpp
+  snapshot_state_test.cpp
   save_test.cpp
   hash_test.cpp
   migrate_test.cpp

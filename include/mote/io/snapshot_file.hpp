@@ -8,10 +8,12 @@
 #include <filesystem>
 #include <string>
 #include <string_view>
+#include <vector>
 
 #include "mote/io/diagnostic.hpp"
 #include "mote/io/save.hpp"
 #include "mote/scene.hpp"
+#include "mote/validate_state.hpp"
 #include "mote/world_state.hpp"
 
 namespace mote::io {
@@ -23,6 +25,13 @@ struct Snapshot {
     WorldState state;   ///< World::capture_state(); its descs shared with the scene's where they were
     double time = 0.0;  ///< the scene clock that parent motion is evaluated at (unit: s)
 };
+
+/// Every problem that keeps a snapshot from being resumed: the scene's
+/// (validate(scene)), the scene `time` (finite, in [0, kMaxStateTime]), one
+/// state per scene instance (`state.emitters`), and the state's own rules
+/// (validate(WorldState) under "state"). Reading a snapshot with validation
+/// and resume() both ask this, so what `mote validate` accepts resumes.
+std::vector<Problem> validate(const Snapshot& snapshot);
 
 /// The scene and the world's state now, at scene time `time`.
 Snapshot take_snapshot(const SceneDesc& scene, const World& world, double time);
@@ -38,7 +47,8 @@ SaveResult save_snapshot(const std::filesystem::path& path, const Snapshot& snap
 
 /// A world that carries on the snapshot's run bit for bit: ids[k] is
 /// state.emitters[k]. Step it as the original would have been stepped (with
-/// apply_motion from `time`).
+/// apply_motion from `time`). Nothing is built when validate(snapshot) finds
+/// problems: they are returned.
 BuiltWorld resume(const Snapshot& snapshot, TaskSystem* tasks = nullptr);
 
 }  // namespace mote::io
