@@ -125,13 +125,16 @@ std::optional<Simulation> open_simulation(const std::string& command, const Simu
         io::Snapshot& snapshot = *loaded.value;
         apply_world_overrides(source, snapshot.scene.world);
         sim.built = io::resume(snapshot, sim.pool.get());
-        if (!sim.built.problems.empty()) {
-            print(command, sim.built.problems);
+        if (!sim.built.problems.empty()) {  // only the options' overrides can break what was read
+            for (const Problem& p : sim.built.problems) {
+                std::cerr << "mote " << command << ": " << source.resume << ": " << p.message() << "\n";
+            }
             return std::nullopt;
         }
         sim.label = source.resume;
         sim.scene = std::move(snapshot.scene);
         sim.time = snapshot.time;
+        // Validation keeps the time in [0, kMaxStateTime] and --dt >= 1e-6: at most 1e15 frames.
         sim.frame = static_cast<std::int64_t>(std::llround(snapshot.time / double(dt)));
         sim.resumed = true;
     } else {

@@ -271,6 +271,39 @@ mote_cli_test(run_resume_and_scene EXIT 2 ARGS run ${scenes}/fountain.scene.json
 mote_cli_test(run_resume_and_seed EXIT 2 ARGS run --resume ${out}/run.snapshot.bin --seed 3 STDERR "excludes")
 mote_cli_test(run_resume_missing EXIT 1 ARGS run --resume ${out}/no_such.snapshot.bin STDERR "cannot read the file")
 mote_cli_test(run_resume_truncated EXIT 1 ARGS run --resume ${data}/truncated.snapshot.bin STDERR "truncated")
+
+# Snapshots no run could write (snapshot_damage.cpp makes them from
+# run.snapshot.bin, well formed but for one impossible thing): `validate` and
+# `info` refuse them as a broken file, and so does --resume, before the first
+# frame, naming the file and the field. A state per instance, no fewer, no
+# more: more crashed the summary, fewer dropped instances without a word.
+add_executable(mote_snapshot_damage snapshot_damage.cpp)
+target_link_libraries(mote_snapshot_damage PRIVATE mote::io)
+mote_target_defaults(mote_snapshot_damage)
+set(snapshot_damages more_states fewer_states nan_x over_max nan_time)
+foreach(damage ${snapshot_damages})
+  add_test(NAME cli.damage_${damage}
+           COMMAND mote_snapshot_damage ${out}/run.snapshot.bin ${out}/${damage}.snapshot.bin ${damage})
+  set_tests_properties(cli.damage_${damage} PROPERTIES DEPENDS cli.run_snapshot)
+endforeach()
+set(damage_more_states "state\\.emitters: must hold one state per scene instance \\(1\\), got 2 states")
+set(damage_fewer_states "state\\.emitters: must hold one state per scene instance \\(2\\), got 1 states")
+set(damage_nan_x "state\\.emitters\\[0\\]\\.particles\\.x\\[17\\]: must be finite, got nan")
+set(damage_over_max "state\\.emitters\\[0\\]\\.particles: must not exceed active\\.spawning\\.max_particles, got 300 > 299")
+set(damage_nan_time "time: must be finite, got nan")
+foreach(damage ${snapshot_damages})
+  set(file ${out}/${damage}.snapshot.bin)
+  set(said "^mote run: [^\n]*${damage}\\.snapshot\\.bin: ${damage_${damage}}\n$")
+  mote_cli_test(run_resume_${damage} EXIT 1 ARGS run --resume ${file} --frames 3 --progress none STDERR "${said}")
+  string(REPLACE "mote run" "mote export" said_export "${said}")
+  mote_cli_test(export_resume_${damage} EXIT 1 ARGS export --resume ${file} --frames 3 -o ${out}/export_${damage}
+                STDERR "${said_export}")
+  mote_cli_test(validate_${damage} EXIT 1 ARGS validate ${file} STDOUT "${damage}\\.snapshot\\.bin: invalid"
+                STDERR "${damage}\\.snapshot\\.bin: ${damage_${damage}}")
+  mote_cli_test(info_${damage} EXIT 1 ARGS info ${file} STDERR "${damage}\\.snapshot\\.bin: ${damage_${damage}}")
+  set_tests_properties(cli.run_resume_${damage} cli.export_resume_${damage} cli.validate_${damage} cli.info_${damage}
+                       PROPERTIES DEPENDS cli.damage_${damage})
+endforeach()
 # A snapshot or export folder that cannot take the files fails before the
 # first frame: with a progress bar, nothing but the complaint on stderr.
 mote_cli_test(run_snapshot_unwritable EXIT 1 ARGS run --frames 3 --snapshot ${out}/no_such_folder/x.snapshot.bin
