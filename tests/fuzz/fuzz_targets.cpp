@@ -1,5 +1,6 @@
 #include "fuzz_targets.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 #include <string_view>
@@ -70,7 +71,7 @@ ResolvedEmitter default_emitter(const std::string&) { return {std::make_shared<E
 
 constexpr Target kTargets[] = {
     {"emitter_json", emitter_json},   {"scene_json", scene_json},           {"emitter_binary", emitter_binary},
-    {"scene_binary", scene_binary},   {"snapshot_binary", snapshot_binary},
+    {"scene_binary", scene_binary},   {"snapshot_binary", snapshot_binary}, {"snapshot_resume", snapshot_resume},
 };
 
 }  // namespace
@@ -134,6 +135,62 @@ void snapshot_binary(const std::uint8_t* data, std::size_t size) {
         require(again.ok() && encode_snapshot(*again.value) == again_bytes);
         // Restoring checks the state's consistency; it must refuse, not crash.
         if (validate(loaded.value->scene).empty()) (void)resume(*loaded.value);
+    }
+}
+
+namespace {
+
+// One input stays fast: a few frames of a few particles at modest quality.
+constexpr int kResumeFrames = 3;
+constexpr std::size_t kResumeParticles = 2048;
+constexpr std::uint32_t kResumeQuality = 4;  // iterations, substeps, fixed steps per frame
+
+bool small_enough(const Snapshot& s) {
+    for (const EmitterState& e : s.state.emitters) {
+        if (e.particles.x.size() > kResumeParticles) return false;
+        if (e.desc != nullptr && e.desc->spawning.max_particles > kResumeParticles) return false;
+        if (e.has_active && e.active.spawning.max_particles > kResumeParticles) return false;
+    }
+    return true;
+}
+
+bool has_nan(std::span<const float> column) {
+    for (float v : column) {
+        if (std::isnan(v)) return true;
+    }
+    return false;
+}
+
+bool has_nan(const ParticleView& p) {
+    for (std::span<const float> column : {p.x, p.y, p.z, p.vx, p.vy, p.vz, p.birth_time}) {
+        if (has_nan(column)) return true;
+    }
+    for (std::size_t i = 0; i < p.size(); ++i) {
+        if (std::isnan(p.lifetime[i]) || std::isnan(p.radius[i])) return true;
+    }
+    return false;
+}
+
+}  // namespace
+
+void snapshot_resume(const std::uint8_t* data, std::size_t size) {
+    const Loaded<Snapshot> loaded = decode_snapshot(with_fixed_header(text(data, size)), "fuzz.bin", with(false, true));
+    require(loaded.ok() == !loaded.has_errors());
+    if (!loaded.ok() || !small_enough(*loaded.value)) return;
+    Snapshot snapshot = *loaded.value;
+    SceneWorld& world = snapshot.scene.world;
+    world.collision_iterations = std::min(world.collision_iterations, kResumeQuality);
+    world.collision_substeps = std::min(world.collision_substeps, kResumeQuality);
+    world.max_substeps = std::min(world.max_substeps, kResumeQuality);
+    // What reading accepted resumes: the one set of rules (validate(Snapshot)).
+    BuiltWorld built = resume(snapshot);
+    require(built.problems.empty() && built.ids.size() == snapshot.scene.emitters.size());
+    double time = snapshot.time;
+    for (int frame = 0; frame < kResumeFrames; ++frame) {
+        apply_motion(built.world, snapshot.scene, built.ids, time);
+        built.world.step(1.0f / 60.0f);
+        time += 1.0 / 60.0;
+        for (const EmitterId id : built.ids) require(!has_nan(built.world.particles(id)));
     }
 }
 
