@@ -94,6 +94,19 @@ TEST(GridSolver, FindsExactlyTheReferencePairsInDenseAndSparseGrids) {
     }
 }
 
+// Finite particles at both ends of the float range: their box's width
+// overflows to inf, which made cells of inf width that never coarsened and a
+// row table of 2^48 entries (std::bad_alloc; found by the snapshot_resume
+// fuzz target). The grid stays small.
+TEST(GridSolver, ABoxWiderThanTheLargestFloatStaysSmall) {
+    Cloud c = random_cloud(40, 1.0f, 0.02f, 0.03f, 5);
+    c.x[0] = -3e38f, c.x[1] = 3e38f, c.y[2] = 3e38f, c.z[3] = -3e38f;
+    SerialTaskSystem serial;
+    detail::RowGrid grid;
+    grid.build(c.view(0.03f), {vec3{-3e38f}, vec3{3e38f}}, 0.06f, serial);
+    EXPECT_LE(double(grid.layers()) * grid.rows_per_layer(), 1e8);
+}
+
 TEST(GridSolver, FarAwayParticlesAreStillFound) {
     // Beyond the grid's coordinate range particles share the outermost cells:
     // slower, never wrong.

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "mote/tasks.hpp"
 
@@ -39,7 +40,10 @@ std::uint32_t cell_index(float q, float origin, float inverse, std::uint32_t cel
 void RowGrid::choose_cells(const Aabb& bounds, float cell, std::uint32_t live) {
     float extent[3];
     for (int a = 0; a < 3; ++a) {
-        const float e = bounds.max[a] - bounds.min[a];
+        // Finite particles far apart can overflow the difference to inf, and
+        // cells of inf / 4095 never coarsen: the row table would be sized in
+        // terabytes. The largest float is as coarse and stays finite.
+        const float e = std::min(bounds.max[a] - bounds.min[a], std::numeric_limits<float>::max());
         extent[a] = e > 0.0f ? e : 0.0f;  // also an empty box, or NaN
     }
     // Minor: the shortest axis, so rows are short where particles lie flat (a
