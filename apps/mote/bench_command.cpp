@@ -131,7 +131,7 @@ void add_bench_command(CLI::App& app, int& exit_code) {
     grounds->add_option("--solver", g->solver, "reference or grid")->check(CLI::IsMember({"reference", "grid"}));
     grounds->add_option("--threads", g->threads, "Threads (1 = the calling thread only)")
         ->transform(whole_number(1, 256));
-    grounds->add_option("--iterations", g->iterations, "Collision passes per update (quality)")
+    grounds->add_option("--iterations", g->iterations, "Collision passes per substep (quality)")
         ->transform(whole_number(1, 64));
     grounds->add_option("--substeps", g->substeps, "Collision substeps per update (quality)")
         ->transform(whole_number(1, 64));
@@ -154,7 +154,7 @@ void add_bench_command(CLI::App& app, int& exit_code) {
     s->threads = std::max(2u, std::thread::hardware_concurrency());
     CLI::App* scaling = bench->add_subcommand("scaling", "ms per step against particle count, N threads against 1");
     scaling->add_option("--threads", s->threads, "Threads to compare with one")->transform(whole_number(1, 256));
-    scaling->add_option("--iterations", s->iterations, "Collision passes per update (quality)")
+    scaling->add_option("--iterations", s->iterations, "Collision passes per substep (quality)")
         ->transform(whole_number(1, 64));
     scaling->add_option("--substeps", s->substeps, "Collision substeps per update (quality)")
         ->transform(whole_number(1, 64));

@@ -87,7 +87,7 @@ void add_stepping_options(CLI::App& cmd, RunOptions& o) {
         ->check(CLI::IsMember({"engine", "fixed-update", "fixed-step"}));
     cmd.add_option("--solver", o.source.solver, "Inter-collision solver: reference or grid (default: the scene's)")
         ->check(CLI::IsMember({"reference", "grid"}));
-    cmd.add_option("--iterations", o.source.iterations, "Collision passes per update (quality; default: the scene's)")
+    cmd.add_option("--iterations", o.source.iterations, "Collision passes per substep (quality; default: the scene's)")
         ->transform(whole_number(1, 64));
     cmd.add_option("--substeps", o.source.substeps, "Collision substeps per update (quality; default: the scene's)")
         ->transform(whole_number(1, 64));

@@ -20,7 +20,7 @@ struct SimulationSource {
     std::optional<std::string> mode;    ///< "engine", "fixed-update" or "fixed-step"
     std::optional<std::string> solver;  ///< "reference" or "grid"
     std::optional<std::uint32_t> threads;  ///< 0: the machine's count; empty: the scene's setting
-    std::optional<std::uint32_t> iterations;  ///< collision passes per update (1 .. 64); empty: the scene's
+    std::optional<std::uint32_t> iterations;  ///< collision passes per substep (1 .. 64); empty: the scene's
     std::optional<std::uint32_t> substeps;    ///< collision substeps per update (1 .. 64); empty: the scene's
     std::optional<std::string> scheme;        ///< "gauss_seidel" or "jacobi"; empty: the scene's
     std::optional<std::uint64_t> seed;     ///< replaces every emitter's seed

@@ -20,20 +20,10 @@
 
 namespace mote {
 
-/// The world settings a scene stores: a WorldDesc without the host's task
-/// system, which belongs to the program that runs the scene, not to the file.
-/// Fields, units, ranges and defaults are WorldDesc's.
-struct SceneWorld {
-    UpdateMode update_mode = WorldDesc{}.update_mode;
-    float fixed_dt = WorldDesc{}.fixed_dt;                          ///< (unit: s, (0, 1])
-    std::uint32_t max_substeps = WorldDesc{}.max_substeps;          ///< (1 .. 1000)
-    SolverKind solver = WorldDesc{}.solver;
-    std::uint32_t collision_iterations = WorldDesc{}.collision_iterations;  ///< (1 .. 64)
-    std::uint32_t collision_substeps = WorldDesc{}.collision_substeps;      ///< (1 .. 64)
-    CollisionScheme collision_scheme = WorldDesc{}.collision_scheme;
-    BoundsMethod bounds_method = WorldDesc{}.bounds_method;
-    float restitution_threshold = WorldDesc{}.restitution_threshold;      ///< (unit: m/s, >= 0)
-    float max_depenetration_speed = WorldDesc{}.max_depenetration_speed;  ///< (unit: m/s, > 0)
+/// The world settings a scene stores: WorldDesc's settings (fields, units,
+/// ranges and defaults are WorldSettings'), without the host's task system,
+/// which belongs to the program that runs the scene, not to the file.
+struct SceneWorld : WorldSettings {
     /// Threads the scene asks for (0: as many as the machine runs); empty
     /// leaves WorldDesc's default. Results do not depend on it, only speed.
     std::optional<std::uint32_t> threads;

@@ -13,14 +13,13 @@ enum class PlaybackState : std::uint8_t { stopped, playing, paused };
 /// Wall-clock time of each phase, summed over the updates of the last step.
 struct PhaseTimes {
     double spawn_ms = 0.0;
-    double integrate_ms = 0.0;  ///< forces and integration
-    double age_ms = 0.0;        ///< age and kill
+    double integrate_ms = 0.0;  ///< forces, integration and ageing (the dead are flagged on the way)
     double collide_ms = 0.0;    ///< inter-collisions
     double boundary_ms = 0.0;
     double compact_ms = 0.0;    ///< removing the dead
     double stats_ms = 0.0;      ///< max distance, max speed, bounds
     double total_ms() const {
-        return spawn_ms + integrate_ms + age_ms + collide_ms + boundary_ms + compact_ms + stats_ms;
+        return spawn_ms + integrate_ms + collide_ms + boundary_ms + compact_ms + stats_ms;
     }
 };
 

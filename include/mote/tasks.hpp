@@ -14,7 +14,12 @@ namespace mote {
 class TaskSystem {
 public:
     /// Runs task(context, range, worker) once for every range in [0, range_count)
-    /// and returns when all have finished. `worker` is in [0, worker_count()).
+    /// and returns when all have finished. `worker` is in [0, worker_count()),
+    /// and no two ranges running at once share it. Ranges may run on any
+    /// thread in any order. Called only from the thread that called
+    /// World::step, never from inside a task. A task may throw (an allocation
+    /// failure, std::bad_alloc): run() should wait for the other ranges and
+    /// rethrow it on the calling thread, as ThreadPool does.
     using RangeTask = void (*)(void* context, std::uint32_t range, std::uint32_t worker);
 
     virtual ~TaskSystem() = default;

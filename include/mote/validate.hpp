@@ -1,5 +1,5 @@
 #pragma once
-/// Checks an EmitterDesc against the documented ranges (docs/emitter.md).
+/// Checks an EmitterDesc against the documented ranges (docs/file-format.md).
 
 #include <string>
 #include <vector>

@@ -14,6 +14,12 @@ namespace mote {
 /// past any run, and where a double still resolves a step of a microsecond.
 inline constexpr double kMaxStateTime = 1e9;
 
+/// The largest position coordinate (unit: m) or velocity component (unit:
+/// m/s) a restored particle may hold: far past any scene, and small enough
+/// that the contact passes' squared distances stay finite in float (2e15
+/// squared, three times, is 1.2e31 < 3.4e38).
+inline constexpr float kMaxStateMagnitude = 1e15f;
+
 /// Every problem that keeps `state` from being restored, with paths as in a
 /// snapshot after `prefix` ("state" gives "state.emitters[0].particles.x[17]"):
 /// column sizes; finite positions, velocities, transforms and times; clocks

@@ -33,7 +33,7 @@ enum class BoundsMethod : std::uint8_t {
 
 enum class SolverKind : std::uint8_t {
     reference,  ///< the thesis's all-pairs loop, sequential; the oracle for faster solvers
-    grid,       ///< a hashed uniform grid inside each emitter, cells coloured so threads never collide
+    grid,       ///< a grid of rows inside each emitter, pairs listed once per build and solved layer parity by layer parity
 };
 
 /// How one inter-collision pass applies its corrections.
@@ -48,14 +48,17 @@ std::string_view to_string(SolverKind kind);
 std::string_view to_string(CollisionScheme scheme);
 std::string_view to_string(PlaybackState state);
 
-struct WorldDesc {
+/// How a world steps: the settings a scene file stores (mote/scene.hpp's
+/// SceneWorld adds only the threads it asks for), with the ranges that
+/// validate() enforces. One struct for both, so they cannot drift apart.
+struct WorldSettings {
     UpdateMode update_mode = UpdateMode::fixed_time_step;
-    float fixed_dt = 1.0f / 60.0f;  ///< fixed_update and fixed_time_step (unit: s, > 0)
+    float fixed_dt = 1.0f / 60.0f;  ///< fixed_update and fixed_time_step (unit: s, (0, 1])
     /// Most fixed steps one World::step may consume; the rest of a slow
-    /// frame's time is dropped so a slow frame cannot spiral. (>= 1)
+    /// frame's time is dropped so a slow frame cannot spiral. (1 .. 1000)
     std::uint32_t max_substeps = 8;
     SolverKind solver = SolverKind::grid;
-    /// Quality: inter-collision passes per update, each followed by the
+    /// Quality: inter-collision passes per substep, each followed by the
     /// boundary. More passes settle piles with less overlap (docs/benchmarks.md
     /// measures how much). The reference solver is always Gauss-Seidel. (1 .. 64)
     std::uint32_t collision_iterations = 2;
@@ -77,11 +80,17 @@ struct WorldDesc {
     /// without turning into speed (Unity's "max depenetration velocity";
     /// docs/physics.md). (unit: m/s, > 0)
     float max_depenetration_speed = 10.0f;
+    bool operator==(const WorldSettings&) const = default;
+};
+
+/// A world: its settings and the threads that run it.
+struct WorldDesc : WorldSettings {
     /// The host's job system. Not owned; must outlive the world. When null,
     /// the world runs a ThreadPool of `threads` threads of its own.
     TaskSystem* tasks = nullptr;
     /// Threads for the world's own pool when `tasks` is null, the calling
-    /// thread included (1 runs everything on it; 0 takes the machine's count).
+    /// thread included (1 runs everything on it; 0 takes the machine's
+    /// count). (0 .. 256)
     std::uint32_t threads = 1;
 };
 
@@ -104,6 +113,14 @@ struct StepResult {
     double dropped_time = 0.0;       ///< frame time discarded by the substep cap (unit: s)
 };
 
+/// Threads: a World is used from one thread at a time; none of its functions
+/// may run while another runs, step() included. step() does its parallel work
+/// through the TaskSystem and returns when it is all done. Separate Worlds
+/// share nothing and may step on separate threads at once. A shared
+/// EmitterDesc is read during step(): edit it only between steps (an edit
+/// during a step is a data race); instances pick an edit up at their next
+/// update. A ParticleView or a stats reference stays valid until the next call
+/// that changes the world (a step, a restore, creating or destroying an instance).
 class World {
 public:
     explicit World(const WorldDesc& desc = {});

@@ -1,7 +1,7 @@
 # mote::core: the simulation. Standard library and glm (header-only math) only;
 # nothing graphical, no file formats.
 add_library(mote_core
-  check.cpp
+  api_check.cpp
   emitter_desc.cpp
   validate.cpp
   particle_pool.cpp

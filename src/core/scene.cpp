@@ -10,14 +10,14 @@
 
 #include <glm/geometric.hpp>
 
-#include "format_value.hpp"
+#include "mote/format_value.hpp"
 
 namespace mote {
 namespace {
 
 template <typename T>
 std::string format(const T& v) {
-    return detail::format_value(v);
+    return format_value(v);
 }
 
 bool is_finite(vec3 v) { return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z); }
@@ -76,16 +76,7 @@ bool SceneEmitter::operator==(const SceneEmitter& other) const {
 
 WorldDesc to_world_desc(const SceneWorld& world, TaskSystem* tasks) {
     WorldDesc desc;
-    desc.update_mode = world.update_mode;
-    desc.fixed_dt = world.fixed_dt;
-    desc.max_substeps = world.max_substeps;
-    desc.solver = world.solver;
-    desc.collision_iterations = world.collision_iterations;
-    desc.collision_substeps = world.collision_substeps;
-    desc.collision_scheme = world.collision_scheme;
-    desc.bounds_method = world.bounds_method;
-    desc.restitution_threshold = world.restitution_threshold;
-    desc.max_depenetration_speed = world.max_depenetration_speed;
+    static_cast<WorldSettings&>(desc) = world;
     desc.tasks = tasks;
     if (world.threads) desc.threads = *world.threads;
     return desc;
@@ -93,16 +84,7 @@ WorldDesc to_world_desc(const SceneWorld& world, TaskSystem* tasks) {
 
 SceneWorld to_scene_world(const WorldDesc& desc) {
     SceneWorld world;
-    world.update_mode = desc.update_mode;
-    world.fixed_dt = desc.fixed_dt;
-    world.max_substeps = desc.max_substeps;
-    world.solver = desc.solver;
-    world.collision_iterations = desc.collision_iterations;
-    world.collision_substeps = desc.collision_substeps;
-    world.collision_scheme = desc.collision_scheme;
-    world.bounds_method = desc.bounds_method;
-    world.restitution_threshold = desc.restitution_threshold;
-    world.max_depenetration_speed = desc.max_depenetration_speed;
+    static_cast<WorldSettings&>(world) = desc;
     world.threads = desc.threads;
     return world;
 }

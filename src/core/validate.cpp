@@ -9,7 +9,7 @@
 #include <cmath>
 #include <string>
 
-#include "format_value.hpp"
+#include "mote/format_value.hpp"
 #include "mote/world.hpp"
 
 namespace mote {
@@ -17,7 +17,7 @@ namespace {
 
 template <typename T>
 std::string format(const T& v) {
-    return detail::format_value(v);
+    return format_value(v);
 }
 
 class Checker {

@@ -12,7 +12,7 @@
 #include <functional>
 #include <string>
 
-#include "format_value.hpp"
+#include "mote/format_value.hpp"
 #include "mote/validate_state.hpp"
 
 namespace mote {
@@ -26,8 +26,8 @@ std::string format(double v) {
     return std::string(buffer, result.ptr);
 }
 
-std::string format(float v) { return detail::format_value(v); }
-std::string format(vec3 v) { return detail::format_value(v); }
+std::string format(float v) { return format_value(v); }
+std::string format(vec3 v) { return format_value(v); }
 
 class StateChecker {
 public:
@@ -146,7 +146,11 @@ void check_values(StateChecker& c, const EmitterState& e, const std::string& pat
     auto not_finite = [](float v) { return !std::isfinite(v); };
     const char* names[] = {"x", "y", "z", "vx", "vy", "vz"};
     const std::vector<float>* columns[] = {&p.x, &p.y, &p.z, &p.vx, &p.vy, &p.vz};
-    for (int k = 0; k < 6; ++k) c.column(path + "." + names[k], *columns[k], "must be finite", not_finite);
+    const std::string within = "must be finite and in [-" + format(kMaxStateMagnitude) + ", " + format(kMaxStateMagnitude) + "]";
+    for (int k = 0; k < 6; ++k) {
+        c.column(path + "." + names[k], *columns[k], within,
+                 [](float v) { return !(std::isfinite(v) && std::fabs(v) <= kMaxStateMagnitude); });
+    }
     // A particle is born at the clock of the update that spawned it, rounded
     // to float; the clock only moves on. (A broken clock is reported alone.)
     if (std::isfinite(e.clock) && e.clock >= 0.0) {

@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "check.hpp"
+#include "api_check.hpp"
 #include "emitter_instance.hpp"
 #include "mote/tasks.hpp"
 #include "state_hash.hpp"

@@ -5,7 +5,7 @@
 #include <memory>
 #include <vector>
 
-#include "check.hpp"
+#include "api_check.hpp"
 #include "emitter_instance.hpp"
 #include "mote/tasks.hpp"
 #include "mote/thread_pool.hpp"

@@ -6,15 +6,15 @@
 #include <string>
 #include <vector>
 
-#include "../core/format_value.hpp"
+#include "mote/format_value.hpp"
 #include "mote/math.hpp"
 #include "mote/validate.hpp"
 
 namespace mote::render::detail {
 
 // The core's formatter, so render messages read like the core's ("1000000000", not "1e+09").
-inline std::string format(float v) { return mote::detail::format_value(v); }
-inline std::string format(vec3 v) { return mote::detail::format_value(v); }
+inline std::string format(float v) { return mote::format_value(v); }
+inline std::string format(vec3 v) { return mote::format_value(v); }
 
 class Checker {
 public:

@@ -226,7 +226,7 @@ mote_export_test(export_substeps SCENE ${fountain} FORMAT csv FRAMES 30 EVERY 10
 mote_export_test(export_quality_ply SCENE ${fountain} FORMAT ply FRAMES 30 EVERY 15
                  ARGS --iterations 1 --substeps 1 --scheme jacobi)
 mote_cli_test(run_help_quality EXIT 0 ARGS run --help
-              STDOUT "--iterations [^\n]*\n +Collision passes per update.*--substeps [^\n]*\n +Collision substeps per update.*--scheme [^\n]*\n +Collision scheme: gauss_seidel or jacobi")
+              STDOUT "--iterations [^\n]*\n +Collision passes per substep.*--substeps [^\n]*\n +Collision substeps per update.*--scheme [^\n]*\n +Collision scheme: gauss_seidel or jacobi")
 mote_cli_test(export_help_quality EXIT 0 ARGS export --help STDOUT "--iterations .*--substeps .*--scheme ")
 # Bad values are bad usage, the option and the value named.
 mote_cli_test(run_bad_iterations_zero EXIT 2 ARGS run --iterations 0 STDERR "--iterations[^\n]*0")
@@ -288,7 +288,7 @@ foreach(damage ${snapshot_damages})
 endforeach()
 set(damage_more_states "state\\.emitters: must hold one state per scene instance \\(1\\), got 2 states")
 set(damage_fewer_states "state\\.emitters: must hold one state per scene instance \\(2\\), got 1 states")
-set(damage_nan_x "state\\.emitters\\[0\\]\\.particles\\.x\\[17\\]: must be finite, got nan")
+set(damage_nan_x "state\\.emitters\\[0\\]\\.particles\\.x\\[17\\]: must be finite and in \\[-1e\\+15, 1e\\+15\\], got nan")
 set(damage_over_max "state\\.emitters\\[0\\]\\.particles: must not exceed active\\.spawning\\.max_particles, got 300 > 299")
 set(damage_nan_time "time: must be finite, got nan")
 foreach(damage ${snapshot_damages})

@@ -14,6 +14,7 @@ add_executable(mote_core_tests
   grid_solver_test.cpp
   contact_physics_test.cpp
   pair_batches_test.cpp
+  threads_test.cpp
 )
 target_link_libraries(mote_core_tests PRIVATE mote::core GTest::gtest_main)
 # Internal headers: some tests exercise a kernel directly.

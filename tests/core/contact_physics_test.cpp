@@ -241,17 +241,22 @@ TEST(Contacts, CellsFollowTheRadiiTheParticlesHave) {
     for (std::size_t i = 1; i < x.size(); ++i) EXPECT_GE(x[i] - x[i - 1], 0.4f - 1e-3f) << "pair " << i;
 }
 
+// `d` inside a kill box from -1 to 1 on every axis.
+EmitterDesc in_a_kill_box(EmitterDesc d) {
+    d.physics.boundary.type = BoundaryType::box;
+    d.physics.boundary.effect = BoundaryEffect::kill;
+    d.physics.boundary.box_min = vec3{-1.0f};
+    d.physics.boundary.box_max = vec3{1.0f};
+    return d;
+}
+
 // A kill box with a colliding pile pushed into it (issue 12): a particle the
 // pair passes push out in any pass of any substep dies in that update, with
 // either solver, so no live particle is ever found outside after an update.
 TEST(Contacts, AKillBoxTakesThoseAnyPassPushesOut) {
     for (const SolverKind solver : {SolverKind::grid, SolverKind::reference}) {
         const float r = 0.05f;
-        EmitterDesc d = spheres(r, 0.3f);
-        d.physics.boundary.type = BoundaryType::box;
-        d.physics.boundary.effect = BoundaryEffect::kill;
-        d.physics.boundary.box_min = vec3{-1.0f};
-        d.physics.boundary.box_max = vec3{1.0f};
+        const EmitterDesc d = in_a_kill_box(spheres(r, 0.3f));
         std::vector<test::Body> bodies;
         std::mt19937 rng(7);
         std::uniform_real_distribution<float> jitter(-0.01f, 0.01f);
@@ -295,11 +300,7 @@ TEST(Contacts, AKillBoxTakesOneALaterPassPushesOut) {
     for (const SolverKind solver : {SolverKind::grid, SolverKind::reference}) {
         for (const std::uint32_t substeps : {1u, 8u}) {
             const float r = 0.05f;
-            EmitterDesc d = spheres(r, 0.3f);
-            d.physics.boundary.type = BoundaryType::box;
-            d.physics.boundary.effect = BoundaryEffect::kill;
-            d.physics.boundary.box_min = vec3{-1.0f};
-            d.physics.boundary.box_max = vec3{1.0f};
+            const EmitterDesc d = in_a_kill_box(spheres(r, 0.3f));
             // A rests 1 mm inside the +x wall's room; B overlaps it by half a radius from inside.
             const std::vector<test::Body> bodies = {{{1.0f - r - 0.001f, 0.0f, 0.0f}, {0.0f, 0.0f, 0.0f}},
                                                     {{1.0f - 2.5f * r, 0.0f, 0.0f}, {0.0f, 0.0f, 0.0f}}};

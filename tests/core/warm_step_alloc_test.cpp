@@ -25,13 +25,15 @@
 namespace {
 std::atomic<bool> counting{false};
 std::atomic<long> allocations{0};
+}  // namespace
 
+#if MOTE_COUNT_ALLOCATIONS
+namespace {
 void count() {
     if (counting.load(std::memory_order_relaxed)) allocations.fetch_add(1, std::memory_order_relaxed);
 }
 }  // namespace
 
-#if MOTE_COUNT_ALLOCATIONS
 // The other forms of new (nothrow, arrays) call these two, so every pair
 // matches; GCC cannot see that and warns that free meets memory from new.
 #if defined(__GNUC__) && !defined(__clang__)

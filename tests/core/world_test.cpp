@@ -106,7 +106,7 @@ TEST(World, RestoreRefusesImpossibleValues) {
     EXPECT_EQ(validate(state).size(), 1u);
     const std::vector<Problem> problems = world.restore_state(state);
     ASSERT_EQ(problems.size(), 1u);
-    EXPECT_EQ(problems[0].message(), "emitters[0].particles.z[2]: must be finite, got nan");
+    EXPECT_EQ(problems[0].message(), "emitters[0].particles.z[2]: must be finite and in [-1e+15, 1e+15], got nan");
     EXPECT_TRUE(world.is_valid(id));  // nothing changed
     EXPECT_TRUE(validate(world.capture_state()).empty());
 }

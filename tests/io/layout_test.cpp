@@ -1,7 +1,7 @@
 // The file formats name every field of the structs they store, one by one
 // (src/io/fields.hpp, src/io/snapshot_file.cpp). This test fails when one of
 // those structs changes size, which is how a new field shows: add it to
-// fields.hpp (and SceneWorld, for WorldDesc), docs/file-format.md and schema/,
+// fields.hpp, docs/file-format.md and schema/,
 // bump the format's version once files of the old one exist, then update the
 // size here. (Sizes of x86-64 with gcc or clang.)
 
@@ -17,7 +17,7 @@ namespace {
 TEST(Layout, TheStoredStructsHaveTheFieldsTheFormatsKnow) {
     if constexpr (sizeof(void*) != 8) GTEST_SKIP() << "sizes recorded on a 64-bit machine";
     EXPECT_EQ(sizeof(EmitterDesc), 408u) << "EmitterDesc changed: see the comment at the top of this test";
-    EXPECT_EQ(sizeof(WorldDesc), 56u) << "WorldDesc changed: mirror it in SceneWorld (mote/scene.hpp)";
+    EXPECT_EQ(sizeof(WorldSettings), 36u) << "WorldSettings changed: see the comment at the top of this test";
     EXPECT_EQ(sizeof(SceneWorld), 44u);
     EXPECT_EQ(sizeof(ParentMotion), 72u);
     EXPECT_EQ(sizeof(SceneEmitter), 192u);

@@ -97,14 +97,23 @@ TEST(SnapshotState, FlowCarryIsAFraction) {
 
 TEST(SnapshotState, ParticlePositionsAndVelocitiesAreFinite) {
     expect_refused([](Snapshot& s) { particles(s).x[17] = kNan; },
-                   "state.emitters[0].particles.x[17]: must be finite, got nan");
+                   "state.emitters[0].particles.x[17]: must be finite and in [-1e+15, 1e+15], got nan");
     expect_refused(
         [](Snapshot& s) {
             particles(s).vy[3] = kInf;
             particles(s).vy[40] = kNan;
         },
-        "state.emitters[0].particles.vy[3]: must be finite, got inf (2 of the " +
+        "state.emitters[0].particles.vy[3]: must be finite and in [-1e+15, 1e+15], got inf (2 of the " +
             std::to_string(snapshot_of_a_run().state.emitters[0].particles.x.size()) + " values break it)");
+}
+
+// Far particles: squared distances past float's range made the contact
+// passes' NaN (the fuzzer's nan_from_far_particles.bin).
+TEST(SnapshotState, ParticlesAreWithinReachOfFloatArithmetic) {
+    expect_refused([](Snapshot& s) { particles(s).z[5] = -3e38f; },
+                   "state.emitters[0].particles.z[5]: must be finite and in [-1e+15, 1e+15], got -3e+38");
+    expect_refused([](Snapshot& s) { particles(s).vx[2] = 2e15f; },
+                   "state.emitters[0].particles.vx[2]: must be finite and in [-1e+15, 1e+15], got 2e+15");
 }
 
 TEST(SnapshotState, TransformsAndParentVelocitiesAreFinite) {

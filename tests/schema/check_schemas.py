@@ -215,7 +215,12 @@ def check_ranges(root, schemas, validators, mote, work, report):
     if work.exists():
         shutil.rmtree(work)
     work.mkdir(parents=True)
-    shutil.copy(root / "presets" / "continuous.emitter.json", work / range_cases.EMITTER_FILE)
+    # The emitter every instance of the emitter-count cases names: small
+    # enough that the most instances a scene may hold (100,000) stay within
+    # the world's total of particles (kMaxWorldParticles, 1e8).
+    emitter = json.loads((root / "presets" / "continuous.emitter.json").read_text())
+    emitter["spawning"]["max_particles"] = 1000
+    (work / range_cases.EMITTER_FILE).write_text(json.dumps(emitter, indent=2))
     bases = {EMITTER_SCHEMA: root / "presets" / "burst.emitter.json",
              SCENE_SCHEMA: root / "scenes" / "fountain.scene.json"}  # a complete file: every field written
     written = []

@@ -26,6 +26,7 @@ NUMBER = r"(-?[0-9][0-9.e+]*)"
 PATTERNS = [  # (regex, [(keyword, group of the bound)])
     (rf"^(?:>=) {NUMBER}$", [("minimum", 1)]),
     (rf"^(?:>) {NUMBER}$", [("exclusiveMinimum", 1)]),
+    (rf"^(?:<=) {NUMBER}$", [("maximum", 1)]),
     (rf"^{NUMBER} \.\. {NUMBER}$", [("minimum", 1), ("maximum", 2)]),
     (rf"^{NUMBER} \.\. [0-9 ]*radius$", [("minimum", 1)]),
     (rf"^null or {NUMBER} \.\. {NUMBER}$", [("minimum", 1), ("maximum", 2)]),
@@ -68,6 +69,7 @@ def expected_ranges(rule):
     for part in split_parts(rule):
         if part in NOT_A_RANGE:
             continue
+        part = re.sub(r" \(`k[A-Za-z]+`\)$", "", part)  # the constant that holds the bound, named
         suffix = ()
         for prefix, path in PREFIXES:
             if part.startswith(prefix):

@@ -13,7 +13,6 @@ void Profiler::record(const World& world, double step_ms) {
         const EmitterStats& s = world.stats(id);
         sample.phases.spawn_ms += s.phases.spawn_ms;
         sample.phases.integrate_ms += s.phases.integrate_ms;
-        sample.phases.age_ms += s.phases.age_ms;
         sample.phases.collide_ms += s.phases.collide_ms;
         sample.phases.boundary_ms += s.phases.boundary_ms;
         sample.phases.compact_ms += s.phases.compact_ms;

@@ -36,7 +36,7 @@ void physics_settings_window(Context& c) {
     f.combo("Solver", "solver", w.solver, {"reference", "grid"},
             {"", "", "reference: the thesis's all-pairs loop; grid: a hashed uniform grid with coloured cells"});
     f.drag("Iterations", "collision_iterations", w.collision_iterations,
-           {"passes", "1 .. 64", "collision passes per update, each followed by the boundary"}, 0.1f, 1, 64);
+           {"passes", "1 .. 64", "collision passes per substep, each followed by the boundary"}, 0.1f, 1, 64);
     f.drag("Substeps", "collision_substeps", w.collision_substeps,
            {"substeps", "1 .. 64", "integrate, collide and bounce this many times per update"}, 0.1f, 1, 64);
     f.combo("Scheme", "collision_scheme", w.collision_scheme, {"Gauss-Seidel", "Jacobi"},

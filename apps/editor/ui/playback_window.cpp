@@ -79,7 +79,8 @@ void instance_row(Editor& editor) {
     Form form(editor.problems(uid));
     ImGui::SetNextItemWidth(ImGui::GetFontSize() * 8.0f);
     form.drag("Sim speed", "playback.time_multiplier", draft.playback.time_multiplier,
-              {"", "0 .. 1000", "the emitter's time multiplier (Spawning tab)"}, 0.01f, 0.0f, 100.0f, "%.2fx");
+              {"", "0 .. 1000", "the emitter's time multiplier (Spawning tab)"}, 0.01f, 0.0f, kMaxTimeMultiplier,
+              "%.2fx");
     apply(editor, form, [&](const std::string& key) { editor.edit_emitter(uid, draft, key); });
     ImGui::PopID();
     const EmitterId id = editor.simulation().id(uid);

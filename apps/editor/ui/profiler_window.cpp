@@ -44,7 +44,6 @@ void profiler_window(Context& c) {
             if (ImGui::CollapsingHeader("Phases (ms, all instances)", ImGuiTreeNodeFlags_DefaultOpen)) {
                 graph(p, "spawn", "ms", [](const FrameSample& s) { return s.phases.spawn_ms; });
                 graph(p, "integrate", "ms", [](const FrameSample& s) { return s.phases.integrate_ms; });
-                graph(p, "age", "ms", [](const FrameSample& s) { return s.phases.age_ms; });
                 graph(p, "collide", "ms", [](const FrameSample& s) { return s.phases.collide_ms; });
                 graph(p, "boundary", "ms", [](const FrameSample& s) { return s.phases.boundary_ms; });
                 graph(p, "compact", "ms", [](const FrameSample& s) { return s.phases.compact_ms; });

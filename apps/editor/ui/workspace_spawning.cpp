@@ -20,7 +20,7 @@ void playback(Form& f, Playback& p) {
     f.drag("Start delay", "playback.start_delay", p.start_delay,
            {"s", ">= 0", "emitter time before the first spawn after play"}, 0.02f, 0.0f, 3600.0f);
     f.drag("Time multiplier", "playback.time_multiplier", p.time_multiplier,
-           {"", "0 .. 1000", "scales the emitter's clock"}, 0.01f, 0.0f, 100.0f);
+           {"", "0 .. 1000", "scales the emitter's clock"}, 0.01f, 0.0f, kMaxTimeMultiplier);
     f.checkbox("Start on play", "playback.start_on_play", p.start_on_play,
                {"", "", "the scene's Play starts this instance"});
 }

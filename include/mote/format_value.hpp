@@ -1,7 +1,8 @@
 #pragma once
-// Values as validation messages print them: the shortest text that reads back
-// as the same float, "nan" and "inf" spelled out, vectors in brackets. Plain
-// decimals from 1e-5 to 1e15 ("1000000000", not "1e+09"), exponents beyond.
+/// Values as validation messages print them (Problem::value): the shortest
+/// text that reads back as the same float, "nan" and "inf" spelled out,
+/// vectors in brackets. Plain decimals from 1e-5 to 1e15 ("1000000000", not
+/// "1e+09"), exponents beyond. One formatter for every library's messages.
 
 #include <charconv>
 #include <cmath>
@@ -9,7 +10,7 @@
 
 #include "mote/math.hpp"
 
-namespace mote::detail {
+namespace mote {
 
 inline std::string format_value(float v) {
     if (std::isnan(v)) return "nan";
@@ -26,4 +27,4 @@ inline std::string format_value(vec3 v) {
     return "[" + format_value(v.x) + ", " + format_value(v.y) + ", " + format_value(v.z) + "]";
 }
 
-}  // namespace mote::detail
+}  // namespace mote

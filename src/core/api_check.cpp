@@ -5,7 +5,7 @@
 #include <cstdlib>
 #include <string>
 
-#include "check.hpp"
+#include "api_check.hpp"
 
 namespace mote {
 namespace {
