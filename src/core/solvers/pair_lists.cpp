@@ -25,6 +25,20 @@ struct Probe {
 #endif
 };
 
+// Sorted particle k as the lister tests it, broadcast once for the SIMD tests.
+template <bool RadiusColumn>
+inline Probe probe_of(const SortedParticles& s, std::uint32_t k, float extra) {
+    Probe probe;
+    probe.index = s.index != nullptr ? s.index[k] : k;
+    probe.x = s.x[k], probe.y = s.y[k], probe.z = s.z[k];
+    probe.reach = RadiusColumn ? s.radius[k] + extra : 0.0f;
+#if defined(__SSE2__)
+    probe.px = _mm_set1_ps(probe.x), probe.py = _mm_set1_ps(probe.y), probe.pz = _mm_set1_ps(probe.z);
+    probe.pr = _mm_set1_ps(probe.reach);
+#endif
+    return probe;
+}
+
 // Tests the probe against the candidates [lo, hi) four at a time, writing
 // every pair in reach at `slot` (room for hi - lo); returns how many. The same
 // sums in the same order as one at a time, so the same pairs.
@@ -123,14 +137,7 @@ void list_layer(const SortedParticles& s, const RowGrid& grid, std::uint32_t lay
         }
         for (std::uint32_t k = begin; k < end; ++k) {
             const std::uint32_t m = minor[k];
-            Probe probe;
-            probe.index = s.index != nullptr ? s.index[k] : k;
-            probe.x = s.x[k], probe.y = s.y[k], probe.z = s.z[k];
-            probe.reach = RadiusColumn ? s.radius[k] + extra : 0.0f;
-#if defined(__SSE2__)
-            probe.px = _mm_set1_ps(probe.x), probe.py = _mm_set1_ps(probe.y), probe.pz = _mm_set1_ps(probe.z);
-            probe.pr = _mm_set1_ps(probe.reach);
-#endif
+            const Probe probe = probe_of<RadiusColumn>(s, k, extra);
             auto test = [&](std::uint32_t lo, std::uint32_t hi) {
                 if (lo >= hi) return;
                 Pair* slot = out.room(hi - lo);
@@ -184,14 +191,7 @@ void list_layer_dense(const SortedParticles& s, const RowGrid& grid, std::uint32
         for (std::uint32_t k = begin; k < end; ++k) {
             const std::uint32_t m = minor[k];
             const std::uint32_t lo = m > 0 ? m - 1 : 0, hi = m + 2 < cells ? m + 2 : cells;
-            Probe probe;
-            probe.index = s.index != nullptr ? s.index[k] : k;
-            probe.x = s.x[k], probe.y = s.y[k], probe.z = s.z[k];
-            probe.reach = RadiusColumn ? s.radius[k] + extra : 0.0f;
-#if defined(__SSE2__)
-            probe.px = _mm_set1_ps(probe.x), probe.py = _mm_set1_ps(probe.y), probe.pz = _mm_set1_ps(probe.z);
-            probe.pr = _mm_set1_ps(probe.reach);
-#endif
+            const Probe probe = probe_of<RadiusColumn>(s, k, extra);
             auto test = [&](std::uint32_t from, std::uint32_t to) {
                 if (from >= to) return;
                 Pair* slot = out.room(to - from);
