@@ -105,6 +105,27 @@ TEST_P(ElasticGas, KeepsItsKineticEnergyForTenSeconds) {
 
 INSTANTIATE_TEST_SUITE_P(Speeds, ElasticGas, ::testing::Values(1.0f, 5.0f));
 
+// A particle keeps the restitution it was born with, and one born while
+// inter-collisions were off may have any (a restored state may too): a pair
+// counts at most 1, so the gas keeps its energy instead of doubling it at
+// every contact until it overflows to NaN (found by the snapshot fuzzer).
+TEST(Contacts, ARestitutionAboveOneAddsNoEnergy) {
+    EmitterDesc d = spheres(0.04f, 1.0f);
+    d.physics.collider.restitution = FloatValue::random(0.5f, 1.0f);  // a stored column
+    d.physics.boundary.type = BoundaryType::box;
+    d.physics.boundary.restitution = 1.0f;
+    d.physics.boundary.box_min = vec3{0.0f};
+    d.physics.boundary.box_max = vec3{1.0f};
+    std::vector<test::Body> bodies = gas(5.0f, 7);
+    for (test::Body& b : bodies) b.restitution = 5.0f;
+    Scene s(d, bodies, default_quality());
+    const double start = kinetic(s.particles());
+    for (int frame = 0; frame < 300; ++frame) {
+        s.world.step(1.0f / 60.0f);
+        ASSERT_LE(kinetic(s.particles()) / start, 1.01) << "frame " << frame;
+    }
+}
+
 TEST(Contacts, NewtonsCradleHandsTheSpeedToTheLastBall) {
     // Four balls in a row with 0.1 mm gaps, the first moving at 1 m/s.
     const float r = 0.05f, gap = 1e-4f;

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <string>
 #include <string_view>
 
@@ -14,9 +15,15 @@
 namespace mote::io::fuzz {
 namespace {
 
-void require(bool promise) {
-    if (!promise) __builtin_trap();
+// A broken promise names its line before it stops the fuzzer, so that a
+// crash file from CI says which promise it broke.
+// (A macro for the line: clang 14 has no std::source_location.)
+void require_at(bool promise, int line) {
+    if (promise) return;
+    std::fprintf(stderr, "fuzz promise broken at fuzz_targets.cpp:%d\n", line);
+    __builtin_trap();
 }
+#define require(promise) require_at((promise), __LINE__)
 
 std::string_view text(const std::uint8_t* data, std::size_t size) {
     return {reinterpret_cast<const char*>(data), size};

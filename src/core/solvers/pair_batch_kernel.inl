@@ -153,8 +153,8 @@ KERNEL_ATTR inline void KERNEL_NAME(velocity_lanes)(CollisionParticles& p, const
                         L::mul(L::sub(L::gather(p.vz, ia), L::gather(p.vz, ib)), nz));
     const V ea = p.restitution.data != nullptr ? L::gather(p.restitution.data, ia) : L::set(p.restitution.constant);
     const V eb = p.restitution.data != nullptr ? L::gather(p.restitution.data, ib) : L::set(p.restitution.constant);
-    const V e = L::mul(L::set(0.5f), L::add(ea, eb));
     const V zero = L::set(0.0f);
+    const V e = L::lesser(L::greater(L::mul(L::set(0.5f), L::add(ea, eb)), zero), L::set(1.0f));  // combine_restitution
     const V kept = L::lesser(L::greater(vn, zero), L::greater(before, zero));
     const V target = L::select(L::lt(vn, L::set(-p.restitution_threshold)), L::mul(L::neg(e), vn), kept);
     V ka, kb;

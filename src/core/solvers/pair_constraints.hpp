@@ -58,8 +58,12 @@ inline constexpr float kOverlapSlop = 0.1f;
 /// "The pair did not touch in this substep", in a pair's `incoming` slot.
 inline constexpr float kNoContact = std::numeric_limits<float>::infinity();
 
-/// The restitution of a pair: the mean of the two (see docs/physics.md).
-inline float combine_restitution(float a, float b) { return 0.5f * (a + b); }
+/// The restitution of a pair: the mean of the two (see docs/physics.md),
+/// held to [0, 1]. A particle keeps the restitution it was born with when a
+/// live edit turns inter-collisions on, and a desc without them may give any
+/// finite value: a pair above 1 would gain speed at every contact until it
+/// overflowed.
+inline float combine_restitution(float a, float b) { return lesser(greater(0.5f * (a + b), 0.0f), 1.0f); }
 
 /// Reads an optional column either from its array or as one constant, chosen
 /// at compile time so the pair loops carry no branch for it.
