@@ -23,6 +23,15 @@ inline std::string format_value(float v) {
     return std::string(buffer, result.ptr);
 }
 
+/// A double (a clock, a scene time): the shortest text that reads back as it.
+inline std::string format_value(double v) {
+    if (std::isnan(v)) return "nan";
+    if (std::isinf(v)) return v > 0 ? "inf" : "-inf";
+    char buffer[64];
+    const auto result = std::to_chars(buffer, buffer + sizeof buffer, v);
+    return std::string(buffer, result.ptr);
+}
+
 inline std::string format_value(vec3 v) {
     return "[" + format_value(v.x) + ", " + format_value(v.y) + ", " + format_value(v.z) + "]";
 }

@@ -3,6 +3,7 @@
 add_library(mote_core
   api_check.cpp
   emitter_desc.cpp
+  checker.cpp
   validate.cpp
   particle_pool.cpp
   emission.cpp

@@ -10,6 +10,7 @@
 
 #include <glm/geometric.hpp>
 
+#include "mote/checker.hpp"
 #include "mote/format_value.hpp"
 
 namespace mote {
@@ -21,40 +22,6 @@ std::string format(const T& v) {
 }
 
 bool is_finite(vec3 v) { return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z); }
-
-std::string join(const std::string& prefix, const std::string& path) {
-    return prefix.empty() ? path : prefix + "." + path;
-}
-
-class Rules {
-public:
-    explicit Rules(const std::string& prefix) : prefix_(prefix) {}
-
-    void fail(const std::string& path, std::string rule, std::string value) {
-        problems.push_back({join(prefix_, path), std::move(rule), std::move(value)});
-    }
-    bool finite(const std::string& path, float v) {
-        if (std::isfinite(v)) return true;
-        fail(path, "must be finite", format(v));
-        return false;
-    }
-    bool finite(const std::string& path, vec3 v) {
-        if (is_finite(v)) return true;
-        fail(path, "must be finite", format(v));
-        return false;
-    }
-    void positive(const std::string& path, float v) {
-        if (finite(path, v) && !(v > 0.0f)) fail(path, "must be > 0", format(v));
-    }
-    void non_zero(const std::string& path, vec3 v) {
-        if (finite(path, v) && v == vec3{0.0f}) fail(path, "must not be zero", format(v));
-    }
-
-    std::vector<Problem> problems;
-
-private:
-    const std::string& prefix_;
-};
 
 // The circle's start direction: perpendicular to the axis, chosen so that
 // the common vertical axis starts on +x.
@@ -94,7 +61,7 @@ std::vector<Problem> validate(const SceneWorld& world, const std::string& prefix
 }
 
 std::vector<Problem> validate(const ParentMotion& m, const std::string& prefix) {
-    Rules r(prefix);
+    Checker r(prefix);
     r.finite("center", m.center);
     r.finite("radius", m.radius);
     r.finite("angular_speed", m.angular_speed);
@@ -108,11 +75,11 @@ std::vector<Problem> validate(const ParentMotion& m, const std::string& prefix) 
         r.non_zero("axis", m.axis);
     }
     if (m.type == ParentMotion::Type::line) r.positive("period", m.period);
-    return std::move(r.problems);
+    return r.take();
 }
 
 std::vector<Problem> validate_placement(const SceneEmitter& e, const std::string& prefix) {
-    Rules r(prefix);
+    Checker r(prefix);
     if (e.emitter == nullptr) r.fail("emitter", "must be set", "null");
     r.finite("transform.position", e.transform.position);
     const quat& q = e.transform.orientation;
@@ -122,9 +89,8 @@ std::vector<Problem> validate_placement(const SceneEmitter& e, const std::string
                "[" + format(q.w) + ", " + format(q.x) + ", " + format(q.y) + ", " + format(q.z) + "]");
     }
     r.finite("velocity", e.velocity);
-    std::vector<Problem> problems = std::move(r.problems);
-    for (Problem& p : validate(e.motion, join(prefix, "motion"))) problems.push_back(std::move(p));
-    return problems;
+    r.append(validate(e.motion, r.path("motion")));
+    return r.take();
 }
 
 std::vector<Problem> validate_totals(const SceneDesc& scene) {

@@ -9,6 +9,7 @@
 #include <cmath>
 #include <string>
 
+#include "mote/checker.hpp"
 #include "mote/format_value.hpp"
 #include "mote/world.hpp"
 
@@ -19,77 +20,6 @@ template <typename T>
 std::string format(const T& v) {
     return format_value(v);
 }
-
-class Checker {
-public:
-    explicit Checker(std::string prefix) : prefix_(std::move(prefix)) {}
-
-    void fail(const std::string& path, const std::string& rule, const std::string& value) {
-        problems_.push_back({prefix_.empty() ? path : prefix_ + "." + path, rule, value});
-    }
-
-    // A field is checked for finiteness once on its own and again by its
-    // range rule: its problem is reported the first time only.
-    bool finite(const std::string& path, float v) {
-        if (std::isfinite(v)) return true;
-        if (first_non_finite(path)) fail(path, "must be finite", format(v));
-        return false;
-    }
-    bool finite(const std::string& path, vec3 v) {
-        if (std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z)) return true;
-        if (first_non_finite(path)) fail(path, "must be finite", format(v));
-        return false;
-    }
-    void positive(const std::string& path, float v) {
-        if (finite(path, v) && !(v > 0.0f)) fail(path, "must be > 0", format(v));
-    }
-    void non_negative(const std::string& path, float v) {
-        if (finite(path, v) && !(v >= 0.0f)) fail(path, "must be >= 0", format(v));
-    }
-    void in_range(const std::string& path, float v, float lo, float hi) {
-        if (finite(path, v) && !(v >= lo && v <= hi)) {
-            fail(path, "must be in [" + format(lo) + ", " + format(hi) + "]", format(v));
-        }
-    }
-    void non_zero(const std::string& path, vec3 v) {
-        if (finite(path, v) && v == vec3{0.0f}) fail(path, "must not be zero", format(v));
-    }
-
-    enum class Rule { any, positive, unit_interval };
-
-    // A fixed-or-random value: its number (or both ends) obey `rule`, min <= max.
-    void value(const std::string& path, const FloatValue& v, Rule rule) {
-        auto check = [&](const std::string& p, float x) {
-            switch (rule) {
-                case Rule::any: finite(p, x); break;
-                case Rule::positive: positive(p, x); break;
-                case Rule::unit_interval: in_range(p, x, 0.0f, 1.0f); break;
-            }
-        };
-        if (!v.is_random()) {
-            check(path + ".value", v.value);
-            return;
-        }
-        check(path + ".min", v.min);
-        check(path + ".max", v.max);
-        if (std::isfinite(v.min) && std::isfinite(v.max) && v.min > v.max) {
-            fail(path, "min must be <= max", "min " + format(v.min) + ", max " + format(v.max));
-        }
-    }
-
-    std::vector<Problem> take() { return std::move(problems_); }
-
-private:
-    bool first_non_finite(const std::string& field) {
-        if (std::find(non_finite_.begin(), non_finite_.end(), field) != non_finite_.end()) return false;
-        non_finite_.push_back(field);
-        return true;
-    }
-
-    std::string prefix_;
-    std::vector<Problem> problems_;
-    std::vector<std::string> non_finite_;  // fields reported as not finite (searched: few per desc)
-};
 
 constexpr float kMinBurstPeriod = 1e-4f;
 constexpr std::size_t kMaxCustomDurations = 1024;

@@ -12,60 +12,24 @@
 #include <functional>
 #include <string>
 
+#include "mote/checker.hpp"
 #include "mote/format_value.hpp"
 #include "mote/validate_state.hpp"
 
 namespace mote {
 namespace {
 
-std::string format(double v) {
-    if (std::isnan(v)) return "nan";
-    if (std::isinf(v)) return v > 0 ? "inf" : "-inf";
-    char buffer[64];
-    const auto result = std::to_chars(buffer, buffer + sizeof buffer, v);
-    return std::string(buffer, result.ptr);
+template <typename T>
+std::string format(const T& v) {
+    return format_value(v);
 }
 
-std::string format(float v) { return format_value(v); }
-std::string format(vec3 v) { return format_value(v); }
-
-class StateChecker {
-public:
-    explicit StateChecker(std::vector<Problem>& problems) : problems_(problems) {}
-
-    void fail(const std::string& path, const std::string& rule, const std::string& value) {
-        problems_.push_back({path, rule, value});
+// A time (clock, accumulator): finite and in [0, kMaxStateTime].
+void check_time(Checker& c, const std::string& path, double v) {
+    if (c.finite(path, v) && !(v >= 0.0 && v <= kMaxStateTime)) {
+        c.fail(path, "must be in [0, " + std::to_string(std::int64_t(kMaxStateTime)) + "]", format(v));
     }
-    // A time (clock, accumulator): finite and in [0, kMaxStateTime].
-    void time(const std::string& path, double v) {
-        if (!std::isfinite(v)) fail(path, "must be finite", format(v));
-        else if (!(v >= 0.0 && v <= kMaxStateTime)) fail(path, "must be in [0, " + std::to_string(std::int64_t(kMaxStateTime)) + "]", format(v));
-    }
-    void finite(const std::string& path, vec3 v) {
-        if (!(std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z))) fail(path, "must be finite", format(v));
-    }
-
-    // One rule over a whole column: the first value that breaks it is
-    // reported by index, with how many do, so that a file of a million NaNs
-    // gives one problem and not a million.
-    template <typename T, typename Breaks>
-    void column(const std::string& path, const std::vector<T>& values, const std::string& rule, Breaks breaks) {
-        std::size_t first = values.size(), count = 0;
-        for (std::size_t i = 0; i < values.size(); ++i) {
-            if (!breaks(values[i])) continue;
-            if (count++ == 0) first = i;
-        }
-        if (count == 0) return;
-        std::string value = format_item(values[first]);
-        if (count > 1) value += " (" + std::to_string(count) + " of the " + std::to_string(values.size()) + " values break it)";
-        fail(path + "[" + std::to_string(first) + "]", rule, value);
-    }
-
-private:
-    static std::string format_item(float v) { return format(v); }
-    static std::string format_item(std::uint32_t v) { return std::to_string(v); }
-    std::vector<Problem>& problems_;
-};
+}
 
 bool stores_lifetime(const EmitterDesc& d) { return d.instantiation.lifetime.mode == Lifetime::Mode::random; }
 bool has_collider(const EmitterDesc& d) { return d.physics.collider.type != ColliderType::none; }
@@ -83,7 +47,7 @@ std::array<const OptionalFloats*, 4> optional_columns(const ParticleState& p) {
 
 // Every column as long as x, an optional one empty when it is not stored.
 // Returns whether the columns can be read side by side.
-bool check_sizes(StateChecker& c, const ParticleState& p, const std::string& path) {
+bool check_sizes(Checker& c, const ParticleState& p, const std::string& path) {
     const std::size_t n = p.x.size();
     bool same_sizes = true;
     auto same = [&](std::size_t size, const char* name) {
@@ -110,7 +74,7 @@ bool check_sizes(StateChecker& c, const ParticleState& p, const std::string& pat
 // The kernels read a stored column for every particle and the constant
 // otherwise, and spawning writes a column only where the desc makes the value
 // random: the two must agree, as desc_sync keeps them.
-void check_stored(StateChecker& c, const ParticleState& p, const EmitterDesc& active, const std::string& path) {
+void check_stored(Checker& c, const ParticleState& p, const EmitterDesc& active, const std::string& path) {
     const bool wanted[] = {stores_lifetime(active), stores_inv_mass(active), stores_radius(active),
                            stores_restitution(active)};
     const auto optional = optional_columns(p);
@@ -125,7 +89,7 @@ void check_stored(StateChecker& c, const ParticleState& p, const EmitterDesc& ac
 // Spawn ids are the random stream's positions: below next_spawn (while it
 // fits an id) and each particle's own. The pool is usually in spawn order,
 // which is checked without a copy; a reordered one is sorted first.
-void check_ids(StateChecker& c, const std::vector<std::uint32_t>& id, std::uint64_t next_spawn, const std::string& path) {
+void check_ids(Checker& c, const std::vector<std::uint32_t>& id, std::uint64_t next_spawn, const std::string& path) {
     if (next_spawn <= 0xFFFFFFFFull) {
         c.column(path, id, "must be < next_spawn (" + std::to_string(next_spawn) + ")",
                  [&](std::uint32_t v) { return v >= next_spawn; });
@@ -141,7 +105,7 @@ void check_ids(StateChecker& c, const std::vector<std::uint32_t>& id, std::uint6
            std::to_string(*twin) + ", also at [" + std::to_string(at) + "]");
 }
 
-void check_values(StateChecker& c, const EmitterState& e, const std::string& path) {
+void check_values(Checker& c, const EmitterState& e, const std::string& path) {
     const ParticleState& p = e.particles;
     auto not_finite = [](float v) { return !std::isfinite(v); };
     const char* names[] = {"x", "y", "z", "vx", "vy", "vz"};
@@ -171,7 +135,7 @@ void check_values(StateChecker& c, const EmitterState& e, const std::string& pat
 
 // `active_valid`: the particles are measured against the active desc only
 // when it is valid; otherwise its own problems are the ones to fix.
-void check_particles(StateChecker& c, const EmitterState& e, bool active_valid, const std::string& path) {
+void check_particles(Checker& c, const EmitterState& e, bool active_valid, const std::string& path) {
     const ParticleState& p = e.particles;
     const std::size_t n = p.x.size();
     if (!check_sizes(c, p, path)) return;
@@ -188,8 +152,7 @@ void check_particles(StateChecker& c, const EmitterState& e, bool active_valid, 
     check_values(c, e, path);
 }
 
-void check_emitter(StateChecker& c, const EmitterState& e, std::uint64_t next_ordinal, const std::string& path,
-                   std::vector<Problem>& problems) {
+void check_emitter(Checker& c, const EmitterState& e, std::uint64_t next_ordinal, const std::string& path) {
     if (e.desc == nullptr) c.fail(path + ".desc", "must not be null", "null");
     // The active desc is simulated as it is, without the validation a live
     // edit goes through, so an invalid one is refused here.
@@ -197,7 +160,7 @@ void check_emitter(StateChecker& c, const EmitterState& e, std::uint64_t next_or
     if (e.has_active) {
         std::vector<Problem> active = validate(e.active, path + ".active");
         active_valid = active.empty();
-        for (Problem& problem : active) problems.push_back(std::move(problem));
+        c.append(std::move(active));
     }
     if (e.ordinal >= next_ordinal) {
         c.fail(path + ".ordinal", "must be < next_ordinal (" + std::to_string(next_ordinal) + ")", std::to_string(e.ordinal));
@@ -205,7 +168,7 @@ void check_emitter(StateChecker& c, const EmitterState& e, std::uint64_t next_or
     if (static_cast<unsigned>(e.state) > static_cast<unsigned>(PlaybackState::paused)) {
         c.fail(path + ".state", "must be stopped, playing or paused", std::to_string(static_cast<unsigned>(e.state)));
     }
-    c.time(path + ".clock", e.clock);
+    check_time(c, path + ".clock", e.clock);
     // What is owed of a flow particle: a fraction, a hair below 0 after rounding.
     if (!(e.flow_carry > -1.0 && e.flow_carry < 1.0)) c.fail(path + ".flow_carry", "must be in (-1, 1)", format(e.flow_carry));
     c.finite(path + ".transform.position", e.transform.position);
@@ -222,14 +185,13 @@ void check_emitter(StateChecker& c, const EmitterState& e, std::uint64_t next_or
 }  // namespace
 
 std::vector<Problem> validate(const WorldState& state, const std::string& prefix) {
-    std::vector<Problem> problems;
-    StateChecker c(problems);
+    Checker c;
     const std::string root = prefix.empty() ? "" : prefix + ".";
-    c.time(root + "accumulator", state.accumulator);
+    check_time(c, root + "accumulator", state.accumulator);
     for (std::size_t k = 0; k < state.emitters.size(); ++k) {
-        check_emitter(c, state.emitters[k], state.next_ordinal, root + "emitters[" + std::to_string(k) + "]", problems);
+        check_emitter(c, state.emitters[k], state.next_ordinal, root + "emitters[" + std::to_string(k) + "]");
     }
-    return problems;
+    return c.take();
 }
 
 }  // namespace mote

@@ -7,15 +7,18 @@
 #include <numbers>
 #include <string>
 
-#include "checker.hpp"
+#include "mote/checker.hpp"
+#include "mote/format_value.hpp"
 #include "mote/render/render_desc.hpp"
 #include "mote/render/view_desc.hpp"
 
 namespace mote::render {
 namespace {
 
-using detail::Checker;
-using detail::format;
+template <typename T>
+std::string format(const T& v) {
+    return format_value(v);
+}
 
 constexpr float kUnbounded = std::numeric_limits<float>::infinity();
 
