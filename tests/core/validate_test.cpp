@@ -154,5 +154,16 @@ TEST(Validate, WorldSettings) {
                                              "world.max_substeps: must be in [1, 1000], got 0"}));
 }
 
+// Every validate() collects with one Checker: a NaN is reported once, though
+// the field is checked for finiteness and then for its range.
+TEST(Validate, AMotionsNanIsReportedOnce) {
+    ParentMotion m;
+    m.type = ParentMotion::Type::circle;
+    m.radius = std::numeric_limits<float>::quiet_NaN();
+    std::vector<std::string> out;
+    for (const Problem& p : validate(m, "emitters[0].motion")) out.push_back(p.message());
+    EXPECT_EQ(out, (std::vector<std::string>{"emitters[0].motion.radius: must be finite, got nan"}));
+}
+
 }  // namespace
 }  // namespace mote
