@@ -1,11 +1,11 @@
 #include "report.hpp"
 
-#include <nlohmann/json.hpp>
-
 #include <algorithm>
 #include <cinttypes>
 #include <cstdio>
 #include <string>
+
+#include <nlohmann/json.hpp>
 
 namespace mote::cli {
 namespace {
@@ -57,6 +57,7 @@ void EmitterRecord::observe(const EmitterStats& stats) {
     inter_collisions += stats.inter_collisions;
     boundary_collisions += stats.boundary_collisions;
     peak_alive = std::max(peak_alive, stats.alive);
+    dropped_time += stats.dropped_time;
     last = stats;
 }
 
@@ -69,12 +70,13 @@ double median(std::vector<double> values) {
 
 void print_table(std::ostream& out, const RunSummary& s) {
     const long long frames = s.frames;
-    out << format("mote run: %s, %lld frames of %.4f s (%.2f s), %.*s, solver %.*s (%u iteration%s x %u substep%s, "
-                  "%.*s), %u thread%s",
-                  s.scene.c_str(), frames, s.dt, double(s.dt) * double(s.frames), int(s.mode.size()), s.mode.data(),
-                  int(s.solver.size()), s.solver.data(), s.collision_iterations, s.collision_iterations == 1 ? "" : "s",
-                  s.collision_substeps, s.collision_substeps == 1 ? "" : "s", int(s.collision_scheme.size()),
-                  s.collision_scheme.data(), s.threads, s.threads == 1 ? "" : "s");
+    out << format(
+        "mote run: %s, %lld frames of %.4f s (%.2f s), %.*s, solver %.*s (%u iteration%s x %u substep%s, "
+        "%.*s), %u thread%s",
+        s.scene.c_str(), frames, s.dt, double(s.dt) * double(s.frames), int(s.mode.size()), s.mode.data(),
+        int(s.solver.size()), s.solver.data(), s.collision_iterations, s.collision_iterations == 1 ? "" : "s",
+        s.collision_substeps, s.collision_substeps == 1 ? "" : "s", int(s.collision_scheme.size()),
+        s.collision_scheme.data(), s.threads, s.threads == 1 ? "" : "s");
     if (s.resumed) out << format(", resumed at frame %lld", static_cast<long long>(s.first_frame));
     out << "\n";
 
@@ -99,8 +101,8 @@ void print_table(std::ostream& out, const RunSummary& s) {
 
     out << format("%-*s %10s %10s %10s %10s %11s %11s %10s %10s\n", width, "emitter", "particles", "peak", "spawned",
                   "killed", "collisions", "boundary", "ms/step", "ms/step");
-    out << format("%-*s %10s %10s %10s %10s %11s %11s %10s %10s\n", width, "", "", "", "", "", "per frame",
-                  "per frame", "median", "worst");
+    out << format("%-*s %10s %10s %10s %10s %11s %11s %10s %10s\n", width, "", "", "", "", "", "per frame", "per frame",
+                  "median", "worst");
     for (std::size_t k = 0; k < rows.size(); ++k) {
         const Row& r = rows[k];
         out << format("%-*.*s %10" PRIu64 " %10" PRIu64 " %10" PRIu64 " %10" PRIu64 " %11.1f %11.1f %10.3f %10.3f\n",
@@ -116,6 +118,17 @@ void print_table(std::ostream& out, const RunSummary& s) {
     }
     out << format("world: %.3f ms per frame (median), %.3f ms worst; state hash %s\n", median(s.step_ms),
                   worst(s.step_ms), hex(s.state_hash).c_str());
+    // Time a run did not simulate is said, never left to be noticed.
+    if (s.dropped_time > 0.0) {
+        out << format("dropped %.6g s of frame time: more than world.max_substeps fixed steps were due\n",
+                      s.dropped_time);
+    }
+    for (const EmitterRecord& r : s.emitters) {
+        if (r.dropped_time <= 0.0) continue;
+        out << format(
+            "%s: dropped %.6g s of emission: more cycles or shots were due in one update than the caps allow\n",
+            r.name.c_str(), r.dropped_time);
+    }
     if (s.exported) {
         out << format("exported %zu %s file%s (every %lld frames) to %s\n", s.exported->files,
                       s.exported->format.c_str(), s.exported->files == 1 ? "" : "s",
@@ -141,6 +154,7 @@ void print_json(std::ostream& out, const RunSummary& s) {
     j["particles"] = total_alive(s);
     j["peak_particles"] = s.peak_alive;
     j["ms_per_frame"] = {{"median", median(s.step_ms)}, {"worst", worst(s.step_ms)}};
+    j["dropped_time"] = s.dropped_time;
     j["state_hash"] = hex(s.state_hash);
     nlohmann::ordered_json emitters = nlohmann::ordered_json::array();
     for (const EmitterRecord& r : s.emitters) {
@@ -156,6 +170,7 @@ void print_json(std::ostream& out, const RunSummary& s) {
             {"boundary_collisions", r.boundary_collisions},
             {"inter_collisions_per_frame", row.collisions},
             {"boundary_collisions_per_frame", row.boundary},
+            {"dropped_time", r.dropped_time},
             {"max_distance", r.last.max_distance},
             {"max_speed", r.last.max_speed},
             {"bounds", {{"min", {b.min.x, b.min.y, b.min.z}}, {"max", {b.max.x, b.max.y, b.max.z}}}},

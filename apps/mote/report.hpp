@@ -20,9 +20,10 @@ struct EmitterRecord {
     std::vector<double> step_ms;  // per frame: the sum of its phase times
     EmitterStats last;
     std::uint64_t killed = 0;
-    std::uint64_t inter_collisions = 0;     // summed over frames (last update of each)
+    std::uint64_t inter_collisions = 0;  // summed over frames (last update of each)
     std::uint64_t boundary_collisions = 0;
     std::uint32_t peak_alive = 0;
+    double dropped_time = 0.0;  // emission time the per-update work caps skipped (unit: s)
 
     void observe(const EmitterStats& stats);
 };
@@ -37,8 +38,8 @@ struct ExportSummary {
 
 struct RunSummary {
     std::string scene;
-    std::int64_t frames = 0;      // frames this run stepped
-    std::int64_t first_frame = 0; // frames before it (a resumed run's snapshot)
+    std::int64_t frames = 0;       // frames this run stepped
+    std::int64_t first_frame = 0;  // frames before it (a resumed run's snapshot)
     float dt = 0.0f;
     std::string_view mode;
     std::string_view solver;
@@ -49,9 +50,10 @@ struct RunSummary {
     bool resumed = false;
     std::vector<double> step_ms;  // whole-world wall time per frame
     std::vector<EmitterRecord> emitters;
-    std::uint64_t peak_alive = 0; // most particles alive at once, all emitters together
+    std::uint64_t peak_alive = 0;  // most particles alive at once, all emitters together
+    double dropped_time = 0.0;     // frame time the substep cap (world.max_substeps) discarded (unit: s)
     std::uint64_t state_hash = 0;
-    std::string snapshot;         // written at the end; empty: none
+    std::string snapshot;  // written at the end; empty: none
     std::optional<ExportSummary> exported;
 };
 

@@ -1,8 +1,5 @@
 #include "run_command.hpp"
 
-#include <CLI/CLI.hpp>
-#include <nlohmann/json.hpp>
-
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -14,8 +11,12 @@
 #include <string>
 #include <vector>
 
-#include "export/exporter.hpp"
+#include <CLI/CLI.hpp>
+#include <nlohmann/json.hpp>
+
 #include "mote/io/snapshot_file.hpp"
+
+#include "export/exporter.hpp"
 #include "number_checks.hpp"
 #include "progress.hpp"
 #include "report.hpp"
@@ -78,9 +79,9 @@ void print_files(std::ostream& out, const exporting::Exporter& exporter, bool js
 void add_stepping_options(CLI::App& cmd, RunOptions& o) {
     auto* frames = cmd.add_option("--frames", o.frames, "Frames to simulate (default 600)")
                        ->transform(whole_number(1, kMaxFrames));
-    auto* seconds = cmd.add_option("--seconds", o.seconds,
-                                   "Seconds to simulate: ceil(S / dt) frames, no more than --frames allows")
-                        ->transform(real_number(1e-6, 1e7));
+    auto* seconds =
+        cmd.add_option("--seconds", o.seconds, "Seconds to simulate: ceil(S / dt) frames, no more than --frames allows")
+            ->transform(real_number(1e-6, 1e7));
     frames->excludes(seconds);
     cmd.add_option("--dt", o.dt, "Frame time in seconds")->transform(real_number(1e-6, 10.0))->capture_default_str();
     cmd.add_option("--mode", o.source.mode, "Update mode: engine, fixed-update or fixed-step (default: the scene's)")
@@ -95,8 +96,9 @@ void add_stepping_options(CLI::App& cmd, RunOptions& o) {
                    "Collision scheme: gauss_seidel or jacobi (the reference solver is always Gauss-Seidel; "
                    "default: the scene's)")
         ->check(CLI::IsMember({"gauss_seidel", "jacobi"}));
-    cmd.add_option("--threads", o.source.threads, "Worker threads, the main one included; 0: one per core. "
-                                                  "Results are the same bits whatever the count")
+    cmd.add_option("--threads", o.source.threads,
+                   "Worker threads, the main one included; 0: one per core. "
+                   "Results are the same bits whatever the count")
         ->transform(whole_number(0, 256));
     cmd.add_option("--seed", o.source.seed, "Seed for every emitter's random stream")
         ->transform(whole_number(0, std::numeric_limits<std::uint64_t>::max()));
@@ -181,7 +183,7 @@ int run_scene(const std::string& command, const RunOptions& options) {
 
     std::vector<EmitterRecord> records;
     for (std::size_t k = 0; k < sim.built.ids.size(); ++k) {
-        records.push_back({sim.scene.emitters[k].name, sim.built.ids[k], {}, {}, 0, 0, 0, 0});
+        records.push_back({sim.scene.emitters[k].name, sim.built.ids[k], {}, {}, 0, 0, 0, 0, 0.0});
     }
     const std::int64_t first_frame = sim.frame;
     Progress progress(Progress::choose(options.progress), command, frames);
@@ -190,9 +192,10 @@ int run_scene(const std::string& command, const RunOptions& options) {
     std::vector<double> step_ms;
     step_ms.reserve(static_cast<std::size_t>(std::min<std::int64_t>(frames, 1 << 24)));
     std::uint64_t peak = 0;
+    double dropped = 0.0;
     for (std::int64_t k = 0; k < frames; ++k) {
         const Clock::time_point start = Clock::now();
-        sim.step(options.dt);
+        dropped += sim.step(options.dt).dropped_time;
         const double ms = std::chrono::duration<double, std::milli>(Clock::now() - start).count();
         step_ms.push_back(ms);
         for (EmitterRecord& r : records) r.observe(sim.world().stats(r.id));
@@ -210,7 +213,8 @@ int run_scene(const std::string& command, const RunOptions& options) {
     progress.finish();
 
     if (!options.snapshot.empty()) {
-        const io::SaveResult saved = io::save_snapshot(options.snapshot, io::take_snapshot(sim.scene, sim.world(), sim.time));
+        const io::SaveResult saved =
+            io::save_snapshot(options.snapshot, io::take_snapshot(sim.scene, sim.world(), sim.time));
         if (!saved.ok()) {
             std::cerr << "mote " << command << ": " << saved.error << "\n";
             return 1;
@@ -236,11 +240,13 @@ int run_scene(const std::string& command, const RunOptions& options) {
     summary.step_ms = std::move(step_ms);
     summary.emitters = std::move(records);
     summary.peak_alive = peak;
+    summary.dropped_time = dropped;
     summary.state_hash = sim.world().state_hash();
     summary.snapshot = options.snapshot;
     if (exporter) {
-        summary.exported = ExportSummary{exporter->dir().string(), std::string(exporting::to_string(exporter->format())),
-                                         exporter->every(), exporter->files().size()};
+        summary.exported =
+            ExportSummary{exporter->dir().string(), std::string(exporting::to_string(exporter->format())),
+                          exporter->every(), exporter->files().size()};
     }
     if (options.json) {
         print_json(std::cout, summary);

@@ -4,10 +4,11 @@
 #include <filesystem>
 #include <iostream>
 
-#include "default_scene.hpp"
-#include "file_kind.hpp"
 #include "mote/io/emitter_file.hpp"
 #include "mote/io/snapshot_file.hpp"
+
+#include "default_scene.hpp"
+#include "file_kind.hpp"
 #include "validate_command.hpp"
 
 namespace mote::cli {
@@ -94,11 +95,12 @@ std::optional<UpdateMode> parse_mode(const std::string& name) {
     return std::nullopt;
 }
 
-void Simulation::step(float dt) {
+StepResult Simulation::step(float dt) {
     apply_motion(built.world, scene, built.ids, time);
-    built.world.step(dt);
+    const StepResult result = built.world.step(dt);
     time += dt;
     ++frame;
+    return result;
 }
 
 std::uint64_t Simulation::alive() const {
@@ -116,7 +118,8 @@ std::optional<Simulation> open_simulation(const std::string& command, const Simu
 
     if (!source.resume.empty()) {
         if (source.seed) {
-            std::cerr << "mote " << command << ": --seed cannot change a resumed run (its streams are in the snapshot)\n";
+            std::cerr << "mote " << command
+                      << ": --seed cannot change a resumed run (its streams are in the snapshot)\n";
             return std::nullopt;
         }
         io::Loaded<io::Snapshot> loaded = io::load_snapshot(source.resume);

@@ -170,6 +170,19 @@ mote_cli_test(run_builtin_json EXIT 0 ARGS run --frames 30 --json JSON
               STDOUT "\"scene\": \"built-in fountain\".*\"particles\": 300,.*\"state_hash\"")
 mote_cli_test(run_summary_columns EXIT 0 ARGS run ${scenes}/fountain.scene.json --frames 30 --progress none
               STDOUT "emitter +particles +peak +spawned +killed +collisions +boundary +ms/step +ms/step\n.*per frame +per frame +median +worst\nfountain +300 +300 +300 +0 ")
+# Time a run did not simulate is said. Frames of 2 s at 1/60 s fixed steps,
+# 8 at most, whole steps dropped and the fraction kept: fixed_dt as a float
+# is a hair over 1/60, so the first frame drops 111 steps, the next two 112
+# each (335 steps, 5.58333 s). A burst every 0.1 ms at
+# 1000x: 16.67 s of emitter time per update, of which the shot cap
+# (100,000) lets 10 s through.
+mote_cli_test(run_reports_dropped_frame_time EXIT 0
+              ARGS run ${scenes}/fountain.scene.json --frames 3 --dt 2 --mode fixed-step --progress none
+              STDOUT "\ndropped 5.58333 s of frame time: more than world.max_substeps fixed steps were due\n")
+mote_cli_test(run_reports_dropped_emission EXIT 0 ARGS run ${data}/shot_storm.emitter.json --frames 1 --progress none
+              STDOUT "\n[a-z_]+: dropped 6.666[0-9]* s of emission: more cycles or shots were due")
+mote_cli_test(run_reports_dropped_time_json EXIT 0 ARGS run ${data}/shot_storm.emitter.json --frames 1 --json JSON
+              STDOUT "\"dropped_time\": 0.0,.*\"dropped_time\": 6.666")
 mote_same_hash_test(run_seconds_is_frames A "run|${scenes}/fountain.scene.json|--seconds|1" B "run|${scenes}/fountain.scene.json|--frames|60")
 mote_cli_test(run_seconds_rounds_up EXIT 0 ARGS run --seconds 0.51 --dt 0.1 --json JSON STDOUT "\"frames\": 6,")
 # More frames than --frames allows is bad usage, not a quiet clamp (which
