@@ -39,12 +39,21 @@ std::optional<std::string> InputFiles::overwritten_by(const std::string& option,
 
 std::optional<std::string> InputFiles::in_folder(const std::string& option, const fs::path& folder,
                                                  bool (*matches)(const std::string& file_name)) const {
+    // Every file there that a writer would replace, whatever it is: an input
+    // itself, or a link (symbolic or hard) to one kept elsewhere, which the
+    // writer would follow.
     std::error_code ec;
-    for (const Input& input : inputs_) {
-        const fs::path parent = input.path.has_parent_path() ? input.path.parent_path() : fs::path(".");
-        if (matches(input.path.filename().string()) && fs::exists(folder, ec) && fs::equivalent(parent, folder, ec)) {
+    for (fs::directory_iterator it(folder, ec), end; !ec && it != end; it.increment(ec)) {
+        const fs::path& entry = it->path();
+        if (!matches(entry.filename().string())) continue;
+        for (const Input& input : inputs_) {
+            if (!same_file(input.path, entry)) continue;
+            const fs::path input_folder = input.path.has_parent_path() ? input.path.parent_path() : fs::path(".");
+            std::error_code same_ec;
+            const bool itself =
+                entry.filename() == input.path.filename() && fs::equivalent(input_folder, folder, same_ec);
             return option + " " + folder.string() + " would write over " + input.what + " (" + input.path.string() +
-                   "); write to another folder";
+                   ")" + (itself ? "" : " through " + entry.string()) + "; write to another folder";
         }
     }
     return std::nullopt;

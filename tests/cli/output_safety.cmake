@@ -77,6 +77,11 @@ mote_kept_test(export_over_its_scene EXIT 2 ARGS export frames/frame_000001.csv 
 mote_kept_test(run_export_over_its_scene EXIT 2 ARGS run frame_000002.vtk --frames 1 --export . --progress none
                COPY ${scenes}/fountain.scene.json frame_000002.vtk KEPT frame_000002.vtk
                STDERR "^mote run: --export . would write over the file read")
+# A link in the folder to an input kept elsewhere: the writer would follow it.
+mote_kept_test(export_through_a_link_to_its_scene EXIT 2 ARGS export s.scene.json -o frames --frames 1 --progress none
+               COPY ${scenes}/fountain.scene.json s.scene.json
+               LINKS ../s.scene.json frames/frame_000001.csv KEPT s.scene.json
+               STDERR "^mote export: -o frames would write over the file read \\(s.scene.json\\) through frames/frame_000001.csv; write to another folder\n$")
 
 if(TARGET mote::render)
   mote_kept_test(render_onto_a_fifo EXIT 1 ARGS render --size 8x8 --frame 0 --samples 1 -o pipe.png FIFOS pipe.png
