@@ -20,11 +20,13 @@
 #include <system_error>
 #include <vector>
 
-#include "default_scene.hpp"
-#include "input_files.hpp"
+#include "mote/io/save.hpp"
 #include "mote/mote.hpp"
 #include "mote/render/renderer.hpp"
 #include "mote/scene.hpp"
+
+#include "default_scene.hpp"
+#include "input_files.hpp"
 #include "number_checks.hpp"
 #include "validate_command.hpp"
 #include "writable.hpp"
@@ -64,7 +66,8 @@ RenderScene builtin_scene() {
         look.size.scale = vec3{1.6f};
         look.size.by_collider = true;  // 1.6 collider diameters: the soft disc's visible core
         look.color.driver = render::Driver::lifetime;
-        look.color.gradient = {{{0.0f, {1.0f, 0.95f, 0.7f}}, {0.4f, {1.0f, 0.55f, 0.15f}}, {1.0f, {0.6f, 0.1f, 0.05f}}}};
+        look.color.gradient = {
+            {{0.0f, {1.0f, 0.95f, 0.7f}}, {0.4f, {1.0f, 0.55f, 0.15f}}, {1.0f, {0.6f, 0.1f, 0.05f}}}};
         look.opacity.driver = render::Driver::lifetime;
         look.opacity.curve = {{{0.0f, 1.0f}, {0.8f, 0.8f}, {1.0f, 0.0f}}};
         look.light.mode = render::LightMode::per_particle;
@@ -130,13 +133,20 @@ bool apply_debug(const std::vector<std::string>& names, render::DebugDrawDesc& d
     if (names.empty()) return true;
     debug.colliders = debug.boundary = debug.spawn_shape = debug.bounds = debug.ground_grid = debug.axes = false;
     for (const std::string& n : names) {
-        if (n == "none") continue;
-        else if (n == "colliders") debug.colliders = true;
-        else if (n == "boundary") debug.boundary = true;
-        else if (n == "shape") debug.spawn_shape = true;
-        else if (n == "bounds") debug.bounds = true;
-        else if (n == "grid") debug.ground_grid = true;
-        else if (n == "axes") debug.axes = true;
+        if (n == "none")
+            continue;
+        else if (n == "colliders")
+            debug.colliders = true;
+        else if (n == "boundary")
+            debug.boundary = true;
+        else if (n == "shape")
+            debug.spawn_shape = true;
+        else if (n == "bounds")
+            debug.bounds = true;
+        else if (n == "grid")
+            debug.ground_grid = true;
+        else if (n == "axes")
+            debug.axes = true;
         else {
             error = "unknown debug geometry '" + n + "' (colliders, boundary, shape, bounds, grid, axes, none)";
             return false;
@@ -157,7 +167,8 @@ bool ffmpeg_available() { return std::system("command -v ffmpeg > /dev/null 2>&1
 // are padded by a pixel: H.264 in yuv420p needs even ones.
 int encode_video(const fs::path& dir, int first, float dt, const std::string& video) {
     const std::string command = "ffmpeg -y -loglevel error -framerate " + std::to_string(1.0f / dt) +
-                                " -start_number " + std::to_string(first) + " -i '" + (dir / "frame_%05d.png").string() +
+                                " -start_number " + std::to_string(first) + " -i '" +
+                                (dir / "frame_%05d.png").string() +
                                 "' -vf 'pad=ceil(iw/2)*2:ceil(ih/2)*2' -pix_fmt yuv420p '" + video + "'";
     if (std::system(command.c_str()) != 0) {
         std::cerr << "mote render: ffmpeg failed: " << command << "\n";
@@ -188,8 +199,10 @@ int check_outputs(const RenderOptions& options, const RenderScene& r, const fs::
         inputs.add(r.looks[k].texture.path, "the texture of instance '" + r.scene.emitters[k].name + "'");
     }
     std::optional<std::string> clash;
-    if (dir.empty()) clash = inputs.overwritten_by("-o", single_image_path(options));
-    else clash = inputs.in_folder(options.out_dir.empty() ? "the frames folder" : "--out", dir, is_png_frame_name);
+    if (dir.empty())
+        clash = inputs.overwritten_by("-o", single_image_path(options));
+    else
+        clash = inputs.in_folder(options.out_dir.empty() ? "the frames folder" : "--out", dir, is_png_frame_name);
     if (!clash && sequence && !options.video.empty()) clash = inputs.overwritten_by("--video", options.video);
     if (clash) {
         std::cerr << "mote render: " << *clash << "\n";
@@ -224,7 +237,8 @@ void add_render_command(CLI::App& app, int& exit_code) {
     cmd->add_option("--video", o->video, "With --frames: also encode FILE.mp4 (needs ffmpeg)")->needs(frames);
     cmd->add_option("--dt", o->dt, "Frame time in seconds")->transform(real_number(1e-6, 10.0))->capture_default_str();
     cmd->add_option("--samples", o->samples, "Multisampling (1: off)")
-        ->transform(whole_number(1, 16))->capture_default_str();
+        ->transform(whole_number(1, 16))
+        ->capture_default_str();
     cmd->add_option("--debug", o->debug, "Debug geometry: colliders, boundary, shape, bounds, grid, axes, or none")
         ->delimiter(',');
     cmd->add_option("--yaw", o->yaw, "Camera yaw about +y in degrees (0: looking along -z)")
@@ -279,7 +293,8 @@ int render_scene(const RenderOptions& options) {
     }
     std::vector<Problem> problems = render::validate(r.view, "view");
     for (std::size_t k = 0; k < r.looks.size(); ++k) {
-        for (Problem& p : render::validate(r.looks[k], "emitters[" + std::to_string(k) + "].render")) problems.push_back(p);
+        for (Problem& p : render::validate(r.looks[k], "emitters[" + std::to_string(k) + "].render"))
+            problems.push_back(p);
     }
     if (!problems.empty()) {
         for (const Problem& p : problems) std::cerr << "mote render: " << p.message() << "\n";
@@ -299,8 +314,8 @@ int render_scene(const RenderOptions& options) {
         std::cerr << "mote render: " << error << "\n";
         return 1;
     }
-    std::cerr << "mote render: " << r.name << ", " << width << "x" << height << ", " << renderer->context().description()
-              << "\n";
+    std::cerr << "mote render: " << r.name << ", " << width << "x" << height << ", "
+              << renderer->context().description() << "\n";
 
     World& world = built.world;
     world.play();
@@ -314,13 +329,13 @@ int render_scene(const RenderOptions& options) {
             }
             renderer->render(r.view, draws, image);
             const std::string path = dir.empty() ? single_image_path(options) : frame_file(dir, frame);
-            // PNGs are written in place: a FIFO there would block, a device take the bytes.
             if (const std::optional<std::string> why = not_a_regular_file(path)) {
                 std::cerr << "mote render: " << *why << "\n";
                 return 1;
             }
-            if (std::string why = render::write_png(path, image); !why.empty()) {
-                std::cerr << "mote render: " << why << "\n";
+            // Atomically: a frame is whole or as it was, never half an image.
+            if (const io::SaveResult saved = io::save_file(path, render::encode_png(image)); !saved.ok()) {
+                std::cerr << "mote render: " << saved.error << "\n";
                 return 1;
             }
             if (!sequence) std::cout << "wrote " << path << "\n";

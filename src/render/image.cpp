@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <array>
+#include <cstdio>
 #include <cstdlib>
 #include <cstring>
 
@@ -13,15 +14,29 @@
 
 namespace mote::render {
 
-std::string write_png(const std::string& path, const Image& image) {
-    if (image.empty()) return "cannot write an empty image to '" + path + "'";
+std::string encode_png(const Image& image) {
+    if (image.empty()) return {};
     // Renders are opaque: drop alpha so viewers do not show a checkerboard where
     // additive particles left the framebuffer's alpha below 1.
     std::vector<std::uint8_t> rgb(static_cast<std::size_t>(image.width) * static_cast<std::size_t>(image.height) * 3u);
     for (std::size_t i = 0, n = rgb.size() / 3; i < n; ++i) std::memcpy(&rgb[i * 3], &image.pixels[i * 4], 3);
-    if (stbi_write_png(path.c_str(), image.width, image.height, 3, rgb.data(), image.width * 3) == 0) {
-        return "cannot write '" + path + "'";
+    std::string bytes;
+    auto append = [](void* context, void* data, int size) {
+        static_cast<std::string*>(context)->append(static_cast<const char*>(data), static_cast<std::size_t>(size));
+    };
+    if (stbi_write_png_to_func(append, &bytes, image.width, image.height, 3, rgb.data(), image.width * 3) == 0) {
+        return {};
     }
+    return bytes;
+}
+
+std::string write_png(const std::string& path, const Image& image) {
+    if (image.empty()) return "cannot write an empty image to '" + path + "'";
+    const std::string bytes = encode_png(image);
+    std::FILE* file = bytes.empty() ? nullptr : std::fopen(path.c_str(), "wb");
+    if (file == nullptr) return "cannot write '" + path + "'";
+    const bool written = std::fwrite(bytes.data(), 1, bytes.size(), file) == bytes.size();
+    if (std::fclose(file) != 0 || !written) return "cannot write '" + path + "'";
     return {};
 }
 
@@ -29,7 +44,8 @@ Image read_png(const std::string& path, std::string* error) {
     int w = 0, h = 0, channels = 0;
     stbi_uc* data = stbi_load(path.c_str(), &w, &h, &channels, 4);
     if (data == nullptr) {
-        if (error) *error = "cannot read '" + path + "': " + (stbi_failure_reason() ? stbi_failure_reason() : "unknown error");
+        if (error)
+            *error = "cannot read '" + path + "': " + (stbi_failure_reason() ? stbi_failure_reason() : "unknown error");
         return {};
     }
     Image image(w, h);

@@ -1,8 +1,8 @@
-#include <gtest/gtest.h>
+#include "mote/render/image.hpp"
 
 #include <filesystem>
 
-#include "mote/render/image.hpp"
+#include <gtest/gtest.h>
 
 namespace mote::render {
 namespace {
@@ -22,6 +22,20 @@ TEST(Image, PngRoundTripKeepsRgbAndMakesAlphaOpaque) {
     EXPECT_TRUE(d.same_size);
     EXPECT_EQ(d.max, 0);
     EXPECT_EQ(b.at(2, 1).a, 255);
+}
+
+// The bytes the apps save atomically (io::save_file) are the file write_png writes.
+TEST(Image, EncodedBytesAreThePngFile) {
+    Image a(4, 3);
+    for (std::size_t i = 0; i < a.pixels.size(); ++i) a.pixels[i] = static_cast<std::uint8_t>(i * 7);
+    const std::string bytes = encode_png(a);
+    ASSERT_GT(bytes.size(), 8u);
+    EXPECT_EQ(bytes.substr(0, 8), std::string("\x89PNG\r\n\x1a\n", 8));
+    const std::string path = (std::filesystem::temp_directory_path() / "mote_image_encode_test.png").string();
+    ASSERT_EQ(write_png(path, a), "");
+    EXPECT_EQ(std::filesystem::file_size(path), bytes.size());
+    std::filesystem::remove(path);
+    EXPECT_TRUE(encode_png(Image{}).empty());
 }
 
 TEST(Image, ReadingAMissingFileSaysWhich) {

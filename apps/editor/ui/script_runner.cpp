@@ -1,11 +1,12 @@
 #include "script_runner.hpp"
 
-#include <epoxy/gl.h>
-
 #include <cmath>
 #include <cstring>
 #include <iostream>
 
+#include <epoxy/gl.h>
+
+#include "mote/io/save.hpp"
 #include "mote/render/image.hpp"
 
 namespace mote::editor::ui {
@@ -98,8 +99,8 @@ void ScriptRunner::after_frame(const Context& c, int width, int height, float pi
     const std::string path = std::move(screenshot_);
     screenshot_.clear();
     const render::Image image = read_back_buffer(width, height);
-    if (const std::string error = render::write_png(path, image); !error.empty()) {
-        fail(ScriptCommand{ScriptCommand::Kind::screenshot, 0, 0.0, path}, error);
+    if (const io::SaveResult saved = io::save_file(path, render::encode_png(image)); !saved.ok()) {
+        fail(ScriptCommand{ScriptCommand::Kind::screenshot, 0, 0.0, path}, saved.error);
         return;
     }
     const ViewportRect& v = c.ui.viewport;
