@@ -4,12 +4,13 @@
 // position pass and one velocity pass over a dense lattice. Items per second
 // are particles per second.
 
-#include <benchmark/benchmark.h>
-
 #include <random>
 
-#include "free_update.hpp"
+#include <benchmark/benchmark.h>
+
 #include "mote/tasks.hpp"
+
+#include "free_update.hpp"
 #include "particle_pool.hpp"
 #include "solvers/solver.hpp"
 

@@ -1,8 +1,5 @@
 #include "bench_command.hpp"
 
-#include <CLI/CLI.hpp>
-#include <nlohmann/json.hpp>
-
 #include <cstdio>
 #include <iostream>
 #include <memory>
@@ -11,12 +8,16 @@
 #include <string>
 #include <thread>
 
+#include <CLI/CLI.hpp>
+#include <nlohmann/json.hpp>
+
+#include "mote/mote.hpp"
+
 #include "bench/emitters.hpp"
 #include "bench/result_files.hpp"
 #include "bench/scaling.hpp"
 #include "bench/svg_chart.hpp"
 #include "bench/testing_grounds.hpp"
-#include "mote/mote.hpp"
 #include "number_checks.hpp"
 
 #ifndef MOTE_SOURCE_DIR
@@ -57,9 +58,10 @@ int run_grounds(const GroundsOptions& o) {
     bench::GroundOptions options;
     options.budget_ms = o.budget_ms;
     options.time_limit_s = o.time_limit_s;
-    std::printf("mote bench testing-grounds: solver %s, %u thread(s), %s, %u collision iteration(s) x %u substep(s), "
-                "budget %.1f ms\n",
-                o.solver.c_str(), o.threads, o.scheme.c_str(), iterations, substeps, o.budget_ms);
+    std::printf(
+        "mote bench testing-grounds: solver %s, %u thread(s), %s, %u collision iteration(s) x %u substep(s), "
+        "budget %.1f ms\n",
+        o.solver.c_str(), o.threads, o.scheme.c_str(), iterations, substeps, o.budget_ms);
     std::printf("%-44s %12s %10s %10s %9s %8s %12s %8s\n", "simulation", "particles", "inter", "boundary", "ms last",
                 "updates", "thesis", "x thesis");
     std::vector<bench::GroundResult> results;
@@ -71,9 +73,9 @@ int run_grounds(const GroundsOptions& o) {
         c.world.collision_substeps = substeps;
         c.world.collision_scheme = o.scheme == "jacobi" ? CollisionScheme::jacobi : CollisionScheme::gauss_seidel;
         const bench::GroundResult r = bench::run_ground(c, options);
-        std::printf("%-44s %12u %10u %10u %9.2f %8u %12u %8.0f%s\n", r.name.c_str(), r.particles, r.inter_collisions_last,
-                    r.boundary_collisions_last, r.last_update_ms, r.updates, r.thesis_particles,
-                    r.thesis_particles ? double(r.particles) / r.thesis_particles : 0.0,
+        std::printf("%-44s %12u %10u %10u %9.2f %8u %12u %8.0f%s\n", r.name.c_str(), r.particles,
+                    r.inter_collisions_last, r.boundary_collisions_last, r.last_update_ms, r.updates,
+                    r.thesis_particles, r.thesis_particles ? double(r.particles) / r.thesis_particles : 0.0,
                     r.stop_reason == "budget" ? "" : ("  (" + r.stop_reason + ")").c_str());
         std::fflush(stdout);
         results.push_back(r);
@@ -135,13 +137,13 @@ void add_bench_command(CLI::App& app, int& exit_code) {
         ->transform(whole_number(1, 64));
     grounds->add_option("--substeps", g->substeps, "Collision substeps per update (quality)")
         ->transform(whole_number(1, 64));
-    grounds->add_option("--scheme", g->scheme, "gauss_seidel or jacobi")->check(CLI::IsMember({"gauss_seidel", "jacobi"}));
+    grounds->add_option("--scheme", g->scheme, "gauss_seidel or jacobi")
+        ->check(CLI::IsMember({"gauss_seidel", "jacobi"}));
     grounds->add_option("--budget-ms", g->budget_ms, "Update budget in milliseconds")
         ->transform(real_number(0.1, 10000.0));
     grounds->add_option("--time-limit", g->time_limit_s, "Seconds at most per simulation")
         ->transform(real_number(1.0, 1e6));
-    grounds->add_option("--only", g->only, "Run only these configuration ids")
-        ->transform(whole_number(1, 1000));
+    grounds->add_option("--only", g->only, "Run only these configuration ids")->transform(whole_number(1, 1000));
     grounds->add_option("--json", g->json_path, "Write the results as JSON");
     grounds->add_option("--chart", g->chart_path, "Write an SVG bar chart");
     grounds->callback([g, &exit_code] {

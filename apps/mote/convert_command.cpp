@@ -1,18 +1,19 @@
 #include "convert_command.hpp"
 
-#include <CLI/CLI.hpp>
-
 #include <filesystem>
 #include <iostream>
 #include <memory>
 #include <optional>
 #include <string>
 
-#include "file_kind.hpp"
-#include "input_files.hpp"
+#include <CLI/CLI.hpp>
+
 #include "mote/io/emitter_file.hpp"
 #include "mote/io/resource_cache.hpp"
 #include "mote/io/scene_file.hpp"
+
+#include "file_kind.hpp"
+#include "input_files.hpp"
 
 namespace mote::cli {
 namespace {
@@ -80,7 +81,8 @@ int convert(const ConvertOptions& o) {
 
 void add_convert_command(CLI::App& app, int& exit_code) {
     auto o = std::make_shared<ConvertOptions>();
-    CLI::App* cmd = app.add_subcommand("convert", "Rewrite an emitter or scene file as JSON or binary (by OUT's extension)");
+    CLI::App* cmd =
+        app.add_subcommand("convert", "Rewrite an emitter or scene file as JSON or binary (by OUT's extension)");
     cmd->add_option("in", o->in, "An emitter or scene file, JSON or binary (the kind is read from the contents)")
         ->required();
     cmd->add_option("out", o->out, "the file to write: .json or .bin")->required();

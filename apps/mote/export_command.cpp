@@ -1,8 +1,8 @@
 #include "export_command.hpp"
 
-#include <CLI/CLI.hpp>
-
 #include <memory>
+
+#include <CLI/CLI.hpp>
 
 #include "number_checks.hpp"
 #include "run_command.hpp"

@@ -1,11 +1,11 @@
 #include "file_kind.hpp"
 
-#include <nlohmann/json.hpp>
-
 #include <filesystem>
 #include <fstream>
 #include <limits>
 #include <system_error>
+
+#include <nlohmann/json.hpp>
 
 #include "mote/io/limits.hpp"
 
@@ -115,9 +115,12 @@ std::optional<FileHeader> sniff_file(const std::string& path, std::string& error
             return std::nullopt;
         }
         const std::string_view tag = bytes.substr(4, 4);
-        if (tag == "EMTR") h.kind = FileKind::emitter;
-        else if (tag == "SCNE") h.kind = FileKind::scene;
-        else if (tag == "SNAP") h.kind = FileKind::snapshot;
+        if (tag == "EMTR")
+            h.kind = FileKind::emitter;
+        else if (tag == "SCNE")
+            h.kind = FileKind::scene;
+        else if (tag == "SNAP")
+            h.kind = FileKind::snapshot;
         else {
             error = "not a Mote file: unknown binary kind '" + std::string(tag) + "'";
             return std::nullopt;
@@ -134,10 +137,14 @@ std::optional<FileHeader> sniff_file(const std::string& path, std::string& error
         h.version = static_cast<std::uint32_t>(*json.version);
     }
     const std::string file_name = std::filesystem::path(path).filename().string();
-    if (format == "mote.scene") h.kind = FileKind::scene;
-    else if (format == "mote.emitter") h.kind = FileKind::emitter;
-    else if (file_name.find(".scene.") != std::string::npos) h.kind = FileKind::scene;
-    else if (file_name.find(".emitter.") != std::string::npos) h.kind = FileKind::emitter;
+    if (format == "mote.scene")
+        h.kind = FileKind::scene;
+    else if (format == "mote.emitter")
+        h.kind = FileKind::emitter;
+    else if (file_name.find(".scene.") != std::string::npos)
+        h.kind = FileKind::scene;
+    else if (file_name.find(".emitter.") != std::string::npos)
+        h.kind = FileKind::emitter;
     else if (!format.empty()) {
         error = "not a Mote file: format \"" + format + "\" (mote.emitter or mote.scene)";
         return std::nullopt;

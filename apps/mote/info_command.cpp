@@ -1,8 +1,5 @@
 #include "info_command.hpp"
 
-#include <CLI/CLI.hpp>
-#include <nlohmann/json.hpp>
-
 #include <charconv>
 #include <cstdint>
 #include <iostream>
@@ -11,11 +8,15 @@
 #include <string>
 #include <vector>
 
-#include "file_kind.hpp"
+#include <CLI/CLI.hpp>
+#include <nlohmann/json.hpp>
+
 #include "mote/io/emitter_file.hpp"
 #include "mote/io/resource_cache.hpp"
 #include "mote/io/scene_file.hpp"
 #include "mote/io/snapshot_file.hpp"
+
+#include "file_kind.hpp"
 
 namespace mote::cli {
 namespace {
@@ -28,8 +29,12 @@ struct InfoOptions {
 };
 
 // Enumerator names as files write them.
-std::string_view name(SpawnMode m) { return m == SpawnMode::single ? "single" : m == SpawnMode::burst ? "burst" : "flow"; }
-std::string_view name(ColliderType t) { return t == ColliderType::none ? "none" : t == ColliderType::point ? "point" : "sphere"; }
+std::string_view name(SpawnMode m) {
+    return m == SpawnMode::single ? "single" : m == SpawnMode::burst ? "burst" : "flow";
+}
+std::string_view name(ColliderType t) {
+    return t == ColliderType::none ? "none" : t == ColliderType::point ? "point" : "sphere";
+}
 std::string_view name(BoundaryEffect e) { return e == BoundaryEffect::contain ? "contain" : "kill"; }
 std::string_view name(SimulationSpace s) { return s == SimulationSpace::local ? "local" : "global"; }
 std::string_view name(BoundaryType t) {
@@ -98,9 +103,12 @@ std::string emitter_line(const EmitterDesc& d) {
     if (s.interval.mode != IntervalMode::none) line += " (" + std::string(name(s.interval.mode)) + ")";
     line += ", max " + std::to_string(s.max_particles) + " particles";
     const Lifetime& l = d.instantiation.lifetime;
-    if (l.mode == Lifetime::Mode::infinite) line += ", lifetime infinite";
-    else if (l.mode == Lifetime::Mode::fixed) line += ", lifetime " + number(l.value) + " s";
-    else line += ", lifetime " + number(l.min) + ".." + number(l.max) + " s";
+    if (l.mode == Lifetime::Mode::infinite)
+        line += ", lifetime infinite";
+    else if (l.mode == Lifetime::Mode::fixed)
+        line += ", lifetime " + number(l.value) + " s";
+    else
+        line += ", lifetime " + number(l.min) + ".." + number(l.max) + " s";
     const Collider& c = d.physics.collider;
     line += ", collider " + std::string(name(c.type));
     if (c.type == ColliderType::sphere) line += " r " + number(c.radius) + " m";
@@ -185,7 +193,8 @@ int info(const InfoOptions& o) {
     std::vector<std::string> lines;
 
     auto list_emitters = [&](const Json& emitters, const SceneDesc& scene, const WorldState* state) {
-        lines.push_back(std::to_string(scene.emitters.size()) + (scene.emitters.size() == 1 ? " emitter:" : " emitters:"));
+        lines.push_back(std::to_string(scene.emitters.size()) +
+                        (scene.emitters.size() == 1 ? " emitter:" : " emitters:"));
         for (std::size_t k = 0; k < scene.emitters.size(); ++k) {
             const SceneEmitter& e = scene.emitters[k];
             std::string line = "  " + (e.name.empty() ? std::string("(unnamed)") : e.name) + ": ";
@@ -236,7 +245,8 @@ int info(const InfoOptions& o) {
             j["particles"] = alive;
             j["world"] = world_json(s.scene.world);
             j["emitters"] = scene_emitters(s.scene, nullptr, &s.state);
-            lines.push_back("time " + number(static_cast<float>(s.time)) + " s, " + std::to_string(alive) + " particles alive");
+            lines.push_back("time " + number(static_cast<float>(s.time)) + " s, " + std::to_string(alive) +
+                            " particles alive");
             lines.push_back(world_line(s.scene.world));
             list_emitters(j["emitters"], s.scene, &s.state);
             break;

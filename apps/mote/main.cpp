@@ -1,9 +1,9 @@
 // mote: the command-line tool. Each subcommand lives in its own file.
 
-#include <CLI/CLI.hpp>
-
 #include <iostream>
 #include <new>
+
+#include <CLI/CLI.hpp>
 
 #include "bench_command.hpp"
 #include "convert_command.hpp"
@@ -15,9 +15,10 @@
 #include "validate_command.hpp"
 
 int main(int argc, char** argv) {
-    CLI::App app{"mote: a real-time 3D particle physics engine, headless. Runs, inspects, converts and exports\n"
-                 "simulations; every subcommand has --help.",
-                 "mote"};
+    CLI::App app{
+        "mote: a real-time 3D particle physics engine, headless. Runs, inspects, converts and exports\n"
+        "simulations; every subcommand has --help.",
+        "mote"};
     app.require_subcommand(1);
     app.footer(
         "Exit status: 0 success, 1 a failed check (a broken file, a write that failed), 2 bad usage.\n"

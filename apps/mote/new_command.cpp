@@ -1,8 +1,5 @@
 #include "new_command.hpp"
 
-#include <CLI/CLI.hpp>
-#include <nlohmann/json.hpp>
-
 #include <algorithm>
 #include <cstdio>
 #include <filesystem>
@@ -10,6 +7,9 @@
 #include <memory>
 #include <optional>
 #include <string>
+
+#include <CLI/CLI.hpp>
+#include <nlohmann/json.hpp>
 
 #include "mote/io/emitter_file.hpp"
 #include "mote/io/save.hpp"
@@ -94,9 +94,9 @@ int create(const NewOptions& o) {
     const bool named_scene = file.find(".scene.") != std::string::npos;
     const bool named_emitter = file.find(".emitter.") != std::string::npos;
     if ((p->kind == presets::Kind::emitter && named_scene) || (p->kind == presets::Kind::scene && named_emitter)) {
-        std::cerr << "mote new: '" << p->name << "' is " << (p->kind == presets::Kind::emitter ? "an emitter" : "a scene")
-                  << " preset: name the file *." << presets::to_string(p->kind) << extension << ", not '" << file
-                  << "'\n";
+        std::cerr << "mote new: '" << p->name << "' is "
+                  << (p->kind == presets::Kind::emitter ? "an emitter" : "a scene") << " preset: name the file *."
+                  << presets::to_string(p->kind) << extension << ", not '" << file << "'\n";
         return 2;
     }
     std::error_code ec;
@@ -146,8 +146,7 @@ void add_new_command(CLI::App& app, int& exit_code) {
         if (o->list) {
             exit_code = list(o->json);
         } else if (o->preset.empty()) {
-            std::cerr << "mote new: say which preset with --preset NAME (" << preset_names()
-                      << "), or --list them\n";
+            std::cerr << "mote new: say which preset with --preset NAME (" << preset_names() << "), or --list them\n";
             exit_code = 2;
         } else {
             exit_code = create(*o);

@@ -33,8 +33,10 @@ CLI::Validator whole_number(std::int64_t min, std::uint64_t max) {
         [min, max, rule](std::string& text) -> std::string {
             std::string_view digits(text);
             const bool negative = !digits.empty() && digits.front() == '-';
-            if (negative) digits.remove_prefix(1);
-            else digits = unsigned_text(text);
+            if (negative)
+                digits.remove_prefix(1);
+            else
+                digits = unsigned_text(text);
             // Digits only: from_chars would stop at "1.5"'s dot or "1e3"'s e.
             if (digits.empty() || digits.find_first_not_of("0123456789") != std::string_view::npos) {
                 return rule + text;

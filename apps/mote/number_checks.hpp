@@ -7,9 +7,9 @@
 // bad usage (exit status 2) naming the option, the rule and the value:
 //   --dt: must be a finite number in [1e-06, 10], got nan
 
-#include <CLI/CLI.hpp>
-
 #include <cstdint>
+
+#include <CLI/CLI.hpp>
 
 namespace mote::cli {
 

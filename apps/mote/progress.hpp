@@ -35,9 +35,9 @@ private:
     std::int64_t total_;
     Clock::time_point start_ = Clock::now();
     Clock::time_point last_draw_ = start_;
-    double window_ms_ = 0.0;       // frame times since the last draw
+    double window_ms_ = 0.0;  // frame times since the last draw
     std::int64_t window_frames_ = 0;
-    double shown_ms_ = 0.0;        // the ms per step shown: the last window's mean
+    double shown_ms_ = 0.0;  // the ms per step shown: the last window's mean
     std::int64_t done_ = 0;
     std::uint64_t alive_ = 0;
 };

@@ -22,11 +22,11 @@ struct RunOptions {
     std::optional<double> seconds;       ///< frames = ceil(seconds / dt)
     float dt = 1.0f / 60.0f;             ///< frame time (unit: s)
     bool json = false;
-    std::string progress = "auto";       ///< Progress::choose
-    std::string export_dir;              ///< empty: no export
+    std::string progress = "auto";  ///< Progress::choose
+    std::string export_dir;         ///< empty: no export
     std::int64_t every = 1;
     std::string format = "csv";
-    std::string snapshot;                ///< written at the end; empty: none
+    std::string snapshot;  ///< written at the end; empty: none
     /// What goes to stdout at the end: the run's summary (`mote run`) or the
     /// list of files written (`mote export`).
     enum class Report { summary, files } report = Report::summary;

@@ -1,16 +1,17 @@
 #include "validate_command.hpp"
 
-#include <CLI/CLI.hpp>
-#include <nlohmann/json.hpp>
-
 #include <iostream>
 #include <memory>
 #include <vector>
 
-#include "file_kind.hpp"
+#include <CLI/CLI.hpp>
+#include <nlohmann/json.hpp>
+
 #include "mote/io/emitter_file.hpp"
 #include "mote/io/resource_cache.hpp"
 #include "mote/io/snapshot_file.hpp"
+
+#include "file_kind.hpp"
 
 namespace mote::cli {
 namespace {
@@ -102,7 +103,8 @@ void add_validate_command(CLI::App& app, int& exit_code) {
     auto files = std::make_shared<std::vector<std::string>>();
     auto strict = std::make_shared<bool>(false);
     auto json = std::make_shared<bool>(false);
-    CLI::App* cmd = app.add_subcommand("validate", "Check emitter, scene and snapshot files (JSON or binary) and print every problem");
+    CLI::App* cmd = app.add_subcommand(
+        "validate", "Check emitter, scene and snapshot files (JSON or binary) and print every problem");
     cmd->add_option("files", *files,
                     "Emitter, scene or snapshot files, JSON or binary (the kind is read from the contents)")
         ->required();
@@ -111,7 +113,8 @@ void add_validate_command(CLI::App& app, int& exit_code) {
     cmd->footer(
         "Without --json: 'FILE: ok' or 'FILE: invalid' on stdout, each problem on stderr\n"
         "(file:line:column: path: rule, got value). With --json, one document on stdout and nothing on stderr:\n"
-        "{\"files\": [{\"file\", \"kind\", \"ok\", \"problems\": [{\"file\", \"line\", \"column\", \"path\", \"rule\",\n"
+        "{\"files\": [{\"file\", \"kind\", \"ok\", \"problems\": [{\"file\", \"line\", \"column\", \"path\", "
+        "\"rule\",\n"
         "\"value\", \"message\", \"severity\"}]}], \"ok\"}; line, column and value are null when unknown.\n"
         "Exit status 1 when any file is invalid (warnings alone leave it valid), either way.");
     cmd->callback([files, strict, json, &exit_code] {

@@ -32,9 +32,9 @@ public:
     bool finite(const std::string& field, double v);
     bool finite(const std::string& field, vec3 v);
 
-    void positive(const std::string& field, float v);                       // > 0
-    void non_negative(const std::string& field, float v);                   // >= 0
-    void in_range(const std::string& field, float v, float lo, float hi);   // [lo, hi]
+    void positive(const std::string& field, float v);                      // > 0
+    void non_negative(const std::string& field, float v);                  // >= 0
+    void in_range(const std::string& field, float v, float lo, float hi);  // [lo, hi]
     void each_positive(const std::string& field, vec3 v);
     void each_non_negative(const std::string& field, vec3 v);
     void each_in_range(const std::string& field, vec3 v, float lo, float hi);
@@ -56,7 +56,8 @@ public:
         }
         if (count == 0) return;
         std::string found = item(values[first]);
-        if (count > 1) found += " (" + std::to_string(count) + " of the " + std::to_string(values.size()) + " values break it)";
+        if (count > 1)
+            found += " (" + std::to_string(count) + " of the " + std::to_string(values.size()) + " values break it)";
         fail(field + "[" + std::to_string(first) + "]", rule, found);
     }
 

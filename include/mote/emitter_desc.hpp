@@ -37,11 +37,11 @@ inline constexpr std::uint64_t kMaxCyclesPerUpdate = 100'000;
 inline constexpr std::uint64_t kMaxShotsPerUpdate = 100'000;
 
 struct Playback {
-    bool loop = true;             ///< restart the emission cycle when it reaches duration
-    float duration = 5.0f;        ///< one emission cycle, the thesis's max time (unit: s, > 0, <= kMaxDuration)
-    float start_delay = 0.0f;     ///< emitter time before the first spawn after play (unit: s, >= 0)
-    float time_multiplier = 1.0f; ///< scales the emitter's clock (0 .. kMaxTimeMultiplier)
-    bool start_on_play = true;    ///< World::play() starts this instance
+    bool loop = true;              ///< restart the emission cycle when it reaches duration
+    float duration = 5.0f;         ///< one emission cycle, the thesis's max time (unit: s, > 0, <= kMaxDuration)
+    float start_delay = 0.0f;      ///< emitter time before the first spawn after play (unit: s, >= 0)
+    float time_multiplier = 1.0f;  ///< scales the emitter's clock (0 .. kMaxTimeMultiplier)
+    bool start_on_play = true;     ///< World::play() starts this instance
     bool operator==(const Playback&) const = default;
 };
 
@@ -61,10 +61,10 @@ enum class IntervalMode : std::uint8_t {
 /// `offset` seconds into itself when the cycle starts.
 struct SpawnInterval {
     IntervalMode mode = IntervalMode::none;
-    float on = 1.0f;                ///< (unit: s, > 0) intermittent
-    float off = 1.0f;               ///< (unit: s, >= 0) intermittent
-    std::vector<float> durations;   ///< custom: on, off, on, off... (unit: s, each >= 0, even count, sum > 0)
-    float offset = 0.0f;            ///< phase of the pattern at cycle start (unit: s, >= 0)
+    float on = 1.0f;               ///< (unit: s, > 0) intermittent
+    float off = 1.0f;              ///< (unit: s, >= 0) intermittent
+    std::vector<float> durations;  ///< custom: on, off, on, off... (unit: s, each >= 0, even count, sum > 0)
+    float offset = 0.0f;           ///< phase of the pattern at cycle start (unit: s, >= 0)
     bool operator==(const SpawnInterval&) const = default;
 };
 
@@ -99,13 +99,13 @@ enum class ShapeType : std::uint8_t {
 /// Where new particles appear, relative to the emitter's transform.
 struct SpawnShape {
     ShapeType type = ShapeType::point;
-    vec3 position{0.0f};                        ///< centre (unit: m)
-    quat orientation{1.0f, 0.0f, 0.0f, 0.0f};   ///< orients the box (spheres are symmetric)
-    vec3 normal{0.0f, 1.0f, 0.0f};              ///< circle and ring: the disc's normal (non-zero)
-    float radius = 1.0f;                        ///< circle, ring, sphere, hollow sphere (unit: m, > 0)
-    float ring_width = 0.2f;                    ///< ring: band width (unit: m, 0 .. 2 radius)
-    float thickness = 0.2f;                     ///< hollow sphere: shell thickness (unit: m, 0 .. radius)
-    vec3 box_size{1.0f};                        ///< box: full edge lengths (unit: m, each >= 0)
+    vec3 position{0.0f};                       ///< centre (unit: m)
+    quat orientation{1.0f, 0.0f, 0.0f, 0.0f};  ///< orients the box (spheres are symmetric)
+    vec3 normal{0.0f, 1.0f, 0.0f};             ///< circle and ring: the disc's normal (non-zero)
+    float radius = 1.0f;                       ///< circle, ring, sphere, hollow sphere (unit: m, > 0)
+    float ring_width = 0.2f;                   ///< ring: band width (unit: m, 0 .. 2 radius)
+    float thickness = 0.2f;                    ///< hollow sphere: shell thickness (unit: m, 0 .. radius)
+    vec3 box_size{1.0f};                       ///< box: full edge lengths (unit: m, each >= 0)
     bool operator==(const SpawnShape&) const = default;
 };
 
@@ -182,10 +182,10 @@ enum class ColliderType : std::uint8_t {
 
 struct Collider {
     ColliderType type = ColliderType::none;
-    FloatValue mass = FloatValue::fixed(1.0f);           ///< (unit: kg, > 0)
-    FloatValue radius = FloatValue::fixed(0.1f);         ///< sphere (unit: m, > 0)
-    FloatValue restitution = FloatValue::fixed(0.8f);    ///< (0 .. 1)
-    bool inter_collisions = false;                       ///< particles of this emitter collide with each other
+    FloatValue mass = FloatValue::fixed(1.0f);         ///< (unit: kg, > 0)
+    FloatValue radius = FloatValue::fixed(0.1f);       ///< sphere (unit: m, > 0)
+    FloatValue restitution = FloatValue::fixed(0.8f);  ///< (0 .. 1)
+    bool inter_collisions = false;                     ///< particles of this emitter collide with each other
     /// Two point colliders closer than this count as touching: points of zero
     /// size "barely collide" (thesis 5.2.1). (unit: m, >= 0)
     float point_contact_distance = 0.001f;
@@ -214,7 +214,10 @@ struct EmitterDesc {
 /// (normal +y) is pitch 0, where yaw has no effect (the thesis's gimbal lock).
 vec3 plane_normal_from_yaw_pitch(float yaw, float pitch);
 /// Inverse of plane_normal_from_yaw_pitch for a non-zero normal: {yaw, pitch}.
-struct YawPitch { float yaw; float pitch; };
+struct YawPitch {
+    float yaw;
+    float pitch;
+};
 YawPitch yaw_pitch_from_plane_normal(vec3 normal);
 
 }  // namespace mote

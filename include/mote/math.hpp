@@ -23,7 +23,7 @@ struct Aabb {
 
 /// Where an emitter instance sits in the world.
 struct Transform {
-    vec3 position{0.0f};              ///< (unit: m)
+    vec3 position{0.0f};                       ///< (unit: m)
     quat orientation{1.0f, 0.0f, 0.0f, 0.0f};  ///< unit quaternion (w, x, y, z)
     bool operator==(const Transform&) const = default;
 };

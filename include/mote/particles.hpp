@@ -32,7 +32,7 @@ struct ParticleView {
     std::span<const std::uint32_t> id;  ///< spawn index in the emitter's stream, unique until 2^32 spawns
     double time = 0.0;                  ///< the emitter's clock now (unit: s)
     SimulationSpace space = SimulationSpace::global;
-    Transform transform;                ///< the instance's transform
+    Transform transform;  ///< the instance's transform
 
     std::size_t size() const { return x.size(); }
     float age(std::size_t i) const { return static_cast<float>(time - static_cast<double>(birth_time[i])); }

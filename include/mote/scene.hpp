@@ -47,29 +47,29 @@ struct ParentMotion {
     Type type = Type::none;
 
     // circle
-    vec3 center{0.0f};                ///< (unit: m)
-    float radius = 1.0f;              ///< (unit: m, > 0)
+    vec3 center{0.0f};    ///< (unit: m)
+    float radius = 1.0f;  ///< (unit: m, > 0)
     /// Counter-clockwise about `axis` (right-hand rule); the default is a
     /// quarter turn a second, pi/2. (unit: rad/s, finite)
     float angular_speed = 1.5707964f;
-    vec3 axis{0.0f, 1.0f, 0.0f};      ///< (non-zero, normalised on use)
+    vec3 axis{0.0f, 1.0f, 0.0f};  ///< (non-zero, normalised on use)
     /// Angle at time 0, from the circle's start direction (see evaluate_motion). (unit: rad)
     float phase = 0.0f;
 
     // line
-    vec3 from{0.0f};                  ///< position at time 0 (unit: m)
-    vec3 to{1.0f, 0.0f, 0.0f};        ///< (unit: m)
-    float period = 2.0f;              ///< time from `from` to `to` (unit: s, > 0)
-    bool ping_pong = true;            ///< come back to `from`; otherwise jump back and repeat
+    vec3 from{0.0f};            ///< position at time 0 (unit: m)
+    vec3 to{1.0f, 0.0f, 0.0f};  ///< (unit: m)
+    float period = 2.0f;        ///< time from `from` to `to` (unit: s, > 0)
+    bool ping_pong = true;      ///< come back to `from`; otherwise jump back and repeat
 
     bool operator==(const ParentMotion&) const = default;
 };
 
 /// One emitter instance of a scene.
 struct SceneEmitter {
-    std::string name;          ///< for people and tools; need not be unique
-    Transform transform;       ///< placement; motion, when set, replaces its position
-    vec3 velocity{0.0f};       ///< parent velocity when motion is none (unit: m/s)
+    std::string name;     ///< for people and tools; need not be unique
+    Transform transform;  ///< placement; motion, when set, replaces its position
+    vec3 velocity{0.0f};  ///< parent velocity when motion is none (unit: m/s)
     ParentMotion motion;
     /// The emission resource; instances that name the same file share one.
     std::shared_ptr<EmitterDesc> emitter;
@@ -118,8 +118,8 @@ MotionSample evaluate_motion(const ParentMotion& motion, vec3 rest_position, vec
 /// A world built from a scene, with one instance per scene emitter in order.
 struct BuiltWorld {
     World world;
-    std::vector<EmitterId> ids;    ///< ids[k] is scene.emitters[k]; empty when problems
-    std::vector<Problem> problems; ///< validate(scene); nothing is built unless empty
+    std::vector<EmitterId> ids;     ///< ids[k] is scene.emitters[k]; empty when problems
+    std::vector<Problem> problems;  ///< validate(scene); nothing is built unless empty
 };
 
 /// Builds the world: instances stopped, in scene order, sharing the scene's

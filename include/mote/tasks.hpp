@@ -29,7 +29,8 @@ public:
     /// Convenience: calls f(range, worker) for every range.
     template <typename F>
     void for_each_range(std::uint32_t range_count, F&& f) {
-        run(range_count, [](void* c, std::uint32_t r, std::uint32_t w) { (*static_cast<F*>(c))(r, w); },
+        run(
+            range_count, [](void* c, std::uint32_t r, std::uint32_t w) { (*static_cast<F*>(c))(r, w); },
             static_cast<void*>(&f));
     }
 };

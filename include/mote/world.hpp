@@ -33,7 +33,7 @@ enum class BoundsMethod : std::uint8_t {
 
 enum class SolverKind : std::uint8_t {
     reference,  ///< the thesis's all-pairs loop, sequential; the oracle for faster solvers
-    grid,       ///< a grid of rows inside each emitter, pairs listed once per build and solved layer parity by layer parity
+    grid,  ///< a grid of rows inside each emitter, pairs listed once per build and solved layer parity by layer parity
 };
 
 /// How one inter-collision pass applies its corrections.
@@ -108,9 +108,9 @@ struct EmitterId {
 
 /// What one World::step did.
 struct StepResult {
-    std::uint32_t updates = 0;       ///< physics updates run
-    double simulated_time = 0.0;     ///< sum of their dts (unit: s)
-    double dropped_time = 0.0;       ///< frame time discarded by the substep cap (unit: s)
+    std::uint32_t updates = 0;    ///< physics updates run
+    double simulated_time = 0.0;  ///< sum of their dts (unit: s)
+    double dropped_time = 0.0;    ///< frame time discarded by the substep cap (unit: s)
 };
 
 /// Threads: a World is used from one thread at a time; none of its functions
@@ -160,7 +160,7 @@ public:
 
     // Playback -------------------------------------------------------------
 
-    void play(EmitterId id);     ///< from stopped: start over; from paused: resume
+    void play(EmitterId id);  ///< from stopped: start over; from paused: resume
     void pause(EmitterId id);
     void stop(EmitterId id);     ///< clears particles and time
     void restart(EmitterId id);  ///< stop, then play

@@ -32,7 +32,7 @@ struct EmitterState {
     std::shared_ptr<EmitterDesc> desc;  ///< the shared desc the instance follows
     EmitterDesc active;                 ///< the version being simulated
     bool has_active = false;
-    std::uint64_t ordinal = 0;          ///< creation ordinal: salts the random stream
+    std::uint64_t ordinal = 0;  ///< creation ordinal: salts the random stream
     std::uint64_t stream_key = 0;
     PlaybackState state = PlaybackState::stopped;
     double clock = 0.0;

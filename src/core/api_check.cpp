@@ -1,11 +1,11 @@
-#include "mote/check.hpp"
+#include "api_check.hpp"
 
 #include <atomic>
 #include <cstdio>
 #include <cstdlib>
 #include <string>
 
-#include "api_check.hpp"
+#include "mote/check.hpp"
 
 namespace mote {
 namespace {

@@ -9,7 +9,7 @@ namespace mote::detail {
 
 }  // namespace mote::detail
 
-#define MOTE_CHECK(condition, message)                                                \
-    do {                                                                              \
+#define MOTE_CHECK(condition, message)                                                           \
+    do {                                                                                         \
         if (!(condition)) ::mote::detail::check_failed(#condition, message, __FILE__, __LINE__); \
     } while (false)

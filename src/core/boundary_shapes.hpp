@@ -9,6 +9,7 @@
 #include <cmath>
 
 #include "mote/emitter_desc.hpp"
+
 #include "select.hpp"
 
 namespace mote::detail {

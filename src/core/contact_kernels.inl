@@ -4,8 +4,9 @@
 // time. Every lane does the same IEEE operations in either: the same bits.
 
 template <bool First, bool Ages, bool LifetimeColumn, bool RadiusColumn, bool Anchored>
-KERNEL_ATTR void KERNEL_NAME(predict_range)(CollisionParticles& p, std::uint8_t* __restrict dead, std::uint32_t* __restrict hits,
-                   const PredictPass& u, std::uint32_t begin, std::uint32_t end, PredictOut& out) {
+KERNEL_ATTR void KERNEL_NAME(predict_range)(CollisionParticles& p, std::uint8_t* __restrict dead,
+                                            std::uint32_t* __restrict hits, const PredictPass& u, std::uint32_t begin,
+                                            std::uint32_t end, PredictOut& out) {
     float* __restrict x = p.x;
     float* __restrict y = p.y;
     float* __restrict z = p.z;
@@ -50,7 +51,8 @@ KERNEL_ATTR void KERNEL_NAME(predict_range)(CollisionParticles& p, std::uint8_t*
             dead[i] = live ? 0 : 1;
         }
         lox = lesser(lox, live ? nx : kInf), loy = lesser(loy, live ? ny : kInf), loz = lesser(loz, live ? nz : kInf);
-        hix = greater(hix, live ? nx : -kInf), hiy = greater(hiy, live ? ny : -kInf), hiz = greater(hiz, live ? nz : -kInf);
+        hix = greater(hix, live ? nx : -kInf), hiy = greater(hiy, live ? ny : -kInf),
+        hiz = greater(hiz, live ? nz : -kInf);
         speed2 = greater(speed2, live ? ux * ux + uy * uy + uz * uz : 0.0f);
         if constexpr (RadiusColumn) max_radius = greater(max_radius, live ? radius[i] : 0.0f);
         if constexpr (Anchored) {
@@ -69,8 +71,9 @@ KERNEL_ATTR void KERNEL_NAME(predict_range)(CollisionParticles& p, std::uint8_t*
 }
 
 template <BoundaryType Shape, bool Kill, bool RadiusColumn>
-KERNEL_ATTR void KERNEL_NAME(project_range)(CollisionParticles& p, std::uint8_t* __restrict dead, std::uint32_t* __restrict hits, const Walls& w,
-                   std::uint32_t begin, std::uint32_t end, std::uint32_t& out) {
+KERNEL_ATTR void KERNEL_NAME(project_range)(CollisionParticles& p, std::uint8_t* __restrict dead,
+                                            std::uint32_t* __restrict hits, const Walls& w, std::uint32_t begin,
+                                            std::uint32_t end, std::uint32_t& out) {
     float* __restrict x = p.x;
     float* __restrict y = p.y;
     float* __restrict z = p.z;
@@ -89,7 +92,7 @@ KERNEL_ATTR void KERNEL_NAME(project_range)(CollisionParticles& p, std::uint8_t*
         Moving m{x[i], y[i], z[i], tx[i], ty[i], tz[i], vx[i], vy[i], vz[i], hits[i]};
         const float r = RadiusColumn ? radius[i] : radius_constant;
         const std::uint32_t touched = project<Shape, Kill>(w, r, m);
-        count += live & ((touched & kWallBits) != 0) ? 1u : 0u;
+        count += (live & ((touched & kWallBits) != 0)) ? 1u : 0u;
         if constexpr (Kill) {
             dead[i] = static_cast<std::uint8_t>(dead[i] | static_cast<std::uint8_t>(touched != 0));
         } else {
@@ -102,8 +105,9 @@ KERNEL_ATTR void KERNEL_NAME(project_range)(CollisionParticles& p, std::uint8_t*
 }
 
 template <BoundaryType Shape, bool Kill, bool RadiusColumn, bool Measure>
-KERNEL_ATTR void KERNEL_NAME(derive_range)(CollisionParticles& p, std::uint8_t* __restrict dead, std::uint32_t* __restrict hits, const Walls& w,
-                  vec3 origin, std::uint32_t begin, std::uint32_t end, DeriveOut& out) {
+KERNEL_ATTR void KERNEL_NAME(derive_range)(CollisionParticles& p, std::uint8_t* __restrict dead,
+                                           std::uint32_t* __restrict hits, const Walls& w, vec3 origin,
+                                           std::uint32_t begin, std::uint32_t end, DeriveOut& out) {
     float* __restrict x = p.x;
     float* __restrict y = p.y;
     float* __restrict z = p.z;
@@ -134,7 +138,7 @@ KERNEL_ATTR void KERNEL_NAME(derive_range)(CollisionParticles& p, std::uint8_t* 
               uz = bz + (qz - sz[i] - m.tz) * inverse_dt;
         if constexpr (Kill) {
             dead[i] = static_cast<std::uint8_t>(dead[i] | static_cast<std::uint8_t>(now_touched != 0));
-            hits[i] = live & (now_touched != 0) ? 1u : 0u;  // killed now
+            hits[i] = (live & (now_touched != 0)) ? 1u : 0u;  // killed now
             live = live & (now_touched == 0);
         } else {
             const std::uint32_t touched = hits[i] | now_touched;
@@ -147,8 +151,10 @@ KERNEL_ATTR void KERNEL_NAME(derive_range)(CollisionParticles& p, std::uint8_t* 
             const float ox = qx - origin.x, oy = qy - origin.y, oz = qz - origin.z;
             d2 = greater(d2, live ? ox * ox + oy * oy + oz * oz : 0.0f);
             s2 = greater(s2, live ? ux * ux + uy * uy + uz * uz : 0.0f);
-            lox = lesser(lox, live ? qx : kInf), loy = lesser(loy, live ? qy : kInf), loz = lesser(loz, live ? qz : kInf);
-            hix = greater(hix, live ? qx : -kInf), hiy = greater(hiy, live ? qy : -kInf), hiz = greater(hiz, live ? qz : -kInf);
+            lox = lesser(lox, live ? qx : kInf), loy = lesser(loy, live ? qy : kInf),
+            loz = lesser(loz, live ? qz : kInf);
+            hix = greater(hix, live ? qx : -kInf), hiy = greater(hiy, live ? qy : -kInf),
+            hiz = greater(hiz, live ? qz : -kInf);
         }
     }
     // Counted apart: a count in the loop above keeps it from vectorising.

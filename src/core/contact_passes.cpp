@@ -11,9 +11,10 @@
 #include <limits>
 #include <vector>
 
+#include "mote/tasks.hpp"
+
 #include "boundary_shapes.hpp"
 #include "dispatch.hpp"
-#include "mote/tasks.hpp"
 #include "refill.hpp"
 #include "select.hpp"
 #include "simd.hpp"
@@ -25,9 +26,9 @@ constexpr std::uint32_t kRange = 1u << 14;  // particles per range: fixed, whate
 constexpr float kInf = std::numeric_limits<float>::infinity();
 
 // Walls a particle touched in the substep, one bit each.
-constexpr std::uint32_t kHitLow[3] = {1, 2, 4};   // box: the min side of x, y, z
+constexpr std::uint32_t kHitLow[3] = {1, 2, 4};  // box: the min side of x, y, z
 constexpr std::uint32_t kHitHigh[3] = {8, 16, 32};
-constexpr std::uint32_t kHitSurface = 1;          // plane, sphere
+constexpr std::uint32_t kHitSurface = 1;  // plane, sphere
 
 template <class Out, class Fn>
 void run_ranges(std::uint32_t n, TaskSystem& tasks, std::vector<Out>& outs, Fn&& fn) {
@@ -46,7 +47,6 @@ struct PredictOut {
     float lo[3] = {kInf, kInf, kInf}, hi[3] = {-kInf, -kInf, -kInf};
     float max_radius = 0.0f, displacement2 = 0.0f, speed2 = 0.0f;
 };
-
 
 // ---------------------------------------------------------------- the boundary as positions
 
@@ -74,7 +74,7 @@ struct Moving {
 // One axis of a box: clamps q into [lo, hi]; returns the wall bits touched.
 inline std::uint32_t clamp_axis(float& q, float& t, float v, bool carried, float threshold, AxisRange range,
                                 std::uint32_t low_bit, std::uint32_t high_bit) {
-    const bool below = q < range.lo, above = q > range.hi;
+    const bool below = q<range.lo, above = q> range.hi;
     const float depth = below ? range.lo - q : (above ? q - range.hi : 0.0f);
     const float outward = below ? -v : v;
     const bool impact = carried | (outward > threshold);
@@ -93,7 +93,8 @@ inline std::uint32_t project(const Walls& w, float r, Moving& m) {
         const bool outside = c < 0.0f;
         if constexpr (!Kill) {
             const float push = outside ? -c : 0.0f;
-            const bool impact = (m.flags & kTeleported) != 0 || -(w.n.x * m.vx + w.n.y * m.vy + w.n.z * m.vz) > w.threshold;
+            const bool impact =
+                (m.flags & kTeleported) != 0 || -(w.n.x * m.vx + w.n.y * m.vy + w.n.z * m.vz) > w.threshold;
             const float teleport = impact ? push : 0.0f;
             m.qx += w.n.x * push, m.qy += w.n.y * push, m.qz += w.n.z * push;
             m.tx += w.n.x * teleport, m.ty += w.n.y * teleport, m.tz += w.n.z * teleport;
@@ -187,7 +188,6 @@ struct DeriveOut {
     float d2 = 0.0f, s2 = 0.0f;
     float lo[3] = {kInf, kInf, kInf}, hi[3] = {-kInf, -kInf, -kInf};
 };
-
 
 #define KERNEL_ATTR
 #define KERNEL_NAME(name) name##_sse2
@@ -284,7 +284,8 @@ std::uint32_t project_boundary(CollisionParticles& p, std::uint8_t* dead, std::u
     with_boundary(pass, [&](auto shape, auto kill) {
         constexpr BoundaryType Shape = decltype(shape)::value;
         constexpr bool Kill = decltype(kill)::value;
-        fn = p.radius.data != nullptr ? MOTE_PICK(project_range, Shape, Kill, true) : MOTE_PICK(project_range, Shape, Kill, false);
+        fn = p.radius.data != nullptr ? MOTE_PICK(project_range, Shape, Kill, true)
+                                      : MOTE_PICK(project_range, Shape, Kill, false);
     });
     const Walls w = walls_of(pass);
     thread_local std::vector<std::uint32_t> outs;

@@ -35,10 +35,10 @@ struct PredictPass {
 
 struct PredictResult {
     std::uint32_t expired = 0;
-    Aabb bounds;                    ///< of the live particles; min > max when there are none
-    float max_radius = 0.0f;        ///< of the live particles, when radii are stored
-    float max_displacement2 = 0.0f; ///< squared, from the anchors
-    float max_speed2 = 0.0f;        ///< of the live particles, after the substep's acceleration
+    Aabb bounds;                     ///< of the live particles; min > max when there are none
+    float max_radius = 0.0f;         ///< of the live particles, when radii are stored
+    float max_displacement2 = 0.0f;  ///< squared, from the anchors
+    float max_speed2 = 0.0f;         ///< of the live particles, after the substep's acceleration
 };
 
 /// `hits` (walls touched in the substep) gets cleared; `dead` is written on the first substep.

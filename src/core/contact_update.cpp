@@ -51,7 +51,8 @@ CollisionParticles collision_view(EmitterInstance& instance, const UpdateSetting
     c.may_die = d.physics.boundary.type != BoundaryType::none && d.physics.boundary.effect == BoundaryEffect::kill;
     c.scheme = settings.collision_scheme;
     c.max_radius = constant_radius(d);
-    c.contact_margin = d.physics.collider.type == ColliderType::point ? d.physics.collider.point_contact_distance : 0.0f;
+    c.contact_margin =
+        d.physics.collider.type == ColliderType::point ? d.physics.collider.point_contact_distance : 0.0f;
     return c;
 }
 
@@ -74,9 +75,9 @@ MotionOutcome contact_phase(EmitterInstance& instance, const UpdateFrame& frame,
     scratch.fit(pool.capacity());
     PoolColumns columns{pool, instance.dead, {{&scratch.sx, &scratch.sy, &scratch.sz}}};
     const float h = frame.step / float(frame.substeps);
-    const BoundaryPass boundary{frame.collides && d.physics.boundary.type != BoundaryType::none ? &d.physics.boundary
-                                                                                               : nullptr,
-                                settings.restitution_threshold};
+    const BoundaryPass boundary{
+        frame.collides && d.physics.boundary.type != BoundaryType::none ? &d.physics.boundary : nullptr,
+        settings.restitution_threshold};
     MotionOutcome out;
     float skin = 0.0f;  // of the lists built last
     for (std::uint32_t sub = 0; sub < frame.substeps; ++sub) {

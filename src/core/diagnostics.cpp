@@ -3,8 +3,9 @@
 #include <algorithm>
 #include <vector>
 
-#include "emitter_instance.hpp"
 #include "mote/tasks.hpp"
+
+#include "emitter_instance.hpp"
 #include "solvers/solver.hpp"
 #include "world_impl.hpp"
 
@@ -58,7 +59,8 @@ ContactStats contact_stats(const World& world, EmitterId id) {
     const detail::CollisionParticles& p = r.view;
     for (const detail::Contact& c : contacts) {
         const double ra = p.radius[c.a], rb = p.radius[c.b];
-        const double dx = double(p.x[c.a]) - p.x[c.b], dy = double(p.y[c.a]) - p.y[c.b], dz = double(p.z[c.a]) - p.z[c.b];
+        const double dx = double(p.x[c.a]) - p.x[c.b], dy = double(p.y[c.a]) - p.y[c.b],
+                     dz = double(p.z[c.a]) - p.z[c.b];
         const double overlap = (ra + rb - std::sqrt(dx * dx + dy * dy + dz * dz)) / (0.5 * (ra + rb));
         sum += overlap;
         worst = std::max(worst, overlap);
@@ -74,13 +76,15 @@ EnergyStats energy_stats(const World& world, EmitterId id) {
     const EmitterDesc& d = instance.active;
     const detail::ParticlePool& pool = instance.pool;
     const detail::ColumnRef inv_mass = detail::column_ref(pool.inv_mass, detail::constant_inv_mass(d));
-    const bool gravity = d.physics.forces.mode == ForceMode::gravity || d.physics.forces.mode == ForceMode::gravity_and_wind;
+    const bool gravity =
+        d.physics.forces.mode == ForceMode::gravity || d.physics.forces.mode == ForceMode::gravity_and_wind;
     const double g = gravity ? d.physics.forces.gravity : 0.0;
     const ParticleView view = world.particles(id);
     EnergyStats e;
     for (std::uint32_t i = 0; i < pool.size; ++i) {
         const double m = d.physics.collider.type == ColliderType::none ? 1.0 : 1.0 / inv_mass[i];
-        const double v2 = double(pool.vx[i]) * pool.vx[i] + double(pool.vy[i]) * pool.vy[i] + double(pool.vz[i]) * pool.vz[i];
+        const double v2 =
+            double(pool.vx[i]) * pool.vx[i] + double(pool.vy[i]) * pool.vy[i] + double(pool.vz[i]) * pool.vz[i];
         e.kinetic += 0.5 * m * v2;
         e.potential += m * g * view.world_position(i).y;
     }

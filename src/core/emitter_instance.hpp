@@ -11,6 +11,7 @@
 #include "mote/stats.hpp"
 #include "mote/validate.hpp"
 #include "mote/world.hpp"
+
 #include "particle_pool.hpp"
 #include "solvers/pool_reorder.hpp"
 #include "solvers/solver.hpp"
@@ -33,7 +34,7 @@ struct EmitterInstance {
     std::shared_ptr<EmitterDesc> desc;  // shared and editable by the host
     EmitterDesc active;                 // the last valid version of *desc, the one simulated
     bool has_active = false;
-    EmitterDesc rejected;               // the last invalid version seen, so it is validated once
+    EmitterDesc rejected;  // the last invalid version seen, so it is validated once
     std::vector<Problem> problems;
 
     std::uint64_t stream_key = 0;  // desc.seed mixed with the instance's creation ordinal
@@ -43,9 +44,9 @@ struct EmitterInstance {
     vec3 velocity{0.0f};
 
     PlaybackState state = PlaybackState::stopped;
-    double clock = 0.0;           // emitter time since play (unit: s)
-    double flow_carry = 0.0;      // fraction of a flow particle owed
-    std::uint64_t next_spawn = 0; // spawn index of the next particle: the random stream's position
+    double clock = 0.0;            // emitter time since play (unit: s)
+    double flow_carry = 0.0;       // fraction of a flow particle owed
+    std::uint64_t next_spawn = 0;  // spawn index of the next particle: the random stream's position
 
     ParticlePool pool;
     std::vector<std::uint8_t> dead;  // scratch: flags of the current update

@@ -144,8 +144,8 @@ void update_emitter(EmitterInstance& instance, float dt, const UpdateSettings& s
     const UpdateFrame frame = frame_of(instance, dt, settings);
     spawn_phase(instance, frame);
     timer.lap(stats.phases.spawn_ms);
-    const MotionOutcome motion = frame.inter ? contact_phase(instance, frame, settings, timer)
-                                             : free_phase(instance, frame, settings);
+    const MotionOutcome motion =
+        frame.inter ? contact_phase(instance, frame, settings, timer) : free_phase(instance, frame, settings);
     if (!frame.inter) timer.lap(stats.phases.integrate_ms);
     instance.clock = frame.t1;
     remove_phase(instance, motion, settings);

@@ -10,8 +10,9 @@
 #include <limits>
 #include <vector>
 
-#include "boundary_shapes.hpp"
 #include "mote/tasks.hpp"
+
+#include "boundary_shapes.hpp"
 #include "refill.hpp"
 #include "select.hpp"
 #include "simd.hpp"

@@ -11,8 +11,9 @@
 #include <cstdint>
 #include <span>
 
-#include "kernels.hpp"
 #include "mote/emitter_desc.hpp"
+
+#include "kernels.hpp"
 #include "measure.hpp"
 
 namespace mote {
@@ -24,13 +25,13 @@ namespace mote::detail {
 struct FreeUpdate {
     vec3 acceleration{0.0f};
     float dt = 0.0f;
-    bool ages = false;        // lifetimes are finite: flag the expired
+    bool ages = false;  // lifetimes are finite: flag the expired
     ColumnRef lifetime;
     float now = 0.0f;
     const Boundary* boundary = nullptr;  // null: no boundary in this pass
     float restitution_threshold = 0.0f;
     ColumnRef radius;
-    bool measure = false;     // max distance, max speed and (with exact_box) the box
+    bool measure = false;  // max distance, max speed and (with exact_box) the box
     bool exact_box = false;
     vec3 origin{0.0f};
 };

@@ -4,8 +4,9 @@
 // lane does the same IEEE operations in either: the same bits.
 
 // One axis of a box: reflect (scaled by e) if crossing while moving out, else clamp.
-KERNEL_ATTR inline void KERNEL_NAME(box_axis)(float& p, float& v, float lo, float hi, float restitution, float threshold, std::uint32_t& hit) {
-    const bool below = p < lo, above = p > hi;
+KERNEL_ATTR inline void KERNEL_NAME(box_axis)(float& p, float& v, float lo, float hi, float restitution,
+                                              float threshold, std::uint32_t& hit) {
+    const bool below = p<lo, above = p> hi;
     const bool out_moving = (below & (v < 0.0f)) | (above & (v > 0.0f));
     const float e = std::abs(v) < threshold ? 0.0f : restitution;
     const float wall = below ? lo : hi;
@@ -17,8 +18,8 @@ KERNEL_ATTR inline void KERNEL_NAME(box_axis)(float& p, float& v, float lo, floa
 }
 
 template <BoundaryType Shape, bool Kill, bool Ages, bool RadiusColumn, bool LifetimeColumn, bool Measure>
-KERNEL_ATTR void KERNEL_NAME(range_pass)(ParticlePool& pool, const FreeUpdate& u, std::uint8_t* __restrict dead, std::uint32_t begin,
-                std::uint32_t end, RangeOut& out) {
+KERNEL_ATTR void KERNEL_NAME(range_pass)(ParticlePool& pool, const FreeUpdate& u, std::uint8_t* __restrict dead,
+                                         std::uint32_t begin, std::uint32_t end, RangeOut& out) {
     float* __restrict x = pool.x.data();
     float* __restrict y = pool.y.data();
     float* __restrict z = pool.z.data();

@@ -4,6 +4,7 @@
 // taken by the last pass of an update's motion (free_update.cpp, contact_passes.cpp).
 
 #include "mote/math.hpp"
+
 #include "particle_pool.hpp"
 
 namespace mote::detail {
@@ -11,7 +12,7 @@ namespace mote::detail {
 struct Extent {
     float max_distance2 = 0.0f;  // from `origin`
     float max_speed2 = 0.0f;
-    Aabb box;                    // of the positions; empty pool: min > max
+    Aabb box;  // of the positions; empty pool: min > max
 };
 
 /// The world-space box of a simulation-space box under `transform`.

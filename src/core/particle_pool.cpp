@@ -22,7 +22,8 @@ void ParticlePool::reserve(std::uint32_t needed, std::uint32_t limit) {
     if (needed <= capacity()) return;
     std::uint64_t grown = std::max<std::uint64_t>(kMinCapacity, capacity());
     while (grown < needed) grown *= 2;
-    const auto target = static_cast<std::size_t>(std::max<std::uint64_t>(needed, std::min<std::uint64_t>(grown, limit)));
+    const auto target =
+        static_cast<std::size_t>(std::max<std::uint64_t>(needed, std::min<std::uint64_t>(grown, limit)));
     for (auto* column : {&x, &y, &z, &vx, &vy, &vz, &birth_time}) column->resize(target);
     id.resize(target);
     for (auto* column : {&lifetime, &inv_mass, &radius, &restitution}) {

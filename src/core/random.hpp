@@ -32,8 +32,8 @@ constexpr std::uint64_t mix64(std::uint64_t z) {
 
 constexpr std::uint64_t random_bits(std::uint64_t seed, std::uint64_t spawn_index, RandomStream stream) {
     const std::uint64_t key = mix64(seed + 0x9E3779B97F4A7C15ull);
-    const std::uint64_t counter = spawn_index * static_cast<std::uint64_t>(RandomStream::count) +
-                                  static_cast<std::uint64_t>(stream);
+    const std::uint64_t counter =
+        spawn_index * static_cast<std::uint64_t>(RandomStream::count) + static_cast<std::uint64_t>(stream);
     return mix64(key ^ mix64(counter + 0x632BE59BD9B4E019ull));
 }
 

@@ -35,8 +35,8 @@ void circle_basis(vec3 axis, glm::dvec3& u, glm::dvec3& v) {
 }  // namespace
 
 bool SceneEmitter::operator==(const SceneEmitter& other) const {
-    const bool same_emitter = emitter == other.emitter ||
-                              (emitter != nullptr && other.emitter != nullptr && *emitter == *other.emitter);
+    const bool same_emitter =
+        emitter == other.emitter || (emitter != nullptr && other.emitter != nullptr && *emitter == *other.emitter);
     return same_emitter && name == other.name && transform == other.transform && velocity == other.velocity &&
            motion == other.motion && emitter_path == other.emitter_path;
 }

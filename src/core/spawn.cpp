@@ -37,7 +37,8 @@ void spawn_particles(EmitterInstance& instance, std::uint32_t count, float birth
     // The parent's velocity in the simulation space.
     vec3 inherited{0.0f};
     if (d.space.inherit_velocity) {
-        inherited = d.space.inherit_factor * (global ? instance.velocity : glm::inverse(t.orientation) * instance.velocity);
+        inherited =
+            d.space.inherit_factor * (global ? instance.velocity : glm::inverse(t.orientation) * instance.velocity);
     }
     const Lifetime& lifetime = d.instantiation.lifetime;
     const Collider& collider = d.physics.collider;
@@ -63,7 +64,8 @@ void spawn_particles(EmitterInstance& instance, std::uint32_t count, float birth
             const float u = random_unit(key, index, RandomStream::lifetime);
             pool.lifetime.data[i] = lifetime.min + (lifetime.max - lifetime.min) * u;
         }
-        if (pool.inv_mass.stored) pool.inv_mass.data[i] = 1.0f / collider.mass.at(random_unit(key, index, RandomStream::mass));
+        if (pool.inv_mass.stored)
+            pool.inv_mass.data[i] = 1.0f / collider.mass.at(random_unit(key, index, RandomStream::mass));
         if (pool.radius.stored) pool.radius.data[i] = collider.radius.at(random_unit(key, index, RandomStream::radius));
         if (pool.restitution.stored) {
             pool.restitution.data[i] = collider.restitution.at(random_unit(key, index, RandomStream::restitution));

@@ -20,10 +20,8 @@ public:
     }
 
     template <typename T>
-        requires std::is_trivially_copyable_v<T>
-    void add(const T& value) {
-        add_bytes(&value, sizeof(T));
-    }
+    requires std::is_trivially_copyable_v<T>
+    void add(const T& value) { add_bytes(&value, sizeof(T)); }
 
     template <typename T>
     void add_span(std::span<const T> values) {

@@ -11,14 +11,14 @@
 namespace mote::detail {
 
 struct UpdateFrame {
-    double t0 = 0.0, t1 = 0.0;      ///< the emitter clock's interval (unit: s)
-    float step = 0.0f;              ///< t1 - t0: the update's dt, time multiplier applied (unit: s)
-    vec3 acceleration{0.0f};        ///< gravity and wind in the simulation space (unit: m/s^2)
-    bool collides = false;          ///< the particles have a collider: the boundary applies
-    bool inter = false;             ///< ... and collide with each other
-    bool ages = false;              ///< lifetimes are finite
+    double t0 = 0.0, t1 = 0.0;  ///< the emitter clock's interval (unit: s)
+    float step = 0.0f;          ///< t1 - t0: the update's dt, time multiplier applied (unit: s)
+    vec3 acceleration{0.0f};    ///< gravity and wind in the simulation space (unit: m/s^2)
+    bool collides = false;      ///< the particles have a collider: the boundary applies
+    bool inter = false;         ///< ... and collide with each other
+    bool ages = false;          ///< lifetimes are finite
     bool kill_boundary = false;
-    vec3 origin{0.0f};              ///< max distance is measured from here (the emitter in the simulation space)
+    vec3 origin{0.0f};  ///< max distance is measured from here (the emitter in the simulation space)
     std::uint32_t substeps = 1;
 };
 

@@ -115,7 +115,8 @@ void check_instantiation(Checker& c, const Instantiation& in) {
         case ShapeType::ring:
             c.non_zero("instantiation.shape.normal", s.normal);
             c.positive("instantiation.shape.radius", s.radius);
-            if (std::isfinite(s.radius)) c.in_range("instantiation.shape.ring_width", s.ring_width, 0.0f, 2.0f * s.radius);
+            if (std::isfinite(s.radius))
+                c.in_range("instantiation.shape.ring_width", s.ring_width, 0.0f, 2.0f * s.radius);
             break;
         case ShapeType::sphere: c.positive("instantiation.shape.radius", s.radius); break;
         case ShapeType::hollow_sphere:
@@ -155,7 +156,8 @@ void check_physics(Checker& c, const Physics& p, const Space& space) {
     }
     if (b.type == BoundaryType::plane) c.non_zero("physics.boundary.plane_normal", b.plane_normal);
     if (b.type == BoundaryType::sphere) c.positive("physics.boundary.sphere_radius", b.sphere_radius);
-    if (b.type == BoundaryType::box && !(b.box_min.x < b.box_max.x && b.box_min.y < b.box_max.y && b.box_min.z < b.box_max.z)) {
+    if (b.type == BoundaryType::box &&
+        !(b.box_min.x < b.box_max.x && b.box_min.y < b.box_max.y && b.box_min.z < b.box_max.z)) {
         c.fail("physics.boundary.box_max", "must be > box_min on every axis",
                format(b.box_max) + " with box_min " + format(b.box_min));
     }
@@ -167,7 +169,8 @@ void check_physics(Checker& c, const Physics& p, const Space& space) {
     c.value("physics.collider.radius", col.radius,
             col.type == ColliderType::sphere ? Checker::Rule::positive : Checker::Rule::any);
     c.value("physics.collider.restitution", col.restitution, any ? Checker::Rule::unit_interval : Checker::Rule::any);
-    if (col.type == ColliderType::point) c.non_negative("physics.collider.point_contact_distance", col.point_contact_distance);
+    if (col.type == ColliderType::point)
+        c.non_negative("physics.collider.point_contact_distance", col.point_contact_distance);
 }
 
 }  // namespace

@@ -5,6 +5,8 @@
 // run can produce (NaN, negative radii, particles born in the future, more
 // than max_particles), which would otherwise crash, stall or spread NaN.
 
+#include "mote/validate_state.hpp"
+
 #include <algorithm>
 #include <array>
 #include <charconv>
@@ -14,7 +16,6 @@
 
 #include "mote/checker.hpp"
 #include "mote/format_value.hpp"
-#include "mote/validate_state.hpp"
 
 namespace mote {
 namespace {
@@ -81,7 +82,8 @@ void check_stored(Checker& c, const ParticleState& p, const EmitterDesc& active,
     for (int k = 0; k < 4; ++k) {
         if (optional[k]->stored == wanted[k]) continue;
         c.fail(path + "." + kOptionalNames[k],
-               wanted[k] ? "must be stored: the active desc makes it random" : "must not be stored: the active desc fixes it",
+               wanted[k] ? "must be stored: the active desc makes it random"
+                         : "must not be stored: the active desc fixes it",
                optional[k]->stored ? "stored" : "not stored");
     }
 }
@@ -110,7 +112,8 @@ void check_values(Checker& c, const EmitterState& e, const std::string& path) {
     auto not_finite = [](float v) { return !std::isfinite(v); };
     const char* names[] = {"x", "y", "z", "vx", "vy", "vz"};
     const std::vector<float>* columns[] = {&p.x, &p.y, &p.z, &p.vx, &p.vy, &p.vz};
-    const std::string within = "must be finite and in [-" + format(kMaxStateMagnitude) + ", " + format(kMaxStateMagnitude) + "]";
+    const std::string within =
+        "must be finite and in [-" + format(kMaxStateMagnitude) + ", " + format(kMaxStateMagnitude) + "]";
     for (int k = 0; k < 6; ++k) {
         c.column(path + "." + names[k], *columns[k], within,
                  [](float v) { return !(std::isfinite(v) && std::fabs(v) <= kMaxStateMagnitude); });
@@ -163,14 +166,16 @@ void check_emitter(Checker& c, const EmitterState& e, std::uint64_t next_ordinal
         c.append(std::move(active));
     }
     if (e.ordinal >= next_ordinal) {
-        c.fail(path + ".ordinal", "must be < next_ordinal (" + std::to_string(next_ordinal) + ")", std::to_string(e.ordinal));
+        c.fail(path + ".ordinal", "must be < next_ordinal (" + std::to_string(next_ordinal) + ")",
+               std::to_string(e.ordinal));
     }
     if (static_cast<unsigned>(e.state) > static_cast<unsigned>(PlaybackState::paused)) {
         c.fail(path + ".state", "must be stopped, playing or paused", std::to_string(static_cast<unsigned>(e.state)));
     }
     check_time(c, path + ".clock", e.clock);
     // What is owed of a flow particle: a fraction, a hair below 0 after rounding.
-    if (!(e.flow_carry > -1.0 && e.flow_carry < 1.0)) c.fail(path + ".flow_carry", "must be in (-1, 1)", format(e.flow_carry));
+    if (!(e.flow_carry > -1.0 && e.flow_carry < 1.0))
+        c.fail(path + ".flow_carry", "must be in (-1, 1)", format(e.flow_carry));
     c.finite(path + ".transform.position", e.transform.position);
     const quat& q = e.transform.orientation;
     const float length = std::sqrt(q.w * q.w + q.x * q.x + q.y * q.y + q.z * q.z);

@@ -3,9 +3,10 @@
 #include <algorithm>
 #include <cmath>
 
+#include "mote/tasks.hpp"
+
 #include "api_check.hpp"
 #include "emitter_instance.hpp"
-#include "mote/tasks.hpp"
 #include "state_hash.hpp"
 #include "world_impl.hpp"
 
@@ -157,7 +158,9 @@ void World::set_velocity(EmitterId id, vec3 velocity) {
     detail::refresh_passive_stats(instance);
 }
 
-Transform World::transform(EmitterId id) const { return impl_->get(id, "World::transform: invalid EmitterId").transform; }
+Transform World::transform(EmitterId id) const {
+    return impl_->get(id, "World::transform: invalid EmitterId").transform;
+}
 vec3 World::velocity(EmitterId id) const { return impl_->get(id, "World::velocity: invalid EmitterId").velocity; }
 
 void World::play(EmitterId id) { detail::play(impl_->get(id, "World::play: invalid EmitterId")); }
@@ -245,8 +248,9 @@ ParticleView World::particles(EmitterId id) const {
     view.vx = {pool.vx.data(), n}, view.vy = {pool.vy.data(), n}, view.vz = {pool.vz.data(), n};
     view.birth_time = {pool.birth_time.data(), n};
     view.id = {pool.id.data(), n};
-    view.lifetime = {pool.lifetime.stored ? std::span<const float>{pool.lifetime.data.data(), n} : std::span<const float>{},
-                     detail::constant_lifetime(d)};
+    view.lifetime = {
+        pool.lifetime.stored ? std::span<const float>{pool.lifetime.data.data(), n} : std::span<const float>{},
+        detail::constant_lifetime(d)};
     view.radius = {pool.radius.stored ? std::span<const float>{pool.radius.data.data(), n} : std::span<const float>{},
                    detail::constant_radius(d)};
     view.time = instance.clock;

@@ -5,11 +5,12 @@
 #include <memory>
 #include <vector>
 
-#include "api_check.hpp"
-#include "emitter_instance.hpp"
 #include "mote/tasks.hpp"
 #include "mote/thread_pool.hpp"
 #include "mote/world.hpp"
+
+#include "api_check.hpp"
+#include "emitter_instance.hpp"
 
 namespace mote {
 
@@ -24,7 +25,7 @@ struct World::Impl {
     std::vector<std::uint32_t> free_slots;
     std::vector<std::uint32_t> order;  // live slots in creation order
     std::uint64_t next_ordinal = 0;
-    double accumulator = 0.0;          // world time not yet consumed by fixed steps
+    double accumulator = 0.0;  // world time not yet consumed by fixed steps
 
     detail::EmitterInstance* find(EmitterId id) {
         if (id.generation == 0 || id.index >= slots.size()) return nullptr;
@@ -38,7 +39,9 @@ struct World::Impl {
         MOTE_CHECK(instance != nullptr, what);
         return *instance;
     }
-    const detail::EmitterInstance& get(EmitterId id, const char* what) const { return const_cast<Impl*>(this)->get(id, what); }
+    const detail::EmitterInstance& get(EmitterId id, const char* what) const {
+        return const_cast<Impl*>(this)->get(id, what);
+    }
 
     template <typename F>
     void for_each(F&& f) {

@@ -2,9 +2,10 @@
 
 #include <string>
 
-#include "emitter_instance.hpp"
 #include "mote/validate_state.hpp"
 #include "mote/world.hpp"
+
+#include "emitter_instance.hpp"
 #include "world_impl.hpp"
 
 namespace mote {
@@ -49,9 +50,10 @@ WorldState World::capture_state() const {
         e.total_spawned = i.stats.total_spawned;
         e.transform = i.transform;
         e.velocity = i.velocity;
-        e.particles = {live(pool.x, n), live(pool.y, n), live(pool.z, n), live(pool.vx, n), live(pool.vy, n),
-                       live(pool.vz, n), live(pool.birth_time, n), live(pool.id, n), live(pool.lifetime, n),
-                       live(pool.inv_mass, n), live(pool.radius, n), live(pool.restitution, n)};
+        e.particles = {live(pool.x, n),          live(pool.y, n),      live(pool.z, n),
+                       live(pool.vx, n),         live(pool.vy, n),     live(pool.vz, n),
+                       live(pool.birth_time, n), live(pool.id, n),     live(pool.lifetime, n),
+                       live(pool.inv_mass, n),   live(pool.radius, n), live(pool.restitution, n)};
         state.emitters.push_back(std::move(e));
     }
     return state;

@@ -23,8 +23,12 @@ constexpr std::uint32_t kShareAloneFrom = 4096;
 
 void World::Impl::update_all(float dt) {
     TaskSystem& all = tasks();
-    detail::UpdateSettings settings{desc.bounds_method,      desc.restitution_threshold, desc.max_depenetration_speed,
-                                    desc.collision_iterations, desc.collision_substeps,  desc.collision_scheme,
+    detail::UpdateSettings settings{desc.bounds_method,
+                                    desc.restitution_threshold,
+                                    desc.max_depenetration_speed,
+                                    desc.collision_iterations,
+                                    desc.collision_substeps,
+                                    desc.collision_scheme,
                                     &all};
     large.clear();
     small.clear();

@@ -8,11 +8,16 @@ bool is_utf8(std::string_view text) {
         const auto c = static_cast<unsigned char>(text[i]);
         std::size_t length = 0;
         std::uint32_t code = 0;
-        if (c < 0x80) length = 1, code = c;
-        else if ((c & 0xE0u) == 0xC0u) length = 2, code = c & 0x1Fu;
-        else if ((c & 0xF0u) == 0xE0u) length = 3, code = c & 0x0Fu;
-        else if ((c & 0xF8u) == 0xF0u) length = 4, code = c & 0x07u;
-        else return false;
+        if (c < 0x80)
+            length = 1, code = c;
+        else if ((c & 0xE0u) == 0xC0u)
+            length = 2, code = c & 0x1Fu;
+        else if ((c & 0xF0u) == 0xE0u)
+            length = 3, code = c & 0x0Fu;
+        else if ((c & 0xF8u) == 0xF0u)
+            length = 4, code = c & 0x07u;
+        else
+            return false;
         if (i + length > text.size()) return false;
         for (std::size_t k = 1; k < length; ++k) {
             const auto next = static_cast<unsigned char>(text[i + k]);

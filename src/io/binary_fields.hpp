@@ -9,10 +9,11 @@
 #include <string>
 #include <vector>
 
+#include "mote/io/limits.hpp"
+
 #include "byte_io.hpp"
 #include "enum_names.hpp"
 #include "fields.hpp"
-#include "mote/io/limits.hpp"
 
 namespace mote::io::detail {
 
@@ -56,13 +57,11 @@ public:
         out_.u8(static_cast<std::uint8_t>(value));
     }
     template <typename T>
-        requires Described<T>
-    void put(const T& value) {
-        describe(*this, value);
-    }
+    requires Described<T>
+    void put(const T& value) { describe(*this, value); }
 
     template <typename T>
-        requires Described<T>
+    requires Described<T>
     void put(const std::vector<T>& values) {
         out_.u32(static_cast<std::uint32_t>(values.size()));
         for (const T& v : values) put(v);
@@ -115,7 +114,8 @@ public:
         std::uint32_t size = 0;
         if (!in_.u32(size)) return false;
         if (size > kMaxStringBytes) {
-            in_.fail("must be at most " + std::to_string(kMaxStringBytes) + " bytes long", std::to_string(size) + " bytes");
+            in_.fail("must be at most " + std::to_string(kMaxStringBytes) + " bytes long",
+                     std::to_string(size) + " bytes");
             return false;
         }
         if (!in_.raw(size, v)) return false;
@@ -137,7 +137,8 @@ public:
         std::uint32_t count = 0;
         if (!in_.u32(count)) return false;
         if (count > kMaxDurations) {
-            in_.fail("must hold at most " + std::to_string(kMaxDurations) + " values", std::to_string(count) + " values");
+            in_.fail("must hold at most " + std::to_string(kMaxDurations) + " values",
+                     std::to_string(count) + " values");
             return false;
         }
         if (!in_.fits(count, 4, "values")) return false;
@@ -160,7 +161,7 @@ public:
         return true;
     }
     template <typename T>
-        requires Described<T>
+    requires Described<T>
     bool get(T& value) {
         describe(*this, value);
         return !in_.failed();
@@ -168,12 +169,13 @@ public:
 
     /// A list of described structs (curve keys): a u32 count, then each.
     template <typename T>
-        requires Described<T>
+    requires Described<T>
     bool get(std::vector<T>& values) {
         std::uint32_t count = 0;
         if (!in_.u32(count)) return false;
         if (count > kMaxCurveKeysRead) {
-            in_.fail("must hold at most " + std::to_string(kMaxCurveKeysRead) + " values", std::to_string(count) + " values");
+            in_.fail("must hold at most " + std::to_string(kMaxCurveKeysRead) + " values",
+                     std::to_string(count) + " values");
             return false;
         }
         if (!in_.fits(count, 8, "keys")) return false;  // the smallest key is two floats

@@ -2,11 +2,12 @@
 
 #include <cstdio>
 
-#include "byte_io.hpp"
 #include "mote/io/emitter_file.hpp"
 #include "mote/io/hash.hpp"
 #include "mote/io/scene_file.hpp"
 #include "mote/io/snapshot_file.hpp"
+
+#include "byte_io.hpp"
 
 namespace mote::io::detail {
 namespace {

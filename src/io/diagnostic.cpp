@@ -2,8 +2,9 @@
 
 #include <algorithm>
 
-#include "diagnostic_sink.hpp"
 #include "mote/io/limits.hpp"
+
+#include "diagnostic_sink.hpp"
 
 namespace mote::io {
 

@@ -3,6 +3,8 @@
 
 #include "mote/io/emitter_file.hpp"
 
+#include "mote/validate.hpp"
+
 #include "binary_fields.hpp"
 #include "binary_header.hpp"
 #include "file_access.hpp"
@@ -10,7 +12,6 @@
 #include "json_writer.hpp"
 #include "loading.hpp"
 #include "migrate.hpp"
-#include "mote/validate.hpp"
 
 namespace mote::io {
 

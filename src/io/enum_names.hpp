@@ -17,10 +17,11 @@ namespace mote::io::detail {
 template <typename E>
 struct EnumNames;  // static constexpr std::array<std::string_view, N> names;
 
-#define MOTE_ENUM_NAMES(Type, ...) \
-    template <>                    \
-    struct EnumNames<Type> {       \
-        static constexpr std::array<std::string_view, std::size(std::initializer_list<std::string_view>{__VA_ARGS__})> names{__VA_ARGS__}; \
+#define MOTE_ENUM_NAMES(Type, ...)                                                                                     \
+    template <>                                                                                                        \
+    struct EnumNames<Type> {                                                                                           \
+        static constexpr std::array<std::string_view, std::size(std::initializer_list<std::string_view>{__VA_ARGS__})> \
+            names{__VA_ARGS__};                                                                                        \
     };
 
 MOTE_ENUM_NAMES(SpawnMode, "single", "burst", "flow")
@@ -51,7 +52,9 @@ MOTE_ENUM_NAMES(render::LightMode, "none", "emitter", "per_particle")
 #undef MOTE_ENUM_NAMES
 
 template <typename E>
-concept NamedEnum = requires { EnumNames<E>::names; };
+concept NamedEnum = requires {
+    EnumNames<E>::names;
+};
 
 template <NamedEnum E>
 constexpr std::size_t enum_count() {

@@ -201,6 +201,8 @@ void describe_placement(V& v, T& e) {
 namespace mote::io::detail {
 
 template <typename T>
-concept Described = requires(T& t, int& visitor) { describe(visitor, t); };
+concept Described = requires(T& t, int& visitor) {
+    describe(visitor, t);
+};
 
 }  // namespace mote::io::detail

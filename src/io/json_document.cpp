@@ -215,9 +215,7 @@ std::uint64_t continue_hash(std::uint64_t h, std::string_view bytes) {
 
 constexpr std::size_t kShownKey = 60;  // bytes of a key shown in a message
 
-bool needs_quotes(std::string_view key) {
-    return key.empty() || key.find_first_of(".[]") != std::string_view::npos;
-}
+bool needs_quotes(std::string_view key) { return key.empty() || key.find_first_of(".[]") != std::string_view::npos; }
 
 // The hash of member_key_path(parent, key) from the hash of `parent`.
 std::uint64_t member_hash(std::uint64_t parent, std::string_view key, bool parent_is_root) {
@@ -292,7 +290,8 @@ private:
 std::string member_key_path(std::string_view parent, std::string_view key, std::size_t shown) {
     const bool quoted = needs_quotes(key);
     const std::string text = key.size() <= shown ? std::string(key) : std::string(key.substr(0, shown - 3)) + "...";
-    if (quoted) return std::string(parent) + "[" + Json(text).dump(-1, ' ', false, Json::error_handler_t::replace) + "]";
+    if (quoted)
+        return std::string(parent) + "[" + Json(text).dump(-1, ' ', false, Json::error_handler_t::replace) + "]";
     return parent.empty() ? text : std::string(parent) + "." + text;
 }
 
@@ -304,8 +303,9 @@ Position position_at(std::string_view text, std::size_t offset) {
 
 std::optional<JsonDocument> JsonDocument::parse(std::string_view text, DiagnosticSink& sink) {
     if (text.size() > kMaxJsonBytes) {
-        sink.error({}, "", "file too large: " + std::to_string(text.size()) + " bytes, the limit is " +
-                               std::to_string(kMaxJsonBytes));
+        sink.error(
+            {}, "",
+            "file too large: " + std::to_string(text.size()) + " bytes, the limit is " + std::to_string(kMaxJsonBytes));
         return std::nullopt;
     }
     Scan found;

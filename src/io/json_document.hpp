@@ -63,8 +63,7 @@ private:
 /// "instantiation.shape.radius" must not read as the path of the field
 /// nested under that name. Keys longer than `shown` bytes are cut ("...")
 /// for messages; whether to quote depends on the whole key.
-std::string member_key_path(std::string_view parent, std::string_view key,
-                            std::size_t shown = std::string_view::npos);
+std::string member_key_path(std::string_view parent, std::string_view key, std::size_t shown = std::string_view::npos);
 
 /// The line and column of byte `offset` of `text`.
 Position position_at(std::string_view text, std::size_t offset);

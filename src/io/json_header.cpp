@@ -41,8 +41,9 @@ std::optional<std::uint32_t> read_header(JsonReader& reader, const Json& root, s
         reader.type_error(*version, "version", "must be at least 1");
         ok = false;
     } else if (number > current) {
-        reader.type_error(*version, "version",
-                          "must be at most " + std::to_string(current) + ", the newest version this build of Mote reads");
+        reader.type_error(
+            *version, "version",
+            "must be at most " + std::to_string(current) + ", the newest version this build of Mote reads");
         ok = false;
     }
     if (!ok) return std::nullopt;

@@ -91,9 +91,12 @@ bool JsonReader::read(const Json& node, const std::string& path, bool& out) {
 
 bool JsonReader::read(const Json& node, const std::string& path, float& out) {
     // Numbers are parsed as floats: nlohmann refuses those a float cannot hold.
-    if (node.is_number_float()) out = node.get<float>();
-    else if (node.is_number_unsigned()) out = static_cast<float>(node.get<std::uint64_t>());
-    else if (node.is_number_integer()) out = static_cast<float>(node.get<std::int64_t>());
+    if (node.is_number_float())
+        out = node.get<float>();
+    else if (node.is_number_unsigned())
+        out = static_cast<float>(node.get<std::uint64_t>());
+    else if (node.is_number_integer())
+        out = static_cast<float>(node.get<std::int64_t>());
     else {
         type_error(node, path, "must be a number");
         return false;

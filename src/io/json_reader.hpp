@@ -12,14 +12,15 @@
 #include <string_view>
 #include <vector>
 
-#include "diagnostic_sink.hpp"
-#include "enum_names.hpp"
-#include "fields.hpp"
-#include "json_document.hpp"
 #include "mote/io/angles.hpp"
 #include "mote/io/diagnostic.hpp"
 #include "mote/io/limits.hpp"
 #include "mote/validate.hpp"
+
+#include "diagnostic_sink.hpp"
+#include "enum_names.hpp"
+#include "fields.hpp"
+#include "json_document.hpp"
 
 namespace mote::io::detail {
 
@@ -64,7 +65,8 @@ public:
     }
     void angle(std::string_view name, float& radians) {
         float degrees = 0.0f;
-        if (const Json* child = member(name); child != nullptr && read(*child, member_path(frame_->path, name), degrees)) {
+        if (const Json* child = member(name);
+            child != nullptr && read(*child, member_path(frame_->path, name), degrees)) {
             radians = radians_from_degrees(degrees);
         }
     }
@@ -99,7 +101,7 @@ public:
     }
 
     template <typename T>
-        requires Described<T>
+    requires Described<T>
     bool read(const Json& node, const std::string& path, T& out) {
         read_struct(node, path, out);
         return true;
@@ -107,7 +109,7 @@ public:
 
     /// A list of described structs (curve keys): an array of objects.
     template <typename T>
-        requires Described<T>
+    requires Described<T>
     bool read(const Json& node, const std::string& path, std::vector<T>& out) {
         if (!node.is_array()) {
             type_error(node, path, "must be an array of objects");
@@ -133,7 +135,8 @@ public:
     /// only repeat it about a default value the file never set.
     void report(const std::vector<Problem>& problems);
     /// Members of `node` other than `known` are unknown fields.
-    void report_unknown_members(const Json& node, const std::string& path, std::initializer_list<std::string_view> known);
+    void report_unknown_members(const Json& node, const std::string& path,
+                                std::initializer_list<std::string_view> known);
 
     /// The member `name` of the current object, now known; null if absent.
     const Json* take_member(std::string_view name) { return member(name); }

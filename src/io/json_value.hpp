@@ -13,8 +13,8 @@
 
 namespace mote::io::detail {
 
-using Json = nlohmann::basic_json<nlohmann::ordered_map, std::vector, std::string, bool, std::int64_t,
-                                  std::uint64_t, float>;
+using Json =
+    nlohmann::basic_json<nlohmann::ordered_map, std::vector, std::string, bool, std::int64_t, std::uint64_t, float>;
 
 /// The value as it would appear in a message: compact JSON, cut after 60 characters.
 std::string describe_value(const Json& value);

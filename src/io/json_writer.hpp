@@ -6,10 +6,11 @@
 #include <string>
 #include <vector>
 
+#include "mote/io/angles.hpp"
+
 #include "enum_names.hpp"
 #include "fields.hpp"
 #include "json_value.hpp"
-#include "mote/io/angles.hpp"
 
 namespace mote::io::detail {
 
@@ -21,9 +22,7 @@ public:
     void field(std::string_view name, const T& value) {
         object_[std::string(name)] = to_json(value);
     }
-    void angle(std::string_view name, float radians) {
-        object_[std::string(name)] = degrees_from_radians(radians);
-    }
+    void angle(std::string_view name, float radians) { object_[std::string(name)] = degrees_from_radians(radians); }
 
     static Json to_json(bool v) { return v; }
     static Json to_json(float v) { return v; }
@@ -53,7 +52,7 @@ public:
         return std::string(enum_name(value));
     }
     template <typename T>
-        requires Described<T>
+    requires Described<T>
     static Json to_json(const T& value) {
         Json j = Json::object();
         JsonWriter writer(j);
@@ -62,7 +61,7 @@ public:
     }
 
     template <typename T>
-        requires Described<T>
+    requires Described<T>
     static Json to_json(const std::vector<T>& values) {
         Json j = Json::array();
         for (const T& v : values) j.push_back(to_json(v));

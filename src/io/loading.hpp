@@ -4,10 +4,11 @@
 #include <optional>
 #include <string>
 
-#include "byte_io.hpp"
-#include "diagnostic_sink.hpp"
 #include "mote/io/diagnostic.hpp"
 #include "mote/validate.hpp"
+
+#include "byte_io.hpp"
+#include "diagnostic_sink.hpp"
 
 namespace mote::io::detail {
 

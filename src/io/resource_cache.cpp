@@ -13,13 +13,15 @@ std::string ResourceCache::key(const std::filesystem::path& path) {
 
 ResolvedEmitter ResourceCache::emitter(const std::filesystem::path& path, const ReadOptions& options) {
     const std::string k = key(path);
-    if (const auto cached = by_file_.find(k); cached != by_file_.end()) return {cached->second.desc, {}, {}, cached->second.render};
+    if (const auto cached = by_file_.find(k); cached != by_file_.end())
+        return {cached->second.desc, {}, {}, cached->second.render};
 
     // The system's own reason when the file cannot even be looked at (a loop
     // of symbolic links, no permission on a folder), not a guess.
     std::error_code error;
     const std::filesystem::file_status status = std::filesystem::status(path, error);
-    if (status.type() == std::filesystem::file_type::not_found) return {nullptr, {}, "No such file or directory", nullptr};
+    if (status.type() == std::filesystem::file_type::not_found)
+        return {nullptr, {}, "No such file or directory", nullptr};
     if (error) return {nullptr, {}, error.message(), nullptr};
     if (status.type() != std::filesystem::file_type::regular) return {nullptr, {}, "not a regular file", nullptr};
     Loaded<EmitterFile> loaded = load_emitter_file(path, options);

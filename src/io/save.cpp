@@ -13,8 +13,9 @@
 #include <fstream>
 #include <random>
 
-#include "file_access.hpp"
 #include "mote/io/limits.hpp"
+
+#include "file_access.hpp"
 
 namespace mote::io {
 namespace {
@@ -82,7 +83,9 @@ std::string describe_file_type(unsigned mode) {
 
 SaveResult save_file(const std::filesystem::path& path, std::string_view bytes) {
     const std::string name = path.string();
-    auto failed = [&](const std::string& step) { return SaveResult{"cannot save " + name + ": " + step + ": " + reason()}; };
+    auto failed = [&](const std::string& step) {
+        return SaveResult{"cannot save " + name + ": " + step + ": " + reason()};
+    };
 
     // Saving through a symbolic link replaces the file it points to and keeps the link.
     std::error_code error;

@@ -10,9 +10,10 @@
 #include <memory>
 #include <vector>
 
-#include "binary_fields.hpp"
 #include "mote/io/scene_file.hpp"
 #include "mote/scene.hpp"
+
+#include "binary_fields.hpp"
 
 namespace mote::io::detail {
 

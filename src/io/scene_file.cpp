@@ -4,13 +4,14 @@
 
 #include <map>
 
+#include "mote/io/resource_cache.hpp"
+
 #include "binary_header.hpp"
 #include "file_access.hpp"
 #include "json_header.hpp"
 #include "json_writer.hpp"
 #include "loading.hpp"
 #include "migrate.hpp"
-#include "mote/io/resource_cache.hpp"
 #include "scene_binary.hpp"
 
 namespace mote::io {
@@ -68,7 +69,8 @@ private:
                 if (const Json* emitter = r_.take_member("emitter")) {
                     read_emitter(*emitter, path + ".emitter", e, look);
                 } else {
-                    r_.error_at(path + ".emitter", "is missing; it must be a path to an emitter file or an emitter object");
+                    r_.error_at(path + ".emitter",
+                                "is missing; it must be a path to an emitter file or an emitter object");
                 }
             });
             out.push_back(std::move(e));
@@ -117,8 +119,10 @@ private:
             return done->second;
         }
         ResolvedEmitter found;
-        if (resolve_) found = resolve_(file);
-        else found.error = "this reader was given no way to open emitter files";
+        if (resolve_)
+            found = resolve_(file);
+        else
+            found.error = "this reader was given no way to open emitter files";
         if (!found.error.empty()) r_.error_at(path, "cannot read \"" + file + "\": " + found.error);
         r_.sink().append(found.diagnostics);
         if (found.desc == nullptr) r_.mark_failed(path);

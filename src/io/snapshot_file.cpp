@@ -13,10 +13,11 @@
 #include <charconv>
 #include <cmath>
 
+#include "mote/io/limits.hpp"
+
 #include "binary_header.hpp"
 #include "file_access.hpp"
 #include "loading.hpp"
-#include "mote/io/limits.hpp"
 #include "scene_binary.hpp"
 
 namespace mote::io {
@@ -25,8 +26,8 @@ using namespace detail;
 
 namespace {
 
-constexpr std::size_t kParticleBytes = 8 * 4;   // seven f32 columns and the u32 id
-constexpr std::size_t kMinEmitterStateBytes = 100;  // far below any real one
+constexpr std::size_t kParticleBytes = std::size_t{8} * 4;  // seven f32 columns and the u32 id
+constexpr std::size_t kMinEmitterStateBytes = 100;          // far below any real one
 
 std::string format_seconds(double v) {
     if (std::isnan(v)) return "nan";
@@ -142,14 +143,16 @@ std::vector<Problem> validate(const Snapshot& snapshot) {
     if (!std::isfinite(time)) {
         problems.push_back({"time", "must be finite", format_seconds(time)});
     } else if (!(time >= 0.0 && time <= kMaxStateTime)) {
-        problems.push_back({"time", "must be in [0, " + std::to_string(std::int64_t(kMaxStateTime)) + "]", format_seconds(time)});
+        problems.push_back(
+            {"time", "must be in [0, " + std::to_string(std::int64_t(kMaxStateTime)) + "]", format_seconds(time)});
     }
     // resume() gives ids[k] to scene.emitters[k], which the scene's motion and
     // every report follow: a state without its instance, or the reverse,
     // would be read past the end.
     const std::size_t states = snapshot.state.emitters.size(), instances = snapshot.scene.emitters.size();
     if (states != instances) {
-        problems.push_back({"state.emitters", "must hold one state per scene instance (" + std::to_string(instances) + ")",
+        problems.push_back({"state.emitters",
+                            "must hold one state per scene instance (" + std::to_string(instances) + ")",
                             std::to_string(states) + " states"});
     }
     for (Problem& problem : validate(snapshot.state, "state")) problems.push_back(std::move(problem));

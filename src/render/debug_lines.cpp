@@ -45,7 +45,8 @@ quat rotation_from_up(vec3 normal) {
 }
 
 // A circle of `radius` in the xz plane turned by `rotation`, placed by `frame`.
-void add_disc_outline(LineList& lines, const SpaceToWorld& frame, vec3 center, quat rotation, float radius, vec3 color) {
+void add_disc_outline(LineList& lines, const SpaceToWorld& frame, vec3 center, quat rotation, float radius,
+                      vec3 color) {
     const vec3 u = frame.direction(rotation * vec3{1.0f, 0.0f, 0.0f});
     const vec3 v = frame.direction(rotation * vec3{0.0f, 0.0f, 1.0f});
     add_circle_in(lines, frame.point(center), u, v, radius, color);
@@ -162,7 +163,8 @@ void add_spawn_shape(LineList& lines, const SpawnShape& shape, const Transform& 
             add_wire_sphere(lines, frame, shape.position, std::max(0.0f, shape.radius - shape.thickness), color);
             return;
         case ShapeType::box: {
-            const SpaceToWorld box_frame{{frame.point(shape.position), emitter_transform.orientation * shape.orientation}};
+            const SpaceToWorld box_frame{
+                {frame.point(shape.position), emitter_transform.orientation * shape.orientation}};
             add_box(lines, box_frame, -0.5f * shape.box_size, 0.5f * shape.box_size, color);
             return;
         }

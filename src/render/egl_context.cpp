@@ -4,6 +4,8 @@
 // headless), then the default display (whatever EGL_PLATFORM or the driver
 // picks). Each failure is recorded so the final error says what was tried.
 
+#include <dlfcn.h>
+
 #include <algorithm>
 #include <cstdlib>
 #include <cstring>
@@ -11,8 +13,6 @@
 #include <string>
 #include <utility>
 #include <vector>
-
-#include <dlfcn.h>
 
 #include <epoxy/egl.h>
 #include <epoxy/gl.h>
@@ -107,9 +107,16 @@ std::string make_context(EGLDisplay display, HeadlessContext::Handles& out) {
 
     const char* extensions = eglQueryString(display, EGL_EXTENSIONS);
     const bool surfaceless = has_extension(extensions, "EGL_KHR_surfaceless_context");
-    const EGLint config_attribs[] = {EGL_SURFACE_TYPE, surfaceless ? 0 : EGL_PBUFFER_BIT,
-                                     EGL_RENDERABLE_TYPE, EGL_OPENGL_BIT,
-                                     EGL_RED_SIZE, 8, EGL_GREEN_SIZE, 8, EGL_BLUE_SIZE, 8,
+    const EGLint config_attribs[] = {EGL_SURFACE_TYPE,
+                                     surfaceless ? 0 : EGL_PBUFFER_BIT,
+                                     EGL_RENDERABLE_TYPE,
+                                     EGL_OPENGL_BIT,
+                                     EGL_RED_SIZE,
+                                     8,
+                                     EGL_GREEN_SIZE,
+                                     8,
+                                     EGL_BLUE_SIZE,
+                                     8,
                                      EGL_NONE};
     EGLConfig config = nullptr;
     EGLint count = 0;
@@ -121,9 +128,9 @@ std::string make_context(EGLDisplay display, HeadlessContext::Handles& out) {
         config = EGL_NO_CONFIG_KHR;
     }
 
-    const EGLint context_attribs[] = {EGL_CONTEXT_MAJOR_VERSION, 3, EGL_CONTEXT_MINOR_VERSION, 3,
-                                      EGL_CONTEXT_OPENGL_PROFILE_MASK, EGL_CONTEXT_OPENGL_CORE_PROFILE_BIT,
-                                      EGL_NONE};
+    const EGLint context_attribs[] = {
+        EGL_CONTEXT_MAJOR_VERSION,           3,       EGL_CONTEXT_MINOR_VERSION, 3, EGL_CONTEXT_OPENGL_PROFILE_MASK,
+        EGL_CONTEXT_OPENGL_CORE_PROFILE_BIT, EGL_NONE};
     EGLContext context = eglCreateContext(display, config, EGL_NO_CONTEXT, context_attribs);
     if (context == EGL_NO_CONTEXT) return give_up(failed("eglCreateContext(OpenGL 3.3 core)"));
 
@@ -241,8 +248,7 @@ std::unique_ptr<HeadlessContext> HeadlessContext::create(std::vector<ContextAtte
 std::string HeadlessContext::describe_failure(const std::vector<ContextAttempt>& attempts) {
     std::string message = "could not create a headless OpenGL 3.3 core context. Tried:";
     for (const ContextAttempt& a : attempts) message += "\n  - " + a.method + ": " + a.failure;
-    message +=
-        "\nNeeds libEGL with a driver: on Debian, libegl1 and libgl1-mesa-dri (llvmpipe renders without a GPU).";
+    message += "\nNeeds libEGL with a driver: on Debian, libegl1 and libgl1-mesa-dri (llvmpipe renders without a GPU).";
     return message;
 }
 

@@ -11,7 +11,7 @@ namespace mote::render {
 struct FrameView {
     glm::mat4 view_proj{1.0f};
     vec3 eye{0.0f};
-    vec3 right{1.0f, 0.0f, 0.0f};     ///< the camera's axes in the world
+    vec3 right{1.0f, 0.0f, 0.0f};  ///< the camera's axes in the world
     vec3 up{0.0f, 1.0f, 0.0f};
     vec3 forward{0.0f, 0.0f, -1.0f};  ///< looking direction
 

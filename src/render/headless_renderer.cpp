@@ -8,8 +8,9 @@
 
 #include <epoxy/gl.h>
 
-#include "gl_objects.hpp"
 #include "mote/render/renderer.hpp"
+
+#include "gl_objects.hpp"
 
 namespace mote::render {
 namespace {
@@ -72,8 +73,8 @@ std::unique_ptr<HeadlessRenderer> HeadlessRenderer::create(int width, int height
     glGetIntegerv(GL_MAX_RENDERBUFFER_SIZE, &max_size);
     glGetIntegerv(GL_MAX_SAMPLES, &max_samples);
     if (width > max_size || height > max_size) {
-        return fail("image size " + std::to_string(width) + "x" + std::to_string(height) + " is over this OpenGL's limit of " +
-                    std::to_string(max_size));
+        return fail("image size " + std::to_string(width) + "x" + std::to_string(height) +
+                    " is over this OpenGL's limit of " + std::to_string(max_size));
     }
     samples = std::clamp(samples, 1, std::max(1, static_cast<int>(max_samples)));
 
@@ -83,10 +84,12 @@ std::unique_ptr<HeadlessRenderer> HeadlessRenderer::create(int width, int height
     impl->width = width;
     impl->height = height;
     impl->draw_target = Target::make(width, height, samples > 1 ? samples : 0, true);
-    if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE) return fail("offscreen framebuffer incomplete");
+    if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
+        return fail("offscreen framebuffer incomplete");
     if (samples > 1) {
         impl->resolve_target = Target::make(width, height, 0, false);
-        if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE) return fail("resolve framebuffer incomplete");
+        if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
+            return fail("resolve framebuffer incomplete");
     }
     glBindFramebuffer(GL_FRAMEBUFFER, 0);
     return std::unique_ptr<HeadlessRenderer>(new HeadlessRenderer(std::move(impl)));

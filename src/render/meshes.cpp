@@ -105,7 +105,8 @@ void GpuMesh::attach() const {
                           reinterpret_cast<const void*>(offsetof(MeshVertex, normal)));
     glVertexAttribDivisor(loc::normal, 0);
     glEnableVertexAttribArray(loc::uv);
-    glVertexAttribPointer(loc::uv, 2, GL_FLOAT, GL_FALSE, stride, reinterpret_cast<const void*>(offsetof(MeshVertex, u)));
+    glVertexAttribPointer(loc::uv, 2, GL_FLOAT, GL_FALSE, stride,
+                          reinterpret_cast<const void*>(offsetof(MeshVertex, u)));
     glVertexAttribDivisor(loc::uv, 0);
     glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, indices.get());
 }

@@ -6,8 +6,9 @@
 #include <cstdint>
 #include <vector>
 
-#include "gl_objects.hpp"
 #include "mote/math.hpp"
+
+#include "gl_objects.hpp"
 
 namespace mote::render {
 

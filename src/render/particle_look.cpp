@@ -3,13 +3,14 @@
 // they fold a RenderDesc, only in the arithmetic of a key walk that is
 // written the same way twice (here through curve.hpp, and in particle_shaders.cpp).
 
+#include "mote/render/particle_look.hpp"
+
 #include <algorithm>
 #include <cmath>
 
 #include <glm/geometric.hpp>
 
 #include "look_keys.hpp"
-#include "mote/render/particle_look.hpp"
 
 namespace mote::render {
 namespace detail {
@@ -44,14 +45,14 @@ LookKeys look_keys(const RenderDesc& look) {
     const ColorDesc& color = look.color;
     k.color_driver = color.driver;
     k.color_range = color.range;
-    if (color.driver == Driver::constant) {
+    // A constant colour, and a curve without keys, are the base colour alone.
+    const bool base_only =
+        color.driver == Driver::constant || (color.source != ColorSource::gradient && color.curve.keys.empty());
+    if (base_only) {
         k.color.count = 1;
         k.color.value[0] = color.base;
     } else if (color.source == ColorSource::gradient) {
         fill(k.color, color.gradient.keys, [](const GradientKey& g) { return g.color; });
-    } else if (color.curve.keys.empty()) {
-        k.color.count = 1;
-        k.color.value[0] = color.base;
     } else {
         fill(k.color, color.curve.keys, [&](const CurveKey& c) { return color.base * c.value; });
     }
@@ -120,7 +121,8 @@ vec3 color_at(const RenderDesc& look, const ParticleView& p, std::size_t i) {
 
 float opacity_at(const RenderDesc& look, const ParticleView& p, std::size_t i) {
     const detail::LookKeys k = detail::look_keys(look);
-    return std::clamp(detail::evaluate(k.opacity, driver_parameter(k.opacity_driver, k.opacity_range, p, i)), 0.0f, 1.0f);
+    return std::clamp(detail::evaluate(k.opacity, driver_parameter(k.opacity_driver, k.opacity_range, p, i)), 0.0f,
+                      1.0f);
 }
 
 vec3 size_at(const RenderDesc& look, const ParticleView& p, std::size_t i) {

@@ -21,8 +21,9 @@
 #include <glm/mat3x3.hpp>
 #include <glm/mat4x4.hpp>
 
-#include "look_keys.hpp"
 #include "mote/render/debug_lines.hpp"
+
+#include "look_keys.hpp"
 #include "shader_sources.hpp"
 
 namespace mote::render {
@@ -34,9 +35,7 @@ enum Column : unsigned { col_x, col_y, col_z, col_vx, col_vy, col_vz, col_birth,
 
 constexpr std::size_t kMinCapacity = 256;
 
-bool driven_by(const RenderDesc& look, Driver d) {
-    return look.color.driver == d || look.opacity.driver == d;
-}
+bool driven_by(const RenderDesc& look, Driver d) { return look.color.driver == d || look.opacity.driver == d; }
 
 bool needs_velocity(const RenderDesc& look) {
     return look.orientation.mode == Orientation::velocity || driven_by(look, Driver::speed);
@@ -128,11 +127,11 @@ void ParticlePass::upload(const EmitterDraw& draw, const RenderDesc& look, Emitt
     if (age && !p.lifetime.is_constant()) used |= 1u << col_lifetime;
     if ((with_radius || look.size.by_collider) && !p.radius.is_constant()) used |= 1u << col_radius;
 
-    const std::span<const float> sources[loc::column_count] = {p.x, p.y, p.z, p.vx, p.vy, p.vz, p.birth_time,
-                                                               p.lifetime.values, p.radius.values};
-    auto* mapped = static_cast<float*>(
-        glMapBufferRange(GL_ARRAY_BUFFER, 0, static_cast<GLsizeiptr>(buffers.capacity * loc::column_count * sizeof(float)),
-                         GL_MAP_WRITE_BIT | GL_MAP_INVALIDATE_BUFFER_BIT));
+    const std::span<const float> sources[loc::column_count] = {
+        p.x, p.y, p.z, p.vx, p.vy, p.vz, p.birth_time, p.lifetime.values, p.radius.values};
+    auto* mapped = static_cast<float*>(glMapBufferRange(
+        GL_ARRAY_BUFFER, 0, static_cast<GLsizeiptr>(buffers.capacity * loc::column_count * sizeof(float)),
+        GL_MAP_WRITE_BIT | GL_MAP_INVALIDATE_BUFFER_BIT));
     if (mapped != nullptr) {
         for (unsigned c = 0; c < loc::column_count; ++c) {
             if (used & (1u << c)) copy_column(mapped + c * buffers.capacity, sources[c], order);
@@ -209,9 +208,9 @@ void ParticlePass::draw(const FrameView& frame, const EmitterDraw& draw, const R
     glUniform3fv(u("u_camera_right"), 1, glm::value_ptr(frame.right));
     glUniform3fv(u("u_camera_up"), 1, glm::value_ptr(frame.up));
     const Orientation mode = look.orientation.mode;
-    const GLint orientation = mode == Orientation::velocity                                  ? 2
+    const GLint orientation = mode == Orientation::velocity                                 ? 2
                               : mode == Orientation::emitter || mode == Orientation::custom ? 1
-                                                                                             : 0;
+                                                                                            : 0;
     glUniform1i(u("u_orientation"), orientation);
     glUniformMatrix3fv(u("u_fixed_basis"), 1, GL_FALSE, glm::value_ptr(fixed_basis(look, p)));
     glUniform1i(u("u_quad"), quad ? 1 : 0);

@@ -7,10 +7,11 @@
 #include <string>
 #include <vector>
 
+#include "mote/render/renderer.hpp"
+
 #include "frame_view.hpp"
 #include "gl_objects.hpp"
 #include "meshes.hpp"
-#include "mote/render/renderer.hpp"
 #include "textures.hpp"
 
 namespace mote::render {

@@ -7,10 +7,11 @@
 
 #include <epoxy/gl.h>
 
-#include "frame_view.hpp"
-#include "lights.hpp"
 #include "mote/render/debug_lines.hpp"
 #include "mote/world.hpp"
+
+#include "frame_view.hpp"
+#include "lights.hpp"
 #include "particle_pass.hpp"
 #include "scene_passes.hpp"
 #include "textures.hpp"
@@ -25,7 +26,7 @@ struct Renderer::Impl {
     ParticlePass particles;
     GroundPass ground;
     LinePass lines_pass;
-    std::unique_ptr<TextureCache> textures;  // made once a context is known to work
+    std::unique_ptr<TextureCache> textures;       // made once a context is known to work
     std::vector<EmitterBuffers> emitter_buffers;  // slot k serves emitters[k]
     LineList lines;
     LightList lights;
@@ -84,8 +85,8 @@ void Renderer::draw(const ViewDesc& view, std::span<const EmitterDraw> emitters,
     for (std::size_t k = 0; k < emitters.size(); ++k) {
         const EmitterDraw& e = emitters[k];
         const RenderDesc& look = e.look ? *e.look : m.default_look;
-        const bool colliders = debug.colliders && e.emitter != nullptr &&
-                               e.emitter->physics.collider.type == ColliderType::sphere;
+        const bool colliders =
+            debug.colliders && e.emitter != nullptr && e.emitter->physics.collider.type == ColliderType::sphere;
         if (look.visible) {
             m.particles.draw(frame, e, look, m.emitter_buffers[k], colliders, *m.textures, m.stats, m.warnings);
         }
@@ -101,7 +102,8 @@ void Renderer::draw(const ViewDesc& view, std::span<const EmitterDraw> emitters,
                          debug.plane_patch_half_size);
         }
         if (e.emitter != nullptr && debug.spawn_shape) add_spawn_shape(m.lines, e.emitter->instantiation.shape, t);
-        if (e.stats != nullptr && debug.bounds && e.stats->alive > 0) add_aabb(m.lines, e.stats->bounds, debug_colors::bounds);
+        if (e.stats != nullptr && debug.bounds && e.stats->alive > 0)
+            add_aabb(m.lines, e.stats->bounds, debug_colors::bounds);
     }
     m.stats.line_segments = static_cast<std::uint32_t>(m.lines.segments());
     m.lines_pass.draw(frame, m.lines, m.stats);

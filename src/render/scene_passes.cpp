@@ -60,7 +60,8 @@ bool LinePass::create(std::string& error) {
     glBindBuffer(GL_ARRAY_BUFFER, vertices_.get());
     const auto stride = static_cast<GLsizei>(sizeof(LineVertex));
     glEnableVertexAttribArray(0);
-    glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, stride, reinterpret_cast<const void*>(offsetof(LineVertex, position)));
+    glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, stride,
+                          reinterpret_cast<const void*>(offsetof(LineVertex, position)));
     glEnableVertexAttribArray(1);
     glVertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, stride, reinterpret_cast<const void*>(offsetof(LineVertex, color)));
     glBindVertexArray(0);

@@ -3,12 +3,13 @@
 
 #include <string>
 
-#include "frame_view.hpp"
-#include "gl_objects.hpp"
-#include "lights.hpp"
 #include "mote/render/debug_lines.hpp"
 #include "mote/render/renderer.hpp"
 #include "mote/render/view_desc.hpp"
+
+#include "frame_view.hpp"
+#include "gl_objects.hpp"
+#include "lights.hpp"
 
 namespace mote::render {
 

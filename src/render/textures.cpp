@@ -34,7 +34,7 @@ float soft_round_alpha(float r) {
 }
 
 TextureCache::TextureCache() {
-    std::vector<std::uint8_t> pixels(kSoftRoundSize * kSoftRoundSize * 4);
+    std::vector<std::uint8_t> pixels(std::size_t{kSoftRoundSize} * kSoftRoundSize * 4);
     for (int y = 0; y < kSoftRoundSize; ++y) {
         for (int x = 0; x < kSoftRoundSize; ++x) {
             // Texel centres, so the disc is symmetric and its edge texels are 0.
@@ -42,7 +42,7 @@ TextureCache::TextureCache() {
             const float dx = (static_cast<float>(x) + 0.5f - half) / half;
             const float dy = (static_cast<float>(y) + 0.5f - half) / half;
             const float a = soft_round_alpha(std::sqrt(dx * dx + dy * dy));
-            std::uint8_t* p = &pixels[static_cast<std::size_t>((y * kSoftRoundSize + x) * 4)];
+            std::uint8_t* p = &pixels[(static_cast<std::size_t>(y) * kSoftRoundSize + static_cast<std::size_t>(x)) * 4];
             p[0] = p[1] = p[2] = 255;
             p[3] = static_cast<std::uint8_t>(std::lround(a * 255.0f));
         }

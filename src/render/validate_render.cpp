@@ -76,7 +76,8 @@ void check_light(Checker& c, const LightDesc& light) {
     }
     if (light.mode == LightMode::emitter) c.finite("light.offset", light.offset);
     if (light.mode == LightMode::per_particle && (light.max_lights < 1 || light.max_lights > kMaxLights)) {
-        c.fail("light.max_lights", "must be in [1, " + std::to_string(kMaxLights) + "]", std::to_string(light.max_lights));
+        c.fail("light.max_lights", "must be in [1, " + std::to_string(kMaxLights) + "]",
+               std::to_string(light.max_lights));
     }
 }
 
@@ -86,8 +87,8 @@ std::vector<Problem> validate(const Curve& curve, float lo, float hi, const std:
     Checker c(path);
     check_keys(c, curve.keys, [&](const std::string& key, const CurveKey& k) {
         if (c.finite(key + ".value", k.value) && !(k.value >= lo && k.value <= hi)) {
-            c.fail(key + ".value", std::isinf(hi) ? "must be >= " + format(lo)
-                                                  : "must be in [" + format(lo) + ", " + format(hi) + "]",
+            c.fail(key + ".value",
+                   std::isinf(hi) ? "must be >= " + format(lo) : "must be in [" + format(lo) + ", " + format(hi) + "]",
                    format(k.value));
         }
     });

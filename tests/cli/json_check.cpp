@@ -3,12 +3,12 @@
 // stderr. nlohmann::json::parse rejects anything after the document, which
 // CMake's string(JSON) ignores: check_command.cmake runs this on stdout.
 
-#include <nlohmann/json.hpp>
-
 #include <fstream>
 #include <iostream>
 #include <iterator>
 #include <string>
+
+#include <nlohmann/json.hpp>
 
 int main(int argc, char** argv) {
     if (argc != 2) {

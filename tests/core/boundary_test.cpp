@@ -1,9 +1,9 @@
 // Boundaries: bounces keep e^2 of the normal energy, particles stay inside,
 // kill boundaries kill, colliderless particles pass through.
 
-#include <gtest/gtest.h>
-
 #include <cmath>
+
+#include <gtest/gtest.h>
 
 #include "test_support.hpp"
 

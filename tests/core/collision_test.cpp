@@ -1,11 +1,11 @@
 // Inter-collisions with the reference solver: the thesis's Figures 18 and 19
 // with the standard Newton restitution.
 
-#include <gtest/gtest.h>
-
 #include <algorithm>
 #include <cmath>
 #include <random>
+
+#include <gtest/gtest.h>
 
 #include "solvers/solver.hpp"
 #include "test_support.hpp"
@@ -148,7 +148,7 @@ TEST_P(Collision, DeadParticlesDoNotCollide) {
     EmitterDesc d = colliding(1.0f);
     d.instantiation.lifetime = {Lifetime::Mode::random, 1.0f, 0.1f, 10.0f};
     Scene s(d, {{{-0.45f, 0, 0}, {1, 0, 0}}, {{0.45f, 0, 0}, {-1, 0, 0}}}, GetParam());
-    {   // the first particle's lifetime ends during the next update
+    {  // the first particle's lifetime ends during the next update
         WorldState state = s.world.capture_state();
         state.emitters[0].particles.lifetime.values = {0.005f, 10.0f};
         std::vector<EmitterId> ids;
@@ -191,7 +191,9 @@ TEST_P(Collision, CoincidentParticlesPartAtTheDepenetrationSpeedWithoutBeingFire
 }
 
 INSTANTIATE_TEST_SUITE_P(Solvers, Collision, ::testing::Values(SolverKind::reference, SolverKind::grid),
-                         [](const ::testing::TestParamInfo<SolverKind>& solver) { return std::string(to_string(solver.param)); });
+                         [](const ::testing::TestParamInfo<SolverKind>& solver) {
+                             return std::string(to_string(solver.param));
+                         });
 
 // The long-run invariant: 1,000 spheres in a box for 10,000 steps stay
 // inside, never produce NaN, and their kinetic energy never exceeds its start

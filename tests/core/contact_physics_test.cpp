@@ -4,11 +4,11 @@
 // from the radii the particles carry. Each of these failed before the
 // position-based solver (issue 11).
 
-#include <gtest/gtest.h>
-
 #include <algorithm>
 #include <cmath>
 #include <random>
+
+#include <gtest/gtest.h>
 
 #include "test_support.hpp"
 
@@ -284,14 +284,16 @@ TEST(Contacts, AKillBoxTakesThoseAnyPassPushesOut) {
         for (int i = 0; i < 6; ++i) {  // a 6 x 6 x 6 block, tightly packed, against the +x wall
             for (int j = 0; j < 6; ++j) {
                 for (int k = 0; k < 6; ++k) {
-                    const vec3 at{0.9f - 0.095f * float(i) + jitter(rng), -0.25f + 0.095f * float(j), -0.25f + 0.095f * float(k)};
+                    const vec3 at{0.9f - 0.095f * float(i) + jitter(rng), -0.25f + 0.095f * float(j),
+                                  -0.25f + 0.095f * float(k)};
                     bodies.push_back({at, {3.0f + jitter(rng), jitter(rng), jitter(rng)}});
                 }
             }
         }
         for (int i = 0; i < 40; ++i) {  // a piston of fast balls from behind
-            bodies.push_back({{-0.6f - 0.11f * float(i % 4), -0.2f + 0.1f * float(i / 8), -0.2f + 0.1f * float((i / 4) % 2)},
-                              {12.0f, 0.0f, 0.0f}});
+            bodies.push_back(
+                {{-0.6f - 0.11f * float(i % 4), -0.2f + 0.1f * float(i / 8), -0.2f + 0.1f * float((i / 4) % 2)},
+                 {12.0f, 0.0f, 0.0f}});
         }
         WorldDesc w = default_quality(solver);
         Scene s(d, bodies, w);

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include "mote/thread_pool.hpp"
+
 #include "simd.hpp"
 #include "test_support.hpp"
 
@@ -136,17 +137,11 @@ TEST(Determinism, SameBitsWithSse2AndAvx2Kernels) {
     EXPECT_EQ(sse2, avx2) << "two emitters, moved";
 }
 
-TEST(Determinism, SameSeedSameBits) {
-    EXPECT_EQ(run_hash(42, 200), run_hash(42, 200));
-}
+TEST(Determinism, SameSeedSameBits) { EXPECT_EQ(run_hash(42, 200), run_hash(42, 200)); }
 
-TEST(Determinism, AnotherSeedAnotherState) {
-    EXPECT_NE(run_hash(42, 200), run_hash(43, 200));
-}
+TEST(Determinism, AnotherSeedAnotherState) { EXPECT_NE(run_hash(42, 200), run_hash(43, 200)); }
 
-TEST(Determinism, HashSeesEveryStep) {
-    EXPECT_NE(run_hash(42, 200), run_hash(42, 201));
-}
+TEST(Determinism, HashSeesEveryStep) { EXPECT_NE(run_hash(42, 200), run_hash(42, 201)); }
 
 TEST(Determinism, InstancesSharingADescDrawDifferentParticles) {
     World world;

@@ -1,13 +1,14 @@
 // The grid solver against the reference oracle, and the same bits whatever
 // the number of threads or the order the ranges run in.
 
-#include <gtest/gtest.h>
-
 #include <algorithm>
 #include <new>
 #include <random>
 
+#include <gtest/gtest.h>
+
 #include "mote/thread_pool.hpp"
+
 #include "solvers/row_grid.hpp"
 #include "solvers/solver.hpp"
 #include "test_support.hpp"
@@ -81,7 +82,8 @@ TEST(GridSolver, FindsExactlyTheReferencePairsInDenseAndSparseGrids) {
         float extent;
         bool dense;
     };
-    for (const Case& k : {Case{3000, 0.6f, true}, Case{3000, 1.2f, false}, Case{20000, 1.2f, true}, Case{20000, 3.0f, false}}) {
+    for (const Case& k :
+         {Case{3000, 0.6f, true}, Case{3000, 1.2f, false}, Case{20000, 1.2f, true}, Case{20000, 3.0f, false}}) {
         Cloud c = random_cloud(k.n, k.extent, 0.02f, 0.03f, 11);
         const detail::CollisionParticles p = c.view(0.03f);
         detail::RowGrid grid;

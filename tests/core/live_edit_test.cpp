@@ -1,8 +1,8 @@
 // Editing a running instance's desc takes effect at its next update.
 
-#include <gtest/gtest.h>
-
 #include <algorithm>
+
+#include <gtest/gtest.h>
 
 #include "test_support.hpp"
 

@@ -1,8 +1,8 @@
 // Forces and integration: projectile motion against the analytic solution.
 
-#include <gtest/gtest.h>
-
 #include <cmath>
+
+#include <gtest/gtest.h>
 
 #include "test_support.hpp"
 

@@ -2,13 +2,14 @@
 // pairs solved one at a time, for every column layout, with either
 // instruction set.
 
-#include <gtest/gtest.h>
+#include "solvers/pair_batches.hpp"
 
 #include <cstring>
 #include <random>
 
+#include <gtest/gtest.h>
+
 #include "simd.hpp"
-#include "solvers/pair_batches.hpp"
 #include "solvers/pair_constraints.hpp"
 
 namespace mote::detail {

@@ -1,8 +1,8 @@
 // Local versus global simulation space with a moving emitter, and inherited velocity.
 
-#include <gtest/gtest.h>
-
 #include <numbers>
+
+#include <gtest/gtest.h>
 
 #include "test_support.hpp"
 

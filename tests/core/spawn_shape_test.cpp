@@ -1,12 +1,14 @@
 // Spawn shapes: every sample inside its shape, spread over it uniformly.
 
-#include <gtest/gtest.h>
+#include "spawn_shape.hpp"
 
 #include <cmath>
 
-#include "random.hpp"
-#include "spawn_shape.hpp"
+#include <gtest/gtest.h>
+
 #include "mote/mote.hpp"
+
+#include "random.hpp"
 
 namespace mote {
 namespace {

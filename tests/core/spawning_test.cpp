@@ -94,7 +94,7 @@ TEST(Spawning, IntervalGatesBursts) {
     d.playback.loop = false;
     d.playback.duration = 2.0f;
     d.spawning.interval.mode = IntervalMode::intermittent;
-    d.spawning.interval.on = 0.5f;   // shots at 0, 0.25 on; 0.5, 0.75 off; 1, 1.25 on; 1.5, 1.75 off
+    d.spawning.interval.on = 0.5f;  // shots at 0, 0.25 on; 0.5, 0.75 off; 1, 1.25 on; 1.5, 1.75 off
     d.spawning.interval.off = 0.5f;
     EXPECT_EQ(Spawner(d).spawned_after(320, 1.0f / 128.0f), 4u);
 }
@@ -128,7 +128,7 @@ TEST(Spawning, LifetimeKillsOnTime) {
     Spawner s(d);
     test::run(s.world, 24, 1.0f / 64.0f);  // age 0.375
     EXPECT_EQ(s.world.stats(s.id).alive, 10u);
-    test::run(s.world, 8, 1.0f / 64.0f);   // age 0.5 exactly: dead
+    test::run(s.world, 8, 1.0f / 64.0f);  // age 0.5 exactly: dead
     EXPECT_EQ(s.world.stats(s.id).alive, 0u);
     EXPECT_EQ(s.world.stats(s.id).killed, 10u);
 }

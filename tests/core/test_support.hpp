@@ -76,8 +76,8 @@ namespace mote::test {
 struct Body {
     vec3 position{0.0f};
     vec3 velocity{0.0f};
-    float inv_mass = 1.0f;   // used when the desc's mass is random
-    float radius = 0.5f;     // used when the desc's radius is random
+    float inv_mass = 1.0f;     // used when the desc's mass is random
+    float radius = 0.5f;       // used when the desc's radius is random
     float restitution = 1.0f;  // used when the desc's restitution is random
 };
 

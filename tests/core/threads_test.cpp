@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include "mote/thread_pool.hpp"
+
 #include "test_support.hpp"
 
 namespace mote {

@@ -1,8 +1,8 @@
 // The three update modes run the right number of updates for a given sequence of dts.
 
-#include <gtest/gtest.h>
-
 #include <vector>
+
+#include <gtest/gtest.h>
 
 #include "test_support.hpp"
 

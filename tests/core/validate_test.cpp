@@ -1,9 +1,9 @@
 // validate(): every problem, with the field path, the rule and the value.
 
-#include <gtest/gtest.h>
-
 #include <cmath>
 #include <limits>
+
+#include <gtest/gtest.h>
 
 #include "mote/mote.hpp"
 

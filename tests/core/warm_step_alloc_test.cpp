@@ -4,11 +4,11 @@
 // reach: plain and aligned). Its own executable, so the replacement covers no
 // other test.
 
-#include <gtest/gtest.h>
-
 #include <atomic>
 #include <cstdlib>
 #include <new>
+
+#include <gtest/gtest.h>
 
 #include "test_support.hpp"
 

@@ -1,11 +1,12 @@
 // Handles, instance lifetime and misuse checks.
 
-#include <gtest/gtest.h>
-
 #include <limits>
 #include <stdexcept>
 
+#include <gtest/gtest.h>
+
 #include "mote/validate_state.hpp"
+
 #include "test_support.hpp"
 
 namespace mote {

@@ -23,14 +23,12 @@ namespace {
 using mote::render::Image;
 using mote::render::Rgba8;
 
-constexpr std::size_t kMinColours = 64;         // a drawn UI has hundreds
-constexpr double kMinLumaDeviation = 8.0;       // out of 255
-constexpr int kChangedChannel = 40;             // a pixel "changed" when a channel moved this much
-constexpr std::size_t kMinParticlePixels = 800; // 1200 particles of ~9 px across give tens of thousands
+constexpr std::size_t kMinColours = 64;          // a drawn UI has hundreds
+constexpr double kMinLumaDeviation = 8.0;        // out of 255
+constexpr int kChangedChannel = 40;              // a pixel "changed" when a channel moved this much
+constexpr std::size_t kMinParticlePixels = 800;  // 1200 particles of ~9 px across give tens of thousands
 
-bool is_particle_colour(Rgba8 p) {
-    return p.r >= 110 && p.r >= p.b + 50 && p.r + 10 >= p.g;
-}
+bool is_particle_colour(Rgba8 p) { return p.r >= 110 && p.r >= p.b + 50 && p.r + 10 >= p.g; }
 
 struct Region {
     int x = 0, y = 0, w = 0, h = 0;

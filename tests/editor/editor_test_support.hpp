@@ -1,10 +1,10 @@
 #pragma once
 // Shared by the editor's tests: a scratch folder, and small scenes.
 
-#include <gtest/gtest.h>
-
 #include <filesystem>
 #include <string>
+
+#include <gtest/gtest.h>
 
 #include "../io/temp_folder.hpp"
 #include "editor.hpp"

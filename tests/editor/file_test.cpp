@@ -1,8 +1,9 @@
 // Open and save through the real file formats; the title marks unsaved
 // changes; a document with problems is not saved.
-#include "editor_test_support.hpp"
 #include "mote/io/emitter_file.hpp"
 #include "mote/io/resource_cache.hpp"
+
+#include "editor_test_support.hpp"
 
 namespace mote::editor {
 namespace {
@@ -102,8 +103,10 @@ TEST(File, EmitterFilesOpenAsOneInstanceAndSaveAsEmitterFiles) {
 
 TEST(File, AScenesEmitterFilesAreSavedBesideItWhenChanged) {
     ScratchFolder folder;
-    std::filesystem::copy_file(test::source_path("tests/cli/data/moving.scene.json"), folder.path() / "moving.scene.json");
-    std::filesystem::copy_file(test::source_path("tests/cli/data/lit.emitter.json"), folder.path() / "lit.emitter.json");
+    std::filesystem::copy_file(test::source_path("tests/cli/data/moving.scene.json"),
+                               folder.path() / "moving.scene.json");
+    std::filesystem::copy_file(test::source_path("tests/cli/data/lit.emitter.json"),
+                               folder.path() / "lit.emitter.json");
     const std::string emitter_text = test::read_text(folder.path() / "lit.emitter.json");
     Editor editor;
     ASSERT_TRUE(editor.open(folder.path() / "moving.scene.json"));
@@ -156,7 +159,8 @@ namespace {
 
 TEST(File, AnEmitterFileIsNotSavedWithOtherThanOneInstance) {
     test::ScratchFolder folder;
-    std::filesystem::copy_file(test::source_path("tests/cli/data/lit.emitter.json"), folder.path() / "lit.emitter.json");
+    std::filesystem::copy_file(test::source_path("tests/cli/data/lit.emitter.json"),
+                               folder.path() / "lit.emitter.json");
     const std::string original = test::read_text(folder.path() / "lit.emitter.json");
     Editor editor;
     ASSERT_TRUE(editor.open(folder.path() / "lit.emitter.json"));

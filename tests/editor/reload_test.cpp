@@ -3,8 +3,9 @@
 // overwritten without asking.
 #include <thread>
 
-#include "editor_test_support.hpp"
 #include "mote/io/emitter_file.hpp"
+
+#include "editor_test_support.hpp"
 
 namespace mote::editor {
 namespace {
@@ -102,8 +103,10 @@ TEST_F(Reload, AHalfWrittenFileIsReportedAndTheDocumentKept) {
 
 TEST(ReloadEmitterFile, AChangedEmitterFileOfASceneReloads) {
     ScratchFolder folder;
-    std::filesystem::copy_file(test::source_path("tests/cli/data/moving.scene.json"), folder.path() / "moving.scene.json");
-    std::filesystem::copy_file(test::source_path("tests/cli/data/lit.emitter.json"), folder.path() / "lit.emitter.json");
+    std::filesystem::copy_file(test::source_path("tests/cli/data/moving.scene.json"),
+                               folder.path() / "moving.scene.json");
+    std::filesystem::copy_file(test::source_path("tests/cli/data/lit.emitter.json"),
+                               folder.path() / "lit.emitter.json");
     Editor editor;
     ASSERT_TRUE(editor.open(folder.path() / "moving.scene.json"));
     io::Loaded<io::EmitterFile> file = io::load_emitter_file(folder.path() / "lit.emitter.json");

@@ -1,5 +1,6 @@
-#include "editor_test_support.hpp"
 #include "script.hpp"
+
+#include "editor_test_support.hpp"
 
 namespace mote::editor {
 namespace {

@@ -6,9 +6,8 @@
 #include <string>
 #include <string_view>
 
-#include "mote/io/hash.hpp"
-
 #include "mote/io/emitter_file.hpp"
+#include "mote/io/hash.hpp"
 #include "mote/io/scene_file.hpp"
 #include "mote/io/snapshot_file.hpp"
 
@@ -77,8 +76,8 @@ std::string with_fixed_header(std::string_view bytes) {
 ResolvedEmitter default_emitter(const std::string&) { return {std::make_shared<EmitterDesc>(), {}, {}}; }
 
 constexpr Target kTargets[] = {
-    {"emitter_json", emitter_json},   {"scene_json", scene_json},           {"emitter_binary", emitter_binary},
-    {"scene_binary", scene_binary},   {"snapshot_binary", snapshot_binary}, {"snapshot_resume", snapshot_resume},
+    {"emitter_json", emitter_json}, {"scene_json", scene_json},           {"emitter_binary", emitter_binary},
+    {"scene_binary", scene_binary}, {"snapshot_binary", snapshot_binary}, {"snapshot_resume", snapshot_resume},
 };
 
 }  // namespace
@@ -88,7 +87,8 @@ void emitter_json(const std::uint8_t* data, std::size_t size) {
         const Loaded<EmitterDesc> loaded = read_emitter_json(text(data, size), "fuzz.json", with(!validate, validate));
         require(loaded.ok() == !loaded.has_errors());
         if (!loaded.ok()) continue;
-        const Loaded<EmitterDesc> again = read_emitter_json(write_emitter_json(*loaded.value), "again.json", with(true, validate));
+        const Loaded<EmitterDesc> again =
+            read_emitter_json(write_emitter_json(*loaded.value), "again.json", with(true, validate));
         require(again.ok() && again.diagnostics.empty() && same_desc(*again.value, *loaded.value));
     }
 }

@@ -1,8 +1,9 @@
-#include <gtest/gtest.h>
+#include "mote/io/angles.hpp"
 
 #include <cmath>
 
-#include "mote/io/angles.hpp"
+#include <gtest/gtest.h>
+
 #include "random_desc.hpp"
 
 namespace mote::io {
@@ -28,7 +29,8 @@ TEST(Angles, FollowGlmEulerConvention) {
 }
 
 TEST(Angles, ShortDecimalsComeBackAsTyped) {
-    for (const vec3 typed : {vec3{0.0f}, vec3{30.0f, 45.0f, 0.0f}, vec3{-90.5f, 12.25f, 179.9f}, vec3{0.1f, 0.2f, 0.3f}}) {
+    for (const vec3 typed :
+         {vec3{0.0f}, vec3{30.0f, 45.0f, 0.0f}, vec3{-90.5f, 12.25f, 179.9f}, vec3{0.1f, 0.2f, 0.3f}}) {
         const vec3 back = euler_degrees_from_quat(quat_from_euler_degrees(typed));
         EXPECT_EQ(back, typed);
     }

@@ -3,11 +3,12 @@
 
 #include <gtest/gtest.h>
 
-#include "byte_io.hpp"
 #include "mote/io/emitter_file.hpp"
 #include "mote/io/hash.hpp"
 #include "mote/io/scene_file.hpp"
 #include "mote/io/snapshot_file.hpp"
+
+#include "byte_io.hpp"
 #include "random_desc.hpp"
 
 namespace mote::io {
@@ -73,9 +74,9 @@ TEST(Binary, HeaderProblems) {
     EXPECT_EQ(message(with_header("EMTR", 2, payload)),
               "e.bin: version: must be at most 1, the newest version this build of Mote reads, got 2");
     EXPECT_EQ(message(with_header("EMTR", 0, payload)), "e.bin: version: must be at least 1, got 0");
-    EXPECT_EQ(message(good.substr(0, good.size() - 1)),
-              "e.bin: truncated: the header announces " + std::to_string(payload.size()) + " payload bytes, got " +
-                  std::to_string(payload.size() - 1) + " bytes");
+    EXPECT_EQ(message(good.substr(0, good.size() - 1)), "e.bin: truncated: the header announces " +
+                                                            std::to_string(payload.size()) + " payload bytes, got " +
+                                                            std::to_string(payload.size() - 1) + " bytes");
     EXPECT_EQ(message(good + "x"), "e.bin: trailing bytes: the header announces " + std::to_string(payload.size()) +
                                        " payload bytes, got " + std::to_string(payload.size() + 1) + " bytes");
     std::string flipped = good;
@@ -114,14 +115,13 @@ TEST(Binary, HostileCountsAreCheckedBeforeAllocating) {
     const std::size_t at = 32 + world.size() + 4;
     EXPECT_EQ(first_message(decode_scene(with_header("SCNE", 1, p.bytes()), "s.bin").diagnostics),
               "s.bin: emitter_table: truncated: 200000 emitters need " + std::to_string(200000 * min_desc) +
-                  " bytes, 0 left (at byte " +
-                  std::to_string(at) + ")");
+                  " bytes, 0 left (at byte " + std::to_string(at) + ")");
     detail::ByteWriter q;
     q.raw(world);
     q.u32(250000);
-    EXPECT_EQ(first_message(decode_scene(with_header("SCNE", 1, q.bytes()), "s.bin").diagnostics),
-              "s.bin: emitter_table: must hold at most 200000 emitters (at byte " + std::to_string(at) +
-                  "), got 250000");
+    EXPECT_EQ(
+        first_message(decode_scene(with_header("SCNE", 1, q.bytes()), "s.bin").diagnostics),
+        "s.bin: emitter_table: must hold at most 200000 emitters (at byte " + std::to_string(at) + "), got 250000");
 }
 
 TEST(Binary, EveryTruncationIsRefusedCleanly) {

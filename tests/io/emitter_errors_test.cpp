@@ -62,9 +62,10 @@ TEST(EmitterErrors, Types) {
 }
 
 TEST(EmitterErrors, FixedOrRandomValues) {
-    EXPECT_EQ(messages(file(R"( "physics": {"collider": {"mass": "heavy"}})")),
-              Lines{"fx.json:2:35: physics.collider.mass: must be a number, {\"value\": x} or {\"min\": a, \"max\": b}, "
-                    "got \"heavy\""});
+    EXPECT_EQ(
+        messages(file(R"( "physics": {"collider": {"mass": "heavy"}})")),
+        Lines{"fx.json:2:35: physics.collider.mass: must be a number, {\"value\": x} or {\"min\": a, \"max\": b}, "
+              "got \"heavy\""});
     EXPECT_EQ(messages(file(R"( "physics": {"collider": {"mass": {"value": 1, "min": 0}}})")),
               Lines{"fx.json:2:35: physics.collider.mass: must give either \"value\" or \"min\" and \"max\", not both, "
                     "got {\"value\":1,\"min\":0}"});
@@ -106,9 +107,10 @@ TEST(EmitterErrors, ValidationProblemsPointAtTheValue) {
 }
 
 TEST(EmitterErrors, EveryProblemIsReportedAtOnce) {
-    const Lines found = messages(file(" \"playback\": {\"duration\": \"x\", \"start_delay\": -1},\n"
-                                      " \"spawning\": {\"mode\": 7, \"rate\": -5},\n"
-                                      " \"space\": {\"inherit\": true}"));
+    const Lines found =
+        messages(file(" \"playback\": {\"duration\": \"x\", \"start_delay\": -1},\n"
+                      " \"spawning\": {\"mode\": 7, \"rate\": -5},\n"
+                      " \"space\": {\"inherit\": true}"));
     EXPECT_EQ(found, (Lines{"fx.json:2:27: playback.duration: must be a number, got \"x\"",
                             "fx.json:2:47: playback.start_delay: must be >= 0, got -1",
                             "fx.json:3:23: spawning.mode: must be one of \"single\", \"burst\", \"flow\", got 7",

@@ -2,10 +2,11 @@
 
 #include <gtest/gtest.h>
 
-#include "json_value.hpp"
 #include "mote/io/angles.hpp"
 #include "mote/io/emitter_file.hpp"
 #include "mote/validate.hpp"
+
+#include "json_value.hpp"
 #include "random_desc.hpp"
 
 namespace mote::io {
@@ -115,7 +116,8 @@ TEST(EmitterJson, AcceptsABareNumberForAFixedValue) {
 }
 
 TEST(EmitterJson, UnknownFieldsWarnOrFailWhenStrict) {
-    const std::string text = "{\"format\": \"mote.emitter\", \"version\": 1,\n \"playback\": {\"lop\": true},\n \"rendr\": {}}";
+    const std::string text =
+        "{\"format\": \"mote.emitter\", \"version\": 1,\n \"playback\": {\"lop\": true},\n \"rendr\": {}}";
     const Loaded<EmitterDesc> loose = read_emitter_json(text, "e.json");
     ASSERT_TRUE(loose.ok());
     ASSERT_EQ(loose.diagnostics.size(), 2u);

@@ -1,18 +1,19 @@
 // Messages about binary files, referenced files and written angles that
 // said the wrong thing (issue 12, item 9), read through the public API.
 
-#include <gtest/gtest.h>
-
 #include <cmath>
 #include <limits>
 #include <string>
 #include <vector>
 
-#include "binary_header.hpp"
+#include <gtest/gtest.h>
+
 #include "mote/io/angles.hpp"
 #include "mote/io/emitter_file.hpp"
 #include "mote/io/resource_cache.hpp"
 #include "mote/io/scene_file.hpp"
+
+#include "binary_header.hpp"
 #include "temp_folder.hpp"
 
 namespace mote::io {

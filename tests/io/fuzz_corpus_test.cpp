@@ -2,9 +2,9 @@
 // (tests/fuzz/) through the parsers, so the normal build and test run keep
 // them fixed without clang or libFuzzer.
 
-#include <gtest/gtest.h>
-
 #include <filesystem>
+
+#include <gtest/gtest.h>
 
 #include "fuzz_targets.hpp"
 #include "temp_folder.hpp"

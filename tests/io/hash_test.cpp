@@ -1,6 +1,6 @@
-#include <gtest/gtest.h>
-
 #include "mote/io/hash.hpp"
+
+#include <gtest/gtest.h>
 
 namespace mote::io {
 namespace {

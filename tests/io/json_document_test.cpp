@@ -1,10 +1,11 @@
 // Positions of values in JSON text, and the limits checked while parsing.
 
-#include <gtest/gtest.h>
+#include "json_document.hpp"
 
 #include <string>
 
-#include "json_document.hpp"
+#include <gtest/gtest.h>
+
 #include "mote/io/limits.hpp"
 
 namespace mote::io::detail {
@@ -81,11 +82,13 @@ TEST(JsonDocument, ReportsSyntaxErrorsWhereTheyAre) {
     EXPECT_EQ(p.diagnostics[0].message(), "t.json:1:7: number overflow parsing '1e39'");
     p = parse("");
     ASSERT_EQ(p.diagnostics.size(), 1u);
-    EXPECT_EQ(p.diagnostics[0].message(),
-              "t.json:1:1: syntax error while parsing value - unexpected end of input; expected '[', '{', or a literal");
+    EXPECT_EQ(
+        p.diagnostics[0].message(),
+        "t.json:1:1: syntax error while parsing value - unexpected end of input; expected '[', '{', or a literal");
     p = parse("{} {}");
     ASSERT_EQ(p.diagnostics.size(), 1u);
-    EXPECT_EQ(p.diagnostics[0].message(), "t.json:1:4: syntax error while parsing value - unexpected '{'; expected end of input");
+    EXPECT_EQ(p.diagnostics[0].message(),
+              "t.json:1:4: syntax error while parsing value - unexpected '{'; expected end of input");
 }
 
 TEST(JsonDocument, RefusesDeepNestingBeforeBuildingAnything) {

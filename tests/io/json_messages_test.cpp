@@ -1,10 +1,10 @@
 // Messages of the JSON reader that pointed at the wrong place or said the
 // wrong thing (issue 12, item 9), read through the public loaders.
 
-#include <gtest/gtest.h>
-
 #include <string>
 #include <vector>
+
+#include <gtest/gtest.h>
 
 #include "mote/io/emitter_file.hpp"
 #include "mote/io/limits.hpp"
@@ -61,8 +61,7 @@ TEST(JsonMessages, PastTheCapTheFirstMessagesInFileOrderAreKept) {
     const Lines found = emitter_messages(text);
     ASSERT_EQ(found.size(), kMaxDiagnostics + 1);
     EXPECT_EQ(found.front(), "fx.json:2:2: warning: unknown_0: unknown field, ignored, got 1");
-    EXPECT_EQ(found[kMaxDiagnostics - 1],
-              "fx.json:1001:2: warning: unknown_999: unknown field, ignored, got 1");
+    EXPECT_EQ(found[kMaxDiagnostics - 1], "fx.json:1001:2: warning: unknown_999: unknown field, ignored, got 1");
     EXPECT_EQ(found.back(), "fx.json: 501 more problems not shown");
 }
 

@@ -8,8 +8,9 @@
 #include <gtest/gtest.h>
 
 #include "mote/scene.hpp"
-#include "enum_names.hpp"
 #include "mote/world_state.hpp"
+
+#include "enum_names.hpp"
 
 namespace mote {
 namespace {

@@ -8,6 +8,7 @@
 #include "mote/io/emitter_file.hpp"
 #include "mote/io/scene_file.hpp"
 #include "mote/io/snapshot_file.hpp"
+
 #include "samples.hpp"
 
 int main(int argc, char** argv) {

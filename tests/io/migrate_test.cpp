@@ -1,9 +1,10 @@
 // The migration runner, with steps made up for the test: the real formats
 // have none yet (version 1 is the first).
 
+#include "migrate.hpp"
+
 #include <gtest/gtest.h>
 
-#include "migrate.hpp"
 #include "mote/io/emitter_file.hpp"
 #include "mote/io/scene_file.hpp"
 

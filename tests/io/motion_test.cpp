@@ -1,8 +1,8 @@
 // The scene type's world building and scripted parent motions (mote/scene.hpp).
 
-#include <gtest/gtest.h>
-
 #include <cmath>
+
+#include <gtest/gtest.h>
 
 #include "mote/scene.hpp"
 

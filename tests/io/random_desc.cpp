@@ -108,8 +108,15 @@ EmitterDesc any_emitter(Random& r) {
     d.space = {pick<SimulationSpace>(r, 2), r.coin(), r.any_float()};
     Physics& p = d.physics;
     p.forces = {pick<ForceMode>(r, 4), r.any_float(), any_vec3(r)};
-    p.boundary = {pick<BoundaryType>(r, 4), pick<BoundaryEffect>(r, 2), r.any_float(), any_vec3(r), r.any_float(),
-                  any_vec3(r), r.any_float(), any_vec3(r), any_vec3(r)};
+    p.boundary = {pick<BoundaryType>(r, 4),
+                  pick<BoundaryEffect>(r, 2),
+                  r.any_float(),
+                  any_vec3(r),
+                  r.any_float(),
+                  any_vec3(r),
+                  r.any_float(),
+                  any_vec3(r),
+                  any_vec3(r)};
     p.collider = {pick<ColliderType>(r, 3), any_value(r), any_value(r), any_value(r), r.coin(), r.any_float()};
     d.seed = r.any_u64();
     return d;
@@ -150,8 +157,14 @@ EmitterDesc valid_emitter(Random& r) {
     Physics& p = d.physics;
     p.forces = {pick<ForceMode>(r, 4), r.positive(20.0f), {r.degrees(2.0f), 0.0f, r.degrees(2.0f)}};
     const vec3 box_min{-r.positive(10.0f), -r.positive(10.0f), -r.positive(10.0f)};
-    p.boundary = {pick<BoundaryType>(r, 4), pick<BoundaryEffect>(r, 2), r.unit(), non_zero(r), r.degrees(3.0f),
-                  {r.degrees(3.0f), r.degrees(3.0f), r.degrees(3.0f)}, r.positive(20.0f), box_min,
+    p.boundary = {pick<BoundaryType>(r, 4),
+                  pick<BoundaryEffect>(r, 2),
+                  r.unit(),
+                  non_zero(r),
+                  r.degrees(3.0f),
+                  {r.degrees(3.0f), r.degrees(3.0f), r.degrees(3.0f)},
+                  r.positive(20.0f),
+                  box_min,
                   box_min + vec3{r.positive(10.0f), r.positive(10.0f), r.positive(10.0f)}};
     p.collider = {pick<ColliderType>(r, 3), positive_value(r, 5.0f), positive_value(r, 0.5f), unit_value(r), r.coin(),
                   r.positive(0.01f)};

@@ -5,6 +5,7 @@
 
 #include "mote/render/render_desc.hpp"
 #include "mote/render/view_desc.hpp"
+
 #include "random_desc.hpp"
 
 namespace mote::io::testing {

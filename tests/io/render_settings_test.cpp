@@ -4,11 +4,12 @@
 
 #include <gtest/gtest.h>
 
-#include "binary_header.hpp"
 #include "mote/io/angles.hpp"
 #include "mote/io/emitter_file.hpp"
 #include "mote/io/resource_cache.hpp"
 #include "mote/io/scene_file.hpp"
+
+#include "binary_header.hpp"
 #include "random_render.hpp"
 #include "temp_folder.hpp"
 
@@ -118,7 +119,9 @@ TEST(RenderSettings, AnySceneWithViewAndLooksSurvivesJsonThenBinaryThenJson) {
             e.name = "e" + std::to_string(i);
             e.emitter = std::make_shared<EmitterDesc>(testing::any_emitter(r));
             file.scene.emitters.push_back(e);
-            file.looks.push_back(i == 3 ? nullptr : i < 2 ? shared : std::make_shared<render::RenderDesc>(testing::any_look(r)));
+            file.looks.push_back(i == 3  ? nullptr
+                                 : i < 2 ? shared
+                                         : std::make_shared<render::RenderDesc>(testing::any_look(r)));
         }
         const std::string text = write_scene_json(file);
         const Loaded<SceneFile> read = read_scene_file_json(text, "s.json", nullptr, unchecked());
@@ -168,13 +171,22 @@ TEST(RenderSettings, InvalidRenderFieldsAreReportedWithTheirPaths) {
     const std::string all = messages(read.diagnostics);
     EXPECT_NE(all.find("scene.json:2:34: view.camera.distance: must be > 0, got -2\n"), std::string::npos) << all;
     EXPECT_NE(all.find("view.camera.pitch: "), std::string::npos) << all;
-    EXPECT_NE(all.find("scene.json:4:13: emitters[0].emitter.render.shape: must be one of \"quad\", \"cube\", \"sphere\", got \"cone\"\n"),
-              std::string::npos) << all;
-    EXPECT_NE(all.find("scene.json:5:22: emitters[0].emitter.render.size.scale: each must be > 0, got [0.1, -1, 0.1]\n"), std::string::npos) << all;
-    EXPECT_NE(all.find("emitters[0].emitter.render.opacity.curve.keys[2].t: must be >= the previous key's t (0.5), got 0.25\n"),
-              std::string::npos) << all;
+    EXPECT_NE(all.find("scene.json:4:13: emitters[0].emitter.render.shape: must be one of \"quad\", \"cube\", "
+                       "\"sphere\", got \"cone\"\n"),
+              std::string::npos)
+        << all;
+    EXPECT_NE(
+        all.find("scene.json:5:22: emitters[0].emitter.render.size.scale: each must be > 0, got [0.1, -1, 0.1]\n"),
+        std::string::npos)
+        << all;
+    EXPECT_NE(
+        all.find(
+            "emitters[0].emitter.render.opacity.curve.keys[2].t: must be >= the previous key's t (0.5), got 0.25\n"),
+        std::string::npos)
+        << all;
     EXPECT_NE(all.find("scene.json:7:4: warning: emitters[0].emitter.render.colr: unknown field, ignored, got 1\n"),
-              std::string::npos) << all;
+              std::string::npos)
+        << all;
 }
 
 TEST(RenderSettings, BinaryValidationNamesTheRenderField) {

@@ -52,10 +52,14 @@ inline SceneDesc sample_scene() {
     s.world.update_mode = UpdateMode::fixed_time_step;
     s.world.solver = SolverKind::grid;
     s.world.threads = 2;
-    s.emitters.push_back({"fountain left", {{-2.0f, 0.0f, 0.0f}, quat_from_euler_degrees({0.0f, 0.0f, 10.0f})},
-                          {}, {}, fountain, "fountain.emitter.json"});
-    s.emitters.push_back({"fountain right", {{2.0f, 0.0f, 0.0f}, {1.0f, 0.0f, 0.0f, 0.0f}}, {}, {}, fountain,
+    s.emitters.push_back({"fountain left",
+                          {{-2.0f, 0.0f, 0.0f}, quat_from_euler_degrees({0.0f, 0.0f, 10.0f})},
+                          {},
+                          {},
+                          fountain,
                           "fountain.emitter.json"});
+    s.emitters.push_back(
+        {"fountain right", {{2.0f, 0.0f, 0.0f}, {1.0f, 0.0f, 0.0f, 0.0f}}, {}, {}, fountain, "fountain.emitter.json"});
     SceneEmitter orbit{"sparks on a circle", {}, {}, {}, sparks, ""};
     orbit.motion.type = ParentMotion::Type::circle;
     orbit.motion.center = {0.0f, 1.0f, 0.0f};

@@ -1,15 +1,17 @@
 // The sample files of every version under tests/data/ keep loading.
 
-#include <gtest/gtest.h>
+#include "samples.hpp"
 
 #include <filesystem>
+
+#include <gtest/gtest.h>
 
 #include "mote/io/angles.hpp"
 #include "mote/io/emitter_file.hpp"
 #include "mote/io/resource_cache.hpp"
 #include "mote/io/scene_file.hpp"
 #include "mote/io/snapshot_file.hpp"
-#include "samples.hpp"
+
 #include "temp_folder.hpp"
 
 namespace mote::io {
@@ -37,7 +39,8 @@ TEST(Samples, EveryVersionsFilesLoadWithoutAProblem) {
         } else {
             continue;
         }
-        EXPECT_TRUE(diagnostics.empty()) << entry.path() << ": " << (diagnostics.empty() ? "" : diagnostics[0].message());
+        EXPECT_TRUE(diagnostics.empty()) << entry.path() << ": "
+                                         << (diagnostics.empty() ? "" : diagnostics[0].message());
         ++files;
     }
     EXPECT_GE(files, 6);

@@ -1,14 +1,16 @@
 // Saves replace a file atomically; a failed save leaves the old file as it was.
 
-#include <gtest/gtest.h>
+#include "mote/io/save.hpp"
 
 #include <sys/resource.h>
 #include <sys/stat.h>
 
 #include <csignal>
 
+#include <gtest/gtest.h>
+
 #include "mote/io/emitter_file.hpp"
-#include "mote/io/save.hpp"
+
 #include "temp_folder.hpp"
 
 namespace mote::io {

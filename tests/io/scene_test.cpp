@@ -1,14 +1,15 @@
 // Scene files: JSON and binary round trips, emitter files shared by path.
 
-#include <gtest/gtest.h>
-
 #include <filesystem>
 #include <fstream>
 #include <map>
 
+#include <gtest/gtest.h>
+
 #include "mote/io/emitter_file.hpp"
 #include "mote/io/resource_cache.hpp"
 #include "mote/io/scene_file.hpp"
+
 #include "random_desc.hpp"
 #include "temp_folder.hpp"
 
@@ -98,7 +99,7 @@ TEST(SceneFiles, InstancesNamingTheSameFileShareOneDesc) {
     ASSERT_EQ(e.size(), 3u);
     EXPECT_EQ(e[0].emitter, e[1].emitter);  // one file, however it is spelled
     EXPECT_EQ(*e[0].emitter, smoke);
-    EXPECT_NE(e[2].emitter, e[0].emitter);  // inline: its own desc...
+    EXPECT_NE(e[2].emitter, e[0].emitter);                         // inline: its own desc...
     EXPECT_EQ(cache.find_identical(*e[2].emitter), e[0].emitter);  // ...recognised as identical by content
     EXPECT_EQ(cache.size(), 1u);
 
@@ -128,13 +129,14 @@ TEST(SceneFiles, ProblemsInReferencedFilesAreReportedInThoseFiles) {
     const std::string bad = (folder.path() / "bad.emitter.json").string();
     std::vector<std::string> found;
     for (const Diagnostic& d : scene.diagnostics) found.push_back(d.message());
-    EXPECT_EQ(found, (std::vector<std::string>{
-                         s + ":3:15: emitters[1].emitter: cannot read \"missing.emitter.json\": No such file or directory",
-                         s + ":4:15: emitters[2].emitter: must be a path to an emitter file (a string) or an emitter "
-                             "object, got 5",
-                         s + ":5:3: emitters[3].emitter: is missing; it must be a path to an emitter file or an emitter "
-                             "object",
-                         bad + ":2:27: playback.duration: must be > 0, got 0"}));
+    EXPECT_EQ(found,
+              (std::vector<std::string>{
+                  s + ":3:15: emitters[1].emitter: cannot read \"missing.emitter.json\": No such file or directory",
+                  s + ":4:15: emitters[2].emitter: must be a path to an emitter file (a string) or an emitter "
+                      "object, got 5",
+                  s + ":5:3: emitters[3].emitter: is missing; it must be a path to an emitter file or an emitter "
+                      "object",
+                  bad + ":2:27: playback.duration: must be > 0, got 0"}));
 }
 
 TEST(SceneJson, WorldProblemsAndPlacementProblems) {

@@ -3,14 +3,15 @@
 // over. (tests/schema/check_schemas.py checks the samples against the schemas, and
 // the schemas' ranges against `mote validate`.)
 
-#include <gtest/gtest.h>
-
 #include <fstream>
-#include <nlohmann/json.hpp>
 #include <set>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
 #include "mote/io/emitter_file.hpp"
 #include "mote/io/scene_file.hpp"
+
 #include "samples.hpp"
 #include "temp_folder.hpp"
 
@@ -26,8 +27,9 @@ json load(const std::string& name) { return json::parse(testing::read_text(kRoot
 
 class Schemas {
 public:
-    Schemas() : files_{{"mote.emitter.schema.json", load("mote.emitter.schema.json")},
-                       {"mote.scene.schema.json", load("mote.scene.schema.json")}} {}
+    Schemas()
+        : files_{{"mote.emitter.schema.json", load("mote.emitter.schema.json")},
+                 {"mote.scene.schema.json", load("mote.scene.schema.json")}} {}
 
     // Walks `instance` with the schema `node` of file `file`, recording
     // every problem as "path: ..." in `problems`.
@@ -65,11 +67,14 @@ public:
         }
         for (const auto& [key, value] : instance.items()) {
             const std::string child = path.empty() ? key : path + "." + key;
-            if (!properties.contains(key)) problems.push_back(child + ": written but not in the schema");
-            else check(value, properties[key], in, child, problems);
+            if (!properties.contains(key))
+                problems.push_back(child + ": written but not in the schema");
+            else
+                check(value, properties[key], in, child, problems);
         }
         for (const auto& [key, value] : properties.items()) {
-            if (!instance.contains(key) && !key.starts_with("$")) problems.push_back((path.empty() ? key : path + "." + key) + ": in the schema, never written");
+            if (!instance.contains(key) && !key.starts_with("$"))
+                problems.push_back((path.empty() ? key : path + "." + key) + ": in the schema, never written");
         }
     }
 
@@ -229,15 +234,18 @@ TEST(Schema, TheFormatDocumentStatesTheDefaultsOfTheCode) {
         const std::string stated = doc.substr(default_start + 1, default_end - default_start - 1);
         const json* base = &emitter;
         std::string rest = path;
-        if (path.rfind("world.", 0) == 0) base = &world, rest = path.substr(6);
-        else if (path.rfind("view.", 0) == 0) base = &view, rest = path.substr(5);
-        else if (path.rfind("emitters[].", 0) == 0) base = &instance, rest = path.substr(11);
+        if (path.rfind("world.", 0) == 0)
+            base = &world, rest = path.substr(6);
+        else if (path.rfind("view.", 0) == 0)
+            base = &view, rest = path.substr(5);
+        else if (path.rfind("emitters[].", 0) == 0)
+            base = &instance, rest = path.substr(11);
         json::json_pointer pointer("/" + rest);
         for (std::size_t dot; (dot = rest.find('.')) != std::string::npos;) rest[dot] = '/';
         pointer = json::json_pointer("/" + rest);
         if (!base->contains(pointer)) continue;  // not a field path (another table)
-        EXPECT_TRUE(same(json::parse(stated), base->at(pointer))) << path << ": the document says " << stated
-                                                                  << ", the code " << base->at(pointer).dump();
+        EXPECT_TRUE(same(json::parse(stated), base->at(pointer)))
+            << path << ": the document says " << stated << ", the code " << base->at(pointer).dump();
         ++rows;
     }
     EXPECT_GE(rows, 130);
@@ -246,7 +254,8 @@ TEST(Schema, TheFormatDocumentStatesTheDefaultsOfTheCode) {
 TEST(Schema, TheFormatDocumentNamesEveryField) {
     const std::string doc = testing::read_text(kRoot / "docs/file-format.md");
     std::set<std::string> paths;
-    for (const std::string& p : leaf_paths(json::parse(write_emitter_json(with_look(testing::sample_fountain(), look_with_keys()))), "")) {
+    for (const std::string& p :
+         leaf_paths(json::parse(write_emitter_json(with_look(testing::sample_fountain(), look_with_keys()))), "")) {
         paths.insert(p);
     }
     const json scene = json::parse(write_scene_json(SceneFile{{}, {}, true, {}}));
@@ -260,8 +269,10 @@ TEST(Schema, TheFormatDocumentNamesEveryField) {
         // FloatValues appear as the field itself: `physics.collider.mass`.
         std::string field = p;
         for (const char* suffix : {".value", ".min", ".max"}) {
-            if (field.ends_with(suffix) && field.find("collider") != std::string::npos) field.erase(field.size() - std::string(suffix).size());
-            if (field.ends_with(suffix) && field.find("per_axis") != std::string::npos) field.erase(field.size() - std::string(suffix).size());
+            if (field.ends_with(suffix) && field.find("collider") != std::string::npos)
+                field.erase(field.size() - std::string(suffix).size());
+            if (field.ends_with(suffix) && field.find("per_axis") != std::string::npos)
+                field.erase(field.size() - std::string(suffix).size());
         }
         // Curves and gradients too: `render.opacity.curve`, not its keys.
         if (field.ends_with(".keys")) field.erase(field.size() - 5);

@@ -3,10 +3,10 @@
 // and resume() refuses it with the very same problems, so a resumed run never
 // starts from something validation would refuse.
 
-#include <gtest/gtest.h>
-
 #include <functional>
 #include <limits>
+
+#include <gtest/gtest.h>
 
 #include "mote/io/snapshot_file.hpp"
 
@@ -91,8 +91,10 @@ TEST(SnapshotState, TimesAreFiniteAndInRange) {
 
 TEST(SnapshotState, FlowCarryIsAFraction) {
     // A huge carry filled the pool to its maximum in one frame.
-    expect_refused([](Snapshot& s) { first(s).flow_carry = 1e30; }, "state.emitters[0].flow_carry: must be in (-1, 1), got 1e+30");
-    expect_refused([](Snapshot& s) { first(s).flow_carry = kNan; }, "state.emitters[0].flow_carry: must be in (-1, 1), got nan");
+    expect_refused([](Snapshot& s) { first(s).flow_carry = 1e30; },
+                   "state.emitters[0].flow_carry: must be in (-1, 1), got 1e+30");
+    expect_refused([](Snapshot& s) { first(s).flow_carry = kNan; },
+                   "state.emitters[0].flow_carry: must be in (-1, 1), got nan");
 }
 
 TEST(SnapshotState, ParticlePositionsAndVelocitiesAreFinite) {
@@ -119,10 +121,16 @@ TEST(SnapshotState, ParticlesAreWithinReachOfFloatArithmetic) {
 TEST(SnapshotState, TransformsAndParentVelocitiesAreFinite) {
     expect_refused([](Snapshot& s) { first(s).transform.position.y = kNan; },
                    "state.emitters[0].transform.position: must be finite, got [0, nan, 0]");
-    expect_refused([](Snapshot& s) { first(s).transform.orientation = quat{kInf, 0, 0, 0}; },
-                   "state.emitters[0].transform.orientation: must be a unit quaternion, got [inf, 0, 0, 0]");
-    expect_refused([](Snapshot& s) { first(s).transform.orientation = quat{2, 0, 0, 0}; },
-                   "state.emitters[0].transform.orientation: must be a unit quaternion, got [2, 0, 0, 0]");
+    expect_refused(
+        [](Snapshot& s) {
+            first(s).transform.orientation = quat{kInf, 0, 0, 0};
+        },
+        "state.emitters[0].transform.orientation: must be a unit quaternion, got [inf, 0, 0, 0]");
+    expect_refused(
+        [](Snapshot& s) {
+            first(s).transform.orientation = quat{2, 0, 0, 0};
+        },
+        "state.emitters[0].transform.orientation: must be a unit quaternion, got [2, 0, 0, 0]");
     expect_refused([](Snapshot& s) { first(s).velocity.x = -kInf; },
                    "state.emitters[0].velocity: must be finite, got [-inf, 0, 0]");
 }

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include "mote/io/snapshot_file.hpp"
+
 #include "temp_folder.hpp"
 
 namespace mote::io {
@@ -26,7 +27,8 @@ SceneDesc busy_scene() {
     local->spawning.burst_period = 0.3f;
     SceneDesc scene;
     scene.world.update_mode = UpdateMode::fixed_time_step;
-    scene.emitters = {{"a", {}, {}, {}, fountain, ""}, {"b", {{2, 0, 0}, {1, 0, 0, 0}}, {}, {}, fountain, ""},
+    scene.emitters = {{"a", {}, {}, {}, fountain, ""},
+                      {"b", {{2, 0, 0}, {1, 0, 0, 0}}, {}, {}, fountain, ""},
                       {"c", {}, {}, {}, local, ""}};
     scene.emitters[2].motion.type = ParentMotion::Type::circle;
     scene.emitters[2].motion.radius = 3.0f;

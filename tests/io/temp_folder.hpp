@@ -14,9 +14,8 @@ class TempFolder {
 public:
     TempFolder() {
         const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-        path_ = std::filesystem::temp_directory_path() /
-                ("mote_io_" + std::string(info->test_suite_name()) + "_" + info->name() + "_" +
-                 std::to_string(std::random_device{}()));
+        path_ = std::filesystem::temp_directory_path() / ("mote_io_" + std::string(info->test_suite_name()) + "_" +
+                                                          info->name() + "_" + std::to_string(std::random_device{}()));
         std::filesystem::create_directories(path_);
     }
     ~TempFolder() {

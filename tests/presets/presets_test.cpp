@@ -1,9 +1,7 @@
 // Every preset `mote new` writes and the editor offers is a file Mote reads
 // without a problem, under a unique name, byte for byte the catalog's file.
 
-#include <gtest/gtest.h>
-
-#include <nlohmann/json.hpp>
+#include "mote/presets/presets.hpp"
 
 #include <filesystem>
 #include <fstream>
@@ -11,9 +9,11 @@
 #include <sstream>
 #include <string>
 
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
 #include "mote/io/emitter_file.hpp"
 #include "mote/io/scene_file.hpp"
-#include "mote/presets/presets.hpp"
 
 namespace mote::presets {
 namespace {

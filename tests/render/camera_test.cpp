@@ -1,8 +1,7 @@
-#include <gtest/gtest.h>
+#include "mote/render/camera.hpp"
 
 #include <glm/geometric.hpp>
-
-#include "mote/render/camera.hpp"
+#include <gtest/gtest.h>
 
 namespace mote::render {
 namespace {
@@ -17,7 +16,7 @@ TEST(OrbitCamera, EyeIsDistanceFromTargetOnTheYawPitchDirection) {
     EXPECT_NEAR(eye.x, 1.0f, 1e-5f);
     EXPECT_NEAR(eye.y, 2.0f, 1e-5f);
     EXPECT_NEAR(eye.z, 7.0f, 1e-5f);  // yaw 0: on +z
-    c.yaw = 1.5707964f;                // a quarter turn puts it on +x
+    c.yaw = 1.5707964f;               // a quarter turn puts it on +x
     EXPECT_NEAR(eye_position(c).x, 5.0f, 1e-5f);
     c.pitch = 0.5f;
     EXPECT_NEAR(glm::length(eye_position(c) - c.target), 4.0f, 1e-5f);

@@ -1,11 +1,12 @@
 // The headless context: made without a display, and a clear error when it
 // cannot be.
 
-#include <gtest/gtest.h>
+#include "mote/render/context.hpp"
 
 #include <cstdlib>
 
-#include "mote/render/context.hpp"
+#include <gtest/gtest.h>
+
 #include "render_support.hpp"
 
 namespace mote::render {

@@ -1,13 +1,14 @@
 // Keyed curves: the evaluation the editor and the renderer share, and the
 // folded keys the particle shader receives agreeing with it.
 
-#include <gtest/gtest.h>
+#include "mote/render/curve.hpp"
 
 #include <cmath>
 #include <limits>
 
+#include <gtest/gtest.h>
+
 #include "look_keys.hpp"
-#include "mote/render/curve.hpp"
 
 namespace mote::render {
 namespace {
@@ -60,7 +61,9 @@ TEST(LookKeys, AgreeWithTheCurvesTheyComeFrom) {
     RenderDesc look;
     look.color.driver = Driver::lifetime;
     look.color.source = ColorSource::gradient;
-    look.color.gradient = {{{0.0f, {1.0f, 1.0f, 0.2f}}, {0.3f, {1.0f, 0.4f, 0.0f}}, {0.3f, {0.2f, 0.2f, 0.2f}},
+    look.color.gradient = {{{0.0f, {1.0f, 1.0f, 0.2f}},
+                            {0.3f, {1.0f, 0.4f, 0.0f}},
+                            {0.3f, {0.2f, 0.2f, 0.2f}},
                             {1.0f, {0.0f, 0.0f, 0.0f}}}};
     look.opacity.driver = Driver::lifetime;
     look.opacity.base = 0.8f;

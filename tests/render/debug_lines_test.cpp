@@ -1,12 +1,11 @@
 // Debug geometry on the CPU: where the lines are, before any pixel.
 
-#include <gtest/gtest.h>
+#include "mote/render/debug_lines.hpp"
 
 #include <cmath>
 
 #include <glm/geometric.hpp>
-
-#include "mote/render/debug_lines.hpp"
+#include <gtest/gtest.h>
 
 namespace mote::render {
 namespace {

@@ -2,12 +2,12 @@
 // allocation once the buffers have grown to the scene, counted both on the
 // GPU side (buffer growths) and on the C++ heap (a counting operator new).
 
-#include <gtest/gtest.h>
-
 #include <atomic>
 #include <cstdlib>
 #include <iostream>
 #include <new>
+
+#include <gtest/gtest.h>
 
 #include "render_support.hpp"
 
@@ -62,7 +62,8 @@ TEST(FrameCost, OneUploadAndOneDrawPerEmitterAndNoAllocationWhenWarm) {
     ViewDesc view;  // ground, grid, axes on
     EmitterDesc emitter;
     emitter.physics.boundary.type = BoundaryType::sphere;
-    const std::vector<EmitterDraw> draws = {{a.view(), &sorted, &emitter, nullptr}, {b.view(), &additive, nullptr, nullptr}};
+    const std::vector<EmitterDraw> draws = {{a.view(), &sorted, &emitter, nullptr},
+                                            {b.view(), &additive, nullptr, nullptr}};
 
     Image image;
     HeadlessRenderer& r = test::renderer();

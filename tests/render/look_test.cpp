@@ -1,12 +1,13 @@
 // The shader's colour, opacity and size agree with the CPU's color_at /
 // opacity_at / size_at (which the editor shows), through pixels.
 
-#include <gtest/gtest.h>
-
 #include <cstdlib>
 #include <filesystem>
 
+#include <gtest/gtest.h>
+
 #include "mote/render/particle_look.hpp"
+
 #include "render_support.hpp"
 
 namespace mote::render {
@@ -67,14 +68,14 @@ TEST(Look, SizeByColliderAndOverLifetime) {
     p.add({0.0f, 0.0f, 0.0f});
     RenderDesc look = flat_look({1.0f, 1.0f, 1.0f}, Blending::alpha, 1.0f);
     look.shape = ParticleShape::cube;
-    look.size.by_collider = true;                                  // 1 m cube ...
-    look.size.over_lifetime = {{{0.0f, 1.0f}, {1.0f, 3.0f}}};     // ... times 2 at half its life
+    look.size.by_collider = true;                              // 1 m cube ...
+    look.size.over_lifetime = {{{0.0f, 1.0f}, {1.0f, 3.0f}}};  // ... times 2 at half its life
     const vec3 size = size_at(look, p.view(), 0);
     EXPECT_FLOAT_EQ(size.x, 2.0f);
     const ViewDesc view = empty_view();
     const Image image = draw(view, {{p.view(), &look}});
-    EXPECT_GT(pixel_at(image, view.camera, {0.9f, 0.0f, 1.0f}).r, 60);   // inside the 2 m cube's face
-    EXPECT_LT(pixel_at(image, view.camera, {1.2f, 0.0f, 1.0f}).r, 5);    // outside it
+    EXPECT_GT(pixel_at(image, view.camera, {0.9f, 0.0f, 1.0f}).r, 60);  // inside the 2 m cube's face
+    EXPECT_LT(pixel_at(image, view.camera, {1.2f, 0.0f, 1.0f}).r, 5);   // outside it
 }
 
 TEST(Look, PngTextureAndAWarningForAMissingOne) {

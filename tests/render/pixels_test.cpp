@@ -2,13 +2,14 @@
 // particle's colour where the simulation puts it, blending, local space,
 // orientation, meshes and debug geometry where it belongs.
 
-#include <gtest/gtest.h>
-
 #include <cstdlib>
 #include <memory>
 
+#include <gtest/gtest.h>
+
 #include "mote/render/debug_lines.hpp"
 #include "mote/world.hpp"
+
 #include "render_support.hpp"
 
 namespace mote::render {
@@ -43,7 +44,8 @@ TEST(Pixels, BackgroundWhereNothingIsDrawn) {
     view.background = {0.2f, 0.4f, 0.6f};
     const Image image = draw(view, {});
     for (int y = 0; y < image.height; y += 7) {
-        for (int x = 0; x < image.width; x += 7) ASSERT_TRUE(near_color(image.at(x, y), view.background, 1)) << x << "," << y;
+        for (int x = 0; x < image.width; x += 7)
+            ASSERT_TRUE(near_color(image.at(x, y), view.background, 1)) << x << "," << y;
     }
 }
 

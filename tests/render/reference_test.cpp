@@ -16,8 +16,6 @@
 // On failure the rendered image is written next to the system's temporary
 // files (the message says where) for a look.
 
-#include <gtest/gtest.h>
-
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
@@ -25,7 +23,10 @@
 #include <memory>
 #include <numbers>
 
+#include <gtest/gtest.h>
+
 #include "mote/world.hpp"
+
 #include "render_support.hpp"
 
 namespace mote::render {
@@ -182,9 +183,9 @@ TEST_P(Reference, MatchesTheCommittedImage) {
         std::filesystem::create_directories(dir);
         const std::string actual = (dir / (std::string(c.name) + ".png")).string();
         write_png(actual, image);
-        ADD_FAILURE() << c.name << ": mean difference " << d.mean << " (at most " << kMeanTolerance << "), max " << d.max
-                      << " (at most " << kMaxTolerance << "), " << d.differing << " pixels differ; rendered image in "
-                      << actual;
+        ADD_FAILURE() << c.name << ": mean difference " << d.mean << " (at most " << kMeanTolerance << "), max "
+                      << d.max << " (at most " << kMaxTolerance << "), " << d.differing
+                      << " pixels differ; rendered image in " << actual;
     }
 }
 

@@ -3,13 +3,13 @@
 // EGL context and compiling shaders is the slow part on llvmpipe), and
 // particles built by hand so a test knows exactly where they are.
 
-#include <gtest/gtest.h>
-
 #include <cstdint>
 #include <limits>
 #include <memory>
 #include <string>
 #include <vector>
+
+#include <gtest/gtest.h>
 
 #include "mote/render/camera.hpp"
 #include "mote/render/renderer.hpp"

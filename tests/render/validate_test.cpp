@@ -1,7 +1,7 @@
-#include <gtest/gtest.h>
-
 #include <algorithm>
 #include <limits>
+
+#include <gtest/gtest.h>
 
 #include "mote/render/render_desc.hpp"
 #include "mote/render/view_desc.hpp"
@@ -43,7 +43,7 @@ TEST(ValidateRenderDesc, CurveKeysInOrderInRangeAndCapped) {
 TEST(ValidateRenderDesc, OnlyTheChosenModesFieldsAreRanged) {
     RenderDesc d;
     d.color.gradient.keys = {{0.5f, {-1.0f, 0.0f, 0.0f}}};  // unused while the driver is constant
-    d.orientation.direction = vec3{0.0f};                  // unused unless custom
+    d.orientation.direction = vec3{0.0f};                   // unused unless custom
     EXPECT_TRUE(validate(d).empty());
     d.color.driver = Driver::speed;
     d.orientation.mode = Orientation::custom;

@@ -1,13 +1,13 @@
 // Every example scene: a self-contained file that loads without a warning,
 // frames itself with a view, gives each emitter a look and is in the README.
 
-#include <gtest/gtest.h>
-
 #include <algorithm>
 #include <fstream>
 #include <iterator>
 #include <set>
 #include <string>
+
+#include <gtest/gtest.h>
 
 #include "scene_run.hpp"
 
@@ -15,10 +15,9 @@ namespace mote::scenes_test {
 namespace {
 
 const std::set<std::string> kExpected = {
-    "fountain.scene.json",     "explosion.scene.json",    "rain.scene.json",
-    "snow_globe.scene.json",   "sand_box.scene.json",     "ring.scene.json",
-    "intermittent.scene.json", "moving_parent.scene.json", "mixed_colliders.scene.json",
-    "stress.scene.json",
+    "fountain.scene.json",        "explosion.scene.json", "rain.scene.json",         "snow_globe.scene.json",
+    "sand_box.scene.json",        "ring.scene.json",      "intermittent.scene.json", "moving_parent.scene.json",
+    "mixed_colliders.scene.json", "stress.scene.json",
 };
 
 TEST(AllScenes, TheLibraryHoldsTheExpectedScenesAndOnlyThose) {

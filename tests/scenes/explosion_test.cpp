@@ -1,11 +1,10 @@
 // explosion.scene.json: one burst from a sphere, every fragment killed by a
 // sphere boundary.
 
-#include <gtest/gtest.h>
+#include <algorithm>
 
 #include <glm/geometric.hpp>
-
-#include <algorithm>
+#include <gtest/gtest.h>
 
 #include "scene_run.hpp"
 

@@ -1,10 +1,10 @@
 // fountain.scene.json: a steady stream falling back into a box (whose floor
 // stands in for the plane the issue asks of a fountain).
 
-#include <gtest/gtest.h>
-
 #include <algorithm>
 #include <cmath>
+
+#include <gtest/gtest.h>
 
 #include "scene_run.hpp"
 

@@ -1,10 +1,10 @@
 // intermittent.scene.json: two flows gated by intervals, one on/off and one
 // a custom pattern: particles appear only while a window is on.
 
-#include <gtest/gtest.h>
-
 #include <cmath>
 #include <vector>
+
+#include <gtest/gtest.h>
 
 #include "scene_run.hpp"
 

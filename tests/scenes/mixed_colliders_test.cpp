@@ -1,13 +1,13 @@
 // mixed_colliders.scene.json: bursts of balls whose mass, radius and
 // restitution are drawn from intervals, colliding in the air and in a box.
 
-#include <gtest/gtest.h>
-
-#include <glm/geometric.hpp>
-
 #include <algorithm>
 
+#include <glm/geometric.hpp>
+#include <gtest/gtest.h>
+
 #include "mote/diagnostics.hpp"
+
 #include "scene_run.hpp"
 
 namespace mote::scenes_test {
@@ -82,14 +82,15 @@ TEST(MixedColliders, ValuesSpanTheirIntervalsAndCollisionsConserveWhatTheyMust) 
         const double energy = energy_stats(run->world(), id).total();
         if (run->frame() == last_burst_frame + 20) energy_after_spawning = energy;
         if (run->frame() > last_burst_frame + 20) {
-            ASSERT_LE(energy, previous_energy + 1e-5 * energy_after_spawning) << "energy grew at frame " << run->frame();
+            ASSERT_LE(energy, previous_energy + 1e-5 * energy_after_spawning)
+                << "energy grew at frame " << run->frame();
         }
         previous_energy = energy;
     }
     EXPECT_GT(free_frames_with_pairs, 5);
     EXPECT_GT(pairs, 1000u);
     EXPECT_GT(wall_hits, 1000u);
-    EXPECT_LT(energy_stats(run->world(), id).total(), 0.5 * energy_after_spawning);  // most of it lost in bounces
+    EXPECT_LT(energy_stats(run->world(), id).total(), 0.5 * energy_after_spawning);   // most of it lost in bounces
     EXPECT_LT(energy_stats(run->world(), id).kinetic, 1e-3 * energy_after_spawning);  // at rest in the box
 
     // Per-particle values drawn from their intervals (stored columns).

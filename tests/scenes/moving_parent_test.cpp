@@ -2,9 +2,8 @@
 // origin: local particles go with it, global ones stay where they were born,
 // and inherited-velocity sparks leave with the parent's speed.
 
-#include <gtest/gtest.h>
-
 #include <glm/geometric.hpp>
+#include <gtest/gtest.h>
 
 #include "scene_run.hpp"
 

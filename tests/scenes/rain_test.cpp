@@ -1,9 +1,9 @@
 // rain.scene.json: drops from a box, blown by the wind, landing on a plane.
 
-#include <gtest/gtest.h>
-
 #include <algorithm>
 #include <cmath>
+
+#include <gtest/gtest.h>
 
 #include "scene_run.hpp"
 

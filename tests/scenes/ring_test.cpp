@@ -1,9 +1,9 @@
 // ring.scene.json: flames born on a ring's band, rising.
 
-#include <gtest/gtest.h>
-
 #include <algorithm>
 #include <cmath>
+
+#include <gtest/gtest.h>
 
 #include "scene_run.hpp"
 

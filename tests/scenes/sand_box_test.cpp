@@ -1,14 +1,14 @@
 // sand_box.scene.json: sphere grains poured into a box, colliding with each
 // other, settling into a pile several grains deep.
 
-#include <gtest/gtest.h>
-
-#include <glm/geometric.hpp>
-
 #include <algorithm>
 #include <numbers>
 
+#include <glm/geometric.hpp>
+#include <gtest/gtest.h>
+
 #include "mote/diagnostics.hpp"
+
 #include "scene_run.hpp"
 
 namespace mote::scenes_test {
@@ -38,10 +38,11 @@ TEST(SandBox, GrainsPourIntoTheBoxAndSettleIntoAPile) {
                         x.z <= hi.z - r)
                 << "a grain outside the box at frame " << run->frame();
         }
-        if (run->frame() >= pour_frames + 20 && run->frame() % 20 == 0) kinetic.push_back(energy_stats(run->world(), id).kinetic);
+        if (run->frame() >= pour_frames + 20 && run->frame() % 20 == 0)
+            kinetic.push_back(energy_stats(run->world(), id).kinetic);
     }
     const ParticleView p = run->particles("sand");
-    ASSERT_EQ(p.size(), grains);  // every grain poured, none lost
+    ASSERT_EQ(p.size(), grains);                             // every grain poured, none lost
     EXPECT_GT(run->stats("sand").inter_collisions, grains);  // resting on each other
 
     // Settled: hardly moving, and less and less. Frictionless grains keep

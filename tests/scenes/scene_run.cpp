@@ -1,8 +1,8 @@
 #include "scene_run.hpp"
 
-#include <gtest/gtest.h>
-
 #include <cmath>
+
+#include <gtest/gtest.h>
 
 #include "mote/io/resource_cache.hpp"
 

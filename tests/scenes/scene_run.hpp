@@ -59,7 +59,9 @@ std::vector<std::size_t> spawned_since(const ParticleView& p, std::uint64_t firs
 /// Where a particle born in the last update of `dt` appeared, in the
 /// simulation space: semi-implicit Euler moved it by its new velocity times
 /// dt, so this is exact for particles that met no collider or boundary.
-inline vec3 spawn_position(const ParticleView& p, std::size_t i, float dt) { return p.position(i) - p.velocity(i) * dt; }
+inline vec3 spawn_position(const ParticleView& p, std::size_t i, float dt) {
+    return p.position(i) - p.velocity(i) * dt;
+}
 
 vec3 mean_world_position(const ParticleView& p);
 vec3 mean_velocity(const ParticleView& p);

@@ -1,10 +1,9 @@
 // snow_globe.scene.json: flakes shaken onto a shell, kept in a glass sphere.
 
-#include <gtest/gtest.h>
+#include <algorithm>
 
 #include <glm/geometric.hpp>
-
-#include <algorithm>
+#include <gtest/gtest.h>
 
 #include "scene_run.hpp"
 

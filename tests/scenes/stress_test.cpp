@@ -27,7 +27,7 @@ TEST(Stress, ReachesItsParticleCountsQuicklyWithoutNaN) {
         if (full_at < 0 && run->stats("spray").alive == spray.spawning.max_particles) full_at = run->frame();
     }
     EXPECT_GT(full_at, 0);
-    EXPECT_LE(full_at, 31);  // within about half a second
+    EXPECT_LE(full_at, 31);                                              // within about half a second
     EXPECT_EQ(run->stats("spray").alive, spray.spawning.max_particles);  // held at the cap
     EXPECT_EQ(run->stats("pile").alive, pile.spawning.max_particles);
     EXPECT_GT(run->stats("pile").inter_collisions, 0u);

@@ -57,8 +57,8 @@ std::string edit_label(const std::string& merge_key, const std::string& fallback
             part += c == '_' ? ' ' : c;
             continue;
         }
-        const bool filler = part == "value" || part == "min" || part == "max" || part == "emitter" || part == "render" ||
-                            part == "physics" || part == "instantiation" || part.empty();
+        const bool filler = part == "value" || part == "min" || part == "max" || part == "emitter" ||
+                            part == "render" || part == "physics" || part == "instantiation" || part.empty();
         if (!filler || parts.empty()) parts.push_back(part);
         part.clear();
     }
@@ -231,7 +231,9 @@ bool Editor::save_to(const OpenFile& target, std::string* error) {
         io::EmitterFile file{doc.file.scene.emitters.front().emitter, doc.file.looks.front()};
         saved = io::save_emitter(target.path, file, target.format);
     } else {
-        const auto folder_of = [](const std::filesystem::path& p) { return std::filesystem::absolute(p).parent_path(); };
+        const auto folder_of = [](const std::filesystem::path& p) {
+            return std::filesystem::absolute(p).parent_path();
+        };
         const bool same_folder = file_.path.empty() || folder_of(target.path) == folder_of(file_.path);
         const bool keeps_paths = target.format == io::Format::json && same_folder && file_.kind == FileKind::scene;
         if (!keeps_paths && std::any_of(doc.file.scene.emitters.begin(), doc.file.scene.emitters.end(),
@@ -318,8 +320,9 @@ void Editor::edit_placement(InstanceUid uid, const Transform& transform, vec3 ve
                             const std::string& merge_key) {
     const SceneEmitter* instance = document().instance(uid);
     if (instance == nullptr) return;
-    if (instance->transform.position == transform.position && instance->transform.orientation == transform.orientation &&
-        instance->velocity == velocity && instance->motion == motion) {
+    if (instance->transform.position == transform.position &&
+        instance->transform.orientation == transform.orientation && instance->velocity == velocity &&
+        instance->motion == motion) {
         return;
     }
     Document next = copy(document());
@@ -405,8 +408,8 @@ InstanceUid Editor::create_from_preset(const std::string& preset, std::string* e
         SceneEmitter instance = loaded.value->scene.emitters[k];
         if (instance.name.empty()) instance.name = preset;
         const std::shared_ptr<render::RenderDesc>& look = loaded.value->looks[k];
-        const InstanceUid uid = next.insert(std::move(instance), look ? look : std::make_shared<render::RenderDesc>(),
-                                            next.size());
+        const InstanceUid uid =
+            next.insert(std::move(instance), look ? look : std::make_shared<render::RenderDesc>(), next.size());
         if (first == 0) first = uid;
     }
     commit("Create " + preset, std::move(next));
@@ -582,7 +585,8 @@ void Editor::update(double wall_seconds) {
         const auto start = std::chrono::steady_clock::now();
         const std::uint32_t ticks = simulation_.advance(wall_seconds, speed_);
         if (ticks > 0) {
-            const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+            const double ms =
+                std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
             profiler_.record(simulation_.world(), ms);
         }
     }

@@ -13,11 +13,12 @@
 #include <string_view>
 #include <vector>
 
+#include "mote/io/format.hpp"
+#include "mote/render/camera.hpp"
+
 #include "document.hpp"
 #include "file_watch.hpp"
 #include "history.hpp"
-#include "mote/io/format.hpp"
-#include "mote/render/camera.hpp"
 #include "profiler.hpp"
 #include "simulation.hpp"
 

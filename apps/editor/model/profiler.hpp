@@ -16,9 +16,9 @@ class World;
 namespace mote::editor {
 
 struct FrameSample {
-    PhaseTimes phases;         ///< summed over the instances (unit: ms)
-    double step_ms = 0.0;      ///< wall time of the frame's simulation (unit: ms)
-    std::uint32_t alive = 0;   ///< particles alive, all instances
+    PhaseTimes phases;             ///< summed over the instances (unit: ms)
+    double step_ms = 0.0;          ///< wall time of the frame's simulation (unit: ms)
+    std::uint32_t alive = 0;       ///< particles alive, all instances
     std::uint32_t collisions = 0;  ///< inter-collision pairs, all instances
 };
 

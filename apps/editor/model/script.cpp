@@ -43,11 +43,12 @@ std::string parse_one(std::string_view text, ScriptCommand& out) {
         if (verb.name != name) continue;
         out = ScriptCommand{verb.kind, 0, 0.0, {}};
         switch (verb.argument) {
-            case Verb::Argument::none:
-                return argument.empty() ? "" : "takes no argument";
+            case Verb::Argument::none: return argument.empty() ? "" : "takes no argument";
             case Verb::Argument::count: {
-                const auto [end, error] = std::from_chars(argument.data(), argument.data() + argument.size(), out.count);
-                if (argument.empty() || error != std::errc{} || end != argument.data() + argument.size() || out.count == 0) {
+                const auto [end, error] =
+                    std::from_chars(argument.data(), argument.data() + argument.size(), out.count);
+                if (argument.empty() || error != std::errc{} || end != argument.data() + argument.size() ||
+                    out.count == 0) {
                     return "expects a whole number of frames > 0";
                 }
                 return "";
@@ -62,9 +63,7 @@ std::string parse_one(std::string_view text, ScriptCommand& out) {
                 if (argument.empty()) return "expects an argument";
                 out.text = argument;
                 return "";
-            case Verb::Argument::optional_text:
-                out.text = argument;
-                return "";
+            case Verb::Argument::optional_text: out.text = argument; return "";
         }
     }
     return "is not a command (play, pause, stop, frames N, seek S, select NAME, screenshot FILE, save [FILE], "

@@ -13,7 +13,7 @@ namespace mote::editor {
 
 struct ScriptCommand {
     enum class Kind {
-        play,        ///< the scene's play (saves the scene)
+        play,  ///< the scene's play (saves the scene)
         pause,
         stop,        ///< the scene's stop (restores what play saved)
         frames,      ///< run `count` frames of one tick each, drawing each
@@ -24,7 +24,7 @@ struct ScriptCommand {
         open,        ///< the file `text`
         undo,
         redo,
-        quit,        ///< exit with status 0 (1 if a command failed)
+        quit,  ///< exit with status 0 (1 if a command failed)
     };
     Kind kind;
     std::uint64_t count = 0;
@@ -34,7 +34,8 @@ struct ScriptCommand {
 
 struct ParsedScript {
     std::vector<ScriptCommand> commands;
-    std::string error;  ///< empty when the whole script parsed, else e.g. "command 3 \"frames x\": expects a whole number of frames"
+    std::string error;  ///< empty when the whole script parsed, else e.g. "command 3 \"frames x\": expects a whole
+                        ///< number of frames"
     bool ok() const { return error.empty(); }
 };
 

@@ -16,8 +16,9 @@
 #include <optional>
 #include <vector>
 
-#include "document.hpp"
 #include "mote/world.hpp"
+
+#include "document.hpp"
 
 namespace mote::editor {
 
@@ -88,19 +89,19 @@ private:
 
     float tick_dt_;
     std::uint32_t keyframe_ticks_;
-    Document document_;             ///< the last synced values (shares descs with the editor's)
+    Document document_;  ///< the last synced values (shares descs with the editor's)
     World world_;
-    std::vector<InstanceUid> uids_; ///< instances in world_, in creation order
-    std::vector<EmitterId> ids_;    ///< ids_[k] is uids_[k]'s
+    std::vector<InstanceUid> uids_;  ///< instances in world_, in creation order
+    std::vector<EmitterId> ids_;     ///< ids_[k] is uids_[k]'s
     std::uint64_t tick_ = 0;
     std::uint64_t origin_ = 0;
     std::uint64_t furthest_ = 0;
-    double carry_ = 0.0;            ///< wall time not yet stepped (unit: s)
-    bool scene_playing_ = false;    ///< play() was called since the last rebuild
+    double carry_ = 0.0;          ///< wall time not yet stepped (unit: s)
+    bool scene_playing_ = false;  ///< play() was called since the last rebuild
     /// Keyframes kept at most; past it every other one goes and the spacing
     /// doubles, so an hour of play holds as many as a minute.
     static constexpr std::size_t kMaxKeyframes = 128;
-    std::uint32_t spacing_;         ///< ticks between keyframes now
+    std::uint32_t spacing_;  ///< ticks between keyframes now
     std::map<std::uint64_t, Keyframe> keyframes_;
 };
 

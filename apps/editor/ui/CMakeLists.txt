@@ -40,6 +40,9 @@ add_executable(mote-editor
 target_link_libraries(mote-editor PRIVATE
   mote::editor_model mote::render mote::io
   PkgConfig::IMGUI PkgConfig::EPOXY glfw CLI11::CLI11 ${CMAKE_DL_LIBS})
+# GL comes from libepoxy: GLFW's header must not include the system's gl.h
+# (set here, so no file depends on the order of its includes).
+target_compile_definitions(mote-editor PRIVATE GLFW_INCLUDE_NONE)
 if(TARGET mote::presets)
   target_link_libraries(mote-editor PRIVATE mote::presets)
   target_compile_definitions(mote-editor PRIVATE MOTE_EDITOR_PRESETS)

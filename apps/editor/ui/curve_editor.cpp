@@ -5,12 +5,12 @@
 
 #include "curve_editor.hpp"
 
-#include <imgui.h>
-
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
 #include <cstdio>
+
+#include <imgui.h>
 
 namespace mote::editor::ui {
 namespace {
@@ -30,8 +30,8 @@ struct WidgetState {
 };
 
 ImU32 to_u32(glm::vec3 c) {
-    return ImGui::ColorConvertFloat4ToU32(ImVec4{std::clamp(c.x, 0.0f, 1.0f), std::clamp(c.y, 0.0f, 1.0f),
-                                                 std::clamp(c.z, 0.0f, 1.0f), 1.0f});
+    return ImGui::ColorConvertFloat4ToU32(
+        ImVec4{std::clamp(c.x, 0.0f, 1.0f), std::clamp(c.y, 0.0f, 1.0f), std::clamp(c.z, 0.0f, 1.0f), 1.0f});
 }
 
 /// The t range key k may move in so the keys stay sorted.
@@ -226,8 +226,9 @@ CurveEdit gradient_editor(const char* id, render::Gradient& gradient) {
     const int under = hovered ? pick(keys.size(), ImVec2{mouse.x, p0.y + strip + marker * 0.5f}, marker_at) : -1;
 
     if (hovered) {
-        key_clicks(keys, under, state, edit,
-                   [&] { return render::GradientKey{mouse_t, render::evaluate(gradient, mouse_t)}; });
+        key_clicks(keys, under, state, edit, [&] {
+            return render::GradientKey{mouse_t, render::evaluate(gradient, mouse_t)};
+        });
     }
     const int dragging = state.dragging();
     if (dragging >= 0 && dragging < static_cast<int>(keys.size())) {

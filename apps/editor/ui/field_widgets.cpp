@@ -4,14 +4,15 @@
 
 #include "field_widgets.hpp"
 
-#include <imgui.h>
-#include <imgui_stdlib.h>
-
 #include <string_view>
 #include <unordered_map>
 
-#include "curve_editor.hpp"
+#include <imgui.h>
+#include <imgui_stdlib.h>
+
 #include "mote/io/angles.hpp"
+
+#include "curve_editor.hpp"
 
 namespace mote::editor::ui {
 namespace {
@@ -113,15 +114,15 @@ bool Form::checkbox(const char* label, const std::string& path, bool& value, con
     return record(path, changed, changed, info);
 }
 
-bool Form::drag(const char* label, const std::string& path, float& value, const FieldInfo& info, float speed,
-                float min, float max, const char* format) {
+bool Form::drag(const char* label, const std::string& path, float& value, const FieldInfo& info, float speed, float min,
+                float max, const char* format) {
     IdScope id(path);
     const bool changed = ImGui::DragFloat(label, &value, speed, min, max, format);
     return record(path, changed, info);
 }
 
-bool Form::drag(const char* label, const std::string& path, vec3& value, const FieldInfo& info, float speed,
-                float min, float max, const char* format) {
+bool Form::drag(const char* label, const std::string& path, vec3& value, const FieldInfo& info, float speed, float min,
+                float max, const char* format) {
     IdScope id(path);
     const bool changed = ImGui::DragFloat3(label, &value.x, speed, min, max, format);
     return record(path, changed, info);
@@ -131,8 +132,8 @@ bool Form::drag(const char* label, const std::string& path, std::uint32_t& value
                 std::uint32_t min, std::uint32_t max) {
     IdScope id(path);
     const bool bounded = max > min;
-    const bool changed = ImGui::DragScalar(label, ImGuiDataType_U32, &value, speed, bounded ? &min : nullptr,
-                                           bounded ? &max : nullptr);
+    const bool changed =
+        ImGui::DragScalar(label, ImGuiDataType_U32, &value, speed, bounded ? &min : nullptr, bounded ? &max : nullptr);
     return record(path, changed, info);
 }
 
@@ -142,8 +143,8 @@ bool Form::input(const char* label, const std::string& path, std::uint64_t& valu
     return record(path, changed, info);
 }
 
-bool Form::slider(const char* label, const std::string& path, float& value, const FieldInfo& info, float min,
-                  float max, const char* format) {
+bool Form::slider(const char* label, const std::string& path, float& value, const FieldInfo& info, float min, float max,
+                  const char* format) {
     IdScope id(path);
     const bool changed = ImGui::SliderFloat(label, &value, min, max, format);
     return record(path, changed, info);
@@ -164,7 +165,7 @@ bool Form::euler_degrees(const char* label, const std::string& path, quat& value
     auto& cache = euler_cache();
     auto found = cache.find(key);
     vec3 angles = found != cache.end() && found->second.made == value ? found->second.degrees
-                                                                        : io::euler_degrees_from_quat(value);
+                                                                      : io::euler_degrees_from_quat(value);
     const bool changed = ImGui::DragFloat3(label, &angles.x, 0.5f, 0.0f, 0.0f, "%.1f");
     if (changed) {
         value = io::quat_from_euler_degrees(angles);
@@ -187,8 +188,8 @@ bool Form::text(const char* label, const std::string& path, std::string& value, 
     return record(path, changed, info);
 }
 
-bool Form::combo_index(const char* label, const std::string& path, int& index,
-                       std::initializer_list<const char*> names, const FieldInfo& info) {
+bool Form::combo_index(const char* label, const std::string& path, int& index, std::initializer_list<const char*> names,
+                       const FieldInfo& info) {
     IdScope id(path);
     const int count = static_cast<int>(names.size());
     const char* preview = index >= 0 && index < count ? names.begin()[index] : "?";

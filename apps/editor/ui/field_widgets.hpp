@@ -20,11 +20,12 @@
 #include <string>
 #include <vector>
 
-#include "editor.hpp"
 #include "mote/math.hpp"
 #include "mote/render/curve.hpp"
 #include "mote/validate.hpp"
 #include "mote/value.hpp"
+
+#include "editor.hpp"
 
 namespace mote::editor::ui {
 
@@ -50,8 +51,8 @@ public:
               float speed = 1.0f, std::uint32_t min = 0, std::uint32_t max = 0);
     /// A whole number typed in (seeds).
     bool input(const char* label, const std::string& path, std::uint64_t& value, const FieldInfo& info);
-    bool slider(const char* label, const std::string& path, float& value, const FieldInfo& info, float min,
-                float max, const char* format = "%.3f");
+    bool slider(const char* label, const std::string& path, float& value, const FieldInfo& info, float min, float max,
+                const char* format = "%.3f");
     /// An angle kept in radians, shown and typed in degrees.
     bool degrees(const char* label, const std::string& path, float& radians, const FieldInfo& info,
                  float speed_degrees = 0.5f, float min_degrees = 0.0f, float max_degrees = 0.0f);

@@ -3,11 +3,11 @@
 
 #include "file_dialogs.hpp"
 
-#include <imgui.h>
-#include <imgui_stdlib.h>
-
 #include <algorithm>
 #include <system_error>
+
+#include <imgui.h>
+#include <imgui_stdlib.h>
 
 namespace mote::editor::ui {
 namespace {
@@ -55,9 +55,8 @@ void FileDialog::list_folder() {
         const bool folder = e.is_directory(ec);
         if (folder || (e.is_regular_file(ec) && is_mote_file(e.path()))) entries_.push_back({name, folder});
     }
-    std::sort(entries_.begin(), entries_.end(), [](const Entry& a, const Entry& b) {
-        return a.folder != b.folder ? a.folder : a.name < b.name;
-    });
+    std::sort(entries_.begin(), entries_.end(),
+              [](const Entry& a, const Entry& b) { return a.folder != b.folder ? a.folder : a.name < b.name; });
 }
 
 std::optional<std::filesystem::path> FileDialog::chosen() const {

@@ -3,12 +3,12 @@
 // its transform, velocity and scripted motion, which is what local space
 // and inherited velocity react to.
 
-#include <imgui.h>
-#include <imgui_stdlib.h>
-
 #include <algorithm>
 #include <cstdio>
 #include <string>
+
+#include <imgui.h>
+#include <imgui_stdlib.h>
 
 #include "field_widgets.hpp"
 #include "file_dialogs.hpp"
@@ -163,9 +163,9 @@ void placement(Editor& editor, InstanceUid uid) {
     ImGui::PushItemWidth(ImGui::GetContentRegionAvail().x * 0.68f);
     form.drag("Position", "transform.position", transform.position, {"m", "finite", "replaced by a motion when set"},
               0.02f);
-    form.euler_degrees("Orientation", "transform.orientation", transform.orientation,
-                       {"degrees", "x, then y, then z about the world axes",
-                        "turns local-space particles and the spawn shape"});
+    form.euler_degrees(
+        "Orientation", "transform.orientation", transform.orientation,
+        {"degrees", "x, then y, then z about the world axes", "turns local-space particles and the spawn shape"});
     form.combo("Motion", "motion.type", motion.type, {"none", "circle", "line"},
                {"", "", "a scripted parent motion on the scene clock"});
     switch (motion.type) {

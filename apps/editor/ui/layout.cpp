@@ -8,9 +8,9 @@
 
 #include "layout.hpp"
 
-#include <imgui.h>
-
 #include <algorithm>
+
+#include <imgui.h>
 
 namespace mote::editor::ui {
 namespace {

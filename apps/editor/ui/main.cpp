@@ -1,11 +1,11 @@
 // mote-editor [FILE] [--script "play; frames 120; screenshot out.png; quit"] [--size WxH] [--tab NAME]
 
-#include <CLI/CLI.hpp>
-
 #include <charconv>
 #include <iostream>
 #include <map>
 #include <string>
+
+#include <CLI/CLI.hpp>
 
 #include "app.hpp"
 #include "script.hpp"

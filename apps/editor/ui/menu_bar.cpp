@@ -1,11 +1,10 @@
 // The main menu bar (File, Edit, Create, Scene, View) and the keyboard
 // shortcuts it lists.
 
-#define GLFW_INCLUDE_NONE
+#include <string>
+
 #include <GLFW/glfw3.h>
 #include <imgui.h>
-
-#include <string>
 
 #include "file_actions.hpp"
 #include "windows.hpp"

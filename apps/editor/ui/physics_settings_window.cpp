@@ -2,9 +2,9 @@
 // the time stepper, the solver and its quality, threads, bounds), each an
 // undoable edit.
 
-#include <imgui.h>
-
 #include <string>
+
+#include <imgui.h>
 
 #include "field_widgets.hpp"
 #include "layout.hpp"
@@ -25,8 +25,9 @@ void physics_settings_window(Context& c) {
     ImGui::PushItemWidth(ImGui::GetContentRegionAvail().x * 0.5f);
     section("Time stepper");
     f.combo("Update mode", "update_mode", w.update_mode, {"engine par", "fixed update", "fixed time step"},
-            {"", "", "engine par: one update of the frame's dt; fixed update: whole fixed steps as one update; "
-                     "fixed time step: one update per fixed step"});
+            {"", "",
+             "engine par: one update of the frame's dt; fixed update: whole fixed steps as one update; "
+             "fixed time step: one update per fixed step"});
     if (w.update_mode != UpdateMode::engine_par) {
         f.drag("Fixed dt", "fixed_dt", w.fixed_dt, {"s", "(0, 1]"}, 0.0005f, 0.0001f, 1.0f, "%.5f");
         f.drag("Substep cap", "max_substeps", w.max_substeps,

@@ -3,9 +3,9 @@
 // play, pause, stop, restart, simulation speed and total time, which also
 // preview an emitter while editing.
 
-#include <imgui.h>
-
 #include <string>
+
+#include <imgui.h>
 
 #include "field_widgets.hpp"
 #include "layout.hpp"

@@ -2,12 +2,12 @@
 // Editor::profiler(): per-phase milliseconds summed over the instances,
 // the whole step, particles alive and inter-collision pairs.
 
-#include <imgui.h>
-
 #include <algorithm>
 #include <cstdio>
 #include <string>
 #include <vector>
+
+#include <imgui.h>
 
 #include "layout.hpp"
 #include "windows.hpp"

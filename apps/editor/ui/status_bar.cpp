@@ -2,11 +2,11 @@
 // play state and the scene time) and, while a file changed on disk waits to
 // be taken in, the reload bar in the main menu bar.
 
-#include <imgui.h>
-
 #include <algorithm>
 #include <cstdio>
 #include <string>
+
+#include <imgui.h>
 
 #include "file_dialogs.hpp"
 #include "layout.hpp"

@@ -2,10 +2,10 @@
 // Dragging seeks (re-simulated from the nearest keyframe, so going back and
 // forth gives the very state that playing gave).
 
-#include <imgui.h>
-
 #include <algorithm>
 #include <cstdio>
+
+#include <imgui.h>
 
 #include "layout.hpp"
 #include "windows.hpp"
@@ -26,8 +26,8 @@ void timeline_window(Context& c) {
         std::snprintf(format, sizeof format, "%%.2f s of %.2f s", end);
         ImGui::SetNextItemWidth(-1.0f);
         ImGui::BeginDisabled(end <= start);
-        if (ImGui::SliderFloat("##time", &time, static_cast<float>(start), static_cast<float>(std::max(end, start + dt)),
-                               format)) {
+        if (ImGui::SliderFloat("##time", &time, static_cast<float>(start),
+                               static_cast<float>(std::max(end, start + dt)), format)) {
             editor.seek(static_cast<double>(time));
         }
         ImGui::EndDisabled();

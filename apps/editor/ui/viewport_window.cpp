@@ -5,16 +5,17 @@
 
 #include "viewport_window.hpp"
 
-#include <epoxy/gl.h>
-
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <iostream>
 
+#include <epoxy/gl.h>
+
+#include "mote/render/camera.hpp"
+
 #include "field_widgets.hpp"
 #include "layout.hpp"
-#include "mote/render/camera.hpp"
 
 namespace mote::editor::ui {
 namespace {
@@ -125,8 +126,8 @@ void Viewport::camera_input(Editor& editor, float height_pixels) {
         }
     }
     if (ImGui::IsItemHovered() && io.MouseWheel != 0.0f) {
-        camera.distance = std::clamp(camera.distance * std::pow(kZoomPerNotch, io.MouseWheel),
-                                     2.0f * camera.near_plane, 0.5f * camera.far_plane);
+        camera.distance = std::clamp(camera.distance * std::pow(kZoomPerNotch, io.MouseWheel), 2.0f * camera.near_plane,
+                                     0.5f * camera.far_plane);
     }
 }
 
@@ -162,9 +163,9 @@ void Viewport::draw(Context& c) {
                  std::max(static_cast<int>(size.y * scale.y), 1));
 
     const ImVec2 origin = ImGui::GetCursorScreenPos();
-    ImGui::InvisibleButton("##scene", size,
-                           ImGuiButtonFlags_MouseButtonLeft | ImGuiButtonFlags_MouseButtonRight |
-                               ImGuiButtonFlags_MouseButtonMiddle);
+    ImGui::InvisibleButton(
+        "##scene", size,
+        ImGuiButtonFlags_MouseButtonLeft | ImGuiButtonFlags_MouseButtonRight | ImGuiButtonFlags_MouseButtonMiddle);
     camera_input(c.editor, size.y);
     ImGui::GetWindowDrawList()->AddImage(texture_id(target_.texture()), origin,
                                          ImVec2{origin.x + size.x, origin.y + size.y}, ImVec2{0.0f, 1.0f},

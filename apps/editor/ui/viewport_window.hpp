@@ -10,8 +10,9 @@
 
 #include <imgui.h>
 
-#include "context.hpp"
 #include "mote/render/renderer.hpp"
+
+#include "context.hpp"
 #include "offscreen_target.hpp"
 
 namespace mote::editor::ui {

@@ -6,16 +6,16 @@
 
 namespace mote::editor::ui {
 
-void menu_bar(Context& context);               // menu_bar.cpp
-void shortcuts(Context& context);              // menu_bar.cpp: Ctrl+Z, Ctrl+S, F...
-void status_bar(Context& context);             // status_bar.cpp: Editor::status() and the play state
-void reload_bar(Context& context);             // status_bar.cpp: "X changed on disk: Reload / Keep mine"
-void hierarchy_window(Context& context);       // hierarchy_window.cpp
-void workspace_window(Context& context);       // workspace_window.cpp: the tabs below
-void playback_window(Context& context);        // playback_window.cpp
-void timeline_window(Context& context);        // timeline_window.cpp
+void menu_bar(Context& context);                 // menu_bar.cpp
+void shortcuts(Context& context);                // menu_bar.cpp: Ctrl+Z, Ctrl+S, F...
+void status_bar(Context& context);               // status_bar.cpp: Editor::status() and the play state
+void reload_bar(Context& context);               // status_bar.cpp: "X changed on disk: Reload / Keep mine"
+void hierarchy_window(Context& context);         // hierarchy_window.cpp
+void workspace_window(Context& context);         // workspace_window.cpp: the tabs below
+void playback_window(Context& context);          // playback_window.cpp
+void timeline_window(Context& context);          // timeline_window.cpp
 void physics_settings_window(Context& context);  // physics_settings_window.cpp
-void profiler_window(Context& context);        // profiler_window.cpp
+void profiler_window(Context& context);          // profiler_window.cpp
 
 // The emitter workspace's tabs (thesis 5.3.3), each on the selected instance.
 void workspace_spawning(Context& context, InstanceUid uid);  // workspace_spawning.cpp

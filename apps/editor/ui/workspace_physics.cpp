@@ -2,9 +2,9 @@
 // with only its shape's fields, and the collider with its values fixed or
 // random per particle.
 
-#include <imgui.h>
-
 #include <string>
+
+#include <imgui.h>
 
 #include "field_widgets.hpp"
 #include "windows.hpp"

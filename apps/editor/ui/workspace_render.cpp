@@ -3,9 +3,9 @@
 // place with the curve editor. An instance without a look draws
 // RenderDesc{}; its first edit gives it one.
 
-#include <imgui.h>
-
 #include <string>
+
+#include <imgui.h>
 
 #include "field_widgets.hpp"
 #include "windows.hpp"
@@ -53,8 +53,7 @@ void size(Form& f, render::SizeDesc& s) {
 
 void color(Form& f, render::ColorDesc& c) {
     section("Colour");
-    f.combo("Colour driver", "render.color.driver", c.driver, kDrivers,
-            {"", "", "the parameter t the colour follows"});
+    f.combo("Colour driver", "render.color.driver", c.driver, kDrivers, {"", "", "the parameter t the colour follows"});
     const bool driven = c.driver != render::Driver::constant;
     if (driven) {
         f.combo("Source", "render.color.source", c.source, {"gradient", "curve"},

@@ -2,9 +2,9 @@
 // interval, lifetime, shape, initial speed, space and seed. Only the fields
 // the chosen modes use are drawn, as in the thesis.
 
-#include <imgui.h>
-
 #include <string>
+
+#include <imgui.h>
 
 #include "field_widgets.hpp"
 #include "windows.hpp"

@@ -1,9 +1,9 @@
 // The Status tab (thesis 5.3.3, Figure 31): what the instance did in the
 // last step, read-only, from World::stats.
 
-#include <imgui.h>
-
 #include <cstdarg>
+
+#include <imgui.h>
 
 #include "field_widgets.hpp"
 #include "windows.hpp"
@@ -36,8 +36,9 @@ void workspace_status(Context& c, InstanceUid uid) {
         return;
     }
     if (!simulation.world().emitter_problems(id).empty()) {
-        hint("Its emitter has problems (see the other tabs): it simulates the last valid settings, or nothing "
-             "if it never had any.");
+        hint(
+            "Its emitter has problems (see the other tabs): it simulates the last valid settings, or nothing "
+            "if it never had any.");
     }
     const EmitterStats& s = simulation.world().stats(id);
     if (!ImGui::BeginTable("status", 2, ImGuiTableFlags_RowBg | ImGuiTableFlags_BordersInnerV)) return;

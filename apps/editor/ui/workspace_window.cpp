@@ -1,9 +1,9 @@
 // The "Emitter" window: the particle emitter workspace of thesis 5.3.3, its
 // fields in tabs (Spawning, Status, Physics, Render) on the selected instance.
 
-#include <imgui.h>
-
 #include <string>
+
+#include <imgui.h>
 
 #include "layout.hpp"
 #include "windows.hpp"
@@ -29,7 +29,7 @@ void workspace_window(Context& c) {
     const InstanceUid uid = c.editor.selected();
     const SceneEmitter* instance = c.editor.document().instance(uid);
     // The name in the title, the ID after ### so the window keeps its place.
-    const std::string name = instance == nullptr ? std::string{}
+    const std::string name = instance == nullptr      ? std::string{}
                              : instance->name.empty() ? std::string("(unnamed)")
                                                       : instance->name;
     const std::string title = (name.empty() ? std::string("Emitter") : "Emitter: " + name) + "###workspace";

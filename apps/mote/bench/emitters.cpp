@@ -1,7 +1,5 @@
 #include "emitters.hpp"
 
-#include <nlohmann/json.hpp>
-
 #include <algorithm>
 #include <chrono>
 #include <cinttypes>
@@ -13,9 +11,12 @@
 #include <string>
 #include <vector>
 
+#include <nlohmann/json.hpp>
+
 #include "mote/io/resource_cache.hpp"
 #include "mote/io/scene_file.hpp"
 #include "mote/mote.hpp"
+
 #include "result_files.hpp"
 
 namespace mote::bench {
@@ -23,7 +24,7 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
-constexpr float kSpacing = 5.0f;  // m between neighbouring copies (the fountain's box is 4 m wide)
+constexpr float kSpacing = 5.0f;     // m between neighbouring copies (the fountain's box is 4 m wide)
 constexpr float kDt = 1.0f / 60.0f;  // s per frame, World::step's argument
 
 double median(std::vector<double> v) {
@@ -166,9 +167,10 @@ int run_emitters(const EmittersOptions& o) {
     }
 
     const auto side = static_cast<std::uint32_t>(std::ceil(std::sqrt(double(copies))));
-    std::printf("mote bench emitters: %u copies of %s (%zu instance(s) each), %.0f m apart on a %u x %u grid; "
-                "%u warm-up frames, %u timed, World::step(1/60)\n",
-                copies, o.scene.c_str(), scene.emitters.size(), double(kSpacing), side, side, warmup, frames);
+    std::printf(
+        "mote bench emitters: %u copies of %s (%zu instance(s) each), %.0f m apart on a %u x %u grid; "
+        "%u warm-up frames, %u timed, World::step(1/60)\n",
+        copies, o.scene.c_str(), scene.emitters.size(), double(kSpacing), side, side, warmup, frames);
     std::printf("%7s %11s %11s %9s %10s %10s %12s %10s  %s\n", "threads", "particles", "particles", "per copy",
                 "ms/frame", "ms/frame", "ns/particle", "warm-up", "state hash");
     std::printf("%7s %11s %11s %9s %10s %10s %12s %10s\n", "", "warmed up", "at the end", "at end", "median", "worst",

@@ -11,7 +11,7 @@
 namespace mote::bench {
 
 struct EmittersOptions {
-    std::string scene;  // the scene whose instances are copied (scenes/fountain.scene.json)
+    std::string scene;                    // the scene whose instances are copied (scenes/fountain.scene.json)
     std::optional<std::uint32_t> copies;  // default 400, --quick 16
     std::uint32_t threads = 2;
     std::optional<std::uint32_t> warmup;  // frames before timing; default 180, --quick 30

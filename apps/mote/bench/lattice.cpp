@@ -5,7 +5,8 @@
 
 namespace mote::bench {
 
-Placement lattice(std::uint32_t n, std::uint32_t columns, float spacing, vec3 origin, float jitter, std::uint64_t seed) {
+Placement lattice(std::uint32_t n, std::uint32_t columns, float spacing, vec3 origin, float jitter,
+                  std::uint64_t seed) {
     std::mt19937_64 rng(seed);
     std::uniform_real_distribution<float> wobble(-jitter, jitter);
     Placement p;

@@ -2,8 +2,6 @@
 // left to settle; for each collision setting we report how deep touching
 // particles still overlap, whether the energy ever rises, and what it costs.
 
-#include <nlohmann/json.hpp>
-
 #include <algorithm>
 #include <charconv>
 #include <chrono>
@@ -13,8 +11,11 @@
 #include <system_error>
 #include <vector>
 
-#include "lattice.hpp"
+#include <nlohmann/json.hpp>
+
 #include "mote/mote.hpp"
+
+#include "lattice.hpp"
 #include "result_files.hpp"
 #include "scaling.hpp"
 
@@ -42,8 +43,10 @@ std::optional<Setting> parse_setting(std::string_view text) {
     if (second == std::string_view::npos) return std::nullopt;
     Setting setting{CollisionScheme::gauss_seidel, 1, 1};
     const std::string_view scheme = text.substr(0, first);
-    if (scheme == "jacobi") setting.scheme = CollisionScheme::jacobi;
-    else if (scheme != "gauss_seidel") return std::nullopt;
+    if (scheme == "jacobi")
+        setting.scheme = CollisionScheme::jacobi;
+    else if (scheme != "gauss_seidel")
+        return std::nullopt;
     if (!parse_count(text.substr(first + 1, second - first - 1), setting.iterations) ||
         !parse_count(text.substr(second + 1), setting.substeps)) {
         return std::nullopt;
@@ -58,7 +61,8 @@ struct Outcome {
     double ms_per_step = 0.0;
 };
 
-Outcome settle(const Setting& s, const QualityOptions& options, std::uint32_t columns, std::uint32_t layers, int steps) {
+Outcome settle(const Setting& s, const QualityOptions& options, std::uint32_t columns, std::uint32_t layers,
+               int steps) {
     const float r = 0.05f;
     WorldDesc wd;
     wd.threads = options.threads;
@@ -69,8 +73,7 @@ Outcome settle(const Setting& s, const QualityOptions& options, std::uint32_t co
     World world(wd);
     const std::uint32_t n = columns * columns * layers;
     const float width = float(columns) * 2.2f * r + 0.02f;  // the loose lattice fits
-    const EmitterDesc d =
-        sphere_pile_desc(n, r, 0.3f, vec3{0.0f}, vec3{width, float(layers) * 2.0f * r * 3.0f, width});
+    const EmitterDesc d = sphere_pile_desc(n, r, 0.3f, vec3{0.0f}, vec3{width, float(layers) * 2.0f * r * 3.0f, width});
     // Dropped from a loose lattice (gaps of a tenth of a diameter) so it has to
     // fall into place; the jitter is too small to make neighbours overlap, so
     // the start holds no energy that resolving an overlap would release.
@@ -109,8 +112,9 @@ int run_quality(const QualityOptions& options) {
     const std::uint32_t columns = options.quick ? 8 : 30, layers = options.quick ? 6 : 20;
     const int steps = options.quick ? 60 : 300;
     std::vector<Setting> settings = {
-        {CollisionScheme::gauss_seidel, 1, 1}, {CollisionScheme::gauss_seidel, 8, 1}, {CollisionScheme::gauss_seidel, 1, 4},
-        {CollisionScheme::gauss_seidel, 2, 4}, {CollisionScheme::gauss_seidel, 1, 8}, {CollisionScheme::gauss_seidel, 2, 8},
+        {CollisionScheme::gauss_seidel, 1, 1}, {CollisionScheme::gauss_seidel, 8, 1},
+        {CollisionScheme::gauss_seidel, 1, 4}, {CollisionScheme::gauss_seidel, 2, 4},
+        {CollisionScheme::gauss_seidel, 1, 8}, {CollisionScheme::gauss_seidel, 2, 8},
         {CollisionScheme::jacobi, 1, 1},       {CollisionScheme::jacobi, 2, 8},
     };
     if (options.quick) settings = {{CollisionScheme::gauss_seidel, 1, 1}, {CollisionScheme::jacobi, 2, 2}};
@@ -126,10 +130,11 @@ int run_quality(const QualityOptions& options) {
         settings = {*one};
     }
     const WorldDesc defaults;
-    std::printf("mote bench quality: a pile %u deep (%u x %u x %u spheres, r = 0.05 m), %d steps of 1/60 s, %u thread(s), "
-                "depenetration %.2f m/s\n",
-                layers, columns, columns, layers, steps, options.threads,
-                options.max_depenetration_speed > 0.0f ? options.max_depenetration_speed : defaults.max_depenetration_speed);
+    std::printf(
+        "mote bench quality: a pile %u deep (%u x %u x %u spheres, r = 0.05 m), %d steps of 1/60 s, %u thread(s), "
+        "depenetration %.2f m/s\n",
+        layers, columns, columns, layers, steps, options.threads,
+        options.max_depenetration_speed > 0.0f ? options.max_depenetration_speed : defaults.max_depenetration_speed);
     std::printf("%-13s %6s %9s %13s %12s %14s %15s %12s %11s\n", "scheme", "iters", "substeps", "mean overlap",
                 "max overlap", "energy rise J", "settled rise J", "end energy J", "ms/step");
     nlohmann::ordered_json rows = nlohmann::ordered_json::array();

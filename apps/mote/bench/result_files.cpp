@@ -3,9 +3,10 @@
 #include <iostream>
 #include <optional>
 
+#include "mote/io/save.hpp"
+
 #include "../input_files.hpp"
 #include "../writable.hpp"
-#include "mote/io/save.hpp"
 
 namespace mote::bench {
 

@@ -1,7 +1,5 @@
 #include "scaling.hpp"
 
-#include <nlohmann/json.hpp>
-
 #include <algorithm>
 #include <barrier>
 #include <chrono>
@@ -13,8 +11,11 @@
 #include <thread>
 #include <vector>
 
-#include "lattice.hpp"
+#include <nlohmann/json.hpp>
+
 #include "mote/mote.hpp"
+
+#include "lattice.hpp"
 #include "result_files.hpp"
 
 namespace mote::bench {
@@ -153,7 +154,8 @@ Timing time_steps(const Workload& w, std::uint32_t threads, std::uint32_t iterat
     if (w.inter) {
         const float r = 0.05f;
         const auto columns = static_cast<std::uint32_t>(std::ceil(std::cbrt(double(w.particles) * 4.0)));
-        place(world, dense_box_desc(w.particles, columns, r), lattice(w.particles, columns, 2.0f * r, vec3{0.0f}, 0.002f, 7));
+        place(world, dense_box_desc(w.particles, columns, r),
+              lattice(w.particles, columns, 2.0f * r, vec3{0.0f}, 0.002f, 7));
     } else {
         place(world, free_fall_desc(w.particles), cloud(w.particles, vec3{-10.0f}, vec3{10.0f}, 7));
     }
@@ -181,20 +183,24 @@ int run_scaling(const ScalingOptions& o) {
         {"free fall, points, box boundary", 1'000'000, false},
         {"free fall, points, box boundary", 10'000'000, false},
     };
-    if (o.quick) workloads = {{"dense box, spheres, inter-collisions", 5'000, true}, {"free fall, points, box boundary", 50'000, false}};
+    if (o.quick)
+        workloads = {{"dense box, spheres, inter-collisions", 5'000, true},
+                     {"free fall, points, box boundary", 50'000, false}};
     const WorldDesc defaults;
     const std::uint32_t iterations = o.iterations > 0 ? o.iterations : defaults.collision_iterations;
     const std::uint32_t substeps = o.substeps > 0 ? o.substeps : defaults.collision_substeps;
-    std::printf("mote bench scaling: %u thread(s) against 1; grid solver, Gauss-Seidel, %u collision iteration(s) x %u "
-                "substep(s)\n",
-                o.threads, iterations, substeps);
+    std::printf(
+        "mote bench scaling: %u thread(s) against 1; grid solver, Gauss-Seidel, %u collision iteration(s) x %u "
+        "substep(s)\n",
+        o.threads, iterations, substeps);
     const bool with_triad = !o.no_triad;
     Triad triad;
     if (with_triad) {
         triad = measure_triad(o.threads);
-        std::printf("memory floor: STREAM triad a[i] = b[i] + s * c[i] over 3 arrays of %zu MiB of floats, best of %d, "
-                    "12 bytes per element\n",
-                    kTriadArrayMiB, kTriadRepetitions);
+        std::printf(
+            "memory floor: STREAM triad a[i] = b[i] + s * c[i] over 3 arrays of %zu MiB of floats, best of %d, "
+            "12 bytes per element\n",
+            kTriadArrayMiB, kTriadRepetitions);
         std::printf("triad: %.1f GB/s on 1 thread", triad.gb_per_s_1);
         if (o.threads > 1) std::printf(", %.1f GB/s on %u threads", triad.gb_per_s_n, o.threads);
         std::printf("\n");
@@ -202,8 +208,9 @@ int run_scaling(const ScalingOptions& o) {
             std::fprintf(stderr, "mote bench scaling: the triad's result is wrong\n");
             return 1;
         }
-        std::printf("floor: free fall's 48 bytes per particle-step at the triad's rate on as many threads; "
-                    "x floor = measured / floor\n");
+        std::printf(
+            "floor: free fall's 48 bytes per particle-step at the triad's rate on as many threads; "
+            "x floor = measured / floor\n");
     }
     std::printf("%-40s %10s %12s %12s %12s %12s %9s", "workload", "particles", "ms/step x1", "ns/p-step x1",
                 "ms/step xN", "ns/p-step xN", "speed-up");
@@ -249,9 +256,8 @@ int run_scaling(const ScalingOptions& o) {
         std::fflush(stdout);
     }
     if (!o.json_path.empty()) {
-        nlohmann::ordered_json root = {{"benchmark", "scaling"},
-                                       {"collision_iterations", iterations},
-                                       {"collision_substeps", substeps}};
+        nlohmann::ordered_json root = {
+            {"benchmark", "scaling"}, {"collision_iterations", iterations}, {"collision_substeps", substeps}};
         if (with_triad) {
             root["threads"] = o.threads;
             root["triad_gb_per_s_1_thread"] = triad.gb_per_s_1;

@@ -14,7 +14,7 @@ struct ScalingOptions {
     std::uint32_t iterations = 0;  // 0: WorldDesc's default
     std::uint32_t substeps = 0;    // 0: WorldDesc's default
     std::string json_path;
-    bool quick = false;  // smaller counts, for smoke tests
+    bool quick = false;     // smaller counts, for smoke tests
     bool no_triad = false;  // skip the memory-bandwidth floor measured before the workloads
 };
 

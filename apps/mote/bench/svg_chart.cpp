@@ -10,19 +10,26 @@ namespace {
 
 std::string number(double v) {
     char buffer[32];
-    if (v >= 1e6) std::snprintf(buffer, sizeof buffer, "%.1fM", v / 1e6);
-    else if (v >= 1e3) std::snprintf(buffer, sizeof buffer, "%.0fK", v / 1e3);
-    else std::snprintf(buffer, sizeof buffer, "%.0f", v);
+    if (v >= 1e6)
+        std::snprintf(buffer, sizeof buffer, "%.1fM", v / 1e6);
+    else if (v >= 1e3)
+        std::snprintf(buffer, sizeof buffer, "%.0fK", v / 1e3);
+    else
+        std::snprintf(buffer, sizeof buffer, "%.0f", v);
     return buffer;
 }
 
 std::string escape(const std::string& s) {
     std::string out;
     for (char c : s) {
-        if (c == '<') out += "&lt;";
-        else if (c == '>') out += "&gt;";
-        else if (c == '&') out += "&amp;";
-        else out += c;
+        if (c == '<')
+            out += "&lt;";
+        else if (c == '>')
+            out += "&gt;";
+        else if (c == '&')
+            out += "&amp;";
+        else
+            out += c;
     }
     return out;
 }
@@ -68,8 +75,8 @@ std::string testing_grounds_svg(const std::vector<GroundResult>& results, const 
                       r.boundary)
             << "</text>\n";
     }
-    svg << "<rect x=\"" << width - 250 << "\" y=\"36\" width=\"12\" height=\"12\" fill=\"#bbb\"/><text x=\"" << width - 232
-        << "\" y=\"46\">thesis (Table 9, release)</text>\n";
+    svg << "<rect x=\"" << width - 250 << "\" y=\"36\" width=\"12\" height=\"12\" fill=\"#bbb\"/><text x=\""
+        << width - 232 << "\" y=\"46\">thesis (Table 9, release)</text>\n";
     svg << "<rect x=\"" << width - 250 << "\" y=\"54\" width=\"12\" height=\"12\" fill=\"#2a6fb0\"/><text x=\""
         << width - 232 << "\" y=\"64\">Mote</text>\n";
     svg << "</svg>\n";

@@ -1,13 +1,13 @@
 #include "testing_grounds.hpp"
 
-#include <nlohmann/json.hpp>
-
 #include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
 #include <stdexcept>
+
+#include <nlohmann/json.hpp>
 
 namespace mote::bench {
 namespace {
@@ -18,9 +18,14 @@ vec3 to_vec3(const json& j) { return {j.at(0).get<float>(), j.at(1).get<float>()
 
 // Thesis Table 9, release: the better of "default" and "DOD" for each simulation.
 std::uint32_t thesis_count(bool inter, const std::string& collider, const std::string& boundary) {
-    struct Row { bool inter; const char* collider; const char* boundary; std::uint32_t particles; };
+    struct Row {
+        bool inter;
+        const char* collider;
+        const char* boundary;
+        std::uint32_t particles;
+    };
     static const Row rows[] = {
-        {false, "point", "plane", 340'800}, {false, "point", "sphere", 419'066}, {false, "point", "aabb", 417'200},
+        {false, "point", "plane", 340'800},  {false, "point", "sphere", 419'066},  {false, "point", "aabb", 417'200},
         {false, "sphere", "plane", 295'133}, {false, "sphere", "sphere", 383'600}, {false, "sphere", "aabb", 375'066},
         {true, "point", "plane", 1'980},     {true, "point", "sphere", 1'776},     {true, "point", "aabb", 1'960},
         {true, "sphere", "plane", 1'920},    {true, "sphere", "sphere", 1'988},    {true, "sphere", "aabb", 1'968},
@@ -112,7 +117,8 @@ GroundConfig parse_config(const json& c) {
     d.seed = c.at("seed").get<std::uint64_t>();
 
     const json& update = c.at("update");
-    if (update.at("mode").get<std::string>() != "fixed_time_step") throw std::runtime_error("update.mode: must be fixed_time_step");
+    if (update.at("mode").get<std::string>() != "fixed_time_step")
+        throw std::runtime_error("update.mode: must be fixed_time_step");
     g.world.update_mode = UpdateMode::fixed_time_step;
     g.world.fixed_dt = update.at("fixed_dt_s").get<float>();
     g.world.max_substeps = std::max(1u, update.at("steps_per_frame").get<std::uint32_t>());

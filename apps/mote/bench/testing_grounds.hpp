@@ -37,14 +37,14 @@ struct GroundResult {
     std::string name;
     bool inter_collisions = false;
     std::string collider, boundary;
-    std::uint32_t particles = 0;            // alive at the end of the run
+    std::uint32_t particles = 0;  // alive at the end of the run
     std::uint32_t inter_collisions_last = 0;
     std::uint32_t boundary_collisions_last = 0;
     double last_update_ms = 0.0;
-    double median_last_second_ms = 0.0;     // median of the last 60 updates
+    double median_last_second_ms = 0.0;  // median of the last 60 updates
     std::uint32_t updates = 0;
     double wall_seconds = 0.0;
-    std::string stop_reason;                // "budget", "max_particles" or "time_limit"
+    std::string stop_reason;  // "budget", "max_particles" or "time_limit"
     std::uint32_t thesis_particles = 0;
 };
 

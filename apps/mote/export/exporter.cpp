@@ -3,12 +3,13 @@
 #include <cstdio>
 #include <system_error>
 
+#include "mote/io/save.hpp"
+
+#include "../writable.hpp"
 #include "csv_writer.hpp"
 #include "frame.hpp"
-#include "mote/io/save.hpp"
 #include "ply_writer.hpp"
 #include "vtk_writer.hpp"
-#include "../writable.hpp"
 
 namespace mote::cli::exporting {
 

@@ -17,8 +17,8 @@ struct EmitterParticles {
 };
 
 struct Frame {
-    std::int64_t frame = 0;  ///< frames stepped so far
-    double time = 0.0;       ///< the scene clock (unit: s)
+    std::int64_t frame = 0;                  ///< frames stepped so far
+    double time = 0.0;                       ///< the scene clock (unit: s)
     std::vector<EmitterParticles> emitters;  ///< in scene order: index k is emitter k
 
     std::uint64_t size() const {
@@ -31,8 +31,8 @@ struct Frame {
 /// One particle as every format writes it: world space, whatever the
 /// emitter's simulation space. Lifetime is +infinity when infinite.
 struct Row {
-    vec3 position;  ///< (unit: m)
-    vec3 velocity;  ///< (unit: m/s)
+    vec3 position;                ///< (unit: m)
+    vec3 velocity;                ///< (unit: m/s)
     float age, lifetime, radius;  ///< (unit: s, s, m)
     std::uint32_t id;
 };

@@ -74,8 +74,10 @@ std::string write_vtk(const Frame& frame) {
     scalars(out, frame, "lifetime", "float", [](std::string& o, std::size_t, const Row& r) {
         append_number(o, std::isinf(r.lifetime) ? -1.0f : r.lifetime);
     });
-    scalars(out, frame, "radius", "float", [](std::string& o, std::size_t, const Row& r) { append_number(o, r.radius); });
-    scalars(out, frame, "emitter", "int", [](std::string& o, std::size_t k, const Row&) { append_number(o, std::uint64_t{k}); });
+    scalars(out, frame, "radius", "float",
+            [](std::string& o, std::size_t, const Row& r) { append_number(o, r.radius); });
+    scalars(out, frame, "emitter", "int",
+            [](std::string& o, std::size_t k, const Row&) { append_number(o, std::uint64_t{k}); });
     scalars(out, frame, "id", "unsigned_int",
             [](std::string& o, std::size_t, const Row& r) { append_number(o, std::uint64_t{r.id}); });
     return out;

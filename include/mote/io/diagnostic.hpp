@@ -21,9 +21,10 @@ struct Diagnostic {
     std::string file;        ///< the file name as given to the reader
     std::size_t line = 0;    ///< 1-based; 0 when unknown (binary files)
     std::size_t column = 0;  ///< 1-based, in characters (UTF-8 code points); 0 when unknown
-    std::string path;        ///< field path as validate() writes it, e.g. "spawning.interval.durations[3]"; empty for the whole file
-    std::string rule;        ///< what is required, e.g. "must be > 0"
-    std::string value;       ///< what was found, e.g. "-1"; empty when there is nothing to show
+    std::string
+        path;  ///< field path as validate() writes it, e.g. "spawning.interval.durations[3]"; empty for the whole file
+    std::string rule;   ///< what is required, e.g. "must be > 0"
+    std::string value;  ///< what was found, e.g. "-1"; empty when there is nothing to show
 
     /// "scene.json:12:7: emitters[0].emitter.physics.collider.radius.value: must be > 0, got -1";
     /// warnings read "file:line:column: warning: path: rule, got value".

@@ -39,7 +39,7 @@ SaveResult save_emitter(const std::filesystem::path& path, const EmitterDesc& de
 /// and render resources: several emitters may share one look, and a host
 /// with its own renderer ignores `render`.
 struct EmitterFile {
-    std::shared_ptr<EmitterDesc> emitter;       ///< never null in a loaded file
+    std::shared_ptr<EmitterDesc> emitter;        ///< never null in a loaded file
     std::shared_ptr<render::RenderDesc> render;  ///< null when the file has no "render"
 };
 

@@ -39,8 +39,7 @@ Snapshot take_snapshot(const SceneDesc& scene, const World& world, double time);
 /// Descs are stored once each: sharing between instances and the scene
 /// survives the trip.
 std::string encode_snapshot(const Snapshot& snapshot);
-Loaded<Snapshot> decode_snapshot(std::string_view bytes, const std::string& file_name,
-                                 const ReadOptions& options = {});
+Loaded<Snapshot> decode_snapshot(std::string_view bytes, const std::string& file_name, const ReadOptions& options = {});
 
 Loaded<Snapshot> load_snapshot(const std::filesystem::path& path, const ReadOptions& options = {});
 SaveResult save_snapshot(const std::filesystem::path& path, const Snapshot& snapshot);

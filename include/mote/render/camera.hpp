@@ -17,9 +17,9 @@ struct OrbitCamera {
     /// Elevation above the target's horizontal plane (unit: rad, strictly
     /// inside -pi/2 .. pi/2 so "up" stays defined).
     float pitch = 0.35f;
-    float fov_y = 0.785398f;  ///< vertical field of view (unit: rad, 0 .. pi exclusive); 45 degrees
-    float near_plane = 0.05f; ///< (unit: m, > 0)
-    float far_plane = 200.0f; ///< (unit: m, > near_plane)
+    float fov_y = 0.785398f;   ///< vertical field of view (unit: rad, 0 .. pi exclusive); 45 degrees
+    float near_plane = 0.05f;  ///< (unit: m, > 0)
+    float far_plane = 200.0f;  ///< (unit: m, > near_plane)
     bool operator==(const OrbitCamera&) const = default;
 };
 

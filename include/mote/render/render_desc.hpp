@@ -71,10 +71,10 @@ struct ColorDesc {
 /// opacity = base * curve(t), or 1 - that when inverted, clamped to [0, 1].
 struct OpacityDesc {
     Driver driver = Driver::constant;
-    float base = 1.0f;   ///< (0 .. 1)
-    Curve curve;         ///< multiplier over t, ignored when driver is constant (values 0 .. 1)
-    DriverRange range;   ///< distance and speed drivers
-    bool invert = false; ///< fade in where the curve would fade out
+    float base = 1.0f;    ///< (0 .. 1)
+    Curve curve;          ///< multiplier over t, ignored when driver is constant (values 0 .. 1)
+    DriverRange range;    ///< distance and speed drivers
+    bool invert = false;  ///< fade in where the curve would fade out
     bool operator==(const OpacityDesc&) const = default;
 };
 
@@ -132,11 +132,11 @@ struct Attenuation {
 
 struct LightDesc {
     LightMode mode = LightMode::none;
-    vec3 color{1.0f, 0.8f, 0.5f};    ///< linear RGB (each >= 0)
-    bool use_particle_color = false; ///< per_particle: each light takes its particle's colour
-    float intensity = 1.0f;          ///< (>= 0) scales the colour
+    vec3 color{1.0f, 0.8f, 0.5f};     ///< linear RGB (each >= 0)
+    bool use_particle_color = false;  ///< per_particle: each light takes its particle's colour
+    float intensity = 1.0f;           ///< (>= 0) scales the colour
     Attenuation attenuation;
-    vec3 offset{0.0f};               ///< emitter: from the emitter's position, its frame (unit: m)
+    vec3 offset{0.0f};  ///< emitter: from the emitter's position, its frame (unit: m)
     /// per_particle: lights drawn for this emitter (1 .. kMaxLights). The total
     /// intensity is kept: each light is scaled by alive / drawn.
     std::uint32_t max_lights = 8;

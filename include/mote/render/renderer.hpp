@@ -34,9 +34,9 @@ namespace mote::render {
 /// live through the draw call.
 struct EmitterDraw {
     ParticleView particles;
-    const RenderDesc* look = nullptr;         ///< null draws RenderDesc{}
-    const EmitterDesc* emitter = nullptr;     ///< for its boundary and spawn shape; null draws neither
-    const EmitterStats* stats = nullptr;      ///< for its bounds; null draws none
+    const RenderDesc* look = nullptr;      ///< null draws RenderDesc{}
+    const EmitterDesc* emitter = nullptr;  ///< for its boundary and spawn shape; null draws neither
+    const EmitterStats* stats = nullptr;   ///< for its bounds; null draws none
 };
 
 /// The draw of instance `id` of `world`, looking like `look`.
@@ -44,14 +44,14 @@ EmitterDraw emitter_draw(const World& world, EmitterId id, const RenderDesc& loo
 
 /// What the last frame cost, for tests and the editor's status bar.
 struct RenderStats {
-    std::uint32_t draw_calls = 0;       ///< every glDraw* call of the frame
-    std::uint32_t particle_draws = 0;   ///< instanced particle draw calls (one per visible emitter)
-    std::uint32_t instances = 0;        ///< particles drawn
-    std::uint32_t uploads = 0;          ///< particle buffer uploads (one per visible emitter)
-    std::uint32_t lights = 0;           ///< particle lights on the ground
-    std::uint32_t lights_dropped = 0;   ///< lights over kMaxLights not drawn
-    std::uint32_t line_segments = 0;    ///< debug segments, colliders excluded
-    std::uint64_t buffer_growths = 0;   ///< GPU buffer reallocations since the renderer was made
+    std::uint32_t draw_calls = 0;      ///< every glDraw* call of the frame
+    std::uint32_t particle_draws = 0;  ///< instanced particle draw calls (one per visible emitter)
+    std::uint32_t instances = 0;       ///< particles drawn
+    std::uint32_t uploads = 0;         ///< particle buffer uploads (one per visible emitter)
+    std::uint32_t lights = 0;          ///< particle lights on the ground
+    std::uint32_t lights_dropped = 0;  ///< lights over kMaxLights not drawn
+    std::uint32_t line_segments = 0;   ///< debug segments, colliders excluded
+    std::uint64_t buffer_growths = 0;  ///< GPU buffer reallocations since the renderer was made
 };
 
 class Renderer {

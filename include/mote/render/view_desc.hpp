@@ -12,9 +12,9 @@ namespace mote::render {
 /// A square ground plane at y = height, lit by the particle lights.
 struct GroundDesc {
     bool visible = true;
-    float height = 0.0f;               ///< (unit: m, finite)
-    float half_size = 12.0f;           ///< half the edge length (unit: m, > 0)
-    vec3 color{0.32f, 0.33f, 0.36f};   ///< albedo (linear RGB, each 0 .. 1)
+    float height = 0.0f;              ///< (unit: m, finite)
+    float half_size = 12.0f;          ///< half the edge length (unit: m, > 0)
+    vec3 color{0.32f, 0.33f, 0.36f};  ///< albedo (linear RGB, each 0 .. 1)
     /// Light the ground gets with no particle light, as a fraction of its
     /// albedo (0 .. 1).
     float ambient = 0.35f;
@@ -24,15 +24,15 @@ struct GroundDesc {
 /// Debug geometry, each switchable (thesis 5.3: colliders, boundaries and
 /// shapes "render debug geometry for a proper visual feedback").
 struct DebugDrawDesc {
-    bool colliders = false;    ///< a circle of the collider radius around each particle (sphere colliders)
-    bool boundary = true;      ///< plane (a grid patch), sphere or box
-    bool spawn_shape = true;   ///< point, circle, ring, sphere, hollow sphere, box
-    bool bounds = false;       ///< each emitter's simulation bounds (EmitterStats::bounds)
-    bool ground_grid = true;   ///< lines every `grid_spacing` on y = ground height
-    bool axes = true;          ///< x red, y green, z blue at the origin, `axes_length` long
-    float grid_spacing = 1.0f; ///< (unit: m, > 0)
+    bool colliders = false;       ///< a circle of the collider radius around each particle (sphere colliders)
+    bool boundary = true;         ///< plane (a grid patch), sphere or box
+    bool spawn_shape = true;      ///< point, circle, ring, sphere, hollow sphere, box
+    bool bounds = false;          ///< each emitter's simulation bounds (EmitterStats::bounds)
+    bool ground_grid = true;      ///< lines every `grid_spacing` on y = ground height
+    bool axes = true;             ///< x red, y green, z blue at the origin, `axes_length` long
+    float grid_spacing = 1.0f;    ///< (unit: m, > 0)
     float grid_half_size = 6.0f;  ///< (unit: m, > 0; at most 1000 lines per direction)
-    float axes_length = 1.0f;  ///< (unit: m, > 0)
+    float axes_length = 1.0f;     ///< (unit: m, > 0)
     /// Half the size of the grid patch drawn for a plane boundary, centred on
     /// the point of the plane nearest the emitter. (unit: m, > 0)
     float plane_patch_half_size = 3.0f;

@@ -18,6 +18,7 @@
 #include <algorithm>
 
 #include "mote/tasks.hpp"
+
 #include "refill.hpp"
 #include "solvers/pair_batches.hpp"
 #include "solvers/pair_constraints.hpp"

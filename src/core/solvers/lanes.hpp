@@ -43,7 +43,9 @@ struct Lanes4 {
     static MOTE_LANE V gather(const float* base, const std::uint32_t* i) {
         return _mm_set_ps(base[i[3]], base[i[2]], base[i[1]], base[i[0]]);
     }
-    static MOTE_LANE __m128i words(const std::uint32_t* w) { return _mm_loadu_si128(reinterpret_cast<const __m128i*>(w)); }
+    static MOTE_LANE __m128i words(const std::uint32_t* w) {
+        return _mm_loadu_si128(reinterpret_cast<const __m128i*>(w));
+    }
     /// Lanes whose word of `w` has bit 31 set (kTeleported).
     static MOTE_LANE V top_bit(const std::uint32_t* w) { return _mm_castsi128_ps(_mm_srai_epi32(words(w), 31)); }
     /// Lanes whose word of `w` is 0.

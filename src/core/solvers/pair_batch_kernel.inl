@@ -7,15 +7,17 @@
 // gives what its pairs give one at a time, in order, to the bit.
 
 template <class T>
-KERNEL_ATTR inline std::uint32_t KERNEL_NAME(either_dead)(const CollisionParticles& p, std::uint32_t a, std::uint32_t b) {
+KERNEL_ATTR inline std::uint32_t KERNEL_NAME(either_dead)(const CollisionParticles& p, std::uint32_t a,
+                                                          std::uint32_t b) {
     return static_cast<std::uint32_t>(p.dead[a] | p.dead[b]);
 }
 
 /// Lanes of `pairs`: the shares of a and b; false in the mask where neither moves.
 template <class T>
-KERNEL_ATTR inline typename KERNEL_LANES::V KERNEL_NAME(lane_shares)(const CollisionParticles& p, const std::uint32_t* ia,
-                                                                    const std::uint32_t* ib, typename KERNEL_LANES::V& ka,
-                                                                    typename KERNEL_LANES::V& kb) {
+KERNEL_ATTR inline typename KERNEL_LANES::V KERNEL_NAME(lane_shares)(const CollisionParticles& p,
+                                                                     const std::uint32_t* ia, const std::uint32_t* ib,
+                                                                     typename KERNEL_LANES::V& ka,
+                                                                     typename KERNEL_LANES::V& kb) {
     using L = KERNEL_LANES;
     if constexpr (T::mass_column) {
         const typename L::V wa = L::gather(p.inv_mass.data, ia), wb = L::gather(p.inv_mass.data, ib);
@@ -36,7 +38,7 @@ KERNEL_ATTR inline typename KERNEL_LANES::V KERNEL_NAME(lane_shares)(const Colli
 /// Holes read particle 0 (`ia`, `ib` are set so) and are masked here.
 template <class T>
 KERNEL_ATTR inline typename KERNEL_LANES::V KERNEL_NAME(lane_live)(const CollisionParticles& p, const Pair* pairs,
-                                                                  std::uint32_t* ia, std::uint32_t* ib) {
+                                                                   std::uint32_t* ia, std::uint32_t* ib) {
     using L = KERNEL_LANES;
     std::uint32_t blocked[L::width];
     for (int i = 0; i < L::width; ++i) {
@@ -51,7 +53,8 @@ KERNEL_ATTR inline typename KERNEL_LANES::V KERNEL_NAME(lane_live)(const Collisi
 /// One pack of a whole batch's position pass: pair_push() and
 /// solve_pair_position() lane by lane.
 template <class T, bool First>
-KERNEL_ATTR inline std::uint32_t KERNEL_NAME(position_lanes)(CollisionParticles& p, const Pair* pairs, float* incoming) {
+KERNEL_ATTR inline std::uint32_t KERNEL_NAME(position_lanes)(CollisionParticles& p, const Pair* pairs,
+                                                             float* incoming) {
     using L = KERNEL_LANES;
     using V = typename L::V;
     constexpr int W = L::width;
@@ -64,11 +67,12 @@ KERNEL_ATTR inline std::uint32_t KERNEL_NAME(position_lanes)(CollisionParticles&
         reach = L::set(p.radius.constant + p.radius.constant + p.contact_margin);
     }
     const V xa = L::gather(p.x, ia), ya = L::gather(p.y, ia), za = L::gather(p.z, ia);
-    const V dx = L::sub(xa, L::gather(p.x, ib)), dy = L::sub(ya, L::gather(p.y, ib)), dz = L::sub(za, L::gather(p.z, ib));
+    const V dx = L::sub(xa, L::gather(p.x, ib)), dy = L::sub(ya, L::gather(p.y, ib)),
+            dz = L::sub(za, L::gather(p.z, ib));
     const V d2 = L::add(L::add(L::mul(dx, dx), L::mul(dy, dy)), L::mul(dz, dz));
     const V touching = L::both(live, L::lt(d2, L::mul(reach, reach)));
     V ka, kb;
-    const V moves = L::both(KERNEL_NAME(lane_shares)<T>(p, ia, ib, ka, kb), touching);
+    const V moves = L::both(KERNEL_NAME(lane_shares) < T > (p, ia, ib, ka, kb), touching);
     const V dist = L::sqrt(d2);
     const V apart = L::gt(dist, L::set(0.0f));
     const V inv = L::div(L::set(1.0f), L::select(apart, dist, L::set(1.0f)));
@@ -77,7 +81,8 @@ KERNEL_ATTR inline std::uint32_t KERNEL_NAME(position_lanes)(CollisionParticles&
     const V nz = L::select(apart, L::mul(dz, inv), L::set(0.0f));
     const V vxa = L::gather(p.vx, ia), vya = L::gather(p.vy, ia), vza = L::gather(p.vz, ia);
     const V vxb = L::gather(p.vx, ib), vyb = L::gather(p.vy, ib), vzb = L::gather(p.vz, ib);
-    const V vn = L::add(L::add(L::mul(L::sub(vxa, vxb), nx), L::mul(L::sub(vya, vyb), ny)), L::mul(L::sub(vza, vzb), nz));
+    const V vn =
+        L::add(L::add(L::mul(L::sub(vxa, vxb), nx), L::mul(L::sub(vya, vyb), ny)), L::mul(L::sub(vza, vzb), nz));
     const V h = L::set(p.dt);
     const V sx = L::sub(L::sub(L::gather(p.sx, ia), L::mul(vxa, h)), L::sub(L::gather(p.sx, ib), L::mul(vxb, h)));
     const V sy = L::sub(L::sub(L::gather(p.sy, ia), L::mul(vya, h)), L::sub(L::gather(p.sy, ib), L::mul(vyb, h)));
@@ -137,7 +142,7 @@ KERNEL_ATTR inline void KERNEL_NAME(velocity_lanes)(CollisionParticles& p, const
     const V touched_any = L::lt(before, L::set(kNoContact));
     if (L::bits(touched_any) == 0) return;  // common: pairs in the skin that never touched
     std::uint32_t ia[W], ib[W];
-    const V touched = L::both(touched_any, KERNEL_NAME(lane_live)<T>(p, pairs, ia, ib));
+    const V touched = L::both(touched_any, KERNEL_NAME(lane_live) < T > (p, pairs, ia, ib));
     const V dx = L::sub(L::gather(p.x, ia), L::gather(p.x, ib));
     const V dy = L::sub(L::gather(p.y, ia), L::gather(p.y, ib));
     const V dz = L::sub(L::gather(p.z, ia), L::gather(p.z, ib));
@@ -158,7 +163,7 @@ KERNEL_ATTR inline void KERNEL_NAME(velocity_lanes)(CollisionParticles& p, const
     const V kept = L::lesser(L::greater(vn, zero), L::greater(before, zero));
     const V target = L::select(L::lt(vn, L::set(-p.restitution_threshold)), L::mul(L::neg(e), vn), kept);
     V ka, kb;
-    const V moves = L::both(KERNEL_NAME(lane_shares)<T>(p, ia, ib, ka, kb), touched);
+    const V moves = L::both(KERNEL_NAME(lane_shares) < T > (p, ia, ib, ka, kb), touched);
     const V dv = L::sub(target, vn);
     const V ja = L::mul(dv, ka), jb = L::mul(dv, kb);
     alignas(32) float ax[W], ay[W], az[W], bx[W], by[W], bz[W];
@@ -184,7 +189,8 @@ KERNEL_ATTR std::uint32_t KERNEL_NAME(position_batches)(CollisionParticles& p, c
             }
         } else {
             for (std::uint32_t k = 0; k < kBatch; ++k) {
-                if (pairs[k].a != kNoParticle) touching += solve_pair_position<T, First>(p, pairs[k].a, pairs[k].b, in[k]);
+                if (pairs[k].a != kNoParticle)
+                    touching += solve_pair_position<T, First>(p, pairs[k].a, pairs[k].b, in[k]);
             }
         }
     }

@@ -41,7 +41,8 @@ std::uint32_t solve_batched_positions(CollisionParticles& p, const LayerPairs& l
 #else
     std::uint32_t touching = 0;
     for (std::uint32_t k = 0; k < l.size(); ++k) {
-        if (l.pairs[k].a != kNoParticle) touching += solve_pair_position<T, First>(p, l.pairs[k].a, l.pairs[k].b, incoming[k]);
+        if (l.pairs[k].a != kNoParticle)
+            touching += solve_pair_position<T, First>(p, l.pairs[k].a, l.pairs[k].b, incoming[k]);
     }
     return touching;
 #endif
@@ -61,12 +62,15 @@ void solve_batched_velocities(CollisionParticles& p, const LayerPairs& l, const 
 #endif
 }
 
-#define MOTE_INSTANTIATE(R, M, D)                                                                             \
-    template std::uint32_t solve_batched_positions<PairTraits<R, M, D>, true>(CollisionParticles&, const LayerPairs&, \
-                                                                              float*);                        \
-    template std::uint32_t solve_batched_positions<PairTraits<R, M, D>, false>(CollisionParticles&,             \
-                                                                               const LayerPairs&, float*);    \
+// (The arguments are template arguments: parentheses would not compile.)
+// NOLINTBEGIN(bugprone-macro-parentheses)
+#define MOTE_INSTANTIATE(R, M, D)                                                                                      \
+    template std::uint32_t solve_batched_positions<PairTraits<R, M, D>, true>(CollisionParticles&, const LayerPairs&,  \
+                                                                              float*);                                 \
+    template std::uint32_t solve_batched_positions<PairTraits<R, M, D>, false>(CollisionParticles&, const LayerPairs&, \
+                                                                               float*);                                \
     template void solve_batched_velocities<PairTraits<R, M, D>>(CollisionParticles&, const LayerPairs&, const float*);
+// NOLINTEND(bugprone-macro-parentheses)
 MOTE_INSTANTIATE(false, false, false)
 MOTE_INSTANTIATE(false, false, true)
 MOTE_INSTANTIATE(false, true, false)

@@ -189,7 +189,8 @@ MOTE_PAIR_INLINE void add_teleport(CollisionParticles& p, std::uint32_t i, float
 /// which writes it for every pair. Returns 1 if they touched. The batched
 /// kernels (pair_batch_kernel.inl) do the same, lane by lane.
 template <class T, bool First>
-MOTE_PAIR_INLINE std::uint32_t solve_pair_position(CollisionParticles& p, std::uint32_t a, std::uint32_t b, float& incoming) {
+MOTE_PAIR_INLINE std::uint32_t solve_pair_position(CollisionParticles& p, std::uint32_t a, std::uint32_t b,
+                                                   float& incoming) {
     const PairPush c = pair_push<T>(p, a, b);
     const float before = First ? kNoContact : incoming;
     incoming = c.touching ? lesser(before, c.vn) : before;

@@ -9,6 +9,7 @@
 #endif
 
 #include "mote/tasks.hpp"
+
 #include "refill.hpp"
 #include "solvers/pair_constraints.hpp"
 
@@ -131,7 +132,8 @@ void list_layer(const SortedParticles& s, const RowGrid& grid, std::uint32_t lay
             std::uint32_t up_row = r > 0 ? above - 1 : above;
             for (int w = 2; w < 5; ++w, ++up_row) {
                 const bool exists = next_layer && up_row < above + (has_next ? 2u : 1u);
-                const std::uint32_t b = exists ? grid.row_begin(up_row) : 0, e = exists ? grid.row_begin(up_row + 1) : 0;
+                const std::uint32_t b = exists ? grid.row_begin(up_row) : 0,
+                                    e = exists ? grid.row_begin(up_row + 1) : 0;
                 windows[w] = {b, b, e};
             }
         }
@@ -198,7 +200,8 @@ void list_layer_dense(const SortedParticles& s, const RowGrid& grid, std::uint32
                 out.keep(test_range<RadiusColumn>(s, probe, fixed_reach2, from, to, slot));
             };
             test(k + 1, grid.cell_begin(row, hi));
-            for (std::uint32_t n = 0; n < count; ++n) test(grid.cell_begin(neighbours[n], lo), grid.cell_begin(neighbours[n], hi));
+            for (std::uint32_t n = 0; n < count; ++n)
+                test(grid.cell_begin(neighbours[n], lo), grid.cell_begin(neighbours[n], hi));
         }
     }
 }
@@ -213,7 +216,9 @@ constexpr std::uint32_t kSlots = 32;
 
 // Pair slots the dealing of n listed pairs may write: every batch full, the
 // open ones with holes, and the left pairs in batches of their own.
-std::size_t most_slots(std::uint32_t n) { return std::size_t{n} + (kBatch - 1) * std::min(n, kSlots) + n + kBatch; }
+std::size_t most_slots(std::uint32_t n) {
+    return std::size_t{n} + std::size_t{kBatch - 1} * std::min(n, kSlots) + n + kBatch;
+}
 
 // Grows `v` to at least `n` elements, and then to at least `hint` (the
 // previous build's total, so a worker's share of a steady scene fits without
@@ -273,7 +278,8 @@ std::uint32_t deal_into_batches(const Pair* listed, std::uint32_t n, std::uint32
         if (count[slot] > 0) emit(slot);
     }
     for (std::size_t k = 0; k < left_count; k += kBatch) {
-        for (std::size_t lane = 0; lane < kBatch; ++lane) *out++ = k + lane < left_count ? left[k + lane] : Pair{kNoParticle, kNoParticle};
+        for (std::size_t lane = 0; lane < kBatch; ++lane)
+            *out++ = k + lane < left_count ? left[k + lane] : Pair{kNoParticle, kNoParticle};
         *out_whole++ = 0;
     }
     return static_cast<std::uint32_t>(out_whole - whole_begin);
@@ -315,9 +321,11 @@ void PairLists::build(const SortedParticles& s, const RowGrid& grid, float skin,
         const std::uint32_t begin = a.listed.size();
         const bool radii = s.radius != nullptr;
         if (grid.dense()) {
-            radii ? list_layer_dense<true>(s, grid, layer, skin, a.listed) : list_layer_dense<false>(s, grid, layer, skin, a.listed);
+            radii ? list_layer_dense<true>(s, grid, layer, skin, a.listed)
+                  : list_layer_dense<false>(s, grid, layer, skin, a.listed);
         } else {
-            radii ? list_layer<true>(s, grid, layer, skin, a.listed) : list_layer<false>(s, grid, layer, skin, a.listed);
+            radii ? list_layer<true>(s, grid, layer, skin, a.listed)
+                  : list_layer<false>(s, grid, layer, skin, a.listed);
         }
         const std::uint32_t n = a.listed.size() - begin;
         const std::size_t first = a.batches;
@@ -325,8 +333,9 @@ void PairLists::build(const SortedParticles& s, const RowGrid& grid, float skin,
         grow_to(a.batched, slots, hint_slots);
         grow_to(a.whole, slots / kBatch + 1, hint_slots / kBatch + 1);
         grow_to(a.left, n, hint);
-        const std::uint32_t batches = deal_into_batches(a.listed.data() + begin, n, a.slots_of.data(),
-                                                        a.batched.data() + first * kBatch, a.whole.data() + first, a.left.data());
+        const std::uint32_t batches =
+            deal_into_batches(a.listed.data() + begin, n, a.slots_of.data(), a.batched.data() + first * kBatch,
+                              a.whole.data() + first, a.left.data());
         grow_to(a.incoming, (first + batches) * kBatch, hint_slots);
         l = {worker, static_cast<std::uint32_t>(first), batches, n};
         a.batches += batches;

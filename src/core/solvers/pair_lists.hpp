@@ -69,8 +69,8 @@ inline constexpr std::uint32_t kNoParticle = ~0u;
 
 /// One layer's pairs in batches of kBatch, in the order the passes solve them.
 struct LayerPairs {
-    const Pair* pairs = nullptr;         ///< batches * kBatch; holes are {kNoParticle, kNoParticle}
-    const std::uint8_t* whole = nullptr; ///< per batch: no particle in two of its pairs (holes aside)
+    const Pair* pairs = nullptr;          ///< batches * kBatch; holes are {kNoParticle, kNoParticle}
+    const std::uint8_t* whole = nullptr;  ///< per batch: no particle in two of its pairs (holes aside)
     std::uint32_t batches = 0;
     std::uint32_t size() const { return batches * kBatch; }
 };

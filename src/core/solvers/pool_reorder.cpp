@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "mote/tasks.hpp"
+
 #include "refill.hpp"
 
 namespace mote::detail {

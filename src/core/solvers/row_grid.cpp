@@ -5,15 +5,16 @@
 #include <limits>
 
 #include "mote/tasks.hpp"
+
 #include "refill.hpp"
 
 namespace mote::detail {
 namespace {
 
 constexpr std::uint32_t kDead = ~0u;
-constexpr std::uint32_t kRange = 16384;          // particles per parallel range: fixed, whatever the thread count
+constexpr std::uint32_t kRange = 16384;  // particles per parallel range: fixed, whatever the thread count
 constexpr std::uint32_t kMaxMinorCells = 1u << 24;
-constexpr std::uint32_t kMaxLayers = 4096;       // keeps the per-range histograms small
+constexpr std::uint32_t kMaxLayers = 4096;  // keeps the per-range histograms small
 constexpr std::uint32_t kInsertionSortLimit = 48;
 // A grid is dense (one counting sort by cell, cell starts for the lister)
 // when it has at most this many cells per live particle, or this few cells.
@@ -218,9 +219,8 @@ void RowGrid::sort_large(std::uint32_t n, std::uint32_t ranges, TaskSystem& task
     } else {
         cursor_.resize(rows);
         if (row_scratch_.size() < tasks.worker_count()) row_scratch_.resize(tasks.worker_count());
-        tasks.for_each_range(layers, [&](std::uint32_t layer, std::uint32_t worker) {
-            sort_layer(layer, row_scratch_[worker]);
-        });
+        tasks.for_each_range(
+            layers, [&](std::uint32_t layer, std::uint32_t worker) { sort_layer(layer, row_scratch_[worker]); });
     }
     row_start_[rows] = live;
 }

@@ -67,9 +67,9 @@ private:
     void sort_row(std::uint32_t begin, std::uint32_t end, std::vector<std::uint64_t>& scratch);
     void sort_layer_by_cell(std::uint32_t layer);
 
-    int axis_[3] = {0, 1, 2};           // world axis of the minor, row and layer directions
+    int axis_[3] = {0, 1, 2};  // world axis of the minor, row and layer directions
     float origin_[3] = {0, 0, 0};
-    float inverse_[3] = {1, 1, 1};      // 1 / cell size per direction
+    float inverse_[3] = {1, 1, 1};  // 1 / cell size per direction
     std::uint32_t cells_[3] = {1, 1, 1};
     bool dense_ = false;
     std::vector<std::uint32_t> layer_of_;   // per particle; kDead for the dead

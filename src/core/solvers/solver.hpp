@@ -19,8 +19,9 @@
 #include <span>
 #include <vector>
 
-#include "kernels.hpp"
 #include "mote/world.hpp"
+
+#include "kernels.hpp"
 #include "particle_pool.hpp"
 #include "solvers/pool_reorder.hpp"
 
@@ -89,9 +90,9 @@ struct Contact {
 };
 
 struct BuildRequest {
-    Aabb bounds;         ///< holds every live particle
-    float skin = 0.0f;   ///< positions may move by up to half of it before the next build
-    bool reorder = true; ///< the pool may be reordered (the update's first build)
+    Aabb bounds;          ///< holds every live particle
+    float skin = 0.0f;    ///< positions may move by up to half of it before the next build
+    bool reorder = true;  ///< the pool may be reordered (the update's first build)
 };
 
 class Solver {
@@ -101,7 +102,8 @@ public:
 
     /// Every pair of live particles closer than their contact distance,
     /// sorted, without changing anything. The oracle test compares solvers with it.
-    virtual void find_contacts(const CollisionParticles& particles, std::vector<Contact>& contacts, TaskSystem& tasks) = 0;
+    virtual void find_contacts(const CollisionParticles& particles, std::vector<Contact>& contacts,
+                               TaskSystem& tasks) = 0;
 
     /// Finds the pairs the next passes consider. Removes the particles
     /// flagged dead (every column moves with the rest) and may reorder the
