@@ -169,6 +169,27 @@ Json scene_emitters(const SceneDesc& scene, const std::vector<std::shared_ptr<re
     return list;
 }
 
+// The scene's world colliders, one object each.
+Json scene_colliders(const SceneDesc& scene) {
+    Json list = Json::array();
+    for (const SceneCollider& c : scene.colliders) {
+        Json j;
+        j["name"] = c.name;
+        j["shape"] = std::string(to_string(c.collider.shape));
+        j["kinematic"] = c.collider.kinematic;
+        j["layer"] = c.collider.layer;
+        list.push_back(std::move(j));
+    }
+    return list;
+}
+
+// "floor: plane, static, layer 0".
+std::string collider_line(const SceneCollider& c) {
+    return "  " + (c.name.empty() ? std::string("(unnamed)") : c.name) + ": " +
+           std::string(to_string(c.collider.shape)) + (c.collider.kinematic ? ", kinematic" : ", static") + ", layer " +
+           std::to_string(c.collider.layer);
+}
+
 void print_text(const Json& info, const std::vector<std::string>& lines) {
     std::cout << info["file"].get<std::string>() << ": " << info["kind"].get<std::string>() << ", "
               << (info["encoding"] == "json" ? "JSON" : "binary") << ", version "
@@ -206,6 +227,10 @@ int info(const InfoOptions& o) {
             }
             lines.push_back(line);
         }
+        if (scene.colliders.empty()) return;
+        lines.push_back(std::to_string(scene.colliders.size()) +
+                        (scene.colliders.size() == 1 ? " collider:" : " colliders:"));
+        for (const SceneCollider& c : scene.colliders) lines.push_back(collider_line(c));
     };
 
     switch (header->kind) {
@@ -229,6 +254,7 @@ int info(const InfoOptions& o) {
             j["world"] = world_json(file.scene.world);
             j["has_view"] = file.has_view;
             j["emitters"] = scene_emitters(file.scene, &file.looks, nullptr);
+            j["colliders"] = scene_colliders(file.scene);
             lines.push_back(world_line(file.scene.world));
             lines.push_back(std::string("view: ") + (file.has_view ? "given" : "none (the default camera)"));
             list_emitters(j["emitters"], file.scene, nullptr);
@@ -245,6 +271,7 @@ int info(const InfoOptions& o) {
             j["particles"] = alive;
             j["world"] = world_json(s.scene.world);
             j["emitters"] = scene_emitters(s.scene, nullptr, &s.state);
+            j["colliders"] = scene_colliders(s.scene);
             lines.push_back("time " + number(static_cast<float>(s.time)) + " s, " + std::to_string(alive) +
                             " particles alive");
             lines.push_back(world_line(s.scene.world));

@@ -189,6 +189,14 @@ struct Collider {
     /// Two point colliders closer than this count as touching: points of zero
     /// size "barely collide" (thesis 5.2.1). (unit: m, >= 0)
     float point_contact_distance = 0.001f;
+    /// The world colliders (mote/collider.hpp) these particles collide with:
+    /// bit k selects the colliders of layer k. Every layer by default.
+    std::uint32_t layer_mask = 0xffff'ffffu;
+    /// The particles' friction against world colliders, combined with the
+    /// surface's coefficients by the geometric mean (docs/physics.md). (>= 0;
+    /// dynamic <= static)
+    float static_friction = 0.6f;
+    float dynamic_friction = 0.5f;
     bool operator==(const Collider&) const = default;
 };
 

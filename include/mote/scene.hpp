@@ -81,9 +81,19 @@ struct SceneEmitter {
     bool operator==(const SceneEmitter& other) const;
 };
 
+/// One world collider of a scene (mote/collider.hpp): the level's floors
+/// and obstacles. A host moves kinematic ones through the World.
+struct SceneCollider {
+    std::string name;  ///< for people and tools; need not be unique
+    ColliderDesc collider;
+    Transform transform;
+    bool operator==(const SceneCollider&) const = default;
+};
+
 struct SceneDesc {
     SceneWorld world;
-    std::vector<SceneEmitter> emitters;  ///< in creation order
+    std::vector<SceneEmitter> emitters;    ///< in creation order
+    std::vector<SceneCollider> colliders;  ///< in creation order: the order particles meet them in
     bool operator==(const SceneDesc&) const = default;
 };
 
@@ -97,8 +107,11 @@ std::vector<Problem> validate_placement(const SceneEmitter& emitter, const std::
 /// Problems of the emitters taken together: their spawning.max_particles
 /// must sum to at most kMaxWorldParticles (path "emitters").
 std::vector<Problem> validate_totals(const SceneDesc& scene);
+/// Problems of one collider: its desc, a non-finite transform or a non-unit orientation.
+std::vector<Problem> validate(const SceneCollider& collider, const std::string& prefix = "");
 /// Every problem of the scene: world, placements, emitters and their totals,
-/// with paths as in a scene file ("world.fixed_dt", "emitters[2].emitter.spawning.rate").
+/// colliders, with paths as in a scene file ("world.fixed_dt",
+/// "emitters[2].emitter.spawning.rate", "colliders[0].radius").
 std::vector<Problem> validate(const SceneDesc& scene);
 
 /// Where a parent is and how fast it moves at one time.
@@ -118,14 +131,19 @@ MotionSample evaluate_motion(const ParentMotion& motion, vec3 rest_position, vec
 /// A world built from a scene, with one instance per scene emitter in order.
 struct BuiltWorld {
     World world;
-    std::vector<EmitterId> ids;     ///< ids[k] is scene.emitters[k]; empty when problems
-    std::vector<Problem> problems;  ///< validate(scene); nothing is built unless empty
+    std::vector<EmitterId> ids;         ///< ids[k] is scene.emitters[k]; empty when problems
+    std::vector<ColliderId> colliders;  ///< colliders[k] is scene.colliders[k]
+    std::vector<Problem> problems;      ///< validate(scene); nothing is built unless empty
 };
 
 /// Builds the world: instances stopped, in scene order, sharing the scene's
 /// emitter descs (an edit to one shows in every instance), motion applied at
 /// time 0.
 BuiltWorld build_world(const SceneDesc& scene, TaskSystem* tasks = nullptr);
+
+/// Creates the scene's colliders in `world`, in order (their descs valid:
+/// validate(scene) first). Returns their ids.
+std::vector<ColliderId> create_colliders(World& world, const SceneDesc& scene);
 
 /// Sets the transform and velocity of every instance whose emitter has a
 /// motion, as evaluated at scene time `time` (unit: s). Call it before each

@@ -33,6 +33,7 @@ struct EmitterStats {
     std::uint32_t updates = 0;              ///< updates the last step ran for this instance
     std::uint32_t inter_collisions = 0;     ///< touching pairs resolved in the last update
     std::uint32_t boundary_collisions = 0;  ///< boundary hits (bounces and kills) in the last update
+    std::uint32_t collider_hits = 0;        ///< particles touching a world collider in the last update
     float max_distance = 0.0f;              ///< furthest particle from the emitter (unit: m)
     float max_speed = 0.0f;                 ///< (unit: m/s)
     Aabb bounds;                            ///< world-space box around the live particles (see BoundsMethod)

@@ -7,6 +7,7 @@
 #include <string_view>
 #include <vector>
 
+#include "mote/collider.hpp"
 #include "mote/emitter_desc.hpp"
 #include "mote/particles.hpp"
 #include "mote/stats.hpp"
@@ -157,6 +158,25 @@ public:
     void set_velocity(EmitterId id, vec3 velocity);
     Transform transform(EmitterId id) const;
     vec3 velocity(EmitterId id) const;
+
+    // World colliders (mote/collider.hpp) --------------------------------
+
+    /// Adds a collider at `transform`. An invalid desc or transform is
+    /// refused: the id is null and `problems` (when given) says why.
+    ColliderId create_collider(const ColliderDesc& desc, const Transform& transform = {},
+                               std::vector<Problem>* problems = nullptr);
+    void destroy_collider(ColliderId id);
+    bool is_valid(ColliderId id) const;
+    /// Live colliders in creation order: the order particles meet them in.
+    std::vector<ColliderId> colliders() const;
+    const ColliderDesc& collider_desc(ColliderId id) const;
+    /// Replaces the collider's desc; an invalid one is refused and reported.
+    std::vector<Problem> set_collider_desc(ColliderId id, const ColliderDesc& desc);
+    /// Where the collider is at the end of the next step. A kinematic one
+    /// moves there from where it was over the step (its motion pushes and
+    /// carries particles); a static one is simply there.
+    void set_collider_transform(ColliderId id, const Transform& transform);
+    Transform collider_transform(ColliderId id) const;
 
     // Playback -------------------------------------------------------------
 

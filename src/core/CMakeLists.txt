@@ -4,6 +4,8 @@ add_library(mote_core
   api_check.cpp
   emitter_desc.cpp
   checker.cpp
+  world_colliders.cpp
+  world_contacts.cpp
   validate.cpp
   particle_pool.cpp
   emission.cpp

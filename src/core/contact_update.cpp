@@ -79,8 +79,18 @@ MotionOutcome contact_phase(EmitterInstance& instance, const UpdateFrame& frame,
         frame.collides && d.physics.boundary.type != BoundaryType::none ? &d.physics.boundary : nullptr,
         settings.restitution_threshold};
     MotionOutcome out;
-    float skin = 0.0f;  // of the lists built last
+    const bool world = !instance.placed.empty();
+    if (world) instance.world_contacts.fit(pool.capacity());
+    std::vector<PlacedCollider>& parts = instance.contacts.placed;  // the colliders over one substep
+    float skin = 0.0f;                                              // of the lists built last
     for (std::uint32_t sub = 0; sub < frame.substeps; ++sub) {
+        if (world) {
+            const float t0 = float(sub) / float(frame.substeps), t1 = float(sub + 1) / float(frame.substeps);
+            parts.clear();
+            for (const PlacedCollider& c : instance.placed) parts.push_back(c.part(t0, t1));
+        }
+        const WorldContactPass contacts{parts.data(), static_cast<std::uint32_t>(world ? parts.size() : 0),
+                                        settings.restitution_threshold};
         CollisionParticles view = collision_view(instance, settings, h);
         PredictPass predict_pass;
         predict_pass.acceleration = frame.acceleration;
@@ -109,6 +119,10 @@ MotionOutcome contact_phase(EmitterInstance& instance, const UpdateFrame& frame,
             const std::uint32_t touching = solver.solve_positions(view, tasks);
             if (pass == 0) out.inter_collisions = std::max(out.inter_collisions, touching);
             timer.lap(stats.phases.collide_ms);
+            if (world) {
+                project_world(view, contacts, instance.world_contacts, pass == 0, tasks);
+                timer.lap(stats.phases.boundary_ms);
+            }
             if (pass + 1 < settings.collision_iterations) {
                 project_boundary(view, instance.dead.data(), scratch.hits.data(), boundary, tasks);
                 timer.lap(stats.phases.boundary_ms);
@@ -121,6 +135,10 @@ MotionOutcome contact_phase(EmitterInstance& instance, const UpdateFrame& frame,
         const DeriveResult derived = derive(view, instance.dead.data(), scratch.hits.data(), derive_pass, tasks);
         out.boundary_hits = std::max(out.boundary_hits, derived.boundary_hits);
         if (derive_pass.measure) out.extent = derived.extent;
+        if (world) {
+            out.collider_hits =
+                std::max(out.collider_hits, bounce_world(view, contacts, instance.world_contacts, tasks));
+        }
         timer.lap(stats.phases.boundary_ms);
         solver.solve_velocities(view, tasks);
         timer.lap(stats.phases.collide_ms);

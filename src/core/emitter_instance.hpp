@@ -15,6 +15,8 @@
 #include "particle_pool.hpp"
 #include "solvers/pool_reorder.hpp"
 #include "solvers/solver.hpp"
+#include "world_colliders.hpp"
+#include "world_contacts.hpp"
 
 namespace mote::detail {
 
@@ -25,7 +27,8 @@ namespace mote::detail {
 struct ContactScratch {
     std::vector<float> sx, sy, sz;
     std::vector<float> tx, ty, tz;
-    std::vector<std::uint32_t> hits;  // cleared by every substep's predict: never moved with the particles
+    std::vector<std::uint32_t> hits;     // cleared by every substep's predict: never moved with the particles
+    std::vector<PlacedCollider> placed;  // the world colliders over the current substep
     /// Makes room for `capacity` particles (contents are rewritten every substep).
     void fit(std::uint32_t capacity);
 };
@@ -53,6 +56,8 @@ struct EmitterInstance {
     ContactScratch contacts;
     PoolReorder reorder;
     std::unique_ptr<Solver> solver;
+    std::vector<PlacedCollider> placed;  // the world colliders of the current update
+    WorldContactScratch world_contacts;
     EmitterStats stats;
 };
 
@@ -63,7 +68,9 @@ struct UpdateSettings {
     std::uint32_t collision_iterations = 1;
     std::uint32_t collision_substeps = 1;
     CollisionScheme collision_scheme = CollisionScheme::gauss_seidel;
-    TaskSystem* tasks = nullptr;  // never null
+    TaskSystem* tasks = nullptr;             // never null
+    const ColliderSet* colliders = nullptr;  // the world's; null when it has none
+    StepSpan span;                           // the part of the step this update covers
 };
 
 /// Brings `active` up to date with the shared desc: validates it, applies the

@@ -66,10 +66,32 @@ void spawn_phase(EmitterInstance& instance, const UpdateFrame& f) {
     if (instance.dead.size() < instance.pool.capacity()) instance.dead.resize(instance.pool.capacity(), 0);
 }
 
-// Integrate, age, boundary and measurements in one pass over the particles.
+// The world colliders this update's particles meet, in the simulation space.
+void place_phase(EmitterInstance& instance, const UpdateFrame& f, const UpdateSettings& settings) {
+    instance.placed.clear();
+    if (settings.colliders == nullptr || !f.collides) return;
+    const EmitterDesc& d = instance.active;
+    place_colliders(*settings.colliders, d.physics.collider, d.space.space == SimulationSpace::local,
+                    instance.transform, settings.span, instance.placed);
+}
+
+// Where the particles start the update, for the world colliders' sweeps.
+void keep_start(EmitterInstance& instance) {
+    ParticlePool& pool = instance.pool;
+    ContactScratch& s = instance.contacts;
+    s.fit(pool.capacity());
+    std::copy_n(pool.x.data(), pool.size, s.sx.data());
+    std::copy_n(pool.y.data(), pool.size, s.sy.data());
+    std::copy_n(pool.z.data(), pool.size, s.sz.data());
+}
+
+// Integrate, age, boundary and measurements in one pass over the particles,
+// then the world colliders.
 MotionOutcome free_phase(EmitterInstance& instance, const UpdateFrame& f, const UpdateSettings& settings) {
     const EmitterDesc& d = instance.active;
     ParticlePool& pool = instance.pool;
+    const bool world = !instance.placed.empty();
+    if (world) keep_start(instance);
     FreeUpdate pass;
     pass.acceleration = f.acceleration;
     pass.dt = f.step;
@@ -77,17 +99,27 @@ MotionOutcome free_phase(EmitterInstance& instance, const UpdateFrame& f, const 
     pass.now = static_cast<float>(f.t1);
     pass.restitution_threshold = settings.restitution_threshold;
     pass.boundary = f.collides && d.physics.boundary.type != BoundaryType::none ? &d.physics.boundary : nullptr;
-    pass.measure = true;
     pass.exact_box = settings.bounds_method == BoundsMethod::exact;
     pass.origin = f.origin;
     pass.lifetime = column_ref(pool.lifetime, constant_lifetime(d));
     pass.radius = column_ref(pool.radius, constant_radius(d));
+    pass.measure = !world;  // the contacts measure after they moved the particles
     const FreeUpdateResult r = run_free_update(pool, pass, instance.dead, *settings.tasks);
     MotionOutcome out;
     out.expired = r.expired;
     out.boundary_hits = r.boundary_hits;
     out.dead_left = r.expired > 0 || (f.kill_boundary && r.boundary_hits > 0);
     out.extent = r.extent;
+    if (world) {
+        const ContactScratch& s = instance.contacts;
+        const WorldContactPass contacts{instance.placed.data(), static_cast<std::uint32_t>(instance.placed.size()),
+                                        settings.restitution_threshold};
+        const FreeContactResult c = collide_free(pool, pass.radius, s.sx.data(), s.sy.data(), s.sz.data(),
+                                                 out.dead_left ? instance.dead.data() : nullptr, f.step, f.acceleration,
+                                                 contacts, f.origin, *settings.tasks);
+        out.collider_hits = c.hits;
+        out.extent = c.extent;
+    }
     return out;
 }
 
@@ -106,6 +138,7 @@ void stats_phase(EmitterInstance& instance, const MotionOutcome& motion, BoundsM
     EmitterStats& s = instance.stats;
     s.inter_collisions = motion.inter_collisions;
     s.boundary_collisions = motion.boundary_hits;
+    s.collider_hits = motion.collider_hits;
     const Extent& e = motion.extent;
     const bool local = d.space.space == SimulationSpace::local;
     const vec3 origin = local ? vec3{0.0f} : instance.transform.position;
@@ -143,6 +176,7 @@ void update_emitter(EmitterInstance& instance, float dt, const UpdateSettings& s
     EmitterStats& stats = instance.stats;
     const UpdateFrame frame = frame_of(instance, dt, settings);
     spawn_phase(instance, frame);
+    place_phase(instance, frame, settings);
     timer.lap(stats.phases.spawn_ms);
     const MotionOutcome motion =
         frame.inter ? contact_phase(instance, frame, settings, timer) : free_phase(instance, frame, settings);

@@ -116,7 +116,25 @@ std::vector<Problem> validate(const SceneDesc& scene) {
         }
     }
     for (Problem& p : validate_totals(scene)) problems.push_back(std::move(p));
+    for (std::size_t k = 0; k < scene.colliders.size(); ++k) {
+        for (Problem& p : validate(scene.colliders[k], "colliders[" + std::to_string(k) + "]")) {
+            problems.push_back(std::move(p));
+        }
+    }
     return problems;
+}
+
+std::vector<Problem> validate(const SceneCollider& c, const std::string& prefix) {
+    Checker r(prefix);
+    r.append(validate(c.collider, prefix));
+    r.finite("transform.position", c.transform.position);
+    const quat& q = c.transform.orientation;
+    const bool finite = std::isfinite(q.w) && std::isfinite(q.x) && std::isfinite(q.y) && std::isfinite(q.z);
+    if (!finite || std::abs(std::sqrt(q.w * q.w + q.x * q.x + q.y * q.y + q.z * q.z) - 1.0f) > 1e-3f) {
+        r.fail("transform.orientation", "must be a unit quaternion",
+               "[" + format(q.w) + ", " + format(q.x) + ", " + format(q.y) + ", " + format(q.z) + "]");
+    }
+    return r.take();
 }
 
 MotionSample evaluate_motion(const ParentMotion& m, vec3 rest_position, vec3 rest_velocity, double time) {
@@ -152,15 +170,22 @@ MotionSample evaluate_motion(const ParentMotion& m, vec3 rest_position, vec3 res
 
 BuiltWorld build_world(const SceneDesc& scene, TaskSystem* tasks) {
     std::vector<Problem> problems = validate(scene);
-    if (!problems.empty()) return {World{}, {}, std::move(problems)};
-    BuiltWorld built{World{to_world_desc(scene.world, tasks)}, {}, {}};
+    if (!problems.empty()) return {World{}, {}, {}, std::move(problems)};
+    BuiltWorld built{World{to_world_desc(scene.world, tasks)}, {}, {}, {}};
     for (const SceneEmitter& e : scene.emitters) {
         const EmitterId id = built.world.create_emitter(e.emitter, e.transform);
         built.world.set_velocity(id, e.velocity);
         built.ids.push_back(id);
     }
+    built.colliders = create_colliders(built.world, scene);
     apply_motion(built.world, scene, built.ids, 0.0);
     return built;
+}
+
+std::vector<ColliderId> create_colliders(World& world, const SceneDesc& scene) {
+    std::vector<ColliderId> ids;
+    for (const SceneCollider& c : scene.colliders) ids.push_back(world.create_collider(c.collider, c.transform));
+    return ids;
 }
 
 void apply_motion(World& world, const SceneDesc& scene, std::span<const EmitterId> ids, double time) {

@@ -27,6 +27,7 @@ struct MotionOutcome {
     std::uint32_t removed = 0;           ///< particles already taken out of the pool
     std::uint32_t inter_collisions = 0;  ///< touching pairs, the busiest substep's first pass
     std::uint32_t boundary_hits = 0;     ///< particles that touched the boundary, the busiest substep
+    std::uint32_t collider_hits = 0;     ///< particles that touched a world collider, the busiest substep
     bool dead_left = false;              ///< particles flagged dead are still in the pool
     Extent extent;
 };

@@ -13,6 +13,8 @@
 #include "mote/format_value.hpp"
 #include "mote/world.hpp"
 
+#include "material_rules.hpp"
+
 namespace mote {
 namespace {
 
@@ -171,6 +173,9 @@ void check_physics(Checker& c, const Physics& p, const Space& space) {
     c.value("physics.collider.restitution", col.restitution, any ? Checker::Rule::unit_interval : Checker::Rule::any);
     if (col.type == ColliderType::point)
         c.non_negative("physics.collider.point_contact_distance", col.point_contact_distance);
+    c.finite("physics.collider.static_friction", col.static_friction);
+    c.finite("physics.collider.dynamic_friction", col.dynamic_friction);
+    if (any) detail::check_friction(c, "physics.collider.", col.static_friction, col.dynamic_friction);
 }
 
 }  // namespace

@@ -228,10 +228,15 @@ StepResult World::step(float dt) {
                 result.updates = 1;
             }
         } else {
-            for (std::uint32_t s = 0; s < steps; ++s) w.update_all(w.desc.fixed_dt);
+            // Kinematic colliders move over the frame: each fixed step takes its share.
+            for (std::uint32_t s = 0; s < steps; ++s) {
+                w.update_all(w.desc.fixed_dt, {float(s) / float(steps), float(s + 1) / float(steps)});
+            }
             result.updates = steps;
         }
     }
+    // A frame too short for a fixed step leaves the colliders' motion to the next one.
+    if (result.updates > 0) w.colliders.end_step();
     w.for_each([](EmitterInstance& instance) { detail::refresh_passive_stats(instance); });
     return result;
 }

@@ -11,6 +11,7 @@
 
 #include "api_check.hpp"
 #include "emitter_instance.hpp"
+#include "world_colliders.hpp"
 
 namespace mote {
 
@@ -26,6 +27,7 @@ struct World::Impl {
     std::vector<std::uint32_t> order;  // live slots in creation order
     std::uint64_t next_ordinal = 0;
     double accumulator = 0.0;  // world time not yet consumed by fixed steps
+    detail::ColliderSet colliders;
 
     detail::EmitterInstance* find(EmitterId id) {
         if (id.generation == 0 || id.index >= slots.size()) return nullptr;
@@ -65,8 +67,9 @@ struct World::Impl {
         }
     }
 
-    /// One physics update of every instance (world_update.cpp).
-    void update_all(float dt);
+    /// One physics update of every instance (world_update.cpp), the part
+    /// `span` of the step.
+    void update_all(float dt, detail::StepSpan span = {});
     std::vector<detail::EmitterInstance*> large, small;  // scratch of update_all
 };
 

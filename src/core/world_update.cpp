@@ -21,7 +21,7 @@ constexpr std::uint32_t kShareAloneFrom = 4096;
 
 }  // namespace
 
-void World::Impl::update_all(float dt) {
+void World::Impl::update_all(float dt, detail::StepSpan span) {
     TaskSystem& all = tasks();
     detail::UpdateSettings settings{desc.bounds_method,
                                     desc.restitution_threshold,
@@ -29,7 +29,9 @@ void World::Impl::update_all(float dt) {
                                     desc.collision_iterations,
                                     desc.collision_substeps,
                                     desc.collision_scheme,
-                                    &all};
+                                    &all,
+                                    colliders.empty() ? nullptr : &colliders,
+                                    span};
     large.clear();
     small.clear();
     for_each([&](detail::EmitterInstance& instance) {

@@ -22,13 +22,17 @@ bool is_utf8(std::string_view text);
 
 class BinaryWriter {
 public:
-    explicit BinaryWriter(ByteWriter& out) : out_(out) {}
+    /// `version`: the fields of which version to write; every field by default
+    /// (files are always written in the current version: only sizes of older
+    /// ones are measured with less).
+    explicit BinaryWriter(ByteWriter& out, std::uint32_t version = ~0u) : out_(out), version_(version) {}
 
     template <typename T>
     void field(std::string_view, const T& value) {
         put(value);
     }
     void angle(std::string_view, float radians) { put(radians); }
+    bool since(std::uint32_t version) const { return version_ >= version; }
 
     void put(bool v) { out_.u8(v ? 1 : 0); }
     void put(float v) { out_.f32(v); }
@@ -71,11 +75,16 @@ public:
 
 private:
     ByteWriter& out_;
+    std::uint32_t version_;
 };
 
 class BinaryReader {
 public:
-    explicit BinaryReader(ByteReader& in) : in_(in) {}
+    /// `version`: the payload's, from its header.
+    BinaryReader(ByteReader& in, std::uint32_t version) : in_(in), version_(version) {}
+
+    bool since(std::uint32_t version) const { return version_ >= version; }
+    std::uint32_t version() const { return version_; }
 
     template <typename T>
     void field(std::string_view name, T& value) {
@@ -193,6 +202,7 @@ public:
 
 private:
     ByteReader& in_;
+    std::uint32_t version_;
 };
 
 }  // namespace mote::io::detail

@@ -97,7 +97,7 @@ Loaded<EmitterFile> decode_emitter_file(std::string_view bytes, const std::strin
     const std::optional<Payload> payload = unwrap_payload(bytes, emitter_kind(), sink);
     if (!payload) return finish<EmitterFile>(sink, std::nullopt);
     ByteReader in(payload->bytes, kHeaderSize);
-    BinaryReader reader(in);
+    BinaryReader reader(in, payload->version);
     EmitterFile file{std::make_shared<EmitterDesc>(), nullptr};
     reader.get(*file.emitter);
     // Writers put a 1 before a look and nothing else after the emitter: any

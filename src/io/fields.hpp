@@ -7,6 +7,10 @@
 // A visitor provides:
 //   field(name, value)   a plain value or a nested described struct
 //   angle(name, float)   radians in code, degrees in JSON files
+//   since(version)       whether the fields a version added are there: always
+//                        when writing and in JSON (a migration or the
+//                        defaults fill them in), in binary only from that
+//                        version on
 
 #include <concepts>
 #include <type_traits>
@@ -124,6 +128,11 @@ void describe(V& v, T& c) {
     v.field("restitution", c.restitution);
     v.field("inter_collisions", c.inter_collisions);
     v.field("point_contact_distance", c.point_contact_distance);
+    if (v.since(2)) {  // version 2: world colliders
+        v.field("layer_mask", c.layer_mask);
+        v.field("static_friction", c.static_friction);
+        v.field("dynamic_friction", c.dynamic_friction);
+    }
 }
 
 template <typename V, Like<Physics> T>
@@ -180,6 +189,28 @@ void describe(V& v, T& m) {
     v.field("to", m.to);
     v.field("period", m.period);
     v.field("ping_pong", m.ping_pong);
+}
+
+/// A world collider's shape and material, as a scene's colliders list holds them.
+template <typename V, Like<ColliderDesc> T>
+void describe(V& v, T& c) {
+    v.field("shape", c.shape);
+    v.field("radius", c.radius);
+    v.field("half_height", c.half_height);
+    v.field("half_extents", c.half_extents);
+    v.field("kinematic", c.kinematic);
+    v.field("restitution", c.restitution);
+    v.field("static_friction", c.static_friction);
+    v.field("dynamic_friction", c.dynamic_friction);
+    v.field("layer", c.layer);
+}
+
+/// One of a scene's colliders: its name and transform, then its desc's fields.
+template <typename V, Like<SceneCollider> T>
+void describe(V& v, T& c) {
+    v.field("name", c.name);
+    v.field("transform", c.transform);
+    describe(v, c.collider);
 }
 
 /// A scene emitter's placement; its emitter (a path or an inline desc) is

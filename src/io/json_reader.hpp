@@ -63,6 +63,7 @@ public:
     void field(std::string_view name, T& out) {
         if (const Json* child = member(name)) read(*child, member_path(frame_->path, name), out);
     }
+    static bool since(std::uint32_t) { return true; }  // migrations bring older files up to date
     void angle(std::string_view name, float& radians) {
         float degrees = 0.0f;
         if (const Json* child = member(name);

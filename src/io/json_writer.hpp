@@ -23,6 +23,7 @@ public:
         object_[std::string(name)] = to_json(value);
     }
     void angle(std::string_view name, float radians) { object_[std::string(name)] = degrees_from_radians(radians); }
+    static bool since(std::uint32_t) { return true; }
 
     static Json to_json(bool v) { return v; }
     static Json to_json(float v) { return v; }

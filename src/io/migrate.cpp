@@ -8,8 +8,14 @@
 namespace mote::io::detail {
 namespace {
 
-constexpr std::array<JsonMigration, 0> kEmitterSteps{};
-constexpr std::array<JsonMigration, 0> kSceneSteps{};
+// Version 2 added the world colliders: a scene's "colliders" list and a
+// particle collider's layer_mask and friction. A version 1 file has none of
+// them, and their defaults are what version 1 meant (no world colliders to
+// meet), so the step has nothing to change.
+void version_1_to_2(Json&) {}
+
+constexpr std::array<JsonMigration, 1> kEmitterSteps{{{1, version_1_to_2}}};
+constexpr std::array<JsonMigration, 1> kSceneSteps{{{1, version_1_to_2}}};
 static_assert(kEmitterSteps.size() == kEmitterVersion - 1, "one emitter migration per older version");
 static_assert(kSceneSteps.size() == kSceneVersion - 1, "one scene migration per older version");
 

@@ -9,12 +9,18 @@ namespace {
 
 // The fewest bytes an encoded desc or instance can take, to check a count
 // against the bytes left before making room for that many.
-std::size_t min_desc_bytes() {
+std::size_t min_desc_bytes(std::uint32_t version) {
+    EmitterDesc desc;
+    desc.spawning.interval.durations.clear();
+    ByteWriter out;
+    BinaryWriter(out, version).put(desc);
+    return out.bytes().size();
+}
+
+std::size_t min_collider_bytes() {
     static const std::size_t size = [] {
-        EmitterDesc desc;
-        desc.spawning.interval.durations.clear();
         ByteWriter out;
-        BinaryWriter(out).put(desc);
+        BinaryWriter(out).put(SceneCollider{});
         return out.bytes().size();
     }();
     return size;
@@ -62,6 +68,7 @@ void write_scene(BinaryWriter& out, const SceneDesc& scene, const DescTable& tab
         out.put(e.emitter_path);
         out.put(table.index_of(e.emitter));
     }
+    out.put(scene.colliders);  // version 2
 }
 
 bool resolve_index(BinaryReader& in, std::uint32_t index, const std::vector<std::shared_ptr<EmitterDesc>>& table,
@@ -78,6 +85,29 @@ bool resolve_index(BinaryReader& in, std::uint32_t index, const std::vector<std:
     return true;
 }
 
+namespace {
+
+void read_colliders(BinaryReader& in, std::vector<SceneCollider>& out) {
+    ByteReader& bytes = in.bytes();
+    bytes.push("colliders");
+    std::uint32_t count = 0;
+    if (in.get(count)) {
+        if (count > kMaxSceneColliders) {
+            bytes.fail("must hold at most " + std::to_string(kMaxSceneColliders) + " colliders", std::to_string(count));
+        } else if (bytes.fits(count, min_collider_bytes(), "colliders")) {
+            out.assign(count, SceneCollider{});
+            for (std::uint32_t k = 0; k < count && !bytes.failed(); ++k) {
+                bytes.push("[" + std::to_string(k) + "]");
+                in.get(out[k]);
+                bytes.pop();
+            }
+        }
+    }
+    bytes.pop();
+}
+
+}  // namespace
+
 bool read_scene(BinaryReader& in, SceneDesc& scene, std::vector<std::shared_ptr<EmitterDesc>>& table) {
     ByteReader& bytes = in.bytes();
     bytes.push("world");
@@ -91,7 +121,7 @@ bool read_scene(BinaryReader& in, SceneDesc& scene, std::vector<std::shared_ptr<
         bytes.fail("must hold at most " + std::to_string(2 * kMaxSceneEmitters) + " emitters", std::to_string(count));
         return false;
     }
-    if (!bytes.fits(count, min_desc_bytes(), "emitters")) return false;
+    if (!bytes.fits(count, min_desc_bytes(in.version()), "emitters")) return false;
     table.clear();
     for (std::uint32_t k = 0; k < count; ++k) {
         bytes.push("[" + std::to_string(k) + "]");
@@ -125,6 +155,7 @@ bool read_scene(BinaryReader& in, SceneDesc& scene, std::vector<std::shared_ptr<
         bytes.pop();
     }
     bytes.pop();
+    if (in.since(2)) read_colliders(in, scene.colliders);
     return !bytes.failed();
 }
 

@@ -32,6 +32,7 @@ public:
             r_.field("world", scene.world);
             if (const Json* view = r_.take_member("view")) file.has_view = r_.read(*view, "view", file.view);
             if (const Json* list = r_.take_member("emitters")) read_emitters(*list, scene.emitters, file.looks);
+            if (const Json* list = r_.take_member("colliders")) read_colliders(*list, scene.colliders);
         });
         if (!check_) return;
         r_.report(validate(scene.world, "world"));
@@ -46,9 +47,28 @@ public:
             }
         }
         r_.report(validate_totals(scene));
+        for (std::size_t k = 0; k < scene.colliders.size(); ++k) {
+            r_.report(validate(scene.colliders[k], element_path("colliders", k)));
+        }
     }
 
 private:
+    void read_colliders(const Json& list, std::vector<SceneCollider>& out) {
+        if (!list.is_array()) {
+            r_.type_error(list, "colliders", "must be an array");
+            return;
+        }
+        if (list.size() > kMaxSceneColliders) {
+            r_.error_at("colliders", "must hold at most " + std::to_string(kMaxSceneColliders) + " colliders",
+                        std::to_string(list.size()));
+            return;
+        }
+        out.assign(list.size(), SceneCollider{});
+        for (std::size_t k = 0; k < list.size(); ++k) {
+            r_.read_object(list[k], element_path("colliders", k), {}, [&] { describe(r_, out[k]); });
+        }
+    }
+
     void read_emitters(const Json& list, std::vector<SceneEmitter>& out,
                        std::vector<std::shared_ptr<render::RenderDesc>>& looks) {
         if (!list.is_array()) {
@@ -184,6 +204,9 @@ std::string write_scene_json(const SceneFile& file) {
         list.push_back(std::move(item));
     }
     root["emitters"] = std::move(list);
+    Json colliders = Json::array();
+    for (const SceneCollider& c : scene.colliders) colliders.push_back(JsonWriter::to_json(c));
+    root["colliders"] = std::move(colliders);
     return to_text(root);
 }
 
@@ -226,7 +249,7 @@ Loaded<SceneFile> decode_scene_file(std::string_view bytes, const std::string& f
     const std::optional<Payload> payload = unwrap_payload(bytes, scene_kind(), sink);
     if (!payload) return finish<SceneFile>(sink, std::nullopt);
     ByteReader in(payload->bytes, kHeaderSize);
-    BinaryReader reader(in);
+    BinaryReader reader(in, payload->version);
     SceneFile file;
     std::vector<std::shared_ptr<EmitterDesc>> table;
     if (read_scene(reader, file.scene, table)) read_scene_render(reader, file);

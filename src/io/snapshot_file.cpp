@@ -183,7 +183,7 @@ Loaded<Snapshot> decode_snapshot(std::string_view bytes, const std::string& file
     const std::optional<Payload> payload = unwrap_payload(bytes, snapshot_kind(), sink);
     if (!payload) return finish<Snapshot>(sink, std::nullopt);
     ByteReader in(payload->bytes, kHeaderSize);
-    BinaryReader reader(in);
+    BinaryReader reader(in, payload->version);
     Snapshot snapshot;
     std::vector<std::shared_ptr<EmitterDesc>> table;
     if (read_scene(reader, snapshot.scene, table)) {
@@ -235,9 +235,10 @@ SaveResult save_snapshot(const std::filesystem::path& path, const Snapshot& snap
 
 BuiltWorld resume(const Snapshot& snapshot, TaskSystem* tasks) {
     std::vector<Problem> problems = validate(snapshot);
-    if (!problems.empty()) return {World{}, {}, std::move(problems)};
-    BuiltWorld built{World{to_world_desc(snapshot.scene.world, tasks)}, {}, {}};
+    if (!problems.empty()) return {World{}, {}, {}, std::move(problems)};
+    BuiltWorld built{World{to_world_desc(snapshot.scene.world, tasks)}, {}, {}, {}};
     built.problems = built.world.restore_state(snapshot.state, &built.ids);
+    if (built.problems.empty()) built.colliders = create_colliders(built.world, snapshot.scene);
     return built;
 }
 

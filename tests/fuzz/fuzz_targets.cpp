@@ -72,6 +72,14 @@ std::string with_fixed_header(std::string_view bytes) {
     return fixed;
 }
 
+// The version in a binary file's header (offset 8, little-endian).
+std::uint32_t header_version(std::string_view bytes) {
+    if (bytes.size() < 12) return 0;
+    std::uint32_t v = 0;
+    for (int k = 0; k < 4; ++k) v |= std::uint32_t(static_cast<unsigned char>(bytes[8 + k])) << (8 * k);
+    return v;
+}
+
 // Any path names the default emitter: the fuzzer never touches the disk.
 ResolvedEmitter default_emitter(const std::string&) { return {std::make_shared<EmitterDesc>(), {}, {}}; }
 
@@ -112,8 +120,17 @@ void emitter_binary(const std::uint8_t* data, std::size_t size) {
             // a "render" section, so only the file's encoder can give its bytes back.
             const Loaded<EmitterFile> loaded = decode_emitter_file(bytes, "fuzz.bin", with(false, validate));
             require(loaded.ok() == !loaded.has_errors());
-            // An accepted file is canonical: encoding it again gives its bytes.
-            if (loaded.ok()) require(encode_emitter(*loaded.value) == bytes);
+            if (!loaded.ok()) continue;
+            // An accepted file of the current version is canonical: encoding it
+            // again gives its bytes. An older one is written in the current
+            // version, which reads back as it.
+            const std::string again = encode_emitter(*loaded.value);
+            if (header_version(bytes) == kEmitterVersion) {
+                require(again == bytes);
+            } else {
+                const Loaded<EmitterFile> reread = decode_emitter_file(again, "again.bin", with(false, validate));
+                require(reread.ok() && encode_emitter(*reread.value) == again);
+            }
         }
     }
 }

@@ -71,8 +71,8 @@ TEST(Binary, HeaderProblems) {
     wrong[12] = 0x01, wrong[13] = 0x02, wrong[14] = 0x03, wrong[15] = 0x04;
     EXPECT_EQ(message(wrong), "e.bin: big-endian files are not supported");
     const std::string payload = good.substr(32);
-    EXPECT_EQ(message(with_header("EMTR", 2, payload)),
-              "e.bin: version: must be at most 1, the newest version this build of Mote reads, got 2");
+    EXPECT_EQ(message(with_header("EMTR", 3, payload)),
+              "e.bin: version: must be at most 2, the newest version this build of Mote reads, got 3");
     EXPECT_EQ(message(with_header("EMTR", 0, payload)), "e.bin: version: must be at least 1, got 0");
     EXPECT_EQ(message(good.substr(0, good.size() - 1)), "e.bin: truncated: the header announces " +
                                                             std::to_string(payload.size()) + " payload bytes, got " +
@@ -90,15 +90,15 @@ TEST(Binary, PayloadProblemsNameTheFieldAndTheByte) {
     std::string payload = encode_emitter(EmitterDesc{}).substr(32);
     const std::size_t mode_at = 1 + 4 * 3 + 1 + 4;  // playback (bool, 3 floats, bool), max_particles
     payload[mode_at] = 9;
-    EXPECT_EQ(first_message(decode_emitter(with_header("EMTR", 1, payload), "e.bin").diagnostics),
+    EXPECT_EQ(first_message(decode_emitter(with_header("EMTR", 2, payload), "e.bin").diagnostics),
               "e.bin: spawning.mode: must be one of \"single\", \"burst\", \"flow\" (0 to 2) (at byte " +
                   std::to_string(32 + mode_at + 1) + "), got 9");
     payload = encode_emitter(EmitterDesc{}).substr(32);
     payload[0] = 2;
-    EXPECT_EQ(first_message(decode_emitter(with_header("EMTR", 1, payload), "e.bin").diagnostics),
+    EXPECT_EQ(first_message(decode_emitter(with_header("EMTR", 2, payload), "e.bin").diagnostics),
               "e.bin: playback.loop: must be 0 or 1 (at byte 33), got 2");
     payload[0] = 1;
-    EXPECT_EQ(first_message(decode_emitter(with_header("EMTR", 1, payload.substr(0, 3)), "e.bin").diagnostics),
+    EXPECT_EQ(first_message(decode_emitter(with_header("EMTR", 2, payload.substr(0, 3)), "e.bin").diagnostics),
               "e.bin: playback.duration: truncated: needs 4 more bytes, 2 left (at byte 33)");
 }
 
@@ -109,18 +109,18 @@ TEST(Binary, HostileCountsAreCheckedBeforeAllocating) {
     const std::size_t min_desc = encode_emitter(smallest).size() - 32;
     detail::ByteWriter p;
     std::string world = encode_scene(SceneDesc{}).substr(32);
-    world.resize(world.size() - 8);  // drop the two empty counts
+    world.resize(world.size() - 12);  // drop the three empty counts: emitter table, instances, colliders
     p.raw(world);
     p.u32(200000);  // the emitter table
     const std::size_t at = 32 + world.size() + 4;
-    EXPECT_EQ(first_message(decode_scene(with_header("SCNE", 1, p.bytes()), "s.bin").diagnostics),
+    EXPECT_EQ(first_message(decode_scene(with_header("SCNE", 2, p.bytes()), "s.bin").diagnostics),
               "s.bin: emitter_table: truncated: 200000 emitters need " + std::to_string(200000 * min_desc) +
                   " bytes, 0 left (at byte " + std::to_string(at) + ")");
     detail::ByteWriter q;
     q.raw(world);
     q.u32(250000);
     EXPECT_EQ(
-        first_message(decode_scene(with_header("SCNE", 1, q.bytes()), "s.bin").diagnostics),
+        first_message(decode_scene(with_header("SCNE", 2, q.bytes()), "s.bin").diagnostics),
         "s.bin: emitter_table: must hold at most 200000 emitters (at byte " + std::to_string(at) + "), got 250000");
 }
 
@@ -156,7 +156,7 @@ TEST(Binary, FlippedBitsInsideAValidChecksumNeverCrash) {
     for (std::size_t bit = 0; bit < payload.size() * 8; ++bit) {
         std::string damaged = payload;
         damaged[bit / 8] = static_cast<char>(damaged[bit / 8] ^ (1 << (bit % 8)));
-        const Loaded<SceneDesc> back = decode_scene(with_header("SCNE", 1, damaged), "s.bin");
+        const Loaded<SceneDesc> back = decode_scene(with_header("SCNE", 2, damaged), "s.bin");
         ASSERT_EQ(back.ok(), !back.has_errors());
     }
 }

@@ -117,7 +117,15 @@ EmitterDesc any_emitter(Random& r) {
                   r.any_float(),
                   any_vec3(r),
                   any_vec3(r)};
-    p.collider = {pick<ColliderType>(r, 3), any_value(r), any_value(r), any_value(r), r.coin(), r.any_float()};
+    p.collider = {pick<ColliderType>(r, 3),
+                  any_value(r),
+                  any_value(r),
+                  any_value(r),
+                  r.coin(),
+                  r.any_float(),
+                  static_cast<std::uint32_t>(r.any_u64()),
+                  r.any_float(),
+                  r.any_float()};
     d.seed = r.any_u64();
     return d;
 }
@@ -166,8 +174,16 @@ EmitterDesc valid_emitter(Random& r) {
                   r.positive(20.0f),
                   box_min,
                   box_min + vec3{r.positive(10.0f), r.positive(10.0f), r.positive(10.0f)}};
-    p.collider = {pick<ColliderType>(r, 3), positive_value(r, 5.0f), positive_value(r, 0.5f), unit_value(r), r.coin(),
-                  r.positive(0.01f)};
+    const float friction = r.positive(1.0f);
+    p.collider = {pick<ColliderType>(r, 3),
+                  positive_value(r, 5.0f),
+                  positive_value(r, 0.5f),
+                  unit_value(r),
+                  r.coin(),
+                  r.positive(0.01f),
+                  static_cast<std::uint32_t>(r.any_u64()),
+                  friction,
+                  r.unit() * friction};
     d.seed = r.any_u64();
     return d;
 }
@@ -213,7 +229,26 @@ SceneDesc any_scene(Random& r, bool valid, int count, int emitters, bool with_pa
         if (with_paths && which % 2 == 0) e.emitter_path = "fx/emitter_" + std::to_string(which) + ".emitter.json";
         scene.emitters.push_back(std::move(e));
     }
+    for (std::uint32_t k = 0, n = r.below(4); k < n; ++k) scene.colliders.push_back(any_collider(r, valid));
     return scene;
+}
+
+SceneCollider any_collider(Random& r, bool valid) {
+    SceneCollider s;
+    s.name = r.coin() ? "" : "collider " + std::to_string(r.below(100));
+    s.transform.position = valid ? vec3{r.degrees(10.0f), r.degrees(10.0f), r.degrees(10.0f)} : any_vec3(r);
+    s.transform.orientation = any_orientation(r);
+    ColliderDesc& c = s.collider;
+    c.shape = pick<ColliderShape>(r, 4);
+    c.radius = valid ? r.positive(2.0f) : r.any_float();
+    c.half_height = valid ? r.positive(2.0f) : r.any_float();
+    c.half_extents = valid ? vec3{r.positive(2.0f), r.positive(2.0f), r.positive(2.0f)} : any_vec3(r);
+    c.kinematic = r.coin();
+    c.restitution = valid ? r.unit() : r.any_float();
+    c.static_friction = valid ? r.positive(1.0f) : r.any_float();
+    c.dynamic_friction = valid ? r.unit() * c.static_friction : r.any_float();
+    c.layer = valid ? r.below(32) : static_cast<std::uint32_t>(r.any_u64());
+    return s;
 }
 
 }  // namespace mote::io::testing

@@ -1,7 +1,8 @@
 #pragma once
-// What the sample files under tests/data/v1/ hold. make_samples wrote them
-// once from these descs; they are never rewritten, so that old files keep
-// being read as they were (a new version adds tests/data/v2/, and so on).
+// What the sample files under tests/data/v<N>/ hold. make_samples wrote them
+// once from these descs, each folder in its version; they are never
+// rewritten, so that old files keep being read as they were. Version 2 added
+// the fields marked so (v1's files were written before they existed).
 
 #include <memory>
 
@@ -28,6 +29,9 @@ inline EmitterDesc sample_fountain() {
     d.physics.collider.type = ColliderType::sphere;
     d.physics.collider.radius = FloatValue::random(0.03f, 0.06f);
     d.physics.collider.inter_collisions = true;
+    d.physics.collider.layer_mask = 0b101;      // version 2
+    d.physics.collider.static_friction = 0.8f;  // version 2
+    d.physics.collider.dynamic_friction = 0.7f;
     d.seed = 2024;
     return d;
 }
@@ -72,6 +76,19 @@ inline SceneDesc sample_scene() {
     sweep.motion.to = {3.0f, 2.0f, 0.0f};
     sweep.motion.period = 4.0f;
     s.emitters.push_back(sweep);
+    // Version 2: world colliders.
+    ColliderDesc floor;
+    floor.shape = ColliderShape::plane;
+    floor.layer = 2;
+    s.colliders.push_back({"floor", floor, {{0.0f, -0.5f, 0.0f}, {1.0f, 0.0f, 0.0f, 0.0f}}});
+    ColliderDesc post;
+    post.shape = ColliderShape::capsule;
+    post.radius = 0.25f;
+    post.half_height = 1.0f;
+    post.restitution = 0.6f;
+    post.static_friction = 0.4f;
+    post.dynamic_friction = 0.3f;
+    s.colliders.push_back({"post", post, {{1.0f, 1.0f, 0.5f}, quat_from_euler_degrees({0.0f, 0.0f, 30.0f})}});
     return s;
 }
 

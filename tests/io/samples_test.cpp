@@ -98,11 +98,46 @@ TEST(Samples, Version1SnapshotResumes) {
     world.world.step(1.0f / 60.0f);  // and runs on
 }
 
-// While version 1 is the current one, writing its samples again gives the
-// same bytes: the writers are stable. (Older versions migrate instead.)
+// Version 1 files, written before the world colliders, read as meeting
+// every layer with the default friction and no colliders in their scenes.
+TEST(Samples, Version1FilesMigrateToVersion2) {
+    const Collider& c = load_emitter(kData / "v1/fountain.emitter.bin").value->physics.collider;
+    EXPECT_EQ(c.layer_mask, kAllLayers);
+    EXPECT_EQ(c.static_friction, Collider{}.static_friction);
+    ResourceCache cache;
+    EXPECT_TRUE(load_scene(kData / "v1/showcase.scene.bin", cache).value->colliders.empty());
+}
+
+TEST(Samples, Version2FilesHoldTheirColliders) {
+    const Loaded<EmitterDesc> json = load_emitter(kData / "v2/fountain.emitter.json");
+    const Loaded<EmitterDesc> binary = load_emitter(kData / "v2/fountain.emitter.bin");
+    ASSERT_TRUE(json.ok() && binary.ok()) << json.report() << binary.report();
+    EXPECT_EQ(*json.value, *binary.value);
+    EXPECT_EQ(json.value->physics.collider.layer_mask, 0b101u);
+    EXPECT_EQ(json.value->physics.collider.dynamic_friction, 0.7f);
+    ResourceCache cache;
+    const Loaded<SceneDesc> scene = load_scene(kData / "v2/showcase.scene.json", cache);
+    const Loaded<SceneDesc> scene_binary = load_scene(kData / "v2/showcase.scene.bin", cache);
+    ASSERT_TRUE(scene.ok() && scene_binary.ok()) << scene.report() << scene_binary.report();
+    EXPECT_EQ(*scene.value, *scene_binary.value);
+    ASSERT_EQ(scene.value->colliders.size(), 2u);
+    EXPECT_EQ(scene.value->colliders[1].name, "post");
+    EXPECT_EQ(scene.value->colliders[1].collider.shape, ColliderShape::capsule);
+    EXPECT_EQ(scene.value->colliders[1].collider.half_height, 1.0f);
+    EXPECT_EQ(scene.value->colliders[0].collider.layer, 2u);
+    const Loaded<Snapshot> snapshot = load_snapshot(kData / "v2/showcase.snapshot.bin");
+    ASSERT_TRUE(snapshot.ok()) << snapshot.report();
+    EXPECT_EQ(snapshot.value->scene, *scene.value);
+    BuiltWorld world = resume(*snapshot.value);
+    ASSERT_TRUE(world.problems.empty());
+    EXPECT_EQ(world.world.colliders().size(), 2u);
+}
+
+// Writing the current version's samples again gives the same bytes: the
+// writers are stable. (Older versions migrate instead.)
 TEST(Samples, TheCurrentVersionIsWrittenAgainByteForByte) {
-    ASSERT_EQ(kEmitterVersion, 1u);
-    const std::filesystem::path v1 = kData / "v1";
+    ASSERT_EQ(kEmitterVersion, 2u);
+    const std::filesystem::path v1 = kData / "v2";
     ResourceCache cache;
     for (const char* name : {"fountain.emitter.json", "sparks.emitter.json"}) {
         EXPECT_EQ(write_emitter_json(*load_emitter(v1 / name).value), testing::read_text(v1 / name)) << name;

@@ -154,6 +154,39 @@ TEST(SceneJson, WorldProblemsAndPlacementProblems) {
                          "s.json:3:55: emitters[0].motion.radius: must be > 0, got -1"}));
 }
 
+TEST(SceneJson, ColliderProblemsPointAtTheirValues) {
+    const std::string text =
+        "{\"format\": \"mote.scene\", \"version\": 2, \"emitters\": [],\n"
+        " \"colliders\": [{\"shape\": \"sphere\", \"radius\": -1, \"layer\": 32},\n"
+        "               {\"shape\": \"wedge\"}, {\"bounce\": 1}]}";
+    const Loaded<SceneDesc> scene = read_scene_json(text, "s.json", nullptr);
+    std::vector<std::string> found;
+    for (const Diagnostic& d : scene.diagnostics) found.push_back(d.message());
+    EXPECT_EQ(found, (std::vector<std::string>{
+                         "s.json:2:46: colliders[0].radius: must be > 0, got -1",
+                         "s.json:2:59: colliders[0].layer: must be in [0, 31], got 32",
+                         "s.json:3:26: colliders[1].shape: must be one of \"plane\", \"sphere\", \"box\", "
+                         "\"capsule\", got \"wedge\"",
+                         "s.json:3:37: warning: colliders[2].bounce: unknown field, ignored, got 1"}));
+}
+
+// A version 1 scene has no colliders; the list reads from version 2 on.
+TEST(SceneJson, CollidersRoundTripThroughBothEncodings) {
+    testing::Random r(23);
+    SceneDesc scene;
+    for (int k = 0; k < 5; ++k) scene.colliders.push_back(testing::any_collider(r, true));
+    ASSERT_TRUE(validate(scene).empty()) << validate(scene)[0].message();
+    const Loaded<SceneDesc> json = read_scene_json(write_scene_json(scene), "s.json", nullptr);
+    ASSERT_TRUE(json.ok()) << json.report();
+    EXPECT_EQ(*json.value, scene);
+    const Loaded<SceneDesc> binary = decode_scene(encode_scene(scene), "s.bin");
+    ASSERT_TRUE(binary.ok()) << binary.report();
+    EXPECT_EQ(*binary.value, scene);
+    const BuiltWorld built = build_world(scene);
+    EXPECT_EQ(built.colliders.size(), 5u);
+    EXPECT_EQ(built.world.colliders().size(), 5u);
+}
+
 TEST(SceneJson, ThreadsMayBeLeftToTheHost) {
     SceneDesc scene;
     EXPECT_NE(write_scene_json(scene).find("\"threads\": null"), std::string::npos);

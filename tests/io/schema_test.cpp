@@ -208,10 +208,12 @@ TEST(Schema, StatesTheDefaultsOfTheCode) {
                   "mote.scene.schema.json", "", problems);
     SceneFile one{{}, {}, true, {std::make_shared<render::RenderDesc>()}};
     one.scene.emitters.push_back({"", {}, {}, {}, std::make_shared<EmitterDesc>(), ""});
+    one.scene.colliders.push_back({});
     schemas.check(json::parse(write_scene_json(one)), schemas.root("mote.scene.schema.json"), "mote.scene.schema.json",
                   "", problems);
     for (const std::string& p : problems) {
-        if (p.rfind("emitters:", 0) != 0) ADD_FAILURE() << p;  // the list's default is empty, this one is not
+        // The lists' defaults are empty, these are not.
+        if (p.rfind("emitters:", 0) != 0 && p.rfind("colliders:", 0) != 0) ADD_FAILURE() << p;
     }
 }
 

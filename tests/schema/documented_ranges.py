@@ -11,7 +11,7 @@ import re
 NOT_A_RANGE = {
     "finite", "finite (0 .. 1 usual)", "required", ">= min", "> box_min on every axis", "> near_plane",
     "!= from", "sum > 0", "at most 500 spacings", "not all three 0", "as colour", "quads", "unless constant",
-    "x, z in (-180, 180], y in [-90, 90] when written",
+    "x, z in (-180, 180], y in [-90, 90] when written", "<= static_friction",
 }
 
 # Ranges stated unconditionally in the schemas although the column names modes, with the reason.
@@ -91,7 +91,7 @@ def instance_paths(field):
     """Where a documented field sits in the files: emitter fields in emitter files and inline in scenes."""
     parts = tuple(field.replace("[]", ".[]").split("."))
     parts = tuple(0 if p == "[]" else p for p in parts)
-    if parts[0] in ("world", "view", "emitters"):
+    if parts[0] in ("world", "view", "emitters", "colliders"):
         return [("scene", parts)]
     return [("emitter", parts), ("scene", ("emitters", 0, "emitter") + parts)]
 

@@ -274,6 +274,11 @@ def _even_durations(interval, _):
         durations.append(0.5)
 
 
+def _static_friction(material, static):
+    if isinstance(static, (int, float)):
+        material["dynamic_friction"] = min(static, 0.5)  # dynamic <= static
+
+
 def _grid_spacing(debug, spacing):
     if isinstance(spacing, (int, float)) and spacing > 0:
         debug["grid_half_size"] = 10 * spacing  # at most 500 spacings
@@ -284,6 +289,8 @@ COMPANIONS = {
     ("lifetime", "max"): _lifetime_max,
     ("interval", "durations", 0): _even_durations,
     ("debug", "grid_spacing"): _grid_spacing,
+    ("collider", "static_friction"): _static_friction,  # an emitter's particles
+    (0, "static_friction"): _static_friction,           # a scene's colliders[0]
 }
 
 

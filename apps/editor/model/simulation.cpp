@@ -61,7 +61,16 @@ void Simulation::sync_instances() {
             if (world_.emitter_desc(id) != e.emitter) world_.set_emitter_desc(id, e.emitter);
         }
     }
+    sync_colliders();
     apply_placements();
+}
+
+void Simulation::sync_colliders() {
+    // Few and cheap: built again from the document, the valid ones in order.
+    for (const ColliderId id : world_.colliders()) world_.destroy_collider(id);
+    for (const SceneCollider& c : document_.file.scene.colliders) {
+        if (validate(c).empty()) world_.create_collider(c.collider, c.transform);
+    }
 }
 
 void Simulation::apply_placements() {

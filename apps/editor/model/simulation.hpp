@@ -86,6 +86,7 @@ private:
     void take_keyframe();
     void thin_keyframes();
     void sync_instances();
+    void sync_colliders();
 
     float tick_dt_;
     std::uint32_t keyframe_ticks_;

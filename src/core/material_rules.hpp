@@ -1,0 +1,22 @@
+#pragma once
+// The rules of a surface's friction, for the colliders' and the particles'
+// coefficients alike: both >= 0, the sliding one at most the sticking one.
+
+#include <cmath>
+#include <string>
+
+#include "mote/checker.hpp"
+
+namespace mote::detail {
+
+/// `prefix` ends with the dot: "physics.collider.".
+inline void check_friction(Checker& c, const std::string& prefix, float static_friction, float dynamic_friction) {
+    c.non_negative(prefix + "static_friction", static_friction);
+    c.non_negative(prefix + "dynamic_friction", dynamic_friction);
+    if (std::isfinite(static_friction) && std::isfinite(dynamic_friction) && dynamic_friction > static_friction) {
+        c.fail(prefix + "dynamic_friction", "must be <= static_friction",
+               format_value(dynamic_friction) + " with static_friction " + format_value(static_friction));
+    }
+}
+
+}  // namespace mote::detail

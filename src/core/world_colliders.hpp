@@ -1,0 +1,67 @@
+#pragma once
+// The world's colliders as the World keeps them (slots with generations,
+// like instances), and as one update of one emitter sees them: in its
+// simulation space, at the update's start and end, with the particle's
+// material combined in.
+
+#include <cstdint>
+#include <vector>
+
+#include "mote/collider.hpp"
+#include "mote/emitter_desc.hpp"
+#include "mote/math.hpp"
+
+namespace mote::detail {
+
+struct ColliderSlot {
+    ColliderDesc desc;
+    Transform from;  // where the step starts it: the pose at the end of the last step
+    Transform to;    // where the host put it for the end of this step
+    std::uint32_t generation = 0;
+    bool live = false;
+};
+
+/// Every collider of a world. A kinematic collider moves from `from` to `to`
+/// over a step; at the step's end `from` catches up.
+struct ColliderSet {
+    std::vector<ColliderSlot> slots;
+    std::vector<std::uint32_t> free_slots;
+    std::vector<std::uint32_t> order;  // live slots in creation order: the order contacts are solved in
+
+    ColliderSlot* find(ColliderId id);
+    const ColliderSlot* find(ColliderId id) const { return const_cast<ColliderSet*>(this)->find(id); }
+    ColliderId create(const ColliderDesc& desc, const Transform& transform);
+    void destroy(ColliderId id);
+    void end_step();
+    bool empty() const { return order.empty(); }
+};
+
+/// One collider for one update: its pose at the update's start (0) and end
+/// (1) in the simulation space, and the surface as this emitter's particles
+/// meet it.
+struct PlacedCollider {
+    ColliderDesc shape;
+    vec3 p0{0.0f}, p1{0.0f};
+    quat q0{1.0f, 0.0f, 0.0f, 0.0f}, q1{1.0f, 0.0f, 0.0f, 0.0f};
+    Aabb bounds;  // swept over the update, in the simulation space; infinite for a plane
+    float restitution = 0.0f, static_friction = 0.0f, dynamic_friction = 0.0f;
+    /// The pose at fraction `t` of the update (0 .. 1).
+    vec3 position(float t) const;
+    quat orientation(float t) const;
+    /// The placed collider for the part [t0, t1] of this update.
+    PlacedCollider part(float t0, float t1) const;
+};
+
+/// Where an update falls in its step: fractions of the colliders' motion.
+struct StepSpan {
+    float from = 0.0f;
+    float to = 1.0f;
+};
+
+/// The colliders `collider` (an emitter's particle collider) meets in the
+/// update `span` of the step, in the simulation space (`local`: the
+/// emitter's frame, `frame` its transform). Written into `out`, reused.
+void place_colliders(const ColliderSet& set, const Collider& collider, bool local, const Transform& frame,
+                     StepSpan span, std::vector<PlacedCollider>& out);
+
+}  // namespace mote::detail

@@ -1,0 +1,277 @@
+// The contacts of particles with world colliders (world_contacts.hpp). Each
+// particle is independent of the others, so the passes run in fixed ranges;
+// the colliders are met in their creation order, the same for any number of
+// threads.
+
+#include "world_contacts.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "mote/tasks.hpp"
+
+#include "collider_shapes.hpp"
+#include "refill.hpp"
+#include "select.hpp"
+
+namespace mote::detail {
+namespace {
+
+constexpr std::uint32_t kRange = 1u << 14;  // particles per range: fixed, whatever the thread count
+constexpr float kInf = std::numeric_limits<float>::infinity();
+
+template <class Out, class Fn>
+void run_ranges(std::uint32_t n, TaskSystem& tasks, std::vector<Out>& outs, Fn&& fn) {
+    const std::uint32_t ranges = (n + kRange - 1) / kRange;
+    refill(outs, ranges, Out{});
+    Out* results = outs.data();
+    tasks.for_each_range(ranges, [&, results](std::uint32_t r, std::uint32_t) {
+        fn(r * kRange, std::min(n, (r + 1) * kRange), results[r]);
+    });
+}
+
+// How close a sphere must start to a surface to count as touching it
+// already, rather than to be swept onto it.
+float touching_slop(float r) { return 1e-6f + 1e-4f * r; }
+
+bool meets(const Aabb& box, vec3 a, vec3 b, float r) {
+    const vec3 lo = glm::min(a, b) - r, hi = glm::max(a, b) + r;
+    return lo.x <= box.max.x && hi.x >= box.min.x && lo.y <= box.max.y && hi.y >= box.min.y && lo.z <= box.max.z &&
+           hi.z >= box.min.z;
+}
+
+struct SurfaceContact {
+    vec3 position{0.0f};          // where the particle's centre ends, touching
+    vec3 normal{0.0f};            // out of the surface
+    vec3 surface_velocity{0.0f};  // of the surface's point there, over the step
+    bool swept = false;           // met on the way (else it ended inside and was pushed out)
+    float at = 1.0f;              // swept: the fraction of the step at which it touched
+};
+
+// A sphere of radius r going from a (the collider at its start pose) to b
+// (at its end pose) in `dt`: where it first touches, or where it is pushed
+// out to if it ends inside.
+bool find_contact(const PlacedCollider& c, vec3 a, vec3 b, float r, float dt, SurfaceContact& out) {
+    const quat inverse0 = glm::inverse(c.q0), inverse1 = glm::inverse(c.q1);
+    const vec3 la = inverse0 * (a - c.p0), lb = inverse1 * (b - c.p1);
+    const float slop = touching_slop(r);
+    vec3 local;
+    vec3 normal;
+    bool hit = false;
+    if (surface(c.shape, la).distance - r > slop) {
+        const float t = sweep(c.shape, la, lb, r, slop);
+        if (t <= 1.0f) {
+            local = la + (lb - la) * t;
+            normal = surface(c.shape, local).normal;
+            hit = true;
+            out.swept = true;
+            out.at = t;
+        }
+    }
+    if (!hit) {
+        const SurfacePoint s = surface(c.shape, lb);
+        if (!(s.distance < r)) return false;
+        local = lb + s.normal * (r - s.distance);
+        normal = s.normal;
+    }
+    out.position = c.p1 + c.q1 * local;
+    out.normal = c.q1 * normal;
+    const vec3 before = c.p0 + c.q0 * local;
+    out.surface_velocity = dt > 0.0f ? (out.position - before) / dt : vec3{0.0f};
+    return true;
+}
+
+// The velocity after an impulsive contact: relative to the surface, the
+// normal part bounces (restitution e above the threshold, none below) and
+// the tangential part loses at most mu times the normal change, all of it
+// while that is under mu_s times the change (Coulomb): then it `sticks`.
+vec3 respond(vec3 v, const SurfaceContact& contact, const PlacedCollider& c, float threshold, bool& sticks) {
+    const vec3 n = contact.normal;
+    const vec3 relative = v - contact.surface_velocity;
+    const float vn = glm::dot(n, relative);
+    sticks = false;
+    if (!(vn < 0.0f)) return v;
+    const float change = vn < -threshold ? -(1.0f + c.restitution) * vn : -vn;
+    vec3 tangential = relative - vn * n;
+    const float vt = glm::length(tangential);
+    sticks = vt <= c.static_friction * change;
+    tangential = sticks ? vec3{0.0f} : tangential * (1.0f - c.dynamic_friction * change / vt);
+    return contact.surface_velocity + n * (vn + change) + tangential;
+}
+
+// The part of the way from `from` to `to` along the surface, relative to
+// the surface's own motion: what a stuck particle must not travel.
+vec3 slide(vec3 from, vec3 to, const SurfaceContact& contact, float dt) {
+    const vec3 way = (to - from) - contact.surface_velocity * dt;
+    return way - glm::dot(way, contact.normal) * contact.normal;
+}
+
+struct FreeOut {
+    std::uint32_t hits = 0;
+    float d2 = 0.0f, s2 = 0.0f;
+    vec3 lo{kInf}, hi{-kInf};
+};
+
+// As the boundary's bounce rule in derive (contact_passes.cpp): closing
+// faster than the threshold bounces with e; slower, it ends neither closing
+// nor leaving faster than it came.
+float off_surface(float before, float now, float e, float threshold) {
+    return now < -threshold ? -e * now : lesser(greater(now, 0.0f), greater(before, 0.0f));
+}
+
+}  // namespace
+
+FreeContactResult collide_free(ParticlePool& pool, ColumnRef radius, const float* sx, const float* sy, const float* sz,
+                               const std::uint8_t* dead, float dt, vec3 acceleration, const WorldContactPass& pass,
+                               vec3 origin, TaskSystem& tasks) {
+    thread_local std::vector<FreeOut> outs;
+    run_ranges(pool.size, tasks, outs, [&](std::uint32_t begin, std::uint32_t end, FreeOut& out) {
+        for (std::uint32_t i = begin; i < end; ++i) {
+            const bool live = dead == nullptr || dead[i] == 0;
+            vec3 x{pool.x[i], pool.y[i], pool.z[i]};
+            vec3 v{pool.vx[i], pool.vy[i], pool.vz[i]};
+            if (live) {
+                const float r = radius[i];
+                vec3 start{sx[i], sy[i], sz[i]};
+                bool touched = false;
+                for (std::uint32_t k = 0; k < pass.count; ++k) {
+                    const PlacedCollider& c = pass.colliders[k];
+                    SurfaceContact contact;
+                    if (!meets(c.bounds, start, x, r) || !find_contact(c, start, x, r, dt, contact)) continue;
+                    bool sticks = false;
+                    if (contact.swept) {
+                        // It hit on the way: bounce with the velocity it had then, and
+                        // fly the rest of the update from there, as the boundary's
+                        // mirror does, so that a bounce neither gains nor loses height.
+                        const float rest = (1.0f - contact.at) * dt;
+                        const vec3 after =
+                            respond(v - acceleration * rest, contact, c, pass.restitution_threshold, sticks);
+                        const vec3 flown = contact.position + after * rest + 0.5f * acceleration * rest * rest;
+                        const SurfacePoint s = surface(c.shape, glm::inverse(c.q1) * (flown - c.p1));
+                        const bool lands = sticks || s.distance < r;  // the rest would take it back in
+                        x = lands ? contact.position : flown;
+                        v = lands ? after : after + acceleration * rest;
+                    } else {
+                        // It ended inside and is pushed out. Stuck while resting, it
+                        // stays where it was on the surface (or where the surface took
+                        // it); sliding, it went as far as the velocity friction left it.
+                        const vec3 before = v;
+                        v = respond(v, contact, c, pass.restitution_threshold, sticks);
+                        const vec3 change = v - before;
+                        const vec3 braked = (change - glm::dot(change, contact.normal) * contact.normal) * dt;
+                        x = contact.position - (sticks ? slide(start, contact.position, contact, dt) : -braked);
+                    }
+                    start = x;  // a later collider sees the particle from where this one left it
+                    touched = true;
+                }
+                if (touched) {
+                    pool.x[i] = x.x, pool.y[i] = x.y, pool.z[i] = x.z;
+                    pool.vx[i] = v.x, pool.vy[i] = v.y, pool.vz[i] = v.z;
+                    ++out.hits;
+                }
+                const vec3 o = x - origin;
+                out.d2 = greater(out.d2, glm::dot(o, o));
+                out.s2 = greater(out.s2, glm::dot(v, v));
+                out.lo = glm::min(out.lo, x), out.hi = glm::max(out.hi, x);
+            }
+        }
+    });
+    FreeContactResult r;
+    r.extent.box = {vec3{kInf}, vec3{-kInf}};
+    for (const FreeOut& o : outs) {
+        r.hits += o.hits;
+        r.extent.max_distance2 = greater(r.extent.max_distance2, o.d2);
+        r.extent.max_speed2 = greater(r.extent.max_speed2, o.s2);
+        r.extent.box.min = glm::min(r.extent.box.min, o.lo);
+        r.extent.box.max = glm::max(r.extent.box.max, o.hi);
+    }
+    return r;
+}
+
+void WorldContactScratch::fit(std::uint32_t capacity) {
+    if (collider.size() >= capacity) return;
+    collider.resize(capacity);
+    normal_speed.resize(capacity);
+}
+
+std::uint32_t project_world(CollisionParticles& p, const WorldContactPass& pass, WorldContactScratch& scratch,
+                            bool first, TaskSystem& tasks) {
+    const float h = p.dt;
+    thread_local std::vector<std::uint32_t> outs;
+    run_ranges(p.count, tasks, outs, [&](std::uint32_t begin, std::uint32_t end, std::uint32_t& moved) {
+        for (std::uint32_t i = begin; i < end; ++i) {
+            if (first) scratch.collider[i] = 0;
+            if (p.dead != nullptr && p.dead[i] != 0) continue;
+            const float r = p.radius[i];
+            const vec3 u{p.vx[i], p.vy[i], p.vz[i]};  // the velocity predicted for the substep
+            const vec3 start = vec3{p.sx[i], p.sy[i], p.sz[i]} - u * h;
+            vec3 q{p.x[i], p.y[i], p.z[i]};
+            bool touched = false;
+            for (std::uint32_t k = 0; k < pass.count; ++k) {
+                const PlacedCollider& c = pass.colliders[k];
+                SurfaceContact contact;
+                if (!meets(c.bounds, start, q, r) || !find_contact(c, start, q, r, h, contact)) continue;
+                const vec3 n = contact.normal;
+                const float push = glm::dot(contact.position - q, n);
+                vec3 to = contact.position;
+                // Positional friction: the motion along the surface, relative to it.
+                const vec3 along = slide(start, to, contact, h);
+                const float length = glm::length(along);
+                const float depth = greater(push, 0.0f);
+                if (length <= c.static_friction * depth) {
+                    to -= along;
+                } else if (length > 0.0f) {
+                    to -= along * lesser(1.0f, c.dynamic_friction * depth / length);
+                }
+                const float before = glm::dot(n, u - contact.surface_velocity);
+                const bool impact = before < -pass.restitution_threshold || (p.flags[i] & kTeleported) != 0;
+                if (impact && depth > 0.0f) {
+                    p.tx[i] += n.x * depth, p.ty[i] += n.y * depth, p.tz[i] += n.z * depth;
+                    p.flags[i] |= kTeleported;
+                }
+                if (scratch.collider[i] == 0) {
+                    scratch.collider[i] = k + 1;
+                    scratch.normal_speed[i] = before;
+                }
+                q = to;
+                touched = true;
+            }
+            if (touched) {
+                p.x[i] = q.x, p.y[i] = q.y, p.z[i] = q.z;
+                ++moved;
+            }
+        }
+    });
+    std::uint32_t moved = 0;
+    for (std::uint32_t m : outs) moved += m;
+    return moved;
+}
+
+std::uint32_t bounce_world(CollisionParticles& p, const WorldContactPass& pass, const WorldContactScratch& scratch,
+                           TaskSystem& tasks) {
+    const float h = p.dt;
+    thread_local std::vector<std::uint32_t> outs;
+    run_ranges(p.count, tasks, outs, [&](std::uint32_t begin, std::uint32_t end, std::uint32_t& count) {
+        for (std::uint32_t i = begin; i < end; ++i) {
+            const std::uint32_t k = scratch.collider[i];
+            if (k == 0 || (p.dead != nullptr && p.dead[i] != 0)) continue;
+            const PlacedCollider& c = pass.colliders[k - 1];
+            const vec3 q{p.x[i], p.y[i], p.z[i]};
+            const vec3 local = glm::inverse(c.q1) * (q - c.p1);
+            const vec3 n = c.q1 * surface(c.shape, local).normal;
+            const vec3 surface_velocity = h > 0.0f ? (q - (c.p0 + c.q0 * local)) / h : vec3{0.0f};
+            vec3 v{p.vx[i], p.vy[i], p.vz[i]};
+            const float now = glm::dot(n, v - surface_velocity);
+            const float after = off_surface(scratch.normal_speed[i], now, c.restitution, pass.restitution_threshold);
+            v += n * (after - now);
+            p.vx[i] = v.x, p.vy[i] = v.y, p.vz[i] = v.z;
+            ++count;
+        }
+    });
+    std::uint32_t count = 0;
+    for (std::uint32_t c : outs) count += c;
+    return count;
+}
+
+}  // namespace mote::detail

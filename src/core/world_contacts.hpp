@@ -1,0 +1,71 @@
+#pragma once
+// Particles against the world's colliders (docs/physics.md, "World
+// colliders"). Each particle's path over the (sub)step is swept against
+// every collider whose box it meets, in the collider's frame, so one moving
+// faster than a thin collider is thick is caught where it first touches.
+//
+// Without inter-collisions (after the fused pass): the particle is put
+// where it touched and its velocity relative to the surface gets the
+// bounce (the collider's restitution, none below the restitution
+// threshold) and Coulomb friction as impulses: a tangential change of at
+// most mu times the normal one, sticking below mu_s.
+//
+// With them (in the substeps, beside the boundary): positions are projected
+// out after every position pass with positional friction (Macklin et al.
+// 2014, "Unified particle physics for real-time applications", eq. 24): the
+// tangential motion relative to the surface is cancelled while it is under
+// mu_s times the push, else cut by mu_d times the push. An impact's push is
+// no motion; after the velocities are derived it bounces as from the boundary.
+
+#include <cstdint>
+#include <vector>
+
+#include "measure.hpp"
+#include "particle_pool.hpp"
+#include "solvers/solver.hpp"
+#include "world_colliders.hpp"
+
+namespace mote {
+class TaskSystem;
+}
+
+namespace mote::detail {
+
+struct WorldContactPass {
+    const PlacedCollider* colliders = nullptr;
+    std::uint32_t count = 0;
+    float restitution_threshold = 0.0f;
+};
+
+/// The update without inter-collisions: particles went from (sx, sy, sz) to
+/// where the fused pass put them in `dt` under `acceleration`. Measures the extent again (the
+/// fused pass measured before the contacts moved them). Returns the
+/// particles that touched a collider.
+struct FreeContactResult {
+    std::uint32_t hits = 0;
+    Extent extent;
+};
+FreeContactResult collide_free(ParticlePool& pool, ColumnRef radius, const float* sx, const float* sy, const float* sz,
+                               const std::uint8_t* dead, float dt, vec3 acceleration, const WorldContactPass& pass,
+                               vec3 origin, TaskSystem& tasks);
+
+/// Per particle, for a substep with inter-collisions: which collider it
+/// touched (index + 1; 0: none) and its normal velocity into it before the
+/// substep.
+struct WorldContactScratch {
+    std::vector<std::uint32_t> collider;
+    std::vector<float> normal_speed;
+    void fit(std::uint32_t capacity);
+};
+
+/// After a position pass of the substep (`first`: the substep's first,
+/// which clears the scratch). Returns the particles it moved.
+std::uint32_t project_world(CollisionParticles& p, const WorldContactPass& pass, WorldContactScratch& scratch,
+                            bool first, TaskSystem& tasks);
+
+/// After the substep's velocities were derived: the bounce of those that
+/// touched a collider. Returns how many did.
+std::uint32_t bounce_world(CollisionParticles& p, const WorldContactPass& pass, const WorldContactScratch& scratch,
+                           TaskSystem& tasks);
+
+}  // namespace mote::detail
