@@ -27,6 +27,7 @@ add_executable(mote
   bench/scaling.cpp
   bench/quality.cpp
   bench/emitters.cpp
+  bench/colliders.cpp
   bench/lattice.cpp
   bench/svg_chart.cpp
   bench/result_files.cpp

@@ -13,6 +13,7 @@
 
 #include "mote/mote.hpp"
 
+#include "bench/colliders.hpp"
 #include "bench/emitters.hpp"
 #include "bench/result_files.hpp"
 #include "bench/scaling.hpp"
@@ -188,6 +189,28 @@ void add_bench_command(CLI::App& app, int& exit_code) {
     emitters->callback([e, &exit_code] {
         exit_code = bench::check_result_files("mote bench emitters", {{"--json", e->json_path}}, {e->scene});
         if (exit_code == 0) exit_code = bench::run_emitters(*e);
+    });
+
+    auto c = std::make_shared<bench::CollidersOptions>();
+    CLI::App* colliders = bench->add_subcommand(
+        "colliders",
+        "What world colliders cost: rain on 0, 10, 100 and 1,000 colliders, ms per frame on 1 thread and N");
+    colliders->add_option("--particles", c->particles, "Particles (default 200000)")
+        ->transform(whole_number(1, 10000000));
+    colliders->add_option("--counts", c->counts, "Collider counts to run (default 0 10 100 1000)")
+        ->transform(whole_number(0, 100000));
+    colliders->add_option("--threads", c->threads, "Threads to compare with one (default 2)")
+        ->transform(whole_number(1, 256));
+    colliders->add_option("--warmup", c->warmup, "Frames before timing (default 60)")
+        ->transform(whole_number(0, 100000));
+    colliders->add_option("--frames", c->frames, "Timed frames (default 60)")->transform(whole_number(1, 100000));
+    colliders->add_flag("--inter", c->inter, "The particles collide with each other too, at the default quality");
+    colliders->add_option("--json", c->json_path, "Write the results as JSON");
+    colliders->add_flag("--quick", c->quick, "20,000 particles, 10 warm-up and 5 timed frames (a smoke test)");
+    colliders->footer("Exit status 1 when a count's state hash differs between 1 and N threads.");
+    colliders->callback([c, &exit_code] {
+        exit_code = bench::check_result_files("mote bench colliders", {{"--json", c->json_path}}, {});
+        if (exit_code == 0) exit_code = bench::run_colliders(*c);
     });
 
     auto q = std::make_shared<bench::QualityOptions>();

@@ -6,6 +6,7 @@ add_library(mote_core
   checker.cpp
   world_colliders.cpp
   world_contacts.cpp
+  collider_grid.cpp
   validate.cpp
   particle_pool.cpp
   emission.cpp

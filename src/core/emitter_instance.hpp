@@ -57,6 +57,7 @@ struct EmitterInstance {
     PoolReorder reorder;
     std::unique_ptr<Solver> solver;
     std::vector<PlacedCollider> placed;  // the world colliders of the current update
+    ColliderGrid collider_grid;          // over `placed`
     WorldContactScratch world_contacts;
     EmitterStats stats;
 };

@@ -73,6 +73,7 @@ void place_phase(EmitterInstance& instance, const UpdateFrame& f, const UpdateSe
     const EmitterDesc& d = instance.active;
     place_colliders(*settings.colliders, d.physics.collider, d.space.space == SimulationSpace::local,
                     instance.transform, settings.span, instance.placed);
+    if (!instance.placed.empty()) instance.collider_grid.build(instance.placed);
 }
 
 // Where the particles start the update, for the world colliders' sweeps.
@@ -103,7 +104,7 @@ MotionOutcome free_phase(EmitterInstance& instance, const UpdateFrame& f, const 
     pass.origin = f.origin;
     pass.lifetime = column_ref(pool.lifetime, constant_lifetime(d));
     pass.radius = column_ref(pool.radius, constant_radius(d));
-    pass.measure = !world;  // the contacts measure after they moved the particles
+    pass.measure = true;
     const FreeUpdateResult r = run_free_update(pool, pass, instance.dead, *settings.tasks);
     MotionOutcome out;
     out.expired = r.expired;
@@ -113,12 +114,18 @@ MotionOutcome free_phase(EmitterInstance& instance, const UpdateFrame& f, const 
     if (world) {
         const ContactScratch& s = instance.contacts;
         const WorldContactPass contacts{instance.placed.data(), static_cast<std::uint32_t>(instance.placed.size()),
-                                        settings.restitution_threshold};
+                                        settings.restitution_threshold, &instance.collider_grid};
         const FreeContactResult c = collide_free(pool, pass.radius, s.sx.data(), s.sy.data(), s.sz.data(),
                                                  out.dead_left ? instance.dead.data() : nullptr, f.step, f.acceleration,
                                                  contacts, f.origin, *settings.tasks);
+        // The fused pass measured before the contacts moved some: the extent
+        // keeps those measurements and takes in where the moved ones went
+        // (a box that may be a little large, never too small).
         out.collider_hits = c.hits;
-        out.extent = c.extent;
+        out.extent.max_distance2 = std::max(out.extent.max_distance2, c.extent.max_distance2);
+        out.extent.max_speed2 = std::max(out.extent.max_speed2, c.extent.max_speed2);
+        out.extent.box = {glm::min(out.extent.box.min, c.extent.box.min),
+                          glm::max(out.extent.box.max, c.extent.box.max)};
     }
     return out;
 }

@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <span>
 
 #include "mote/tasks.hpp"
 
@@ -107,6 +108,39 @@ vec3 slide(vec3 from, vec3 to, const SurfaceContact& contact, float dt) {
     return way - glm::dot(way, contact.normal) * contact.normal;
 }
 
+// The colliders near the path of a sphere, met in order: those whose boxes
+// meet the path's box, looked up again whenever a contact moves the path out
+// of the box looked up, so the result depends on the geometry alone, not on
+// the grid's cells.
+class NearColliders {
+public:
+    NearColliders(const WorldContactPass& pass, float r, std::vector<std::uint32_t>& scratch)
+        : pass_(pass), r_(r), scratch_(scratch) {}
+
+    /// Calls f(k) for each collider k near the path from a to b, where f may
+    /// move the path (a and b are references to the caller's).
+    template <class F>
+    void each(const vec3& a, const vec3& b, F&& f) {
+        vec3 lo = glm::min(a, b) - r_, hi = glm::max(a, b) + r_;
+        std::span<const std::uint32_t> found = pass_.grid->candidates(lo, hi, scratch_);
+        for (std::size_t j = 0; j < found.size(); ++j) {
+            const std::uint32_t k = found[j];
+            if (!pass_.grid->meets(k, glm::min(a, b) - r_, glm::max(a, b) + r_)) continue;
+            if (!f(k)) continue;
+            const vec3 now_lo = glm::min(a, b) - r_, now_hi = glm::max(a, b) + r_;
+            if (glm::all(glm::greaterThanEqual(now_lo, lo)) && glm::all(glm::lessThanEqual(now_hi, hi))) continue;
+            lo = now_lo, hi = now_hi;
+            found = pass_.grid->candidates(lo, hi, scratch_);
+            j = std::size_t(std::upper_bound(found.begin(), found.end(), k) - found.begin()) - 1;
+        }
+    }
+
+private:
+    const WorldContactPass& pass_;
+    float r_;
+    std::vector<std::uint32_t>& scratch_;
+};
+
 struct FreeOut {
     std::uint32_t hits = 0;
     float d2 = 0.0f, s2 = 0.0f;
@@ -122,59 +156,77 @@ float off_surface(float before, float now, float e, float threshold) {
 
 }  // namespace
 
+namespace {
+
+// One particle of the update without inter-collisions against the colliders
+// near its path: where it ends and its velocity. Returns whether it touched.
+bool collide_one(vec3 start, vec3& x, vec3& v, float r, float dt, vec3 acceleration, const WorldContactPass& pass,
+                 std::vector<std::uint32_t>& scratch) {
+    bool touched = false;
+    NearColliders(pass, r, scratch).each(start, x, [&](std::uint32_t k) {
+        const PlacedCollider& c = pass.colliders[k];
+        SurfaceContact contact;
+        if (!find_contact(c, start, x, r, dt, contact)) return false;
+        bool sticks = false;
+        if (contact.swept) {
+            // It hit on the way: bounce with the velocity it had then, and fly
+            // the rest of the update from there, as the boundary's mirror does,
+            // so that a bounce neither gains nor loses height.
+            const float rest = (1.0f - contact.at) * dt;
+            const vec3 after = respond(v - acceleration * rest, contact, c, pass.restitution_threshold, sticks);
+            const vec3 flown = contact.position + after * rest + 0.5f * acceleration * rest * rest;
+            const SurfacePoint s = surface(c.shape, glm::inverse(c.q1) * (flown - c.p1));
+            const bool lands = sticks || s.distance < r;  // the rest would take it back in
+            x = lands ? contact.position : flown;
+            v = lands ? after : after + acceleration * rest;
+        } else {
+            // It ended inside and is pushed out. Stuck while resting, it stays
+            // where it was on the surface (or where the surface took it);
+            // sliding, it went as far as the velocity friction left it.
+            const vec3 before = v;
+            v = respond(v, contact, c, pass.restitution_threshold, sticks);
+            const vec3 change = v - before;
+            const vec3 braked = (change - glm::dot(change, contact.normal) * contact.normal) * dt;
+            x = contact.position - (sticks ? slide(start, contact.position, contact, dt) : -braked);
+        }
+        start = x;  // a later collider sees the particle from where this one left it
+        touched = true;
+        return true;
+    });
+    return touched;
+}
+
+}  // namespace
+
 FreeContactResult collide_free(ParticlePool& pool, ColumnRef radius, const float* sx, const float* sy, const float* sz,
                                const std::uint8_t* dead, float dt, vec3 acceleration, const WorldContactPass& pass,
                                vec3 origin, TaskSystem& tasks) {
     thread_local std::vector<FreeOut> outs;
     run_ranges(pool.size, tasks, outs, [&](std::uint32_t begin, std::uint32_t end, FreeOut& out) {
+        // First the particles whose path may meet a collider, without a branch
+        // (most are far from all of them); then those few, one by one.
+        thread_local std::vector<std::uint32_t> near_any, scratch;  // reused: no allocation once warm
+        near_any.resize(end - begin);
+        std::uint32_t n = 0;
         for (std::uint32_t i = begin; i < end; ++i) {
+            const float r = radius[i];
+            const vec3 a{sx[i], sy[i], sz[i]}, b{pool.x[i], pool.y[i], pool.z[i]};
             const bool live = dead == nullptr || dead[i] == 0;
+            near_any[n] = i;
+            n += (live & pass.grid->may_touch(glm::min(a, b) - r, glm::max(a, b) + r)) ? 1u : 0u;
+        }
+        for (std::uint32_t k = 0; k < n; ++k) {
+            const std::uint32_t i = near_any[k];
             vec3 x{pool.x[i], pool.y[i], pool.z[i]};
             vec3 v{pool.vx[i], pool.vy[i], pool.vz[i]};
-            if (live) {
-                const float r = radius[i];
-                vec3 start{sx[i], sy[i], sz[i]};
-                bool touched = false;
-                for (std::uint32_t k = 0; k < pass.count; ++k) {
-                    const PlacedCollider& c = pass.colliders[k];
-                    SurfaceContact contact;
-                    if (!meets(c.bounds, start, x, r) || !find_contact(c, start, x, r, dt, contact)) continue;
-                    bool sticks = false;
-                    if (contact.swept) {
-                        // It hit on the way: bounce with the velocity it had then, and
-                        // fly the rest of the update from there, as the boundary's
-                        // mirror does, so that a bounce neither gains nor loses height.
-                        const float rest = (1.0f - contact.at) * dt;
-                        const vec3 after =
-                            respond(v - acceleration * rest, contact, c, pass.restitution_threshold, sticks);
-                        const vec3 flown = contact.position + after * rest + 0.5f * acceleration * rest * rest;
-                        const SurfacePoint s = surface(c.shape, glm::inverse(c.q1) * (flown - c.p1));
-                        const bool lands = sticks || s.distance < r;  // the rest would take it back in
-                        x = lands ? contact.position : flown;
-                        v = lands ? after : after + acceleration * rest;
-                    } else {
-                        // It ended inside and is pushed out. Stuck while resting, it
-                        // stays where it was on the surface (or where the surface took
-                        // it); sliding, it went as far as the velocity friction left it.
-                        const vec3 before = v;
-                        v = respond(v, contact, c, pass.restitution_threshold, sticks);
-                        const vec3 change = v - before;
-                        const vec3 braked = (change - glm::dot(change, contact.normal) * contact.normal) * dt;
-                        x = contact.position - (sticks ? slide(start, contact.position, contact, dt) : -braked);
-                    }
-                    start = x;  // a later collider sees the particle from where this one left it
-                    touched = true;
-                }
-                if (touched) {
-                    pool.x[i] = x.x, pool.y[i] = x.y, pool.z[i] = x.z;
-                    pool.vx[i] = v.x, pool.vy[i] = v.y, pool.vz[i] = v.z;
-                    ++out.hits;
-                }
-                const vec3 o = x - origin;
-                out.d2 = greater(out.d2, glm::dot(o, o));
-                out.s2 = greater(out.s2, glm::dot(v, v));
-                out.lo = glm::min(out.lo, x), out.hi = glm::max(out.hi, x);
-            }
+            if (!collide_one({sx[i], sy[i], sz[i]}, x, v, radius[i], dt, acceleration, pass, scratch)) continue;
+            pool.x[i] = x.x, pool.y[i] = x.y, pool.z[i] = x.z;
+            pool.vx[i] = v.x, pool.vy[i] = v.y, pool.vz[i] = v.z;
+            ++out.hits;
+            const vec3 o = x - origin;
+            out.d2 = greater(out.d2, glm::dot(o, o));
+            out.s2 = greater(out.s2, glm::dot(v, v));
+            out.lo = glm::min(out.lo, x), out.hi = glm::max(out.hi, x);
         }
     });
     FreeContactResult r;
@@ -200,6 +252,7 @@ std::uint32_t project_world(CollisionParticles& p, const WorldContactPass& pass,
     const float h = p.dt;
     thread_local std::vector<std::uint32_t> outs;
     run_ranges(p.count, tasks, outs, [&](std::uint32_t begin, std::uint32_t end, std::uint32_t& moved) {
+        thread_local std::vector<std::uint32_t> nearby;
         for (std::uint32_t i = begin; i < end; ++i) {
             if (first) scratch.collider[i] = 0;
             if (p.dead != nullptr && p.dead[i] != 0) continue;
@@ -208,10 +261,10 @@ std::uint32_t project_world(CollisionParticles& p, const WorldContactPass& pass,
             const vec3 start = vec3{p.sx[i], p.sy[i], p.sz[i]} - u * h;
             vec3 q{p.x[i], p.y[i], p.z[i]};
             bool touched = false;
-            for (std::uint32_t k = 0; k < pass.count; ++k) {
+            NearColliders(pass, r, nearby).each(start, q, [&](std::uint32_t k) {
                 const PlacedCollider& c = pass.colliders[k];
                 SurfaceContact contact;
-                if (!meets(c.bounds, start, q, r) || !find_contact(c, start, q, r, h, contact)) continue;
+                if (!meets(c.bounds, start, q, r) || !find_contact(c, start, q, r, h, contact)) return false;
                 const vec3 n = contact.normal;
                 const float push = glm::dot(contact.position - q, n);
                 vec3 to = contact.position;
@@ -236,7 +289,8 @@ std::uint32_t project_world(CollisionParticles& p, const WorldContactPass& pass,
                 }
                 q = to;
                 touched = true;
-            }
+                return true;
+            });
             if (touched) {
                 p.x[i] = q.x, p.y[i] = q.y, p.z[i] = q.z;
                 ++moved;

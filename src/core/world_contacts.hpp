@@ -20,6 +20,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "collider_grid.hpp"
 #include "measure.hpp"
 #include "particle_pool.hpp"
 #include "solvers/solver.hpp"
@@ -35,12 +36,13 @@ struct WorldContactPass {
     const PlacedCollider* colliders = nullptr;
     std::uint32_t count = 0;
     float restitution_threshold = 0.0f;
+    const ColliderGrid* grid = nullptr;  // over `colliders`' swept boxes
 };
 
 /// The update without inter-collisions: particles went from (sx, sy, sz) to
-/// where the fused pass put them in `dt` under `acceleration`. Measures the extent again (the
-/// fused pass measured before the contacts moved them). Returns the
-/// particles that touched a collider.
+/// where the fused pass put them in `dt` under `acceleration`. Returns the
+/// particles that touched a collider and the extent of those (where they
+/// ended, their speed), which the fused pass measured before they moved.
 struct FreeContactResult {
     std::uint32_t hits = 0;
     Extent extent;

@@ -152,6 +152,12 @@ mote_cli_test(bench_emitters_quick EXIT 0 ARGS bench emitters --quick --threads 
               FILE ${out}/bench_emitters.json)
 add_test(NAME cli.bench_emitters_quick_json COMMAND mote_json_check ${out}/bench_emitters.json)
 set_tests_properties(cli.bench_emitters_quick_json PROPERTIES DEPENDS cli.bench_emitters_quick)
+# Rain on 0 and 10 colliders: particles hit them, and 1 and 2 threads agree.
+mote_cli_test(bench_colliders_quick EXIT 0 ARGS bench colliders --quick --counts 0 10 --json ${out}/bench_colliders.json
+              STDOUT "mote bench colliders: 20000 sphere particles.*\n +10 +2 +[0-9.]+ +[0-9.]+ +[0-9.]+ +[1-9][0-9]* .*state hashes: the same on 1 and N threads for every count"
+              FILE ${out}/bench_colliders.json)
+add_test(NAME cli.bench_colliders_quick_json COMMAND mote_json_check ${out}/bench_colliders.json)
+set_tests_properties(cli.bench_colliders_quick_json PROPERTIES DEPENDS cli.bench_colliders_quick)
 mote_cli_test(bench_scaling_quick EXIT 0 ARGS bench scaling --quick --threads 2 --json ${out}/bench_scaling.json
               STDOUT "memory floor: STREAM triad [^\n]*\ntriad: [0-9.]+ GB/s on 1 thread, [0-9.]+ GB/s on 2 threads\n.*x floor\n.*free fall, points, box boundary +50000 .* [0-9.]+ +[0-9.]+ +[0-9.]+ +[0-9.]+\n"
               FILE ${out}/bench_scaling.json)

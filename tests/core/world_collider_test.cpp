@@ -4,11 +4,14 @@
 // bounce never adds energy, layers select colliders; with and without
 // inter-collisions (the two update paths). Plus the rules of a ColliderDesc.
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <random>
 
 #include <gtest/gtest.h>
 
+#include "collider_grid.hpp"
 #include "test_support.hpp"
 
 namespace mote {
@@ -292,3 +295,42 @@ TEST(WorldColliders, ThreadsChangeNoBit) {
 
 }  // namespace
 }  // namespace mote
+
+namespace mote::detail {
+namespace {
+
+// The broad phase never loses a collider: for boxes anywhere (inside the
+// grid, across cells, outside it, long paths), every collider whose swept
+// box meets the query is among the candidates, in ascending order.
+TEST(ColliderGrid, CandidatesHoldEveryColliderWhoseBoxMeetsTheQuery) {
+    std::mt19937 rng(11);
+    std::uniform_real_distribution<float> at(-20.0f, 20.0f), size(0.05f, 1.5f), small(0.0f, 0.3f), far(-40.0f, 40.0f);
+    for (const int count : {1, 10, 100, 1000}) {
+        std::vector<PlacedCollider> colliders(static_cast<std::size_t>(count));
+        for (PlacedCollider& c : colliders) {
+            const vec3 centre{at(rng), at(rng) * 0.1f, at(rng)}, half{size(rng), size(rng), size(rng)};
+            c.bounds = {centre - half, centre + half};
+        }
+        if (count == 10) colliders[3].bounds = {vec3{-INFINITY}, vec3{INFINITY}};  // a plane
+        ColliderGrid grid;
+        grid.build(colliders);
+        std::vector<std::uint32_t> scratch;
+        for (int q = 0; q < 20000; ++q) {
+            const vec3 lo{far(rng), far(rng) * 0.1f, far(rng)};
+            const vec3 hi = lo + (q % 10 == 0 ? vec3{size(rng) * 10.0f} : vec3{small(rng), small(rng), small(rng)});
+            const std::span<const std::uint32_t> found = grid.candidates(lo, hi, scratch);
+            ASSERT_TRUE(std::is_sorted(found.begin(), found.end()));
+            for (std::uint32_t k = 0; k < colliders.size(); ++k) {
+                const Aabb& b = colliders[k].bounds;
+                const bool meets = lo.x <= b.max.x && hi.x >= b.min.x && lo.y <= b.max.y && hi.y >= b.min.y &&
+                                   lo.z <= b.max.z && hi.z >= b.min.z;
+                if (!meets) continue;
+                ASSERT_TRUE(std::binary_search(found.begin(), found.end(), k)) << count << " colliders, query " << q;
+                ASSERT_TRUE(grid.may_touch(lo, hi)) << count << " colliders, query " << q;
+            }
+        }
+    }
+}
+
+}  // namespace
+}  // namespace mote::detail

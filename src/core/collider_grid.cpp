@@ -1,0 +1,108 @@
+#include "collider_grid.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace mote::detail {
+namespace {
+
+// Cells of the grid at most, and cells one lookup may visit before it takes
+// every collider instead (a path long enough to cross that many is rare).
+constexpr std::uint32_t kMaxCells = 1u << 15;
+constexpr std::uint32_t kMaxLookupCells = 64;
+
+bool bounded(const Aabb& b) {
+    return std::isfinite(b.min.x) && std::isfinite(b.min.y) && std::isfinite(b.min.z) && std::isfinite(b.max.x) &&
+           std::isfinite(b.max.y) && std::isfinite(b.max.z);
+}
+
+}  // namespace
+
+void ColliderGrid::build(const std::vector<PlacedCollider>& colliders) {
+    unbounded_.clear();
+    start_.clear();
+    items_.clear();
+    occupied_.clear();
+    all_.resize(colliders.size());
+    for (std::uint32_t k = 0; k < all_.size(); ++k) all_[k] = k;
+    nx_ = ny_ = nz_ = 0;
+    Aabb span{vec3{INFINITY}, vec3{-INFINITY}};
+    widths_.clear();
+    boxes_.resize(colliders.size());
+    for (std::uint32_t k = 0; k < colliders.size(); ++k) {
+        const Aabb& b = colliders[k].bounds;
+        boxes_[k] = b;
+        if (!bounded(b)) {
+            unbounded_.push_back(k);
+            continue;
+        }
+        span.min = glm::min(span.min, b.min), span.max = glm::max(span.max, b.max);
+        const vec3 size = b.max - b.min;
+        widths_.push_back(std::max(size.x, std::max(size.y, size.z)));
+    }
+    if (widths_.empty()) return;
+    // Cells as wide as the median collider (a cell lists few colliders, a
+    // collider covers few cells), coarser if that makes too many.
+    std::nth_element(widths_.begin(), widths_.begin() + widths_.size() / 2, widths_.end());
+    const vec3 size = glm::max(span.max - span.min, vec3{1e-6f});
+    float cell = std::max(widths_[widths_.size() / 2], 1e-4f);
+    const auto count = [&](float c) {
+        return double(std::ceil(size.x / c)) * double(std::ceil(size.y / c)) * double(std::ceil(size.z / c));
+    };
+    while (count(cell) > kMaxCells) cell *= 1.5f;
+    origin_ = span.min;
+    inverse_cell_ = 1.0f / cell;
+    nx_ = std::max(1, int(std::ceil(size.x / cell)));
+    ny_ = std::max(1, int(std::ceil(size.y / cell)));
+    nz_ = std::max(1, int(std::ceil(size.z / cell)));
+    const std::size_t cells = std::size_t(nx_) * std::size_t(ny_) * std::size_t(nz_);
+    // Counting sort of (cell, collider) pairs: count, prefix sums, fill.
+    start_.assign(cells + 1, 0);
+    auto each_cell = [&](const Aabb& b, auto&& f) {
+        const auto lo = [&](float v, float o, int n) { return std::clamp(int((v - o) * inverse_cell_), 0, n - 1); };
+        const int x0 = lo(b.min.x, origin_.x, nx_), x1 = lo(b.max.x, origin_.x, nx_);
+        const int y0 = lo(b.min.y, origin_.y, ny_), y1 = lo(b.max.y, origin_.y, ny_);
+        const int z0 = lo(b.min.z, origin_.z, nz_), z1 = lo(b.max.z, origin_.z, nz_);
+        for (int z = z0; z <= z1; ++z) {
+            for (int y = y0; y <= y1; ++y) {
+                for (int x = x0; x <= x1; ++x) f((std::size_t(z) * std::size_t(ny_) + std::size_t(y)) * nx_ + x);
+            }
+        }
+    };
+    for (std::uint32_t k = 0; k < colliders.size(); ++k) {
+        if (bounded(colliders[k].bounds)) each_cell(colliders[k].bounds, [&](std::size_t c) { ++start_[c + 1]; });
+    }
+    for (std::size_t c = 0; c < cells; ++c) start_[c + 1] += start_[c];
+    items_.resize(start_[cells]);
+    std::vector<std::uint32_t>& fill = all_;  // reused as the write cursors, then restored
+    fill.assign(start_.begin(), start_.end() - 1);
+    for (std::uint32_t k = 0; k < colliders.size(); ++k) {
+        if (bounded(colliders[k].bounds)) each_cell(colliders[k].bounds, [&](std::size_t c) { items_[fill[c]++] = k; });
+    }
+    all_.resize(colliders.size());
+    for (std::uint32_t k = 0; k < all_.size(); ++k) all_[k] = k;
+    occupied_.resize(cells);
+    for (std::size_t c = 0; c < cells; ++c) occupied_[c] = start_[c + 1] > start_[c] ? 1 : 0;
+}
+
+std::span<const std::uint32_t> ColliderGrid::gather(int x0, int x1, int y0, int y1, int z0, int z1,
+                                                    std::vector<std::uint32_t>& out) const {
+    x0 = std::max(x0, 0), y0 = std::max(y0, 0), z0 = std::max(z0, 0);
+    x1 = std::min(x1, nx_ - 1), y1 = std::min(y1, ny_ - 1), z1 = std::min(z1, nz_ - 1);
+    const std::uint64_t cells = std::uint64_t(x1 - x0 + 1) * std::uint64_t(y1 - y0 + 1) * std::uint64_t(z1 - z0 + 1);
+    if (cells > kMaxLookupCells) return all_;
+    out.assign(unbounded_.begin(), unbounded_.end());
+    for (int z = z0; z <= z1; ++z) {
+        for (int y = y0; y <= y1; ++y) {
+            for (int x = x0; x <= x1; ++x) {
+                const std::size_t c = (std::size_t(z) * std::size_t(ny_) + std::size_t(y)) * std::size_t(nx_) + x;
+                out.insert(out.end(), items_.begin() + start_[c], items_.begin() + start_[c + 1]);
+            }
+        }
+    }
+    std::sort(out.begin(), out.end());
+    out.erase(std::unique(out.begin(), out.end()), out.end());
+    return out;
+}
+
+}  // namespace mote::detail
