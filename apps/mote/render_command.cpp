@@ -316,6 +316,7 @@ int render_scene(const RenderOptions& options) {
     }
     std::cerr << "mote render: " << r.name << ", " << width << "x" << height << ", "
               << renderer->context().description() << "\n";
+    renderer->renderer().set_world_colliders(r.scene.colliders);
 
     World& world = built.world;
     world.play();

@@ -135,6 +135,45 @@ void add_boundary(LineList& lines, const Boundary& boundary, const SpaceToWorld&
     }
 }
 
+void add_world_collider(LineList& lines, const ColliderDesc& c, const Transform& transform,
+                        float plane_patch_half_size) {
+    const vec3 color = debug_colors::world_collider;
+    const SpaceToWorld frame{transform};
+    switch (c.shape) {
+        case ColliderShape::plane: {
+            const vec3 n = frame.direction({0.0f, 1.0f, 0.0f});
+            add_grid(lines, transform.position, n, plane_patch_half_size, plane_patch_half_size / 4.0f, color);
+            lines.add(transform.position, transform.position + 0.5f * n, color);  // the side particles stay on
+            return;
+        }
+        case ColliderShape::sphere: add_wire_sphere(lines, frame, vec3{0.0f}, c.radius, color); return;
+        case ColliderShape::box: add_box(lines, frame, -c.half_extents, c.half_extents, color); return;
+        case ColliderShape::capsule: {
+            const vec3 x = frame.direction({1.0f, 0.0f, 0.0f}), y = frame.direction({0.0f, 1.0f, 0.0f});
+            const vec3 z = frame.direction({0.0f, 0.0f, 1.0f});
+            for (const float end : {-c.half_height, c.half_height}) {
+                const vec3 centre = frame.point({0.0f, end, 0.0f});
+                const vec3 out = end < 0.0f ? -y : y;  // the cap bulges away from the other end
+                add_circle_in(lines, centre, x, z, c.radius, color);
+                for (const vec3 across : {x, z}) {
+                    vec3 previous = centre + c.radius * across;
+                    for (int i = 1; i <= kCircleSegments / 2; ++i) {
+                        const float a = kTwoPi * static_cast<float>(i) / static_cast<float>(kCircleSegments);
+                        const vec3 p = centre + c.radius * (std::cos(a) * across + std::sin(a) * out);
+                        lines.add(previous, p, color);
+                        previous = p;
+                    }
+                }
+            }
+            for (const vec3 side : {x, -x, z, -z}) {
+                lines.add(frame.point({0.0f, -c.half_height, 0.0f}) + c.radius * side,
+                          frame.point({0.0f, c.half_height, 0.0f}) + c.radius * side, color);
+            }
+            return;
+        }
+    }
+}
+
 void add_spawn_shape(LineList& lines, const SpawnShape& shape, const Transform& emitter_transform) {
     const SpaceToWorld frame{emitter_transform};
     const vec3 color = debug_colors::spawn_shape;

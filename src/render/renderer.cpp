@@ -32,6 +32,7 @@ struct Renderer::Impl {
     LightList lights;
     RenderStats stats;
     std::vector<std::string> warnings;
+    std::vector<SceneCollider> world_colliders;
     const RenderDesc default_look{};
 };
 
@@ -54,6 +55,10 @@ Renderer::Renderer(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
 Renderer::~Renderer() = default;
 
 const RenderStats& Renderer::stats() const { return impl_->stats; }
+
+void Renderer::set_world_colliders(std::span<const SceneCollider> colliders) {
+    impl_->world_colliders.assign(colliders.begin(), colliders.end());
+}
 std::span<const std::string> Renderer::warnings() const { return impl_->warnings; }
 
 void Renderer::draw(const ViewDesc& view, std::span<const EmitterDraw> emitters, int width, int height) {
@@ -104,6 +109,11 @@ void Renderer::draw(const ViewDesc& view, std::span<const EmitterDraw> emitters,
         if (e.emitter != nullptr && debug.spawn_shape) add_spawn_shape(m.lines, e.emitter->instantiation.shape, t);
         if (e.stats != nullptr && debug.bounds && e.stats->alive > 0)
             add_aabb(m.lines, e.stats->bounds, debug_colors::bounds);
+    }
+    if (debug.boundary) {
+        for (const SceneCollider& c : m.world_colliders) {
+            add_world_collider(m.lines, c.collider, c.transform, debug.plane_patch_half_size);
+        }
     }
     m.stats.line_segments = static_cast<std::uint32_t>(m.lines.segments());
     m.lines_pass.draw(frame, m.lines, m.stats);

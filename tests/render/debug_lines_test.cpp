@@ -2,6 +2,7 @@
 
 #include "mote/render/debug_lines.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include <glm/geometric.hpp>
@@ -36,6 +37,44 @@ TEST(DebugLines, LocalBoundaryFollowsTheEmitterTransform) {
     lines.clear();
     add_boundary(lines, b, space_to_world(SimulationSpace::global, t), 1.0f);
     EXPECT_NEAR(glm::length(lines.vertices[0].position - b.sphere_center), 2.0f, 1e-4f);
+}
+
+// Every point drawn for a world collider lies on its surface, where its
+// transform puts it (the plane's last segment is its normal).
+TEST(DebugLines, WorldCollidersAreDrawnOnTheirSurfaces) {
+    const Transform t{{1.0f, 2.0f, -3.0f}, glm::angleAxis(0.7f, glm::normalize(vec3{1.0f, 2.0f, 0.5f}))};
+    const auto local = [&](vec3 p) { return glm::inverse(t.orientation) * (p - t.position); };
+    for (const ColliderShape shape :
+         {ColliderShape::plane, ColliderShape::sphere, ColliderShape::box, ColliderShape::capsule}) {
+        ColliderDesc c;
+        c.shape = shape;
+        c.radius = 0.4f;
+        c.half_height = 0.6f;
+        c.half_extents = {0.3f, 0.5f, 0.7f};
+        LineList lines;
+        add_world_collider(lines, c, t, 2.0f);
+        ASSERT_GT(lines.segments(), 4u) << to_string(shape);
+        const std::size_t checked = shape == ColliderShape::plane ? lines.vertices.size() - 2 : lines.vertices.size();
+        for (std::size_t i = 0; i < checked; ++i) {
+            const vec3 p = local(lines.vertices[i].position);
+            float distance = 0.0f;
+            switch (shape) {
+                case ColliderShape::plane: distance = p.y; break;
+                case ColliderShape::sphere: distance = glm::length(p) - c.radius; break;
+                case ColliderShape::box: {
+                    const vec3 q = glm::abs(p) - c.half_extents;  // on a face: one axis at 0, none above
+                    distance = std::max(q.x, std::max(q.y, q.z));
+                    break;
+                }
+                case ColliderShape::capsule:
+                    distance =
+                        glm::length(p - vec3{0.0f, std::clamp(p.y, -c.half_height, c.half_height), 0.0f}) - c.radius;
+                    break;
+            }
+            EXPECT_NEAR(distance, 0.0f, 1e-4f) << to_string(shape) << " vertex " << i;
+            EXPECT_EQ(lines.vertices[i].color, debug_colors::world_collider);
+        }
+    }
 }
 
 TEST(DebugLines, PlanePatchLiesInThePlane) {

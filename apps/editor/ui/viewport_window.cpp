@@ -58,6 +58,7 @@ void Viewport::render_scene(const Editor& editor, int width, int height) {
         OffscreenTarget::unbind();
         return;
     }
+    renderer_->set_world_colliders(doc.file.scene.colliders);
     renderer_->draw(view, draws_, width, height);
     OffscreenTarget::unbind();
     const std::span<const std::string> warnings = renderer_->warnings();

@@ -6,6 +6,7 @@
 
 #include <vector>
 
+#include "mote/collider.hpp"
 #include "mote/emitter_desc.hpp"
 #include "mote/math.hpp"
 #include "mote/render/view_desc.hpp"
@@ -35,6 +36,7 @@ inline constexpr vec3 boundary{1.0f, 0.45f, 0.1f};
 inline constexpr vec3 spawn_shape{0.2f, 0.9f, 1.0f};
 inline constexpr vec3 bounds{1.0f, 1.0f, 0.3f};
 inline constexpr vec3 collider{0.6f, 1.0f, 0.4f};
+inline constexpr vec3 world_collider{0.85f, 0.5f, 1.0f};
 inline constexpr vec3 grid{0.42f, 0.43f, 0.47f};
 inline constexpr vec3 axis_x{0.95f, 0.2f, 0.2f};
 inline constexpr vec3 axis_y{0.2f, 0.9f, 0.2f};
@@ -66,6 +68,11 @@ void add_axes(LineList& lines, float length);
 /// The boundary in world space: a grid patch for planes (centred on the point
 /// of the plane nearest the emitter), a wire sphere, or a box.
 void add_boundary(LineList& lines, const Boundary& boundary, const SpaceToWorld& frame, float plane_patch_half_size);
+/// A world collider (mote/collider.hpp) where `transform` puts it: a grid
+/// patch and its normal for a plane, a wire sphere, a box, or a capsule's two
+/// end circles joined by four lines, each cap a cross of half circles.
+void add_world_collider(LineList& lines, const ColliderDesc& collider, const Transform& transform,
+                        float plane_patch_half_size);
 /// The spawn shape, placed by the emitter's transform (spawn shapes always
 /// are, whatever the simulation space).
 void add_spawn_shape(LineList& lines, const SpawnShape& shape, const Transform& emitter_transform);

@@ -21,6 +21,7 @@
 #include "mote/render/image.hpp"
 #include "mote/render/render_desc.hpp"
 #include "mote/render/view_desc.hpp"
+#include "mote/scene.hpp"
 #include "mote/stats.hpp"
 
 namespace mote {
@@ -65,6 +66,11 @@ public:
 
     /// Draws a frame into the bound framebuffer's `width` x `height` pixels.
     void draw(const ViewDesc& view, std::span<const EmitterDraw> emitters, int width, int height);
+
+    /// The world colliders the debug drawing shows (with `debug.boundary`)
+    /// from the next frame on, where they are: set once for static ones,
+    /// every frame for moving ones. (Copied.)
+    void set_world_colliders(std::span<const SceneCollider> colliders);
 
     const RenderStats& stats() const;
     /// Things that did not stop the frame but the user should know, such as a

@@ -25,7 +25,7 @@ struct GroundDesc {
 /// shapes "render debug geometry for a proper visual feedback").
 struct DebugDrawDesc {
     bool colliders = false;       ///< a circle of the collider radius around each particle (sphere colliders)
-    bool boundary = true;         ///< plane (a grid patch), sphere or box
+    bool boundary = true;         ///< plane (a grid patch), sphere or box; and the world colliders
     bool spawn_shape = true;      ///< point, circle, ring, sphere, hollow sphere, box
     bool bounds = false;          ///< each emitter's simulation bounds (EmitterStats::bounds)
     bool ground_grid = true;      ///< lines every `grid_spacing` on y = ground height
