@@ -8,6 +8,7 @@ add_executable(mote_scenes_tests
   rain_test.cpp
   snow_globe_test.cpp
   sand_box_test.cpp
+  obstacles_test.cpp
   ring_test.cpp
   intermittent_test.cpp
   moving_parent_test.cpp
