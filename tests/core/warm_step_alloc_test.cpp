@@ -103,10 +103,25 @@ EmitterDesc rain() {
     return d;
 }
 
-long allocations_in_warm_steps(const std::vector<EmitterDesc>& descs, std::uint32_t threads, int copies) {
+long allocations_in_warm_steps(const std::vector<EmitterDesc>& descs, std::uint32_t threads, int copies,
+                               bool colliders = false) {
     WorldDesc w;
     w.threads = threads;
     World world(w);
+    if (colliders) {  // a ball and a capsule in every copy's way, and a floor: the contacts' scratch
+        for (int k = 0; k < copies; ++k) {
+            ColliderDesc ball;
+            ball.shape = ColliderShape::sphere;
+            world.create_collider(ball, {{12.0f * float(k), 1.0f, 0.0f}, quat{1.0f, 0.0f, 0.0f, 0.0f}});
+            ColliderDesc capsule;
+            capsule.shape = ColliderShape::capsule;
+            capsule.radius = 0.2f;
+            world.create_collider(capsule, {{12.0f * float(k) + 1.0f, 0.5f, 0.5f}, quat{1.0f, 0.0f, 0.0f, 0.0f}});
+        }
+        ColliderDesc floor;
+        floor.shape = ColliderShape::plane;
+        world.create_collider(floor, {{0.0f, 0.2f, 0.0f}, quat{1.0f, 0.0f, 0.0f, 0.0f}});
+    }
     for (int k = 0; k < copies; ++k) {
         for (const EmitterDesc& d : descs) {
             EmitterDesc shifted = d;
@@ -133,6 +148,9 @@ TEST(WarmStep, AllocatesNothing) {
         EXPECT_EQ(allocations_in_warm_steps({rain()}, threads, 1), 0) << "rain, threads " << threads;
         // Small emitters side by side on the threads, each with its own solver.
         EXPECT_EQ(allocations_in_warm_steps({fountain(), rain()}, threads, 4), 0) << "4 of each, threads " << threads;
+        // World colliders, met by both update paths (the fountain's inter-collisions, the rain's free pass).
+        EXPECT_EQ(allocations_in_warm_steps({fountain(), rain()}, threads, 2, true), 0)
+            << "with colliders, threads " << threads;
     }
 }
 
