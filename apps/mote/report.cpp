@@ -16,8 +16,6 @@ std::string format(const char* pattern, auto... values) {
     return buffer;
 }
 
-std::string hex(std::uint64_t v) { return format("%016" PRIx64, v); }
-
 double worst(const std::vector<double>& values) {
     return values.empty() ? 0.0 : *std::max_element(values.begin(), values.end());
 }
@@ -50,6 +48,8 @@ Row row_of(const EmitterRecord& r, std::int64_t frames) {
 }
 
 }  // namespace
+
+std::string hex(std::uint64_t v) { return format("%016" PRIx64, v); }
 
 void EmitterRecord::observe(const EmitterStats& stats) {
     step_ms.push_back(stats.phases.total_ms());

@@ -59,6 +59,8 @@ struct RunSummary {
 
 /// The median of `values` (0 when empty).
 double median(std::vector<double> values);
+/// A state hash as it is printed: 16 hexadecimal digits.
+std::string hex(std::uint64_t v);
 
 void print_table(std::ostream& out, const RunSummary& summary);
 void print_json(std::ostream& out, const RunSummary& summary);

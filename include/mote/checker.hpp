@@ -39,6 +39,9 @@ public:
     void each_non_negative(const std::string& field, vec3 v);
     void each_in_range(const std::string& field, vec3 v, float lo, float hi);
     void non_zero(const std::string& field, vec3 v);
+    /// A placement: `field`.position finite, `field`.orientation a unit
+    /// quaternion (length within 1e-3).
+    void transform(const std::string& field, const Transform& t);
 
     /// What a fixed-or-random value's number (or both ends) must obey; min <= max.
     enum class Rule { any, positive, unit_interval };

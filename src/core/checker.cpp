@@ -67,6 +67,17 @@ void Checker::non_zero(const std::string& field, vec3 v) {
     if (finite(field, v) && v == vec3{0.0f}) fail(field, "must not be zero", format_value(v));
 }
 
+void Checker::transform(const std::string& field, const Transform& t) {
+    finite(field + ".position", t.position);
+    const quat& q = t.orientation;
+    const float length = std::sqrt(q.w * q.w + q.x * q.x + q.y * q.y + q.z * q.z);
+    if (!std::isfinite(length) || std::abs(length - 1.0f) > 1e-3f) {
+        fail(field + ".orientation", "must be a unit quaternion",
+             "[" + format_value(q.w) + ", " + format_value(q.x) + ", " + format_value(q.y) + ", " + format_value(q.z) +
+                 "]");
+    }
+}
+
 void Checker::value(const std::string& field, const FloatValue& v, Rule rule) {
     auto check = [&](const std::string& f, float x) {
         switch (rule) {

@@ -15,6 +15,7 @@
 
 #include "boundary_shapes.hpp"
 #include "dispatch.hpp"
+#include "ranges.hpp"
 #include "refill.hpp"
 #include "select.hpp"
 #include "simd.hpp"
@@ -32,14 +33,8 @@ constexpr std::uint32_t kHitSurface = 1;  // plane, sphere
 
 template <class Out, class Fn>
 void run_ranges(std::uint32_t n, TaskSystem& tasks, std::vector<Out>& outs, Fn&& fn) {
-    const std::uint32_t ranges = (n + kRange - 1) / kRange;
-    refill(outs, ranges, Out{});
-    Out* results = outs.data();
-    tasks.for_each_range(ranges, [&, results](std::uint32_t r, std::uint32_t) {
-        fn(r * kRange, std::min(n, (r + 1) * kRange), results[r]);
-    });
+    detail::run_ranges<kRange>(n, tasks, outs, std::forward<Fn>(fn));
 }
-
 // ---------------------------------------------------------------- predict
 
 struct PredictOut {

@@ -81,13 +81,7 @@ std::vector<Problem> validate(const ParentMotion& m, const std::string& prefix) 
 std::vector<Problem> validate_placement(const SceneEmitter& e, const std::string& prefix) {
     Checker r(prefix);
     if (e.emitter == nullptr) r.fail("emitter", "must be set", "null");
-    r.finite("transform.position", e.transform.position);
-    const quat& q = e.transform.orientation;
-    const bool finite = std::isfinite(q.w) && std::isfinite(q.x) && std::isfinite(q.y) && std::isfinite(q.z);
-    if (!finite || std::abs(std::sqrt(q.w * q.w + q.x * q.x + q.y * q.y + q.z * q.z) - 1.0f) > 1e-3f) {
-        r.fail("transform.orientation", "must be a unit quaternion",
-               "[" + format(q.w) + ", " + format(q.x) + ", " + format(q.y) + ", " + format(q.z) + "]");
-    }
+    r.transform("transform", e.transform);
     r.finite("velocity", e.velocity);
     r.append(validate(e.motion, r.path("motion")));
     return r.take();
@@ -127,13 +121,7 @@ std::vector<Problem> validate(const SceneDesc& scene) {
 std::vector<Problem> validate(const SceneCollider& c, const std::string& prefix) {
     Checker r(prefix);
     r.append(validate(c.collider, prefix));
-    r.finite("transform.position", c.transform.position);
-    const quat& q = c.transform.orientation;
-    const bool finite = std::isfinite(q.w) && std::isfinite(q.x) && std::isfinite(q.y) && std::isfinite(q.z);
-    if (!finite || std::abs(std::sqrt(q.w * q.w + q.x * q.x + q.y * q.y + q.z * q.z) - 1.0f) > 1e-3f) {
-        r.fail("transform.orientation", "must be a unit quaternion",
-               "[" + format(q.w) + ", " + format(q.x) + ", " + format(q.y) + ", " + format(q.z) + "]");
-    }
+    r.transform("transform", c.transform);
     return r.take();
 }
 

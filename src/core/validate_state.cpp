@@ -176,13 +176,7 @@ void check_emitter(Checker& c, const EmitterState& e, std::uint64_t next_ordinal
     // What is owed of a flow particle: a fraction, a hair below 0 after rounding.
     if (!(e.flow_carry > -1.0 && e.flow_carry < 1.0))
         c.fail(path + ".flow_carry", "must be in (-1, 1)", format(e.flow_carry));
-    c.finite(path + ".transform.position", e.transform.position);
-    const quat& q = e.transform.orientation;
-    const float length = std::sqrt(q.w * q.w + q.x * q.x + q.y * q.y + q.z * q.z);
-    if (!std::isfinite(length) || std::abs(length - 1.0f) > 1e-3f) {
-        c.fail(path + ".transform.orientation", "must be a unit quaternion",
-               "[" + format(q.w) + ", " + format(q.x) + ", " + format(q.y) + ", " + format(q.z) + "]");
-    }
+    c.transform(path + ".transform", e.transform);
     c.finite(path + ".velocity", e.velocity);
     check_particles(c, e, active_valid, path + ".particles");
 }

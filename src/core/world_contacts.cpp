@@ -13,6 +13,7 @@
 #include "mote/tasks.hpp"
 
 #include "collider_shapes.hpp"
+#include "ranges.hpp"
 #include "refill.hpp"
 #include "select.hpp"
 
@@ -24,14 +25,8 @@ constexpr float kInf = std::numeric_limits<float>::infinity();
 
 template <class Out, class Fn>
 void run_ranges(std::uint32_t n, TaskSystem& tasks, std::vector<Out>& outs, Fn&& fn) {
-    const std::uint32_t ranges = (n + kRange - 1) / kRange;
-    refill(outs, ranges, Out{});
-    Out* results = outs.data();
-    tasks.for_each_range(ranges, [&, results](std::uint32_t r, std::uint32_t) {
-        fn(r * kRange, std::min(n, (r + 1) * kRange), results[r]);
-    });
+    detail::run_ranges<kRange>(n, tasks, outs, std::forward<Fn>(fn));
 }
-
 // How close a sphere must start to a surface to count as touching it
 // already, rather than to be swept onto it.
 float touching_slop(float r) { return 1e-6f + 1e-4f * r; }

@@ -12,26 +12,19 @@
 
 #include "mote/mote.hpp"
 
+#include "../report.hpp"
 #include "result_files.hpp"
 
 namespace mote::bench {
 namespace {
 
+using cli::hex;
+using cli::median;
+
 using Clock = std::chrono::steady_clock;
 
 constexpr float kDt = 1.0f / 60.0f;
 constexpr float kHalfWidth = 20.0f;  // the field is 40 m x 40 m
-
-double median(std::vector<double> v) {
-    std::sort(v.begin(), v.end());
-    return v.empty() ? 0.0 : v[v.size() / 2];
-}
-
-std::string hex(std::uint64_t v) {
-    char text[17];
-    std::snprintf(text, sizeof text, "%016" PRIx64, v);
-    return text;
-}
 
 // A fixed sequence in [0, 1): the same field of colliders on every run.
 float unit(std::uint64_t& state) {

@@ -17,26 +17,19 @@
 #include "mote/io/scene_file.hpp"
 #include "mote/mote.hpp"
 
+#include "../report.hpp"
 #include "result_files.hpp"
 
 namespace mote::bench {
 namespace {
 
+using cli::hex;
+using cli::median;
+
 using Clock = std::chrono::steady_clock;
 
 constexpr float kSpacing = 5.0f;     // m between neighbouring copies (the fountain's box is 4 m wide)
 constexpr float kDt = 1.0f / 60.0f;  // s per frame, World::step's argument
-
-double median(std::vector<double> v) {
-    std::sort(v.begin(), v.end());
-    return v.empty() ? 0.0 : v[v.size() / 2];
-}
-
-std::string hex(std::uint64_t v) {
-    char text[17];
-    std::snprintf(text, sizeof text, "%016" PRIx64, v);
-    return text;
-}
 
 // Copy k's offset on a square grid of `side` x `side`, centred on the origin.
 vec3 grid_offset(std::uint32_t k, std::uint32_t side) {
