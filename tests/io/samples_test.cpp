@@ -101,7 +101,9 @@ TEST(Samples, Version1SnapshotResumes) {
 // Version 1 files, written before the world colliders, read as meeting
 // every layer with the default friction and no colliders in their scenes.
 TEST(Samples, Version1FilesMigrateToVersion2) {
-    const Collider& c = load_emitter(kData / "v1/fountain.emitter.bin").value->physics.collider;
+    const Loaded<EmitterDesc> v1 = load_emitter(kData / "v1/fountain.emitter.bin");
+    ASSERT_TRUE(v1.ok()) << v1.report();
+    const Collider& c = v1.value->physics.collider;
     EXPECT_EQ(c.layer_mask, kAllLayers);
     EXPECT_EQ(c.static_friction, Collider{}.static_friction);
     ResourceCache cache;
