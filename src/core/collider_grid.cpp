@@ -24,7 +24,7 @@ void ColliderGrid::build(const std::vector<PlacedCollider>& colliders) {
     items_.clear();
     occupied_.clear();
     all_.resize(colliders.size());
-    for (std::uint32_t k = 0; k < all_.size(); ++k) all_[k] = k;
+    for (std::uint32_t k = 0; k < all_.size(); ++k) all_[k] = k;  // what a lookup over too many cells gets
     nx_ = ny_ = nz_ = 0;
     Aabb span{vec3{INFINITY}, vec3{-INFINITY}};
     widths_.clear();
@@ -74,13 +74,11 @@ void ColliderGrid::build(const std::vector<PlacedCollider>& colliders) {
     }
     for (std::size_t c = 0; c < cells; ++c) start_[c + 1] += start_[c];
     items_.resize(start_[cells]);
-    std::vector<std::uint32_t>& fill = all_;  // reused as the write cursors, then restored
+    std::vector<std::uint32_t>& fill = cursors_;
     fill.assign(start_.begin(), start_.end() - 1);
     for (std::uint32_t k = 0; k < colliders.size(); ++k) {
         if (bounded(colliders[k].bounds)) each_cell(colliders[k].bounds, [&](std::size_t c) { items_[fill[c]++] = k; });
     }
-    all_.resize(colliders.size());
-    for (std::uint32_t k = 0; k < all_.size(); ++k) all_[k] = k;
     occupied_.resize(cells);
     for (std::size_t c = 0; c < cells; ++c) occupied_[c] = start_[c + 1] > start_[c] ? 1 : 0;
 }

@@ -76,6 +76,7 @@ private:
     std::vector<std::uint8_t> occupied_;    // per cell: 1 if it lists a collider
     std::vector<Aabb> boxes_;               // per collider: its swept box
     std::vector<float> widths_;             // scratch of build()
+    std::vector<std::uint32_t> cursors_;    // scratch of build(): per cell, where its next item goes
     vec3 origin_{0.0f};
     float inverse_cell_ = 0.0f;
     int nx_ = 0, ny_ = 0, nz_ = 0;

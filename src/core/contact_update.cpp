@@ -89,8 +89,7 @@ MotionOutcome contact_phase(EmitterInstance& instance, const UpdateFrame& frame,
             parts.clear();
             for (const PlacedCollider& c : instance.placed) parts.push_back(c.part(t0, t1));
         }
-        const WorldContactPass contacts{parts.data(), static_cast<std::uint32_t>(world ? parts.size() : 0),
-                                        settings.restitution_threshold, &instance.collider_grid};
+        const WorldContactPass contacts{parts.data(), settings.restitution_threshold, &instance.collider_grid};
         CollisionParticles view = collision_view(instance, settings, h);
         PredictPass predict_pass;
         predict_pass.acceleration = frame.acceleration;

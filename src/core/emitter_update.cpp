@@ -113,8 +113,8 @@ MotionOutcome free_phase(EmitterInstance& instance, const UpdateFrame& f, const 
     out.extent = r.extent;
     if (world) {
         const ContactScratch& s = instance.contacts;
-        const WorldContactPass contacts{instance.placed.data(), static_cast<std::uint32_t>(instance.placed.size()),
-                                        settings.restitution_threshold, &instance.collider_grid};
+        const WorldContactPass contacts{instance.placed.data(), settings.restitution_threshold,
+                                        &instance.collider_grid};
         const FreeContactResult c = collide_free(pool, pass.radius, s.sx.data(), s.sy.data(), s.sz.data(),
                                                  out.dead_left ? instance.dead.data() : nullptr, f.step, f.acceleration,
                                                  contacts, f.origin, *settings.tasks);

@@ -14,7 +14,6 @@
 
 #include "collider_shapes.hpp"
 #include "ranges.hpp"
-#include "refill.hpp"
 #include "select.hpp"
 
 namespace mote::detail {

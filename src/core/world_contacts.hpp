@@ -34,7 +34,6 @@ namespace mote::detail {
 
 struct WorldContactPass {
     const PlacedCollider* colliders = nullptr;
-    std::uint32_t count = 0;
     float restitution_threshold = 0.0f;
     const ColliderGrid* grid = nullptr;  // over `colliders`' swept boxes
 };
