@@ -14,8 +14,12 @@ namespace {
 // meet), so the step has nothing to change.
 void version_1_to_2(Json&) {}
 
-constexpr std::array<JsonMigration, 1> kEmitterSteps{{{1, version_1_to_2}}};
-constexpr std::array<JsonMigration, 1> kSceneSteps{{{1, version_1_to_2}}};
+// Version 3 added fields whose defaults are what version 2 meant (listed in
+// docs/file-format.md), so this step has nothing to change either.
+void version_2_to_3(Json&) {}
+
+constexpr std::array<JsonMigration, 2> kEmitterSteps{{{1, version_1_to_2}, {2, version_2_to_3}}};
+constexpr std::array<JsonMigration, 2> kSceneSteps{{{1, version_1_to_2}, {2, version_2_to_3}}};
 static_assert(kEmitterSteps.size() == kEmitterVersion - 1, "one emitter migration per older version");
 static_assert(kSceneSteps.size() == kSceneVersion - 1, "one scene migration per older version");
 

@@ -138,19 +138,19 @@ TEST(Samples, Version2FilesHoldTheirColliders) {
 // Writing the current version's samples again gives the same bytes: the
 // writers are stable. (Older versions migrate instead.)
 TEST(Samples, TheCurrentVersionIsWrittenAgainByteForByte) {
-    ASSERT_EQ(kEmitterVersion, 2u);
-    const std::filesystem::path v1 = kData / "v2";
+    ASSERT_EQ(kEmitterVersion, 3u);
+    const std::filesystem::path current = kData / "v3";
     ResourceCache cache;
     for (const char* name : {"fountain.emitter.json", "sparks.emitter.json"}) {
-        EXPECT_EQ(write_emitter_json(*load_emitter(v1 / name).value), testing::read_text(v1 / name)) << name;
+        EXPECT_EQ(write_emitter_json(*load_emitter(current / name).value), testing::read_text(current / name)) << name;
     }
-    EXPECT_EQ(encode_emitter(*load_emitter(v1 / "fountain.emitter.bin").value),
-              testing::read_text(v1 / "fountain.emitter.bin"));
-    EXPECT_EQ(write_scene_json(*load_scene(v1 / "showcase.scene.json", cache).value),
-              testing::read_text(v1 / "showcase.scene.json"));
-    EXPECT_EQ(encode_scene(*load_scene(v1 / "showcase.scene.bin", cache).value),
-              testing::read_text(v1 / "showcase.scene.bin"));
-    const std::string snapshot = testing::read_text(v1 / "showcase.snapshot.bin");
+    EXPECT_EQ(encode_emitter(*load_emitter(current / "fountain.emitter.bin").value),
+              testing::read_text(current / "fountain.emitter.bin"));
+    EXPECT_EQ(write_scene_json(*load_scene(current / "showcase.scene.json", cache).value),
+              testing::read_text(current / "showcase.scene.json"));
+    EXPECT_EQ(encode_scene(*load_scene(current / "showcase.scene.bin", cache).value),
+              testing::read_text(current / "showcase.scene.bin"));
+    const std::string snapshot = testing::read_text(current / "showcase.snapshot.bin");
     const Loaded<Snapshot> loaded = decode_snapshot(snapshot, "showcase.snapshot.bin");
     ASSERT_TRUE(loaded.ok());
     EXPECT_EQ(encode_snapshot(*loaded.value), snapshot);
