@@ -171,6 +171,12 @@ struct Boundary {
     float sphere_radius = 10.0f;          ///< sphere: (unit: m, > 0)
     vec3 box_min{-10.0f};                 ///< box: (unit: m)
     vec3 box_max{10.0f};                  ///< box: (unit: m, > box_min on every axis)
+    /// contain: Coulomb friction of the walls, combined with the particle's
+    /// own coefficients by the geometric mean as a world collider's are
+    /// (docs/physics.md). Frictionless by default, as before version 3.
+    /// (>= 0; dynamic <= static)
+    float static_friction = 0.0f;
+    float dynamic_friction = 0.0f;
     bool operator==(const Boundary&) const = default;
 };
 
@@ -197,6 +203,11 @@ struct Collider {
     /// dynamic <= static)
     float static_friction = 0.6f;
     float dynamic_friction = 0.5f;
+    /// The same coefficients act between two particles of the emitter in
+    /// inter-collisions, so a pile keeps its slope instead of spreading flat.
+    /// Files of version 2 and older had no friction between particles and
+    /// read with this off.
+    bool friction_between_particles = true;
     bool operator==(const Collider&) const = default;
 };
 

@@ -34,13 +34,20 @@ struct EmitterStats {
     std::uint32_t inter_collisions = 0;     ///< touching pairs resolved in the last update
     std::uint32_t boundary_collisions = 0;  ///< boundary hits (bounces and kills) in the last update
     std::uint32_t collider_hits = 0;        ///< particles touching a world collider in the last update
-    float max_distance = 0.0f;              ///< furthest particle from the emitter (unit: m)
-    float max_speed = 0.0f;                 ///< (unit: m/s)
-    Aabb bounds;                            ///< world-space box around the live particles (see BoundsMethod)
-    double total_time = 0.0;                ///< emitter time since play, time multiplier applied (unit: s)
-    bool emitting = false;                  ///< playing, past the start delay and not finished
-    vec3 parent_position{0.0f};             ///< the instance transform's position (unit: m)
-    vec3 parent_velocity{0.0f};             ///< as set by the host (unit: m/s)
+    /// Substeps of the last update with inter-collisions: collision_substeps,
+    /// or more for fast particles (WorldSettings::max_collision_substeps).
+    std::uint32_t substeps = 0;
+    /// The closing speed up to which any head-on pair of the last update met
+    /// in a substep: 2 (r_a + r_b) x substeps / dt for its smallest pair.
+    /// Below twice max_speed, the substep cap held (unit: m/s)
+    float safe_closing_speed = 0.0f;
+    float max_distance = 0.0f;   ///< furthest particle from the emitter (unit: m)
+    float max_speed = 0.0f;      ///< (unit: m/s)
+    Aabb bounds;                 ///< world-space box around the live particles (see BoundsMethod)
+    double total_time = 0.0;     ///< emitter time since play, time multiplier applied (unit: s)
+    bool emitting = false;       ///< playing, past the start delay and not finished
+    vec3 parent_position{0.0f};  ///< the instance transform's position (unit: m)
+    vec3 parent_velocity{0.0f};  ///< as set by the host (unit: m/s)
     PhaseTimes phases;
 };
 

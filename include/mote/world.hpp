@@ -69,6 +69,15 @@ struct WorldSettings {
     /// before gravity compresses it: per millisecond they settle piles far
     /// better than more iterations (docs/benchmarks.md). (1 .. 64)
     std::uint32_t collision_substeps = 8;
+    /// Fast pairs: detection is discrete, so two particles closing faster
+    /// than 2 (r_a + r_b) x substeps / dt can pass through each other between
+    /// two substeps. An update whose fastest particles could (two of them
+    /// head-on, at its fastest speed each) takes more substeps than
+    /// collision_substeps, enough for those to meet, at most this many
+    /// (EmitterStats::substeps and safe_closing_speed report what it took).
+    /// At or below collision_substeps: never more. Files of version 2 and
+    /// older read with 1. (1 .. 64)
+    std::uint32_t max_collision_substeps = 64;
     CollisionScheme collision_scheme = CollisionScheme::gauss_seidel;
     BoundsMethod bounds_method = BoundsMethod::exact;
     /// Contacts closing slower than this do not bounce: restitution is taken

@@ -80,7 +80,12 @@ void ColliderGrid::build(const std::vector<PlacedCollider>& colliders) {
         if (bounded(colliders[k].bounds)) each_cell(colliders[k].bounds, [&](std::size_t c) { items_[fill[c]++] = k; });
     }
     occupied_.resize(cells);
-    for (std::size_t c = 0; c < cells; ++c) occupied_[c] = start_[c + 1] > start_[c] ? 1 : 0;
+    std::uint32_t fullest = 0;
+    for (std::size_t c = 0; c < cells; ++c) {
+        occupied_[c] = start_[c + 1] > start_[c] ? 1 : 0;
+        fullest = std::max(fullest, start_[c + 1] - start_[c]);
+    }
+    scratch_capacity_ = unbounded_.size() + std::size_t{kMaxLookupCells} * fullest;
 }
 
 std::span<const std::uint32_t> ColliderGrid::gather(int x0, int x1, int y0, int y1, int z0, int z1,

@@ -54,6 +54,10 @@ public:
         return planes | (inside & ((!single) | listed));
     }
 
+    /// The most a gather can write into candidates()' scratch before it
+    /// removes duplicates: a scratch of that capacity never grows.
+    std::size_t scratch_capacity() const { return scratch_capacity_; }
+
     /// Whether collider k's swept box meets [lo, hi] (kept here, packed, for the lookups).
     bool meets(std::uint32_t k, vec3 lo, vec3 hi) const {
         const Aabb& b = boxes_[k];
@@ -74,9 +78,10 @@ private:
     std::vector<std::uint32_t> items_;      // collider indices, ascending in each cell
     std::vector<std::uint32_t> all_;        // 0 .. n-1
     std::vector<std::uint8_t> occupied_;    // per cell: 1 if it lists a collider
-    std::vector<Aabb> boxes_;               // per collider: its swept box
-    std::vector<float> widths_;             // scratch of build()
-    std::vector<std::uint32_t> cursors_;    // scratch of build(): per cell, where its next item goes
+    std::size_t scratch_capacity_ = 0;
+    std::vector<Aabb> boxes_;             // per collider: its swept box
+    std::vector<float> widths_;           // scratch of build()
+    std::vector<std::uint32_t> cursors_;  // scratch of build(): per cell, where its next item goes
     vec3 origin_{0.0f};
     float inverse_cell_ = 0.0f;
     int nx_ = 0, ny_ = 0, nz_ = 0;

@@ -70,7 +70,7 @@ KERNEL_ATTR void KERNEL_NAME(predict_range)(CollisionParticles& p, std::uint8_t*
     out.max_radius = max_radius, out.displacement2 = displacement2, out.speed2 = speed2;
 }
 
-template <BoundaryType Shape, bool Kill, bool RadiusColumn>
+template <BoundaryType Shape, bool Kill, bool Friction, bool RadiusColumn>
 KERNEL_ATTR void KERNEL_NAME(project_range)(CollisionParticles& p, std::uint8_t* __restrict dead,
                                             std::uint32_t* __restrict hits, const Walls& w, std::uint32_t begin,
                                             std::uint32_t end, std::uint32_t& out) {
@@ -83,6 +83,9 @@ KERNEL_ATTR void KERNEL_NAME(project_range)(CollisionParticles& p, std::uint8_t*
     const float* __restrict vx = p.vx;
     const float* __restrict vy = p.vy;
     const float* __restrict vz = p.vz;
+    const float* __restrict sx = p.sx;
+    const float* __restrict sy = p.sy;
+    const float* __restrict sz = p.sz;
     const float* __restrict radius = p.radius.data;
     const float radius_constant = p.radius.constant;
     std::uint32_t count = 0;
@@ -90,8 +93,9 @@ KERNEL_ATTR void KERNEL_NAME(project_range)(CollisionParticles& p, std::uint8_t*
     for (std::size_t i = begin; i < end; ++i) {
         const bool live = Kill ? dead[i] == 0 : true;
         Moving m{x[i], y[i], z[i], tx[i], ty[i], tz[i], vx[i], vy[i], vz[i], hits[i]};
+        if constexpr (Friction) m.sx = sx[i], m.sy = sy[i], m.sz = sz[i];
         const float r = RadiusColumn ? radius[i] : radius_constant;
-        const std::uint32_t touched = project<Shape, Kill>(w, r, m);
+        const std::uint32_t touched = project<Shape, Kill, Friction>(w, r, m);
         count += (live & ((touched & kWallBits) != 0)) ? 1u : 0u;
         if constexpr (Kill) {
             dead[i] = static_cast<std::uint8_t>(dead[i] | static_cast<std::uint8_t>(touched != 0));
@@ -104,7 +108,7 @@ KERNEL_ATTR void KERNEL_NAME(project_range)(CollisionParticles& p, std::uint8_t*
     out = count;
 }
 
-template <BoundaryType Shape, bool Kill, bool RadiusColumn, bool Measure>
+template <BoundaryType Shape, bool Kill, bool Friction, bool RadiusColumn, bool Measure>
 KERNEL_ATTR void KERNEL_NAME(derive_range)(CollisionParticles& p, std::uint8_t* __restrict dead,
                                            std::uint32_t* __restrict hits, const Walls& w, vec3 origin,
                                            std::uint32_t begin, std::uint32_t end, DeriveOut& out) {
@@ -128,9 +132,9 @@ KERNEL_ATTR void KERNEL_NAME(derive_range)(CollisionParticles& p, std::uint8_t* 
 #pragma omp simd reduction(max : d2, s2, hix, hiy, hiz) reduction(min : lox, loy, loz)
     for (std::size_t i = begin; i < end; ++i) {
         const float bx = vx[i], by = vy[i], bz = vz[i];
-        Moving m{x[i], y[i], z[i], tx[i], ty[i], tz[i], bx, by, bz, hits[i]};
+        Moving m{x[i], y[i], z[i], tx[i], ty[i], tz[i], bx, by, bz, hits[i], sx[i], sy[i], sz[i]};
         const float r = RadiusColumn ? radius[i] : radius_constant;
-        const std::uint32_t now_touched = project<Shape, Kill>(w, r, m);
+        const std::uint32_t now_touched = project<Shape, Kill, Friction>(w, r, m);
         bool live = Kill ? dead[i] == 0 : true;  // see project_range
         const float qx = m.qx, qy = m.qy, qz = m.qz;
         // The motion the contacts made: all they moved it by, but the moves that were no motion.

@@ -15,6 +15,7 @@
 
 #include "boundary_shapes.hpp"
 #include "dispatch.hpp"
+#include "friction.hpp"
 #include "ranges.hpp"
 #include "refill.hpp"
 #include "select.hpp"
@@ -50,16 +51,44 @@ struct Walls {
     Boundary b;
     vec3 n{0.0f, 1.0f, 0.0f};  // plane
     float e = 0.0f, threshold = 0.0f;
+    float mu_s = 0.0f, mu_d = 0.0f;  // the walls' friction with the particles' (friction.hpp)
+    float h = 0.0f;                  // the substep
 };
 
 // A particle as the boundary sees it: where it is (q), what moved it without
-// motion this substep (t) and its velocity before the substep (v).
+// motion this substep (t), its velocity over the substep (v) and where the
+// prediction put it (s; read for friction only).
 struct Moving {
     float qx, qy, qz;
     float tx, ty, tz;
     float vx, vy, vz;
     std::uint32_t flags;  // kTeleported: an impact moved it this substep
+    float sx = 0.0f, sy = 0.0f, sz = 0.0f;
+    /// Its motion over the substep so far, along one axis: from where it
+    /// started (s - v h), less what moved it without motion.
+    float motion_x(float h) const { return qx - (sx - vx * h) - tx; }
+    float motion_y(float h) const { return qy - (sy - vy * h) - ty; }
+    float motion_z(float h) const { return qz - (sz - vz * h) - tz; }
 };
+
+// Friction on a wall of inward normal n that pushed the particle by `push`
+// (friction.hpp): its motion along the wall is cut.
+inline void rub(const Walls& w, float nx, float ny, float nz, float push, Moving& m) {
+    const float dx = m.motion_x(w.h), dy = m.motion_y(w.h), dz = m.motion_z(w.h);
+    const float dn = dx * nx + dy * ny + dz * nz;
+    const float ux = dx - dn * nx, uy = dy - dn * ny, uz = dz - dn * nz;
+    const float scale = friction_scale(std::sqrt(ux * ux + uy * uy + uz * uz), push, w.mu_s, w.mu_d);
+    m.qx -= ux * scale, m.qy -= uy * scale, m.qz -= uz * scale;
+}
+
+// The same on a box wall across axis `axis`: the motion along the other two.
+inline void rub_box(const Walls& w, int axis, float push, Moving& m) {
+    const float dx = axis == 0 ? 0.0f : m.motion_x(w.h);
+    const float dy = axis == 1 ? 0.0f : m.motion_y(w.h);
+    const float dz = axis == 2 ? 0.0f : m.motion_z(w.h);
+    const float scale = friction_scale(std::sqrt(dx * dx + dy * dy + dz * dz), push, w.mu_s, w.mu_d);
+    m.qx -= dx * scale, m.qy -= dy * scale, m.qz -= dz * scale;
+}
 
 // A push back inside is motion, as for a pair (pair_constraints.hpp), but for
 // an impact (closing faster than the threshold: the wall's bounce comes in
@@ -79,9 +108,10 @@ inline std::uint32_t clamp_axis(float& q, float& t, float v, bool carried, float
     return (below ? low_bit : 0u) | (above ? high_bit : 0u) | (teleport > 0.0f ? kTeleported : 0u);
 }
 
-// Moves a centre inside the boundary (contain), or says it is outside (kill).
-// Returns the wall bits touched; for a kill boundary, 1 if outside.
-template <BoundaryType Shape, bool Kill>
+// Moves a centre inside the boundary (contain), with the walls' friction if
+// `Friction`, or says it is outside (kill). Returns the wall bits touched;
+// for a kill boundary, 1 if outside.
+template <BoundaryType Shape, bool Kill, bool Friction>
 inline std::uint32_t project(const Walls& w, float r, Moving& m) {
     if constexpr (Shape == BoundaryType::plane) {
         const float c = plane_clearance(w.n, w.b.plane_distance, m.qx, m.qy, m.qz, r);
@@ -93,6 +123,7 @@ inline std::uint32_t project(const Walls& w, float r, Moving& m) {
             const float teleport = impact ? push : 0.0f;
             m.qx += w.n.x * push, m.qy += w.n.y * push, m.qz += w.n.z * push;
             m.tx += w.n.x * teleport, m.ty += w.n.y * teleport, m.tz += w.n.z * teleport;
+            if constexpr (Friction) rub(w, w.n.x, w.n.y, w.n.z, push, m);
             return (outside ? kHitSurface : 0u) | (teleport > 0.0f ? kTeleported : 0u);
         }
         return outside ? kHitSurface : 0u;
@@ -110,6 +141,14 @@ inline std::uint32_t project(const Walls& w, float r, Moving& m) {
             const float scale = outside ? room * inv : 1.0f;  // outside: d > room >= 0
             m.qx = c.x + dx * scale, m.qy = c.y + dy * scale, m.qz = c.z + dz * scale;
             m.tx -= dx * inv * teleport, m.ty -= dy * inv * teleport, m.tz -= dz * inv * teleport;
+            if constexpr (Friction) {
+                rub(w, -dx * inv, -dy * inv, -dz * inv, outside ? d - room : 0.0f, m);
+                // A rub along the tangent plane leaves the sphere by a hair: back onto it.
+                const float ex = m.qx - c.x, ey = m.qy - c.y, ez = m.qz - c.z;
+                const float e2 = ex * ex + ey * ey + ez * ez;
+                const float back = e2 > room * room ? room / std::sqrt(e2) : 1.0f;
+                m.qx = c.x + ex * back, m.qy = c.y + ey * back, m.qz = c.z + ez * back;
+            }
             return (outside ? kHitSurface : 0u) | (teleport > 0.0f ? kTeleported : 0u);
         }
         return outside ? kHitSurface : 0u;
@@ -123,9 +162,21 @@ inline std::uint32_t project(const Walls& w, float r, Moving& m) {
             return outside ? 1u : 0u;
         } else {
             const bool carried = (m.flags & kTeleported) != 0;
-            return clamp_axis(m.qx, m.tx, m.vx, carried, w.threshold, rx, kHitLow[0], kHitHigh[0]) |
-                   clamp_axis(m.qy, m.ty, m.vy, carried, w.threshold, ry, kHitLow[1], kHitHigh[1]) |
-                   clamp_axis(m.qz, m.tz, m.vz, carried, w.threshold, rz, kHitLow[2], kHitHigh[2]);
+            const float bx = m.qx, by = m.qy, bz = m.qz;
+            const std::uint32_t touched =
+                clamp_axis(m.qx, m.tx, m.vx, carried, w.threshold, rx, kHitLow[0], kHitHigh[0]) |
+                clamp_axis(m.qy, m.ty, m.vy, carried, w.threshold, ry, kHitLow[1], kHitHigh[1]) |
+                clamp_axis(m.qz, m.tz, m.vz, carried, w.threshold, rz, kHitLow[2], kHitHigh[2]);
+            if constexpr (Friction) {
+                // Each wall touched rubs the motion along it, the x walls first;
+                // a rub back towards where the particle came from must not take
+                // it out through another wall (a corner).
+                const float px = std::abs(m.qx - bx), py = std::abs(m.qy - by), pz = std::abs(m.qz - bz);
+                rub_box(w, 0, px, m), rub_box(w, 1, py, m), rub_box(w, 2, pz, m);
+                m.qx = std::clamp(m.qx, rx.lo, rx.hi), m.qy = std::clamp(m.qy, ry.lo, ry.hi);
+                m.qz = std::clamp(m.qz, rz.lo, rz.hi);
+            }
+            return touched;
         }
     } else {
         return 0u;
@@ -204,7 +255,7 @@ struct DeriveOut {
 #define MOTE_PICK(name, ...) (&name##_sse2<__VA_ARGS__>)
 #endif
 
-Walls walls_of(const BoundaryPass& pass) {
+Walls walls_of(const BoundaryPass& pass, float h) {
     Walls w;
     if (pass.boundary != nullptr) {
         w.b = *pass.boundary;
@@ -212,29 +263,29 @@ Walls walls_of(const BoundaryPass& pass) {
         w.e = w.b.restitution;
     }
     w.threshold = pass.restitution_threshold;
+    w.mu_s = pass.static_friction, w.mu_d = pass.dynamic_friction;
+    w.h = h;
     return w;
 }
 
-// Calls f(shape, kill) with the pass's boundary as compile-time values.
+// Calls f(shape, kill, friction) with the pass's boundary as compile-time
+// values (friction only where it contains).
 template <class F>
 void with_boundary(const BoundaryPass& pass, F&& f) {
     const BoundaryType shape = pass.boundary != nullptr ? pass.boundary->type : BoundaryType::none;
     const bool kill = pass.boundary != nullptr && pass.boundary->effect == BoundaryEffect::kill;
+    const bool friction = pass.static_friction > 0.0f;
     using Shape = BoundaryType;
+    const auto effect = [&](auto shape_constant) {
+        if (kill) return f(shape_constant, std::true_type{}, std::false_type{});
+        if (friction) return f(shape_constant, std::false_type{}, std::true_type{});
+        return f(shape_constant, std::false_type{}, std::false_type{});
+    };
     switch (shape) {
-        case Shape::none: f(std::integral_constant<Shape, Shape::none>{}, std::false_type{}); return;
-        case Shape::plane:
-            kill ? f(std::integral_constant<Shape, Shape::plane>{}, std::true_type{})
-                 : f(std::integral_constant<Shape, Shape::plane>{}, std::false_type{});
-            return;
-        case Shape::sphere:
-            kill ? f(std::integral_constant<Shape, Shape::sphere>{}, std::true_type{})
-                 : f(std::integral_constant<Shape, Shape::sphere>{}, std::false_type{});
-            return;
-        case Shape::box:
-            kill ? f(std::integral_constant<Shape, Shape::box>{}, std::true_type{})
-                 : f(std::integral_constant<Shape, Shape::box>{}, std::false_type{});
-            return;
+        case Shape::none: f(std::integral_constant<Shape, Shape::none>{}, std::false_type{}, std::false_type{}); return;
+        case Shape::plane: effect(std::integral_constant<Shape, Shape::plane>{}); return;
+        case Shape::sphere: effect(std::integral_constant<Shape, Shape::sphere>{}); return;
+        case Shape::box: effect(std::integral_constant<Shape, Shape::box>{}); return;
     }
 }
 
@@ -276,13 +327,13 @@ std::uint32_t project_boundary(CollisionParticles& p, std::uint8_t* dead, std::u
     using Fn = void (*)(CollisionParticles&, std::uint8_t*, std::uint32_t*, const Walls&, std::uint32_t, std::uint32_t,
                         std::uint32_t&);
     Fn fn = nullptr;
-    with_boundary(pass, [&](auto shape, auto kill) {
+    with_boundary(pass, [&](auto shape, auto kill, auto friction) {
         constexpr BoundaryType Shape = decltype(shape)::value;
-        constexpr bool Kill = decltype(kill)::value;
-        fn = p.radius.data != nullptr ? MOTE_PICK(project_range, Shape, Kill, true)
-                                      : MOTE_PICK(project_range, Shape, Kill, false);
+        constexpr bool Kill = decltype(kill)::value, Friction = decltype(friction)::value;
+        fn = p.radius.data != nullptr ? MOTE_PICK(project_range, Shape, Kill, Friction, true)
+                                      : MOTE_PICK(project_range, Shape, Kill, Friction, false);
     });
-    const Walls w = walls_of(pass);
+    const Walls w = walls_of(pass, p.dt);
     thread_local std::vector<std::uint32_t> outs;
     run_ranges(p.count, tasks, outs, [&](std::uint32_t begin, std::uint32_t end, std::uint32_t& out) {
         fn(p, dead, hits, w, begin, end, out);
@@ -297,15 +348,15 @@ DeriveResult derive(CollisionParticles& p, std::uint8_t* dead, std::uint32_t* hi
     using Fn = void (*)(CollisionParticles&, std::uint8_t*, std::uint32_t*, const Walls&, vec3, std::uint32_t,
                         std::uint32_t, DeriveOut&);
     Fn fn = nullptr;
-    with_boundary(pass.boundary, [&](auto shape, auto kill) {
+    with_boundary(pass.boundary, [&](auto shape, auto kill, auto friction) {
         fn = with_bools(
             [](auto radius_column, auto measure) -> Fn {
-                return MOTE_PICK(derive_range, decltype(shape)::value, decltype(kill)::value,
+                return MOTE_PICK(derive_range, decltype(shape)::value, decltype(kill)::value, decltype(friction)::value,
                                  decltype(radius_column)::value, decltype(measure)::value);
             },
             p.radius.data != nullptr, pass.measure);
     });
-    const Walls w = walls_of(pass.boundary);
+    const Walls w = walls_of(pass.boundary, p.dt);
     thread_local std::vector<DeriveOut> outs;
     run_ranges(p.count, tasks, outs, [&](std::uint32_t begin, std::uint32_t end, DeriveOut& out) {
         fn(p, dead, hits, w, pass.origin, begin, end, out);

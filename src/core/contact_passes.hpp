@@ -48,6 +48,9 @@ PredictResult predict(CollisionParticles& p, std::uint8_t* dead, std::uint32_t* 
 struct BoundaryPass {
     const Boundary* boundary = nullptr;  ///< null: none
     float restitution_threshold = 0.0f;
+    /// The walls' friction combined with the particles' (0: frictionless).
+    float static_friction = 0.0f;
+    float dynamic_friction = 0.0f;
 };
 
 /// Projects the live particles inside the boundary (or flags those outside a

@@ -7,6 +7,7 @@
 #include <cmath>
 
 #include "contact_passes.hpp"
+#include "material_rules.hpp"
 #include "update_frame.hpp"
 
 namespace mote::detail {
@@ -53,6 +54,10 @@ CollisionParticles collision_view(EmitterInstance& instance, const UpdateSetting
     c.max_radius = constant_radius(d);
     c.contact_margin =
         d.physics.collider.type == ColliderType::point ? d.physics.collider.point_contact_distance : 0.0f;
+    if (d.physics.collider.friction_between_particles) {  // one material: the pair's is the particles'
+        c.static_friction = d.physics.collider.static_friction;
+        c.dynamic_friction = d.physics.collider.dynamic_friction;
+    }
     return c;
 }
 
@@ -75,9 +80,11 @@ MotionOutcome contact_phase(EmitterInstance& instance, const UpdateFrame& frame,
     scratch.fit(pool.capacity());
     PoolColumns columns{pool, instance.dead, {{&scratch.sx, &scratch.sy, &scratch.sz}}};
     const float h = frame.step / float(frame.substeps);
-    const BoundaryPass boundary{
-        frame.collides && d.physics.boundary.type != BoundaryType::none ? &d.physics.boundary : nullptr,
-        settings.restitution_threshold};
+    const Boundary& walls = d.physics.boundary;
+    const BoundaryPass boundary{frame.collides && walls.type != BoundaryType::none ? &walls : nullptr,
+                                settings.restitution_threshold,
+                                combine_friction(walls.static_friction, d.physics.collider.static_friction),
+                                combine_friction(walls.dynamic_friction, d.physics.collider.dynamic_friction)};
     MotionOutcome out;
     const bool world = !instance.placed.empty();
     if (world) instance.world_contacts.fit(pool.capacity());

@@ -68,6 +68,7 @@ struct UpdateSettings {
     float max_depenetration_speed = 10.0f;
     std::uint32_t collision_iterations = 1;
     std::uint32_t collision_substeps = 1;
+    std::uint32_t max_collision_substeps = 1;
     CollisionScheme collision_scheme = CollisionScheme::gauss_seidel;
     TaskSystem* tasks = nullptr;             // never null
     const ColliderSet* colliders = nullptr;  // the world's; null when it has none

@@ -15,6 +15,8 @@
 #include "emitter_instance.hpp"
 #include "emitter_spawn.hpp"
 #include "free_update.hpp"
+#include "material_rules.hpp"
+#include "select.hpp"
 #include "update_frame.hpp"
 
 namespace mote::detail {
@@ -50,6 +52,30 @@ UpdateFrame frame_of(const EmitterInstance& instance, float dt, const UpdateSett
     f.origin = local ? vec3{0.0f} : instance.transform.position;
     f.substeps = f.inter ? settings.collision_substeps : 1;
     return f;
+}
+
+// Substeps for the fast pairs (WorldSettings::max_collision_substeps): two
+// particles closing head-on at w meet in some substep of h if w h <= 2 reach,
+// their contact distance; w is at most twice the fastest speed the update
+// can reach. Point colliders of no contact distance cannot be helped.
+void fit_substeps(const EmitterInstance& instance, const UpdateSettings& settings, UpdateFrame& f) {
+    const Collider& c = instance.active.physics.collider;
+    const float reach = c.type == ColliderType::point ? c.point_contact_distance : 2.0f * c.radius.lowest();
+    f.safe_closing_speed = f.step > 0.0f ? 2.0f * reach * float(f.substeps) / f.step : 0.0f;
+    if (settings.max_collision_substeps <= f.substeps || !(reach > 0.0f) || !(f.step > 0.0f)) return;
+    const ParticlePool& pool = instance.pool;
+    const float* __restrict vx = pool.vx.data();
+    const float* __restrict vy = pool.vy.data();
+    const float* __restrict vz = pool.vz.data();
+    float speed2 = 0.0f;
+#pragma omp simd reduction(max : speed2)
+    for (std::size_t i = 0; i < pool.size; ++i) speed2 = greater(speed2, vx[i] * vx[i] + vy[i] * vy[i] + vz[i] * vz[i]);
+    const float fastest = std::sqrt(speed2) + glm::length(f.acceleration) * f.step;
+    const float needed = std::ceil(2.0f * fastest * f.step / (2.0f * reach));
+    const auto cap = static_cast<float>(settings.max_collision_substeps);
+    if (!(needed > float(f.substeps))) return;
+    f.substeps = static_cast<std::uint32_t>(needed < cap ? needed : cap);
+    f.safe_closing_speed = 2.0f * reach * float(f.substeps) / f.step;
 }
 
 void spawn_phase(EmitterInstance& instance, const UpdateFrame& f) {
@@ -100,6 +126,8 @@ MotionOutcome free_phase(EmitterInstance& instance, const UpdateFrame& f, const 
     pass.now = static_cast<float>(f.t1);
     pass.restitution_threshold = settings.restitution_threshold;
     pass.boundary = f.collides && d.physics.boundary.type != BoundaryType::none ? &d.physics.boundary : nullptr;
+    pass.static_friction = combine_friction(d.physics.boundary.static_friction, d.physics.collider.static_friction);
+    pass.dynamic_friction = combine_friction(d.physics.boundary.dynamic_friction, d.physics.collider.dynamic_friction);
     pass.exact_box = settings.bounds_method == BoundsMethod::exact;
     pass.origin = f.origin;
     pass.lifetime = column_ref(pool.lifetime, constant_lifetime(d));
@@ -140,9 +168,11 @@ void remove_phase(EmitterInstance& instance, const MotionOutcome& motion, const 
 // Fills max distance, max speed and bounds from the motion's measurements,
 // made in the simulation space around the emitter (with the box when the
 // method is exact).
-void stats_phase(EmitterInstance& instance, const MotionOutcome& motion, BoundsMethod method) {
+void stats_phase(EmitterInstance& instance, const UpdateFrame& f, const MotionOutcome& motion, BoundsMethod method) {
     const EmitterDesc& d = instance.active;
     EmitterStats& s = instance.stats;
+    s.substeps = f.inter ? f.substeps : 0;
+    s.safe_closing_speed = f.inter ? f.safe_closing_speed : 0.0f;
     s.inter_collisions = motion.inter_collisions;
     s.boundary_collisions = motion.boundary_hits;
     s.collider_hits = motion.collider_hits;
@@ -181,8 +211,9 @@ void update_emitter(EmitterInstance& instance, float dt, const UpdateSettings& s
     if (!begin_update(instance)) return;
     PhaseTimer timer;
     EmitterStats& stats = instance.stats;
-    const UpdateFrame frame = frame_of(instance, dt, settings);
+    UpdateFrame frame = frame_of(instance, dt, settings);
     spawn_phase(instance, frame);
+    if (frame.inter) fit_substeps(instance, settings, frame);
     place_phase(instance, frame, settings);
     timer.lap(stats.phases.spawn_ms);
     const MotionOutcome motion =
@@ -191,7 +222,7 @@ void update_emitter(EmitterInstance& instance, float dt, const UpdateSettings& s
     instance.clock = frame.t1;
     remove_phase(instance, motion, settings);
     timer.lap(stats.phases.compact_ms);
-    stats_phase(instance, motion, settings.bounds_method);
+    stats_phase(instance, frame, motion, settings.bounds_method);
     timer.lap(stats.phases.stats_ms);
     refresh_passive_stats(instance);
 }

@@ -13,6 +13,7 @@
 #include "mote/tasks.hpp"
 
 #include "boundary_shapes.hpp"
+#include "friction.hpp"
 #include "refill.hpp"
 #include "select.hpp"
 #include "simd.hpp"
@@ -44,34 +45,35 @@ struct RangeOut {
 
 using RangeFn = void (*)(ParticlePool&, const FreeUpdate&, std::uint8_t*, std::uint32_t, std::uint32_t, RangeOut&);
 
-template <BoundaryType Shape, bool Kill, bool Ages, bool RadiusColumn, bool LifetimeColumn, bool Measure>
+template <BoundaryType Shape, bool Kill, bool Friction, bool Ages, bool RadiusColumn, bool LifetimeColumn, bool Measure>
 RangeFn kernel() {
 #if MOTE_HAS_AVX2_KERNELS
-    if (simd() == Simd::avx2) return &range_pass_avx2<Shape, Kill, Ages, RadiusColumn, LifetimeColumn, Measure>;
+    if (simd() == Simd::avx2)
+        return &range_pass_avx2<Shape, Kill, Friction, Ages, RadiusColumn, LifetimeColumn, Measure>;
 #endif
-    return &range_pass_sse2<Shape, Kill, Ages, RadiusColumn, LifetimeColumn, Measure>;
+    return &range_pass_sse2<Shape, Kill, Friction, Ages, RadiusColumn, LifetimeColumn, Measure>;
 }
 
-template <BoundaryType Shape, bool Kill, bool Ages, bool RadiusColumn, bool LifetimeColumn>
+template <BoundaryType Shape, bool Kill, bool Friction, bool Ages, bool RadiusColumn, bool LifetimeColumn>
 RangeFn pick_measure(bool measure) {
-    return measure ? kernel<Shape, Kill, Ages, RadiusColumn, LifetimeColumn, true>()
-                   : kernel<Shape, Kill, Ages, RadiusColumn, LifetimeColumn, false>();
+    return measure ? kernel<Shape, Kill, Friction, Ages, RadiusColumn, LifetimeColumn, true>()
+                   : kernel<Shape, Kill, Friction, Ages, RadiusColumn, LifetimeColumn, false>();
 }
 
-template <BoundaryType Shape, bool Kill, bool Ages, bool RadiusColumn>
+template <BoundaryType Shape, bool Kill, bool Friction, bool Ages, bool RadiusColumn>
 RangeFn pick_lifetime(bool lifetime_column, bool measure) {
-    return lifetime_column ? pick_measure<Shape, Kill, Ages, RadiusColumn, true>(measure)
-                           : pick_measure<Shape, Kill, Ages, RadiusColumn, false>(measure);
+    return lifetime_column ? pick_measure<Shape, Kill, Friction, Ages, RadiusColumn, true>(measure)
+                           : pick_measure<Shape, Kill, Friction, Ages, RadiusColumn, false>(measure);
 }
 
-template <BoundaryType Shape, bool Kill>
+template <BoundaryType Shape, bool Kill, bool Friction>
 RangeFn pick(bool ages, bool radius_column, bool lifetime_column, bool measure) {
     if (ages) {
-        return radius_column ? pick_lifetime<Shape, Kill, true, true>(lifetime_column, measure)
-                             : pick_lifetime<Shape, Kill, true, false>(lifetime_column, measure);
+        return radius_column ? pick_lifetime<Shape, Kill, Friction, true, true>(lifetime_column, measure)
+                             : pick_lifetime<Shape, Kill, Friction, true, false>(lifetime_column, measure);
     }
-    return radius_column ? pick_lifetime<Shape, Kill, false, true>(false, measure)
-                         : pick_lifetime<Shape, Kill, false, false>(false, measure);
+    return radius_column ? pick_lifetime<Shape, Kill, Friction, false, true>(false, measure)
+                         : pick_lifetime<Shape, Kill, Friction, false, false>(false, measure);
 }
 
 RangeFn select(const FreeUpdate& u) {
@@ -79,19 +81,20 @@ RangeFn select(const FreeUpdate& u) {
     const bool lifetime_column = u.lifetime.data != nullptr;
     const BoundaryType shape = u.boundary != nullptr ? u.boundary->type : BoundaryType::none;
     const bool kill = u.boundary != nullptr && u.boundary->effect == BoundaryEffect::kill;
+    const bool friction = !kill && u.static_friction > 0.0f;
+    const auto walls = [&](auto shape_constant) {
+        constexpr BoundaryType Shape = decltype(shape_constant)::value;
+        if (kill) return pick<Shape, true, false>(u.ages, radius_column, lifetime_column, u.measure);
+        if (friction) return pick<Shape, false, true>(u.ages, radius_column, lifetime_column, u.measure);
+        return pick<Shape, false, false>(u.ages, radius_column, lifetime_column, u.measure);
+    };
     switch (shape) {
-        case BoundaryType::none: return pick<BoundaryType::none, false>(u.ages, false, lifetime_column, u.measure);
-        case BoundaryType::plane:
-            return kill ? pick<BoundaryType::plane, true>(u.ages, radius_column, lifetime_column, u.measure)
-                        : pick<BoundaryType::plane, false>(u.ages, radius_column, lifetime_column, u.measure);
-        case BoundaryType::sphere:
-            return kill ? pick<BoundaryType::sphere, true>(u.ages, radius_column, lifetime_column, u.measure)
-                        : pick<BoundaryType::sphere, false>(u.ages, radius_column, lifetime_column, u.measure);
-        case BoundaryType::box:
-            return kill ? pick<BoundaryType::box, true>(u.ages, radius_column, lifetime_column, u.measure)
-                        : pick<BoundaryType::box, false>(u.ages, radius_column, lifetime_column, u.measure);
+        case BoundaryType::none: break;
+        case BoundaryType::plane: return walls(std::integral_constant<BoundaryType, BoundaryType::plane>{});
+        case BoundaryType::sphere: return walls(std::integral_constant<BoundaryType, BoundaryType::sphere>{});
+        case BoundaryType::box: return walls(std::integral_constant<BoundaryType, BoundaryType::box>{});
     }
-    return pick<BoundaryType::none, false>(u.ages, false, lifetime_column, u.measure);
+    return pick<BoundaryType::none, false, false>(u.ages, false, lifetime_column, u.measure);
 }
 
 }  // namespace

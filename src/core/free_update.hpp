@@ -30,6 +30,8 @@ struct FreeUpdate {
     float now = 0.0f;
     const Boundary* boundary = nullptr;  // null: no boundary in this pass
     float restitution_threshold = 0.0f;
+    float static_friction = 0.0f;  // the boundary's, combined with the particles' (0: frictionless)
+    float dynamic_friction = 0.0f;
     ColumnRef radius;
     bool measure = false;  // max distance, max speed and (with exact_box) the box
     bool exact_box = false;

@@ -17,7 +17,19 @@ KERNEL_ATTR inline void KERNEL_NAME(box_axis)(float& p, float& v, float lo, floa
     hit |= static_cast<std::uint32_t>(below | above);
 }
 
-template <BoundaryType Shape, bool Kill, bool Ages, bool RadiusColumn, bool LifetimeColumn, bool Measure>
+// Friction after a bounce off a wall of inward normal n whose normal
+// velocity changed by `change` (friction.hpp): the tangential velocity u_t
+// loses its share, and the update's motion along the wall (u_t dt) as much.
+KERNEL_ATTR inline void KERNEL_NAME(rub)(float& px, float& py, float& pz, float& ux, float& uy, float& uz, float nx,
+                                         float ny, float nz, float change, float dt, float mu_s, float mu_d) {
+    const float un = ux * nx + uy * ny + uz * nz;
+    const float tx = ux - un * nx, ty = uy - un * ny, tz = uz - un * nz;
+    const float cut = friction_scale(std::sqrt(tx * tx + ty * ty + tz * tz), change, mu_s, mu_d);
+    ux -= tx * cut, uy -= ty * cut, uz -= tz * cut;
+    px -= tx * cut * dt, py -= ty * cut * dt, pz -= tz * cut * dt;
+}
+
+template <BoundaryType Shape, bool Kill, bool Friction, bool Ages, bool RadiusColumn, bool LifetimeColumn, bool Measure>
 KERNEL_ATTR void KERNEL_NAME(range_pass)(ParticlePool& pool, const FreeUpdate& u, std::uint8_t* __restrict dead,
                                          std::uint32_t begin, std::uint32_t end, RangeOut& out) {
     float* __restrict x = pool.x.data();
@@ -34,6 +46,7 @@ KERNEL_ATTR void KERNEL_NAME(range_pass)(ParticlePool& pool, const FreeUpdate& u
     const float lifetime_constant = u.lifetime.constant, radius_constant = u.radius.constant;
     const Boundary b = Shape == BoundaryType::none ? Boundary{} : *u.boundary;
     const float e = b.restitution;
+    const float mu_s = u.static_friction, mu_d = u.dynamic_friction;
     const vec3 n = plane_unit_normal(b);
     const vec3 o = u.origin;
 
@@ -70,6 +83,7 @@ KERNEL_ATTR void KERNEL_NAME(range_pass)(ParticlePool& pool, const FreeUpdate& u
                 const float dv = into ? -(1.0f + ev) * vn : 0.0f;
                 px += push * n.x, py += push * n.y, pz += push * n.z;
                 ux += dv * n.x, uy += dv * n.y, uz += dv * n.z;
+                if constexpr (Friction) KERNEL_NAME(rub)(px, py, pz, ux, uy, uz, n.x, n.y, n.z, dv, dt, mu_s, mu_d);
             }
         } else if constexpr (Shape == BoundaryType::sphere) {
             const float room = sphere_room(b, r);
@@ -90,6 +104,7 @@ KERNEL_ATTR void KERNEL_NAME(range_pass)(ParticlePool& pool, const FreeUpdate& u
                 pz = b.sphere_center.z + dz * scale;
                 const float dv = into ? -(1.0f + ev) * vn : 0.0f;
                 ux += dv * nx, uy += dv * ny, uz += dv * nz;
+                if constexpr (Friction) KERNEL_NAME(rub)(px, py, pz, ux, uy, uz, nx, ny, nz, dv, dt, mu_s, mu_d);
             }
         } else if constexpr (Shape == BoundaryType::box) {
             const AxisRange ax = box_axis_range(b.box_min.x, b.box_max.x, r);
@@ -99,9 +114,15 @@ KERNEL_ATTR void KERNEL_NAME(range_pass)(ParticlePool& pool, const FreeUpdate& u
             if constexpr (Kill) {
                 hit = static_cast<std::uint32_t>((px < lx) | (px > hx) | (py < ly) | (py > hy) | (pz < lz) | (pz > hz));
             } else {
+                const float bx = ux, by = uy, bz = uz;
                 KERNEL_NAME(box_axis)(px, ux, lx, hx, e, threshold, hit);
                 KERNEL_NAME(box_axis)(py, uy, ly, hy, e, threshold, hit);
                 KERNEL_NAME(box_axis)(pz, uz, lz, hz, e, threshold, hit);
+                if constexpr (Friction) {  // each wall's bounce rubs the motion along it, the x walls first
+                    KERNEL_NAME(rub)(px, py, pz, ux, uy, uz, 1.0f, 0.0f, 0.0f, std::abs(ux - bx), dt, mu_s, mu_d);
+                    KERNEL_NAME(rub)(px, py, pz, ux, uy, uz, 0.0f, 1.0f, 0.0f, std::abs(uy - by), dt, mu_s, mu_d);
+                    KERNEL_NAME(rub)(px, py, pz, ux, uy, uz, 0.0f, 0.0f, 1.0f, std::abs(uz - bz), dt, mu_s, mu_d);
+                }
             }
         }
         if constexpr (Shape != BoundaryType::none) {

@@ -1,6 +1,7 @@
 #pragma once
 // The rules of a surface's friction, for the colliders' and the particles'
-// coefficients alike: both >= 0, the sliding one at most the sticking one.
+// coefficients alike: both >= 0, the sliding one at most the sticking one;
+// and how two materials' coefficients combine.
 
 #include <cmath>
 #include <string>
@@ -18,5 +19,10 @@ inline void check_friction(Checker& c, const std::string& prefix, float static_f
                format_value(dynamic_friction) + " with static_friction " + format_value(static_friction));
     }
 }
+
+/// The friction of a contact between two materials: the geometric mean
+/// (Box2D's and Jolt's rule), so zero on either side is frictionless and a
+/// material meeting itself keeps its coefficient.
+inline float combine_friction(float a, float b) { return a == b ? a : std::sqrt(a * b); }
 
 }  // namespace mote::detail

@@ -20,6 +20,7 @@ struct UpdateFrame {
     bool kill_boundary = false;
     vec3 origin{0.0f};  ///< max distance is measured from here (the emitter in the simulation space)
     std::uint32_t substeps = 1;
+    float safe_closing_speed = 0.0f;  ///< with inter-collisions: see EmitterStats
 };
 
 struct MotionOutcome {

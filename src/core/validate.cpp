@@ -153,8 +153,11 @@ void check_physics(Checker& c, const Physics& p, const Space& space) {
     c.finite("physics.boundary.sphere_radius", b.sphere_radius);
     c.finite("physics.boundary.box_min", b.box_min);
     c.finite("physics.boundary.box_max", b.box_max);
+    c.finite("physics.boundary.static_friction", b.static_friction);
+    c.finite("physics.boundary.dynamic_friction", b.dynamic_friction);
     if (b.type != BoundaryType::none && b.effect == BoundaryEffect::contain) {
         c.in_range("physics.boundary.restitution", b.restitution, 0.0f, 1.0f);
+        detail::check_friction(c, "physics.boundary.", b.static_friction, b.dynamic_friction);
     }
     if (b.type == BoundaryType::plane) c.non_zero("physics.boundary.plane_normal", b.plane_normal);
     if (b.type == BoundaryType::sphere) c.positive("physics.boundary.sphere_radius", b.sphere_radius);
@@ -204,6 +207,9 @@ std::vector<Problem> validate(const WorldDesc& desc, const std::string& prefix) 
         c.fail("collision_substeps", "must be in [1, 64]", std::to_string(desc.collision_substeps));
     }
     if (desc.threads > 256) c.fail("threads", "must be in [0, 256]", std::to_string(desc.threads));
+    if (desc.max_collision_substeps < 1 || desc.max_collision_substeps > 64) {
+        c.fail("max_collision_substeps", "must be in [1, 64]", std::to_string(desc.max_collision_substeps));
+    }
     if (desc.max_substeps < 1 || desc.max_substeps > 1000) {
         c.fail("max_substeps", "must be in [1, 1000]", std::to_string(desc.max_substeps));
     }

@@ -181,8 +181,6 @@ Aabb spun_bounds(const ColliderDesc& shape, vec3 position) {
     return {position - reach, position + reach};
 }
 
-float combine(float surface, float particle) { return std::sqrt(surface * particle); }
-
 }  // namespace
 
 void place_colliders(const ColliderSet& set, const Collider& collider, bool local, const Transform& frame,
@@ -214,8 +212,8 @@ void place_colliders(const ColliderSet& set, const Collider& collider, bool loca
         const Aabb b = turns ? spun_bounds(p.shape, p.p1) : pose_bounds(p.shape, p.p1, p.q1);
         p.bounds = {glm::min(a.min, b.min), glm::max(a.max, b.max)};
         p.restitution = slot.desc.restitution;
-        p.static_friction = combine(slot.desc.static_friction, collider.static_friction);
-        p.dynamic_friction = combine(slot.desc.dynamic_friction, collider.dynamic_friction);
+        p.static_friction = combine_friction(slot.desc.static_friction, collider.static_friction);
+        p.dynamic_friction = combine_friction(slot.desc.dynamic_friction, collider.dynamic_friction);
         out.push_back(p);
     }
 }

@@ -201,6 +201,7 @@ FreeContactResult collide_free(ParticlePool& pool, ColumnRef radius, const float
         // (most are far from all of them); then those few, one by one.
         thread_local std::vector<std::uint32_t> near_any, scratch;  // reused: no allocation once warm
         near_any.resize(end - begin);
+        scratch.reserve(pass.grid->scratch_capacity());  // on the first update, not when a first long path needs it
         std::uint32_t n = 0;
         for (std::uint32_t i = begin; i < end; ++i) {
             const float r = radius[i];
@@ -247,6 +248,7 @@ std::uint32_t project_world(CollisionParticles& p, const WorldContactPass& pass,
     thread_local std::vector<std::uint32_t> outs;
     run_ranges(p.count, tasks, outs, [&](std::uint32_t begin, std::uint32_t end, std::uint32_t& moved) {
         thread_local std::vector<std::uint32_t> nearby;
+        nearby.reserve(pass.grid->scratch_capacity());
         for (std::uint32_t i = begin; i < end; ++i) {
             if (first) scratch.collider[i] = 0;
             if (p.dead != nullptr && p.dead[i] != 0) continue;

@@ -28,6 +28,7 @@ void World::Impl::update_all(float dt, detail::StepSpan span) {
                                     desc.max_depenetration_speed,
                                     desc.collision_iterations,
                                     desc.collision_substeps,
+                                    desc.max_collision_substeps,
                                     desc.collision_scheme,
                                     &all,
                                     colliders.empty() ? nullptr : &colliders,

@@ -118,6 +118,10 @@ void describe(V& v, T& b) {
     v.field("sphere_radius", b.sphere_radius);
     v.field("box_min", b.box_min);
     v.field("box_max", b.box_max);
+    if (v.since(3)) {  // version 3: friction
+        v.field("static_friction", b.static_friction);
+        v.field("dynamic_friction", b.dynamic_friction);
+    }
 }
 
 template <typename V, Like<Collider> T>
@@ -132,6 +136,13 @@ void describe(V& v, T& c) {
         v.field("layer_mask", c.layer_mask);
         v.field("static_friction", c.static_friction);
         v.field("dynamic_friction", c.dynamic_friction);
+    }
+    if (v.since(3)) {  // version 3: friction between particles
+        v.field("friction_between_particles", c.friction_between_particles);
+    } else {
+        // Only a binary reader of an older file gets here (writers and JSON
+        // readers are always at the current version): those had none.
+        if constexpr (!std::is_const_v<T>) c.friction_between_particles = false;
     }
 }
 
@@ -164,6 +175,11 @@ void describe(V& v, T& w) {
     v.field("solver", w.solver);
     v.field("collision_iterations", w.collision_iterations);
     v.field("collision_substeps", w.collision_substeps);
+    if (v.since(3)) {  // version 3: substeps for fast pairs
+        v.field("max_collision_substeps", w.max_collision_substeps);
+    } else {
+        if constexpr (!std::is_const_v<T>) w.max_collision_substeps = 1;  // a binary file of before: never more
+    }
     v.field("collision_scheme", w.collision_scheme);
     v.field("bounds_method", w.bounds_method);
     v.field("restitution_threshold", w.restitution_threshold);

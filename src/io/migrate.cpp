@@ -14,12 +14,33 @@ namespace {
 // meet), so the step has nothing to change.
 void version_1_to_2(Json&) {}
 
-// Version 3 added fields whose defaults are what version 2 meant (listed in
-// docs/file-format.md), so this step has nothing to change either.
-void version_2_to_3(Json&) {}
+// Version 3 added friction between particles and against the boundary. The
+// boundary's is off by default, as version 2 meant; between particles it is
+// on by default, so a version 2 emitter gets it turned off. Nodes that are
+// not objects are left for the reader to report.
+void no_friction_between_particles(Json& emitter) {
+    if (!emitter.is_object()) return;
+    if (emitter.contains("physics") && !emitter["physics"].is_object()) return;
+    Json& physics = emitter["physics"];
+    if (physics.contains("collider") && !physics["collider"].is_object()) return;
+    physics["collider"]["friction_between_particles"] = false;
+}
 
-constexpr std::array<JsonMigration, 2> kEmitterSteps{{{1, version_1_to_2}, {2, version_2_to_3}}};
-constexpr std::array<JsonMigration, 2> kSceneSteps{{{1, version_1_to_2}, {2, version_2_to_3}}};
+void emitter_2_to_3(Json& root) { no_friction_between_particles(root); }
+
+// A scene's emitters stored inline; those named by path migrate by their own
+// version. Its world took no more substeps than collision_substeps.
+void scene_2_to_3(Json& root) {
+    if (!root.is_object()) return;
+    if (!root.contains("world") || root["world"].is_object()) root["world"]["max_collision_substeps"] = 1u;
+    if (!root.contains("emitters") || !root["emitters"].is_array()) return;
+    for (Json& instance : root["emitters"]) {
+        if (instance.is_object() && instance.contains("emitter")) no_friction_between_particles(instance["emitter"]);
+    }
+}
+
+constexpr std::array<JsonMigration, 2> kEmitterSteps{{{1, version_1_to_2}, {2, emitter_2_to_3}}};
+constexpr std::array<JsonMigration, 2> kSceneSteps{{{1, version_1_to_2}, {2, scene_2_to_3}}};
 static_assert(kEmitterSteps.size() == kEmitterVersion - 1, "one emitter migration per older version");
 static_assert(kSceneSteps.size() == kSceneVersion - 1, "one scene migration per older version");
 

@@ -87,6 +87,7 @@ class ElasticGas : public ::testing::TestWithParam<float> {};
 
 TEST_P(ElasticGas, KeepsItsKineticEnergyForTenSeconds) {
     EmitterDesc d = spheres(0.04f, 1.0f);
+    d.physics.collider.friction_between_particles = false;  // an ideal gas: smooth balls
     d.physics.boundary.type = BoundaryType::box;
     d.physics.boundary.restitution = 1.0f;
     d.physics.boundary.box_min = vec3{0.0f};
@@ -104,6 +105,26 @@ TEST_P(ElasticGas, KeepsItsKineticEnergyForTenSeconds) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Speeds, ElasticGas, ::testing::Values(1.0f, 5.0f));
+
+// With friction between the balls, the same gas only loses energy: friction
+// never adds any (restitution 1, frictionless walls).
+TEST(RoughGas, NeverGainsKineticEnergy) {
+    EmitterDesc d = spheres(0.04f, 1.0f);
+    d.physics.boundary.type = BoundaryType::box;
+    d.physics.boundary.restitution = 1.0f;
+    d.physics.boundary.box_min = vec3{0.0f};
+    d.physics.boundary.box_max = vec3{1.0f};
+    Scene s(d, gas(5.0f, 5), default_quality());
+    double before = kinetic(s.particles());
+    const double start = before;
+    for (int frame = 0; frame < 600; ++frame) {
+        s.world.step(1.0f / 60.0f);
+        const double now = kinetic(s.particles());
+        ASSERT_LE(now, before * 1.001) << "frame " << frame;
+        before = now;
+    }
+    EXPECT_LT(before, 0.99 * start);  // and friction took some
+}
 
 // A particle keeps the restitution it was born with, and one born while
 // inter-collisions were off may have any (a restored state may too): a pair

@@ -133,7 +133,7 @@ long allocations_in_warm_steps(const std::vector<EmitterDesc>& descs, std::uint3
             world.play(world.create_emitter(std::make_shared<EmitterDesc>(shifted), t));
         }
     }
-    test::run(world, 420, 1.0f / 60.0f);  // 7 s: past the first deaths, in the steady state
+    test::run(world, 720, 1.0f / 60.0f);  // 12 s: two lifetimes past the first deaths, in the steady state
     allocations = 0;
     counting = true;
     test::run(world, 60, 1.0f / 60.0f);

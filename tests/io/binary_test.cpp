@@ -113,14 +113,14 @@ TEST(Binary, HostileCountsAreCheckedBeforeAllocating) {
     p.raw(world);
     p.u32(200000);  // the emitter table
     const std::size_t at = 32 + world.size() + 4;
-    EXPECT_EQ(first_message(decode_scene(with_header("SCNE", 2, p.bytes()), "s.bin").diagnostics),
+    EXPECT_EQ(first_message(decode_scene(with_header("SCNE", kSceneVersion, p.bytes()), "s.bin").diagnostics),
               "s.bin: emitter_table: truncated: 200000 emitters need " + std::to_string(200000 * min_desc) +
                   " bytes, 0 left (at byte " + std::to_string(at) + ")");
     detail::ByteWriter q;
     q.raw(world);
     q.u32(250000);
     EXPECT_EQ(
-        first_message(decode_scene(with_header("SCNE", 2, q.bytes()), "s.bin").diagnostics),
+        first_message(decode_scene(with_header("SCNE", kSceneVersion, q.bytes()), "s.bin").diagnostics),
         "s.bin: emitter_table: must hold at most 200000 emitters (at byte " + std::to_string(at) + "), got 250000");
 }
 

@@ -19,13 +19,13 @@ ReadOptions unchecked() {
 }
 
 TEST(EmitterJson, MissingFieldsTakeTheirDefaults) {
-    const Loaded<EmitterDesc> loaded = read_emitter_json(R"({"format": "mote.emitter", "version": 1})", "e.json");
+    const Loaded<EmitterDesc> loaded = read_emitter_json(R"({"format": "mote.emitter", "version": 3})", "e.json");
     ASSERT_TRUE(loaded.ok()) << loaded.report();
     EXPECT_TRUE(loaded.diagnostics.empty());
     EXPECT_EQ(*loaded.value, EmitterDesc{});
 
     const Loaded<EmitterDesc> some = read_emitter_json(
-        R"({"format": "mote.emitter", "version": 1, "physics": {"collider": {"type": "sphere"}}})", "e.json");
+        R"({"format": "mote.emitter", "version": 3, "physics": {"collider": {"type": "sphere"}}})", "e.json");
     ASSERT_TRUE(some.ok()) << some.report();
     EmitterDesc expected;
     expected.physics.collider.type = ColliderType::sphere;

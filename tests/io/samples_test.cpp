@@ -135,6 +135,33 @@ TEST(Samples, Version2FilesHoldTheirColliders) {
     EXPECT_EQ(world.world.colliders().size(), 2u);
 }
 
+// Version 3 added friction between particles (on by default) and substeps
+// for fast pairs: files of before read as they behaved, without either, in
+// JSON (the migration) and binary alike.
+TEST(Samples, OlderFilesReadWithoutTheFrictionBetweenParticlesOrExtraSubsteps) {
+    ResourceCache cache;
+    for (const char* version : {"v1", "v2"}) {
+        const std::filesystem::path folder = kData / version;
+        for (const char* name : {"fountain.emitter.json", "fountain.emitter.bin"}) {
+            const Loaded<EmitterDesc> e = load_emitter(folder / name);
+            ASSERT_TRUE(e.ok()) << e.report();
+            EXPECT_FALSE(e.value->physics.collider.friction_between_particles) << version << "/" << name;
+            EXPECT_EQ(e.value->physics.boundary.static_friction, 0.0f);
+        }
+        for (const char* name : {"showcase.scene.json", "showcase.scene.bin"}) {
+            const Loaded<SceneDesc> scene = load_scene(folder / name, cache);
+            ASSERT_TRUE(scene.ok()) << scene.report();
+            EXPECT_EQ(scene.value->world.max_collision_substeps, 1u) << version << "/" << name;
+            for (const SceneEmitter& e : scene.value->emitters) {
+                EXPECT_FALSE(e.emitter->physics.collider.friction_between_particles) << version << "/" << name;
+            }
+        }
+    }
+    const Loaded<EmitterDesc> current = load_emitter(kData / "v3/fountain.emitter.json");
+    ASSERT_TRUE(current.ok());
+    EXPECT_TRUE(current.value->physics.collider.friction_between_particles);
+}
+
 // Writing the current version's samples again gives the same bytes: the
 // writers are stable. (Older versions migrate instead.)
 TEST(Samples, TheCurrentVersionIsWrittenAgainByteForByte) {

@@ -85,7 +85,7 @@ TEST(SceneFiles, InstancesNamingTheSameFileShareOneDesc) {
     smoke.spawning.rate = 42.0f;
     ASSERT_TRUE(save_emitter(folder.path() / "fx/smoke.emitter.json", smoke).ok());
     testing::write_text(folder.path() / "a.scene.json", R"({
-  "format": "mote.scene", "version": 1,
+  "format": "mote.scene", "version": 3,
   "emitters": [
     {"name": "left", "emitter": "fx/smoke.emitter.json"},
     {"name": "right", "emitter": "fx/../fx/smoke.emitter.json"},

@@ -249,8 +249,9 @@ private:
                 const float ta = c.teleport * c.ka * share, tb = c.teleport * c.kb * share;
                 tx_[a] += c.nx * ta, ty_[a] += c.ny * ta, tz_[a] += c.nz * ta;
                 tx_[b] -= c.nx * tb, ty_[b] -= c.ny * tb, tz_[b] -= c.nz * tb;
-                dx_[a] += c.nx * sa, dy_[a] += c.ny * sa, dz_[a] += c.nz * sa;
-                dx_[b] -= c.nx * sb, dy_[b] -= c.ny * sb, dz_[b] -= c.nz * sb;
+                const float fa = c.ka * share, fb = c.kb * share;
+                dx_[a] += c.nx * sa - c.fx * fa, dy_[a] += c.ny * sa - c.fy * fa, dz_[a] += c.nz * sa - c.fz * fa;
+                dx_[b] += c.fx * fb - c.nx * sb, dy_[b] += c.fy * fb - c.ny * sb, dz_[b] += c.fz * fb - c.nz * sb;
             }
             return 0u;
         });

@@ -74,22 +74,27 @@ KERNEL_ATTR inline std::uint32_t KERNEL_NAME(position_lanes)(CollisionParticles&
     V ka, kb;
     const V moves = L::both(KERNEL_NAME(lane_shares) < T > (p, ia, ib, ka, kb), touching);
     const V dist = L::sqrt(d2);
-    const V apart = L::gt(dist, L::set(0.0f));
-    const V inv = L::div(L::set(1.0f), L::select(apart, dist, L::set(1.0f)));
-    const V nx = L::select(apart, L::mul(dx, inv), L::set(0.0f));
-    const V ny = L::select(apart, L::mul(dy, inv), L::set(1.0f));
-    const V nz = L::select(apart, L::mul(dz, inv), L::set(0.0f));
+    const V zero = L::set(0.0f), one = L::set(1.0f);
     const V vxa = L::gather(p.vx, ia), vya = L::gather(p.vy, ia), vza = L::gather(p.vz, ia);
     const V vxb = L::gather(p.vx, ib), vyb = L::gather(p.vy, ib), vzb = L::gather(p.vz, ib);
-    const V vn =
-        L::add(L::add(L::mul(L::sub(vxa, vxb), nx), L::mul(L::sub(vya, vyb), ny)), L::mul(L::sub(vza, vzb), nz));
     const V h = L::set(p.dt);
     const V sx = L::sub(L::sub(L::gather(p.sx, ia), L::mul(vxa, h)), L::sub(L::gather(p.sx, ib), L::mul(vxb, h)));
     const V sy = L::sub(L::sub(L::gather(p.sy, ia), L::mul(vya, h)), L::sub(L::gather(p.sy, ib), L::mul(vyb, h)));
     const V sz = L::sub(L::sub(L::gather(p.sz, ia), L::mul(vza, h)), L::sub(L::gather(p.sz, ib), L::mul(vzb, h)));
-    const V gap = L::sub(L::sqrt(L::add(L::add(L::mul(sx, sx), L::mul(sy, sy)), L::mul(sz, sz))), reach);
-    const V depth = L::sub(reach, dist);
-    const V zero = L::set(0.0f);
+    const V start = L::sqrt(L::add(L::add(L::mul(sx, sx), L::mul(sy, sy)), L::mul(sz, sz)));
+    const V crossed = L::both(L::lt(L::add(L::add(L::mul(dx, sx), L::mul(dy, sy)), L::mul(dz, sz)), zero),
+                              L::gt(start, zero));  // see pair_push()
+    const V apart = L::gt(dist, zero);
+    const V inv = L::div(one, L::select(apart, dist, one));
+    const V from = L::div(one, L::select(crossed, start, one));
+    const V nx = L::select(crossed, L::mul(sx, from), L::select(apart, L::mul(dx, inv), zero));
+    const V ny = L::select(crossed, L::mul(sy, from), L::select(apart, L::mul(dy, inv), one));
+    const V nz = L::select(crossed, L::mul(sz, from), L::select(apart, L::mul(dz, inv), zero));
+    const V along = L::select(crossed, L::add(L::add(L::mul(dx, nx), L::mul(dy, ny)), L::mul(dz, nz)), dist);
+    const V vn =
+        L::add(L::add(L::mul(L::sub(vxa, vxb), nx), L::mul(L::sub(vya, vyb), ny)), L::mul(L::sub(vza, vzb), nz));
+    const V gap = L::sub(start, reach);
+    const V depth = L::sub(reach, along);
     const V old = L::greater(L::neg(gap), zero);
     const V made = L::greater(L::sub(depth, old), zero);
     const V push = L::lesser(depth, L::add(made, L::set(p.max_depenetration_speed * p.dt)));
@@ -104,17 +109,37 @@ KERNEL_ATTR inline std::uint32_t KERNEL_NAME(position_lanes)(CollisionParticles&
     const V before = First ? L::set(kNoContact) : L::load(incoming);
     L::store(incoming, L::select(touching, L::lesser(before, vn), before));
 
+    // Friction, as pair_push(): a's motion relative to b along the contact plane.
+    V fx = zero, fy = zero, fz = zero;
+    if (p.static_friction > 0.0f) {
+        const V rx = L::sub(dx, sx), ry = L::sub(dy, sy), rz = L::sub(dz, sz);
+        const V rn = L::add(L::add(L::mul(rx, nx), L::mul(ry, ny)), L::mul(rz, nz));
+        const V ux = L::sub(rx, L::mul(rn, nx)), uy = L::sub(ry, L::mul(rn, ny)), uz = L::sub(rz, L::mul(rn, nz));
+        const V slide = L::sqrt(L::add(L::add(L::mul(ux, ux), L::mul(uy, uy)), L::mul(uz, uz)));
+        const V sliding_any = L::gt(slide, zero);
+        const V pressed = L::select(moves, depth, zero);
+        const V sliding = L::select(sliding_any,
+                                    L::lesser(L::set(1.0f), L::div(L::mul(L::set(p.dynamic_friction), pressed),
+                                                                   L::select(sliding_any, slide, L::set(1.0f)))),
+                                    zero);
+        const V scale = L::select(L::le(slide, L::mul(L::set(p.static_friction), pressed)), L::set(1.0f), sliding);
+        fx = L::select(moves, L::mul(ux, scale), zero), fy = L::select(moves, L::mul(uy, scale), zero);
+        fz = L::select(moves, L::mul(uz, scale), zero);
+    }
+
     // Write back the lanes that move, one after the other (their particles
     // differ): a loop over the set bits, not a store per lane.
     const V sa = L::mul(moved, ka), sb = L::mul(moved, kb);
     alignas(32) float ax[W], ay[W], az[W], bx[W], by[W], bz[W];
-    L::store(ax, L::mul(nx, sa)), L::store(ay, L::mul(ny, sa)), L::store(az, L::mul(nz, sa));
-    L::store(bx, L::mul(nx, sb)), L::store(by, L::mul(ny, sb)), L::store(bz, L::mul(nz, sb));
+    L::store(ax, L::sub(L::mul(nx, sa), L::mul(fx, ka))), L::store(ay, L::sub(L::mul(ny, sa), L::mul(fy, ka)));
+    L::store(az, L::sub(L::mul(nz, sa), L::mul(fz, ka)));
+    L::store(bx, L::sub(L::mul(fx, kb), L::mul(nx, sb))), L::store(by, L::sub(L::mul(fy, kb), L::mul(ny, sb)));
+    L::store(bz, L::sub(L::mul(fz, kb), L::mul(nz, sb)));
     for (unsigned m = L::bits(moves); m != 0; m &= m - 1) {
         const int i = std::countr_zero(m);
         const std::uint32_t a = ia[i], b = ib[i];
         p.x[a] += ax[i], p.y[a] += ay[i], p.z[a] += az[i];
-        p.x[b] -= bx[i], p.y[b] -= by[i], p.z[b] -= bz[i];
+        p.x[b] += bx[i], p.y[b] += by[i], p.z[b] += bz[i];
     }
     const unsigned teleported = L::bits(L::gt(teleport, zero));
     if (teleported != 0) {

@@ -17,6 +17,16 @@
 // a gas ball hit while touching another) are no motion either, so those
 // particles' speeds come from the velocity pass's impulses in turn.
 //
+// Friction (friction.hpp): the pair's motion relative to each other along
+// the contact plane over the substep, against the pair's depth before the
+// pass (Macklin's d: a pile's weight shows as the overlap its contacts keep,
+// which a pass's push, often a share of a fresh one, would understate). The
+// correction is motion, so derive() turns it into the tangential velocity
+// friction leaves. It is shared by inverse mass, as the push is, so momentum
+// is kept. Gauss-Seidel passes converge on friction as on the pushes: a ball
+// resting on another that a floor holds keeps half its slip per pass, so at
+// the default two passes per substep it creeps (docs/physics.md, "Friction").
+//
 // Velocity pass, for each pair that touched during the substep, in the same
 // order, with v_n its normal velocity now and v_b the lowest before the
 // substep: if it closes faster than the restitution threshold, Newton's law
@@ -31,6 +41,7 @@
 #include <cstdint>
 #include <limits>
 
+#include "friction.hpp"
 #include "select.hpp"
 #include "solvers/solver.hpp"
 
@@ -111,6 +122,7 @@ struct PairPush {
     float vn;          ///< normal velocity before the substep: < 0 closing
     float push;        ///< separation this pass; 0 unless `moves`
     float teleport;    ///< the part of `push` that is not motion (an impact's)
+    float fx, fy, fz;  ///< friction: a's tangential motion relative to b to cancel; 0 unless `moves`
     float ka, kb;      ///< shares of a and b (inverse mass over the pair's)
     bool touching;     ///< a live pair that overlaps
     bool moves;        ///< touching, and one of them can move
@@ -141,19 +153,28 @@ MOTE_PAIR_INLINE PairPush pair_push(const CollisionParticles& p, std::uint32_t a
     out.touching = live & (d2 < reach * reach);  // squared: the root only serves the pairs that touch
     out.moves = shares<T>(p, a, b, out.ka, out.kb) & out.touching;
     const float dist = std::sqrt(d2);
-    // Coincident particles separate along +y, a on top, so the result is deterministic.
-    const bool apart = dist > 0.0f;
-    const float inv = 1.0f / (apart ? dist : 1.0f);
-    const float nx = apart ? dx * inv : 0.0f, ny = apart ? dy * inv : 1.0f, nz = apart ? dz * inv : 0.0f;
-    out.vn = (p.vx[a] - p.vx[b]) * nx + (p.vy[a] - p.vy[b]) * ny + (p.vz[a] - p.vz[b]) * nz;
     // Where the pair started the substep: the predicted position less the
     // substep's motion.
     const float h = p.dt;
     const float sx = (p.sx[a] - p.vx[a] * h) - (p.sx[b] - p.vx[b] * h);
     const float sy = (p.sy[a] - p.vy[a] * h) - (p.sy[b] - p.vy[b] * h);
     const float sz = (p.sz[a] - p.vz[a] * h) - (p.sz[b] - p.vz[b] * h);
-    const float gap = std::sqrt(sx * sx + sy * sy + sz * sz) - reach;  // at the start; < 0: overlapping
-    const float depth = reach - dist;
+    const float start = std::sqrt(sx * sx + sy * sy + sz * sz);
+    // A fast pair caught with its centres already past each other (they
+    // closed by more than one distance this substep: docs/physics.md, "Fast
+    // pairs") parts along the line it came from, not through each other.
+    const bool crossed = (dx * sx + dy * sy + dz * sz < 0.0f) & (start > 0.0f);
+    // Coincident particles separate along +y, a on top, so the result is deterministic.
+    const bool apart = dist > 0.0f;
+    const float inv = 1.0f / (apart ? dist : 1.0f);
+    const float from = 1.0f / (crossed ? start : 1.0f);
+    const float nx = crossed ? sx * from : (apart ? dx * inv : 0.0f);
+    const float ny = crossed ? sy * from : (apart ? dy * inv : 1.0f);
+    const float nz = crossed ? sz * from : (apart ? dz * inv : 0.0f);
+    const float along = crossed ? dx * nx + dy * ny + dz * nz : dist;  // < 0 when crossed
+    out.vn = (p.vx[a] - p.vx[b]) * nx + (p.vy[a] - p.vy[b]) * ny + (p.vz[a] - p.vz[b]) * nz;
+    const float gap = start - reach;  // at the start; < 0: overlapping
+    const float depth = reach - along;
     const float old = greater(-gap, 0.0f);
     const float made = greater(depth - old, 0.0f);
     const float push = lesser(depth, made + p.max_depenetration_speed * h);
@@ -174,6 +195,17 @@ MOTE_PAIR_INLINE PairPush pair_push(const CollisionParticles& p, std::uint32_t a
     out.nx = out.moves ? nx : 0.0f, out.ny = out.moves ? ny : 0.0f, out.nz = out.moves ? nz : 0.0f;
     out.push = out.moves ? push : 0.0f;
     out.teleport = out.moves ? teleport : 0.0f;
+    out.fx = out.fy = out.fz = 0.0f;
+    if (p.static_friction > 0.0f) {
+        // a's motion relative to b over the substep, along the contact plane.
+        const float rx = dx - sx, ry = dy - sy, rz = dz - sz;
+        const float rn = rx * nx + ry * ny + rz * nz;
+        const float ux = rx - rn * nx, uy = ry - rn * ny, uz = rz - rn * nz;
+        const float slide = std::sqrt(ux * ux + uy * uy + uz * uz);
+        const float scale = friction_scale(slide, out.moves ? depth : 0.0f, p.static_friction, p.dynamic_friction);
+        out.fx = out.moves ? ux * scale : 0.0f, out.fy = out.moves ? uy * scale : 0.0f;
+        out.fz = out.moves ? uz * scale : 0.0f;
+    }
     return out;
 }
 
@@ -196,8 +228,8 @@ MOTE_PAIR_INLINE std::uint32_t solve_pair_position(CollisionParticles& p, std::u
     incoming = c.touching ? lesser(before, c.vn) : before;
     if (!c.moves) return c.touching ? 1u : 0u;
     const float sa = c.push * c.ka, sb = c.push * c.kb;
-    p.x[a] += c.nx * sa, p.y[a] += c.ny * sa, p.z[a] += c.nz * sa;
-    p.x[b] -= c.nx * sb, p.y[b] -= c.ny * sb, p.z[b] -= c.nz * sb;
+    p.x[a] += c.nx * sa - c.fx * c.ka, p.y[a] += c.ny * sa - c.fy * c.ka, p.z[a] += c.nz * sa - c.fz * c.ka;
+    p.x[b] += c.fx * c.kb - c.nx * sb, p.y[b] += c.fy * c.kb - c.ny * sb, p.z[b] += c.fz * c.kb - c.nz * sb;
     if (c.teleport > 0.0f) {
         const float ta = c.teleport * c.ka, tb = c.teleport * c.kb;
         add_teleport(p, a, c.nx * ta, c.ny * ta, c.nz * ta);

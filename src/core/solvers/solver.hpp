@@ -71,6 +71,11 @@ struct CollisionParticles {
     /// Old overlap (beyond what the substep's approach made) is pushed apart at
     /// most this fast (WorldDesc::max_depenetration_speed; unit: m/s).
     float max_depenetration_speed = 0.0f;
+    /// Coulomb friction of a touching pair (pair_constraints.hpp): the
+    /// coefficients the pair's materials combine to. 0: frictionless, and the
+    /// position passes skip it.
+    float static_friction = 0.0f;
+    float dynamic_friction = 0.0f;
     /// Particles may die between two passes (a kill boundary): sweeps must check `dead`.
     bool may_die = true;
 };
