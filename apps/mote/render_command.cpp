@@ -316,7 +316,7 @@ int render_scene(const RenderOptions& options) {
     }
     std::cerr << "mote render: " << r.name << ", " << width << "x" << height << ", "
               << renderer->context().description() << "\n";
-    renderer->renderer().set_world_colliders(r.scene.colliders);
+    std::vector<SceneCollider> posed = r.scene.colliders;  // drawn where their motion has them
 
     World& world = built.world;
     world.play();
@@ -325,6 +325,9 @@ int render_scene(const RenderOptions& options) {
     double time = 0.0;
     for (int frame = 0; frame <= last; ++frame) {
         if (frame >= first) {
+            for (std::size_t k = 0; k < posed.size(); ++k)
+                posed[k].transform = collider_pose(r.scene.colliders[k], time);
+            renderer->renderer().set_world_colliders(posed);
             for (std::size_t k = 0; k < built.ids.size(); ++k) {
                 draws[k] = render::emitter_draw(world, built.ids[k], r.looks[k]);
             }
@@ -343,6 +346,7 @@ int render_scene(const RenderOptions& options) {
         }
         if (frame == last) break;
         apply_motion(world, r.scene, built.ids, time);
+        apply_collider_motion(world, r.scene, built.colliders, time + options.dt);
         world.step(options.dt);
         time += options.dt;
     }

@@ -97,6 +97,7 @@ std::optional<UpdateMode> parse_mode(const std::string& name) {
 
 StepResult Simulation::step(float dt) {
     apply_motion(built.world, scene, built.ids, time);
+    apply_collider_motion(built.world, scene, built.colliders, time + dt);
     const StepResult result = built.world.step(dt);
     time += dt;
     ++frame;

@@ -82,11 +82,16 @@ struct SceneEmitter {
 };
 
 /// One world collider of a scene (mote/collider.hpp): the level's floors
-/// and obstacles. A host moves kinematic ones through the World.
+/// and obstacles. A host moves kinematic ones through the World; a scripted
+/// `motion` moves one without a host (apply_collider_motion).
 struct SceneCollider {
     std::string name;  ///< for people and tools; need not be unique
     ColliderDesc collider;
-    Transform transform;
+    Transform transform;  ///< placement; motion, when set, replaces its position
+    /// The same motions as an instance's parent. Only a kinematic collider may
+    /// move: a static one jumps from pose to pose, neither pushing nor
+    /// carrying the particles it lands on, which is never what a scene means.
+    ParentMotion motion;
     bool operator==(const SceneCollider&) const = default;
 };
 
@@ -107,7 +112,8 @@ std::vector<Problem> validate_placement(const SceneEmitter& emitter, const std::
 /// Problems of the emitters taken together: their spawning.max_particles
 /// must sum to at most kMaxWorldParticles (path "emitters").
 std::vector<Problem> validate_totals(const SceneDesc& scene);
-/// Problems of one collider: its desc, a non-finite transform or a non-unit orientation.
+/// Problems of one collider: its desc, a non-finite transform or a non-unit
+/// orientation, its motion (whose type must be none unless it is kinematic).
 std::vector<Problem> validate(const SceneCollider& collider, const std::string& prefix = "");
 /// Every problem of the scene: world, placements, emitters and their totals,
 /// colliders, with paths as in a scene file ("world.fixed_dt",
@@ -142,12 +148,24 @@ struct BuiltWorld {
 BuiltWorld build_world(const SceneDesc& scene, TaskSystem* tasks = nullptr);
 
 /// Creates the scene's colliders in `world`, in order (their descs valid:
-/// validate(scene) first). Returns their ids.
-std::vector<ColliderId> create_colliders(World& world, const SceneDesc& scene);
+/// validate(scene) first), those with a motion where it puts them at scene
+/// time `time` (unit: s), at rest there. Returns their ids.
+std::vector<ColliderId> create_colliders(World& world, const SceneDesc& scene, double time = 0.0);
+
+/// Where a scene collider is at scene time `time`: its transform, with the
+/// position its motion gives (the orientation stays the transform's).
+Transform collider_pose(const SceneCollider& collider, double time);
 
 /// Sets the transform and velocity of every instance whose emitter has a
 /// motion, as evaluated at scene time `time` (unit: s). Call it before each
 /// World::step; instances without motion are left to the host.
 void apply_motion(World& world, const SceneDesc& scene, std::span<const EmitterId> ids, double time);
+
+/// Sets the transform of every collider with a motion to where it is at
+/// scene time `step_end` (unit: s): the end of the World::step about to run,
+/// so that a kinematic one moves there over that step and gives the
+/// particles it touches its velocity. Call it with apply_motion, before each
+/// step of dt from `time`, as apply_collider_motion(world, scene, ids, time + dt).
+void apply_collider_motion(World& world, const SceneDesc& scene, std::span<const ColliderId> ids, double step_end);
 
 }  // namespace mote

@@ -122,6 +122,11 @@ std::vector<Problem> validate(const SceneCollider& c, const std::string& prefix)
     Checker r(prefix);
     r.append(validate(c.collider, prefix));
     r.transform("transform", c.transform);
+    r.append(validate(c.motion, r.path("motion")));
+    if (c.motion.type != ParentMotion::Type::none && !c.collider.kinematic) {
+        r.fail("motion.type", "needs kinematic: true (a static collider would jump, not push or carry particles)",
+               c.motion.type == ParentMotion::Type::circle ? "circle" : "line");
+    }
     return r.take();
 }
 
@@ -170,10 +175,18 @@ BuiltWorld build_world(const SceneDesc& scene, TaskSystem* tasks) {
     return built;
 }
 
-std::vector<ColliderId> create_colliders(World& world, const SceneDesc& scene) {
+std::vector<ColliderId> create_colliders(World& world, const SceneDesc& scene, double time) {
     std::vector<ColliderId> ids;
-    for (const SceneCollider& c : scene.colliders) ids.push_back(world.create_collider(c.collider, c.transform));
+    for (const SceneCollider& c : scene.colliders)
+        ids.push_back(world.create_collider(c.collider, collider_pose(c, time)));
     return ids;
+}
+
+Transform collider_pose(const SceneCollider& c, double time) {
+    if (c.motion.type == ParentMotion::Type::none) return c.transform;
+    const MotionSample sample = evaluate_motion(c.motion, c.transform.position, vec3{0.0f}, time);
+    if (!is_finite(sample.position)) return c.transform;  // an unvalidated motion
+    return {sample.position, c.transform.orientation};
 }
 
 void apply_motion(World& world, const SceneDesc& scene, std::span<const EmitterId> ids, double time) {
@@ -185,6 +198,17 @@ void apply_motion(World& world, const SceneDesc& scene, std::span<const EmitterI
         if (!is_finite(sample.position) || !is_finite(sample.velocity)) continue;  // an unvalidated motion
         world.set_transform(ids[k], {sample.position, e.transform.orientation});
         world.set_velocity(ids[k], sample.velocity);
+    }
+}
+
+void apply_collider_motion(World& world, const SceneDesc& scene, std::span<const ColliderId> ids, double step_end) {
+    // The velocity a kinematic collider gives comes from its displacement
+    // over the step, so only the pose at the step's end is needed.
+    const std::size_t n = std::min(ids.size(), scene.colliders.size());
+    for (std::size_t k = 0; k < n; ++k) {
+        const SceneCollider& c = scene.colliders[k];
+        if (c.motion.type == ParentMotion::Type::none || !world.is_valid(ids[k])) continue;
+        world.set_collider_transform(ids[k], collider_pose(c, step_end));
     }
 }
 

@@ -205,12 +205,14 @@ void describe(V& v, T& c) {
     v.field("layer", c.layer);
 }
 
-/// One of a scene's colliders: its name and transform, then its desc's fields.
+/// One of a scene's colliders: its name and transform, then its desc's
+/// fields, then its scripted motion.
 template <typename V, Like<SceneCollider> T>
 void describe(V& v, T& c) {
     v.field("name", c.name);
     v.field("transform", c.transform);
     describe(v, c.collider);
+    if (v.since(3)) v.field("motion", c.motion);  // version 3: scripted collider motion
 }
 
 /// A scene emitter's placement; its emitter (a path or an inline desc) is

@@ -17,13 +17,10 @@ std::size_t min_desc_bytes(std::uint32_t version) {
     return out.bytes().size();
 }
 
-std::size_t min_collider_bytes() {
-    static const std::size_t size = [] {
-        ByteWriter out;
-        BinaryWriter(out).put(SceneCollider{});
-        return out.bytes().size();
-    }();
-    return size;
+std::size_t min_collider_bytes(std::uint32_t version) {
+    ByteWriter out;
+    BinaryWriter(out, version).put(SceneCollider{});
+    return out.bytes().size();
 }
 
 std::size_t min_instance_bytes() {
@@ -68,7 +65,7 @@ void write_scene(BinaryWriter& out, const SceneDesc& scene, const DescTable& tab
         out.put(e.emitter_path);
         out.put(table.index_of(e.emitter));
     }
-    out.put(scene.colliders);  // version 2
+    out.put(scene.colliders);  // version 2; their motion version 3
 }
 
 bool resolve_index(BinaryReader& in, std::uint32_t index, const std::vector<std::shared_ptr<EmitterDesc>>& table,
@@ -94,7 +91,7 @@ void read_colliders(BinaryReader& in, std::vector<SceneCollider>& out) {
     if (in.get(count)) {
         if (count > kMaxSceneColliders) {
             bytes.fail("must hold at most " + std::to_string(kMaxSceneColliders) + " colliders", std::to_string(count));
-        } else if (bytes.fits(count, min_collider_bytes(), "colliders")) {
+        } else if (bytes.fits(count, min_collider_bytes(in.version()), "colliders")) {
             out.assign(count, SceneCollider{});
             for (std::uint32_t k = 0; k < count && !bytes.failed(); ++k) {
                 bytes.push("[" + std::to_string(k) + "]");

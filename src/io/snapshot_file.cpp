@@ -238,7 +238,7 @@ BuiltWorld resume(const Snapshot& snapshot, TaskSystem* tasks) {
     if (!problems.empty()) return {World{}, {}, {}, std::move(problems)};
     BuiltWorld built{World{to_world_desc(snapshot.scene.world, tasks)}, {}, {}, {}};
     built.problems = built.world.restore_state(snapshot.state, &built.ids);
-    if (built.problems.empty()) built.colliders = create_colliders(built.world, snapshot.scene);
+    if (built.problems.empty()) built.colliders = create_colliders(built.world, snapshot.scene, snapshot.time);
     return built;
 }
 

@@ -212,6 +212,7 @@ void snapshot_resume(const std::uint8_t* data, std::size_t size) {
     double time = snapshot.time;
     for (int frame = 0; frame < kResumeFrames; ++frame) {
         apply_motion(built.world, snapshot.scene, built.ids, time);
+        apply_collider_motion(built.world, snapshot.scene, built.colliders, time + 1.0 / 60.0);
         built.world.step(1.0f / 60.0f);
         time += 1.0 / 60.0;
         for (const EmitterId id : built.ids) require(!has_nan(built.world.particles(id)));

@@ -93,6 +93,39 @@ TEST(SceneWorlds, BuildPlacesEveryInstanceInOrder) {
     EXPECT_EQ(built.world.transform(built.ids[0]).position, (vec3{1, 2, 3}));  // no motion: untouched
 }
 
+// A collider's motion is set for the end of the step about to run: a kinematic
+// one sweeps there over the step; a static one may not move at all.
+TEST(SceneWorlds, CollidersFollowTheirMotionToTheEndOfEachStep) {
+    SceneDesc scene;
+    SceneCollider still;
+    still.transform.position = {5, 0, 0};
+    SceneCollider moving;
+    moving.collider.kinematic = true;
+    moving.transform = {{9, 9, 9}, glm::angleAxis(0.5f, vec3{0, 0, 1})};
+    moving.motion.type = ParentMotion::Type::line;
+    moving.motion.from = {-1, 0, 0};
+    moving.motion.to = {1, 0, 0};
+    moving.motion.period = 2.0f;
+    scene.colliders = {still, moving};
+    BuiltWorld built = build_world(scene);
+    ASSERT_TRUE(built.problems.empty()) << built.problems[0].message();
+    ASSERT_EQ(built.colliders.size(), 2u);
+    expect_near(built.world.collider_transform(built.colliders[1]).position, {-1, 0, 0});  // at time 0
+    EXPECT_EQ(built.world.collider_transform(built.colliders[1]).orientation, moving.transform.orientation);
+
+    apply_collider_motion(built.world, scene, built.colliders, 1.0);
+    expect_near(built.world.collider_transform(built.colliders[1]).position, {0, 0, 0});
+    EXPECT_EQ(built.world.collider_transform(built.colliders[0]).position, (vec3{5, 0, 0}));  // no motion
+    // Built later in the scene's time (a resumed snapshot), it starts there at rest.
+    const std::vector<ColliderId> later = create_colliders(built.world, scene, 3.0);
+    expect_near(built.world.collider_transform(later[1]).position, {0, 0, 0});  // on its way back
+
+    scene.colliders[1].collider.kinematic = false;
+    const std::vector<Problem> problems = validate(scene);
+    ASSERT_EQ(problems.size(), 1u);
+    EXPECT_EQ(problems[0].path, "colliders[1].motion.type");
+}
+
 TEST(SceneWorlds, AnInvalidSceneBuildsNothing) {
     SceneDesc scene;
     scene.world.fixed_dt = -1.0f;

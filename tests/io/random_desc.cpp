@@ -213,17 +213,7 @@ SceneDesc any_scene(Random& r, bool valid, int count, int emitters, bool with_pa
         e.transform.position = valid ? vec3{r.degrees(10.0f), r.degrees(10.0f), r.degrees(10.0f)} : any_vec3(r);
         e.transform.orientation = any_orientation(r);
         e.velocity = valid ? vec3{r.degrees(3.0f), 0.0f, r.degrees(3.0f)} : any_vec3(r);
-        ParentMotion& m = e.motion;
-        m.type = pick<ParentMotion::Type>(r, 3);
-        m.center = valid ? vec3{r.degrees(5.0f), 1.0f, 0.0f} : any_vec3(r);
-        m.radius = valid ? r.positive(5.0f) : r.any_float();
-        m.angular_speed = radians_from_degrees(r.degrees(360.0f));
-        m.axis = valid ? non_zero(r) : any_vec3(r);
-        m.phase = radians_from_degrees(r.degrees(180.0f));
-        m.from = valid ? vec3{r.degrees(5.0f), 0.0f, 0.0f} : any_vec3(r);
-        m.to = valid ? vec3{0.0f, r.degrees(5.0f), 1.0f} : any_vec3(r);
-        m.period = valid ? r.positive(4.0f) : r.any_float();
-        m.ping_pong = r.coin();
+        e.motion = any_motion(r, valid);
         const std::uint32_t which = r.below(static_cast<std::uint32_t>(descs.size()));
         e.emitter = descs[which];
         if (with_paths && which % 2 == 0) e.emitter_path = "fx/emitter_" + std::to_string(which) + ".emitter.json";
@@ -231,6 +221,21 @@ SceneDesc any_scene(Random& r, bool valid, int count, int emitters, bool with_pa
     }
     for (std::uint32_t k = 0, n = r.below(4); k < n; ++k) scene.colliders.push_back(any_collider(r, valid));
     return scene;
+}
+
+ParentMotion any_motion(Random& r, bool valid) {
+    ParentMotion m;
+    m.type = pick<ParentMotion::Type>(r, 3);
+    m.center = valid ? vec3{r.degrees(5.0f), 1.0f, 0.0f} : any_vec3(r);
+    m.radius = valid ? r.positive(5.0f) : r.any_float();
+    m.angular_speed = radians_from_degrees(r.degrees(360.0f));
+    m.axis = valid ? non_zero(r) : any_vec3(r);
+    m.phase = radians_from_degrees(r.degrees(180.0f));
+    m.from = valid ? vec3{r.degrees(5.0f), 0.0f, 0.0f} : any_vec3(r);
+    m.to = valid ? vec3{0.0f, r.degrees(5.0f), 1.0f} : any_vec3(r);
+    m.period = valid ? r.positive(4.0f) : r.any_float();
+    m.ping_pong = r.coin();
+    return m;
 }
 
 SceneCollider any_collider(Random& r, bool valid) {
@@ -248,6 +253,8 @@ SceneCollider any_collider(Random& r, bool valid) {
     c.static_friction = valid ? r.positive(1.0f) : r.any_float();
     c.dynamic_friction = valid ? r.unit() * c.static_friction : r.any_float();
     c.layer = valid ? r.below(32) : static_cast<std::uint32_t>(r.any_u64());
+    s.motion = any_motion(r, valid);                                      // version 3
+    if (valid && !c.kinematic) s.motion.type = ParentMotion::Type::none;  // only kinematic ones move
     return s;
 }
 

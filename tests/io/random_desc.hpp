@@ -37,7 +37,9 @@ EmitterDesc valid_emitter(Random& r);
 /// `count` instances of random placements and motions; `emitters` distinct
 /// descs shared among them; paths set on some when `with_paths`.
 SceneDesc any_scene(Random& r, bool valid, int count, int emitters, bool with_paths);
-/// A world collider of a scene: any values, or valid ones.
+/// A motion of any type; `valid`: one that validate(ParentMotion) accepts.
+ParentMotion any_motion(Random& r, bool valid);
+/// A world collider of a scene: any values, or valid ones (a motion only on a kinematic one).
 SceneCollider any_collider(Random& r, bool valid);
 
 }  // namespace mote::io::testing

@@ -80,7 +80,7 @@ inline SceneDesc sample_scene() {
     ColliderDesc floor;
     floor.shape = ColliderShape::plane;
     floor.layer = 2;
-    s.colliders.push_back({"floor", floor, {{0.0f, -0.5f, 0.0f}, {1.0f, 0.0f, 0.0f, 0.0f}}});
+    s.colliders.push_back({"floor", floor, {{0.0f, -0.5f, 0.0f}, {1.0f, 0.0f, 0.0f, 0.0f}}, {}});
     ColliderDesc post;
     post.shape = ColliderShape::capsule;
     post.radius = 0.25f;
@@ -88,7 +88,18 @@ inline SceneDesc sample_scene() {
     post.restitution = 0.6f;
     post.static_friction = 0.4f;
     post.dynamic_friction = 0.3f;
-    s.colliders.push_back({"post", post, {{1.0f, 1.0f, 0.5f}, quat_from_euler_degrees({0.0f, 0.0f, 30.0f})}});
+    s.colliders.push_back({"post", post, {{1.0f, 1.0f, 0.5f}, quat_from_euler_degrees({0.0f, 0.0f, 30.0f})}, {}});
+    // Version 3: a kinematic collider's scripted motion.
+    ColliderDesc paddle;
+    paddle.shape = ColliderShape::box;
+    paddle.half_extents = {0.6f, 0.1f, 0.4f};
+    paddle.kinematic = true;
+    SceneCollider sweeping{"paddle", paddle, {{0.0f, 0.5f, 0.0f}, {1.0f, 0.0f, 0.0f, 0.0f}}, {}};
+    sweeping.motion.type = ParentMotion::Type::line;
+    sweeping.motion.from = {-2.0f, 0.5f, 0.0f};
+    sweeping.motion.to = {2.0f, 0.5f, 0.0f};
+    sweeping.motion.period = 1.5f;
+    s.colliders.push_back(sweeping);
     return s;
 }
 

@@ -170,6 +170,47 @@ TEST(SceneJson, ColliderProblemsPointAtTheirValues) {
                          "s.json:3:37: warning: colliders[2].bounce: unknown field, ignored, got 1"}));
 }
 
+TEST(SceneJson, OnlyKinematicCollidersMayMove) {
+    const std::string text =
+        "{\"format\": \"mote.scene\", \"version\": 3, \"emitters\": [],\n"
+        " \"colliders\": [{\"motion\": {\"type\": \"line\", \"period\": 0}},\n"
+        "               {\"kinematic\": true, \"motion\": {\"type\": \"circle\", \"radius\": -2}},\n"
+        "               {\"kinematic\": true, \"motion\": {\"type\": \"line\"}}]}";
+    const Loaded<SceneDesc> scene = read_scene_json(text, "s.json", nullptr);
+    std::vector<std::string> found;
+    for (const Diagnostic& d : scene.diagnostics) found.push_back(d.message());
+    EXPECT_EQ(found, (std::vector<std::string>{
+                         "s.json:2:36: colliders[0].motion.type: needs kinematic: true (a static collider would "
+                         "jump, not push or carry particles), got line",
+                         "s.json:2:54: colliders[0].motion.period: must be > 0, got 0",
+                         "s.json:3:75: colliders[1].motion.radius: must be > 0, got -2"}));
+}
+
+TEST(SceneJson, AColliderMotionRoundTripsThroughBothEncodings) {
+    SceneDesc scene;
+    SceneCollider c;
+    c.collider.shape = ColliderShape::capsule;
+    c.collider.kinematic = true;
+    c.motion.type = ParentMotion::Type::circle;
+    c.motion.center = {1.0f, 2.0f, 3.0f};
+    c.motion.radius = 0.75f;
+    c.motion.angular_speed = -1.25f;
+    c.motion.axis = {0.0f, 0.0f, 1.0f};
+    c.motion.phase = 0.5f;
+    c.motion.period = 3.0f;  // unused by a circle, kept all the same
+    c.motion.ping_pong = false;
+    scene.colliders.push_back(c);
+    const std::string json = write_scene_json(scene);
+    EXPECT_NE(json.find("\"motion\""), std::string::npos);
+    const Loaded<SceneDesc> from_json = read_scene_json(json, "s.json", nullptr);
+    ASSERT_TRUE(from_json.ok()) << from_json.report();
+    EXPECT_EQ(from_json.value->colliders.at(0).motion.type, ParentMotion::Type::circle);
+    EXPECT_NEAR(from_json.value->colliders.at(0).motion.angular_speed, -1.25f, 1e-6f);  // via degrees
+    const Loaded<SceneDesc> binary = decode_scene(encode_scene(scene), "s.bin");
+    ASSERT_TRUE(binary.ok()) << binary.report();
+    EXPECT_EQ(*binary.value, scene);  // binary keeps the radians exactly
+}
+
 // A version 1 scene has no colliders; the list reads from version 2 on.
 TEST(SceneJson, CollidersRoundTripThroughBothEncodings) {
     testing::Random r(23);

@@ -40,6 +40,7 @@ EmitterId SceneRun::id(std::string_view name) const {
 
 void SceneRun::step() {
     apply_motion(built_.world, file_.scene, built_.ids, time_);
+    apply_collider_motion(built_.world, file_.scene, built_.colliders, time_ + dt());
     const StepResult result = built_.world.step(dt());
     EXPECT_EQ(result.updates, 1u) << "frame " << frame_;  // the tests reason about one update a frame
     time_ += dt();

@@ -39,7 +39,8 @@ public:
     double time() const { return time_; }
     int frame() const { return frame_; }
 
-    /// apply_motion at the scene time, then one World::step of dt().
+    /// apply_motion at the scene time and apply_collider_motion at the end
+    /// of the step, then one World::step of dt().
     void step();
 
 private:

@@ -284,6 +284,10 @@ def _grid_spacing(debug, spacing):
         debug["grid_half_size"] = 10 * spacing  # at most 500 spacings
 
 
+def _moving_collider(colliders, _):
+    colliders[0]["kinematic"] = True  # only a kinematic collider may have a motion
+
+
 COMPANIONS = {
     ("shape", "radius"): _shape_radius,
     ("lifetime", "max"): _lifetime_max,
@@ -291,6 +295,9 @@ COMPANIONS = {
     ("debug", "grid_spacing"): _grid_spacing,
     ("collider", "static_friction"): _static_friction,  # an emitter's particles
     (0, "static_friction"): _static_friction,           # a scene's colliders[0]
+    ("colliders", 0, "motion", "radius"): _moving_collider,
+    ("colliders", 0, "motion", "axis"): _moving_collider,
+    ("colliders", 0, "motion", "period"): _moving_collider,
 }
 
 

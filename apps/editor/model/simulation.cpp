@@ -66,10 +66,14 @@ void Simulation::sync_instances() {
 }
 
 void Simulation::sync_colliders() {
-    // Few and cheap: built again from the document, the valid ones in order.
+    // Few and cheap: built again from the document, the valid ones in order,
+    // the moving ones where their motion has them now (so that a seek from a
+    // keyframe places them as playing did).
     for (const ColliderId id : world_.colliders()) world_.destroy_collider(id);
+    collider_ids_.clear();
     for (const SceneCollider& c : document_.file.scene.colliders) {
-        if (validate(c).empty()) world_.create_collider(c.collider, c.transform);
+        const bool valid = validate(c).empty();
+        collider_ids_.push_back(valid ? world_.create_collider(c.collider, collider_pose(c, time())) : ColliderId{});
     }
 }
 
@@ -144,6 +148,8 @@ void Simulation::step_ticks(std::uint32_t ticks) {
 
 void Simulation::step_one() {
     apply_placements();
+    // Null ids (invalid colliders) are skipped by apply_collider_motion.
+    apply_collider_motion(world_, document_.file.scene, collider_ids_, static_cast<double>(tick_ + 1) * tick_dt_);
     world_.step(tick_dt_);
     ++tick_;
     furthest_ = std::max(furthest_, tick_);

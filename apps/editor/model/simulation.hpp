@@ -94,6 +94,8 @@ private:
     World world_;
     std::vector<InstanceUid> uids_;  ///< instances in world_, in creation order
     std::vector<EmitterId> ids_;     ///< ids_[k] is uids_[k]'s
+    /// collider_ids_[k] is the document's collider k's; null while it is invalid.
+    std::vector<ColliderId> collider_ids_;
     std::uint64_t tick_ = 0;
     std::uint64_t origin_ = 0;
     std::uint64_t furthest_ = 0;
