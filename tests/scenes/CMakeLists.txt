@@ -9,6 +9,7 @@ add_executable(mote_scenes_tests
   snow_globe_test.cpp
   sand_box_test.cpp
   obstacles_test.cpp
+  capsule_sparks_test.cpp
   ring_test.cpp
   intermittent_test.cpp
   moving_parent_test.cpp
