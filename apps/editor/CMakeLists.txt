@@ -13,10 +13,12 @@ add_library(mote_editor_model
   model/history.cpp
   model/simulation.cpp
   model/editor.cpp
+  model/editor_colliders.cpp
   model/file_watch.cpp
   model/profiler.cpp
   model/recent_files.cpp
   model/script.cpp
+  model/script_commands.cpp
 )
 add_library(mote::editor_model ALIAS mote_editor_model)
 target_include_directories(mote_editor_model PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/model)

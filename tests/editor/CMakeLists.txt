@@ -5,6 +5,7 @@ if(NOT TARGET mote_editor_model)
   return()
 endif()
 
+find_package(nlohmann_json 3.10 REQUIRED)
 add_executable(mote_editor_tests
   document_test.cpp
   history_test.cpp
@@ -14,9 +15,10 @@ add_executable(mote_editor_tests
   file_test.cpp
   reload_test.cpp
   script_test.cpp
+  collider_test.cpp
   support_test.cpp
 )
-target_link_libraries(mote_editor_tests PRIVATE mote::editor_model GTest::gtest_main)
+target_link_libraries(mote_editor_tests PRIVATE mote::editor_model nlohmann_json::nlohmann_json GTest::gtest_main)
 target_compile_definitions(mote_editor_tests PRIVATE
   MOTE_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   $<$<TARGET_EXISTS:mote::presets>:MOTE_EDITOR_PRESETS>)

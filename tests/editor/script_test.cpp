@@ -34,6 +34,21 @@ TEST(Script, EveryCommandReadsBack) {
     EXPECT_EQ(again.commands.size(), 13u);
 }
 
+TEST(Script, ColliderCommandsReadBack) {
+    const ParsedScript script = parse_script(
+        "add_collider capsule; select_collider the floor; edit_collider position 1 2 3; duplicate_collider; "
+        "delete_collider");
+    ASSERT_TRUE(script.ok()) << script.error;
+    ASSERT_EQ(script.commands.size(), 5u);
+    EXPECT_EQ(script.commands[0].kind, ScriptCommand::Kind::add_collider);
+    EXPECT_EQ(script.commands[1].text, "the floor");
+    EXPECT_EQ(script.commands[2].text, "position 1 2 3");
+    EXPECT_EQ(describe(script.commands[2]), "edit_collider position 1 2 3");
+    EXPECT_EQ(script.commands[4].kind, ScriptCommand::Kind::delete_collider);
+    EXPECT_EQ(parse_script("edit_collider").error, "command 1 \"edit_collider\": expects an argument");
+    EXPECT_EQ(parse_script("delete_collider floor").error, "command 1 \"delete_collider floor\": takes no argument");
+}
+
 TEST(Script, ErrorsNameTheCommandAndTheRule) {
     EXPECT_EQ(parse_script("play; frames x").error, "command 2 \"frames x\": expects a whole number of frames > 0");
     EXPECT_EQ(parse_script("frames 0").error, "command 1 \"frames 0\": expects a whole number of frames > 0");

@@ -52,7 +52,16 @@ if(NOT CMAKE_SCRIPT_MODE_FILE)
                "-DSCRIPT=play+frames 2+save ${editor_smoke_dir}/never.scene.json+quit"
                -DEXPECT_EXIT=1 "-DEXPECT_STDERR=stop first" "-DEXPECT_ABSENT=${editor_smoke_dir}/never.scene.json"
                -P ${CMAKE_CURRENT_LIST_FILE})
-      set(window_tests editor.smoke editor.script_failure editor.play_stop_save editor.save_while_playing)
+      # World colliders through the window: added and edited (the Hierarchy's
+      # Colliders section drawn with them), an edit undone and redone, saved,
+      # and the saved file opened: select_collider fails (exit 1) unless the
+      # collider came back from it.
+      add_test(NAME editor.collider_script COMMAND ${CMAKE_COMMAND} ${common}
+               "-DARGS=${scene}|--size|640x400"
+               "-DSCRIPT=add_collider capsule+edit_collider name paddle+edit_collider kinematic true+edit_collider motion line+frames 5+edit_collider radius 0.3+undo+redo+save ${editor_smoke_dir}/colliders.scene.json+open ${editor_smoke_dir}/colliders.scene.json+select_collider paddle+frames 2+quit"
+               -DEXPECT_EXIT=0 -P ${CMAKE_CURRENT_LIST_FILE})
+      set(window_tests editor.smoke editor.script_failure editor.play_stop_save editor.save_while_playing
+          editor.collider_script)
       # LIBGL_ALWAYS_SOFTWARE: llvmpipe whatever the machine has. The leak
       # check is off because Mesa and X leave allocations at exit that are
       # not ours (as for the render tests); our own leaks are caught by the

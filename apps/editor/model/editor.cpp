@@ -150,6 +150,7 @@ void Editor::load_document(Document document, OpenFile file) {
     file_ = std::move(file);
     history_.reset(std::move(document));
     selected_ = 0;
+    selected_collider_.reset();
     external_change_.clear();
     disk_emitters_.clear();
     for (const SceneEmitter& e : this->document().file.scene.emitters) {
@@ -292,6 +293,9 @@ void Editor::commit(std::string label, Document next, const std::string& merge_k
 void Editor::after_document_change() {
     simulation_.sync(document());
     if (selected_ != 0 && !document().index_of(selected_)) selected_ = 0;
+    if (selected_collider_ && *selected_collider_ >= document().file.scene.colliders.size()) {
+        selected_collider_.reset();
+    }
 }
 
 void Editor::edit_emitter(InstanceUid uid, const EmitterDesc& desc, const std::string& merge_key) {
@@ -367,7 +371,7 @@ InstanceUid Editor::create(const std::string& name, const EmitterDesc& desc, con
     const InstanceUid uid =
         next.insert(make_instance(name, desc), std::make_shared<render::RenderDesc>(look), next.size());
     commit("Create " + name, std::move(next));
-    selected_ = uid;
+    select(uid);
     return uid;
 }
 
@@ -413,7 +417,7 @@ InstanceUid Editor::create_from_preset(const std::string& preset, std::string* e
         if (first == 0) first = uid;
     }
     commit("Create " + preset, std::move(next));
-    selected_ = first;
+    select(first);
     return first;
 #else
     set(error, "this build has no presets (" + preset + ")");
@@ -434,7 +438,7 @@ InstanceUid Editor::duplicate(InstanceUid uid) {
         next.insert(std::move(instance), look ? std::make_shared<render::RenderDesc>(*look) : nullptr, *k + 1);
     std::string label = "Duplicate " + next.file.scene.emitters[*k].name;
     commit(std::move(label), std::move(next));
-    selected_ = copy_uid;
+    select(copy_uid);
     return copy_uid;
 }
 
@@ -474,7 +478,7 @@ void Editor::select_if_one_came_back(const std::vector<InstanceUid>& before) {
         if (back != 0) return;  // several: no obvious one
         back = uid;
     }
-    if (back != 0) selected_ = back;
+    if (back != 0) select(back);
 }
 
 std::vector<Problem> Editor::problems(InstanceUid uid) const {
@@ -494,7 +498,10 @@ std::vector<Problem> Editor::view_problems() const { return render::validate(doc
 
 // Selection -----------------------------------------------------------------
 
-void Editor::select(InstanceUid uid) { selected_ = document().index_of(uid) ? uid : 0; }
+void Editor::select(InstanceUid uid) {
+    selected_ = document().index_of(uid) ? uid : 0;
+    if (selected_ != 0) selected_collider_.reset();
+}
 
 InstanceUid Editor::find(const std::string& name) const {
     const Document& doc = document();

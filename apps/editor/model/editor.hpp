@@ -93,6 +93,28 @@ public:
     /// Ends the current gesture (see History::seal).
     void seal() { history_.seal(); }
 
+    // World colliders (editor_colliders.cpp), by index in the scene's list,
+    // which is the order particles meet them in. Each edit is undoable.
+    /// A collider of `shape` with the defaults, at the end of the list,
+    /// named after its shape, selected. Returns its index.
+    std::size_t add_collider(ColliderShape shape);
+    /// A copy placed after it, selected; nothing (and nullopt) for a bad index.
+    std::optional<std::size_t> duplicate_collider(std::size_t index);
+    void remove_collider(std::size_t index);
+    void rename_collider(std::size_t index, const std::string& name);
+    /// Shape, dimensions, material, layer, transform and motion at once (a
+    /// form's draft); the name too.
+    void edit_collider(std::size_t index, const SceneCollider& collider, const std::string& merge_key = {});
+    /// Problems of the collider, paths relative to it ("radius",
+    /// "transform.position", "motion.period").
+    std::vector<Problem> collider_problems(std::size_t index) const;
+    /// The selected collider; selecting one clears the instance selection and
+    /// selecting an instance clears this.
+    std::optional<std::size_t> selected_collider() const { return selected_collider_; }
+    void select_collider(std::optional<std::size_t> index);
+    /// The first collider with that name.
+    std::optional<std::size_t> find_collider(const std::string& name) const;
+
     bool undo();
     bool redo();
     const History& history() const { return history_; }
@@ -203,6 +225,7 @@ private:
     Profiler profiler_;
     FileWatcher watcher_;
     InstanceUid selected_ = 0;
+    std::optional<std::size_t> selected_collider_;
     ScenePlay play_ = ScenePlay::editing;
     std::optional<Document> saved_for_play_;
     History::Mark play_mark_;

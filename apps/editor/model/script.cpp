@@ -32,6 +32,11 @@ constexpr Verb kVerbs[] = {
     {"undo", ScriptCommand::Kind::undo, Verb::Argument::none},
     {"redo", ScriptCommand::Kind::redo, Verb::Argument::none},
     {"quit", ScriptCommand::Kind::quit, Verb::Argument::none},
+    {"add_collider", ScriptCommand::Kind::add_collider, Verb::Argument::text},
+    {"select_collider", ScriptCommand::Kind::select_collider, Verb::Argument::text},
+    {"edit_collider", ScriptCommand::Kind::edit_collider, Verb::Argument::text},
+    {"duplicate_collider", ScriptCommand::Kind::duplicate_collider, Verb::Argument::none},
+    {"delete_collider", ScriptCommand::Kind::delete_collider, Verb::Argument::none},
 };
 
 // Parses one command; returns the rule it breaks, empty when fine.
@@ -67,7 +72,8 @@ std::string parse_one(std::string_view text, ScriptCommand& out) {
         }
     }
     return "is not a command (play, pause, stop, frames N, seek S, select NAME, screenshot FILE, save [FILE], "
-           "open FILE, undo, redo, quit)";
+           "open FILE, undo, redo, quit, add_collider SHAPE, select_collider NAME, edit_collider FIELD VALUE, "
+           "duplicate_collider, delete_collider)";
 }
 
 }  // namespace

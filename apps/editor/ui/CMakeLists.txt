@@ -21,6 +21,8 @@ add_executable(mote-editor
   status_bar.cpp
   viewport_window.cpp
   hierarchy_window.cpp
+  collider_list.cpp
+  motion_fields.cpp
   workspace_window.cpp
   workspace_spawning.cpp
   workspace_status.cpp

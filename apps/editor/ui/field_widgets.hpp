@@ -118,6 +118,10 @@ void apply(Editor& editor, const Form& form, Commit&& commit) {
     if (form.gesture_ended()) editor.seal();
 }
 
+/// The fields of a scripted motion, only its type's (motion_fields.cpp);
+/// paths "motion.type", "motion.radius"... `note`: the type's tooltip.
+void motion_fields(Form& form, ParentMotion& motion, const char* note);
+
 /// A heading inside a panel: a separator and the title.
 void section(const char* title);
 /// Grey text that explains, wrapped to the panel.

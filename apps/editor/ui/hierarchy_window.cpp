@@ -1,7 +1,7 @@
 // The "Hierarchy" window: the scene's instances (select, rename in place,
 // duplicate, delete, create from a preset) and the selected one's parent:
 // its transform, velocity and scripted motion, which is what local space
-// and inherited velocity react to.
+// and inherited velocity react to; then the world colliders (collider_list.cpp).
 
 #include <algorithm>
 #include <cstdio>
@@ -166,28 +166,9 @@ void placement(Editor& editor, InstanceUid uid) {
     form.euler_degrees(
         "Orientation", "transform.orientation", transform.orientation,
         {"degrees", "x, then y, then z about the world axes", "turns local-space particles and the spawn shape"});
-    form.combo("Motion", "motion.type", motion.type, {"none", "circle", "line"},
-               {"", "", "a scripted parent motion on the scene clock"});
-    switch (motion.type) {
-        case ParentMotion::Type::none:
-            form.drag("Velocity", "velocity", velocity, {"m/s", "finite", "what inherited velocity adds"}, 0.02f);
-            break;
-        case ParentMotion::Type::circle:
-            form.drag("Center", "motion.center", motion.center, {"m", "finite"}, 0.02f);
-            form.drag("Radius", "motion.radius", motion.radius, {"m", "> 0"}, 0.01f, 0.0f, 1000.0f);
-            form.degrees("Angular speed", "motion.angular_speed", motion.angular_speed,
-                         {"deg/s (rad/s in code)", "finite", "counter-clockwise about the axis"}, 1.0f);
-            form.drag("Axis", "motion.axis", motion.axis, {"", "non-zero, normalised on use"}, 0.01f);
-            form.degrees("Phase", "motion.phase", motion.phase, {"degrees", "finite", "angle at time 0"}, 1.0f);
-            break;
-        case ParentMotion::Type::line:
-            form.drag("From", "motion.from", motion.from, {"m", "finite", "position at time 0"}, 0.02f);
-            form.drag("To", "motion.to", motion.to, {"m", "finite"}, 0.02f);
-            form.drag("Period", "motion.period", motion.period, {"s", "> 0", "time from From to To"}, 0.01f, 0.0f,
-                      1000.0f);
-            form.checkbox("Ping-pong", "motion.ping_pong", motion.ping_pong,
-                          {"", "", "come back to From; otherwise jump back and repeat"});
-            break;
+    motion_fields(form, motion, "a scripted parent motion on the scene clock");
+    if (motion.type == ParentMotion::Type::none) {
+        form.drag("Velocity", "velocity", velocity, {"m/s", "finite", "what inherited velocity adds"}, 0.02f);
     }
     ImGui::PopItemWidth();
     apply(editor, form, [&](const std::string& key) { editor.edit_placement(uid, transform, velocity, motion, key); });
@@ -204,6 +185,7 @@ void hierarchy_window(Context& c) {
     if (ImGui::Begin("Hierarchy", &c.ui.windows.hierarchy)) {
         instance_list(c.editor);
         if (c.editor.selected() != 0) placement(c.editor, c.editor.selected());
+        collider_section(c);
     }
     ImGui::End();
 }

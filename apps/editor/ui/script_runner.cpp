@@ -9,6 +9,8 @@
 #include "mote/io/save.hpp"
 #include "mote/render/image.hpp"
 
+#include "script_commands.hpp"
+
 namespace mote::editor::ui {
 namespace {
 
@@ -52,46 +54,20 @@ void ScriptRunner::before_frame(Context& c) {
 }
 
 void ScriptRunner::run(Context& c, const ScriptCommand& command) {
-    Editor& editor = c.editor;
-    std::string error;
     switch (command.kind) {
-        case ScriptCommand::Kind::play: editor.play(); break;
-        case ScriptCommand::Kind::pause: editor.pause(); break;
-        case ScriptCommand::Kind::stop: editor.stop(); break;
         case ScriptCommand::Kind::frames:
             // This frame is the first of them.
             if (command.count > 0) {
-                editor.step(1);
+                c.editor.step(1);
                 frames_left_ = command.count - 1;
             }
-            break;
-        case ScriptCommand::Kind::seek: editor.seek(command.seconds); break;
-        case ScriptCommand::Kind::select: {
-            const InstanceUid uid = editor.find(command.text);
-            if (uid == 0) {
-                fail(command, "no instance is named \"" + command.text + "\"");
-            } else {
-                editor.select(uid);
-            }
-            break;
-        }
-        case ScriptCommand::Kind::screenshot: screenshot_ = command.text; break;
-        case ScriptCommand::Kind::save: {
-            const bool saved = command.text.empty() ? editor.save(&error) : editor.save_as(command.text, &error);
-            if (!saved) fail(command, error);
-            break;
-        }
-        case ScriptCommand::Kind::open:
-            if (!editor.open(command.text, &error)) fail(command, error.empty() ? editor.status() : error);
-            break;
-        case ScriptCommand::Kind::undo:
-            if (!editor.undo()) fail(command, "nothing to undo");
-            break;
-        case ScriptCommand::Kind::redo:
-            if (!editor.redo()) fail(command, "nothing to redo");
-            break;
-        case ScriptCommand::Kind::quit: quit_ = true; break;
+            return;
+        case ScriptCommand::Kind::screenshot: screenshot_ = command.text; return;
+        case ScriptCommand::Kind::quit: quit_ = true; return;
+        default: break;
     }
+    std::string error;
+    if (!run_command(c.editor, command, error)) fail(command, error);
 }
 
 void ScriptRunner::after_frame(const Context& c, int width, int height, float pixels_per_point) {

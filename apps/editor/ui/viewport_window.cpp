@@ -58,7 +58,12 @@ void Viewport::render_scene(const Editor& editor, int width, int height) {
         OffscreenTarget::unbind();
         return;
     }
-    renderer_->set_world_colliders(doc.file.scene.colliders);
+    // Where the simulation has them: a collider's motion moves it on the scene clock.
+    posed_colliders_ = doc.file.scene.colliders;
+    for (SceneCollider& c : posed_colliders_) {
+        if (validate(c).empty()) c.transform = collider_pose(c, simulation.time());
+    }
+    renderer_->set_world_colliders(posed_colliders_);
     renderer_->draw(view, draws_, width, height);
     OffscreenTarget::unbind();
     const std::span<const std::string> warnings = renderer_->warnings();

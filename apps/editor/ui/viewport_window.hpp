@@ -35,6 +35,7 @@ private:
     std::unique_ptr<render::Renderer> renderer_;
     OffscreenTarget target_;
     std::vector<render::EmitterDraw> draws_;
+    std::vector<SceneCollider> posed_colliders_;  ///< the scene's colliders where they are now, kept for its capacity
     std::size_t warnings_printed_ = 0;
     std::uint32_t particles_ = 0;
 };

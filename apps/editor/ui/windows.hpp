@@ -11,6 +11,7 @@ void shortcuts(Context& context);                // menu_bar.cpp: Ctrl+Z, Ctrl+S
 void status_bar(Context& context);               // status_bar.cpp: Editor::status() and the play state
 void reload_bar(Context& context);               // status_bar.cpp: "X changed on disk: Reload / Keep mine"
 void hierarchy_window(Context& context);         // hierarchy_window.cpp
+void collider_section(Context& context);         // collider_list.cpp: the Hierarchy's world colliders
 void workspace_window(Context& context);         // workspace_window.cpp: the tabs below
 void playback_window(Context& context);          // playback_window.cpp
 void timeline_window(Context& context);          // timeline_window.cpp
