@@ -30,6 +30,7 @@ int main(int argc, char** argv) {
     double time = 0.0;
     for (int f = 0; f < testing::kSampleSnapshotFrames; ++f) {
         apply_motion(built.world, scene, built.ids, time);
+        apply_collider_motion(built.world, scene, built.colliders, time + 1.0 / 60.0);
         built.world.step(1.0f / 60.0f);
         time += 1.0 / 60.0;
     }

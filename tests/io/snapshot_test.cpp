@@ -10,7 +10,8 @@ namespace mote::io {
 namespace {
 
 // Two emitters sharing one desc and a third, colliding, with random
-// lifetimes and radii (the optional particle columns), one moving in a circle.
+// lifetimes and radii (the optional particle columns), one moving in a
+// circle, and a moving world collider.
 SceneDesc busy_scene() {
     auto fountain = std::make_shared<EmitterDesc>();
     fountain->spawning.rate = 400.0f;
@@ -32,15 +33,30 @@ SceneDesc busy_scene() {
                       {"c", {}, {}, {}, local, ""}};
     scene.emitters[2].motion.type = ParentMotion::Type::circle;
     scene.emitters[2].motion.radius = 3.0f;
+    // A kinematic paddle sweeping through the fountain: a resumed run places
+    // it where its motion has it at the snapshot's time.
+    SceneCollider paddle;
+    paddle.collider.half_extents = {0.4f, 0.05f, 0.4f};
+    paddle.collider.kinematic = true;
+    paddle.motion.type = ParentMotion::Type::line;
+    paddle.motion.from = {-1.0f, 0.6f, 0.0f};
+    paddle.motion.to = {1.0f, 0.6f, 0.0f};
+    paddle.motion.period = 0.7f;
+    scene.colliders.push_back(paddle);
     return scene;
 }
 
-void run(World& world, const SceneDesc& scene, const std::vector<EmitterId>& ids, double& time, int frames) {
+// Returns how many times particles met a world collider.
+std::uint64_t run(BuiltWorld& built, const SceneDesc& scene, double& time, int frames) {
+    std::uint64_t hits = 0;
     for (int f = 0; f < frames; ++f) {
-        apply_motion(world, scene, ids, time);
-        world.step(1.0f / 60.0f);
+        apply_motion(built.world, scene, built.ids, time);
+        apply_collider_motion(built.world, scene, built.colliders, time + 1.0 / 60.0);
+        built.world.step(1.0f / 60.0f);
         time += 1.0 / 60.0;
+        for (const EmitterId id : built.ids) hits += built.world.stats(id).collider_hits;
     }
+    return hits;
 }
 
 TEST(Snapshot, AResumedRunIsBitIdenticalToAnUninterruptedOne) {
@@ -49,7 +65,7 @@ TEST(Snapshot, AResumedRunIsBitIdenticalToAnUninterruptedOne) {
     ASSERT_TRUE(original.problems.empty());
     original.world.play();
     double time = 0.0;
-    run(original.world, scene, original.ids, time, 90);
+    run(original, scene, time, 90);
 
     const testing::TempFolder folder;
     const std::filesystem::path file = folder.path() / "run.snapshot.bin";
@@ -64,8 +80,8 @@ TEST(Snapshot, AResumedRunIsBitIdenticalToAnUninterruptedOne) {
 
     double resumed_time = loaded.value->time;
     EXPECT_EQ(resumed_time, time);
-    run(original.world, scene, original.ids, time, 120);
-    run(resumed.world, loaded.value->scene, resumed.ids, resumed_time, 120);
+    run(original, scene, time, 120);
+    EXPECT_GT(run(resumed, loaded.value->scene, resumed_time, 120), 0u) << "the paddle met no particle";
     EXPECT_EQ(resumed.world.state_hash(), original.world.state_hash());
     ASSERT_EQ(resumed.ids.size(), original.ids.size());
     std::size_t particles = 0;
