@@ -169,6 +169,15 @@ Json scene_emitters(const SceneDesc& scene, const std::vector<std::shared_ptr<re
     return list;
 }
 
+std::string motion_name(ParentMotion::Type type) {
+    switch (type) {
+        case ParentMotion::Type::none: return "none";
+        case ParentMotion::Type::circle: return "circle";
+        case ParentMotion::Type::line: return "line";
+    }
+    return "none";
+}
+
 // The scene's world colliders, one object each.
 Json scene_colliders(const SceneDesc& scene) {
     Json list = Json::array();
@@ -178,16 +187,20 @@ Json scene_colliders(const SceneDesc& scene) {
         j["shape"] = std::string(to_string(c.collider.shape));
         j["kinematic"] = c.collider.kinematic;
         j["layer"] = c.collider.layer;
+        j["motion"] = motion_name(c.motion.type);
         list.push_back(std::move(j));
     }
     return list;
 }
 
-// "floor: plane, static, layer 0".
+// "floor: plane, static, layer 0"; "paddle: box, kinematic, layer 0, moving on a line".
 std::string collider_line(const SceneCollider& c) {
+    const std::string moving = c.motion.type == ParentMotion::Type::circle ? ", moving on a circle"
+                               : c.motion.type == ParentMotion::Type::line ? ", moving on a line"
+                                                                           : "";
     return "  " + (c.name.empty() ? std::string("(unnamed)") : c.name) + ": " +
            std::string(to_string(c.collider.shape)) + (c.collider.kinematic ? ", kinematic" : ", static") + ", layer " +
-           std::to_string(c.collider.layer);
+           std::to_string(c.collider.layer) + moving;
 }
 
 void print_text(const Json& info, const std::vector<std::string>& lines) {
