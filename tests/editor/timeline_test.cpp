@@ -44,6 +44,31 @@ TEST(Timeline, SeekGivesTheStatePlayingGave) {
     EXPECT_EQ(sim.world().state_hash(), played[100]);
 }
 
+// A collider's scripted motion is on the scene clock: a seek places it where
+// playing had it, so the sparks it flings come out the same.
+TEST(Timeline, SeekReplaysACollidersMotion) {
+    Editor editor;
+    ASSERT_TRUE(editor.open(test::source_path("scenes/capsule_sparks.scene.json")));
+    const Document doc = editor.document();
+    const std::vector<std::uint64_t> played = played_hashes(doc, 150);
+    Simulation sim(1.0f / 60.0f, 30);
+    sim.rebuild(doc);
+    sim.play();
+    std::uint64_t hits = 0;
+    for (int k = 0; k < 150; ++k) {
+        sim.step_ticks(1);
+        hits += sim.world().stats(sim.id(doc.uids[0])).collider_hits;
+    }
+    EXPECT_GT(hits, 0u);
+    for (const std::uint64_t tick : {45ull, 150ull, 31ull, 100ull}) {
+        sim.seek(tick);
+        EXPECT_EQ(sim.world().state_hash(), played[tick]) << "after a seek to tick " << tick;
+        const ColliderId capsule = sim.world().colliders().at(1);
+        EXPECT_EQ(sim.world().collider_transform(capsule).position,
+                  collider_pose(doc.file.scene.colliders[1], sim.time()).position);
+    }
+}
+
 TEST(Timeline, EditorSeekTakesSeconds) {
     Editor editor;
     ASSERT_TRUE(editor.open(test::source_path("scenes/fountain.scene.json")));
