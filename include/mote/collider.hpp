@@ -7,9 +7,11 @@
 /// stays as it is.
 
 #include <cstdint>
+#include <memory>
 #include <string>
 #include <vector>
 
+#include "mote/collider_geometry.hpp"
 #include "mote/math.hpp"
 #include "mote/validate.hpp"
 
@@ -17,10 +19,12 @@ namespace mote {
 
 /// Shapes, in the collider's own frame (the Transform places it; no scale).
 enum class ColliderShape : std::uint8_t {
-    plane,    ///< the half-space below local y = 0: an endless floor, normal +y
-    sphere,   ///< a ball of `radius` around the origin
-    box,      ///< an oriented box of `half_extents` around the origin
-    capsule,  ///< the points within `radius` of the segment from -half_height to +half_height on local y
+    plane,        ///< the half-space below local y = 0: an endless floor, normal +y
+    sphere,       ///< a ball of `radius` around the origin
+    box,          ///< an oriented box of `half_extents` around the origin
+    capsule,      ///< the points within `radius` of the segment from -half_height to +half_height on local y
+    heightfield,  ///< terrain: the solid under `heightfield`'s surface, within its footprint
+    mesh,         ///< `mesh`'s triangles as a two-sided surface (open meshes: roofs, ramps)
 };
 
 /// Every layer: an emitter's default mask.
@@ -31,6 +35,10 @@ struct ColliderDesc {
     float radius = 0.5f;       ///< sphere, capsule (unit: m, > 0)
     float half_height = 0.5f;  ///< capsule: half its segment's length (unit: m, >= 0)
     vec3 half_extents{0.5f};   ///< box (unit: m, each > 0)
+    /// heightfield, mesh: the shared, immutable geometry (make_heightfield,
+    /// make_triangle_mesh); required by its shape, ignored by the others.
+    std::shared_ptr<const HeightfieldShape> heightfield;
+    std::shared_ptr<const TriangleMesh> mesh;
     /// Static colliders jump where World::set_collider_transform puts them.
     /// Kinematic ones move there over the next step: their motion pushes
     /// particles and gives them the surface's velocity (a paddle flicks
@@ -46,7 +54,9 @@ struct ColliderDesc {
     float dynamic_friction = 0.5f;  ///< Coulomb: while sliding (>= 0, <= static_friction)
     /// Which bit of an emitter's `Collider::layer_mask` selects it. (0 .. 31)
     std::uint32_t layer = 0;
-    bool operator==(const ColliderDesc&) const = default;
+    /// Compares the geometry by content, not by pointer (a file read twice
+    /// gives equal descs).
+    bool operator==(const ColliderDesc& other) const;
 };
 
 /// A handle to a world collider, as EmitterId is to an instance.

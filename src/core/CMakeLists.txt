@@ -7,6 +7,8 @@ add_library(mote_core
   world_colliders.cpp
   world_contacts.cpp
   collider_grid.cpp
+  collider_geometry.cpp
+  geometry_surfaces.cpp
   validate.cpp
   particle_pool.cpp
   emission.cpp

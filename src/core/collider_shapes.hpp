@@ -2,21 +2,19 @@
 // The world colliders' geometry in their own frame: the exact signed
 // distance of a point from each shape (negative inside) and its outward
 // normal, and the first point where a moving sphere touches it. Distances
-// are exact (Euclidean), so a march along a segment by the distance never
-// steps through a surface: one sweep serves every shape.
+// are exact (Euclidean) near the surface and never more than the true
+// distance farther off (heightfields bound it there), so a march along a
+// segment by the distance never steps through a surface: one sweep serves
+// every shape. Meshes are two-sided: their distance is unsigned.
 
 #include <algorithm>
 #include <cmath>
 
 #include "mote/collider.hpp"
 
-namespace mote::detail {
+#include "geometry_surfaces.hpp"
 
-/// The closest surface: its signed distance and outward unit normal.
-struct SurfacePoint {
-    float distance = 0.0f;
-    vec3 normal{0.0f, 1.0f, 0.0f};
-};
+namespace mote::detail {
 
 inline SurfacePoint sphere_surface(float radius, vec3 p) {
     const float d = glm::length(p);
@@ -50,19 +48,40 @@ inline SurfacePoint surface(const ColliderDesc& c, vec3 p) {
         case ColliderShape::sphere: return sphere_surface(c.radius, p);
         case ColliderShape::box: return box_surface(c.half_extents, p);
         case ColliderShape::capsule: return capsule_surface(c.radius, c.half_height, p);
+        case ColliderShape::heightfield: return heightfield_surface(*c.heightfield, p);
+        case ColliderShape::mesh: return mesh_surface(*c.mesh, p);
     }
     return {};
 }
 
-/// How far the shape reaches from its origin, in its frame: infinite for the plane.
-inline vec3 local_half_size(const ColliderDesc& c) {
+/// The box around the shape in its frame: infinite for the plane. A
+/// heightfield's reaches one cell below its lowest sample: a particle
+/// deeper under it is beyond it.
+inline Aabb local_bounds(const ColliderDesc& c) {
     switch (c.shape) {
-        case ColliderShape::plane: return vec3{INFINITY};
-        case ColliderShape::sphere: return vec3{c.radius};
-        case ColliderShape::box: return c.half_extents;
-        case ColliderShape::capsule: return vec3{c.radius, c.radius + c.half_height, c.radius};
+        case ColliderShape::plane: return {vec3{-INFINITY}, vec3{INFINITY}};
+        case ColliderShape::sphere: return {vec3{-c.radius}, vec3{c.radius}};
+        case ColliderShape::box: return {-c.half_extents, c.half_extents};
+        case ColliderShape::capsule: {
+            const vec3 half{c.radius, c.radius + c.half_height, c.radius};
+            return {-half, half};
+        }
+        case ColliderShape::heightfield: {
+            const HeightfieldShape& h = *c.heightfield;
+            const float depth = std::max(h.cell_x(), h.cell_z());
+            return {vec3{-h.half_x(), h.min_height() - depth, -h.half_z()},
+                    vec3{h.half_x(), h.max_height(), h.half_z()}};
+        }
+        case ColliderShape::mesh: return c.mesh->bounds();
     }
-    return vec3{0.0f};
+    return {};
+}
+
+/// How far the shape reaches from its origin along each axis, in its frame:
+/// infinite for the plane.
+inline vec3 local_half_size(const ColliderDesc& c) {
+    const Aabb b = local_bounds(c);
+    return glm::max(glm::abs(b.min), glm::abs(b.max));
 }
 
 /// Marching steps before a sweep gives up and the end point is taken as it

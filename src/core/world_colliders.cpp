@@ -23,14 +23,39 @@ std::string_view to_string(ColliderShape shape) {
         case ColliderShape::sphere: return "sphere";
         case ColliderShape::box: return "box";
         case ColliderShape::capsule: return "capsule";
+        case ColliderShape::heightfield: return "heightfield";
+        case ColliderShape::mesh: return "mesh";
     }
     return "?";
 }
 
+namespace {
+
+template <class T>
+bool same_geometry(const std::shared_ptr<const T>& a, const std::shared_ptr<const T>& b) {
+    return a == b || (a != nullptr && b != nullptr && *a == *b);
+}
+
+}  // namespace
+
+bool ColliderDesc::operator==(const ColliderDesc& o) const {
+    return shape == o.shape && radius == o.radius && half_height == o.half_height && half_extents == o.half_extents &&
+           same_geometry(heightfield, o.heightfield) && same_geometry(mesh, o.mesh) && kinematic == o.kinematic &&
+           restitution == o.restitution && static_friction == o.static_friction &&
+           dynamic_friction == o.dynamic_friction && layer == o.layer;
+}
+
 std::vector<Problem> validate(const ColliderDesc& d, const std::string& prefix) {
     Checker c(prefix);
-    if (static_cast<unsigned>(d.shape) > static_cast<unsigned>(ColliderShape::capsule)) {
-        c.fail("shape", "must be plane, sphere, box or capsule", std::to_string(static_cast<unsigned>(d.shape)));
+    if (static_cast<unsigned>(d.shape) > static_cast<unsigned>(ColliderShape::mesh)) {
+        c.fail("shape", "must be plane, sphere, box, capsule, heightfield or mesh",
+               std::to_string(static_cast<unsigned>(d.shape)));
+    }
+    if (d.shape == ColliderShape::heightfield && d.heightfield == nullptr) {
+        c.fail("heightfield", "must be set for shape heightfield (make_heightfield)", "none");
+    }
+    if (d.shape == ColliderShape::mesh && d.mesh == nullptr) {
+        c.fail("mesh", "must be set for shape mesh (make_triangle_mesh)", "none");
     }
     c.finite("radius", d.radius);
     c.finite("half_height", d.half_height);
@@ -168,10 +193,12 @@ constexpr float kInf = std::numeric_limits<float>::infinity();
 // The box around the shape at one pose.
 Aabb pose_bounds(const ColliderDesc& shape, vec3 position, quat orientation) {
     if (shape.shape == ColliderShape::plane) return {vec3{-kInf}, vec3{kInf}};
-    const vec3 half = local_half_size(shape);
+    const Aabb local = local_bounds(shape);
+    const vec3 half = 0.5f * (local.max - local.min);
     const glm::mat3 r = glm::mat3_cast(orientation);
+    const vec3 centre = position + r * (0.5f * (local.max + local.min));
     const vec3 reach = glm::abs(r[0]) * half.x + glm::abs(r[1]) * half.y + glm::abs(r[2]) * half.z;
-    return {position - reach, position + reach};
+    return {centre - reach, centre + reach};
 }
 
 // The box around the shape in any orientation.
