@@ -6,6 +6,8 @@ set -euo pipefail
 packages=(
   cmake ninja-build g++ pkg-config
   libglm-dev nlohmann-json3-dev libcli11-dev
+  # io: the mesh files (OBJ, PLY) of mesh colliders, read through assimp
+  libassimp-dev
   libgtest-dev libbenchmark-dev
   # renderer: OpenGL through libepoxy, headless EGL on Mesa (llvmpipe without a GPU), stb for PNG
   libepoxy-dev libegl-dev libgl-dev libegl1-mesa-dev libgl1-mesa-dri libstb-dev

@@ -178,16 +178,37 @@ Json scene_colliders(const SceneDesc& scene) {
         j["shape"] = std::string(to_string(c.collider.shape));
         j["kinematic"] = c.collider.kinematic;
         j["layer"] = c.collider.layer;
+        if (const auto& h = c.collider.heightfield; h != nullptr && c.collider.shape == ColliderShape::heightfield) {
+            j["columns"] = h->columns();
+            j["rows"] = h->rows();
+            j["cell_size"] = Json::array({h->cell_x(), h->cell_z()});
+        }
+        if (const auto& m = c.collider.mesh; m != nullptr && c.collider.shape == ColliderShape::mesh) {
+            j["mesh"] = c.mesh_path;
+            j["triangles"] = m->triangle_count();
+        }
         list.push_back(std::move(j));
     }
     return list;
 }
 
-// "floor: plane, static, layer 0".
+// What a heightfield or mesh holds: " 65 x 65 samples" or " 4 triangles (meshes/roof.obj)".
+std::string geometry_summary(const SceneCollider& c) {
+    if (const auto& h = c.collider.heightfield; h != nullptr && c.collider.shape == ColliderShape::heightfield) {
+        return " " + std::to_string(h->columns()) + " x " + std::to_string(h->rows()) + " samples";
+    }
+    if (const auto& m = c.collider.mesh; m != nullptr && c.collider.shape == ColliderShape::mesh) {
+        return " " + std::to_string(m->triangle_count()) + " triangles" +
+               (c.mesh_path.empty() ? std::string() : " (" + c.mesh_path + ")");
+    }
+    return "";
+}
+
+// "floor: plane, static, layer 0"; "hill: heightfield 65 x 65 samples, static, layer 0".
 std::string collider_line(const SceneCollider& c) {
     return "  " + (c.name.empty() ? std::string("(unnamed)") : c.name) + ": " +
-           std::string(to_string(c.collider.shape)) + (c.collider.kinematic ? ", kinematic" : ", static") + ", layer " +
-           std::to_string(c.collider.layer);
+           std::string(to_string(c.collider.shape)) + geometry_summary(c) +
+           (c.collider.kinematic ? ", kinematic" : ", static") + ", layer " + std::to_string(c.collider.layer);
 }
 
 void print_text(const Json& info, const std::vector<std::string>& lines) {

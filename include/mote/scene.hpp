@@ -87,6 +87,9 @@ struct SceneCollider {
     std::string name;  ///< for people and tools; need not be unique
     ColliderDesc collider;
     Transform transform;
+    /// A mesh collider's file, relative to the scene file, with '/'
+    /// separators (the file formats read it; the core only keeps it).
+    std::string mesh_path;
     bool operator==(const SceneCollider&) const = default;
 };
 

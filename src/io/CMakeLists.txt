@@ -1,6 +1,8 @@
 # mote::io: Mote's file formats (docs/file-format.md). JSON through
 # nlohmann-json, binary by hand; on top of mote::core, which knows no files.
 find_package(nlohmann_json 3.10 REQUIRED)
+# Mesh colliders' files (OBJ, PLY); private to io: the core never sees it.
+find_package(assimp REQUIRED)
 
 add_library(mote_io
   angles.cpp
@@ -14,6 +16,8 @@ add_library(mote_io
   json_reader.cpp
   json_writer.cpp
   loading.cpp
+  mesh_file.cpp
+  collider_geometry_io.cpp
   migrate.cpp
   resource_cache.cpp
   save.cpp
@@ -28,7 +32,7 @@ target_include_directories(mote_io
 # Files hold render settings (RenderDesc, ViewDesc): mote::render_data, the
 # GL-free half of the renderer, built by src/render even when MOTE_SKIP leaves
 # out its OpenGL half.
-target_link_libraries(mote_io PUBLIC mote::core mote::render_data PRIVATE nlohmann_json::nlohmann_json)
+target_link_libraries(mote_io PUBLIC mote::core mote::render_data PRIVATE nlohmann_json::nlohmann_json assimp::assimp)
 target_compile_features(mote_io PUBLIC cxx_std_20)
 mote_target_defaults(mote_io)
 

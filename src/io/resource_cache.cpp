@@ -2,6 +2,7 @@
 
 #include "mote/io/emitter_file.hpp"
 #include "mote/io/hash.hpp"
+#include "mote/io/mesh_file.hpp"
 
 namespace mote::io {
 
@@ -37,6 +38,20 @@ ResolvedEmitter ResourceCache::emitter(const std::filesystem::path& path, const 
 EmitterResolver ResourceCache::resolver(std::filesystem::path scene_folder, ReadOptions options) {
     return [this, folder = std::move(scene_folder), options](const std::string& path) {
         return emitter(folder / std::filesystem::path(path), options);
+    };
+}
+
+ResolvedMesh ResourceCache::mesh(const std::filesystem::path& path) {
+    const std::string k = key(path);
+    if (const auto cached = meshes_.find(k); cached != meshes_.end()) return {cached->second, {}};
+    ResolvedMesh loaded = load_mesh(path);
+    if (loaded.mesh != nullptr) meshes_[k] = loaded.mesh;
+    return loaded;
+}
+
+MeshResolver ResourceCache::mesh_resolver(std::filesystem::path scene_folder) {
+    return [this, folder = std::move(scene_folder)](const std::string& path) {
+        return mesh(folder / std::filesystem::path(path));
     };
 }
 

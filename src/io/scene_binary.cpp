@@ -4,6 +4,8 @@
 
 #include "mote/io/limits.hpp"
 
+#include "collider_geometry_io.hpp"
+
 namespace mote::io::detail {
 namespace {
 
@@ -69,6 +71,7 @@ void write_scene(BinaryWriter& out, const SceneDesc& scene, const DescTable& tab
         out.put(table.index_of(e.emitter));
     }
     out.put(scene.colliders);  // version 2
+    if (out.since(3)) put_collider_geometry(out, scene.colliders);
 }
 
 bool resolve_index(BinaryReader& in, std::uint32_t index, const std::vector<std::shared_ptr<EmitterDesc>>& table,
@@ -156,6 +159,7 @@ bool read_scene(BinaryReader& in, SceneDesc& scene, std::vector<std::shared_ptr<
     }
     bytes.pop();
     if (in.since(2)) read_colliders(in, scene.colliders);
+    if (in.since(3)) get_collider_geometry(in, scene.colliders);
     return !bytes.failed();
 }
 

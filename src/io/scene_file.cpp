@@ -7,6 +7,7 @@
 #include "mote/io/resource_cache.hpp"
 
 #include "binary_header.hpp"
+#include "collider_geometry_io.hpp"
 #include "file_access.hpp"
 #include "json_header.hpp"
 #include "json_writer.hpp"
@@ -23,8 +24,8 @@ namespace {
 // Reads the scene's body once the header has been accepted.
 class SceneJsonReader {
 public:
-    SceneJsonReader(JsonReader& reader, const EmitterResolver& resolve, bool check)
-        : r_(reader), resolve_(resolve), check_(check) {}
+    SceneJsonReader(JsonReader& reader, const EmitterResolver& resolve, const MeshResolver& meshes, bool check)
+        : r_(reader), resolve_(resolve), meshes_(meshes), check_(check) {}
 
     void read(const Json& root, SceneFile& file) {
         SceneDesc& scene = file.scene;
@@ -65,7 +66,11 @@ private:
         }
         out.assign(list.size(), SceneCollider{});
         for (std::size_t k = 0; k < list.size(); ++k) {
-            r_.read_object(list[k], element_path("colliders", k), {}, [&] { describe(r_, out[k]); });
+            const std::string path = element_path("colliders", k);
+            r_.read_object(list[k], path, {}, [&] {
+                describe(r_, out[k]);
+                read_collider_geometry(r_, path, out[k], meshes_);  // version 3
+            });
         }
     }
 
@@ -151,6 +156,7 @@ private:
 
     JsonReader& r_;
     const EmitterResolver& resolve_;
+    const MeshResolver& meshes_;
     bool check_;
     std::map<std::string, Resolved> resolved_;
 };
@@ -205,7 +211,11 @@ std::string write_scene_json(const SceneFile& file) {
     }
     root["emitters"] = std::move(list);
     Json colliders = Json::array();
-    for (const SceneCollider& c : scene.colliders) colliders.push_back(JsonWriter::to_json(c));
+    for (const SceneCollider& c : scene.colliders) {
+        Json item = JsonWriter::to_json(c);
+        write_collider_geometry(item, c);
+        colliders.push_back(std::move(item));
+    }
     root["colliders"] = std::move(colliders);
     return to_text(root);
 }
@@ -213,7 +223,8 @@ std::string write_scene_json(const SceneFile& file) {
 std::string write_scene_json(const SceneDesc& scene) { return write_scene_json(without_render(scene)); }
 
 Loaded<SceneFile> read_scene_file_json(std::string_view text, const std::string& file_name,
-                                       const EmitterResolver& resolve, const ReadOptions& options) {
+                                       const EmitterResolver& resolve, const ReadOptions& options,
+                                       const MeshResolver& meshes) {
     DiagnosticSink sink(file_name);
     std::optional<JsonDocument> doc = JsonDocument::parse(text, sink);
     if (!doc) return finish<SceneFile>(sink, std::nullopt);
@@ -223,13 +234,13 @@ Loaded<SceneFile> read_scene_file_json(std::string_view text, const std::string&
     migrate(doc->mutable_root(), *version, scene_migrations());
 
     SceneFile file;
-    SceneJsonReader(reader, resolve, options.validate).read(doc->root(), file);
+    SceneJsonReader(reader, resolve, meshes, options.validate).read(doc->root(), file);
     return finish<SceneFile>(sink, std::move(file));
 }
 
 Loaded<SceneDesc> read_scene_json(std::string_view text, const std::string& file_name, const EmitterResolver& resolve,
-                                  const ReadOptions& options) {
-    return scene_only(read_scene_file_json(text, file_name, resolve, options));
+                                  const ReadOptions& options, const MeshResolver& meshes) {
+    return scene_only(read_scene_file_json(text, file_name, resolve, options, meshes));
 }
 
 std::string encode_scene(const SceneFile& file) {
@@ -280,7 +291,8 @@ Loaded<SceneFile> load_scene_file(const std::filesystem::path& path, ResourceCac
     }
     if (is_binary(file.bytes)) return decode_scene_file(file.bytes, name, options);
     const std::filesystem::path folder = path.has_parent_path() ? path.parent_path() : std::filesystem::path(".");
-    return read_scene_file_json(file.bytes, name, cache.resolver(folder, options), options);
+    return read_scene_file_json(file.bytes, name, cache.resolver(folder, options), options,
+                                cache.mesh_resolver(folder));
 }
 
 Loaded<SceneDesc> load_scene(const std::filesystem::path& path, ResourceCache& cache, const ReadOptions& options) {

@@ -135,6 +135,50 @@ void add_boundary(LineList& lines, const Boundary& boundary, const SpaceToWorld&
     }
 }
 
+namespace {
+
+// The grid lines along both axes, every `stride`th sample so that a large
+// field stays within kMaxColliderDebugLines (the surface between drawn
+// lines is then only suggested).
+void add_heightfield(LineList& lines, const SpaceToWorld& frame, const HeightfieldShape& h, vec3 color) {
+    const std::uint64_t full = 2ull * h.columns() * h.rows();
+    std::uint32_t stride = 1;
+    while (full / (std::uint64_t(stride) * stride) > kMaxColliderDebugLines) ++stride;
+    // The samples drawn along an axis of n: every stride-th, and the last.
+    const auto drawn = [stride](std::uint32_t n) {
+        std::vector<std::uint32_t> at;
+        for (std::uint32_t k = 0; k + 1 < n; k += stride) at.push_back(k);
+        at.push_back(n - 1);
+        return at;
+    };
+    const std::vector<std::uint32_t> is = drawn(h.columns()), js = drawn(h.rows());
+    for (const std::uint32_t j : js) {
+        for (std::size_t k = 0; k + 1 < is.size(); ++k)
+            lines.add(frame.point(h.sample(is[k], j)), frame.point(h.sample(is[k + 1], j)), color);
+    }
+    for (const std::uint32_t i : is) {
+        for (std::size_t k = 0; k + 1 < js.size(); ++k)
+            lines.add(frame.point(h.sample(i, js[k])), frame.point(h.sample(i, js[k + 1])), color);
+    }
+}
+
+// Every triangle's edges (shared ones twice: cheaper than finding them),
+// or every nth triangle's past kMaxColliderDebugLines.
+void add_mesh_edges(LineList& lines, const SpaceToWorld& frame, const TriangleMesh& m, vec3 color) {
+    const std::size_t triangles = m.triangle_count();
+    const std::size_t stride =
+        std::max<std::size_t>(1, (3 * triangles + kMaxColliderDebugLines - 1) / kMaxColliderDebugLines);
+    const auto v = m.vertices();
+    const auto index = m.indices();
+    for (std::size_t t = 0; t < triangles; t += stride) {
+        const vec3 a = frame.point(v[index[3 * t]]), b = frame.point(v[index[3 * t + 1]]);
+        const vec3 c = frame.point(v[index[3 * t + 2]]);
+        lines.add(a, b, color), lines.add(b, c, color), lines.add(c, a, color);
+    }
+}
+
+}  // namespace
+
 void add_world_collider(LineList& lines, const ColliderDesc& c, const Transform& transform,
                         float plane_patch_half_size) {
     const vec3 color = debug_colors::world_collider;
@@ -171,6 +215,12 @@ void add_world_collider(LineList& lines, const ColliderDesc& c, const Transform&
             }
             return;
         }
+        case ColliderShape::heightfield:
+            if (c.heightfield != nullptr) add_heightfield(lines, frame, *c.heightfield, color);
+            return;
+        case ColliderShape::mesh:
+            if (c.mesh != nullptr) add_mesh_edges(lines, frame, *c.mesh, color);
+            return;
     }
 }
 

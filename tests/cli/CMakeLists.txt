@@ -370,6 +370,11 @@ mote_cli_test(info_scene_json EXIT 0 ARGS info ${scenes}/fountain.scene.json --j
 # The world colliders a scene holds, one line each (the version 2 sample).
 mote_cli_test(info_scene_colliders EXIT 0 ARGS info ${PROJECT_SOURCE_DIR}/tests/data/v2/showcase.scene.bin
               STDOUT "\n2 colliders:\n  floor: plane, static, layer 2\n  post: capsule, static, layer 0\n$")
+# Heightfields and meshes say what they hold (the version 3 sample; an example scene's roof).
+mote_cli_test(info_scene_heightfield EXIT 0 ARGS info ${PROJECT_SOURCE_DIR}/tests/data/v3/showcase.scene.json
+              STDOUT "\n3 colliders:\n.*  mound: heightfield 4 x 3 samples, static, layer 0\n$")
+mote_cli_test(info_scene_mesh EXIT 0 ARGS info ${scenes}/rain_roof.scene.json --json JSON
+              STDOUT "\"shape\": \"mesh\",.*\"mesh\": \"meshes/roof.obj\",\n *\"triangles\": [1-9]")
 mote_cli_test(info_emitter EXIT 0 ARGS info ${data}/lit.emitter.json STDOUT "lit.emitter.json: emitter, JSON, version 1.*\nemitter: ")
 mote_cli_test(info_binary_scene EXIT 0 ARGS info ${out}/fountain.scene.bin STDOUT "fountain.scene.bin: scene, binary, version 3")
 set_tests_properties(cli.info_binary_scene PROPERTIES DEPENDS cli.convert_scene_to_binary)

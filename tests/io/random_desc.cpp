@@ -239,7 +239,13 @@ SceneCollider any_collider(Random& r, bool valid) {
     s.transform.position = valid ? vec3{r.degrees(10.0f), r.degrees(10.0f), r.degrees(10.0f)} : any_vec3(r);
     s.transform.orientation = any_orientation(r);
     ColliderDesc& c = s.collider;
-    c.shape = pick<ColliderShape>(r, 4);
+    c.shape = pick<ColliderShape>(r, 5);  // every shape but the mesh, which needs a mesh file
+    if (c.shape == ColliderShape::heightfield || r.below(8) == 0) {  // sometimes a grid the shape ignores
+        const std::uint32_t columns = 2 + r.below(5), rows = 2 + r.below(5);
+        std::vector<float> heights(std::size_t(columns) * rows);
+        for (float& h : heights) h = r.degrees(3.0f);
+        c.heightfield = make_heightfield(columns, rows, r.positive(2.0f), r.positive(2.0f), heights);
+    }
     c.radius = valid ? r.positive(2.0f) : r.any_float();
     c.half_height = valid ? r.positive(2.0f) : r.any_float();
     c.half_extents = valid ? vec3{r.positive(2.0f), r.positive(2.0f), r.positive(2.0f)} : any_vec3(r);

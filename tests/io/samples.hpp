@@ -80,7 +80,7 @@ inline SceneDesc sample_scene() {
     ColliderDesc floor;
     floor.shape = ColliderShape::plane;
     floor.layer = 2;
-    s.colliders.push_back({"floor", floor, {{0.0f, -0.5f, 0.0f}, {1.0f, 0.0f, 0.0f, 0.0f}}});
+    s.colliders.push_back({"floor", floor, {{0.0f, -0.5f, 0.0f}, {1.0f, 0.0f, 0.0f, 0.0f}}, ""});
     ColliderDesc post;
     post.shape = ColliderShape::capsule;
     post.radius = 0.25f;
@@ -88,7 +88,14 @@ inline SceneDesc sample_scene() {
     post.restitution = 0.6f;
     post.static_friction = 0.4f;
     post.dynamic_friction = 0.3f;
-    s.colliders.push_back({"post", post, {{1.0f, 1.0f, 0.5f}, quat_from_euler_degrees({0.0f, 0.0f, 30.0f})}});
+    s.colliders.push_back({"post", post, {{1.0f, 1.0f, 0.5f}, quat_from_euler_degrees({0.0f, 0.0f, 30.0f})}, ""});
+    // Version 3: a heightfield, its grid inline (a mesh would need a mesh file beside the sample).
+    ColliderDesc mound;
+    mound.shape = ColliderShape::heightfield;
+    mound.heightfield =
+        make_heightfield(4, 3, 0.5f, 0.75f, {0.0f, 0.1f, 0.1f, 0.0f, 0.1f, 0.4f, 0.3f, 0.1f, 0.0f, 0.1f, 0.1f, 0.0f});
+    mound.restitution = 0.1f;
+    s.colliders.push_back({"mound", mound, {{-3.0f, -0.5f, 2.0f}, {1.0f, 0.0f, 0.0f, 0.0f}}, ""});
     return s;
 }
 

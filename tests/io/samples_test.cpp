@@ -135,6 +135,26 @@ TEST(Samples, Version2FilesHoldTheirColliders) {
     EXPECT_EQ(world.world.colliders().size(), 2u);
 }
 
+TEST(Samples, Version3ScenesHoldTheirHeightfield) {
+    ResourceCache cache;
+    const Loaded<SceneDesc> scene = load_scene(kData / "v3/showcase.scene.json", cache);
+    const Loaded<SceneDesc> scene_binary = load_scene(kData / "v3/showcase.scene.bin", cache);
+    ASSERT_TRUE(scene.ok() && scene_binary.ok()) << scene.report() << scene_binary.report();
+    EXPECT_EQ(*scene.value, *scene_binary.value);
+    ASSERT_EQ(scene.value->colliders.size(), 3u);
+    const ColliderDesc& mound = scene.value->colliders[2].collider;
+    EXPECT_EQ(mound.shape, ColliderShape::heightfield);
+    ASSERT_NE(mound.heightfield, nullptr);
+    EXPECT_EQ(mound.heightfield->columns(), 4u);
+    EXPECT_EQ(mound.heightfield->height(1, 1), 0.4f);
+    const Loaded<Snapshot> snapshot = load_snapshot(kData / "v3/showcase.snapshot.bin");
+    ASSERT_TRUE(snapshot.ok()) << snapshot.report();
+    EXPECT_EQ(snapshot.value->scene, *scene.value);
+    BuiltWorld world = resume(*snapshot.value);
+    ASSERT_TRUE(world.problems.empty());
+    EXPECT_EQ(world.world.colliders().size(), 3u);
+}
+
 // Writing the current version's samples again gives the same bytes: the
 // writers are stable. (Older versions migrate instead.)
 TEST(Samples, TheCurrentVersionIsWrittenAgainByteForByte) {

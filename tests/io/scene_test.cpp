@@ -166,7 +166,7 @@ TEST(SceneJson, ColliderProblemsPointAtTheirValues) {
                          "s.json:2:46: colliders[0].radius: must be > 0, got -1",
                          "s.json:2:59: colliders[0].layer: must be in [0, 31], got 32",
                          "s.json:3:26: colliders[1].shape: must be one of \"plane\", \"sphere\", \"box\", "
-                         "\"capsule\", got \"wedge\"",
+                         "\"capsule\", \"heightfield\", \"mesh\", got \"wedge\"",
                          "s.json:3:37: warning: colliders[2].bounce: unknown field, ignored, got 1"}));
 }
 

@@ -165,6 +165,10 @@ EmitterFile with_look(const EmitterDesc& desc, std::shared_ptr<render::RenderDes
 SceneDesc scene_with_every_kind_of_field() {
     SceneDesc scene = testing::sample_scene();
     scene.emitters[2].emitter->physics.collider.mass = FloatValue::random(1.0f, 2.0f);
+    SceneCollider roof;  // a mesh collider: written as its file's path
+    roof.collider.shape = ColliderShape::mesh;
+    roof.mesh_path = "meshes/roof.obj";
+    scene.colliders.push_back(roof);
     return scene;
 }
 

@@ -26,6 +26,11 @@ public:
 
     /// Resolves the paths written in a scene against the scene's folder.
     EmitterResolver resolver(std::filesystem::path scene_folder, ReadOptions options = {});
+    /// The mesh file at `path` (OBJ, PLY: io::load_mesh), read once and
+    /// shared as emitter files are; a file that fails is not kept.
+    ResolvedMesh mesh(const std::filesystem::path& path);
+    /// Resolves a scene's mesh paths against the scene's folder.
+    MeshResolver mesh_resolver(std::filesystem::path scene_folder);
 
     /// A cached desc equal to `desc`: same content_hash(), then compared field
     /// by field. Identical resources from different files are recognised so.
@@ -35,8 +40,12 @@ public:
     std::uint64_t loaded_hash(const std::filesystem::path& path) const;
 
     std::size_t size() const { return by_file_.size(); }
+    std::size_t mesh_count() const { return meshes_.size(); }
     /// Forgets every resource (the descs live on while instances hold them).
-    void clear() { by_file_.clear(); }
+    void clear() {
+        by_file_.clear();
+        meshes_.clear();
+    }
 
 private:
     struct Entry {
@@ -47,6 +56,7 @@ private:
     static std::string key(const std::filesystem::path& path);
 
     std::map<std::string, Entry> by_file_;
+    std::map<std::string, std::shared_ptr<const TriangleMesh>> meshes_;
 };
 
 }  // namespace mote::io

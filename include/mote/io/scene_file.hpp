@@ -33,21 +33,31 @@ struct ResolvedEmitter {
 /// Turns the path written in a scene ("fx/smoke.emitter.json") into a desc.
 using EmitterResolver = std::function<ResolvedEmitter(const std::string& path)>;
 
+/// What a mesh collider's reference to a mesh file (OBJ, PLY) gave.
+struct ResolvedMesh {
+    std::shared_ptr<const TriangleMesh> mesh;  ///< null when the file could not be used
+    std::string error;                         ///< why, e.g. "No such file or directory"
+};
+/// Turns the mesh path written in a scene ("meshes/roof.obj") into a mesh.
+using MeshResolver = std::function<ResolvedMesh(const std::string& path)>;
+
 class ResourceCache;
 
 /// Instances with a non-empty emitter_path are written as that path (save
 /// their emitters with save_emitter); the others inline.
 std::string write_scene_json(const SceneDesc& scene);
+/// Mesh colliders name their mesh files; `meshes` opens them (none given:
+/// a scene with a mesh collider is refused).
 Loaded<SceneDesc> read_scene_json(std::string_view text, const std::string& file_name, const EmitterResolver& resolve,
-                                  const ReadOptions& options = {});
+                                  const ReadOptions& options = {}, const MeshResolver& meshes = {});
 
-/// Self-contained: emitters are stored in the file (once each, however many
-/// instances share them), their paths kept alongside.
+/// Self-contained: emitters and meshes are stored in the file (emitters
+/// once each, however many instances share them), their paths kept alongside.
 std::string encode_scene(const SceneDesc& scene);
 Loaded<SceneDesc> decode_scene(std::string_view bytes, const std::string& file_name, const ReadOptions& options = {});
 
-/// Reads a JSON or binary scene; emitter paths resolve relative to the
-/// scene's folder through `cache`, so a file named twice is read once.
+/// Reads a JSON or binary scene; emitter and mesh paths resolve relative to
+/// the scene's folder through `cache`, so a file named twice is read once.
 Loaded<SceneDesc> load_scene(const std::filesystem::path& path, ResourceCache& cache, const ReadOptions& options = {});
 SaveResult save_scene(const std::filesystem::path& path, const SceneDesc& scene, Format format = Format::json);
 
@@ -70,7 +80,8 @@ struct SceneFile {
 /// not written into JSON scenes; binary scenes store every look.
 std::string write_scene_json(const SceneFile& file);
 Loaded<SceneFile> read_scene_file_json(std::string_view text, const std::string& file_name,
-                                       const EmitterResolver& resolve, const ReadOptions& options = {});
+                                       const EmitterResolver& resolve, const ReadOptions& options = {},
+                                       const MeshResolver& meshes = {});
 std::string encode_scene(const SceneFile& file);
 Loaded<SceneFile> decode_scene_file(std::string_view bytes, const std::string& file_name,
                                     const ReadOptions& options = {});

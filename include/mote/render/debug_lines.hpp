@@ -68,9 +68,14 @@ void add_axes(LineList& lines, float length);
 /// The boundary in world space: a grid patch for planes (centred on the point
 /// of the plane nearest the emitter), a wire sphere, or a box.
 void add_boundary(LineList& lines, const Boundary& boundary, const SpaceToWorld& frame, float plane_patch_half_size);
+/// The most segments one heightfield or mesh collider draws: a larger grid
+/// draws every nth grid line, a larger mesh every nth triangle.
+inline constexpr std::size_t kMaxColliderDebugLines = 30000;
+
 /// A world collider (mote/collider.hpp) where `transform` puts it: a grid
-/// patch and its normal for a plane, a wire sphere, a box, or a capsule's two
-/// end circles joined by four lines, each cap a cross of half circles.
+/// patch and its normal for a plane, a wire sphere, a box, a capsule's two
+/// end circles joined by four lines, each cap a cross of half circles, a
+/// heightfield's grid lines, a mesh's triangle edges.
 void add_world_collider(LineList& lines, const ColliderDesc& collider, const Transform& transform,
                         float plane_patch_half_size);
 /// The spawn shape, placed by the emitter's transform (spawn shapes always
