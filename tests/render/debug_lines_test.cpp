@@ -70,9 +70,68 @@ TEST(DebugLines, WorldCollidersAreDrawnOnTheirSurfaces) {
                     distance =
                         glm::length(p - vec3{0.0f, std::clamp(p.y, -c.half_height, c.half_height), 0.0f}) - c.radius;
                     break;
+                case ColliderShape::heightfield:
+                case ColliderShape::mesh: break;  // the test below
             }
             EXPECT_NEAR(distance, 0.0f, 1e-4f) << to_string(shape) << " vertex " << i;
             EXPECT_EQ(lines.vertices[i].color, debug_colors::world_collider);
+        }
+    }
+}
+
+// A heightfield draws its grid lines through its samples, a mesh its
+// triangles' edges through its vertices; large ones stay within the cap.
+TEST(DebugLines, HeightfieldsAndMeshesAreDrawnThroughTheirPointsWithinTheCap) {
+    const Transform t{{1.0f, 2.0f, -3.0f}, glm::angleAxis(0.7f, glm::normalize(vec3{1.0f, 2.0f, 0.5f}))};
+    const auto local = [&](vec3 p) { return glm::inverse(t.orientation) * (p - t.position); };
+    for (const std::uint32_t n : {5u, 1000u}) {
+        std::vector<float> heights(std::size_t(n) * n);
+        for (std::size_t k = 0; k < heights.size(); ++k) heights[k] = 0.01f * float(k % 17);
+        ColliderDesc c;
+        c.shape = ColliderShape::heightfield;
+        c.heightfield = make_heightfield(n, n, 0.5f, 0.25f, heights);
+        LineList lines;
+        add_world_collider(lines, c, t, 2.0f);
+        if (n == 5) {
+            EXPECT_EQ(lines.segments(), 2u * 5u * 4u);  // every grid line
+        }
+        EXPECT_LE(lines.segments(), kMaxColliderDebugLines);
+        EXPECT_GT(lines.segments(), n == 5 ? 0u : kMaxColliderDebugLines / 4);
+        for (const auto& v : lines.vertices) {
+            const vec3 p = local(v.position);
+            const float i = (p.x + c.heightfield->half_x()) / 0.5f, j = (p.z + c.heightfield->half_z()) / 0.25f;
+            ASSERT_NEAR(i, std::round(i), 1e-2f);
+            ASSERT_NEAR(j, std::round(j), 1e-2f);
+            ASSERT_NEAR(p.y, c.heightfield->height(std::uint32_t(std::lround(i)), std::uint32_t(std::lround(j))),
+                        1e-4f);
+        }
+    }
+    for (const std::uint32_t triangles : {2u, 50000u}) {
+        std::vector<vec3> vertices;
+        std::vector<std::uint32_t> indices;
+        for (std::uint32_t k = 0; k < triangles; ++k) {
+            const float x = float(k % 300), z = float(k / 300);
+            for (const vec3 corner : {vec3{x, 0.0f, z}, vec3{x + 1.0f, 0.5f, z}, vec3{x, 0.25f, z + 1.0f}}) {
+                indices.push_back(std::uint32_t(vertices.size()));
+                vertices.push_back(corner);
+            }
+        }
+        ColliderDesc c;
+        c.shape = ColliderShape::mesh;
+        c.mesh = make_triangle_mesh(vertices, indices);
+        LineList lines;
+        add_world_collider(lines, c, t, 2.0f);
+        if (triangles == 2) {
+            EXPECT_EQ(lines.segments(), 6u);
+        }
+        EXPECT_LE(lines.segments(), kMaxColliderDebugLines);
+        for (const auto& v : lines.vertices) {
+            const vec3 p = local(v.position);
+            // The corners: x and z whole, y one of 0, 0.25 and 0.5.
+            ASSERT_NEAR(p.x, std::round(p.x), 1e-3f);
+            ASSERT_NEAR(p.z, std::round(p.z), 1e-3f);
+            ASSERT_NEAR(p.y * 4.0f, std::round(p.y * 4.0f), 1e-3f);
+            ASSERT_LE(std::abs(p.y - 0.25f), 0.25f + 1e-3f);
         }
     }
 }
