@@ -59,16 +59,30 @@ float height_at(const HeightfieldShape& h, float x, float z) {
     return u >= w ? ha + u * (hb - ha) + w * (hd - hb) : ha + w * (hc - ha) + u * (hd - hc);
 }
 
+// The nearest triangle so far; its face normal is worked out once, at the end.
 struct Nearest {
     float d2 = kInf;
     vec3 point{0.0f};
-    vec3 face{0.0f, 1.0f, 0.0f};
+    vec3 a{0.0f}, b{0.0f, 0.0f, 1.0f}, c{1.0f, 0.0f, 0.0f};
+    vec3 face() const { return unit_normal(a, b, c); }
 };
 
 void consider(Nearest& n, vec3 p, vec3 a, vec3 b, vec3 c) {
     const vec3 q = closest_on_triangle(p, a, b, c);
     const float d2 = glm::dot(p - q, p - q);
-    if (d2 < n.d2) n = {d2, q, unit_normal(a, b, c)};
+    if (d2 < n.d2) n = {d2, q, a, b, c};
+}
+
+// The two triangles of cell (i, j), unless its box is no nearer than the best so far.
+void consider_cell(Nearest& n, const HeightfieldShape& h, vec3 p, std::uint32_t i, std::uint32_t j) {
+    const vec3 a = h.sample(i, j), b = h.sample(i + 1, j), c = h.sample(i, j + 1), d = h.sample(i + 1, j + 1);
+    const float lo = std::min(std::min(a.y, b.y), std::min(c.y, d.y));
+    const float hi = std::max(std::max(a.y, b.y), std::max(c.y, d.y));
+    const float dx = std::max({a.x - p.x, 0.0f, p.x - d.x}), dz = std::max({a.z - p.z, 0.0f, p.z - d.z});
+    const float dy = std::max({lo - p.y, 0.0f, p.y - hi});
+    if (dx * dx + dy * dy + dz * dz >= n.d2) return;
+    consider(n, p, a, d, b);  // wound so that the face normal points up (+y)
+    consider(n, p, a, c, d);
 }
 
 }  // namespace
@@ -89,14 +103,12 @@ SurfacePoint heightfield_surface(const HeightfieldShape& h, vec3 p) {
     const int i1 = std::min(cell_index((p.x + reach + hx) / h.cell_x(), cells_x), ci + kReachCells);
     const int j0 = std::max(cell_index((p.z - reach + hz) / h.cell_z(), cells_z), cj - kReachCells);
     const int j1 = std::min(cell_index((p.z + reach + hz) / h.cell_z(), cells_z), cj + kReachCells);
+    // The query's own cell first: its distance skips most of the others by their boxes.
     Nearest n;
+    consider_cell(n, h, p, std::uint32_t(ci), std::uint32_t(cj));
     for (int j = j0; j <= j1; ++j) {
         for (int i = i0; i <= i1; ++i) {
-            const auto ui = std::uint32_t(i), uj = std::uint32_t(j);
-            const vec3 a = h.sample(ui, uj), b = h.sample(ui + 1, uj), c = h.sample(ui, uj + 1),
-                       d = h.sample(ui + 1, uj + 1);
-            consider(n, p, a, d, b);  // wound so that the face normal points up (+y)
-            consider(n, p, a, c, d);
+            if (i != ci || j != cj) consider_cell(n, h, p, std::uint32_t(i), std::uint32_t(j));
         }
     }
     // Every cell not searched lies beyond one of the searched block's inner
@@ -111,7 +123,7 @@ SurfacePoint heightfield_surface(const HeightfieldShape& h, vec3 p) {
     const float d = std::sqrt(std::min(n.d2, beyond2));
     const float found = std::sqrt(n.d2);
     const float tiny = 1e-6f * std::max(h.cell_x(), h.cell_z());
-    const vec3 normal = found > tiny ? (p - n.point) / found * (inside ? -1.0f : 1.0f) : n.face;
+    const vec3 normal = found > tiny ? (p - n.point) / found * (inside ? -1.0f : 1.0f) : n.face();
     return {inside ? -d : d, normal};
 }
 
@@ -148,7 +160,7 @@ SurfacePoint mesh_surface(const TriangleMesh& m, vec3 p) {
         if (std::min(da, db) < n.d2) stack[top++] = near;
     }
     const float d = std::sqrt(n.d2);
-    if (!(d > 0.0f)) return {0.0f, n.face};
+    if (!(d > 0.0f)) return {0.0f, n.face()};
     return {d, (p - n.point) / d};
 }
 

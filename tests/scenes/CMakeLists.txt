@@ -14,6 +14,8 @@ add_executable(mote_scenes_tests
   moving_parent_test.cpp
   mixed_colliders_test.cpp
   stress_test.cpp
+  sand_heightfield_test.cpp
+  rain_roof_test.cpp
 )
 target_link_libraries(mote_scenes_tests PRIVATE mote::io GTest::gtest_main)
 target_compile_definitions(mote_scenes_tests PRIVATE MOTE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

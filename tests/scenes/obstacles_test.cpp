@@ -28,6 +28,8 @@ float outside(const SceneCollider& c, vec3 p) {
         }
         case ColliderShape::capsule:
             return glm::length(q - vec3{0.0f, std::clamp(q.y, -d.half_height, d.half_height), 0.0f}) - d.radius;
+        case ColliderShape::heightfield:
+        case ColliderShape::mesh: break;  // none in this scene
     }
     return 0.0f;
 }
