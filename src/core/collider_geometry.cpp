@@ -139,7 +139,8 @@ std::shared_ptr<const TriangleMesh> make_triangle_mesh(std::vector<vec3> vertice
     std::vector<BuildItem> items;
     if (c.ok()) {
         for (std::uint32_t t = 0; t < indices.size() / 3; ++t) {
-            const vec3 a = vertices[indices[3 * t]], b = vertices[indices[3 * t + 1]], d = vertices[indices[3 * t + 2]];
+            const std::size_t k = 3 * std::size_t(t);
+            const vec3 a = vertices[indices[k]], b = vertices[indices[k + 1]], d = vertices[indices[k + 2]];
             const float area2 = glm::length(glm::cross(b - a, d - a));
             if (!(area2 > 0.0f) || !std::isfinite(area2)) continue;
             BuildItem it;

@@ -148,8 +148,8 @@ SurfacePoint mesh_surface(const TriangleMesh& m, vec3 p) {
         if (box_d2(node.box) >= n.d2) continue;
         if (node.count > 0) {
             for (std::uint32_t k = node.first; k < node.first + node.count; ++k) {
-                const std::uint32_t t = order[k];
-                consider(n, p, v[index[3 * t]], v[index[3 * t + 1]], v[index[3 * t + 2]]);
+                const std::size_t t = 3 * std::size_t(order[k]);
+                consider(n, p, v[index[t]], v[index[t + 1]], v[index[t + 2]]);
             }
             continue;
         }
