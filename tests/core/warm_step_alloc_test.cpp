@@ -117,17 +117,19 @@ long allocations_in_warm_steps(const std::vector<EmitterDesc>& descs, std::uint3
             capsule.shape = ColliderShape::capsule;
             capsule.radius = 0.2f;
             world.create_collider(capsule, {{12.0f * float(k) + 1.0f, 0.5f, 0.5f}, quat{1.0f, 0.0f, 0.0f, 0.0f}});
-            // A bumpy heightfield and a one-triangle roof: their queries allocate nothing either.
+            // A bumpy heightfield and a one-triangle roof in the rain beside the fountain's box:
+            // their queries allocate nothing either. (Inside the box, the piles on them reach new
+            // peaks of pairs in the counted frames: the solver's lists grow, which is no query's doing.)
             std::vector<float> heights(8 * 8);
             for (std::size_t s = 0; s < heights.size(); ++s) heights[s] = 0.1f * float(s % 3);
             ColliderDesc terrain;
             terrain.shape = ColliderShape::heightfield;
             terrain.heightfield = make_heightfield(8, 8, 0.5f, 0.5f, heights);
-            world.create_collider(terrain, {{12.0f * float(k) - 1.5f, 0.6f, -1.0f}, quat{1.0f, 0.0f, 0.0f, 0.0f}});
+            world.create_collider(terrain, {{12.0f * float(k) + 4.0f, 0.5f, 0.0f}, quat{1.0f, 0.0f, 0.0f, 0.0f}});
             ColliderDesc roof;
             roof.shape = ColliderShape::mesh;
             roof.mesh = make_triangle_mesh({{-1.0f, 0.0f, -1.0f}, {1.0f, 0.0f, -1.0f}, {0.0f, 0.5f, 1.0f}}, {0, 1, 2});
-            world.create_collider(roof, {{12.0f * float(k) + 1.5f, 1.5f, -1.0f}, quat{1.0f, 0.0f, 0.0f, 0.0f}});
+            world.create_collider(roof, {{12.0f * float(k), 1.5f, 3.5f}, quat{1.0f, 0.0f, 0.0f, 0.0f}});
         }
         ColliderDesc floor;
         floor.shape = ColliderShape::plane;
