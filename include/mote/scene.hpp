@@ -92,6 +92,9 @@ struct SceneCollider {
     /// move: a static one jumps from pose to pose, neither pushing nor
     /// carrying the particles it lands on, which is never what a scene means.
     ParentMotion motion;
+    /// A mesh collider's file, relative to the scene file, with '/'
+    /// separators (the file formats read it; the core only keeps it).
+    std::string mesh_path;
     bool operator==(const SceneCollider&) const = default;
 };
 

@@ -19,6 +19,8 @@ add_executable(mote_core_tests
   friction_test.cpp
   sand_cone_test.cpp
   fast_pairs_test.cpp
+  collider_geometry_test.cpp
+  world_terrain_test.cpp
 )
 target_link_libraries(mote_core_tests PRIVATE mote::core GTest::gtest_main)
 # Internal headers: some tests exercise a kernel directly.

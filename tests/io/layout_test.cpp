@@ -22,7 +22,7 @@ TEST(Layout, TheStoredStructsHaveTheFieldsTheFormatsKnow) {
     EXPECT_EQ(sizeof(SceneWorld), 48u);
     EXPECT_EQ(sizeof(ParentMotion), 72u);
     EXPECT_EQ(sizeof(SceneEmitter), 192u);
-    EXPECT_EQ(sizeof(ColliderDesc), 44u) << "ColliderDesc changed: see the comment at the top of this test";
+    EXPECT_EQ(sizeof(ColliderDesc), 80u) << "ColliderDesc changed: see the comment at the top of this test";
     EXPECT_EQ(sizeof(SceneCollider), 176u);
     EXPECT_EQ(sizeof(EmitterState), 872u) << "EmitterState changed: store the new field in snapshots";
     EXPECT_EQ(sizeof(ParticleState), 320u) << "ParticleState changed: store the new column in snapshots";
@@ -46,7 +46,7 @@ TEST(Layout, EnumNamesInFilesAreTheCoresNames) {
     expect_core_names<BoundsMethod>(2);
     expect_core_names<SolverKind>(2);
     expect_core_names<CollisionScheme>(2);
-    expect_core_names<ColliderShape>(4);
+    expect_core_names<ColliderShape>(6);
 }
 
 }  // namespace
