@@ -7,6 +7,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "mote/event_settings.hpp"
 #include "mote/math.hpp"
 #include "mote/value.hpp"
 
@@ -213,6 +214,7 @@ struct EmitterDesc {
     Instantiation instantiation;
     Space space;
     Physics physics;
+    EventSettings events;    ///< gameplay events and volumes (mote/events.hpp); off by default
     std::uint64_t seed = 1;  ///< keys the emitter's random stream
     bool operator==(const EmitterDesc&) const = default;
 };

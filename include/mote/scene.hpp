@@ -94,6 +94,7 @@ struct SceneDesc {
     SceneWorld world;
     std::vector<SceneEmitter> emitters;    ///< in creation order
     std::vector<SceneCollider> colliders;  ///< in creation order: the order particles meet them in
+    std::vector<SceneVolume> volumes;      ///< kill and trigger volumes (mote/volume.hpp), in creation order
     bool operator==(const SceneDesc&) const = default;
 };
 
@@ -134,6 +135,7 @@ struct BuiltWorld {
     std::vector<EmitterId> ids;         ///< ids[k] is scene.emitters[k]; empty when problems
     std::vector<ColliderId> colliders;  ///< colliders[k] is scene.colliders[k]
     std::vector<Problem> problems;      ///< validate(scene); nothing is built unless empty
+    std::vector<VolumeId> volumes;      ///< volumes[k] is scene.volumes[k]
 };
 
 /// Builds the world: instances stopped, in scene order, sharing the scene's
@@ -144,6 +146,8 @@ BuiltWorld build_world(const SceneDesc& scene, TaskSystem* tasks = nullptr);
 /// Creates the scene's colliders in `world`, in order (their descs valid:
 /// validate(scene) first). Returns their ids.
 std::vector<ColliderId> create_colliders(World& world, const SceneDesc& scene);
+/// Creates the scene's volumes in `world`, in order (valid: validate(scene) first).
+std::vector<VolumeId> create_volumes(World& world, const SceneDesc& scene);
 
 /// Sets the transform and velocity of every instance whose emitter has a
 /// motion, as evaluated at scene time `time` (unit: s). Call it before each

@@ -9,9 +9,12 @@
 
 #include "mote/collider.hpp"
 #include "mote/emitter_desc.hpp"
+#include "mote/emitter_id.hpp"
+#include "mote/events.hpp"
 #include "mote/particles.hpp"
 #include "mote/stats.hpp"
 #include "mote/validate.hpp"
+#include "mote/volume.hpp"
 #include "mote/world_state.hpp"
 
 namespace mote {
@@ -98,15 +101,6 @@ struct WorldDesc : WorldSettings {
 /// Problems in a WorldDesc, as validate(EmitterDesc) reports them.
 std::vector<Problem> validate(const WorldDesc& desc, const std::string& prefix = "");
 
-/// A handle to an emitter instance: an index and a generation, so a stale
-/// handle to a destroyed instance is recognised instead of reaching another.
-struct EmitterId {
-    std::uint32_t index = 0;
-    std::uint32_t generation = 0;  ///< 0 is never issued: EmitterId{} is null
-    bool is_null() const { return generation == 0; }
-    bool operator==(const EmitterId&) const = default;
-};
-
 /// What one World::step did.
 struct StepResult {
     std::uint32_t updates = 0;    ///< physics updates run
@@ -178,6 +172,21 @@ public:
     void set_collider_transform(ColliderId id, const Transform& transform);
     Transform collider_transform(ColliderId id) const;
 
+    // Kill and trigger volumes (mote/volume.hpp), world_volumes.cpp -------
+
+    /// Adds a volume at `transform`; an invalid desc or transform is refused
+    /// (null id, `problems` says why). Moved by set_volume_transform, a
+    /// volume sweeps from its old pose to the new one over the next step.
+    VolumeId create_volume(const VolumeDesc& desc, const Transform& transform = {},
+                           std::vector<Problem>* problems = nullptr);
+    void destroy_volume(VolumeId id);
+    bool is_valid(VolumeId id) const;
+    std::vector<VolumeId> volumes() const;  ///< in creation order
+    const VolumeDesc& volume_desc(VolumeId id) const;
+    std::vector<Problem> set_volume_desc(VolumeId id, const VolumeDesc& desc);
+    void set_volume_transform(VolumeId id, const Transform& transform);
+    Transform volume_transform(VolumeId id) const;
+
     // Playback -------------------------------------------------------------
 
     void play(EmitterId id);  ///< from stopped: start over; from paused: resume
@@ -198,6 +207,9 @@ public:
 
     const EmitterStats& stats(EmitterId id) const;
     ParticleView particles(EmitterId id) const;
+    /// The instance's gameplay events of the last step (mote/events.hpp), as
+    /// its desc's `events` block asks; valid as a ParticleView is.
+    EmitterEvents events(EmitterId id) const;
 
     /// A hash of everything that decides the future: every particle's state,
     /// every random stream, clocks and accumulators. Equal hashes after equal

@@ -6,6 +6,8 @@ add_library(mote_core
   checker.cpp
   world_colliders.cpp
   world_contacts.cpp
+  event_log.cpp
+  volume_set.cpp
   collider_grid.cpp
   validate.cpp
   particle_pool.cpp

@@ -74,6 +74,7 @@ MotionOutcome contact_phase(EmitterInstance& instance, const UpdateFrame& frame,
     ContactScratch& scratch = instance.contacts;
     scratch.fit(pool.capacity());
     PoolColumns columns{pool, instance.dead, {{&scratch.sx, &scratch.sy, &scratch.sz}}};
+    move_with_particles(instance.events, columns.scratch);  // event_log.hpp: the volumes' start positions
     const float h = frame.step / float(frame.substeps);
     const BoundaryPass boundary{
         frame.collides && d.physics.boundary.type != BoundaryType::none ? &d.physics.boundary : nullptr,
@@ -109,6 +110,7 @@ MotionOutcome contact_phase(EmitterInstance& instance, const UpdateFrame& frame,
         const float reach = 2.0f * view.max_radius + view.contact_margin;
         if (sub == 0 || moved.max_displacement2 >= 0.25f * skin * skin) {
             skin = skin_for(frame, reach, h, moved.max_speed2);
+            before_removal(instance);  // event_log.hpp: the deaths' events, as the build removes the dead
             out.removed += solver.build(columns, instance.reorder, view, {moved.bounds, skin, sub == 0}, tasks);
             view = collision_view(instance, settings, h);
             view.max_radius = moved.max_radius;

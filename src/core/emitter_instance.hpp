@@ -12,6 +12,7 @@
 #include "mote/validate.hpp"
 #include "mote/world.hpp"
 
+#include "event_log.hpp"
 #include "particle_pool.hpp"
 #include "solvers/pool_reorder.hpp"
 #include "solvers/solver.hpp"
@@ -59,6 +60,7 @@ struct EmitterInstance {
     std::vector<PlacedCollider> placed;  // the world colliders of the current update
     ColliderGrid collider_grid;          // over `placed`
     WorldContactScratch world_contacts;
+    EventLog events;  // gameplay events of the last step (event_log.hpp)
     EmitterStats stats;
 };
 
@@ -72,6 +74,7 @@ struct UpdateSettings {
     TaskSystem* tasks = nullptr;             // never null
     const ColliderSet* colliders = nullptr;  // the world's; null when it has none
     StepSpan span;                           // the part of the step this update covers
+    const VolumeSet* volumes = nullptr;      // the world's kill and trigger volumes; null when it has none
 };
 
 /// Brings `active` up to date with the shared desc: validates it, applies the

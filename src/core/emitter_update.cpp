@@ -106,6 +106,7 @@ MotionOutcome free_phase(EmitterInstance& instance, const UpdateFrame& f, const 
     pass.radius = column_ref(pool.radius, constant_radius(d));
     pass.measure = true;
     const FreeUpdateResult r = run_free_update(pool, pass, instance.dead, *settings.tasks);
+    HitRecording recording;
     MotionOutcome out;
     out.expired = r.expired;
     out.boundary_hits = r.boundary_hits;
@@ -115,9 +116,10 @@ MotionOutcome free_phase(EmitterInstance& instance, const UpdateFrame& f, const 
         const ContactScratch& s = instance.contacts;
         const WorldContactPass contacts{instance.placed.data(), settings.restitution_threshold,
                                         &instance.collider_grid};
-        const FreeContactResult c = collide_free(pool, pass.radius, s.sx.data(), s.sy.data(), s.sz.data(),
-                                                 out.dead_left ? instance.dead.data() : nullptr, f.step, f.acceleration,
-                                                 contacts, f.origin, *settings.tasks);
+        const FreeContactResult c = collide_free(
+            pool, pass.radius, s.sx.data(), s.sy.data(), s.sz.data(), out.dead_left ? instance.dead.data() : nullptr,
+            f.step, f.acceleration, contacts, f.origin, *settings.tasks, hit_recording(instance, recording));
+        take_free_hits(instance);
         // The fused pass measured before the contacts moved some: the extent
         // keeps those measurements and takes in where the moved ones went
         // (a box that may be a little large, never too small).
@@ -133,6 +135,7 @@ MotionOutcome free_phase(EmitterInstance& instance, const UpdateFrame& f, const 
 void remove_phase(EmitterInstance& instance, const MotionOutcome& motion, const UpdateSettings& settings) {
     instance.stats.killed += motion.removed;
     if (!motion.dead_left) return;
+    before_removal(instance);
     PoolColumns columns{instance.pool, instance.dead, {}};
     instance.stats.killed += instance.reorder.remove_dead(columns, *settings.tasks);
 }
@@ -182,12 +185,17 @@ void update_emitter(EmitterInstance& instance, float dt, const UpdateSettings& s
     PhaseTimer timer;
     EmitterStats& stats = instance.stats;
     const UpdateFrame frame = frame_of(instance, dt, settings);
+    const std::uint32_t born_from = instance.pool.size;
     spawn_phase(instance, frame);
     place_phase(instance, frame, settings);
+    begin_update_events(instance, frame, settings, born_from);
     timer.lap(stats.phases.spawn_ms);
-    const MotionOutcome motion =
+    MotionOutcome motion =
         frame.inter ? contact_phase(instance, frame, settings, timer) : free_phase(instance, frame, settings);
     if (!frame.inter) timer.lap(stats.phases.integrate_ms);
+    if (frame.inter) take_pending_hits(instance);
+    volume_phase(instance, motion, frame.inter || frame.ages || frame.kill_boundary);
+    timer.lap(stats.phases.boundary_ms);
     instance.clock = frame.t1;
     remove_phase(instance, motion, settings);
     timer.lap(stats.phases.compact_ms);
@@ -233,6 +241,7 @@ void stop(EmitterInstance& instance) {
     instance.flow_carry = 0.0;
     instance.next_spawn = 0;
     instance.stats = EmitterStats{};
+    instance.events.clear();
     refresh_passive_stats(instance);
 }
 

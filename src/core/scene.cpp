@@ -115,6 +115,11 @@ std::vector<Problem> validate(const SceneDesc& scene) {
             problems.push_back(std::move(p));
         }
     }
+    for (std::size_t k = 0; k < scene.volumes.size(); ++k) {
+        for (Problem& p : validate(scene.volumes[k], "volumes[" + std::to_string(k) + "]")) {
+            problems.push_back(std::move(p));
+        }
+    }
     return problems;
 }
 
@@ -158,14 +163,15 @@ MotionSample evaluate_motion(const ParentMotion& m, vec3 rest_position, vec3 res
 
 BuiltWorld build_world(const SceneDesc& scene, TaskSystem* tasks) {
     std::vector<Problem> problems = validate(scene);
-    if (!problems.empty()) return {World{}, {}, {}, std::move(problems)};
-    BuiltWorld built{World{to_world_desc(scene.world, tasks)}, {}, {}, {}};
+    if (!problems.empty()) return {World{}, {}, {}, std::move(problems), {}};
+    BuiltWorld built{World{to_world_desc(scene.world, tasks)}, {}, {}, {}, {}};
     for (const SceneEmitter& e : scene.emitters) {
         const EmitterId id = built.world.create_emitter(e.emitter, e.transform);
         built.world.set_velocity(id, e.velocity);
         built.ids.push_back(id);
     }
     built.colliders = create_colliders(built.world, scene);
+    built.volumes = create_volumes(built.world, scene);
     apply_motion(built.world, scene, built.ids, 0.0);
     return built;
 }
@@ -173,6 +179,12 @@ BuiltWorld build_world(const SceneDesc& scene, TaskSystem* tasks) {
 std::vector<ColliderId> create_colliders(World& world, const SceneDesc& scene) {
     std::vector<ColliderId> ids;
     for (const SceneCollider& c : scene.colliders) ids.push_back(world.create_collider(c.collider, c.transform));
+    return ids;
+}
+
+std::vector<VolumeId> create_volumes(World& world, const SceneDesc& scene) {
+    std::vector<VolumeId> ids;
+    for (const SceneVolume& v : scene.volumes) ids.push_back(world.create_volume(v.volume, v.transform));
     return ids;
 }
 

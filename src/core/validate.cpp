@@ -13,6 +13,7 @@
 #include "mote/format_value.hpp"
 #include "mote/world.hpp"
 
+#include "event_log.hpp"
 #include "material_rules.hpp"
 
 namespace mote {
@@ -188,6 +189,7 @@ std::vector<Problem> validate(const EmitterDesc& desc, const std::string& prefix
     check_spawning(c, desc.spawning);
     check_instantiation(c, desc.instantiation);
     check_physics(c, desc.physics, desc.space);
+    detail::check_events(c, desc.events);  // event_log.cpp
     return c.take();
 }
 

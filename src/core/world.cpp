@@ -200,6 +200,7 @@ StepResult World::step(float dt) {
         s.dropped_time = 0.0;
         s.phases = {};
     });
+    for (std::uint32_t index : w.order) w.slots[index].instance->events.begin_step({index, w.slots[index].generation});
 
     StepResult result;
     if (w.desc.update_mode == UpdateMode::engine_par) {
@@ -237,6 +238,7 @@ StepResult World::step(float dt) {
     }
     // A frame too short for a fixed step leaves the colliders' motion to the next one.
     if (result.updates > 0) w.colliders.end_step();
+    if (result.updates > 0) w.volumes.end_step();
     w.for_each([](EmitterInstance& instance) { detail::refresh_passive_stats(instance); });
     return result;
 }

@@ -195,6 +195,7 @@ void place_colliders(const ColliderSet& set, const Collider& collider, bool loca
         if ((collider.layer_mask >> slot.desc.layer & 1u) == 0) continue;
         PlacedCollider p;
         p.shape = slot.desc;
+        p.id = {index, slot.generation};
         const auto at = [&](float t, vec3& position, quat& orientation) {
             position = slot.from.position + (slot.to.position - slot.from.position) * t;
             orientation = t <= 0.0f   ? slot.from.orientation

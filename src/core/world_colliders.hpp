@@ -41,6 +41,7 @@ struct ColliderSet {
 /// meet it.
 struct PlacedCollider {
     ColliderDesc shape;
+    ColliderId id;  // the World's handle, for hit events
     vec3 p0{0.0f}, p1{0.0f};
     quat q0{1.0f, 0.0f, 0.0f, 0.0f}, q1{1.0f, 0.0f, 0.0f, 0.0f};
     Aabb bounds;  // swept over the update, in the simulation space; infinite for a plane

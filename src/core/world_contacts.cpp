@@ -19,7 +19,7 @@
 namespace mote::detail {
 namespace {
 
-constexpr std::uint32_t kRange = 1u << 14;  // particles per range: fixed, whatever the thread count
+constexpr std::uint32_t kRange = kWorldContactRange;
 constexpr float kInf = std::numeric_limits<float>::infinity();
 
 template <class Out, class Fn>
@@ -152,10 +152,39 @@ float off_surface(float before, float now, float e, float threshold) {
 
 namespace {
 
+// Where one particle's hits go: its range's list, or nowhere.
+struct HitTarget {
+    RangeHits* range = nullptr;  // null: hits are not recorded
+    const HitRecording* recording = nullptr;
+    std::uint32_t particle = 0;
+    float mass = 0.0f;
+};
+
+// A contact's hit event, when its impulse makes one: `before` and `after`
+// are the particle's velocities around the response.
+void record_hit(const HitTarget& target, const SurfaceContact& contact, const PlacedCollider& c, vec3 before,
+                vec3 after) {
+    if (target.range == nullptr) return;
+    const vec3 n = contact.normal;
+    const float impulse = target.mass * glm::dot(n, after - before);
+    if (!(impulse > 0.0f) || impulse < target.recording->threshold) return;
+    RangeHits& out = *target.range;
+    if (out.count++ >= target.recording->room) return;
+    if (out.kept.size() == out.kept.capacity()) out.kept.reserve(target.recording->reserve);
+    HitEvent e;
+    e.position = contact.position;
+    e.normal = n;
+    e.normal_speed = greater(-glm::dot(n, before - contact.surface_velocity), 0.0f);
+    e.impulse = impulse;
+    e.particle = target.particle;
+    e.collider = c.id;
+    out.kept.push_back(e);
+}
+
 // One particle of the update without inter-collisions against the colliders
 // near its path: where it ends and its velocity. Returns whether it touched.
 bool collide_one(vec3 start, vec3& x, vec3& v, float r, float dt, vec3 acceleration, const WorldContactPass& pass,
-                 std::vector<std::uint32_t>& scratch) {
+                 std::vector<std::uint32_t>& scratch, const HitTarget& target) {
     bool touched = false;
     NearColliders(pass, r, scratch).each(start, x, [&](std::uint32_t k) {
         const PlacedCollider& c = pass.colliders[k];
@@ -167,7 +196,9 @@ bool collide_one(vec3 start, vec3& x, vec3& v, float r, float dt, vec3 accelerat
             // the rest of the update from there, as the boundary's mirror does,
             // so that a bounce neither gains nor loses height.
             const float rest = (1.0f - contact.at) * dt;
-            const vec3 after = respond(v - acceleration * rest, contact, c, pass.restitution_threshold, sticks);
+            const vec3 met = v - acceleration * rest;
+            const vec3 after = respond(met, contact, c, pass.restitution_threshold, sticks);
+            record_hit(target, contact, c, met, after);
             const vec3 flown = contact.position + after * rest + 0.5f * acceleration * rest * rest;
             const SurfacePoint s = surface(c.shape, glm::inverse(c.q1) * (flown - c.p1));
             const bool lands = sticks || s.distance < r;  // the rest would take it back in
@@ -179,6 +210,7 @@ bool collide_one(vec3 start, vec3& x, vec3& v, float r, float dt, vec3 accelerat
             // sliding, it went as far as the velocity friction left it.
             const vec3 before = v;
             v = respond(v, contact, c, pass.restitution_threshold, sticks);
+            record_hit(target, contact, c, before, v);
             const vec3 change = v - before;
             const vec3 braked = (change - glm::dot(change, contact.normal) * contact.normal) * dt;
             x = contact.position - (sticks ? slide(start, contact.position, contact, dt) : -braked);
@@ -194,9 +226,17 @@ bool collide_one(vec3 start, vec3& x, vec3& v, float r, float dt, vec3 accelerat
 
 FreeContactResult collide_free(ParticlePool& pool, ColumnRef radius, const float* sx, const float* sy, const float* sz,
                                const std::uint8_t* dead, float dt, vec3 acceleration, const WorldContactPass& pass,
-                               vec3 origin, TaskSystem& tasks) {
+                               vec3 origin, TaskSystem& tasks, const HitRecording* hits) {
     thread_local std::vector<FreeOut> outs;
+    if (hits != nullptr) {
+        std::vector<RangeHits>& ranges = *hits->ranges;
+        const std::size_t needed = (pool.size + kRange - 1) / kRange;
+        if (ranges.size() < needed) ranges.resize(needed);
+        for (RangeHits& r : ranges) r.kept.clear(), r.count = 0;
+    }
     run_ranges(pool.size, tasks, outs, [&](std::uint32_t begin, std::uint32_t end, FreeOut& out) {
+        HitTarget target;
+        if (hits != nullptr) target.range = &(*hits->ranges)[begin / kRange], target.recording = hits;
         // First the particles whose path may meet a collider, without a branch
         // (most are far from all of them); then those few, one by one.
         thread_local std::vector<std::uint32_t> near_any, scratch;  // reused: no allocation once warm
@@ -213,7 +253,8 @@ FreeContactResult collide_free(ParticlePool& pool, ColumnRef radius, const float
             const std::uint32_t i = near_any[k];
             vec3 x{pool.x[i], pool.y[i], pool.z[i]};
             vec3 v{pool.vx[i], pool.vy[i], pool.vz[i]};
-            if (!collide_one({sx[i], sy[i], sz[i]}, x, v, radius[i], dt, acceleration, pass, scratch)) continue;
+            if (target.range != nullptr) target.particle = pool.id[i], target.mass = 1.0f / hits->inv_mass[i];
+            if (!collide_one({sx[i], sy[i], sz[i]}, x, v, radius[i], dt, acceleration, pass, scratch, target)) continue;
             pool.x[i] = x.x, pool.y[i] = x.y, pool.z[i] = x.z;
             pool.vx[i] = v.x, pool.vy[i] = v.y, pool.vz[i] = v.z;
             ++out.hits;
@@ -296,6 +337,26 @@ std::uint32_t project_world(CollisionParticles& p, const WorldContactPass& pass,
     return moved;
 }
 
+namespace {
+
+// The substep path's hit rule: one hit per particle per update, its
+// strongest contact (the impact, not the resting contacts after it); ties
+// keep the earlier substep.
+void keep_strongest(const WorldContactScratch& scratch, std::uint32_t i, float inv_mass, vec3 q, vec3 n, float after,
+                    ColliderId collider) {
+    const float before = scratch.normal_speed[i];
+    const float impulse = (after - before) / inv_mass;
+    PendingHit& best = scratch.pending[i];
+    if (!(impulse > 0.0f) || impulse < scratch.hit_threshold || !(impulse > best.impulse)) return;
+    best.impulse = impulse;
+    best.normal_speed = greater(-before, 0.0f);
+    best.position = q;
+    best.normal = n;
+    best.collider = collider;
+}
+
+}  // namespace
+
 std::uint32_t bounce_world(CollisionParticles& p, const WorldContactPass& pass, const WorldContactScratch& scratch,
                            TaskSystem& tasks) {
     const float h = p.dt;
@@ -313,6 +374,7 @@ std::uint32_t bounce_world(CollisionParticles& p, const WorldContactPass& pass, 
             const float now = glm::dot(n, v - surface_velocity);
             const float after = off_surface(scratch.normal_speed[i], now, c.restitution, pass.restitution_threshold);
             v += n * (after - now);
+            if (scratch.pending != nullptr) keep_strongest(scratch, i, p.inv_mass[i], q, n, after, c.id);
             p.vx[i] = v.x, p.vy[i] = v.y, p.vz[i] = v.z;
             ++count;
         }

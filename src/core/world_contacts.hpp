@@ -20,7 +20,10 @@
 #include <cstdint>
 #include <vector>
 
+#include "mote/events.hpp"
+
 #include "collider_grid.hpp"
+#include "kernels.hpp"
 #include "measure.hpp"
 #include "particle_pool.hpp"
 #include "solvers/solver.hpp"
@@ -31,6 +34,31 @@ class TaskSystem;
 }
 
 namespace mote::detail {
+
+/// Hit events (mote/events.hpp) as the contacts record them, in the
+/// simulation space; event_log.cpp turns them into the step's records.
+/// One range's hits, in particle order: the first `room` kept, all counted.
+struct RangeHits {
+    std::vector<HitEvent> kept;
+    std::uint32_t count = 0;
+};
+struct HitRecording {
+    float threshold = 0.0f;  ///< impulses below it are not hits (N s)
+    ColumnRef inv_mass;
+    std::uint32_t room = 0;                    ///< most hits a range keeps
+    std::uint32_t reserve = 0;                 ///< what a range's list grows to at once (no growth at every new peak)
+    std::vector<RangeHits>* ranges = nullptr;  ///< one per range of kWorldContactRange, grown as needed
+};
+/// The substep path's candidate of one particle: its strongest contact of
+/// the update (impulse 0: none yet).
+struct PendingHit {
+    float impulse = 0.0f;
+    float normal_speed = 0.0f;
+    vec3 position{0.0f};
+    vec3 normal{0.0f};
+    ColliderId collider;
+};
+inline constexpr std::uint32_t kWorldContactRange = 1u << 14;  ///< particles per range, whatever the thread count
 
 struct WorldContactPass {
     const PlacedCollider* colliders = nullptr;
@@ -48,7 +76,7 @@ struct FreeContactResult {
 };
 FreeContactResult collide_free(ParticlePool& pool, ColumnRef radius, const float* sx, const float* sy, const float* sz,
                                const std::uint8_t* dead, float dt, vec3 acceleration, const WorldContactPass& pass,
-                               vec3 origin, TaskSystem& tasks);
+                               vec3 origin, TaskSystem& tasks, const HitRecording* hits = nullptr);
 
 /// Per particle, for a substep with inter-collisions: which collider it
 /// touched (index + 1; 0: none) and its normal velocity into it before the
@@ -56,6 +84,10 @@ FreeContactResult collide_free(ParticlePool& pool, ColumnRef radius, const float
 struct WorldContactScratch {
     std::vector<std::uint32_t> collider;
     std::vector<float> normal_speed;
+    /// Hit events on: per particle, its strongest contact of the update
+    /// (bounce_world keeps those at or over `hit_threshold`); else null.
+    PendingHit* pending = nullptr;
+    float hit_threshold = 0.0f;
     void fit(std::uint32_t capacity);
 };
 

@@ -11,6 +11,7 @@
 
 #include "api_check.hpp"
 #include "emitter_instance.hpp"
+#include "volume_set.hpp"
 #include "world_colliders.hpp"
 
 namespace mote {
@@ -28,6 +29,7 @@ struct World::Impl {
     std::uint64_t next_ordinal = 0;
     double accumulator = 0.0;  // world time not yet consumed by fixed steps
     detail::ColliderSet colliders;
+    detail::VolumeSet volumes;  // volume_set.cpp
 
     detail::EmitterInstance* find(EmitterId id) {
         if (id.generation == 0 || id.index >= slots.size()) return nullptr;

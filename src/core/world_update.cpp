@@ -32,6 +32,7 @@ void World::Impl::update_all(float dt, detail::StepSpan span) {
                                     &all,
                                     colliders.empty() ? nullptr : &colliders,
                                     span};
+    settings.volumes = volumes.empty() ? nullptr : &volumes;
     large.clear();
     small.clear();
     for_each([&](detail::EmitterInstance& instance) {

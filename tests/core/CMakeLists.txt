@@ -16,6 +16,7 @@ add_executable(mote_core_tests
   pair_batches_test.cpp
   threads_test.cpp
   world_collider_test.cpp
+  events_test.cpp
 )
 target_link_libraries(mote_core_tests PRIVATE mote::core GTest::gtest_main)
 # Internal headers: some tests exercise a kernel directly.

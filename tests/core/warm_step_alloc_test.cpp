@@ -104,10 +104,20 @@ EmitterDesc rain() {
 }
 
 long allocations_in_warm_steps(const std::vector<EmitterDesc>& descs, std::uint32_t threads, int copies,
-                               bool colliders = false) {
+                               bool colliders = false, bool events = false) {
     WorldDesc w;
     w.threads = threads;
     World world(w);
+    if (events) {  // a kill and a trigger volume in every copy's way
+        for (int k = 0; k < copies; ++k) {
+            VolumeDesc kill;
+            kill.kind = VolumeKind::kill;
+            world.create_volume(kill, {{12.0f * float(k) - 1.0f, 1.0f, 0.0f}, quat{1.0f, 0.0f, 0.0f, 0.0f}});
+            VolumeDesc trigger;
+            trigger.shape = VolumeShape::sphere;
+            world.create_volume(trigger, {{12.0f * float(k) + 0.5f, 2.0f, 0.0f}, quat{1.0f, 0.0f, 0.0f, 0.0f}});
+        }
+    }
     if (colliders) {  // a ball and a capsule in every copy's way, and a floor: the contacts' scratch
         for (int k = 0; k < copies; ++k) {
             ColliderDesc ball;
@@ -125,6 +135,7 @@ long allocations_in_warm_steps(const std::vector<EmitterDesc>& descs, std::uint3
     for (int k = 0; k < copies; ++k) {
         for (const EmitterDesc& d : descs) {
             EmitterDesc shifted = d;
+            if (events) shifted.events.hits = shifted.events.deaths = shifted.events.triggers = true;
             const vec3 offset{12.0f * float(k), 0.0f, 0.0f};
             shifted.physics.boundary.box_min += offset, shifted.physics.boundary.box_max += offset;
             shifted.physics.boundary.sphere_center += offset;
@@ -151,6 +162,9 @@ TEST(WarmStep, AllocatesNothing) {
         // World colliders, met by both update paths (the fountain's inter-collisions, the rain's free pass).
         EXPECT_EQ(allocations_in_warm_steps({fountain(), rain()}, threads, 2, true), 0)
             << "with colliders, threads " << threads;
+        // Every kind of event on, with kill and trigger volumes.
+        EXPECT_EQ(allocations_in_warm_steps({fountain(), rain()}, threads, 2, true, true), 0)
+            << "with events, threads " << threads;
     }
 }
 

@@ -1,0 +1,90 @@
+#pragma once
+// One emitter's gameplay events (mote/events.hpp): the step's records, and
+// what one update needs to make them. The phases of an update call in here
+// (emitter_update.cpp): begin_update_events after spawn, the hits from the
+// world contacts, volume_phase after the motion, before_removal wherever the
+// dead are about to leave the pool. With every kind off and no volume met,
+// each of these returns at once.
+
+#include <cstdint>
+#include <vector>
+
+#include "mote/checker.hpp"
+#include "mote/events.hpp"
+
+#include "kernels.hpp"
+#include "volume_set.hpp"
+#include "world_contacts.hpp"
+
+namespace mote::detail {
+
+struct EmitterInstance;
+struct UpdateFrame;
+struct UpdateSettings;
+struct MotionOutcome;
+struct ScratchColumns;
+
+/// The rules of an emitter's `events` block (validate(EmitterDesc)).
+void check_events(Checker& c, const EventSettings& events);
+
+/// A dead flag the volume phase sets: the death is already recorded.
+inline constexpr std::uint8_t kDeathRecorded = 2;
+
+struct EventLog {
+    // The step's records (cleared by begin_step).
+    std::vector<HitEvent> hits;
+    std::vector<DeathEvent> deaths;
+    std::vector<TriggerEvent> triggers;
+    std::uint32_t hits_dropped = 0, deaths_dropped = 0, triggers_dropped = 0;
+    EmitterId self;
+
+    // The update's.
+    EventSettings settings;
+    bool local = false;
+    Transform frame;
+    double time = 0.0;
+    float now = 0.0f;
+    bool ages = false;
+    ColumnRef lifetime;
+    std::vector<PlacedVolume> volumes;  // the kill volumes met, and the triggers when reported
+    bool watches_triggers = false;      // a trigger volume is in `volumes`
+    std::vector<float> sx, sy, sz;      // while `volumes` is not empty: where each particle began (NaN: born in it)
+    std::vector<RangeHits> range_hits;  // the free path's hits, per range
+    std::vector<PendingHit> pending;    // the substep path's, per particle
+    bool pending_on = false;
+
+    void begin_step(EmitterId id);
+    void clear();
+
+    void add(HitEvent e);
+    void add(DeathEvent e);
+    void add(TriggerEvent e);
+};
+
+/// After spawn and the colliders' placement: the update's settings, the
+/// volumes met, where the particles begin (`born_from`: the first particle
+/// spawned in this update).
+void begin_update_events(EmitterInstance& instance, const UpdateFrame& frame, const UpdateSettings& settings,
+                         std::uint32_t born_from);
+
+/// The free path's hit recording for collide_free, or null when off.
+const HitRecording* hit_recording(EmitterInstance& instance, HitRecording& storage);
+/// After collide_free: its hits, range by range, into the step's records.
+void take_free_hits(EmitterInstance& instance);
+/// After the substeps: each particle's strongest hit, in pool order.
+void take_pending_hits(EmitterInstance& instance);
+
+/// The columns of the update's start positions, to move with the particles
+/// in the slots of `scratch` left free (the substep path's reorders).
+void move_with_particles(EventLog& log, ScratchColumns& scratch);
+
+/// After the motion: kill volumes kill (flagging the dead, setting
+/// `motion.dead_left`), triggers report crossings. `flags_valid`: the dead
+/// flags of [0, size) were written by this update.
+void volume_phase(EmitterInstance& instance, MotionOutcome& motion, bool flags_valid);
+
+/// Before the particles flagged dead leave the pool: their death events,
+/// the triggers they leave, and the pending hits kept in step with the pool.
+void before_removal(EmitterInstance& instance);
+
+}  // namespace mote::detail
