@@ -4,6 +4,7 @@ find_package(nlohmann_json REQUIRED)
 add_executable(mote
   main.cpp
   run_command.cpp
+  events_log.cpp
   simulation.cpp
   progress.cpp
   export_command.cpp

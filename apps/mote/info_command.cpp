@@ -183,6 +183,26 @@ Json scene_colliders(const SceneDesc& scene) {
     return list;
 }
 
+// The scene's kill and trigger volumes, one object each.
+Json scene_volumes(const SceneDesc& scene) {
+    Json list = Json::array();
+    for (const SceneVolume& v : scene.volumes) {
+        Json j;
+        j["name"] = v.name;
+        j["kind"] = std::string(to_string(v.volume.kind));
+        j["shape"] = std::string(to_string(v.volume.shape));
+        j["layer"] = v.volume.layer;
+        list.push_back(std::move(j));
+    }
+    return list;
+}
+
+// "goal: trigger box, layer 0".
+std::string volume_line(const SceneVolume& v) {
+    return "  " + (v.name.empty() ? std::string("(unnamed)") : v.name) + ": " + std::string(to_string(v.volume.kind)) +
+           " " + std::string(to_string(v.volume.shape)) + ", layer " + std::to_string(v.volume.layer);
+}
+
 // "floor: plane, static, layer 0".
 std::string collider_line(const SceneCollider& c) {
     return "  " + (c.name.empty() ? std::string("(unnamed)") : c.name) + ": " +
@@ -227,10 +247,14 @@ int info(const InfoOptions& o) {
             }
             lines.push_back(line);
         }
-        if (scene.colliders.empty()) return;
-        lines.push_back(std::to_string(scene.colliders.size()) +
-                        (scene.colliders.size() == 1 ? " collider:" : " colliders:"));
-        for (const SceneCollider& c : scene.colliders) lines.push_back(collider_line(c));
+        if (!scene.colliders.empty()) {
+            lines.push_back(std::to_string(scene.colliders.size()) +
+                            (scene.colliders.size() == 1 ? " collider:" : " colliders:"));
+            for (const SceneCollider& c : scene.colliders) lines.push_back(collider_line(c));
+        }
+        if (scene.volumes.empty()) return;
+        lines.push_back(std::to_string(scene.volumes.size()) + (scene.volumes.size() == 1 ? " volume:" : " volumes:"));
+        for (const SceneVolume& v : scene.volumes) lines.push_back(volume_line(v));
     };
 
     switch (header->kind) {
@@ -255,6 +279,7 @@ int info(const InfoOptions& o) {
             j["has_view"] = file.has_view;
             j["emitters"] = scene_emitters(file.scene, &file.looks, nullptr);
             j["colliders"] = scene_colliders(file.scene);
+            j["volumes"] = scene_volumes(file.scene);
             lines.push_back(world_line(file.scene.world));
             lines.push_back(std::string("view: ") + (file.has_view ? "given" : "none (the default camera)"));
             list_emitters(j["emitters"], file.scene, nullptr);
@@ -272,6 +297,7 @@ int info(const InfoOptions& o) {
             j["world"] = world_json(s.scene.world);
             j["emitters"] = scene_emitters(s.scene, nullptr, &s.state);
             j["colliders"] = scene_colliders(s.scene);
+            j["volumes"] = scene_volumes(s.scene);
             lines.push_back("time " + number(static_cast<float>(s.time)) + " s, " + std::to_string(alive) +
                             " particles alive");
             lines.push_back(world_line(s.scene.world));

@@ -317,6 +317,7 @@ int render_scene(const RenderOptions& options) {
     std::cerr << "mote render: " << r.name << ", " << width << "x" << height << ", "
               << renderer->context().description() << "\n";
     renderer->renderer().set_world_colliders(r.scene.colliders);
+    renderer->renderer().set_volumes(r.scene.volumes);
 
     World& world = built.world;
     world.play();

@@ -16,6 +16,7 @@
 
 #include "mote/io/snapshot_file.hpp"
 
+#include "events_log.hpp"
 #include "export/exporter.hpp"
 #include "number_checks.hpp"
 #include "progress.hpp"
@@ -126,6 +127,10 @@ void add_run_command(CLI::App& app, int& exit_code) {
     cmd->add_option("--snapshot", o->snapshot, "At the end, save the whole state to FILE (e.g. run.snapshot.bin)");
     auto* resume = cmd->add_option("--resume", o->source.resume,
                                    "Carry on from a snapshot instead of a scene, bit for bit (use the same --dt)");
+    auto* events = cmd->add_option("--events", o->events,
+                                   "Write every gameplay event (the emitters' events blocks) to FILE, one JSON "
+                                   "object per line (docs/events.md)");
+    cmd->add_flag("--force", o->force, "With --events: replace FILE if it exists")->needs(events);
     resume->excludes(scene);
     resume->excludes("--seed");
     cmd->footer(
@@ -135,6 +140,7 @@ void add_run_command(CLI::App& app, int& exit_code) {
         "  mote run scenes/fountain.scene.json --iterations 1 --substeps 2 --scheme jacobi\n"
         "  mote run scenes/fountain.scene.json --export out --every 10 --format ply\n"
         "  mote run scenes/fountain.scene.json --frames 600 --snapshot half.snapshot.bin\n"
+        "  mote run scenes/fountain.scene.json --frames 120 --events events.jsonl\n"
         "  mote run --resume half.snapshot.bin --frames 600");
     cmd->callback([o, &exit_code] { exit_code = run_scene("run", *o); });
 }
@@ -156,6 +162,11 @@ int run_scene(const std::string& command, const RunOptions& options) {
     const std::string export_option = options.report == RunOptions::Report::files ? "-o" : "--export";
     std::optional<std::string> clash;
     if (!options.snapshot.empty()) clash = sim.inputs.overwritten_by("--snapshot", options.snapshot);
+    if (!clash && !options.events.empty()) clash = sim.inputs.overwritten_by("--events", options.events);
+    if (!clash && !options.events.empty() && !options.snapshot.empty() &&
+        std::filesystem::absolute(options.events) == std::filesystem::absolute(options.snapshot)) {
+        clash = "--events and --snapshot name the same file";
+    }
     if (!clash && !options.export_dir.empty()) {
         clash = sim.inputs.in_folder(export_option, options.export_dir, exporting::is_frame_file_name);
     }
@@ -181,6 +192,14 @@ int run_scene(const std::string& command, const RunOptions& options) {
         }
     }
 
+    EventsLog events;
+    if (!options.events.empty()) {
+        if (const std::optional<std::string> why = events.open(options.events, options.force)) {
+            std::cerr << "mote " << command << ": --events " << *why << "\n";
+            return 1;
+        }
+    }
+
     std::vector<EmitterRecord> records;
     for (std::size_t k = 0; k < sim.built.ids.size(); ++k) {
         records.push_back({sim.scene.emitters[k].name, sim.built.ids[k], {}, {}, 0, 0, 0, 0, 0.0});
@@ -199,6 +218,7 @@ int run_scene(const std::string& command, const RunOptions& options) {
         const double ms = std::chrono::duration<double, std::milli>(Clock::now() - start).count();
         step_ms.push_back(ms);
         for (EmitterRecord& r : records) r.observe(sim.world().stats(r.id));
+        if (!options.events.empty()) events.write_step(sim.frame, sim.time, sim.world(), sim.scene, sim.built);
         const std::uint64_t alive = sim.alive();
         peak = std::max(peak, alive);
         if (exporter && exporter->due(sim.frame)) {
@@ -212,6 +232,10 @@ int run_scene(const std::string& command, const RunOptions& options) {
     }
     progress.finish();
 
+    if (const std::optional<std::string> why = events.finish()) {
+        std::cerr << "mote " << command << ": " << *why << "\n";
+        return 1;
+    }
     if (!options.snapshot.empty()) {
         const io::SaveResult saved =
             io::save_snapshot(options.snapshot, io::take_snapshot(sim.scene, sim.world(), sim.time));

@@ -142,6 +142,16 @@ void describe(V& v, T& p) {
     v.field("collider", p.collider);
 }
 
+template <typename V, Like<EventSettings> T>
+void describe(V& v, T& e) {
+    v.field("hits", e.hits);
+    v.field("deaths", e.deaths);
+    v.field("triggers", e.triggers);
+    v.field("hit_impulse_threshold", e.hit_impulse_threshold);
+    v.field("capacity", e.capacity);
+    v.field("volume_mask", e.volume_mask);
+}
+
 /// The emission part of an emitter file (the render part will sit beside
 /// these fields under "render").
 template <typename V, Like<EmitterDesc> T>
@@ -152,6 +162,7 @@ void describe(V& v, T& d) {
     v.field("space", d.space);
     v.field("physics", d.physics);
     v.field("seed", d.seed);
+    if (v.since(3)) v.field("events", d.events);  // version 3: gameplay events
 }
 
 // Scenes ------------------------------------------------------------------
@@ -211,6 +222,24 @@ void describe(V& v, T& c) {
     v.field("name", c.name);
     v.field("transform", c.transform);
     describe(v, c.collider);
+}
+
+/// A kill or trigger volume's shape, as a scene's volumes list holds them (version 3).
+template <typename V, Like<VolumeDesc> T>
+void describe(V& v, T& d) {
+    v.field("kind", d.kind);
+    v.field("shape", d.shape);
+    v.field("radius", d.radius);
+    v.field("half_height", d.half_height);
+    v.field("half_extents", d.half_extents);
+    v.field("layer", d.layer);
+}
+
+template <typename V, Like<SceneVolume> T>
+void describe(V& v, T& s) {
+    v.field("name", s.name);
+    v.field("transform", s.transform);
+    describe(v, s.volume);
 }
 
 /// A scene emitter's placement; its emitter (a path or an inline desc) is

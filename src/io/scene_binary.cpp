@@ -26,6 +26,15 @@ std::size_t min_collider_bytes() {
     return size;
 }
 
+std::size_t min_volume_bytes() {
+    static const std::size_t size = [] {
+        ByteWriter out;
+        BinaryWriter(out).put(SceneVolume{});
+        return out.bytes().size();
+    }();
+    return size;
+}
+
 std::size_t min_instance_bytes() {
     static const std::size_t size = [] {
         SceneEmitter e;
@@ -69,6 +78,7 @@ void write_scene(BinaryWriter& out, const SceneDesc& scene, const DescTable& tab
         out.put(table.index_of(e.emitter));
     }
     out.put(scene.colliders);  // version 2
+    out.put(scene.volumes);    // version 3
 }
 
 bool resolve_index(BinaryReader& in, std::uint32_t index, const std::vector<std::shared_ptr<EmitterDesc>>& table,
@@ -96,6 +106,25 @@ void read_colliders(BinaryReader& in, std::vector<SceneCollider>& out) {
             bytes.fail("must hold at most " + std::to_string(kMaxSceneColliders) + " colliders", std::to_string(count));
         } else if (bytes.fits(count, min_collider_bytes(), "colliders")) {
             out.assign(count, SceneCollider{});
+            for (std::uint32_t k = 0; k < count && !bytes.failed(); ++k) {
+                bytes.push("[" + std::to_string(k) + "]");
+                in.get(out[k]);
+                bytes.pop();
+            }
+        }
+    }
+    bytes.pop();
+}
+
+void read_volumes(BinaryReader& in, std::vector<SceneVolume>& out) {
+    ByteReader& bytes = in.bytes();
+    bytes.push("volumes");
+    std::uint32_t count = 0;
+    if (in.get(count)) {
+        if (count > kMaxSceneVolumes) {
+            bytes.fail("must hold at most " + std::to_string(kMaxSceneVolumes) + " volumes", std::to_string(count));
+        } else if (bytes.fits(count, min_volume_bytes(), "volumes")) {
+            out.assign(count, SceneVolume{});
             for (std::uint32_t k = 0; k < count && !bytes.failed(); ++k) {
                 bytes.push("[" + std::to_string(k) + "]");
                 in.get(out[k]);
@@ -156,6 +185,7 @@ bool read_scene(BinaryReader& in, SceneDesc& scene, std::vector<std::shared_ptr<
     }
     bytes.pop();
     if (in.since(2)) read_colliders(in, scene.colliders);
+    if (in.since(3)) read_volumes(in, scene.volumes);
     return !bytes.failed();
 }
 

@@ -33,6 +33,7 @@ public:
             if (const Json* view = r_.take_member("view")) file.has_view = r_.read(*view, "view", file.view);
             if (const Json* list = r_.take_member("emitters")) read_emitters(*list, scene.emitters, file.looks);
             if (const Json* list = r_.take_member("colliders")) read_colliders(*list, scene.colliders);
+            if (const Json* list = r_.take_member("volumes")) read_volumes(*list, scene.volumes);
         });
         if (!check_) return;
         r_.report(validate(scene.world, "world"));
@@ -50,6 +51,9 @@ public:
         for (std::size_t k = 0; k < scene.colliders.size(); ++k) {
             r_.report(validate(scene.colliders[k], element_path("colliders", k)));
         }
+        for (std::size_t k = 0; k < scene.volumes.size(); ++k) {
+            r_.report(validate(scene.volumes[k], element_path("volumes", k)));
+        }
     }
 
 private:
@@ -66,6 +70,22 @@ private:
         out.assign(list.size(), SceneCollider{});
         for (std::size_t k = 0; k < list.size(); ++k) {
             r_.read_object(list[k], element_path("colliders", k), {}, [&] { describe(r_, out[k]); });
+        }
+    }
+
+    void read_volumes(const Json& list, std::vector<SceneVolume>& out) {
+        if (!list.is_array()) {
+            r_.type_error(list, "volumes", "must be an array");
+            return;
+        }
+        if (list.size() > kMaxSceneVolumes) {
+            r_.error_at("volumes", "must hold at most " + std::to_string(kMaxSceneVolumes) + " volumes",
+                        std::to_string(list.size()));
+            return;
+        }
+        out.assign(list.size(), SceneVolume{});
+        for (std::size_t k = 0; k < list.size(); ++k) {
+            r_.read_object(list[k], element_path("volumes", k), {}, [&] { describe(r_, out[k]); });
         }
     }
 
@@ -207,6 +227,9 @@ std::string write_scene_json(const SceneFile& file) {
     Json colliders = Json::array();
     for (const SceneCollider& c : scene.colliders) colliders.push_back(JsonWriter::to_json(c));
     root["colliders"] = std::move(colliders);
+    Json volumes = Json::array();
+    for (const SceneVolume& v : scene.volumes) volumes.push_back(JsonWriter::to_json(v));
+    root["volumes"] = std::move(volumes);
     return to_text(root);
 }
 

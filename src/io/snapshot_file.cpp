@@ -235,10 +235,11 @@ SaveResult save_snapshot(const std::filesystem::path& path, const Snapshot& snap
 
 BuiltWorld resume(const Snapshot& snapshot, TaskSystem* tasks) {
     std::vector<Problem> problems = validate(snapshot);
-    if (!problems.empty()) return {World{}, {}, {}, std::move(problems)};
-    BuiltWorld built{World{to_world_desc(snapshot.scene.world, tasks)}, {}, {}, {}};
+    if (!problems.empty()) return {World{}, {}, {}, std::move(problems), {}};
+    BuiltWorld built{World{to_world_desc(snapshot.scene.world, tasks)}, {}, {}, {}, {}};
     built.problems = built.world.restore_state(snapshot.state, &built.ids);
     if (built.problems.empty()) built.colliders = create_colliders(built.world, snapshot.scene);
+    if (built.problems.empty()) built.volumes = create_volumes(built.world, snapshot.scene);
     return built;
 }
 

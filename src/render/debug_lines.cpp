@@ -135,6 +135,25 @@ void add_boundary(LineList& lines, const Boundary& boundary, const SpaceToWorld&
     }
 }
 
+void add_volume(LineList& lines, const SceneVolume& v) {
+    const VolumeDesc& d = v.volume;
+    const vec3 color = d.kind == VolumeKind::kill ? debug_colors::kill_volume : debug_colors::trigger_volume;
+    const SpaceToWorld frame{v.transform};
+    switch (d.shape) {
+        case VolumeShape::sphere: add_wire_sphere(lines, frame, vec3{0.0f}, d.radius, color); return;
+        case VolumeShape::box: add_box(lines, frame, -d.half_extents, d.half_extents, color); return;
+        case VolumeShape::capsule:
+            for (const float end : {-d.half_height, d.half_height}) {
+                add_wire_sphere(lines, frame, {0.0f, end, 0.0f}, d.radius, color);
+            }
+            for (const vec3 side : {vec3{1, 0, 0}, vec3{-1, 0, 0}, vec3{0, 0, 1}, vec3{0, 0, -1}}) {
+                lines.add(frame.point(vec3{0.0f, -d.half_height, 0.0f} + d.radius * side),
+                          frame.point(vec3{0.0f, d.half_height, 0.0f} + d.radius * side), color);
+            }
+            return;
+    }
+}
+
 void add_world_collider(LineList& lines, const ColliderDesc& c, const Transform& transform,
                         float plane_patch_half_size) {
     const vec3 color = debug_colors::world_collider;

@@ -33,6 +33,7 @@ struct Renderer::Impl {
     RenderStats stats;
     std::vector<std::string> warnings;
     std::vector<SceneCollider> world_colliders;
+    std::vector<SceneVolume> volumes;
     const RenderDesc default_look{};
 };
 
@@ -58,6 +59,9 @@ const RenderStats& Renderer::stats() const { return impl_->stats; }
 
 void Renderer::set_world_colliders(std::span<const SceneCollider> colliders) {
     impl_->world_colliders.assign(colliders.begin(), colliders.end());
+}
+void Renderer::set_volumes(std::span<const SceneVolume> volumes) {
+    impl_->volumes.assign(volumes.begin(), volumes.end());
 }
 std::span<const std::string> Renderer::warnings() const { return impl_->warnings; }
 
@@ -114,6 +118,7 @@ void Renderer::draw(const ViewDesc& view, std::span<const EmitterDraw> emitters,
         for (const SceneCollider& c : m.world_colliders) {
             add_world_collider(m.lines, c.collider, c.transform, debug.plane_patch_half_size);
         }
+        for (const SceneVolume& v : m.volumes) add_volume(m.lines, v);
     }
     m.stats.line_segments = static_cast<std::uint32_t>(m.lines.segments());
     m.lines_pass.draw(frame, m.lines, m.stats);

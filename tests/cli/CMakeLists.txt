@@ -362,6 +362,16 @@ mote_cli_test(run_every_needs_export EXIT 2 ARGS run --every 3 STDERR "--export"
 mote_cli_test(run_export_reported EXIT 0 ARGS run --frames 6 --export ${out}/run_export --every 3 --format vtk --json JSON
               STDOUT "\"export\": {\n    \"dir\": \"[^\"]*run_export\",\n    \"format\": \"vtk\",\n    \"every\": 3,\n    \"files\": 2")
 
+# mote run --events: one JSON line per event, never over a file unasked
+# (the version 3 sample: hits and deaths on, kill and trigger volumes).
+add_test(NAME cli.run_events
+         COMMAND ${CMAKE_COMMAND} -DMOTE=$<TARGET_FILE:mote> -DSCENE=${PROJECT_SOURCE_DIR}/tests/data/v3/showcase.scene.json
+                 -DFILE=${out}/events.jsonl -P ${CMAKE_CURRENT_SOURCE_DIR}/check_events.cmake)
+mote_cli_test(run_events_onto_scene EXIT 2 ARGS run ${scenes}/fountain.scene.json --events ${scenes}/fountain.scene.json
+              STDERR "--events")
+mote_cli_test(run_force_needs_events EXIT 2 ARGS run --force STDERR "requires --events|--events is required|needs")
+mote_cli_test(run_events_to_device EXIT 1 ARGS run --frames 1 --events /dev/null STDERR "--events /dev/null")
+
 # mote info
 mote_cli_test(info_scene EXIT 0 ARGS info ${scenes}/fountain.scene.json
               STDOUT "fountain.scene.json: scene, JSON, version 3, [0-9]+ bytes\nworld: fixed_time_step, fixed dt 0.016666668 s.*solver grid.*\n1 emitter:\n  fountain: flow 600/s, max 3000 particles.*collider sphere r 0.04 m with inter-collisions, boundary box contain")
@@ -370,6 +380,9 @@ mote_cli_test(info_scene_json EXIT 0 ARGS info ${scenes}/fountain.scene.json --j
 # The world colliders a scene holds, one line each (the version 2 sample).
 mote_cli_test(info_scene_colliders EXIT 0 ARGS info ${PROJECT_SOURCE_DIR}/tests/data/v2/showcase.scene.bin
               STDOUT "\n2 colliders:\n  floor: plane, static, layer 2\n  post: capsule, static, layer 0\n$")
+# The kill and trigger volumes, one line each (the version 3 sample).
+mote_cli_test(info_scene_volumes EXIT 0 ARGS info ${PROJECT_SOURCE_DIR}/tests/data/v3/showcase.scene.json
+              STDOUT "\n2 volumes:\n  goal: trigger box, layer 1\n  drain: kill capsule, layer 0\n$")
 mote_cli_test(info_emitter EXIT 0 ARGS info ${data}/lit.emitter.json STDOUT "lit.emitter.json: emitter, JSON, version 1.*\nemitter: ")
 mote_cli_test(info_binary_scene EXIT 0 ARGS info ${out}/fountain.scene.bin STDOUT "fountain.scene.bin: scene, binary, version 3")
 set_tests_properties(cli.info_binary_scene PROPERTIES DEPENDS cli.convert_scene_to_binary)

@@ -33,6 +33,11 @@ inline EmitterDesc sample_fountain() {
     d.physics.collider.static_friction = 0.8f;  // version 2
     d.physics.collider.dynamic_friction = 0.7f;
     d.seed = 2024;
+    d.events.hits = true;  // version 3
+    d.events.deaths = true;
+    d.events.hit_impulse_threshold = 0.5f;
+    d.events.capacity = 256;
+    d.events.volume_mask = 0b11;
     return d;
 }
 
@@ -89,6 +94,17 @@ inline SceneDesc sample_scene() {
     post.static_friction = 0.4f;
     post.dynamic_friction = 0.3f;
     s.colliders.push_back({"post", post, {{1.0f, 1.0f, 0.5f}, quat_from_euler_degrees({0.0f, 0.0f, 30.0f})}});
+    // Version 3: kill and trigger volumes.
+    VolumeDesc goal;
+    goal.half_extents = {0.5f, 0.25f, 0.5f};
+    goal.layer = 1;
+    s.volumes.push_back({"goal", goal, {{-2.0f, 0.5f, 0.0f}, quat_from_euler_degrees({0.0f, 45.0f, 0.0f})}});
+    VolumeDesc drain;
+    drain.kind = VolumeKind::kill;
+    drain.shape = VolumeShape::capsule;
+    drain.radius = 0.3f;
+    drain.half_height = 0.2f;
+    s.volumes.push_back({"drain", drain, {{2.0f, 0.0f, 0.0f}, {1.0f, 0.0f, 0.0f, 0.0f}}});
     return s;
 }
 

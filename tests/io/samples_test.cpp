@@ -135,6 +135,47 @@ TEST(Samples, Version2FilesHoldTheirColliders) {
     EXPECT_EQ(world.world.colliders().size(), 2u);
 }
 
+// Version 2 files, written before gameplay events, read with every kind off
+// and no volumes; version 3 files hold both, the same in JSON and binary.
+TEST(Samples, Version3FilesHoldTheirEventsAndVolumes) {
+    const Loaded<EmitterDesc> v2 = load_emitter(kData / "v2/fountain.emitter.bin");
+    ASSERT_TRUE(v2.ok()) << v2.report();
+    EXPECT_EQ(v2.value->events, EventSettings{});
+    ResourceCache cache;
+    EXPECT_TRUE(load_scene(kData / "v2/showcase.scene.bin", cache).value->volumes.empty());
+
+    const Loaded<EmitterDesc> json = load_emitter(kData / "v3/fountain.emitter.json");
+    const Loaded<EmitterDesc> binary = load_emitter(kData / "v3/fountain.emitter.bin");
+    ASSERT_TRUE(json.ok() && binary.ok()) << json.report() << binary.report();
+    EXPECT_EQ(*json.value, *binary.value);
+    EXPECT_EQ(json.value->events, testing::sample_fountain().events);
+    EXPECT_TRUE(json.value->events.hits && json.value->events.deaths && !json.value->events.triggers);
+    EXPECT_EQ(json.value->events.capacity, 256u);
+    const Loaded<SceneDesc> scene = load_scene(kData / "v3/showcase.scene.json", cache);
+    const Loaded<SceneDesc> scene_binary = load_scene(kData / "v3/showcase.scene.bin", cache);
+    ASSERT_TRUE(scene.ok() && scene_binary.ok()) << scene.report() << scene_binary.report();
+    EXPECT_EQ(*scene.value, *scene_binary.value);
+    EXPECT_EQ(scene.value->volumes, testing::sample_scene().volumes);
+    ASSERT_EQ(scene.value->volumes.size(), 2u);
+    EXPECT_EQ(scene.value->volumes[1].volume.kind, VolumeKind::kill);
+    const Loaded<Snapshot> snapshot = load_snapshot(kData / "v3/showcase.snapshot.bin");
+    ASSERT_TRUE(snapshot.ok()) << snapshot.report();
+    BuiltWorld world = resume(*snapshot.value);
+    ASSERT_TRUE(world.problems.empty());
+    EXPECT_EQ(world.world.volumes().size(), 2u);
+    EXPECT_EQ(world.volumes.size(), 2u);
+}
+
+// A bad volume in a scene file is reported by its path.
+TEST(Samples, ABadVolumeIsReportedByItsPath) {
+    const std::string text =
+        R"({"format": "mote.scene", "version": 3, "volumes": [{"shape": "sphere", "radius": -1}]})";
+    ResourceCache cache;
+    const Loaded<SceneFile> loaded = read_scene_file_json(text, "bad.scene.json", cache);
+    ASSERT_FALSE(loaded.ok());
+    EXPECT_NE(loaded.report().find("volumes[0].radius: must be > 0, got -1"), std::string::npos) << loaded.report();
+}
+
 // Writing the current version's samples again gives the same bytes: the
 // writers are stable. (Older versions migrate instead.)
 TEST(Samples, TheCurrentVersionIsWrittenAgainByteForByte) {

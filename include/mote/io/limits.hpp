@@ -20,6 +20,7 @@ inline constexpr std::uint32_t kMaxCurveKeysRead =
     1024;  ///< keys of a curve or gradient as read (validate() allows 16)
 inline constexpr std::uint32_t kMaxSceneEmitters = 100'000;         ///< emitter instances in a scene or snapshot
 inline constexpr std::uint32_t kMaxSceneColliders = 100'000;        ///< world colliders in a scene or snapshot
+inline constexpr std::uint32_t kMaxSceneVolumes = 100'000;          ///< kill and trigger volumes in a scene or snapshot
 inline constexpr std::uint32_t kMaxParticles = kMaxParticlesLimit;  ///< particles of one emitter in a snapshot
 inline constexpr std::size_t kMaxDiagnostics = 1000;  ///< reported per file; one more says how many were left out
 

@@ -10,6 +10,7 @@
 #include "mote/emitter_desc.hpp"
 #include "mote/math.hpp"
 #include "mote/render/view_desc.hpp"
+#include "mote/volume.hpp"
 
 namespace mote::render {
 
@@ -37,6 +38,8 @@ inline constexpr vec3 spawn_shape{0.2f, 0.9f, 1.0f};
 inline constexpr vec3 bounds{1.0f, 1.0f, 0.3f};
 inline constexpr vec3 collider{0.6f, 1.0f, 0.4f};
 inline constexpr vec3 world_collider{0.85f, 0.5f, 1.0f};
+inline constexpr vec3 kill_volume{1.0f, 0.25f, 0.3f};
+inline constexpr vec3 trigger_volume{0.3f, 1.0f, 0.8f};
 inline constexpr vec3 grid{0.42f, 0.43f, 0.47f};
 inline constexpr vec3 axis_x{0.95f, 0.2f, 0.2f};
 inline constexpr vec3 axis_y{0.2f, 0.9f, 0.2f};
@@ -73,6 +76,9 @@ void add_boundary(LineList& lines, const Boundary& boundary, const SpaceToWorld&
 /// end circles joined by four lines, each cap a cross of half circles.
 void add_world_collider(LineList& lines, const ColliderDesc& collider, const Transform& transform,
                         float plane_patch_half_size);
+/// A kill or trigger volume (mote/volume.hpp) where its transform puts it: a
+/// wire sphere, a box, or a capsule's end spheres joined by four lines.
+void add_volume(LineList& lines, const SceneVolume& volume);
 /// The spawn shape, placed by the emitter's transform (spawn shapes always
 /// are, whatever the simulation space).
 void add_spawn_shape(LineList& lines, const SpawnShape& shape, const Transform& emitter_transform);

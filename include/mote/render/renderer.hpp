@@ -71,6 +71,8 @@ public:
     /// from the next frame on, where they are: set once for static ones,
     /// every frame for moving ones. (Copied.)
     void set_world_colliders(std::span<const SceneCollider> colliders);
+    /// The kill and trigger volumes drawn with the boundaries' debug lines.
+    void set_volumes(std::span<const SceneVolume> volumes);
 
     const RenderStats& stats() const;
     /// Things that did not stop the frame but the user should know, such as a
