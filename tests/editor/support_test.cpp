@@ -1,4 +1,4 @@
-// The profiler's ring, recent files and the file watcher.
+// The profiler's ring and event counts, recent files and the file watcher.
 #include <thread>
 
 #include "editor_test_support.hpp"
@@ -31,6 +31,30 @@ TEST(Profiler, TheEditorRecordsEveryStep) {
     for (const EmitterId id : world.emitters()) alive += world.stats(id).alive;
     EXPECT_EQ(editor.profiler().latest().alive, alive);
     EXPECT_GT(editor.profiler().latest().alive, 0u);
+}
+
+// The last step's events per instance, as World::events gives them.
+TEST(Profiler, CountsTheLastStepsEventsPerInstance) {
+    World world;
+    EmitterDesc d;
+    d.spawning.mode = SpawnMode::flow;
+    d.spawning.rate = 600.0f;
+    d.instantiation.lifetime = {Lifetime::Mode::fixed, 0.1f, 0.1f, 0.1f};
+    d.events.deaths = true;
+    d.events.capacity = 3;
+    world.play(world.create_emitter(std::make_shared<EmitterDesc>(d)));
+    d.events.deaths = false;
+    world.play(world.create_emitter(std::make_shared<EmitterDesc>(d)));
+    Profiler profiler;
+    for (int k = 0; k < 30; ++k) world.step(1.0f / 60.0f);
+    profiler.record(world, 1.0);
+    ASSERT_EQ(profiler.last_events().size(), 2u);
+    const EventCounts& on = profiler.last_events()[0];
+    EXPECT_EQ(on.deaths, 3u);
+    EXPECT_EQ(on.deaths + on.dropped, world.stats(world.emitters()[0]).killed);
+    EXPECT_EQ(profiler.last_events()[1].deaths, 0u);
+    profiler.clear();
+    EXPECT_TRUE(profiler.last_events().empty());
 }
 
 TEST(RecentFiles, NewestFirstWithoutDuplicatesAndKeptOnDisk) {

@@ -9,7 +9,12 @@ Profiler::Profiler(std::size_t capacity) : ring_(capacity == 0 ? 1 : capacity) {
 void Profiler::record(const World& world, double step_ms) {
     FrameSample sample;
     sample.step_ms = step_ms;
+    last_events_.clear();
     for (const EmitterId id : world.emitters()) {
+        const EmitterEvents e = world.events(id);
+        last_events_.push_back({static_cast<std::uint32_t>(e.hits.size()), static_cast<std::uint32_t>(e.deaths.size()),
+                                static_cast<std::uint32_t>(e.triggers.size()),
+                                e.hits_dropped + e.deaths_dropped + e.triggers_dropped});
         const EmitterStats& s = world.stats(id);
         sample.phases.spawn_ms += s.phases.spawn_ms;
         sample.phases.integrate_ms += s.phases.integrate_ms;
@@ -30,6 +35,7 @@ void Profiler::record(const FrameSample& sample) {
 }
 
 void Profiler::clear() {
+    last_events_.clear();
     next_ = 0;
     count_ = 0;
 }

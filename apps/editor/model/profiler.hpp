@@ -22,6 +22,12 @@ struct FrameSample {
     std::uint32_t collisions = 0;  ///< inter-collision pairs, all instances
 };
 
+/// One instance's gameplay events (mote/events.hpp) in the last step.
+struct EventCounts {
+    std::uint32_t hits = 0, deaths = 0, triggers = 0;
+    std::uint32_t dropped = 0;  ///< over the emitter's events.capacity, all kinds
+};
+
 class Profiler {
 public:
     explicit Profiler(std::size_t capacity = 600);
@@ -35,6 +41,9 @@ public:
     /// The i-th oldest sample kept (0 .. size()-1).
     const FrameSample& at(std::size_t i) const;
     const FrameSample& latest() const { return at(count_ - 1); }
+    /// Per instance, in the world's creation order: its events of the last
+    /// step recorded from a World (only the last, unlike the ring).
+    const std::vector<EventCounts>& last_events() const { return last_events_; }
 
     /// One value of every kept sample, oldest first, for ImGui::PlotLines.
     template <typename Field>
@@ -46,6 +55,7 @@ public:
 
 private:
     std::vector<FrameSample> ring_;
+    std::vector<EventCounts> last_events_;
     std::size_t next_ = 0;
     std::size_t count_ = 0;
 };

@@ -1,6 +1,7 @@
 // The "Profiler" window: the last seconds of frames as graphs, from
 // Editor::profiler(): per-phase milliseconds summed over the instances,
-// the whole step, particles alive and inter-collision pairs.
+// the whole step, particles alive and inter-collision pairs; and the
+// gameplay events of the last step per instance.
 
 #include <algorithm>
 #include <cstdio>
@@ -28,6 +29,30 @@ void graph(const Profiler& profiler, const char* label, const char* unit, Field 
                      0.0f, std::max(peak * 1.1f, 1e-3f), size);
 }
 
+// Hits, deaths and trigger events of the last step, one row per instance
+// (in creation order, as the hierarchy lists them).
+void event_table(const Profiler& p) {
+    const std::vector<EventCounts>& counts = p.last_events();
+    if (!ImGui::CollapsingHeader("Events (last step)")) return;
+    if (counts.empty() || !ImGui::BeginTable("events", 5, ImGuiTableFlags_RowBg | ImGuiTableFlags_SizingFixedFit)) {
+        ImGui::TextDisabled("No instances.");
+        return;
+    }
+    for (const char* title : {"#", "hits", "deaths", "triggers", "dropped"}) ImGui::TableSetupColumn(title);
+    ImGui::TableHeadersRow();
+    for (std::size_t k = 0; k < counts.size(); ++k) {
+        const EventCounts& e = counts[k];
+        ImGui::TableNextRow();
+        ImGui::TableNextColumn();
+        ImGui::Text("%zu", k);
+        for (const std::uint32_t n : {e.hits, e.deaths, e.triggers, e.dropped}) {
+            ImGui::TableNextColumn();
+            ImGui::Text("%u", n);
+        }
+    }
+    ImGui::EndTable();
+}
+
 }  // namespace
 
 void profiler_window(Context& c) {
@@ -50,6 +75,7 @@ void profiler_window(Context& c) {
                 graph(p, "stats", "ms", [](const FrameSample& s) { return s.phases.stats_ms; });
             }
             graph(p, "collision pairs", "", [](const FrameSample& s) { return s.collisions; });
+            event_table(p);
         }
     }
     ImGui::End();
