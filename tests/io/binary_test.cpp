@@ -109,18 +109,18 @@ TEST(Binary, HostileCountsAreCheckedBeforeAllocating) {
     const std::size_t min_desc = encode_emitter(smallest).size() - 32;
     detail::ByteWriter p;
     std::string world = encode_scene(SceneDesc{}).substr(32);
-    world.resize(world.size() - 12);  // drop the three empty counts: emitter table, instances, colliders
+    world.resize(world.size() - 16);  // drop the four empty counts: emitter table, instances, colliders, volumes
     p.raw(world);
     p.u32(200000);  // the emitter table
     const std::size_t at = 32 + world.size() + 4;
-    EXPECT_EQ(first_message(decode_scene(with_header("SCNE", 2, p.bytes()), "s.bin").diagnostics),
+    EXPECT_EQ(first_message(decode_scene(with_header("SCNE", 3, p.bytes()), "s.bin").diagnostics),
               "s.bin: emitter_table: truncated: 200000 emitters need " + std::to_string(200000 * min_desc) +
                   " bytes, 0 left (at byte " + std::to_string(at) + ")");
     detail::ByteWriter q;
     q.raw(world);
     q.u32(250000);
     EXPECT_EQ(
-        first_message(decode_scene(with_header("SCNE", 2, q.bytes()), "s.bin").diagnostics),
+        first_message(decode_scene(with_header("SCNE", 3, q.bytes()), "s.bin").diagnostics),
         "s.bin: emitter_table: must hold at most 200000 emitters (at byte " + std::to_string(at) + "), got 250000");
 }
 

@@ -89,7 +89,7 @@ TEST(EmitterJson, WritesEnumsByNameAnglesInDegreesAndKeysInDeclarationOrder) {
     std::vector<std::string> keys;
     for (const auto& [key, value] : j.items()) keys.push_back(key);
     EXPECT_EQ(keys, (std::vector<std::string>{"format", "version", "playback", "spawning", "instantiation", "space",
-                                              "physics", "seed"}));
+                                              "physics", "seed", "events"}));
 }
 
 TEST(EmitterJson, FloatsAreWrittenShortestAndReadExactly) {

@@ -17,14 +17,17 @@ namespace {
 
 TEST(Layout, TheStoredStructsHaveTheFieldsTheFormatsKnow) {
     if constexpr (sizeof(void*) != 8) GTEST_SKIP() << "sizes recorded on a 64-bit machine";
-    EXPECT_EQ(sizeof(EmitterDesc), 416u) << "EmitterDesc changed: see the comment at the top of this test";
+    EXPECT_EQ(sizeof(EmitterDesc), 432u) << "EmitterDesc changed: see the comment at the top of this test";
     EXPECT_EQ(sizeof(WorldSettings), 36u) << "WorldSettings changed: see the comment at the top of this test";
     EXPECT_EQ(sizeof(SceneWorld), 44u);
     EXPECT_EQ(sizeof(ParentMotion), 72u);
     EXPECT_EQ(sizeof(SceneEmitter), 192u);
     EXPECT_EQ(sizeof(ColliderDesc), 44u) << "ColliderDesc changed: see the comment at the top of this test";
     EXPECT_EQ(sizeof(SceneCollider), 104u);
-    EXPECT_EQ(sizeof(EmitterState), 856u) << "EmitterState changed: store the new field in snapshots";
+    EXPECT_EQ(sizeof(EventSettings), 16u) << "EventSettings changed: see the comment at the top of this test";
+    EXPECT_EQ(sizeof(VolumeDesc), 28u) << "VolumeDesc changed: see the comment at the top of this test";
+    EXPECT_EQ(sizeof(SceneVolume), 88u);
+    EXPECT_EQ(sizeof(EmitterState), 872u) << "EmitterState changed: store the new field in snapshots";
     EXPECT_EQ(sizeof(ParticleState), 320u) << "ParticleState changed: store the new column in snapshots";
     EXPECT_EQ(sizeof(WorldState), 40u);
 }
@@ -47,6 +50,8 @@ TEST(Layout, EnumNamesInFilesAreTheCoresNames) {
     expect_core_names<SolverKind>(2);
     expect_core_names<CollisionScheme>(2);
     expect_core_names<ColliderShape>(4);
+    expect_core_names<VolumeKind>(2);
+    expect_core_names<VolumeShape>(3);
 }
 
 }  // namespace

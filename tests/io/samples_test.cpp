@@ -170,8 +170,7 @@ TEST(Samples, Version3FilesHoldTheirEventsAndVolumes) {
 TEST(Samples, ABadVolumeIsReportedByItsPath) {
     const std::string text =
         R"({"format": "mote.scene", "version": 3, "volumes": [{"shape": "sphere", "radius": -1}]})";
-    ResourceCache cache;
-    const Loaded<SceneFile> loaded = read_scene_file_json(text, "bad.scene.json", cache);
+    const Loaded<SceneFile> loaded = read_scene_file_json(text, "bad.scene.json", nullptr);
     ASSERT_FALSE(loaded.ok());
     EXPECT_NE(loaded.report().find("volumes[0].radius: must be > 0, got -1"), std::string::npos) << loaded.report();
 }

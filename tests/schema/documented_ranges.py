@@ -91,7 +91,7 @@ def instance_paths(field):
     """Where a documented field sits in the files: emitter fields in emitter files and inline in scenes."""
     parts = tuple(field.replace("[]", ".[]").split("."))
     parts = tuple(0 if p == "[]" else p for p in parts)
-    if parts[0] in ("world", "view", "emitters", "colliders"):
+    if parts[0] in ("world", "view", "emitters", "colliders", "volumes"):
         return [("scene", parts)]
     return [("emitter", parts), ("scene", ("emitters", 0, "emitter") + parts)]
 
