@@ -77,6 +77,40 @@ TEST(DebugLines, WorldCollidersAreDrawnOnTheirSurfaces) {
     }
 }
 
+// A volume is drawn where its transform puts it, in its kind's colour: a
+// sphere's and a box's points on their surfaces, a capsule's on it or inside.
+TEST(DebugLines, VolumesAreDrawnInTheirKindsColour) {
+    const Transform t{{1.0f, 2.0f, -3.0f}, glm::angleAxis(0.7f, glm::normalize(vec3{1.0f, 2.0f, 0.5f}))};
+    const auto local = [&](vec3 p) { return glm::inverse(t.orientation) * (p - t.position); };
+    for (const VolumeShape shape : {VolumeShape::sphere, VolumeShape::box, VolumeShape::capsule}) {
+        SceneVolume v;
+        v.volume.kind = shape == VolumeShape::box ? VolumeKind::kill : VolumeKind::trigger;
+        v.volume.shape = shape;
+        v.volume.radius = 0.4f;
+        v.volume.half_height = 0.6f;
+        v.volume.half_extents = {0.3f, 0.5f, 0.7f};
+        v.transform = t;
+        LineList lines;
+        add_volume(lines, v);
+        ASSERT_GT(lines.segments(), 4u) << to_string(shape);
+        for (const auto& vertex : lines.vertices) {
+            const vec3 p = local(vertex.position);
+            float distance = 0.0f;
+            if (shape == VolumeShape::sphere) distance = std::abs(glm::length(p) - 0.4f);
+            if (shape == VolumeShape::box) {
+                const vec3 q = glm::abs(p) - v.volume.half_extents;
+                distance = std::abs(std::max(q.x, std::max(q.y, q.z)));
+            }
+            if (shape == VolumeShape::capsule) {
+                distance = std::max(0.0f, glm::length(p - vec3{0.0f, std::clamp(p.y, -0.6f, 0.6f), 0.0f}) - 0.4f);
+            }
+            EXPECT_NEAR(distance, 0.0f, 1e-4f) << to_string(shape);
+            EXPECT_EQ(vertex.color,
+                      shape == VolumeShape::box ? debug_colors::kill_volume : debug_colors::trigger_volume);
+        }
+    }
+}
+
 TEST(DebugLines, PlanePatchLiesInThePlane) {
     Boundary b;
     b.type = BoundaryType::plane;
