@@ -317,6 +317,7 @@ int render_scene(const RenderOptions& options) {
     std::cerr << "mote render: " << r.name << ", " << width << "x" << height << ", "
               << renderer->context().description() << "\n";
     std::vector<SceneCollider> posed = r.scene.colliders;  // drawn where their motion has them
+    renderer->renderer().set_volumes(r.scene.volumes);
 
     World& world = built.world;
     world.play();

@@ -109,7 +109,7 @@ TEST(Binary, HostileCountsAreCheckedBeforeAllocating) {
     const std::size_t min_desc = encode_emitter(smallest).size() - 32;
     detail::ByteWriter p;
     std::string world = encode_scene(SceneDesc{}).substr(32);
-    world.resize(world.size() - 12);  // drop the three empty counts: emitter table, instances, colliders
+    world.resize(world.size() - 16);  // drop the four empty counts: emitter table, instances, colliders, volumes
     p.raw(world);
     p.u32(200000);  // the emitter table
     const std::size_t at = 32 + world.size() + 4;

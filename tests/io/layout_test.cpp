@@ -24,6 +24,9 @@ TEST(Layout, TheStoredStructsHaveTheFieldsTheFormatsKnow) {
     EXPECT_EQ(sizeof(SceneEmitter), 192u);
     EXPECT_EQ(sizeof(ColliderDesc), 80u) << "ColliderDesc changed: see the comment at the top of this test";
     EXPECT_EQ(sizeof(SceneCollider), 176u);
+    EXPECT_EQ(sizeof(EventSettings), 16u) << "EventSettings changed: see the comment at the top of this test";
+    EXPECT_EQ(sizeof(VolumeDesc), 28u) << "VolumeDesc changed: see the comment at the top of this test";
+    EXPECT_EQ(sizeof(SceneVolume), 88u);
     EXPECT_EQ(sizeof(EmitterState), 872u) << "EmitterState changed: store the new field in snapshots";
     EXPECT_EQ(sizeof(ParticleState), 320u) << "ParticleState changed: store the new column in snapshots";
     EXPECT_EQ(sizeof(WorldState), 40u);
@@ -47,6 +50,8 @@ TEST(Layout, EnumNamesInFilesAreTheCoresNames) {
     expect_core_names<SolverKind>(2);
     expect_core_names<CollisionScheme>(2);
     expect_core_names<ColliderShape>(6);
+    expect_core_names<VolumeKind>(2);
+    expect_core_names<VolumeShape>(3);
 }
 
 }  // namespace
