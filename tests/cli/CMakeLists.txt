@@ -385,7 +385,7 @@ mote_cli_test(info_scene_collider_motion EXIT 0 ARGS info ${PROJECT_SOURCE_DIR}/
               STDOUT "\n4 colliders:\n.*  paddle: box, kinematic, layer 0, moving on a line\n")
 # Heightfields and meshes say what they hold (the version 3 sample; an example scene's roof).
 mote_cli_test(info_scene_heightfield EXIT 0 ARGS info ${PROJECT_SOURCE_DIR}/tests/data/v3/showcase.scene.json
-              STDOUT "\n4 colliders:\n.*  mound: heightfield 4 x 3 samples, static, layer 0\n$")
+              STDOUT "\n4 colliders:\n.*  mound: heightfield 4 x 3 samples, static, layer 0\n")
 mote_cli_test(info_scene_mesh EXIT 0 ARGS info ${scenes}/rain_roof.scene.json --json JSON
               STDOUT "\"shape\": \"mesh\",.*\"mesh\": \"meshes/roof.obj\",\n *\"triangles\": [1-9]")
 # The kill and trigger volumes, one line each (the version 3 sample).

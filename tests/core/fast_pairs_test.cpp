@@ -33,13 +33,14 @@ bool collides(float speed, int phase, std::uint32_t max_substeps, EmitterStats* 
     const float dt = 1.0f / 60.0f;
     const float gap = 2.0f * speed * dt + speed * dt * float(phase) / float(kPhases);  // meet in the third update
     const float half = 0.5f * (gap + 2.0f * kR);
-    id = test::inject(world, id, {{vec3{-half, 0.0f, 0.0f}, vec3{0.5f * speed, 0.0f, 0.0f}},
-                                  {vec3{half, 0.0f, 0.0f}, vec3{-0.5f * speed, 0.0f, 0.0f}}});
+    id = test::inject(world, id,
+                      {{vec3{-half, 0.0f, 0.0f}, vec3{0.5f * speed, 0.0f, 0.0f}},
+                       {vec3{half, 0.0f, 0.0f}, vec3{-0.5f * speed, 0.0f, 0.0f}}});
     test::run(world, 5, dt);
     if (stats != nullptr) *stats = world.stats(id);
     const ParticleView p = world.particles(id);
     const std::size_t left = p.id[0] == 0 ? 0 : 1;  // the one that started on the left
-    return p.velocity(left).x < 0.0f;                // bounced back (passing through, it would go on)
+    return p.velocity(left).x < 0.0f;               // bounced back (passing through, it would go on)
 }
 
 int collisions(float speed, std::uint32_t max_substeps) {

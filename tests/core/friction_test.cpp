@@ -158,8 +158,8 @@ TEST(PairFriction, ABallStaysOnAnotherBelowTheAngleOfFriction) {
     const float lean = 0.6f * std::atan(mu);
     const vec3 start = vec3{0.0f, kR, 0.0f} + 2.0f * kR * vec3{std::sin(lean), std::cos(lean), 0.0f};
     const vec3 end = upper_after(lean, mu, 2.0f);
-    EXPECT_LT(glm::distance(end, start), 2e-3f) << "the upper ball moved from " << start.x << ", " << start.y
-                                                 << " to " << end.x << ", " << end.y;
+    EXPECT_LT(glm::distance(end, start), 2e-3f)
+        << "the upper ball moved from " << start.x << ", " << start.y << " to " << end.x << ", " << end.y;
 }
 
 TEST(PairFriction, ABallFallsOffAnotherAboveIt) {
@@ -168,9 +168,7 @@ TEST(PairFriction, ABallFallsOffAnotherAboveIt) {
     EXPECT_LT(upper_after(lean, mu, 2.0f).y, 2.0f * kR) << "the upper ball should have fallen to the floor";
 }
 
-TEST(PairFriction, WithoutFrictionABallFallsOffAtAnyLean) {
-    EXPECT_LT(upper_after(0.1f, 0.0f, 2.0f).y, 2.0f * kR);
-}
+TEST(PairFriction, WithoutFrictionABallFallsOffAtAnyLean) { EXPECT_LT(upper_after(0.1f, 0.0f, 2.0f).y, 2.0f * kR); }
 
 TEST(PairFriction, OffFromOlderFilesMeansFrictionless) {
     EmitterDesc d = balls(true, 0.4f);

@@ -104,7 +104,7 @@ EmitterDesc rain() {
 }
 
 long allocations_in_warm_steps(const std::vector<EmitterDesc>& descs, std::uint32_t threads, int copies,
-                               bool colliders = false, bool events = false) {
+                               bool colliders = false, bool events = false, int warm_frames = 720) {
     WorldDesc w;
     w.threads = threads;
     World world(w);
@@ -157,7 +157,7 @@ long allocations_in_warm_steps(const std::vector<EmitterDesc>& descs, std::uint3
             world.play(world.create_emitter(std::make_shared<EmitterDesc>(shifted), t));
         }
     }
-    test::run(world, 720, 1.0f / 60.0f);  // 12 s: two lifetimes past the first deaths, in the steady state
+    test::run(world, warm_frames, 1.0f / 60.0f);  // 12 s: two lifetimes past the first deaths, in the steady state
     allocations = 0;
     counting = true;
     test::run(world, 60, 1.0f / 60.0f);
@@ -176,7 +176,10 @@ TEST(WarmStep, AllocatesNothing) {
         EXPECT_EQ(allocations_in_warm_steps({fountain(), rain()}, threads, 2, true), 0)
             << "with colliders, threads " << threads;
         // Every kind of event on, with kill and trigger volumes.
-        EXPECT_EQ(allocations_in_warm_steps({fountain(), rain()}, threads, 2, true, true), 0)
+        // The piles that friction holds on the colliders, and that the volumes
+        // thin, reach their steady state later: the pair lists' last peak
+        // comes after 12 s (a peak grows them, as it must), so warm for 20 s.
+        EXPECT_EQ(allocations_in_warm_steps({fountain(), rain()}, threads, 2, true, true, 1200), 0)
             << "with events, threads " << threads;
     }
 }

@@ -17,17 +17,17 @@ namespace {
 
 TEST(Layout, TheStoredStructsHaveTheFieldsTheFormatsKnow) {
     if constexpr (sizeof(void*) != 8) GTEST_SKIP() << "sizes recorded on a 64-bit machine";
-    EXPECT_EQ(sizeof(EmitterDesc), 432u) << "EmitterDesc changed: see the comment at the top of this test";
+    EXPECT_EQ(sizeof(EmitterDesc), 448u) << "EmitterDesc changed: see the comment at the top of this test";
     EXPECT_EQ(sizeof(WorldSettings), 40u) << "WorldSettings changed: see the comment at the top of this test";
     EXPECT_EQ(sizeof(SceneWorld), 48u);
     EXPECT_EQ(sizeof(ParentMotion), 72u);
     EXPECT_EQ(sizeof(SceneEmitter), 192u);
     EXPECT_EQ(sizeof(ColliderDesc), 80u) << "ColliderDesc changed: see the comment at the top of this test";
-    EXPECT_EQ(sizeof(SceneCollider), 176u);
+    EXPECT_EQ(sizeof(SceneCollider), 248u);
     EXPECT_EQ(sizeof(EventSettings), 16u) << "EventSettings changed: see the comment at the top of this test";
     EXPECT_EQ(sizeof(VolumeDesc), 28u) << "VolumeDesc changed: see the comment at the top of this test";
     EXPECT_EQ(sizeof(SceneVolume), 88u);
-    EXPECT_EQ(sizeof(EmitterState), 872u) << "EmitterState changed: store the new field in snapshots";
+    EXPECT_EQ(sizeof(EmitterState), 888u) << "EmitterState changed: store the new field in snapshots";
     EXPECT_EQ(sizeof(ParticleState), 320u) << "ParticleState changed: store the new column in snapshots";
     EXPECT_EQ(sizeof(WorldState), 40u);
 }

@@ -1,6 +1,7 @@
 // rain_roof.scene.json: rain on a pitched roof (a two-sided triangle mesh
 // read from scenes/meshes/roof.obj): no drop passes through the roof, the
-// drops slide down its slopes and fall from its eaves onto the ground.
+// drops slide down its slopes and fall from its eaves onto the ground, and
+// the game hears each drop hit the roof (hit events on its slopes).
 
 #include <cmath>
 
@@ -23,9 +24,22 @@ TEST(RainRoof, NoDropPassesThroughTheRoofAndTheyFallFromItsEaves) {
     ASSERT_EQ(roof.collider.shape, ColliderShape::mesh);
     ASSERT_EQ(roof.collider.mesh->triangle_count(), 4u);
     const vec3 at = roof.transform.position;
-    std::size_t most_below_eaves = 0;
+    const ColliderId roof_id = run->world().colliders().at(1);
+    std::size_t most_below_eaves = 0, roof_hits = 0, hits_dropped = 0;
     while (run->frame() < 180) {
         run->step();
+        const EmitterEvents events = run->world().events(run->id("rain"));
+        hits_dropped += events.hits_dropped;
+        for (const HitEvent& hit : events.hits) {
+            if (!(hit.collider == roof_id)) continue;
+            ++roof_hits;
+            const vec3 q = hit.position - at;
+            ASSERT_LE(std::abs(q.x), kHalfWidth + 0.02f) << "a roof hit off the roof";
+            if (std::abs(q.x) > kHalfWidth - 0.05f || std::abs(q.z) > kHalfDepth - 0.05f) continue;  // at an edge
+            ASSERT_NEAR(q.y, kRidge * (1.0f - std::abs(q.x) / kHalfWidth), 0.05f) << "a roof hit off its slopes";
+            ASSERT_GT(hit.normal.y, 0.5f) << "the slopes face up";
+            ASSERT_GT(hit.normal_speed, 0.0f);
+        }
         const ParticleView p = run->particles("rain");
         ASSERT_EQ(count_non_finite(p), 0u);
         std::size_t below_eaves = 0, on_roof = 0;
@@ -57,6 +71,9 @@ TEST(RainRoof, NoDropPassesThroughTheRoofAndTheyFallFromItsEaves) {
         }
     }
     EXPECT_GT(most_below_eaves, 500u) << "the drops fall from the eaves";
+    // 2000 drops a second for 3 s, most of them onto the roof: each its first hit at least.
+    EXPECT_GT(roof_hits, 2000u) << "the roof's hit events";
+    EXPECT_EQ(hits_dropped, 0u);
 }
 
 }  // namespace

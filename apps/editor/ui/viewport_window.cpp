@@ -64,6 +64,7 @@ void Viewport::render_scene(const Editor& editor, int width, int height) {
         if (validate(c).empty()) c.transform = collider_pose(c, simulation.time());
     }
     renderer_->set_world_colliders(posed_colliders_);
+    renderer_->set_volumes(doc.file.scene.volumes);
     renderer_->draw(view, draws_, width, height);
     OffscreenTarget::unbind();
     const std::span<const std::string> warnings = renderer_->warnings();
