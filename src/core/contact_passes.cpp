@@ -73,7 +73,7 @@ struct Moving {
 
 // Friction on a wall of inward normal n that pushed the particle by `push`
 // (friction.hpp): its motion along the wall is cut.
-inline void rub(const Walls& w, float nx, float ny, float nz, float push, Moving& m) {
+MOTE_FRICTION_INLINE void rub(const Walls& w, float nx, float ny, float nz, float push, Moving& m) {
     const float dx = m.motion_x(w.h), dy = m.motion_y(w.h), dz = m.motion_z(w.h);
     const float dn = dx * nx + dy * ny + dz * nz;
     const float ux = dx - dn * nx, uy = dy - dn * ny, uz = dz - dn * nz;
@@ -82,7 +82,7 @@ inline void rub(const Walls& w, float nx, float ny, float nz, float push, Moving
 }
 
 // The same on a box wall across axis `axis`: the motion along the other two.
-inline void rub_box(const Walls& w, int axis, float push, Moving& m) {
+MOTE_FRICTION_INLINE void rub_box(const Walls& w, int axis, float push, Moving& m) {
     const float dx = axis == 0 ? 0.0f : m.motion_x(w.h);
     const float dy = axis == 1 ? 0.0f : m.motion_y(w.h);
     const float dz = axis == 2 ? 0.0f : m.motion_z(w.h);
@@ -96,8 +96,8 @@ inline void rub_box(const Walls& w, int axis, float push, Moving& m) {
 // t instead. The boundary always pushes the whole depth.
 
 // One axis of a box: clamps q into [lo, hi]; returns the wall bits touched.
-inline std::uint32_t clamp_axis(float& q, float& t, float v, bool carried, float threshold, AxisRange range,
-                                std::uint32_t low_bit, std::uint32_t high_bit) {
+MOTE_FRICTION_INLINE std::uint32_t clamp_axis(float& q, float& t, float v, bool carried, float threshold,
+                                              AxisRange range, std::uint32_t low_bit, std::uint32_t high_bit) {
     const bool below = q<range.lo, above = q> range.hi;
     const float depth = below ? range.lo - q : (above ? q - range.hi : 0.0f);
     const float outward = below ? -v : v;
@@ -112,7 +112,7 @@ inline std::uint32_t clamp_axis(float& q, float& t, float v, bool carried, float
 // `Friction`, or says it is outside (kill). Returns the wall bits touched;
 // for a kill boundary, 1 if outside.
 template <BoundaryType Shape, bool Kill, bool Friction>
-inline std::uint32_t project(const Walls& w, float r, Moving& m) {
+MOTE_FRICTION_INLINE std::uint32_t project(const Walls& w, float r, Moving& m) {
     if constexpr (Shape == BoundaryType::plane) {
         const float c = plane_clearance(w.n, w.b.plane_distance, m.qx, m.qy, m.qz, r);
         const bool outside = c < 0.0f;
@@ -173,8 +173,8 @@ inline std::uint32_t project(const Walls& w, float r, Moving& m) {
                 // it out through another wall (a corner).
                 const float px = std::abs(m.qx - bx), py = std::abs(m.qy - by), pz = std::abs(m.qz - bz);
                 rub_box(w, 0, px, m), rub_box(w, 1, py, m), rub_box(w, 2, pz, m);
-                m.qx = std::clamp(m.qx, rx.lo, rx.hi), m.qy = std::clamp(m.qy, ry.lo, ry.hi);
-                m.qz = std::clamp(m.qz, rz.lo, rz.hi);
+                m.qx = lesser(greater(m.qx, rx.lo), rx.hi), m.qy = lesser(greater(m.qy, ry.lo), ry.hi);
+                m.qz = lesser(greater(m.qz, rz.lo), rz.hi);
             }
             return touched;
         }

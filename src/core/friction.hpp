@@ -18,21 +18,23 @@
 
 #include "select.hpp"
 
+// The kernels call these inside vectorised loops: a call there would keep
+// the loop scalar (GCC leaves a rub that uses them out of line otherwise).
+#if defined(__GNUC__) || defined(__clang__)
+#define MOTE_FRICTION_INLINE inline __attribute__((always_inline))
+#else
+#define MOTE_FRICTION_INLINE inline
+#endif
+
 namespace mote::detail {
 
 /// The fraction of a contact's tangential motion `slide` (>= 0) that
 /// friction cancels for a push `push` (>= 0): all of it while sticking, else
 /// mu_d x push of it. With no push, none (or all of a zero motion).
-inline float friction_scale(float slide, float push, float mu_s, float mu_d) {
+MOTE_FRICTION_INLINE float friction_scale(float slide, float push, float mu_s, float mu_d) {
     const bool moving = slide > 0.0f;
     const float sliding = moving ? lesser(1.0f, mu_d * push / (moving ? slide : 1.0f)) : 0.0f;
     return slide <= mu_s * push ? 1.0f : sliding;
-}
-
-/// The fraction of a tangential speed `speed` (>= 0) that friction leaves
-/// after a normal velocity change `change` (>= 0).
-inline float friction_keep(float speed, float change, float mu_s, float mu_d) {
-    return 1.0f - friction_scale(speed, change, mu_s, mu_d);
 }
 
 }  // namespace mote::detail
