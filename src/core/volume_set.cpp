@@ -121,42 +121,6 @@ Transform World::volume_transform(VolumeId id) const {
 
 namespace mote::detail {
 
-VolumeSlot* VolumeSet::find(VolumeId id) {
-    if (id.generation == 0 || id.index >= slots.size()) return nullptr;
-    VolumeSlot& slot = slots[id.index];
-    return slot.live && slot.generation == id.generation ? &slot : nullptr;
-}
-
-VolumeId VolumeSet::create(const VolumeDesc& desc, const Transform& transform) {
-    std::uint32_t index;
-    if (!free_slots.empty()) {
-        index = free_slots.back();
-        free_slots.pop_back();
-    } else {
-        index = static_cast<std::uint32_t>(slots.size());
-        slots.emplace_back();
-    }
-    VolumeSlot& slot = slots[index];
-    slot.generation = slot.generation + 1 == 0 ? 1 : slot.generation + 1;
-    slot.desc = desc;
-    slot.from = slot.to = transform;
-    slot.live = true;
-    order.push_back(index);
-    return {index, slot.generation};
-}
-
-void VolumeSet::destroy(VolumeId id) {
-    VolumeSlot* slot = find(id);
-    if (slot == nullptr) return;
-    slot->live = false;
-    free_slots.push_back(id.index);
-    order.erase(std::find(order.begin(), order.end(), id.index));
-}
-
-void VolumeSet::end_step() {
-    for (std::uint32_t index : order) slots[index].from = slots[index].to;
-}
-
 bool PlacedVolume::contains(vec3 p, bool end) const {
     const vec3 local = glm::inverse(end ? q1 : q0) * (p - (end ? p1 : p0));
     return surface(shape, local).distance <= 0.0f;

@@ -13,26 +13,9 @@
 
 namespace mote::detail {
 
-struct VolumeSlot {
-    VolumeDesc desc;
-    Transform from;  // where the step starts it
-    Transform to;    // where the host put it for the end of the step
-    std::uint32_t generation = 0;
-    bool live = false;
-};
-
-struct VolumeSet {
-    std::vector<VolumeSlot> slots;
-    std::vector<std::uint32_t> free_slots;
-    std::vector<std::uint32_t> order;  // live slots in creation order: the order events name them in
-
-    VolumeSlot* find(VolumeId id);
-    const VolumeSlot* find(VolumeId id) const { return const_cast<VolumeSet*>(this)->find(id); }
-    VolumeId create(const VolumeDesc& desc, const Transform& transform);
-    void destroy(VolumeId id);
-    void end_step();
-    bool empty() const { return order.empty(); }
-};
+/// Every volume of a world (posed_set.hpp).
+using VolumeSlot = PosedSlot<VolumeDesc>;
+using VolumeSet = PosedSet<VolumeDesc, VolumeId>;
 
 /// One volume for one update, in the simulation space.
 struct PlacedVolume {

@@ -135,42 +135,6 @@ Transform World::collider_transform(ColliderId id) const {
 
 namespace mote::detail {
 
-ColliderSlot* ColliderSet::find(ColliderId id) {
-    if (id.generation == 0 || id.index >= slots.size()) return nullptr;
-    ColliderSlot& slot = slots[id.index];
-    return slot.live && slot.generation == id.generation ? &slot : nullptr;
-}
-
-ColliderId ColliderSet::create(const ColliderDesc& desc, const Transform& transform) {
-    std::uint32_t index;
-    if (!free_slots.empty()) {
-        index = free_slots.back();
-        free_slots.pop_back();
-    } else {
-        index = static_cast<std::uint32_t>(slots.size());
-        slots.emplace_back();
-    }
-    ColliderSlot& slot = slots[index];
-    slot.generation = slot.generation + 1 == 0 ? 1 : slot.generation + 1;
-    slot.desc = desc;
-    slot.from = slot.to = transform;
-    slot.live = true;
-    order.push_back(index);
-    return {index, slot.generation};
-}
-
-void ColliderSet::destroy(ColliderId id) {
-    ColliderSlot* slot = find(id);
-    if (slot == nullptr) return;
-    slot->live = false;
-    free_slots.push_back(id.index);
-    order.erase(std::find(order.begin(), order.end(), id.index));
-}
-
-void ColliderSet::end_step() {
-    for (std::uint32_t index : order) slots[index].from = slots[index].to;
-}
-
 vec3 PlacedCollider::position(float t) const { return p0 + (p1 - p0) * t; }
 
 quat PlacedCollider::orientation(float t) const {

@@ -11,30 +11,13 @@
 #include "mote/emitter_desc.hpp"
 #include "mote/math.hpp"
 
+#include "posed_set.hpp"
+
 namespace mote::detail {
 
-struct ColliderSlot {
-    ColliderDesc desc;
-    Transform from;  // where the step starts it: the pose at the end of the last step
-    Transform to;    // where the host put it for the end of this step
-    std::uint32_t generation = 0;
-    bool live = false;
-};
-
-/// Every collider of a world. A kinematic collider moves from `from` to `to`
-/// over a step; at the step's end `from` catches up.
-struct ColliderSet {
-    std::vector<ColliderSlot> slots;
-    std::vector<std::uint32_t> free_slots;
-    std::vector<std::uint32_t> order;  // live slots in creation order: the order contacts are solved in
-
-    ColliderSlot* find(ColliderId id);
-    const ColliderSlot* find(ColliderId id) const { return const_cast<ColliderSet*>(this)->find(id); }
-    ColliderId create(const ColliderDesc& desc, const Transform& transform);
-    void destroy(ColliderId id);
-    void end_step();
-    bool empty() const { return order.empty(); }
-};
+/// Every collider of a world (posed_set.hpp).
+using ColliderSlot = PosedSlot<ColliderDesc>;
+using ColliderSet = PosedSet<ColliderDesc, ColliderId>;
 
 /// One collider for one update: its pose at the update's start (0) and end
 /// (1) in the simulation space, and the surface as this emitter's particles

@@ -18,27 +18,13 @@ constexpr float kR = 0.05f;
 constexpr float kDt = 1.0f / 60.0f;
 
 EmitterDesc balls(bool inter) {
-    EmitterDesc d = test::quiet_desc();
-    d.spawning.max_particles = 1000;
-    d.physics.forces.mode = ForceMode::gravity;
-    d.physics.forces.gravity = kG;
-    d.physics.collider.type = ColliderType::sphere;
-    d.physics.collider.radius = FloatValue::fixed(kR);
+    EmitterDesc d = test::falling_balls(inter, kR, kG);
     d.physics.collider.mass = FloatValue::fixed(2.0f);
-    d.physics.collider.inter_collisions = inter;
     d.events.hits = d.events.deaths = d.events.triggers = true;
     return d;
 }
 
-struct Scene {
-    Scene(const EmitterDesc& desc, const std::vector<test::Body>& bodies, WorldDesc w = {}) : world(w) {
-        id = world.create_emitter(std::make_shared<EmitterDesc>(desc));
-        world.play(id);
-        id = test::inject(world, id, bodies);
-    }
-    World world;
-    EmitterId id;
-};
+using Scene = test::InjectedScene;
 
 ColliderDesc crate() {
     ColliderDesc c;
@@ -48,7 +34,7 @@ ColliderDesc crate() {
     return c;
 }
 
-std::string path_name(const ::testing::TestParamInfo<bool>& param) { return param.param ? "InterCollisions" : "Free"; }
+using test::path_name;
 
 // Every event of `steps` steps, concatenated.
 struct Recorded {

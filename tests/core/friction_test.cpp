@@ -23,32 +23,16 @@ constexpr float kR = 0.05f;
 constexpr float kDegrees = 180.0f / std::numbers::pi_v<float>;
 
 EmitterDesc balls(bool inter, float particle_friction) {
-    EmitterDesc d = test::quiet_desc();
-    d.spawning.max_particles = 1000;
-    d.physics.forces.mode = ForceMode::gravity;
-    d.physics.forces.gravity = kG;
-    d.physics.collider.type = ColliderType::sphere;
-    d.physics.collider.radius = FloatValue::fixed(kR);
+    EmitterDesc d = test::falling_balls(inter, kR, kG);
     d.physics.collider.restitution = FloatValue::fixed(0.0f);
-    d.physics.collider.inter_collisions = inter;
     d.physics.collider.static_friction = particle_friction;
     d.physics.collider.dynamic_friction = particle_friction;
     return d;
 }
 
-struct Scene {
-    Scene(const EmitterDesc& desc, const std::vector<test::Body>& bodies, const WorldDesc& w = {}) : world(w) {
-        id = world.create_emitter(std::make_shared<EmitterDesc>(desc));
-        world.play(id);
-        id = test::inject(world, id, bodies);
-    }
-    vec3 position(std::size_t i = 0) const { return world.particles(id).position(i); }
-    vec3 velocity(std::size_t i = 0) const { return world.particles(id).velocity(i); }
-    World world;
-    EmitterId id;
-};
+using Scene = test::InjectedScene;
 
-std::string path_name(const ::testing::TestParamInfo<bool>& param) { return param.param ? "InterCollisions" : "Free"; }
+using test::path_name;
 
 // A particle resting on a plane boundary through the origin, tilted by
 // `angle` about z; the walls' friction is mu, the particle's 1, so the

@@ -3,7 +3,10 @@
 
 #include <cmath>
 #include <memory>
+#include <string>
 #include <vector>
+
+#include <gtest/gtest.h>
 
 #include "mote/mote.hpp"
 
@@ -111,6 +114,37 @@ inline EmitterId inject(World& world, EmitterId id, const std::vector<Body>& bod
     std::vector<EmitterId> restored;
     world.restore_state(state, &restored);
     return restored[k];
+}
+
+/// Spheres of radius `r` falling under `g`, colliding with each other or
+/// not: the start of the contact tests' descs (no particle spawns by itself).
+inline EmitterDesc falling_balls(bool inter, float r, float g) {
+    EmitterDesc d = quiet_desc();
+    d.spawning.max_particles = 1000;
+    d.physics.forces.mode = ForceMode::gravity;
+    d.physics.forces.gravity = g;
+    d.physics.collider.type = ColliderType::sphere;
+    d.physics.collider.radius = FloatValue::fixed(r);
+    d.physics.collider.inter_collisions = inter;
+    return d;
+}
+
+/// A world with one playing instance of `desc` that holds exactly `bodies`.
+struct InjectedScene {
+    InjectedScene(const EmitterDesc& desc, const std::vector<Body>& bodies, const WorldDesc& w = {}) : world(w) {
+        id = world.create_emitter(std::make_shared<EmitterDesc>(desc));
+        world.play(id);
+        id = inject(world, id, bodies);
+    }
+    vec3 position(std::size_t i = 0) const { return world.particles(id).position(i); }
+    vec3 velocity(std::size_t i = 0) const { return world.particles(id).velocity(i); }
+    World world;
+    EmitterId id;
+};
+
+/// Names the two update paths of a test parameterised on inter-collisions.
+inline std::string path_name(const ::testing::TestParamInfo<bool>& param) {
+    return param.param ? "InterCollisions" : "Free";
 }
 
 }  // namespace mote::test

@@ -21,31 +21,15 @@ constexpr float kG = 9.81f;
 constexpr float kR = 0.05f;
 
 EmitterDesc balls(bool inter, float friction) {
-    EmitterDesc d = test::quiet_desc();
-    d.spawning.max_particles = 1000;
-    d.physics.forces.mode = ForceMode::gravity;
-    d.physics.forces.gravity = kG;
-    d.physics.collider.type = ColliderType::sphere;
-    d.physics.collider.radius = FloatValue::fixed(kR);
-    d.physics.collider.inter_collisions = inter;
+    EmitterDesc d = test::falling_balls(inter, kR, kG);
     d.physics.collider.static_friction = friction;
     d.physics.collider.dynamic_friction = friction;
     return d;
 }
 
-struct Scene {
-    Scene(const EmitterDesc& desc, const std::vector<test::Body>& bodies, WorldDesc w = {}) : world(w) {
-        id = world.create_emitter(std::make_shared<EmitterDesc>(desc));
-        world.play(id);
-        id = test::inject(world, id, bodies);
-    }
-    vec3 position(std::size_t i = 0) const { return world.particles(id).position(i); }
-    vec3 velocity(std::size_t i = 0) const { return world.particles(id).velocity(i); }
-    World world;
-    EmitterId id;
-};
+using Scene = test::InjectedScene;
 
-std::string path_name(const ::testing::TestParamInfo<bool>& param) { return param.param ? "InterCollisions" : "Free"; }
+using test::path_name;
 
 quat tilt_about_z(float radians) { return glm::angleAxis(radians, vec3{0.0f, 0.0f, 1.0f}); }
 
