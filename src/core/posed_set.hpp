@@ -66,6 +66,12 @@ struct PosedSet {
         for (std::uint32_t index : order) slots[index].from = slots[index].to;
     }
     bool empty() const { return order.empty(); }
+    /// The live objects' ids, in creation order.
+    std::vector<Id> ids() const {
+        std::vector<Id> out;
+        for (std::uint32_t index : order) out.push_back({index, slots[index].generation});
+        return out;
+    }
 };
 
 }  // namespace mote::detail

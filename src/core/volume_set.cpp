@@ -89,11 +89,7 @@ void World::destroy_volume(VolumeId id) {
 
 bool World::is_valid(VolumeId id) const { return impl_->volumes.find(id) != nullptr; }
 
-std::vector<VolumeId> World::volumes() const {
-    std::vector<VolumeId> ids;
-    for (std::uint32_t index : impl_->volumes.order) ids.push_back({index, impl_->volumes.slots[index].generation});
-    return ids;
-}
+std::vector<VolumeId> World::volumes() const { return impl_->volumes.ids(); }
 
 const VolumeDesc& World::volume_desc(VolumeId id) const {
     return slot_of(impl_->volumes, id, "World::volume_desc: invalid VolumeId").desc;

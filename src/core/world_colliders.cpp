@@ -96,11 +96,7 @@ void World::destroy_collider(ColliderId id) {
 
 bool World::is_valid(ColliderId id) const { return impl_->colliders.find(id) != nullptr; }
 
-std::vector<ColliderId> World::colliders() const {
-    std::vector<ColliderId> ids;
-    for (std::uint32_t index : impl_->colliders.order) ids.push_back({index, impl_->colliders.slots[index].generation});
-    return ids;
-}
+std::vector<ColliderId> World::colliders() const { return impl_->colliders.ids(); }
 
 const ColliderDesc& World::collider_desc(ColliderId id) const {
     const detail::ColliderSlot* slot = impl_->colliders.find(id);
