@@ -19,6 +19,20 @@ struct PosedSlot {
     Transform to;    // where the host put it for the end of this step
     std::uint32_t generation = 0;
     bool live = false;
+
+    /// The pose at fraction t (0 .. 1) of the step: position lerped,
+    /// orientation slerped; in the frame `to_local` (inverse orientation) of
+    /// an emitter at `origin` when `local`.
+    void pose_at(float t, bool local, const quat& to_local, vec3 origin, vec3& position, quat& orientation) const {
+        position = from.position + (to.position - from.position) * t;
+        orientation = t <= 0.0f   ? from.orientation
+                      : t >= 1.0f ? to.orientation
+                                  : glm::normalize(glm::slerp(from.orientation, to.orientation, t));
+        if (local) {
+            position = to_local * (position - origin);
+            orientation = glm::normalize(to_local * orientation);
+        }
+    }
 };
 
 /// `Id` has `index` and `generation` (0: null, never issued).

@@ -163,14 +163,7 @@ void place_volumes(const VolumeSet& set, std::uint32_t volume_mask, bool local, 
         v.kind = slot.desc.kind;
         v.shape = shape_of(slot.desc);
         const auto at = [&](float t, vec3& position, quat& orientation) {
-            position = slot.from.position + (slot.to.position - slot.from.position) * t;
-            orientation = t <= 0.0f   ? slot.from.orientation
-                          : t >= 1.0f ? slot.to.orientation
-                                      : glm::normalize(glm::slerp(slot.from.orientation, slot.to.orientation, t));
-            if (local) {
-                position = to_local * (position - frame.position);
-                orientation = glm::normalize(to_local * orientation);
-            }
+            slot.pose_at(t, local, to_local, frame.position, position, orientation);
         };
         at(span.from, v.p0, v.q0);
         at(span.to, v.p1, v.q1);

@@ -182,14 +182,7 @@ void place_colliders(const ColliderSet& set, const Collider& collider, bool loca
         p.shape = slot.desc;
         p.id = {index, slot.generation};
         const auto at = [&](float t, vec3& position, quat& orientation) {
-            position = slot.from.position + (slot.to.position - slot.from.position) * t;
-            orientation = t <= 0.0f   ? slot.from.orientation
-                          : t >= 1.0f ? slot.to.orientation
-                                      : glm::normalize(glm::slerp(slot.from.orientation, slot.to.orientation, t));
-            if (local) {
-                position = to_local * (position - frame.position);
-                orientation = glm::normalize(to_local * orientation);
-            }
+            slot.pose_at(t, local, to_local, frame.position, position, orientation);
         };
         at(span.from, p.p0, p.q0);
         at(span.to, p.p1, p.q1);
