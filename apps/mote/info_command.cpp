@@ -82,7 +82,8 @@ Json emitter_json(const EmitterDesc& d) {
         j["lifetime"]["min"] = l.min;
         j["lifetime"]["max"] = l.max;
     }
-    j["collider"] = {{"type", name(c.type)}, {"inter_collisions", c.inter_collisions}};
+    j["collider"] = {
+        {"type", name(c.type)}, {"inter_collisions", c.inter_collisions}, {"collision_group", c.collision_group}};
     if (c.type == ColliderType::sphere) j["collider"]["radius"] = number(c.radius);
     j["boundary"] = {{"type", name(b.type)}, {"effect", name(b.effect)}};
     j["space"] = name(d.space.space);
@@ -113,6 +114,7 @@ std::string emitter_line(const EmitterDesc& d) {
     line += ", collider " + std::string(name(c.type));
     if (c.type == ColliderType::sphere) line += " r " + number(c.radius) + " m";
     if (c.type != ColliderType::none && c.inter_collisions) line += " with inter-collisions";
+    if (c.collision_group != 0) line += " (collision group " + std::to_string(c.collision_group) + ")";
     const Boundary& b = d.physics.boundary;
     line += ", boundary " + std::string(name(b.type));
     if (b.type != BoundaryType::none) line += " " + std::string(name(b.effect));

@@ -36,6 +36,8 @@ inline constexpr std::uint64_t kMaxCyclesPerUpdate = 100'000;
 /// EmitterStats::dropped_time, as World::step reports the time the substep
 /// cap drops in StepResult::dropped_time.
 inline constexpr std::uint64_t kMaxShotsPerUpdate = 100'000;
+/// The highest collision group (Collider::collision_group).
+inline constexpr std::uint32_t kMaxCollisionGroup = 65'535;
 
 struct Playback {
     bool loop = true;              ///< restart the emission cycle when it reaches duration
@@ -209,6 +211,12 @@ struct Collider {
     /// Files of version 2 and older had no friction between particles and
     /// read with this off.
     bool friction_between_particles = true;
+    /// Emitters of one collision group (any value but 0) collide with each
+    /// other's particles as with their own: one broad phase and one set of
+    /// passes over all of them, with the world's quality settings
+    /// (docs/physics.md, "Collision groups"). 0: only with its own. Needs
+    /// inter_collisions and the global simulation space. (0 .. kMaxCollisionGroup)
+    std::uint32_t collision_group = 0;
     bool operator==(const Collider&) const = default;
 };
 

@@ -14,7 +14,11 @@ struct EventSettings {
     bool hits = false;      ///< particle-collider hits (HitEvent)
     bool deaths = false;    ///< particle deaths (DeathEvent)
     bool triggers = false;  ///< trigger volume enters and leaves (TriggerEvent)
-    /// Hits whose impulse is below this are not recorded (unit: N s = kg m/s, >= 0).
+    /// Particle-particle contacts in inter-collisions, the emitter's own and
+    /// its collision group's (a HitEvent naming the other particle, in `hits`
+    /// with the same capacity and threshold).
+    bool contacts = false;
+    /// Hits and contacts whose impulse is below this are not recorded (unit: N s = kg m/s, >= 0).
     float hit_impulse_threshold = 0.0f;
     /// Most events of each kind per step; the rest are counted as dropped. (1 .. kMaxEventCapacity)
     std::uint32_t capacity = 1024;

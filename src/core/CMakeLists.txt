@@ -22,6 +22,7 @@ add_library(mote_core
   contact_update.cpp
   measure.cpp
   desc_sync.cpp
+  collision_group.cpp
   emitter_update.cpp
   solvers/pool_reorder.cpp
   solvers/reference_solver.cpp

@@ -24,8 +24,10 @@ namespace {
 // of +3.5%).
 constexpr float kWideSkin = 0.25f;
 
-float skin_for(const UpdateFrame& frame, float reach, float h, float max_speed2) {
-    if (frame.substeps <= 1) return 0.0f;
+}  // namespace
+
+float skin_for(std::uint32_t substeps, float reach, float h, float max_speed2) {
+    if (substeps <= 1) return 0.0f;
     const float wide = kWideSkin * reach;
     const float travel = std::sqrt(max_speed2) * h;  // per substep
     return 4.0f * travel <= wide ? wide : 0.0f;
@@ -61,7 +63,32 @@ CollisionParticles collision_view(EmitterInstance& instance, const UpdateSetting
     return c;
 }
 
-}  // namespace
+BoundaryPass boundary_pass(const EmitterInstance& instance, const UpdateFrame& frame, const UpdateSettings& settings) {
+    const EmitterDesc& d = instance.active;
+    const Boundary& walls = d.physics.boundary;
+    return {frame.collides && walls.type != BoundaryType::none ? &walls : nullptr, settings.restitution_threshold,
+            combine_friction(walls.static_friction, d.physics.collider.static_friction),
+            combine_friction(walls.dynamic_friction, d.physics.collider.dynamic_friction)};
+}
+
+PredictPass predict_pass(const EmitterInstance& instance, const UpdateFrame& frame, std::uint32_t sub) {
+    PredictPass pass;
+    pass.acceleration = frame.acceleration;
+    pass.first = sub == 0;
+    pass.ages = frame.ages;
+    pass.now = static_cast<float>(frame.t1);
+    pass.lifetime = column_ref(instance.pool.lifetime, constant_lifetime(instance.active));
+    pass.birth_time = instance.pool.birth_time.data();
+    return pass;
+}
+
+void place_substep(EmitterInstance& instance, const UpdateFrame& frame, std::uint32_t sub) {
+    std::vector<PlacedCollider>& parts = instance.contacts.placed;
+    parts.clear();
+    if (instance.placed.empty()) return;
+    const float t0 = float(sub) / float(frame.substeps), t1 = float(sub + 1) / float(frame.substeps);
+    for (const PlacedCollider& c : instance.placed) parts.push_back(c.part(t0, t1));
+}
 
 void ContactScratch::fit(std::uint32_t capacity) {
     if (sx.size() >= capacity) return;
@@ -71,7 +98,6 @@ void ContactScratch::fit(std::uint32_t capacity) {
 
 MotionOutcome contact_phase(EmitterInstance& instance, const UpdateFrame& frame, const UpdateSettings& settings,
                             PhaseTimer& timer) {
-    const EmitterDesc& d = instance.active;
     ParticlePool& pool = instance.pool;
     EmitterStats& stats = instance.stats;
     TaskSystem& tasks = *settings.tasks;
@@ -81,33 +107,19 @@ MotionOutcome contact_phase(EmitterInstance& instance, const UpdateFrame& frame,
     PoolColumns columns{pool, instance.dead, {{&scratch.sx, &scratch.sy, &scratch.sz}}};
     move_with_particles(instance.events, columns.scratch);  // event_log.hpp: the volumes' start positions
     const float h = frame.step / float(frame.substeps);
-    const Boundary& walls = d.physics.boundary;
-    const BoundaryPass boundary{frame.collides && walls.type != BoundaryType::none ? &walls : nullptr,
-                                settings.restitution_threshold,
-                                combine_friction(walls.static_friction, d.physics.collider.static_friction),
-                                combine_friction(walls.dynamic_friction, d.physics.collider.dynamic_friction)};
+    const BoundaryPass boundary = boundary_pass(instance, frame, settings);
     MotionOutcome out;
     const bool world = !instance.placed.empty();
     if (world) instance.world_contacts.fit(pool.capacity());
-    std::vector<PlacedCollider>& parts = instance.contacts.placed;  // the colliders over one substep
-    float skin = 0.0f;                                              // of the lists built last
+    const std::vector<PlacedCollider>& parts = instance.contacts.placed;  // the colliders over one substep
+    float skin = 0.0f;                                                    // of the lists built last
     for (std::uint32_t sub = 0; sub < frame.substeps; ++sub) {
-        if (world) {
-            const float t0 = float(sub) / float(frame.substeps), t1 = float(sub + 1) / float(frame.substeps);
-            parts.clear();
-            for (const PlacedCollider& c : instance.placed) parts.push_back(c.part(t0, t1));
-        }
+        place_substep(instance, frame, sub);
         const WorldContactPass contacts{parts.data(), settings.restitution_threshold, &instance.collider_grid};
         CollisionParticles view = collision_view(instance, settings, h);
-        PredictPass predict_pass;
-        predict_pass.acceleration = frame.acceleration;
-        predict_pass.first = sub == 0;
-        predict_pass.ages = frame.ages;
-        predict_pass.now = static_cast<float>(frame.t1);
-        predict_pass.lifetime = column_ref(pool.lifetime, constant_lifetime(d));
-        predict_pass.birth_time = pool.birth_time.data();
-        for (int a = 0; a < 3 && sub > 0; ++a) predict_pass.anchor[a] = solver.anchor(a);
-        const PredictResult moved = predict(view, instance.dead.data(), scratch.hits.data(), predict_pass, tasks);
+        PredictPass prediction = predict_pass(instance, frame, sub);
+        for (int a = 0; a < 3 && sub > 0; ++a) prediction.anchor[a] = solver.anchor(a);
+        const PredictResult moved = predict(view, instance.dead.data(), scratch.hits.data(), prediction, tasks);
         if (sub == 0) out.expired = moved.expired;
         timer.lap(stats.phases.integrate_ms);
 
@@ -116,7 +128,7 @@ MotionOutcome contact_phase(EmitterInstance& instance, const UpdateFrame& frame,
         view.max_radius = moved.max_radius;
         const float reach = 2.0f * view.max_radius + view.contact_margin;
         if (sub == 0 || moved.max_displacement2 >= 0.25f * skin * skin) {
-            skin = skin_for(frame, reach, h, moved.max_speed2);
+            skin = skin_for(frame.substeps, reach, h, moved.max_speed2);
             before_removal(instance);  // event_log.hpp: the deaths' events, as the build removes the dead
             out.removed += solver.build(columns, instance.reorder, view, {moved.bounds, skin, sub == 0}, tasks);
             view = collision_view(instance, settings, h);
@@ -148,7 +160,12 @@ MotionOutcome contact_phase(EmitterInstance& instance, const UpdateFrame& frame,
                 std::max(out.collider_hits, bounce_world(view, contacts, instance.world_contacts, tasks));
         }
         timer.lap(stats.phases.boundary_ms);
-        solver.solve_velocities(view, tasks);
+        PairImpulseLog* impulses = contact_recording(instance);
+        solver.solve_velocities(view, tasks, impulses);
+        if (impulses != nullptr) {
+            const ContactMember alone{&instance, 0};
+            take_pair_contacts(*impulses, {&alone, 1}, view.x, view.y, view.z);
+        }
         timer.lap(stats.phases.collide_ms);
     }
     out.dead_left = frame.kill_boundary;

@@ -29,10 +29,10 @@ vec3 world_acceleration(const Forces& f) {
     return a;
 }
 
-bool begin_update(EmitterInstance& instance) {
-    if (instance.state != PlaybackState::playing) return false;
-    sync_desc(instance);
-    return instance.has_active;
+// The world brought the desc up to date (sync_desc) before it grouped the
+// instances by collision group.
+bool begin_update(const EmitterInstance& instance) {
+    return instance.state == PlaybackState::playing && instance.has_active;
 }
 
 UpdateFrame frame_of(const EmitterInstance& instance, float dt, const UpdateSettings& settings) {
@@ -59,22 +59,10 @@ UpdateFrame frame_of(const EmitterInstance& instance, float dt, const UpdateSett
 // their contact distance; w is at most twice the fastest speed the update
 // can reach. Point colliders of no contact distance cannot be helped.
 void fit_substeps(const EmitterInstance& instance, const UpdateSettings& settings, UpdateFrame& f) {
-    const Collider& c = instance.active.physics.collider;
-    const float reach = c.type == ColliderType::point ? c.point_contact_distance : 2.0f * c.radius.lowest();
+    const float reach = collider_reach(instance.active.physics.collider);
     f.safe_closing_speed = f.step > 0.0f ? 2.0f * reach * float(f.substeps) / f.step : 0.0f;
     if (settings.max_collision_substeps <= f.substeps || !(reach > 0.0f) || !(f.step > 0.0f)) return;
-    const ParticlePool& pool = instance.pool;
-    const float* __restrict vx = pool.vx.data();
-    const float* __restrict vy = pool.vy.data();
-    const float* __restrict vz = pool.vz.data();
-    float speed2 = 0.0f;
-#pragma omp simd reduction(max : speed2)
-    for (std::size_t i = 0; i < pool.size; ++i) speed2 = greater(speed2, vx[i] * vx[i] + vy[i] * vy[i] + vz[i] * vz[i]);
-    const float fastest = std::sqrt(speed2) + glm::length(f.acceleration) * f.step;
-    const float needed = std::ceil(2.0f * fastest * f.step / (2.0f * reach));
-    const auto cap = static_cast<float>(settings.max_collision_substeps);
-    if (!(needed > float(f.substeps))) return;
-    f.substeps = static_cast<std::uint32_t>(needed < cap ? needed : cap);
+    f.substeps = substeps_for(fastest_speed(instance, f), reach, f.step, f.substeps, settings.max_collision_substeps);
     f.safe_closing_speed = 2.0f * reach * float(f.substeps) / f.step;
 }
 
@@ -210,20 +198,47 @@ void stats_phase(EmitterInstance& instance, const UpdateFrame& f, const MotionOu
 
 }  // namespace
 
-void update_emitter(EmitterInstance& instance, float dt, const UpdateSettings& settings) {
-    if (!begin_update(instance)) return;
-    PhaseTimer timer;
-    EmitterStats& stats = instance.stats;
-    UpdateFrame frame = frame_of(instance, dt, settings);
+float collider_reach(const Collider& c) {
+    return c.type == ColliderType::point ? c.point_contact_distance : 2.0f * c.radius.lowest();
+}
+
+float fastest_speed(const EmitterInstance& instance, const UpdateFrame& f) {
+    const ParticlePool& pool = instance.pool;
+    const float* __restrict vx = pool.vx.data();
+    const float* __restrict vy = pool.vy.data();
+    const float* __restrict vz = pool.vz.data();
+    float speed2 = 0.0f;
+#pragma omp simd reduction(max : speed2)
+    for (std::size_t i = 0; i < pool.size; ++i) speed2 = greater(speed2, vx[i] * vx[i] + vy[i] * vy[i] + vz[i] * vz[i]);
+    return std::sqrt(speed2) + glm::length(f.acceleration) * f.step;
+}
+
+std::uint32_t substeps_for(float fastest, float reach, float step, std::uint32_t base, std::uint32_t cap) {
+    if (cap <= base || !(reach > 0.0f) || !(step > 0.0f)) return base;
+    const float needed = std::ceil(2.0f * fastest * step / (2.0f * reach));
+    if (!(needed > float(base))) return base;
+    return static_cast<std::uint32_t>(needed < float(cap) ? needed : float(cap));
+}
+
+bool prepare_update(EmitterInstance& instance, float dt, const UpdateSettings& settings, PreparedUpdate& update) {
+    if (!begin_update(instance)) return false;
+    update.timer = PhaseTimer{};
+    UpdateFrame& frame = update.frame;
+    frame = frame_of(instance, dt, settings);
     const std::uint32_t born_from = instance.pool.size;
     spawn_phase(instance, frame);
     if (frame.inter) fit_substeps(instance, settings, frame);
     place_phase(instance, frame, settings);
     begin_update_events(instance, frame, settings, born_from);
-    timer.lap(stats.phases.spawn_ms);
-    MotionOutcome motion =
-        frame.inter ? contact_phase(instance, frame, settings, timer) : free_phase(instance, frame, settings);
-    if (!frame.inter) timer.lap(stats.phases.integrate_ms);
+    update.timer.lap(instance.stats.phases.spawn_ms);
+    return true;
+}
+
+void finish_update(EmitterInstance& instance, PreparedUpdate& update, MotionOutcome& motion,
+                   const UpdateSettings& settings) {
+    const UpdateFrame& frame = update.frame;
+    PhaseTimer& timer = update.timer;
+    EmitterStats& stats = instance.stats;
     if (frame.inter) take_pending_hits(instance);
     volume_phase(instance, motion, frame.inter || frame.ages || frame.kill_boundary);
     timer.lap(stats.phases.boundary_ms);
@@ -233,6 +248,21 @@ void update_emitter(EmitterInstance& instance, float dt, const UpdateSettings& s
     stats_phase(instance, frame, motion, settings.bounds_method);
     timer.lap(stats.phases.stats_ms);
     refresh_passive_stats(instance);
+}
+
+MotionOutcome move_alone(EmitterInstance& instance, PreparedUpdate& update, const UpdateSettings& settings) {
+    const UpdateFrame& frame = update.frame;
+    if (frame.inter) return contact_phase(instance, frame, settings, update.timer);
+    MotionOutcome motion = free_phase(instance, frame, settings);
+    update.timer.lap(instance.stats.phases.integrate_ms);
+    return motion;
+}
+
+void update_emitter(EmitterInstance& instance, float dt, const UpdateSettings& settings) {
+    PreparedUpdate update;
+    if (!prepare_update(instance, dt, settings, update)) return;
+    MotionOutcome motion = move_alone(instance, update, settings);
+    finish_update(instance, update, motion, settings);
 }
 
 void refresh_passive_stats(EmitterInstance& instance) {

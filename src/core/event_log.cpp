@@ -147,6 +147,11 @@ void begin_update_events(EmitterInstance& instance, const UpdateFrame& frame, co
         if (!log.volumes.empty()) keep_starts(log, pool, std::min(born_from, pool.size));
     }
 
+    log.contact_threshold = d.events.contacts && frame.inter ? d.events.hit_impulse_threshold : -1.0f;
+    log.pair_impulses.threshold = {&log.contact_threshold, 1};
+    log.pair_impulses.member = nullptr;
+    log.pair_impulses.room = d.events.capacity;
+
     log.pending_on = d.events.hits && frame.inter && !instance.placed.empty();
     instance.world_contacts.pending = nullptr;
     if (log.pending_on) {
@@ -195,6 +200,47 @@ void take_pending_hits(EmitterInstance& instance) {
         log.add(e);
     }
     instance.world_contacts.pending = nullptr;
+}
+
+PairImpulseLog* contact_recording(EmitterInstance& instance) {
+    EventLog& log = instance.events;
+    return log.contact_threshold >= 0.0f ? &log.pair_impulses : nullptr;
+}
+
+void take_pair_contacts(const PairImpulseLog& impulses, std::span<const ContactMember> members, const float* x,
+                        const float* y, const float* z) {
+    const auto side = [&](std::uint32_t i) { return impulses.member != nullptr ? impulses.member[i] : 0u; };
+    for (std::uint32_t layer = 0; layer < impulses.used; ++layer) {
+        const PairImpulseLog::Layer& l = impulses.layers[layer];
+        for (const PairImpulse& r : l.kept) {
+            const ContactMember& ma = members[side(r.a)];
+            const ContactMember& mb = members[side(r.b)];
+            const std::uint32_t id_a = ma.instance->pool.id[r.a - ma.offset];
+            const std::uint32_t id_b = mb.instance->pool.id[r.b - mb.offset];
+            HitEvent e;
+            e.normal_speed = r.normal_speed;
+            e.impulse = r.impulse;
+            if (r.sides & kForA) {
+                e.position = {x[r.a], y[r.a], z[r.a]};
+                e.normal = {r.nx, r.ny, r.nz};
+                e.particle = id_a;
+                e.other_emitter = mb.instance->events.self;
+                e.other_particle = id_b;
+                ma.instance->events.add(e);
+            }
+            if (r.sides & kForB) {
+                e.position = {x[r.b], y[r.b], z[r.b]};
+                e.normal = {-r.nx, -r.ny, -r.nz};
+                e.particle = id_b;
+                e.other_emitter = ma.instance->events.self;
+                e.other_particle = id_a;
+                mb.instance->events.add(e);
+            }
+        }
+        for (std::size_t m = 0; m < members.size() && m < l.dropped.size(); ++m) {
+            members[m].instance->events.hits_dropped += l.dropped[m];
+        }
+    }
 }
 
 void move_with_particles(EventLog& log, ScratchColumns& scratch) {

@@ -7,12 +7,14 @@
 // each of these returns at once.
 
 #include <cstdint>
+#include <span>
 #include <vector>
 
 #include "mote/checker.hpp"
 #include "mote/events.hpp"
 
 #include "kernels.hpp"
+#include "solvers/pair_impulses.hpp"
 #include "volume_set.hpp"
 #include "world_contacts.hpp"
 
@@ -52,6 +54,8 @@ struct EventLog {
     std::vector<RangeHits> range_hits;  // the free path's hits, per range
     std::vector<PendingHit> pending;    // the substep path's, per particle
     bool pending_on = false;
+    PairImpulseLog pair_impulses;     // the substep path's pair contacts, when alone
+    float contact_threshold = -1.0f;  // the update's; negative: contacts are off
 
     void begin_step(EmitterId id);
     void clear();
@@ -73,6 +77,21 @@ const HitRecording* hit_recording(EmitterInstance& instance, HitRecording& stora
 void take_free_hits(EmitterInstance& instance);
 /// After the substeps: each particle's strongest hit, in pool order.
 void take_pending_hits(EmitterInstance& instance);
+
+/// The velocity pass's recording of pair contacts for an emitter alone, or
+/// null when its contacts are off.
+PairImpulseLog* contact_recording(EmitterInstance& instance);
+
+/// An emitter whose particles sit at `offset` in the columns a velocity pass
+/// ran over (0 for an emitter alone; a collision group's member's part).
+struct ContactMember {
+    EmitterInstance* instance = nullptr;
+    std::uint32_t offset = 0;
+};
+/// After a velocity pass: the pair contacts it kept, into the members' logs,
+/// layer by layer (a's emitter's event first); x, y, z: the columns.
+void take_pair_contacts(const PairImpulseLog& impulses, std::span<const ContactMember> members, const float* x,
+                        const float* y, const float* z);
 
 /// The columns of the update's start positions, to move with the particles
 /// in the slots of `scratch` left free (the substep path's reorders).

@@ -4,6 +4,7 @@
 
 #include <cstdint>
 
+#include "contact_passes.hpp"
 #include "emitter_instance.hpp"
 #include "measure.hpp"
 #include "phase_timer.hpp"
@@ -37,5 +38,41 @@ struct MotionOutcome {
 /// position passes with the boundary, velocities, velocity pass.
 MotionOutcome contact_phase(EmitterInstance& instance, const UpdateFrame& frame, const UpdateSettings& settings,
                             PhaseTimer& timer);
+
+/// An update split around its motion, so that a collision group
+/// (collision_group.cpp) can move its members' particles together.
+struct PreparedUpdate {
+    UpdateFrame frame;
+    PhaseTimer timer;
+};
+/// begin, frame, spawn, the substeps fast pairs need, the colliders'
+/// placement, the events' start. False: the instance does not update (not
+/// playing, or it never had a valid desc).
+bool prepare_update(EmitterInstance& instance, float dt, const UpdateSettings& settings, PreparedUpdate& update);
+/// The motion of an emitter whose particles meet only each other.
+MotionOutcome move_alone(EmitterInstance& instance, PreparedUpdate& update, const UpdateSettings& settings);
+/// The hits, volumes, clock, removal of the dead and stats, after the motion.
+void finish_update(EmitterInstance& instance, PreparedUpdate& update, MotionOutcome& motion,
+                   const UpdateSettings& settings);
+
+/// The fastest a particle of the update may move (its speed now and what the
+/// acceleration adds over the step); how close two of its particles come
+/// before they touch (0: points of no contact distance); the substeps in
+/// which two particles closing at twice `fastest` meet, at least `base`, at
+/// most `cap` (WorldSettings::max_collision_substeps).
+float fastest_speed(const EmitterInstance& instance, const UpdateFrame& frame);
+float collider_reach(const Collider& collider);
+std::uint32_t substeps_for(float fastest, float reach, float step, std::uint32_t base, std::uint32_t cap);
+
+// The pieces of a substep with inter-collisions (contact_update.cpp), for the
+// emitter alone and for a member of a collision group.
+/// The lists' skin for a substep of h (0: rebuilt every substep).
+float skin_for(std::uint32_t substeps, float reach, float h, float max_speed2);
+/// The instance's particles, its own scratch, its materials.
+CollisionParticles collision_view(EmitterInstance& instance, const UpdateSettings& settings, float h);
+BoundaryPass boundary_pass(const EmitterInstance& instance, const UpdateFrame& frame, const UpdateSettings& settings);
+PredictPass predict_pass(const EmitterInstance& instance, const UpdateFrame& frame, std::uint32_t sub);
+/// instance.contacts.placed: the world colliders over substep `sub`.
+void place_substep(EmitterInstance& instance, const UpdateFrame& frame, std::uint32_t sub);
 
 }  // namespace mote::detail

@@ -141,6 +141,21 @@ void check_instantiation(Checker& c, const Instantiation& in) {
     c.value("instantiation.velocity.per_axis.z", v.per_axis.z, Checker::Rule::any);
 }
 
+// A group shares one broad phase in world coordinates (docs/physics.md,
+// "Collision groups"): its members collide with each other, and with their own.
+void check_collision_group(Checker& c, const Collider& col, const Space& space) {
+    if (col.collision_group == 0) return;
+    const std::string field = "physics.collider.collision_group";
+    const std::string value = std::to_string(col.collision_group);
+    if (col.collision_group > kMaxCollisionGroup) {
+        c.fail(field, "must be in [0, " + std::to_string(kMaxCollisionGroup) + "]", value);
+    } else if (col.type == ColliderType::none || !col.inter_collisions) {
+        c.fail(field, "needs a collider with inter_collisions on", value);
+    } else if (space.space != SimulationSpace::global) {
+        c.fail(field, "needs space.space global (a local emitter's particles move with it)", value);
+    }
+}
+
 void check_physics(Checker& c, const Physics& p, const Space& space) {
     c.finite("space.inherit_factor", space.inherit_factor);
     c.finite("physics.forces.gravity", p.forces.gravity);
@@ -180,6 +195,7 @@ void check_physics(Checker& c, const Physics& p, const Space& space) {
     c.finite("physics.collider.static_friction", col.static_friction);
     c.finite("physics.collider.dynamic_friction", col.dynamic_friction);
     if (any) detail::check_friction(c, "physics.collider.", col.static_friction, col.dynamic_friction);
+    check_collision_group(c, col, space);
 }
 
 }  // namespace

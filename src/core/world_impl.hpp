@@ -10,6 +10,7 @@
 #include "mote/world.hpp"
 
 #include "api_check.hpp"
+#include "collision_group.hpp"
 #include "emitter_instance.hpp"
 #include "volume_set.hpp"
 #include "world_colliders.hpp"
@@ -72,7 +73,15 @@ struct World::Impl {
     /// One physics update of every instance (world_update.cpp), the part
     /// `span` of the step.
     void update_all(float dt, detail::StepSpan span = {});
-    std::vector<detail::EmitterInstance*> large, small;  // scratch of update_all
+    /// What update_all schedules: one instance, or a collision group.
+    struct Job {
+        detail::EmitterInstance* instance = nullptr;
+        detail::CollisionGroup* group = nullptr;
+        std::uint64_t particles = 0;
+    };
+    std::vector<Job> large, small;                                // scratch of update_all
+    std::vector<std::unique_ptr<detail::CollisionGroup>> groups;  // by first use; scratch, kept for its memory
+    detail::CollisionGroup& group(std::uint32_t id);
 };
 
 }  // namespace mote

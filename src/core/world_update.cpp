@@ -21,6 +21,15 @@ constexpr std::uint32_t kShareAloneFrom = 4096;
 
 }  // namespace
 
+detail::CollisionGroup& World::Impl::group(std::uint32_t id) {
+    for (const std::unique_ptr<detail::CollisionGroup>& g : groups) {
+        if (g->id == id) return *g;
+    }
+    groups.push_back(std::make_unique<detail::CollisionGroup>());
+    groups.back()->id = id;
+    return *groups.back();
+}
+
 void World::Impl::update_all(float dt, detail::StepSpan span) {
     TaskSystem& all = tasks();
     detail::UpdateSettings settings{desc.bounds_method,
@@ -36,22 +45,53 @@ void World::Impl::update_all(float dt, detail::StepSpan span) {
     settings.volumes = volumes.empty() ? nullptr : &volumes;
     large.clear();
     small.clear();
+    for (const std::unique_ptr<detail::CollisionGroup>& g : groups) g->members.clear();
+    // The edits first: an instance's group is its valid desc's, as of this
+    // update. Every job goes to `small` first, then the large move out.
+    std::vector<Job>& jobs = small;
     for_each([&](detail::EmitterInstance& instance) {
         if (instance.state != PlaybackState::playing) return;
-        (instance.pool.size >= kShareFrom || all.worker_count() == 1 ? large : small).push_back(&instance);
+        detail::sync_desc(instance);
+        const std::uint32_t id = instance.has_active ? instance.active.physics.collider.collision_group : 0;
+        if (id == 0) {
+            jobs.push_back({&instance, nullptr, instance.pool.size});
+            return;
+        }
+        detail::CollisionGroup& g = group(id);
+        if (g.members.empty()) jobs.push_back({nullptr, &g, 0});
+        g.members.push_back(&instance);
     });
-    if (small.size() == 1 && small.front()->pool.size >= kShareAloneFrom) {
+    // Sorted into the large (each across the threads) and the small (side by side).
+    std::size_t kept = 0;
+    for (Job job : jobs) {
+        if (job.group != nullptr) job.particles = job.group->particles();
+        if (job.particles >= kShareFrom || all.worker_count() == 1) {
+            large.push_back(job);
+        } else {
+            small[kept++] = job;
+        }
+    }
+    small.resize(kept);
+    if (small.size() == 1 && small.front().particles >= kShareAloneFrom) {
         large.push_back(small.front());
         small.clear();
     }
-    for (detail::EmitterInstance* instance : large) detail::update_emitter(*instance, dt, settings);
+    const SolverKind solver = desc.solver;
+    const auto run = [dt, solver](const Job& job, const detail::UpdateSettings& s) {
+        if (job.group != nullptr) {
+            detail::update_group(*job.group, dt, s, solver);
+        } else {
+            detail::update_emitter(*job.instance, dt, s);
+        }
+    };
+    for (const Job& job : large) run(job, settings);
     if (small.empty()) return;
-    detail::EmitterInstance* const* each = small.data();
+    const Job* each = small.data();
     all.for_each_range(static_cast<std::uint32_t>(small.size()), [&, each](std::uint32_t range, std::uint32_t) {
         SerialTaskSystem alone;
         detail::UpdateSettings own = settings;
         own.tasks = &alone;
-        detail::update_emitter(*each[range], dt, own);
+        run(each[range], own);
     });
 }
 

@@ -144,6 +144,7 @@ void describe(V& v, T& c) {
         // readers are always at the current version): those had none.
         if constexpr (!std::is_const_v<T>) c.friction_between_particles = false;
     }
+    if (v.since(4)) v.field("collision_group", c.collision_group);  // version 4: collision groups
 }
 
 template <typename V, Like<Physics> T>
@@ -158,6 +159,7 @@ void describe(V& v, T& e) {
     v.field("hits", e.hits);
     v.field("deaths", e.deaths);
     v.field("triggers", e.triggers);
+    if (v.since(4)) v.field("contacts", e.contacts);  // version 4: particle-particle contacts
     v.field("hit_impulse_threshold", e.hit_impulse_threshold);
     v.field("capacity", e.capacity);
     v.field("volume_mask", e.volume_mask);

@@ -39,8 +39,12 @@ void scene_2_to_3(Json& root) {
     }
 }
 
-constexpr std::array<JsonMigration, 2> kEmitterSteps{{{1, version_1_to_2}, {2, emitter_2_to_3}}};
-constexpr std::array<JsonMigration, 2> kSceneSteps{{{1, version_1_to_2}, {2, scene_2_to_3}}};
+// Version 4 added collision groups across emitters and particle-particle
+// contact events; both are off by default, as version 3 meant.
+void version_3_to_4(Json&) {}
+
+constexpr std::array<JsonMigration, 3> kEmitterSteps{{{1, version_1_to_2}, {2, emitter_2_to_3}, {3, version_3_to_4}}};
+constexpr std::array<JsonMigration, 3> kSceneSteps{{{1, version_1_to_2}, {2, scene_2_to_3}, {3, version_3_to_4}}};
 static_assert(kEmitterSteps.size() == kEmitterVersion - 1, "one emitter migration per older version");
 static_assert(kSceneSteps.size() == kSceneVersion - 1, "one scene migration per older version");
 

@@ -374,9 +374,9 @@ mote_cli_test(run_events_to_device EXIT 1 ARGS run --frames 1 --events /dev/null
 
 # mote info
 mote_cli_test(info_scene EXIT 0 ARGS info ${scenes}/fountain.scene.json
-              STDOUT "fountain.scene.json: scene, JSON, version 3, [0-9]+ bytes\nworld: fixed_time_step, fixed dt 0.016666668 s.*solver grid.*\n1 emitter:\n  fountain: flow 600/s, max 3000 particles.*collider sphere r 0.04 m with inter-collisions, boundary box contain")
+              STDOUT "fountain.scene.json: scene, JSON, version 4, [0-9]+ bytes\nworld: fixed_time_step, fixed dt 0.016666668 s.*solver grid.*\n1 emitter:\n  fountain: flow 600/s, max 3000 particles.*collider sphere r 0.04 m with inter-collisions, boundary box contain")
 mote_cli_test(info_scene_json EXIT 0 ARGS info ${scenes}/fountain.scene.json --json JSON
-              STDOUT "\"kind\": \"scene\",\n  \"encoding\": \"json\",\n  \"version\": 3,.*\"name\": \"fountain\",.*\"max_particles\": 3000")
+              STDOUT "\"kind\": \"scene\",\n  \"encoding\": \"json\",\n  \"version\": 4,.*\"name\": \"fountain\",.*\"max_particles\": 3000")
 # The world colliders a scene holds, one line each (the version 2 sample).
 mote_cli_test(info_scene_colliders EXIT 0 ARGS info ${PROJECT_SOURCE_DIR}/tests/data/v2/showcase.scene.bin
               STDOUT "\n2 colliders:\n  floor: plane, static, layer 2\n  post: capsule, static, layer 0\n$")
@@ -392,12 +392,12 @@ mote_cli_test(info_scene_mesh EXIT 0 ARGS info ${scenes}/rain_roof.scene.json --
 mote_cli_test(info_scene_volumes EXIT 0 ARGS info ${PROJECT_SOURCE_DIR}/tests/data/v3/showcase.scene.json
               STDOUT "\n2 volumes:\n  goal: trigger box, layer 1\n  drain: kill capsule, layer 0\n$")
 mote_cli_test(info_emitter EXIT 0 ARGS info ${data}/lit.emitter.json STDOUT "lit.emitter.json: emitter, JSON, version 1.*\nemitter: ")
-mote_cli_test(info_binary_scene EXIT 0 ARGS info ${out}/fountain.scene.bin STDOUT "fountain.scene.bin: scene, binary, version 3")
+mote_cli_test(info_binary_scene EXIT 0 ARGS info ${out}/fountain.scene.bin STDOUT "fountain.scene.bin: scene, binary, version 4")
 set_tests_properties(cli.info_binary_scene PROPERTIES DEPENDS cli.convert_scene_to_binary)
 mote_cli_test(info_binary_emitter EXIT 0 ARGS info ${out}/lit.emitter.bin --json JSON STDOUT "\"encoding\": \"binary\"")
 set_tests_properties(cli.info_binary_emitter PROPERTIES DEPENDS cli.convert_emitter_to_binary)
 mote_cli_test(info_snapshot EXIT 0 ARGS info ${out}/run.snapshot.bin
-              STDOUT "run.snapshot.bin: snapshot, binary, version 3.*\ntime 0.5 s, 300 particles alive\n.*fountain: .*300 particles alive, playing")
+              STDOUT "run.snapshot.bin: snapshot, binary, version 4.*\ntime 0.5 s, 300 particles alive\n.*fountain: .*300 particles alive, playing")
 set_tests_properties(cli.info_snapshot PROPERTIES DEPENDS cli.run_snapshot)
 mote_cli_test(info_broken_scene EXIT 1 ARGS info ${data}/broken.scene.json
               STDERR "mote info: [^\n]*broken.scene.json:2:57: emitters\\[0\\]\\.emitter\\.render\\.size\\.scale")

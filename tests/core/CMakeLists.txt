@@ -4,6 +4,8 @@ add_executable(mote_core_tests
   update_modes_test.cpp
   motion_test.cpp
   boundary_test.cpp
+  collision_group_test.cpp
+  contact_events_test.cpp
   collision_test.cpp
   space_test.cpp
   determinism_test.cpp

@@ -84,14 +84,8 @@ struct Body {
     float restitution = 1.0f;  // used when the desc's restitution is random
 };
 
-/// Replaces an instance's particles with `bodies`, through the public state
-/// API, so a test can set up exact initial conditions. Returns the new id.
-inline EmitterId inject(World& world, EmitterId id, const std::vector<Body>& bodies) {
-    WorldState state = world.capture_state();
-    std::vector<EmitterId> ids = world.emitters();
-    std::size_t k = 0;
-    while (!(ids[k] == id)) ++k;
-    EmitterState& e = state.emitters[k];
+/// The particles of `bodies`, as an instance of `e` would hold them.
+inline void fill_particles(EmitterState& e, const std::vector<Body>& bodies) {
     ParticleState p;
     const Collider& c = e.active.physics.collider;
     p.lifetime = {e.active.instantiation.lifetime.mode == Lifetime::Mode::random, {}};
@@ -111,6 +105,26 @@ inline EmitterId inject(World& world, EmitterId id, const std::vector<Body>& bod
     }
     e.particles = std::move(p);
     e.next_spawn = next;
+}
+
+/// Replaces every instance's particles (in creation order, one list each),
+/// through the public state API. Returns the new ids.
+inline std::vector<EmitterId> inject_all(World& world, const std::vector<std::vector<Body>>& bodies) {
+    WorldState state = world.capture_state();
+    for (std::size_t k = 0; k < bodies.size(); ++k) fill_particles(state.emitters[k], bodies[k]);
+    std::vector<EmitterId> restored;
+    world.restore_state(state, &restored);
+    return restored;
+}
+
+/// Replaces an instance's particles with `bodies`, through the public state
+/// API, so a test can set up exact initial conditions. Returns the new id.
+inline EmitterId inject(World& world, EmitterId id, const std::vector<Body>& bodies) {
+    WorldState state = world.capture_state();
+    std::vector<EmitterId> ids = world.emitters();
+    std::size_t k = 0;
+    while (!(ids[k] == id)) ++k;
+    fill_particles(state.emitters[k], bodies);
     std::vector<EmitterId> restored;
     world.restore_state(state, &restored);
     return restored[k];

@@ -104,7 +104,8 @@ EmitterDesc rain() {
 }
 
 long allocations_in_warm_steps(const std::vector<EmitterDesc>& descs, std::uint32_t threads, int copies,
-                               bool colliders = false, bool events = false, int warm_frames = 720) {
+                               bool colliders = false, bool events = false, int warm_frames = 720,
+                               std::uint32_t group = 0) {
     WorldDesc w;
     w.threads = threads;
     World world(w);
@@ -149,6 +150,8 @@ long allocations_in_warm_steps(const std::vector<EmitterDesc>& descs, std::uint3
         for (const EmitterDesc& d : descs) {
             EmitterDesc shifted = d;
             if (events) shifted.events.hits = shifted.events.deaths = shifted.events.triggers = true;
+            shifted.events.contacts = events;
+            if (shifted.physics.collider.inter_collisions) shifted.physics.collider.collision_group = group;
             const vec3 offset{12.0f * float(k), 0.0f, 0.0f};
             shifted.physics.boundary.box_min += offset, shifted.physics.boundary.box_max += offset;
             shifted.physics.boundary.sphere_center += offset;
@@ -181,6 +184,9 @@ TEST(WarmStep, AllocatesNothing) {
         // comes after 12 s (a peak grows them, as it must), so warm for 20 s.
         EXPECT_EQ(allocations_in_warm_steps({fountain(), rain()}, threads, 2, true, true, 1200), 0)
             << "with events, threads " << threads;
+        // The fountains of the copies in one collision group, with contact events.
+        EXPECT_EQ(allocations_in_warm_steps({fountain(), rain()}, threads, 2, false, true, 1200, 1), 0)
+            << "a collision group, threads " << threads;
     }
 }
 

@@ -71,8 +71,8 @@ TEST(Binary, HeaderProblems) {
     wrong[12] = 0x01, wrong[13] = 0x02, wrong[14] = 0x03, wrong[15] = 0x04;
     EXPECT_EQ(message(wrong), "e.bin: big-endian files are not supported");
     const std::string payload = good.substr(32);
-    EXPECT_EQ(message(with_header("EMTR", 4, payload)),
-              "e.bin: version: must be at most 3, the newest version this build of Mote reads, got 4");
+    EXPECT_EQ(message(with_header("EMTR", 5, payload)),
+              "e.bin: version: must be at most 4, the newest version this build of Mote reads, got 5");
     EXPECT_EQ(message(with_header("EMTR", 0, payload)), "e.bin: version: must be at least 1, got 0");
     EXPECT_EQ(message(good.substr(0, good.size() - 1)), "e.bin: truncated: the header announces " +
                                                             std::to_string(payload.size()) + " payload bytes, got " +

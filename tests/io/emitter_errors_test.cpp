@@ -24,15 +24,15 @@ std::string file(const std::string& body) { return "{\"format\": \"mote.emitter\
 TEST(EmitterErrors, Header) {
     EXPECT_EQ(messages("[1]"), Lines{"fx.json:1:1: the file must hold a JSON object, got [1]"});
     EXPECT_EQ(messages("{}"), (Lines{"fx.json:1:1: format: is missing; it must be \"mote.emitter\"",
-                                     "fx.json:1:1: version: is missing; it must be a whole number from 1 to 3"}));
+                                     "fx.json:1:1: version: is missing; it must be a whole number from 1 to 4"}));
     EXPECT_EQ(messages(R"({"format": "mote.scene", "version": 1})"),
               Lines{"fx.json:1:12: format: must be \"mote.emitter\", got \"mote.scene\""});
     EXPECT_EQ(messages(R"({"format": "mote.emitter", "version": "1"})"),
-              Lines{"fx.json:1:39: version: must be a whole number from 1 to 3, got \"1\""});
+              Lines{"fx.json:1:39: version: must be a whole number from 1 to 4, got \"1\""});
     EXPECT_EQ(messages(R"({"format": "mote.emitter", "version": 0})"),
               Lines{"fx.json:1:39: version: must be at least 1, got 0"});
-    EXPECT_EQ(messages(R"({"format": "mote.emitter", "version": 4, "playback": 5})"),
-              Lines{"fx.json:1:39: version: must be at most 3, the newest version this build of Mote reads, got 4"});
+    EXPECT_EQ(messages(R"({"format": "mote.emitter", "version": 5, "playback": 5})"),
+              Lines{"fx.json:1:39: version: must be at most 4, the newest version this build of Mote reads, got 5"});
 }
 
 TEST(EmitterErrors, Syntax) {

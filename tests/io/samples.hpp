@@ -38,6 +38,8 @@ inline EmitterDesc sample_fountain() {
     d.events.hit_impulse_threshold = 0.5f;
     d.events.capacity = 256;
     d.events.volume_mask = 0b11;
+    d.physics.collider.collision_group = 3;  // version 4
+    d.events.contacts = true;
     return d;
 }
 

@@ -195,7 +195,9 @@ TEST(Samples, Version3FilesHoldTheirEventsAndVolumes) {
     const Loaded<EmitterDesc> binary = load_emitter(kData / "v3/fountain.emitter.bin");
     ASSERT_TRUE(json.ok() && binary.ok()) << json.report() << binary.report();
     EXPECT_EQ(*json.value, *binary.value);
-    EXPECT_EQ(json.value->events, testing::sample_fountain().events);
+    EventSettings events = testing::sample_fountain().events;
+    events.contacts = false;  // version 4
+    EXPECT_EQ(json.value->events, events);
     EXPECT_TRUE(json.value->events.hits && json.value->events.deaths && !json.value->events.triggers);
     EXPECT_EQ(json.value->events.capacity, 256u);
     const Loaded<SceneDesc> scene = load_scene(kData / "v3/showcase.scene.json", cache);
@@ -213,11 +215,37 @@ TEST(Samples, Version3FilesHoldTheirEventsAndVolumes) {
     EXPECT_EQ(world.volumes.size(), 2u);
 }
 
+// Version 3 files, written before collision groups and contact events, read
+// with neither; version 4 files hold both, the same in JSON and binary.
+TEST(Samples, Version4FilesHoldTheirCollisionGroupAndContactEvents) {
+    for (const char* name : {"v3/fountain.emitter.json", "v3/fountain.emitter.bin"}) {
+        const Loaded<EmitterDesc> v3 = load_emitter(kData / name);
+        ASSERT_TRUE(v3.ok()) << v3.report();
+        EXPECT_EQ(v3.value->physics.collider.collision_group, 0u) << name;
+        EXPECT_FALSE(v3.value->events.contacts) << name;
+    }
+    const Loaded<EmitterDesc> json = load_emitter(kData / "v4/fountain.emitter.json");
+    const Loaded<EmitterDesc> binary = load_emitter(kData / "v4/fountain.emitter.bin");
+    ASSERT_TRUE(json.ok() && binary.ok()) << json.report() << binary.report();
+    EXPECT_EQ(*json.value, *binary.value);
+    EXPECT_EQ(*json.value, testing::sample_fountain());
+    EXPECT_EQ(json.value->physics.collider.collision_group, 3u);
+    EXPECT_TRUE(json.value->events.contacts);
+    ResourceCache cache;
+    const Loaded<SceneDesc> scene = load_scene(kData / "v4/showcase.scene.json", cache);
+    const Loaded<SceneDesc> scene_binary = load_scene(kData / "v4/showcase.scene.bin", cache);
+    ASSERT_TRUE(scene.ok() && scene_binary.ok()) << scene.report() << scene_binary.report();
+    EXPECT_EQ(*scene.value, *scene_binary.value);
+    const Loaded<Snapshot> snapshot = load_snapshot(kData / "v4/showcase.snapshot.bin");
+    ASSERT_TRUE(snapshot.ok()) << snapshot.report();
+    EXPECT_EQ(snapshot.value->scene, *scene.value);
+}
+
 // Writing the current version's samples again gives the same bytes: the
 // writers are stable. (Older versions migrate instead.)
 TEST(Samples, TheCurrentVersionIsWrittenAgainByteForByte) {
-    ASSERT_EQ(kEmitterVersion, 3u);
-    const std::filesystem::path current = kData / "v3";
+    ASSERT_EQ(kEmitterVersion, 4u);
+    const std::filesystem::path current = kData / "v4";
     ResourceCache cache;
     for (const char* name : {"fountain.emitter.json", "sparks.emitter.json"}) {
         EXPECT_EQ(write_emitter_json(*load_emitter(current / name).value), testing::read_text(current / name)) << name;

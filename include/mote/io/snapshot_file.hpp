@@ -18,7 +18,7 @@
 
 namespace mote::io {
 
-inline constexpr std::uint32_t kSnapshotVersion = 3;
+inline constexpr std::uint32_t kSnapshotVersion = 4;
 
 struct Snapshot {
     SceneDesc scene;

@@ -22,6 +22,7 @@
 #include "refill.hpp"
 #include "solvers/pair_batches.hpp"
 #include "solvers/pair_constraints.hpp"
+#include "solvers/pair_impulses.hpp"
 #include "solvers/pair_lists.hpp"
 #include "solvers/row_grid.hpp"
 #include "solvers/solver.hpp"
@@ -99,6 +100,16 @@ public:
         return removed;
     }
 
+    void build_in_place(const CollisionParticles& p, const BuildRequest& request, TaskSystem& tasks) override {
+        const float cell = contact_distance(p) + request.skin;
+        enabled_ = cell > 0.0f;
+        if (!enabled_) return;
+        grid_.build(p, request.bounds, cell, tasks);
+        const float* column[3] = {p.x, p.y, p.z};
+        for (int a = 0; a < 3; ++a) refill_from(anchor_[a], column[a], column[a] + p.count);
+        lists_.build(sorted_copies(p, grid_.order(), true), grid_, request.skin, tasks);
+    }
+
     const float* anchor(int axis) const override { return enabled_ ? anchor_[axis].data() : nullptr; }
 
     void begin_substep() override { first_ = true; }
@@ -119,12 +130,24 @@ public:
         });
     }
 
-    void solve_velocities(CollisionParticles& p, TaskSystem& tasks) override {
+    void solve_velocities(CollisionParticles& p, TaskSystem& tasks, PairImpulseLog* impulses) override {
+        if (impulses != nullptr) impulses->begin(enabled_ ? lists_.layers() : 0);
         if (!enabled_) return;
         with_pair_traits(p, [&](auto traits) {
             using T = decltype(traits);
             each_layer(tasks, [&](std::uint32_t layer) {
-                solve_batched_velocities<T>(p, lists_.pairs(layer), lists_.incoming(layer));
+                if (impulses == nullptr) {
+                    solve_batched_velocities<T>(p, lists_.pairs(layer), lists_.incoming(layer));
+                    return 0u;
+                }
+                // Pair by pair, in the batches' order: the lanes' bits.
+                const LayerPairs pairs = lists_.pairs(layer);
+                const float* incoming = lists_.incoming(layer);
+                PairImpulseLog::Layer& kept = impulses->layers[layer];
+                for (std::uint32_t k = 0; k < pairs.size(); ++k) {
+                    const Pair pair = pairs.pairs[k];
+                    if (pair.a != kNoParticle) record_pair_velocity<T>(p, pair.a, pair.b, incoming[k], *impulses, kept);
+                }
                 return 0u;
             });
         });

@@ -58,6 +58,7 @@ struct Lanes4 {
     static MOTE_LANE V div(V a, V b) { return _mm_div_ps(a, b); }
     static MOTE_LANE V sqrt(V a) { return _mm_sqrt_ps(a); }
     static MOTE_LANE V neg(V a) { return _mm_xor_ps(a, _mm_set1_ps(-0.0f)); }
+    static MOTE_LANE V eq(V a, V b) { return _mm_cmpeq_ps(a, b); }
     static MOTE_LANE V lt(V a, V b) { return _mm_cmplt_ps(a, b); }
     static MOTE_LANE V le(V a, V b) { return _mm_cmple_ps(a, b); }
     static MOTE_LANE V gt(V a, V b) { return _mm_cmpgt_ps(a, b); }
@@ -103,6 +104,7 @@ struct Lanes8 {
     static MOTE_LANE_AVX2 V div(V a, V b) { return _mm256_div_ps(a, b); }
     static MOTE_LANE_AVX2 V sqrt(V a) { return _mm256_sqrt_ps(a); }
     static MOTE_LANE_AVX2 V neg(V a) { return _mm256_xor_ps(a, _mm256_set1_ps(-0.0f)); }
+    static MOTE_LANE_AVX2 V eq(V a, V b) { return _mm256_cmp_ps(a, b, _CMP_EQ_OQ); }
     static MOTE_LANE_AVX2 V lt(V a, V b) { return _mm256_cmp_ps(a, b, _CMP_LT_OQ); }
     static MOTE_LANE_AVX2 V le(V a, V b) { return _mm256_cmp_ps(a, b, _CMP_LE_OQ); }
     static MOTE_LANE_AVX2 V gt(V a, V b) { return _mm256_cmp_ps(a, b, _CMP_GT_OQ); }

@@ -112,17 +112,23 @@ KERNEL_ATTR inline std::uint32_t KERNEL_NAME(position_lanes)(CollisionParticles&
     // Friction, as pair_push(): a's motion relative to b along the contact plane.
     V fx = zero, fy = zero, fz = zero;
     if (p.static_friction > 0.0f) {
+        V mu_s = L::set(p.static_friction), mu_d = L::set(p.dynamic_friction);
+        if (p.particle_static_friction != nullptr) {  // combine_friction, lane by lane
+            const V sa = L::gather(p.particle_static_friction, ia), sb = L::gather(p.particle_static_friction, ib);
+            const V da = L::gather(p.particle_dynamic_friction, ia), db = L::gather(p.particle_dynamic_friction, ib);
+            mu_s = L::select(L::eq(sa, sb), sa, L::sqrt(L::mul(sa, sb)));
+            mu_d = L::select(L::eq(da, db), da, L::sqrt(L::mul(da, db)));
+        }
         const V rx = L::sub(dx, sx), ry = L::sub(dy, sy), rz = L::sub(dz, sz);
         const V rn = L::add(L::add(L::mul(rx, nx), L::mul(ry, ny)), L::mul(rz, nz));
         const V ux = L::sub(rx, L::mul(rn, nx)), uy = L::sub(ry, L::mul(rn, ny)), uz = L::sub(rz, L::mul(rn, nz));
         const V slide = L::sqrt(L::add(L::add(L::mul(ux, ux), L::mul(uy, uy)), L::mul(uz, uz)));
         const V sliding_any = L::gt(slide, zero);
         const V pressed = L::select(moves, depth, zero);
-        const V sliding = L::select(sliding_any,
-                                    L::lesser(L::set(1.0f), L::div(L::mul(L::set(p.dynamic_friction), pressed),
-                                                                   L::select(sliding_any, slide, L::set(1.0f)))),
-                                    zero);
-        const V scale = L::select(L::le(slide, L::mul(L::set(p.static_friction), pressed)), L::set(1.0f), sliding);
+        const V sliding = L::select(
+            sliding_any,
+            L::lesser(L::set(1.0f), L::div(L::mul(mu_d, pressed), L::select(sliding_any, slide, L::set(1.0f)))), zero);
+        const V scale = L::select(L::le(slide, L::mul(mu_s, pressed)), L::set(1.0f), sliding);
         fx = L::select(moves, L::mul(ux, scale), zero), fy = L::select(moves, L::mul(uy, scale), zero);
         fz = L::select(moves, L::mul(uz, scale), zero);
     }

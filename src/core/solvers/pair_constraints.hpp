@@ -42,6 +42,7 @@
 #include <limits>
 
 #include "friction.hpp"
+#include "material_rules.hpp"
 #include "select.hpp"
 #include "solvers/solver.hpp"
 
@@ -197,12 +198,17 @@ MOTE_PAIR_INLINE PairPush pair_push(const CollisionParticles& p, std::uint32_t a
     out.teleport = out.moves ? teleport : 0.0f;
     out.fx = out.fy = out.fz = 0.0f;
     if (p.static_friction > 0.0f) {
+        float mu_s = p.static_friction, mu_d = p.dynamic_friction;
+        if (p.particle_static_friction != nullptr) {  // a collision group's materials
+            mu_s = combine_friction(p.particle_static_friction[a], p.particle_static_friction[b]);
+            mu_d = combine_friction(p.particle_dynamic_friction[a], p.particle_dynamic_friction[b]);
+        }
         // a's motion relative to b over the substep, along the contact plane.
         const float rx = dx - sx, ry = dy - sy, rz = dz - sz;
         const float rn = rx * nx + ry * ny + rz * nz;
         const float ux = rx - rn * nx, uy = ry - rn * ny, uz = rz - rn * nz;
         const float slide = std::sqrt(ux * ux + uy * uy + uz * uz);
-        const float scale = friction_scale(slide, out.moves ? depth : 0.0f, p.static_friction, p.dynamic_friction);
+        const float scale = friction_scale(slide, out.moves ? depth : 0.0f, mu_s, mu_d);
         out.fx = out.moves ? ux * scale : 0.0f, out.fy = out.moves ? uy * scale : 0.0f;
         out.fz = out.moves ? uz * scale : 0.0f;
     }
@@ -238,13 +244,21 @@ MOTE_PAIR_INLINE std::uint32_t solve_pair_position(CollisionParticles& p, std::u
     return 1;
 }
 
+/// What the velocity pass did to a pair: the change of its normal velocity
+/// along n (from b to a); dv 0: nothing.
+struct PairBounce {
+    float dv = 0.0f;
+    float nx = 0.0f, ny = 0.0f, nz = 0.0f;
+};
+
 /// Velocity pass of one pair that touched in this substep (`incoming` <
 /// kNoContact): restitution if it closed fast, else no closing left.
 template <class T>
-MOTE_PAIR_INLINE void solve_pair_velocity(CollisionParticles& p, std::uint32_t a, std::uint32_t b, float incoming) {
+MOTE_PAIR_INLINE PairBounce solve_pair_velocity(CollisionParticles& p, std::uint32_t a, std::uint32_t b,
+                                                float incoming) {
     bool touched = incoming < kNoContact;
     if constexpr (T::may_die) touched = touched & ((p.dead[a] | p.dead[b]) == 0);
-    if (!touched) return;
+    if (!touched) return {};
     const float dx = p.x[a] - p.x[b], dy = p.y[a] - p.y[b], dz = p.z[a] - p.z[b];
     const float d2 = dx * dx + dy * dy + dz * dz;
     const float dist = std::sqrt(d2);
@@ -256,11 +270,12 @@ MOTE_PAIR_INLINE void solve_pair_velocity(CollisionParticles& p, std::uint32_t a
     const float kept = lesser(greater(vn, 0.0f), greater(incoming, 0.0f));
     const float target = vn < -p.restitution_threshold ? -e * vn : kept;
     float ka = 0.0f, kb = 0.0f;
-    if (!shares<T>(p, a, b, ka, kb)) return;
+    if (!shares<T>(p, a, b, ka, kb)) return {};
     const float dv = target - vn;
     const float ja = dv * ka, jb = dv * kb;
     p.vx[a] += nx * ja, p.vy[a] += ny * ja, p.vz[a] += nz * ja;
     p.vx[b] -= nx * jb, p.vy[b] -= ny * jb, p.vz[b] -= nz * jb;
+    return {dv, nx, ny, nz};
 }
 
 /// Whether live a and b touch (the oracle's test, find_contacts).

@@ -7,6 +7,7 @@
 #include <unordered_map>
 
 #include "solvers/pair_constraints.hpp"
+#include "solvers/pair_impulses.hpp"
 #include "solvers/solver.hpp"
 
 namespace mote::detail {
@@ -33,6 +34,8 @@ public:
                         TaskSystem& tasks) override {
         return reorder.remove_dead(columns, tasks);
     }
+
+    void build_in_place(const CollisionParticles&, const BuildRequest&, TaskSystem&) override {}
 
     const float* anchor(int) const override { return nullptr; }
 
@@ -63,12 +66,19 @@ public:
         });
     }
 
-    void solve_velocities(CollisionParticles& p, TaskSystem&) override {
+    void solve_velocities(CollisionParticles& p, TaskSystem&, PairImpulseLog* impulses) override {
         CollisionParticles c = p;
         c.may_die = true;
+        if (impulses != nullptr) impulses->begin(1);
         with_pair_traits(c, [&](auto traits) {
             using T = decltype(traits);
-            for (const Touched& t : touched_) solve_pair_velocity<T>(c, t.a, t.b, t.incoming);
+            for (const Touched& t : touched_) {
+                if (impulses != nullptr) {
+                    record_pair_velocity<T>(c, t.a, t.b, t.incoming, *impulses, impulses->layers[0]);
+                } else {
+                    solve_pair_velocity<T>(c, t.a, t.b, t.incoming);
+                }
+            }
         });
     }
 

@@ -31,6 +31,8 @@ class TaskSystem;
 
 namespace mote::detail {
 
+struct PairImpulseLog;
+
 /// The particles of one emitter as a collision pass sees them.
 struct CollisionParticles {
     std::uint32_t count = 0;
@@ -76,6 +78,13 @@ struct CollisionParticles {
     /// position passes skip it.
     float static_friction = 0.0f;
     float dynamic_friction = 0.0f;
+    /// A collision group of emitters of different materials: each particle's
+    /// own coefficients (0 where its emitter has no friction between
+    /// particles), combined per pair by combine_friction; null: every pair's
+    /// are the two above. With them, static_friction above is the largest of
+    /// the particles', so that it still tells whether any pair has friction.
+    const float* particle_static_friction = nullptr;
+    const float* particle_dynamic_friction = nullptr;
     /// Particles may die between two passes (a kill boundary): sweeps must check `dead`.
     bool may_die = true;
 };
@@ -121,6 +130,12 @@ public:
     /// since (null: the solver needs no rebuild).
     virtual const float* anchor(int axis) const = 0;
 
+    /// As build(), for particles that are not one pool's (a collision
+    /// group's, gathered from its emitters): the dead stay where they are
+    /// (the passes skip them) and nothing is reordered.
+    virtual void build_in_place(const CollisionParticles& particles, const BuildRequest& request,
+                                TaskSystem& tasks) = 0;
+
     /// Starts a substep: the next solve_positions() is its first.
     virtual void begin_substep() = 0;
 
@@ -128,8 +143,10 @@ public:
     virtual std::uint32_t solve_positions(CollisionParticles& particles, TaskSystem& tasks) = 0;
 
     /// After the velocities were derived: restitution for the pairs that
-    /// touched in the substep's position passes, and no resting pair left approaching.
-    virtual void solve_velocities(CollisionParticles& particles, TaskSystem& tasks) = 0;
+    /// touched in the substep's position passes, and no resting pair left
+    /// approaching. With `impulses`, the pairs' impulses for contact events
+    /// are kept there (solvers/pair_impulses.hpp).
+    virtual void solve_velocities(CollisionParticles& particles, TaskSystem& tasks, PairImpulseLog* impulses) = 0;
 };
 
 std::unique_ptr<Solver> make_solver(SolverKind kind);
