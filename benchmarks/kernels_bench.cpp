@@ -162,7 +162,7 @@ void ContactPass(benchmark::State& state) {
         if (Positions) {
             benchmark::DoNotOptimize(solver->solve_positions(c, serial));
         } else {
-            solver->solve_velocities(c, serial);
+            solver->solve_velocities(c, serial, nullptr);
         }
     }
     state.SetItemsProcessed(state.iterations() * n);

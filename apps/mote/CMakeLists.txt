@@ -29,6 +29,7 @@ add_executable(mote
   bench/quality.cpp
   bench/emitters.cpp
   bench/colliders.cpp
+  bench/groups.cpp
   bench/lattice.cpp
   bench/svg_chart.cpp
   bench/result_files.cpp

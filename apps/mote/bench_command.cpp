@@ -15,6 +15,7 @@
 
 #include "bench/colliders.hpp"
 #include "bench/emitters.hpp"
+#include "bench/groups.hpp"
 #include "bench/result_files.hpp"
 #include "bench/scaling.hpp"
 #include "bench/svg_chart.hpp"
@@ -189,6 +190,23 @@ void add_bench_command(CLI::App& app, int& exit_code) {
     emitters->callback([e, &exit_code] {
         exit_code = bench::check_result_files("mote bench emitters", {{"--json", e->json_path}}, {e->scene});
         if (exit_code == 0) exit_code = bench::run_emitters(*e);
+    });
+
+    auto gr = std::make_shared<bench::GroupsOptions>();
+    CLI::App* groups = bench->add_subcommand(
+        "groups", "What a collision group costs: two piles alone, in one group, and as one emitter, ms per frame");
+    groups->add_option("--sizes", gr->sizes, "Grains per emitter (default 2000 8000 32000)")
+        ->transform(whole_number(2, 1000000));
+    groups->add_option("--threads", gr->threads, "Threads to compare with one (default 2)")
+        ->transform(whole_number(1, 256));
+    groups->add_option("--warmup", gr->warmup, "Frames before timing (default 90)")->transform(whole_number(0, 100000));
+    groups->add_option("--frames", gr->frames, "Timed frames (default 30)")->transform(whole_number(1, 100000));
+    groups->add_option("--json", gr->json_path, "Write the results as JSON");
+    groups->add_flag("--quick", gr->quick, "1,000 grains per emitter, 20 warm-up and 5 timed frames (a smoke test)");
+    groups->footer("Exit status 1 when a group's state hash differs between 1 and N threads.");
+    groups->callback([gr, &exit_code] {
+        exit_code = bench::check_result_files("mote bench groups", {{"--json", gr->json_path}}, {});
+        if (exit_code == 0) exit_code = bench::run_groups(*gr);
     });
 
     auto c = std::make_shared<bench::CollidersOptions>();

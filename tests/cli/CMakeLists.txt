@@ -157,6 +157,11 @@ mote_cli_test(bench_colliders_quick EXIT 0 ARGS bench colliders --quick --counts
               STDOUT "mote bench colliders: 20000 sphere particles.*\n +10 +2 +[0-9.]+ +[0-9.]+ +[0-9.]+ +[1-9][0-9]* .*state hashes: the same on 1 and N threads for every count"
               FILE ${out}/bench_colliders.json)
 add_test(NAME cli.bench_colliders_quick_json COMMAND mote_json_check ${out}/bench_colliders.json)
+mote_cli_test(bench_groups_quick EXIT 0 ARGS bench groups --quick --json ${out}/bench_groups.json
+              STDOUT "mote bench groups: .*\n +1000 +group +1 +[0-9.]+ .*\n +1000 +group +2 .*state hashes: the same on 1 and N threads for every group"
+              FILE ${out}/bench_groups.json)
+add_test(NAME cli.bench_groups_quick_json COMMAND mote_json_check ${out}/bench_groups.json)
+set_tests_properties(cli.bench_groups_quick_json PROPERTIES DEPENDS cli.bench_groups_quick)
 set_tests_properties(cli.bench_colliders_quick_json PROPERTIES DEPENDS cli.bench_colliders_quick)
 mote_cli_test(bench_scaling_quick EXIT 0 ARGS bench scaling --quick --threads 2 --json ${out}/bench_scaling.json
               STDOUT "memory floor: STREAM triad [^\n]*\ntriad: [0-9.]+ GB/s on 1 thread, [0-9.]+ GB/s on 2 threads\n.*x floor\n.*free fall, points, box boundary +50000 .* [0-9.]+ +[0-9.]+ +[0-9.]+ +[0-9.]+\n"

@@ -284,6 +284,13 @@ def _grid_spacing(debug, spacing):
         debug["grid_half_size"] = 10 * spacing  # at most 500 spacings
 
 
+def _grouped(collider, group):
+    if group:  # a collision group needs inter-collisions (and the global space, the default)
+        collider["inter_collisions"] = True
+        if collider.get("type", "none") == "none":
+            collider["type"] = "sphere"
+
+
 def _moving_collider(colliders, _):
     colliders[0]["kinematic"] = True  # only a kinematic collider may have a motion
 
@@ -294,6 +301,7 @@ COMPANIONS = {
     ("interval", "durations", 0): _even_durations,
     ("debug", "grid_spacing"): _grid_spacing,
     ("collider", "static_friction"): _static_friction,  # an emitter's particles
+    ("collider", "collision_group"): _grouped,
     (0, "static_friction"): _static_friction,           # a scene's colliders[0]
     ("colliders", 0, "motion", "radius"): _moving_collider,
     ("colliders", 0, "motion", "axis"): _moving_collider,

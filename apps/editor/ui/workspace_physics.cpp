@@ -49,6 +49,13 @@ void boundary(Form& f, Boundary& b) {
     if (b.effect == BoundaryEffect::contain) {
         f.slider("Restitution", "physics.boundary.restitution", b.restitution,
                  {"", "0 .. 1", "normal speed kept after a bounce"}, 0.0f, 1.0f);
+        f.drag("Static friction", "physics.boundary.static_friction", b.static_friction,
+               {"", ">= 0",
+                "Coulomb friction of the walls while sticking, combined with the particles' by the "
+                "geometric mean"},
+               0.01f, 0.0f, 10.0f);
+        f.drag("Dynamic friction", "physics.boundary.dynamic_friction", b.dynamic_friction,
+               {"", ">= 0, <= static friction", "the same while sliding"}, 0.01f, 0.0f, 10.0f);
     }
     switch (b.type) {
         case BoundaryType::none: break;
@@ -87,8 +94,39 @@ void collider(Form& f, Collider& c) {
         f.drag("Contact distance", "physics.collider.point_contact_distance", c.point_contact_distance,
                {"m", ">= 0", "two points closer than this touch"}, 0.0005f, 0.0f, 10.0f, "%.4f");
     }
+    f.drag("Static friction", "physics.collider.static_friction", c.static_friction,
+           {"", ">= 0", "Coulomb friction against walls and colliders while sticking, combined with theirs"}, 0.01f,
+           0.0f, 10.0f);
+    f.drag("Dynamic friction", "physics.collider.dynamic_friction", c.dynamic_friction,
+           {"", ">= 0, <= static friction", "the same while sliding"}, 0.01f, 0.0f, 10.0f);
+    f.drag("Layer mask", "physics.collider.layer_mask", c.layer_mask,
+           {"", "0 .. 4294967295", "the world colliders met: bit k selects those of layer k"});
     f.checkbox("Inter-collisions", "physics.collider.inter_collisions", c.inter_collisions,
                {"", "", "particles of this emitter collide with each other"});
+    if (!c.inter_collisions) return;
+    f.checkbox("Friction between particles", "physics.collider.friction_between_particles",
+               c.friction_between_particles, {"", "", "the same friction acts between two particles"});
+    f.drag("Collision group", "physics.collider.collision_group", c.collision_group,
+           {"", "0 .. 65535", "emitters of one group (not 0) collide with each other's particles; global space only"},
+           0.1f, 0, kMaxCollisionGroup);
+}
+
+void events(Form& f, EventSettings& e) {
+    section("Events");
+    f.checkbox("Hits", "events.hits", e.hits, {"", "", "particle-collider hits, read by the game after each step"});
+    f.checkbox("Contacts", "events.contacts", e.contacts,
+               {"", "", "particle-particle contacts, the emitter's own and its collision group's"});
+    f.checkbox("Deaths", "events.deaths", e.deaths, {"", "", "by age, kill boundary or kill volume"});
+    f.checkbox("Triggers", "events.triggers", e.triggers, {"", "", "particles entering and leaving trigger volumes"});
+    if (e.hits || e.contacts) {
+        f.drag("Impulse threshold", "events.hit_impulse_threshold", e.hit_impulse_threshold,
+               {"N s", ">= 0", "hits and contacts below it are not recorded"}, 0.001f, 0.0f, 1.0e6f);
+    }
+    f.drag("Capacity", "events.capacity", e.capacity,
+           {"", "1 .. 1048576", "most events of each kind per step; the rest are counted as dropped"}, 1.0f, 1,
+           kMaxEventCapacity);
+    f.drag("Volume mask", "events.volume_mask", e.volume_mask,
+           {"", "0 .. 4294967295", "the kill and trigger volumes met: bit k selects those of layer k"});
 }
 
 }  // namespace
@@ -102,8 +140,9 @@ void workspace_physics(Context& c, InstanceUid uid) {
     forces(form, draft.physics.forces);
     boundary(form, draft.physics.boundary);
     collider(form, draft.physics.collider);
+    events(form, draft.events);
     apply(editor, form, [&](const std::string& key) { editor.edit_emitter(uid, draft, key); });
-    other_problems(form, {"physics"});
+    other_problems(form, {"physics", "events"});
 }
 
 }  // namespace mote::editor::ui
