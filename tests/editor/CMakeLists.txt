@@ -16,6 +16,7 @@ add_executable(mote_editor_tests
   reload_test.cpp
   script_test.cpp
   collider_test.cpp
+  collider_geometry_test.cpp
   support_test.cpp
 )
 target_link_libraries(mote_editor_tests PRIVATE mote::editor_model nlohmann_json::nlohmann_json GTest::gtest_main)

@@ -129,7 +129,7 @@ TEST(Colliders, AScriptAddsEditsUndoesRedoesAndSavesThem) {
     };
     EXPECT_EQ(fails("edit_collider bounce 1"), "\"bounce\" is not a collider field");
     EXPECT_EQ(fails("edit_collider radius wide"), "the value of radius does not read: \"radius wide\"");
-    EXPECT_EQ(fails("add_collider wedge"), "expects a shape: plane, sphere, box or capsule");
+    EXPECT_EQ(fails("add_collider wedge"), "expects a shape: plane, sphere, box, capsule, heightfield or mesh");
     EXPECT_EQ(fails("select_collider nobody"), "no collider is named \"nobody\"");
     EXPECT_EQ(fails("delete_collider"), "no collider is selected (select_collider NAME or add_collider SHAPE)");
 }

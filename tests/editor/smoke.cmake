@@ -60,8 +60,15 @@ if(NOT CMAKE_SCRIPT_MODE_FILE)
                "-DARGS=${scene}|--size|640x400"
                "-DSCRIPT=add_collider capsule+edit_collider name paddle+edit_collider kinematic true+edit_collider motion line+frames 5+edit_collider radius 0.3+undo+redo+save ${editor_smoke_dir}/colliders.scene.json+open ${editor_smoke_dir}/colliders.scene.json+select_collider paddle+frames 2+quit"
                -DEXPECT_EXIT=0 -P ${CMAKE_CURRENT_LIST_FILE})
+      # A heightfield and a mesh collider through the window: their geometry
+      # fields drawn while they are respaced, scaled and read from a file
+      # (relative to the fountain's folder); a refused edit exits 1.
+      add_test(NAME editor.collider_geometry_script COMMAND ${CMAKE_COMMAND} ${common}
+               "-DARGS=${scene}|--size|640x400"
+               "-DSCRIPT=add_collider heightfield+frames 2+edit_collider heightfield.cell_size 0.3 0.2+edit_collider heightfield.height_scale 2+frames 2+add_collider mesh+frames 2+edit_collider mesh meshes/roof.obj+frames 5+undo+redo+frames 2+quit"
+               -DEXPECT_EXIT=0 -P ${CMAKE_CURRENT_LIST_FILE})
       set(window_tests editor.smoke editor.script_failure editor.play_stop_save editor.save_while_playing
-          editor.collider_script)
+          editor.collider_script editor.collider_geometry_script)
       # LIBGL_ALWAYS_SOFTWARE: llvmpipe whatever the machine has. The leak
       # check is off because Mesa and X leave allocations at exit that are
       # not ours (as for the render tests); our own leaks are caught by the

@@ -151,6 +151,7 @@ void Editor::load_document(Document document, OpenFile file) {
     history_.reset(std::move(document));
     selected_ = 0;
     selected_collider_.reset();
+    refused_geometry_.clear();
     external_change_.clear();
     disk_emitters_.clear();
     for (const SceneEmitter& e : this->document().file.scene.emitters) {
@@ -176,6 +177,11 @@ void Editor::watch_document_files() {
                 if (!e.emitter_path.empty() && seen.insert(e.emitter_path).second) {
                     files.push_back(emitter_file_path(e));
                 }
+            }
+            // A mesh file changed on disk reloads the scene as an emitter file does.
+            for (const SceneCollider& c : document().file.scene.colliders) {
+                if (!c.mesh_path.empty() && seen.insert(c.mesh_path).second)
+                    files.push_back(mesh_file_path(c.mesh_path));
             }
         }
     }
@@ -291,6 +297,7 @@ void Editor::commit(std::string label, Document next, const std::string& merge_k
 }
 
 void Editor::after_document_change() {
+    refused_geometry_.clear();
     simulation_.sync(document());
     if (selected_ != 0 && !document().index_of(selected_)) selected_ = 0;
     if (selected_collider_ && *selected_collider_ >= document().file.scene.colliders.size()) {

@@ -8,6 +8,7 @@
 #include <cstdint>
 #include <filesystem>
 #include <map>
+#include <memory>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -40,6 +41,11 @@ struct OpenFile {
 /// scene, stop restores it).
 enum class ScenePlay { editing, playing, paused };
 std::string_view to_string(ScenePlay play);
+
+/// The grid a new heightfield collider starts with: flat at local y = 0,
+/// 17 x 17 samples 0.25 m apart (4 m square), for the artist to reshape in
+/// a file and respace or scale here.
+std::shared_ptr<const HeightfieldShape> default_heightfield();
 
 class Editor {
 public:
@@ -106,8 +112,29 @@ public:
     /// form's draft); the name too.
     void edit_collider(std::size_t index, const SceneCollider& collider, const std::string& merge_key = {});
     /// Problems of the collider, paths relative to it ("radius",
-    /// "transform.position", "motion.period").
+    /// "transform.position", "motion.period"), then those of its last
+    /// refused geometry edit (below) until the document next changes.
     std::vector<Problem> collider_problems(std::size_t index) const;
+
+    // Collider geometry (editor_collider_geometry.cpp). The shapes are
+    // immutable and shared, so each edit makes a new one through the core's
+    // factories; one whose rules refuse the values changes nothing, and its
+    // problems show in collider_problems() beside the field.
+    /// The heightfield's samples respaced `cell_x` along x and `cell_z` along
+    /// z (unit: m, > 0). Problems at "heightfield.cell_size.x"/".z".
+    bool set_heightfield_cell_size(std::size_t index, float cell_x, float cell_z, const std::string& merge_key = {});
+    /// Every height multiplied by `factor` (about the collider's local y = 0).
+    /// Problems at "heightfield.height_scale" (finite, every height stays finite).
+    bool scale_heightfield_heights(std::size_t index, float factor);
+    /// Reads the mesh file at `mesh_path` (relative to the scene file's
+    /// folder, '/' separators; for an untitled scene, to the working folder)
+    /// through io, and sets the collider's mesh and path as one step. A file
+    /// that does not load changes nothing; its reason is the problem at
+    /// "mesh" ("must be a mesh file that loads (No such file or directory),
+    /// got \"roof.obj\"") and in `error`. Reading the same path again takes in a changed file.
+    bool load_collider_mesh(std::size_t index, const std::string& mesh_path, std::string* error = nullptr);
+    /// Where the collider's mesh file is on disk.
+    std::filesystem::path mesh_file_path(const std::string& mesh_path) const;
     /// The selected collider; selecting one clears the instance selection and
     /// selecting an instance clears this.
     std::optional<std::size_t> selected_collider() const { return selected_collider_; }
@@ -218,6 +245,8 @@ private:
     bool save_to(const OpenFile& target, std::string* error);
     std::filesystem::path emitter_file_path(const SceneEmitter& instance) const;
     void select_if_one_came_back(const std::vector<InstanceUid>& before);
+    /// Keeps `problems` for collider_problems(index); returns false (the edit refused).
+    bool refuse_geometry(std::size_t index, std::vector<Problem> problems);
 
     History history_;
     OpenFile file_;
@@ -226,6 +255,10 @@ private:
     FileWatcher watcher_;
     InstanceUid selected_ = 0;
     std::optional<std::size_t> selected_collider_;
+    /// The last refused geometry edit's problems, of the collider at
+    /// refused_geometry_index_; cleared when the document changes.
+    std::vector<Problem> refused_geometry_;
+    std::size_t refused_geometry_index_ = 0;
     ScenePlay play_ = ScenePlay::editing;
     std::optional<Document> saved_for_play_;
     History::Mark play_mark_;

@@ -27,6 +27,7 @@ std::size_t Editor::add_collider(ColliderShape shape) {
     SceneCollider c;
     c.collider.shape = shape;
     c.name = std::string(to_string(shape));
+    if (shape == ColliderShape::heightfield) c.collider.heightfield = default_heightfield();
     next.file.scene.colliders.push_back(c);
     const std::size_t index = next.file.scene.colliders.size() - 1;
     commit("Add collider " + c.name, std::move(next));
@@ -82,11 +83,16 @@ void Editor::edit_collider(std::size_t index, const SceneCollider& collider, con
 
 std::vector<Problem> Editor::collider_problems(std::size_t index) const {
     const std::vector<SceneCollider>& list = document().file.scene.colliders;
-    return index < list.size() ? validate(list[index]) : std::vector<Problem>{};
+    if (index >= list.size()) return {};
+    std::vector<Problem> problems = validate(list[index]);
+    if (refused_geometry_index_ == index)
+        problems.insert(problems.end(), refused_geometry_.begin(), refused_geometry_.end());
+    return problems;
 }
 
 void Editor::select_collider(std::optional<std::size_t> index) {
     selected_collider_ = index && *index < document().file.scene.colliders.size() ? index : std::nullopt;
+    refused_geometry_.clear();
     if (selected_collider_) selected_ = 0;
 }
 

@@ -24,8 +24,8 @@ struct ScriptCommand {
         open,        ///< the file `text`
         undo,
         redo,
-        quit,                ///< exit with status 0 (1 if a command failed)
-        add_collider,        ///< a world collider of shape `text` (plane, sphere, box, capsule), selected
+        quit,          ///< exit with status 0 (1 if a command failed)
+        add_collider,  ///< a world collider of shape `text` (plane, sphere, box, capsule, heightfield, mesh), selected
         select_collider,     ///< the collider named `text`
         edit_collider,       ///< one field of the selected collider: `text` is "FIELD VALUE" (set_collider_field)
         duplicate_collider,  ///< the selected collider, the copy selected

@@ -29,8 +29,8 @@ bool read_bool(std::istringstream& in, bool& value) {
 bool read_shape(std::istringstream& in, ColliderShape& shape) {
     std::string word;
     if (!read_all(in, word)) return false;
-    for (const ColliderShape s :
-         {ColliderShape::plane, ColliderShape::sphere, ColliderShape::box, ColliderShape::capsule}) {
+    for (const ColliderShape s : {ColliderShape::plane, ColliderShape::sphere, ColliderShape::box,
+                                  ColliderShape::capsule, ColliderShape::heightfield, ColliderShape::mesh}) {
         if (to_string(s) == word) {
             shape = s;
             return true;
@@ -96,6 +96,59 @@ bool read_field(const std::string& field, std::istringstream& in, SceneCollider&
     return false;
 }
 
+std::string first_problem(const Editor& editor, std::size_t index, const std::string& prefix) {
+    for (const Problem& p : editor.collider_problems(index)) {
+        if (p.path.rfind(prefix, 0) == 0) return p.message();
+    }
+    return "refused";
+}
+
+// The geometry fields, which build a new shape through the editor rather
+// than set a value: "heightfield.cell_size X Z", "heightfield.height_scale F",
+// "mesh PATH". False with `handled` unset for any other field.
+bool run_geometry_edit(Editor& editor, std::size_t index, const std::string& assignment, bool& handled,
+                       std::string& error) {
+    std::istringstream in(assignment);
+    std::string field;
+    in >> field;
+    handled = field == "heightfield.cell_size" || field == "heightfield.height_scale" || field == "mesh";
+    if (!handled) return false;
+    const ColliderDesc& d = editor.document().file.scene.colliders[index].collider;
+    if (field != "mesh" && d.heightfield == nullptr) {
+        error = field + " needs a heightfield collider";
+        return false;
+    }
+    const std::string unreadable = "the value of " + field + " does not read: \"" + assignment + "\"";
+    if (field == "mesh") {
+        std::string path;
+        if (!std::getline(in >> std::ws, path) || path.empty()) {
+            error = unreadable;
+            return false;
+        }
+        return editor.load_collider_mesh(index, path, &error);
+    }
+    bool done = false;
+    if (field == "heightfield.cell_size") {
+        float x = 0.0f, z = 0.0f;
+        in >> x >> z;
+        if (in.fail() || !(in >> std::ws).eof()) {
+            error = unreadable;
+            return false;
+        }
+        done = editor.set_heightfield_cell_size(index, x, z);
+    } else {
+        float factor = 0.0f;
+        if (!read_all(in, factor)) {
+            error = unreadable;
+            return false;
+        }
+        done = editor.scale_heightfield_heights(index, factor);
+    }
+    editor.seal();
+    if (!done) error = first_problem(editor, index, field);
+    return done;
+}
+
 std::optional<std::size_t> selected_or_fail(const Editor& editor, std::string& error) {
     if (!editor.selected_collider()) error = "no collider is selected (select_collider NAME or add_collider SHAPE)";
     return editor.selected_collider();
@@ -107,7 +160,7 @@ bool run_collider_command(Editor& editor, const ScriptCommand& command, std::str
             std::istringstream in(command.text);
             ColliderShape shape = ColliderShape::box;
             if (!read_shape(in, shape)) {
-                error = "expects a shape: plane, sphere, box or capsule";
+                error = "expects a shape: plane, sphere, box, capsule, heightfield or mesh";
                 return false;
             }
             editor.add_collider(shape);
@@ -122,6 +175,9 @@ bool run_collider_command(Editor& editor, const ScriptCommand& command, std::str
         case ScriptCommand::Kind::edit_collider: {
             const std::optional<std::size_t> index = selected_or_fail(editor, error);
             if (!index) return false;
+            bool geometry = false;
+            const bool edited = run_geometry_edit(editor, *index, command.text, geometry, error);
+            if (geometry) return edited;
             SceneCollider draft = editor.document().file.scene.colliders[*index];
             std::string key;
             if (!set_collider_field(draft, command.text, key, error)) return false;
@@ -156,6 +212,10 @@ bool set_collider_field(SceneCollider& collider, const std::string& assignment, 
         error = known ? "the value of " + field + " does not read: \"" + assignment + "\""
                       : "\"" + field + "\" is not a collider field";
         return false;
+    }
+    // A heightfield needs a grid to be valid: a new one starts flat, as add_collider's does.
+    if (draft.collider.shape == ColliderShape::heightfield && draft.collider.heightfield == nullptr) {
+        draft.collider.heightfield = default_heightfield();
     }
     key = field == "position" || field == "orientation" ? "transform." + field : field;
     collider = std::move(draft);

@@ -23,7 +23,9 @@ bool run_command(Editor& editor, const ScriptCommand& command, std::string& erro
 /// (degrees), motion.from, motion.to, motion.period, motion.ping_pong. Values
 /// are taken as they are (the editor shows their problems); false, with
 /// `error`, for an unknown field or a value that does not read.
-/// `key` is the field's path (the edit's merge key).
+/// `key` is the field's path (the edit's merge key). (run_command's
+/// edit_collider also takes the geometry fields, which go through the
+/// editor: heightfield.cell_size X Z, heightfield.height_scale F, mesh PATH.)
 bool set_collider_field(SceneCollider& collider, const std::string& assignment, std::string& key, std::string& error);
 
 }  // namespace mote::editor
