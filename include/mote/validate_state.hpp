@@ -26,7 +26,8 @@ inline constexpr float kMaxStateMagnitude = 1e15f;
 /// and the accumulator in [0, kMaxStateTime]; birth times in [0, clock];
 /// lifetimes > 0, radii and inverse masses >= 0; unique ids below
 /// next_spawn; no more particles than the active desc's max_particles, its
-/// optional columns stored as it says; the active desc valid. A state that
+/// optional columns stored as it says; the active desc valid; collider poses
+/// finite with unit orientations. A state that
 /// World::capture_state() returned always passes. World::restore_state and
 /// io::resume refuse any state this refuses: this is the one list of rules.
 std::vector<Problem> validate(const WorldState& state, const std::string& prefix = "");

@@ -228,8 +228,11 @@ public:
     /// Everything needed to resume this world bit for bit.
     WorldState capture_state() const;
     /// Replaces every instance by those in `state` (new EmitterIds, returned
-    /// in the state's order). Problems are reported and nothing changes if
-    /// the state is inconsistent (columns of different sizes, a null desc).
+    /// in the state's order) and puts the world's colliders back where the
+    /// state has them (their descs and ids stay; a state without collider
+    /// poses leaves them as they are). Problems are reported and nothing
+    /// changes if the state is inconsistent (columns of different sizes, a
+    /// null desc) or holds poses for another number of colliders.
     std::vector<Problem> restore_state(const WorldState& state, std::vector<EmitterId>* ids = nullptr);
 
     struct Impl;

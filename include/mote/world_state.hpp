@@ -44,10 +44,23 @@ struct EmitterState {
     ParticleState particles;
 };
 
+/// A world collider's pose between two steps. For a kinematic one the host
+/// may have set where it goes (World::set_collider_transform) since the last
+/// step: it moves from `from` to `to` over the next; a static one is at `to`.
+struct ColliderPose {
+    Transform from;  ///< where the last step left it
+    Transform to;    ///< where it is at the end of the next step (World::collider_transform)
+    bool operator==(const ColliderPose&) const = default;
+};
+
 struct WorldState {
     double accumulator = 0.0;
     std::uint64_t next_ordinal = 0;
     std::vector<EmitterState> emitters;  ///< in creation order
+    /// The world's colliders' poses, in creation order (World::colliders()):
+    /// a host that moves them keeps where it put them across a capture and
+    /// restore. Empty: restoring leaves the colliders where they are.
+    std::vector<ColliderPose> colliders;
 };
 
 }  // namespace mote

@@ -190,6 +190,11 @@ std::vector<Problem> validate(const WorldState& state, const std::string& prefix
     for (std::size_t k = 0; k < state.emitters.size(); ++k) {
         check_emitter(c, state.emitters[k], state.next_ordinal, root + "emitters[" + std::to_string(k) + "]");
     }
+    for (std::size_t k = 0; k < state.colliders.size(); ++k) {
+        const std::string path = root + "colliders[" + std::to_string(k) + "]";
+        c.transform(path + ".from", state.colliders[k].from);
+        c.transform(path + ".to", state.colliders[k].to);
+    }
     return c.take();
 }
 

@@ -56,15 +56,25 @@ WorldState World::capture_state() const {
                        live(pool.inv_mass, n),   live(pool.radius, n), live(pool.restitution, n)};
         state.emitters.push_back(std::move(e));
     }
+    for (std::uint32_t index : w.colliders.order) {
+        const detail::ColliderSlot& slot = w.colliders.slots[index];
+        state.colliders.push_back({slot.from, slot.to});
+    }
     return state;
 }
 
 std::vector<Problem> World::restore_state(const WorldState& state, std::vector<EmitterId>* ids) {
     // The same rules as `mote validate`: what passes them restores and runs.
     std::vector<Problem> problems = validate(state);
+    Impl& w = *impl_;
+    // The poses are the world's colliders', in order: another set of colliders
+    // would take poses that are not theirs.
+    if (const std::size_t live = w.colliders.order.size(); !state.colliders.empty() && state.colliders.size() != live) {
+        problems.push_back({"colliders", "must hold one pose per world collider (" + std::to_string(live) + ")",
+                            std::to_string(state.colliders.size()) + " poses"});
+    }
     if (!problems.empty()) return problems;
 
-    Impl& w = *impl_;
     for (EmitterId id : emitters()) destroy_emitter(id);
     if (ids != nullptr) ids->clear();
     for (const EmitterState& e : state.emitters) {
@@ -100,6 +110,11 @@ std::vector<Problem> World::restore_state(const WorldState& state, std::vector<E
         i.dead.assign(capacity, 0);
         detail::refresh_passive_stats(i);
         if (ids != nullptr) ids->push_back(id);
+    }
+    for (std::size_t k = 0; k < state.colliders.size(); ++k) {
+        detail::ColliderSlot& slot = w.colliders.slots[w.colliders.order[k]];
+        slot.to = state.colliders[k].to;
+        slot.from = slot.desc.kinematic ? state.colliders[k].from : slot.to;  // a static one never moves over a step
     }
     w.accumulator = state.accumulator;
     w.next_ordinal = state.next_ordinal;

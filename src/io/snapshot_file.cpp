@@ -7,6 +7,7 @@
 //   u64 next_spawn, u64 total_spawned, Transform, vec3 velocity, particles.
 //   Particles: u32 n; x, y, z, vx, vy, vz, birth_time (n f32 each), id (n
 //   u32), then lifetime, inv_mass, radius, restitution: bool stored, n f32.
+//   Then (version 3) u32 count, per world collider: Transform from, Transform to.
 
 #include "mote/io/snapshot_file.hpp"
 
@@ -28,6 +29,7 @@ namespace {
 
 constexpr std::size_t kParticleBytes = std::size_t{8} * 4;  // seven f32 columns and the u32 id
 constexpr std::size_t kMinEmitterStateBytes = 100;          // far below any real one
+constexpr std::size_t kColliderPoseBytes = 2 * 7 * 4;       // two transforms of seven f32
 
 std::string format_seconds(double v) {
     if (std::isnan(v)) return "nan";
@@ -135,6 +137,27 @@ bool read_state(BinaryReader& in, EmitterState& e, const std::vector<std::shared
     return ok && !bytes.failed();
 }
 
+// Version 3: where the host had put each world collider (ColliderPose).
+void read_collider_poses(BinaryReader& in, std::vector<ColliderPose>& poses) {
+    ByteReader& bytes = in.bytes();
+    bytes.push(".colliders");
+    std::uint32_t count = 0;
+    if (in.get(count)) {
+        if (count > kMaxSceneColliders) {
+            bytes.fail("must hold at most " + std::to_string(kMaxSceneColliders) + " colliders", std::to_string(count));
+        } else if (bytes.fits(count, kColliderPoseBytes, "colliders")) {
+            poses.assign(count, ColliderPose{});
+            for (std::uint32_t k = 0; k < count && !bytes.failed(); ++k) {
+                bytes.push("[" + std::to_string(k) + "]");
+                in.field("from", poses[k].from);
+                in.field("to", poses[k].to);
+                bytes.pop();
+            }
+        }
+    }
+    bytes.pop();
+}
+
 }  // namespace
 
 std::vector<Problem> validate(const Snapshot& snapshot) {
@@ -154,6 +177,14 @@ std::vector<Problem> validate(const Snapshot& snapshot) {
         problems.push_back({"state.emitters",
                             "must hold one state per scene instance (" + std::to_string(instances) + ")",
                             std::to_string(states) + " states"});
+    }
+    // resume() creates the scene's colliders, every one (the scene is valid),
+    // and the poses go to them in order.
+    const std::size_t poses = snapshot.state.colliders.size(), colliders = snapshot.scene.colliders.size();
+    if (poses != 0 && poses != colliders) {
+        problems.push_back({"state.colliders",
+                            "must hold one pose per scene collider (" + std::to_string(colliders) + ") or none",
+                            std::to_string(poses) + " poses"});
     }
     for (Problem& problem : validate(snapshot.state, "state")) problems.push_back(std::move(problem));
     return problems;
@@ -175,6 +206,8 @@ std::string encode_snapshot(const Snapshot& snapshot) {
     out.u64(snapshot.state.next_ordinal);
     out.u32(static_cast<std::uint32_t>(snapshot.state.emitters.size()));
     for (const EmitterState& e : snapshot.state.emitters) write_state(writer, e, table);
+    out.u32(static_cast<std::uint32_t>(snapshot.state.colliders.size()));  // version 3
+    for (const ColliderPose& pose : snapshot.state.colliders) writer.put(pose.from), writer.put(pose.to);
     return wrap_payload(snapshot_kind(), out.bytes());
 }
 
@@ -212,6 +245,9 @@ Loaded<Snapshot> decode_snapshot(std::string_view bytes, const std::string& file
                 }
             }
         }
+        in.pop();
+        if (reader.since(3) && !in.failed()) read_collider_poses(reader, snapshot.state.colliders);
+        in.pop();
     }
     report_payload(in, sink);
     if (options.validate && !sink.has_errors()) report_problems(validate(snapshot), sink);
@@ -237,8 +273,9 @@ BuiltWorld resume(const Snapshot& snapshot, TaskSystem* tasks) {
     std::vector<Problem> problems = validate(snapshot);
     if (!problems.empty()) return {World{}, {}, {}, std::move(problems), {}};
     BuiltWorld built{World{to_world_desc(snapshot.scene.world, tasks)}, {}, {}, {}, {}};
+    // The colliders first: the state puts them where the host had them.
+    built.colliders = create_colliders(built.world, snapshot.scene, snapshot.time);
     built.problems = built.world.restore_state(snapshot.state, &built.ids);
-    if (built.problems.empty()) built.colliders = create_colliders(built.world, snapshot.scene, snapshot.time);
     if (built.problems.empty()) built.volumes = create_volumes(built.world, snapshot.scene);
     return built;
 }

@@ -29,7 +29,8 @@ TEST(Layout, TheStoredStructsHaveTheFieldsTheFormatsKnow) {
     EXPECT_EQ(sizeof(SceneVolume), 88u);
     EXPECT_EQ(sizeof(EmitterState), 888u) << "EmitterState changed: store the new field in snapshots";
     EXPECT_EQ(sizeof(ParticleState), 320u) << "ParticleState changed: store the new column in snapshots";
-    EXPECT_EQ(sizeof(WorldState), 40u);
+    EXPECT_EQ(sizeof(WorldState), 64u) << "WorldState changed: store the new field in snapshots";
+    EXPECT_EQ(sizeof(ColliderPose), 56u) << "ColliderPose changed: store the new field in snapshots";
 }
 
 }  // namespace

@@ -34,6 +34,7 @@ int main(int argc, char** argv) {
         built.world.step(1.0f / 60.0f);
         time += 1.0 / 60.0;
     }
+    built.world.set_collider_transform(built.colliders[1], testing::kSampleMovedPost);  // version 3 keeps it
     const SaveResult results[] = {
         save_emitter(folder / "fountain.emitter.json", testing::sample_fountain()),
         save_emitter(folder / "sparks.emitter.json", testing::sample_sparks()),

@@ -128,5 +128,8 @@ inline SceneDesc sample_scene() {
 
 /// The snapshot sample: the scene after this many 1/60 s frames of play.
 inline constexpr int kSampleSnapshotFrames = 60;
+/// Version 3: just before the snapshot the host moved the post (collider 1)
+/// here (World::set_collider_transform); the snapshot keeps it there.
+inline const Transform kSampleMovedPost{{1.5f, 1.0f, -0.5f}, {1.0f, 0.0f, 0.0f, 0.0f}};
 
 }  // namespace mote::io::testing

@@ -184,6 +184,17 @@ TEST(Samples, Version3ScenesHoldTheirHeightfield) {
 
 // Version 2 files, written before gameplay events, read with every kind off
 // and no volumes; version 3 files hold both, the same in JSON and binary.
+TEST(Samples, Version3SnapshotsKeepWhereTheHostPutTheColliders) {
+    const Loaded<Snapshot> snapshot = load_snapshot(kData / "v3/showcase.snapshot.bin");
+    ASSERT_TRUE(snapshot.ok()) << snapshot.report();
+    ASSERT_EQ(snapshot.value->state.colliders.size(), 4u);
+    EXPECT_NE(snapshot.value->scene.colliders[1].transform, testing::kSampleMovedPost) << "not the scene's pose";
+    BuiltWorld world = resume(*snapshot.value);
+    ASSERT_TRUE(world.problems.empty());
+    EXPECT_EQ(world.world.collider_transform(world.colliders[1]), testing::kSampleMovedPost);
+    world.world.step(1.0f / 60.0f);  // and runs on
+}
+
 TEST(Samples, Version3FilesHoldTheirEventsAndVolumes) {
     const Loaded<EmitterDesc> v2 = load_emitter(kData / "v2/fountain.emitter.bin");
     ASSERT_TRUE(v2.ok()) << v2.report();

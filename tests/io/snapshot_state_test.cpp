@@ -77,6 +77,18 @@ TEST(SnapshotState, OneStatePerSceneInstance) {
                    "state.emitters: must hold one state per scene instance (2), got 1 states");
 }
 
+TEST(SnapshotState, OnePosePerSceneColliderOrNone) {
+    expect_refused([](Snapshot& s) { s.state.colliders.resize(2); },
+                   "state.colliders: must hold one pose per scene collider (0) or none, got 2 poses");
+    expect_refused(
+        [](Snapshot& s) {
+            s.scene.colliders.push_back(SceneCollider{});
+            s.state.colliders.resize(1);
+            s.state.colliders[0].from.position.x = kInf;
+        },
+        "state.colliders[0].from.position: must be finite, got [inf, 0, 0]");
+}
+
 TEST(SnapshotState, TimesAreFiniteAndInRange) {
     expect_refused([](Snapshot& s) { first(s).clock = kNan; }, "state.emitters[0].clock: must be finite, got nan");
     expect_refused([](Snapshot& s) { first(s).clock = -kInf; }, "state.emitters[0].clock: must be finite, got -inf");

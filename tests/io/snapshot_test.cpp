@@ -1,5 +1,7 @@
 // Snapshots resume a run bit for bit.
 
+#include <cmath>
+
 #include <gtest/gtest.h>
 
 #include "mote/io/snapshot_file.hpp"
@@ -99,6 +101,47 @@ TEST(Snapshot, AResumedRunIsBitIdenticalToAnUninterruptedOne) {
         }
     }
     EXPECT_GT(particles, 500u);  // the test means something only with a busy world
+}
+
+// A lid the host sweeps over the fountain (no scripted motion: only the
+// snapshot knows where it is), and the host's next move already set.
+TEST(Snapshot, CollidersTheHostMovedResumeWhereItPutThem) {
+    SceneDesc scene = busy_scene();
+    SceneCollider lid;
+    lid.name = "lid";
+    lid.collider.half_extents = {0.5f, 0.05f, 0.5f};
+    lid.collider.kinematic = true;
+    lid.transform.position = {0.0f, 3.0f, 0.0f};
+    scene.colliders.push_back(lid);
+    const auto host = [](BuiltWorld& b, int f) {
+        b.world.set_collider_transform(b.colliders[1], {{0.8f * std::sin(float(f) / 15.0f), 0.4f, 0.0f}, {1, 0, 0, 0}});
+    };
+    BuiltWorld original = build_world(scene);
+    ASSERT_TRUE(original.problems.empty());
+    original.world.play();
+    double time = 0.0;
+    std::uint64_t hits = 0;
+    for (int f = 0; f < 90; ++f) host(original, f), hits += run(original, scene, time, 1);
+    host(original, 90);
+    const Snapshot taken = take_snapshot(scene, original.world, time);
+    ASSERT_EQ(taken.state.colliders.size(), 2u);
+
+    const Loaded<Snapshot> loaded = decode_snapshot(encode_snapshot(taken), "s.bin");
+    ASSERT_TRUE(loaded.ok()) << loaded.report();
+    EXPECT_EQ(loaded.value->state.colliders, taken.state.colliders);
+    BuiltWorld resumed = resume(*loaded.value);
+    ASSERT_TRUE(resumed.problems.empty()) << resumed.problems[0].message();
+    EXPECT_EQ(resumed.world.collider_transform(resumed.colliders[1]),
+              original.world.collider_transform(original.colliders[1]));
+    EXPECT_EQ(resumed.world.capture_state().colliders, taken.state.colliders);
+    double resumed_time = loaded.value->time;
+    for (int f = 90; f < 150; ++f) {
+        hits += run(original, scene, time, 1);
+        run(resumed, loaded.value->scene, resumed_time, 1);
+        host(original, f + 1), host(resumed, f + 1);
+    }
+    EXPECT_GT(hits, 0u) << "the particles met no collider";
+    EXPECT_EQ(resumed.world.state_hash(), original.world.state_hash());
 }
 
 TEST(Snapshot, KeepsDescsSharedBetweenTheSceneAndTheInstances) {
