@@ -182,6 +182,22 @@ TEST(Samples, Version3ScenesHoldTheirHeightfield) {
     EXPECT_EQ(world.world.colliders().size(), 4u);
 }
 
+// Version 4 snapshots keep where the host put the world colliders; version 3
+// ones, written before, have no poses and resume with the scene's.
+TEST(Samples, Version4SnapshotsKeepWhereTheHostPutTheColliders) {
+    const Loaded<Snapshot> v3 = load_snapshot(kData / "v3/showcase.snapshot.bin");
+    ASSERT_TRUE(v3.ok()) << v3.report();
+    EXPECT_TRUE(v3.value->state.colliders.empty());
+    const Loaded<Snapshot> snapshot = load_snapshot(kData / "v4/showcase.snapshot.bin");
+    ASSERT_TRUE(snapshot.ok()) << snapshot.report();
+    ASSERT_EQ(snapshot.value->state.colliders.size(), 4u);
+    EXPECT_NE(snapshot.value->scene.colliders[1].transform, testing::kSampleMovedPost) << "not the scene's pose";
+    BuiltWorld world = resume(*snapshot.value);
+    ASSERT_TRUE(world.problems.empty());
+    EXPECT_EQ(world.world.collider_transform(world.colliders[1]), testing::kSampleMovedPost);
+    world.world.step(1.0f / 60.0f);  // and runs on
+}
+
 // Version 2 files, written before gameplay events, read with every kind off
 // and no volumes; version 3 files hold both, the same in JSON and binary.
 TEST(Samples, Version3FilesHoldTheirEventsAndVolumes) {
