@@ -3,8 +3,44 @@
 #include <algorithm>
 #include <cmath>
 
+#include "select.hpp"
+#include "simd.hpp"
+
 namespace mote::detail {
 namespace {
+
+#define KERNEL_ATTR
+#define KERNEL_NAME(name) name##_sse2
+#include "collider_near_kernel.inl"
+#undef KERNEL_ATTR
+#undef KERNEL_NAME
+#if MOTE_HAS_AVX2_KERNELS
+#define KERNEL_ATTR __attribute__((target("avx2")))
+#define KERNEL_NAME(name) name##_avx2
+#include "collider_near_kernel.inl"
+#undef KERNEL_ATTR
+#undef KERNEL_NAME
+#endif
+
+using NearFn = void (*)(const NearMap&, const PathColumns&, std::uint32_t, std::uint32_t, std::uint32_t*);
+
+template <bool RadiusColumn, bool Dead>
+NearFn near_kernel() {
+#if MOTE_HAS_AVX2_KERNELS
+    if (simd() == Simd::avx2) return &near_pass_avx2<RadiusColumn, Dead>;
+#endif
+    return &near_pass_sse2<RadiusColumn, Dead>;
+}
+
+// The near map's columns: a quarter of the grid's cells wide (a path's box
+// a few centimetres wide then passes few particles beside a collider),
+// coarser if that makes more than fit a core's cache. Paths wider than
+// `limit` of a column are all near; the margin under a column keeps rounding
+// in the column arithmetic from putting a box's high corner two columns past
+// its low one.
+constexpr double kMaxNearColumns = double(1u << 16);
+constexpr float kNearColumnsPerGridCell = 4.0f;
+constexpr float kNearLimit = 0.75f;
 
 // Cells of the grid at most, and cells one lookup may visit before it takes
 // every collider instead (a path long enough to cross that many is rare).
@@ -40,6 +76,7 @@ void ColliderGrid::build(const std::vector<PlacedCollider>& colliders) {
         const vec3 size = b.max - b.min;
         widths_.push_back(std::max(size.x, std::max(size.y, size.z)));
     }
+    near_.everything = true;
     if (widths_.empty()) return;
     // Cells as wide as the median collider (a cell lists few colliders, a
     // collider covers few cells), coarser if that makes too many.
@@ -86,6 +123,55 @@ void ColliderGrid::build(const std::vector<PlacedCollider>& colliders) {
         fullest = std::max(fullest, start_[c + 1] - start_[c]);
     }
     scratch_capacity_ = unbounded_.size() + std::size_t{kMaxLookupCells} * fullest;
+    build_near(colliders, span, cell);
+}
+
+void ColliderGrid::build_near(const std::vector<PlacedCollider>& colliders, const Aabb& span, float grid_cell) {
+    NearMap& m = near_;
+    m.everything = !unbounded_.empty();
+    if (m.everything) return;
+    const vec3 size = span.max - span.min;
+    float cell = grid_cell / kNearColumnsPerGridCell;
+    // Columns over the span per axis: the column of the span's high corner, plus one.
+    const auto columns = [&](float extent, float inverse) { return std::floor(extent * inverse) + 1.0f; };
+    const auto padded = [&](float c) {
+        return double(columns(size.x, 1.0f / c) + 1.0f) * double(columns(size.z, 1.0f / c) + 1.0f);
+    };
+    while (padded(cell) > kMaxNearColumns) cell *= 1.25f;
+    m.origin = span.min;
+    m.inverse_cell = 1.0f / cell;
+    m.limit = kNearLimit * cell;
+    m.nx = columns(size.x, m.inverse_cell), m.nz = columns(size.z, m.inverse_cell);
+    m.px = std::uint32_t(m.nx) + 1;
+    const std::uint32_t pz = std::uint32_t(m.nz) + 1;
+    m.low.assign(std::size_t(m.px) * pz, INFINITY);
+    m.high.assign(std::size_t(m.px) * pz, -INFINITY);
+    // A box's columns on one axis, as the kernel computes a low corner's (the
+    // same operations, monotonic: a box that meets this one has its low
+    // corner at most one column below this one's first), shifted by the padding.
+    const auto first = [&](float v, float o) { return std::uint32_t((v - o) * m.inverse_cell); };
+    for (const PlacedCollider& c : colliders) {
+        const Aabb& b = c.bounds;
+        const std::uint32_t x0 = first(b.min.x, m.origin.x), x1 = std::min(first(b.max.x, m.origin.x) + 1, m.px - 1);
+        const std::uint32_t z0 = first(b.min.z, m.origin.z), z1 = std::min(first(b.max.z, m.origin.z) + 1, pz - 1);
+        for (std::uint32_t z = z0; z <= z1; ++z) {
+            for (std::size_t k = std::size_t(z) * m.px + x0; k <= std::size_t(z) * m.px + x1; ++k) {
+                m.low[k] = std::min(m.low[k], b.min.y), m.high[k] = std::max(m.high[k], b.max.y);
+            }
+        }
+    }
+}
+
+void ColliderGrid::near_paths(const PathColumns& paths, std::uint32_t begin, std::uint32_t end,
+                              std::uint32_t* flags) const {
+    if (near_.everything) {
+        for (std::uint32_t i = begin; i < end; ++i) flags[i - begin] = paths.dead == nullptr || paths.dead[i] == 0;
+        return;
+    }
+    const bool column = paths.radius.data != nullptr, dead = paths.dead != nullptr;
+    const NearFn fn = column ? (dead ? near_kernel<true, true>() : near_kernel<true, false>())
+                             : (dead ? near_kernel<false, true>() : near_kernel<false, false>());
+    fn(near_, paths, begin, end, flags);
 }
 
 std::span<const std::uint32_t> ColliderGrid::gather(int x0, int x1, int y0, int y1, int z0, int z1,

@@ -12,9 +12,40 @@
 
 #include "mote/math.hpp"
 
+#include "kernels.hpp"
 #include "world_colliders.hpp"
 
 namespace mote::detail {
+
+/// One update's paths as the filter reads them: each particle went from
+/// (sx, sy, sz) to (x, y, z), a sphere of its radius.
+struct PathColumns {
+    const float* sx = nullptr;
+    const float* sy = nullptr;
+    const float* sz = nullptr;
+    const float* x = nullptr;
+    const float* y = nullptr;
+    const float* z = nullptr;
+    ColumnRef radius;
+    const std::uint8_t* dead = nullptr;  // null: every particle is live
+};
+
+/// The map near_paths() reads: columns over x and z, finer than the grid's
+/// cells, each holding the span in y of the colliders' boxes a path's box
+/// may meet when its low corner (x, z) lies in the column and it is at most
+/// `limit` wide in x and z: those whose boxes cover the column or the one
+/// just past it on each axis. Padded by one column below the colliders'
+/// span, so a low corner just under it has a column too. Empty columns hold
+/// an empty span (+inf, -inf).
+struct NearMap {
+    std::vector<float> low, high;  // per column, x fastest
+    vec3 origin{0.0f};
+    float inverse_cell = 0.0f;
+    float limit = 0.0f;          // paths wider in x or z are always near
+    float nx = 0.0f, nz = 0.0f;  // columns over the span, per axis (the padded have one more)
+    std::uint32_t px = 0;        // padded columns along x
+    bool everything = true;      // a plane (or no box): every live particle is near
+};
 
 class ColliderGrid {
 public:
@@ -38,21 +69,12 @@ public:
         return gather(x0, x1, y0, y1, z0, z1, scratch);
     }
 
-    /// Whether the box [lo, hi] may meet a collider (a plane, a cell that
-    /// lists one, or more than one cell), without a branch: the filter every
-    /// particle goes through before candidates().
-    bool may_touch(vec3 lo, vec3 hi) const {
-        if (nx_ == 0) return !unbounded_.empty();
-        const int x0 = cell_of(lo.x, origin_.x, nx_), x1 = cell_of(hi.x, origin_.x, nx_);
-        const int y0 = cell_of(lo.y, origin_.y, ny_), y1 = cell_of(hi.y, origin_.y, ny_);
-        const int z0 = cell_of(lo.z, origin_.z, nz_), z1 = cell_of(hi.z, origin_.z, nz_);
-        const bool inside = (x1 >= 0) & (y1 >= 0) & (z1 >= 0) & (x0 < nx_) & (y0 < ny_) & (z0 < nz_);
-        const bool single = (x0 == x1) & (y0 == y1) & (z0 == z1);
-        const auto at = [](int v, int n) { return std::size_t(v < 0 ? 0 : (v >= n ? n - 1 : v)); };
-        const std::size_t c = (at(z0, nz_) * std::size_t(ny_) + at(y0, ny_)) * std::size_t(nx_) + at(x0, nx_);
-        const bool planes = !unbounded_.empty(), listed = occupied_[c] != 0;
-        return planes | (inside & ((!single) | listed));
-    }
+    /// The filter every particle of an update goes through before
+    /// candidates(): flags[i - begin] is 1 for each live particle of
+    /// [begin, end) whose path's box may meet a collider's, 0 for the others
+    /// (never 0 for one that meets). One pass without branches over the
+    /// columns, vectorised, against a bitmap of the cells near a collider.
+    void near_paths(const PathColumns& paths, std::uint32_t begin, std::uint32_t end, std::uint32_t* flags) const;
 
     /// The most a gather can write into candidates()' scratch before it
     /// removes duplicates: a scratch of that capacity never grows.
@@ -79,6 +101,9 @@ private:
     std::vector<std::uint32_t> all_;        // 0 .. n-1
     std::vector<std::uint8_t> occupied_;    // per cell: 1 if it lists a collider
     std::size_t scratch_capacity_ = 0;
+    void build_near(const std::vector<PlacedCollider>& colliders, const Aabb& span, float cell);
+
+    NearMap near_;
     std::vector<Aabb> boxes_;             // per collider: its swept box
     std::vector<float> widths_;           // scratch of build()
     std::vector<std::uint32_t> cursors_;  // scratch of build(): per cell, where its next item goes

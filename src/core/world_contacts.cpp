@@ -237,18 +237,22 @@ FreeContactResult collide_free(ParticlePool& pool, ColumnRef radius, const float
     run_ranges(pool.size, tasks, outs, [&](std::uint32_t begin, std::uint32_t end, FreeOut& out) {
         HitTarget target;
         if (hits != nullptr) target.range = &(*hits->ranges)[begin / kRange], target.recording = hits;
-        // First the particles whose path may meet a collider, without a branch
-        // (most are far from all of them); then those few, one by one.
-        thread_local std::vector<std::uint32_t> near_any, scratch;  // reused: no allocation once warm
-        near_any.resize(end - begin);
+        // First the particles whose path may meet a collider, in one pass
+        // without branches (most are far from all of them); then those few,
+        // one by one.
+        thread_local std::vector<std::uint32_t> flags, near_any, scratch;  // reused: no allocation once warm
+        const std::uint32_t count = end - begin;
+        flags.resize(kRange + 8);
+        near_any.resize(kRange + 8);
         scratch.reserve(pass.grid->scratch_capacity());  // on the first update, not when a first long path needs it
+        const PathColumns paths{sx, sy, sz, pool.x.data(), pool.y.data(), pool.z.data(), radius, dead};
+        pass.grid->near_paths(paths, begin, end, flags.data());
+        std::fill_n(flags.data() + count, 8, 0u);
         std::uint32_t n = 0;
-        for (std::uint32_t i = begin; i < end; ++i) {
-            const float r = radius[i];
-            const vec3 a{sx[i], sy[i], sz[i]}, b{pool.x[i], pool.y[i], pool.z[i]};
-            const bool live = dead == nullptr || dead[i] == 0;
-            near_any[n] = i;
-            n += (live & pass.grid->may_touch(glm::min(a, b) - r, glm::max(a, b) + r)) ? 1u : 0u;
+        for (std::uint32_t j = 0; j < count; j += 8) {
+            const std::uint32_t* f = flags.data() + j;
+            if ((f[0] | f[1] | f[2] | f[3] | f[4] | f[5] | f[6] | f[7]) == 0) continue;
+            for (std::uint32_t t = 0; t < 8; ++t) near_any[n] = begin + j + t, n += f[t];
         }
         for (std::uint32_t k = 0; k < n; ++k) {
             const std::uint32_t i = near_any[k];

@@ -310,7 +310,12 @@ TEST(ColliderGrid, CandidatesHoldEveryColliderWhoseBoxMeetsTheQuery) {
                                    lo.z <= b.max.z && hi.z >= b.min.z;
                 if (!meets) continue;
                 ASSERT_TRUE(std::binary_search(found.begin(), found.end(), k)) << count << " colliders, query " << q;
-                ASSERT_TRUE(grid.may_touch(lo, hi)) << count << " colliders, query " << q;
+                // The filter before the lookups lets it through too: a path
+                // from lo to hi of radius 0 has the query's box.
+                const PathColumns path{&lo.x, &lo.y, &lo.z, &hi.x, &hi.y, &hi.z, ColumnRef{nullptr, 0.0f}, nullptr};
+                std::uint32_t near = 0;
+                grid.near_paths(path, 0, 1, &near);
+                ASSERT_EQ(near, 1u) << count << " colliders, query " << q;
             }
         }
     }
