@@ -4,8 +4,8 @@
 // gathers of the bitmap's words on AVX2); the flags are exact either way.
 
 template <bool RadiusColumn, bool Dead>
-KERNEL_ATTR void KERNEL_NAME(near_pass)(const NearMap& m, const PathColumns& p, std::uint32_t begin, std::uint32_t end,
-                                        std::uint32_t* __restrict flags) {
+KERNEL_ATTR void KERNEL_NAME(near_pass)(const NearMap& m, const PathColumns& p, std::uint32_t begin,
+                                        std::uint32_t end, std::uint32_t* __restrict flags) {
     const float* __restrict sx = p.sx;
     const float* __restrict sy = p.sy;
     const float* __restrict sz = p.sz;

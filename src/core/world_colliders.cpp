@@ -153,14 +153,6 @@ constexpr float kInf = std::numeric_limits<float>::infinity();
 // The box around the shape at one pose.
 Aabb pose_bounds(const ColliderDesc& shape, vec3 position, quat orientation) {
     if (shape.shape == ColliderShape::plane) return {vec3{-kInf}, vec3{kInf}};
-    // A sphere's box turns with nothing, a capsule's is its axis's box grown
-    // by the radius: the box of the local box turned would be up to sqrt(3)
-    // times as wide, and let the broad phase pass particles that are clear.
-    if (shape.shape == ColliderShape::sphere) return {position - shape.radius, position + shape.radius};
-    if (shape.shape == ColliderShape::capsule) {
-        const vec3 reach = glm::abs(orientation * vec3{0.0f, shape.half_height, 0.0f}) + shape.radius;
-        return {position - reach, position + reach};
-    }
     const Aabb local = local_bounds(shape);
     const vec3 half = 0.5f * (local.max - local.min);
     const glm::mat3 r = glm::mat3_cast(orientation);

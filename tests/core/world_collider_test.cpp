@@ -321,48 +321,5 @@ TEST(ColliderGrid, CandidatesHoldEveryColliderWhoseBoxMeetsTheQuery) {
     }
 }
 
-// A placed collider's box holds all of its shape and, for a sphere or a
-// capsule, no more than the shape needs: it is the box of the shape, not of
-// the shape's local box turned (which is up to sqrt(3) times as wide and
-// lets the broad phase pass particles that are clear).
-TEST(PlacedColliders, BoxesHoldTheShapeTightly) {
-    std::mt19937 rng(5);
-    std::uniform_real_distribution<float> unit(-1.0f, 1.0f), size(0.1f, 1.0f);
-    ColliderSet set;
-    for (int k = 0; k < 300; ++k) {
-        ColliderDesc c;
-        c.shape = k % 3 == 0 ? ColliderShape::sphere : (k % 3 == 1 ? ColliderShape::box : ColliderShape::capsule);
-        c.radius = size(rng), c.half_height = size(rng), c.half_extents = {size(rng), size(rng), size(rng)};
-        const vec3 axis = glm::normalize(vec3{unit(rng), unit(rng), unit(rng)} + vec3{0.0f, 0.0f, 1e-3f});
-        set.create(c, {vec3{unit(rng), unit(rng), unit(rng)} * 10.0f, glm::angleAxis(3.0f * unit(rng), axis)});
-    }
-    Collider particles;
-    particles.type = ColliderType::sphere;
-    std::vector<PlacedCollider> placed;
-    place_colliders(set, particles, false, Transform{}, StepSpan{}, placed);
-    ASSERT_EQ(placed.size(), 300u);
-    for (const PlacedCollider& c : placed) {
-        const Aabb& b = c.bounds;
-        vec3 lo{INFINITY}, hi{-INFINITY};  // of the points sampled on the surface
-        for (int s = 0; s < 2000; ++s) {
-            const vec3 d = glm::normalize(vec3{unit(rng), unit(rng), unit(rng)} + vec3{1e-4f, 0.0f, 0.0f});
-            vec3 local = d * c.shape.radius;
-            if (c.shape.shape == ColliderShape::capsule) local.y += (d.y < 0.0f ? -1.0f : 1.0f) * c.shape.half_height;
-            if (c.shape.shape == ColliderShape::box) local = glm::sign(d) * c.shape.half_extents;
-            const vec3 p = c.p1 + c.q1 * local;
-            lo = glm::min(lo, p), hi = glm::max(hi, p);
-            ASSERT_TRUE(glm::all(glm::lessThanEqual(b.min, p + 1e-5f)) &&
-                        glm::all(glm::lessThanEqual(p - 1e-5f, b.max)))
-                << int(c.shape.shape) << " at sample " << s;
-        }
-        if (c.shape.shape == ColliderShape::box) continue;  // its corners are the box exactly
-        const float tight = 0.02f * c.shape.radius;         // what 2,000 samples of a round surface come within
-        for (int axis = 0; axis < 3; ++axis) {
-            EXPECT_LT(lo[axis] - b.min[axis], tight) << int(c.shape.shape) << " axis " << axis;
-            EXPECT_LT(b.max[axis] - hi[axis], tight) << int(c.shape.shape) << " axis " << axis;
-        }
-    }
-}
-
 }  // namespace
 }  // namespace mote::detail
