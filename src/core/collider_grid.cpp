@@ -24,12 +24,17 @@ namespace {
 
 using NearFn = void (*)(const NearMap&, const PathColumns&, std::uint32_t, std::uint32_t, std::uint32_t*);
 
-template <bool RadiusColumn, bool Dead>
+template <bool RadiusColumn, bool Dead, bool Back>
 NearFn near_kernel() {
 #if MOTE_HAS_AVX2_KERNELS
-    if (simd() == Simd::avx2) return &near_pass_avx2<RadiusColumn, Dead>;
+    if (simd() == Simd::avx2) return &near_pass_avx2<RadiusColumn, Dead, Back>;
 #endif
-    return &near_pass_sse2<RadiusColumn, Dead>;
+    return &near_pass_sse2<RadiusColumn, Dead, Back>;
+}
+
+template <bool RadiusColumn, bool Dead>
+NearFn near_kernel(bool back) {
+    return back ? near_kernel<RadiusColumn, Dead, true>() : near_kernel<RadiusColumn, Dead, false>();
 }
 
 // The near map's columns: a quarter of the grid's cells wide (a path's box
@@ -168,9 +173,9 @@ void ColliderGrid::near_paths(const PathColumns& paths, std::uint32_t begin, std
         for (std::uint32_t i = begin; i < end; ++i) flags[i - begin] = paths.dead == nullptr || paths.dead[i] == 0;
         return;
     }
-    const bool column = paths.radius.data != nullptr, dead = paths.dead != nullptr;
-    const NearFn fn = column ? (dead ? near_kernel<true, true>() : near_kernel<true, false>())
-                             : (dead ? near_kernel<false, true>() : near_kernel<false, false>());
+    const bool column = paths.radius.data != nullptr, dead = paths.dead != nullptr, back = paths.ux != nullptr;
+    const NearFn fn = column ? (dead ? near_kernel<true, true>(back) : near_kernel<true, false>(back))
+                             : (dead ? near_kernel<false, true>(back) : near_kernel<false, false>(back));
     fn(near_, paths, begin, end, flags);
 }
 

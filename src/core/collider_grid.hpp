@@ -18,7 +18,9 @@
 namespace mote::detail {
 
 /// One update's paths as the filter reads them: each particle went from
-/// (sx, sy, sz) to (x, y, z), a sphere of its radius.
+/// (sx, sy, sz) to (x, y, z), a sphere of its radius. With `ux` set, from
+/// (sx, sy, sz) - (ux, uy, uz) * back instead (a substep's start, as
+/// project_world computes it).
 struct PathColumns {
     const float* sx = nullptr;
     const float* sy = nullptr;
@@ -28,6 +30,10 @@ struct PathColumns {
     const float* z = nullptr;
     ColumnRef radius;
     const std::uint8_t* dead = nullptr;  // null: every particle is live
+    const float* ux = nullptr;
+    const float* uy = nullptr;
+    const float* uz = nullptr;
+    float back = 0.0f;
 };
 
 /// The map near_paths() reads: columns over x and z, finer than the grid's

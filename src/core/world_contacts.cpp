@@ -148,6 +148,26 @@ float off_surface(float before, float now, float e, float threshold) {
     return now < -threshold ? -e * now : lesser(greater(now, 0.0f), greater(before, 0.0f));
 }
 
+// The particles of [begin, end) whose paths may meet a collider, in order:
+// the grid's filter over the range, then the flagged, eight at a time (most
+// eights have none). In the calling thread's memory, until its next call.
+std::span<const std::uint32_t> near_particles(const ColliderGrid& grid, const PathColumns& paths, std::uint32_t begin,
+                                              std::uint32_t end) {
+    thread_local std::vector<std::uint32_t> flags, near;  // reused: no allocation once warm
+    const std::uint32_t count = end - begin;
+    flags.resize(kRange + 8);
+    near.resize(kRange + 8);
+    grid.near_paths(paths, begin, end, flags.data());
+    std::fill_n(flags.data() + count, 8, 0u);
+    std::uint32_t n = 0;
+    for (std::uint32_t j = 0; j < count; j += 8) {
+        const std::uint32_t* f = flags.data() + j;
+        if ((f[0] | f[1] | f[2] | f[3] | f[4] | f[5] | f[6] | f[7]) == 0) continue;
+        for (std::uint32_t t = 0; t < 8; ++t) near[n] = begin + j + t, n += f[t];
+    }
+    return {near.data(), n};
+}
+
 }  // namespace
 
 namespace {
@@ -240,22 +260,11 @@ FreeContactResult collide_free(ParticlePool& pool, ColumnRef radius, const float
         // First the particles whose path may meet a collider, in one pass
         // without branches (most are far from all of them); then those few,
         // one by one.
-        thread_local std::vector<std::uint32_t> flags, near_any, scratch;  // reused: no allocation once warm
-        const std::uint32_t count = end - begin;
-        flags.resize(kRange + 8);
-        near_any.resize(kRange + 8);
-        scratch.reserve(pass.grid->scratch_capacity());  // on the first update, not when a first long path needs it
+        thread_local std::vector<std::uint32_t> scratch;  // reused: no allocation once warm
+        scratch.reserve(pass.grid->scratch_capacity());   // on the first update, not when a first long path needs it
         const PathColumns paths{sx, sy, sz, pool.x.data(), pool.y.data(), pool.z.data(), radius, dead};
-        pass.grid->near_paths(paths, begin, end, flags.data());
-        std::fill_n(flags.data() + count, 8, 0u);
-        std::uint32_t n = 0;
-        for (std::uint32_t j = 0; j < count; j += 8) {
-            const std::uint32_t* f = flags.data() + j;
-            if ((f[0] | f[1] | f[2] | f[3] | f[4] | f[5] | f[6] | f[7]) == 0) continue;
-            for (std::uint32_t t = 0; t < 8; ++t) near_any[n] = begin + j + t, n += f[t];
-        }
-        for (std::uint32_t k = 0; k < n; ++k) {
-            const std::uint32_t i = near_any[k];
+        const std::span<const std::uint32_t> near_any = near_particles(*pass.grid, paths, begin, end);
+        for (const std::uint32_t i : near_any) {
             vec3 x{pool.x[i], pool.y[i], pool.z[i]};
             vec3 v{pool.vx[i], pool.vy[i], pool.vz[i]};
             if (target.range != nullptr) target.particle = pool.id[i], target.mass = 1.0f / hits->inv_mass[i];
@@ -294,9 +303,11 @@ std::uint32_t project_world(CollisionParticles& p, const WorldContactPass& pass,
     run_ranges(p.count, tasks, outs, [&](std::uint32_t begin, std::uint32_t end, std::uint32_t& moved) {
         thread_local std::vector<std::uint32_t> nearby;
         nearby.reserve(pass.grid->scratch_capacity());
-        for (std::uint32_t i = begin; i < end; ++i) {
-            if (first) scratch.collider[i] = 0;
-            if (p.dead != nullptr && p.dead[i] != 0) continue;
+        if (first) std::fill(scratch.collider.begin() + begin, scratch.collider.begin() + end, 0u);
+        // Only the particles whose substep's path may meet a collider (the
+        // filter computes the start as below, bit for bit).
+        const PathColumns paths{p.sx, p.sy, p.sz, p.x, p.y, p.z, p.radius, p.dead, p.vx, p.vy, p.vz, h};
+        for (const std::uint32_t i : near_particles(*pass.grid, paths, begin, end)) {
             const float r = p.radius[i];
             const vec3 u{p.vx[i], p.vy[i], p.vz[i]};  // the velocity predicted for the substep
             const vec3 start = vec3{p.sx[i], p.sy[i], p.sz[i]} - u * h;
