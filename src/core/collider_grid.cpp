@@ -2,9 +2,14 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 
 #include "select.hpp"
 #include "simd.hpp"
+
+#if MOTE_HAS_AVX2_KERNELS
+#include <immintrin.h>
+#endif
 
 namespace mote::detail {
 namespace {
@@ -24,10 +29,66 @@ namespace {
 
 using NearFn = void (*)(const NearMap&, const PathColumns&, std::uint32_t, std::uint32_t, std::uint32_t*);
 
+#if MOTE_HAS_AVX2_KERNELS
+// near_pass_avx2 by hand, eight particles at a time: GCC 12 emulates the
+// two column lookups with scalar loads; AVX2's gathers are faster. The same
+// operations, in the same order, as the kernel (min_ps(b, a) is lesser(a, b),
+// max_ps(b, a) is greater(a, b)): the same flags. The kernel does the tail.
+template <bool RadiusColumn, bool Dead, bool Back>
+__attribute__((target("avx2"))) void near_pass_gather(const NearMap& m, const PathColumns& p, std::uint32_t begin,
+                                                      std::uint32_t end, std::uint32_t* flags) {
+    const __m256 inv = _mm256_set1_ps(m.inverse_cell), limit = _mm256_set1_ps(m.limit);
+    const __m256 ox = _mm256_set1_ps(m.origin.x), oz = _mm256_set1_ps(m.origin.z);
+    const __m256 nx = _mm256_set1_ps(m.nx), nz = _mm256_set1_ps(m.nz), minus_one = _mm256_set1_ps(-1.0f);
+    const __m256 back = _mm256_set1_ps(p.back), radius_constant = _mm256_set1_ps(p.radius.constant);
+    const __m256i px = _mm256_set1_epi32(int(m.px)), one = _mm256_set1_epi32(1);
+    std::uint32_t i = begin;
+    for (; i + 8 <= end; i += 8) {
+        const __m256 r = RadiusColumn ? _mm256_loadu_ps(p.radius.data + i) : radius_constant;
+        __m256 ax = _mm256_loadu_ps(p.sx + i), ay = _mm256_loadu_ps(p.sy + i), az = _mm256_loadu_ps(p.sz + i);
+        if constexpr (Back) {  // (a lambda would not be compiled for AVX2)
+            ax = _mm256_sub_ps(ax, _mm256_mul_ps(_mm256_loadu_ps(p.ux + i), back));
+            ay = _mm256_sub_ps(ay, _mm256_mul_ps(_mm256_loadu_ps(p.uy + i), back));
+            az = _mm256_sub_ps(az, _mm256_mul_ps(_mm256_loadu_ps(p.uz + i), back));
+        }
+        const __m256 bx = _mm256_loadu_ps(p.x + i), by = _mm256_loadu_ps(p.y + i), bz = _mm256_loadu_ps(p.z + i);
+        const __m256 lox = _mm256_sub_ps(_mm256_min_ps(bx, ax), r), hix = _mm256_add_ps(_mm256_max_ps(bx, ax), r);
+        const __m256 loy = _mm256_sub_ps(_mm256_min_ps(by, ay), r), hiy = _mm256_add_ps(_mm256_max_ps(by, ay), r);
+        const __m256 loz = _mm256_sub_ps(_mm256_min_ps(bz, az), r), hiz = _mm256_add_ps(_mm256_max_ps(bz, az), r);
+        const __m256 wide = _mm256_or_ps(_mm256_cmp_ps(_mm256_sub_ps(hix, lox), limit, _CMP_GT_OQ),
+                                         _mm256_cmp_ps(_mm256_sub_ps(hiz, loz), limit, _CMP_GT_OQ));
+        const __m256 fx = _mm256_mul_ps(_mm256_sub_ps(lox, ox), inv), fz = _mm256_mul_ps(_mm256_sub_ps(loz, oz), inv);
+        const __m256 in =
+            _mm256_and_ps(_mm256_and_ps(_mm256_cmp_ps(fx, minus_one, _CMP_GE_OQ), _mm256_cmp_ps(fx, nx, _CMP_LT_OQ)),
+                          _mm256_and_ps(_mm256_cmp_ps(fz, minus_one, _CMP_GE_OQ), _mm256_cmp_ps(fz, nz, _CMP_LT_OQ)));
+        const __m256 cx = _mm256_and_ps(in, fx), cz = _mm256_and_ps(in, fz);
+        const __m256i tx = _mm256_cvttps_epi32(cx), tz = _mm256_cvttps_epi32(cz);
+        // floor + 1: the truncation, less one where it rounded up (the mask is -1 there).
+        const __m256i lx = _mm256_add_epi32(
+            _mm256_add_epi32(tx, _mm256_castps_si256(_mm256_cmp_ps(cx, _mm256_cvtepi32_ps(tx), _CMP_LT_OQ))), one);
+        const __m256i lz = _mm256_add_epi32(
+            _mm256_add_epi32(tz, _mm256_castps_si256(_mm256_cmp_ps(cz, _mm256_cvtepi32_ps(tz), _CMP_LT_OQ))), one);
+        const __m256i column = _mm256_add_epi32(_mm256_mullo_epi32(lz, px), lx);
+        const __m256 high = _mm256_i32gather_ps(m.high.data(), column, 4);
+        const __m256 low = _mm256_i32gather_ps(m.low.data(), column, 4);
+        const __m256 meets = _mm256_and_ps(_mm256_cmp_ps(loy, high, _CMP_LE_OQ), _mm256_cmp_ps(hiy, low, _CMP_GE_OQ));
+        __m256i flag = _mm256_castps_si256(_mm256_or_ps(wide, _mm256_and_ps(in, meets)));
+        if constexpr (Dead) {
+            std::int64_t eight;
+            std::memcpy(&eight, p.dead + i, 8);
+            const __m256i dead = _mm256_cvtepu8_epi32(_mm_cvtsi64_si128(eight));
+            flag = _mm256_andnot_si256(_mm256_cmpgt_epi32(dead, _mm256_setzero_si256()), flag);
+        }
+        _mm256_storeu_si256(reinterpret_cast<__m256i*>(flags + (i - begin)), _mm256_and_si256(flag, one));
+    }
+    if (i < end) near_pass_avx2<RadiusColumn, Dead, Back>(m, p, i, end, flags + (i - begin));
+}
+#endif
+
 template <bool RadiusColumn, bool Dead, bool Back>
 NearFn near_kernel() {
 #if MOTE_HAS_AVX2_KERNELS
-    if (simd() == Simd::avx2) return &near_pass_avx2<RadiusColumn, Dead, Back>;
+    if (simd() == Simd::avx2) return &near_pass_gather<RadiusColumn, Dead, Back>;
 #endif
     return &near_pass_sse2<RadiusColumn, Dead, Back>;
 }

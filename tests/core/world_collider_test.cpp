@@ -12,6 +12,7 @@
 #include <gtest/gtest.h>
 
 #include "collider_grid.hpp"
+#include "simd.hpp"
 #include "test_support.hpp"
 
 namespace mote {
@@ -285,10 +286,13 @@ namespace {
 
 // The broad phase never loses a collider: for boxes anywhere (inside the
 // grid, across cells, outside it, long paths), every collider whose swept
-// box meets the query is among the candidates, in ascending order.
+// box meets the query is among the candidates, in ascending order, and the
+// filter before the lookups (near_paths) lets the query through, with the
+// same flags on SSE2 and AVX2 (eight at a time and in the tail).
 TEST(ColliderGrid, CandidatesHoldEveryColliderWhoseBoxMeetsTheQuery) {
     std::mt19937 rng(11);
     std::uniform_real_distribution<float> at(-20.0f, 20.0f), size(0.05f, 1.5f), small(0.0f, 0.3f), far(-40.0f, 40.0f);
+    constexpr std::uint32_t kQueries = 20003;
     for (const int count : {1, 10, 100, 1000}) {
         std::vector<PlacedCollider> colliders(static_cast<std::size_t>(count));
         for (PlacedCollider& c : colliders) {
@@ -299,9 +303,13 @@ TEST(ColliderGrid, CandidatesHoldEveryColliderWhoseBoxMeetsTheQuery) {
         ColliderGrid grid;
         grid.build(colliders);
         std::vector<std::uint32_t> scratch;
-        for (int q = 0; q < 20000; ++q) {
+        // A path from lo to hi of radius 0 has the query's box.
+        std::vector<float> lx(kQueries), ly(kQueries), lz(kQueries), hx(kQueries), hy(kQueries), hz(kQueries);
+        std::vector<bool> meets_one(kQueries, false);
+        for (std::uint32_t q = 0; q < kQueries; ++q) {
             const vec3 lo{far(rng), far(rng) * 0.1f, far(rng)};
             const vec3 hi = lo + (q % 10 == 0 ? vec3{size(rng) * 10.0f} : vec3{small(rng), small(rng), small(rng)});
+            lx[q] = lo.x, ly[q] = lo.y, lz[q] = lo.z, hx[q] = hi.x, hy[q] = hi.y, hz[q] = hi.z;
             const std::span<const std::uint32_t> found = grid.candidates(lo, hi, scratch);
             ASSERT_TRUE(std::is_sorted(found.begin(), found.end()));
             for (std::uint32_t k = 0; k < colliders.size(); ++k) {
@@ -309,14 +317,27 @@ TEST(ColliderGrid, CandidatesHoldEveryColliderWhoseBoxMeetsTheQuery) {
                 const bool meets = lo.x <= b.max.x && hi.x >= b.min.x && lo.y <= b.max.y && hi.y >= b.min.y &&
                                    lo.z <= b.max.z && hi.z >= b.min.z;
                 if (!meets) continue;
+                meets_one[q] = true;
                 ASSERT_TRUE(std::binary_search(found.begin(), found.end(), k)) << count << " colliders, query " << q;
-                // The filter before the lookups lets it through too: a path
-                // from lo to hi of radius 0 has the query's box.
-                const PathColumns path{&lo.x, &lo.y, &lo.z, &hi.x, &hi.y, &hi.z, ColumnRef{nullptr, 0.0f}, nullptr};
-                std::uint32_t near = 0;
-                grid.near_paths(path, 0, 1, &near);
-                ASSERT_EQ(near, 1u) << count << " colliders, query " << q;
             }
+        }
+        const PathColumns paths{
+            lx.data(), ly.data(), lz.data(), hx.data(), hy.data(), hz.data(), ColumnRef{nullptr, 0.0f}, nullptr};
+        std::vector<std::uint32_t> best(kQueries), sse2(kQueries);
+        grid.near_paths(paths, 0, kQueries, best.data());
+        force_simd(Simd::sse2);
+        grid.near_paths(paths, 0, kQueries, sse2.data());
+        force_simd(std::nullopt);
+        std::uint32_t passed = 0;
+        for (std::uint32_t q = 0; q < kQueries; ++q) {
+            if (meets_one[q]) {
+                ASSERT_EQ(best[q], 1u) << count << " colliders, query " << q;
+            }
+            ASSERT_EQ(best[q], sse2[q]) << count << " colliders, query " << q;
+            passed += best[q];
+        }
+        if (count == 10) {
+            EXPECT_EQ(passed, kQueries);  // a plane: everything is near
         }
     }
 }
