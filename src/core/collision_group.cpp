@@ -203,6 +203,56 @@ struct Moved {
     }
 };
 
+// Groups of at least this many particles are kept in cell order, as the grid
+// solver keeps an emitter alone (solvers/grid_solver.cpp), unless at most one
+// in kDisplacedShare is out of it.
+constexpr std::uint32_t kReorderFrom = 4096;
+constexpr std::uint32_t kDisplacedShare = 16;
+
+template <class T>
+void permute_column(std::vector<T>& column, std::vector<T>& copy, std::span<const std::uint32_t> from) {
+    if (copy.size() < from.size()) copy.resize(from.size());
+    for (std::size_t k = 0; k < from.size(); ++k) copy[k] = column[from[k]];
+    std::copy_n(copy.data(), from.size(), column.data());
+}
+
+// After the first build: each member's particles in the grid's cell order,
+// within the member's own part, so the pair passes read neighbours from
+// nearby memory and each part stays its pool. Returns whether anything moved
+// (the lists must be built again).
+bool keep_in_cell_order(CollisionGroup& g, const CollisionParticles& all, TaskSystem& tasks) {
+    const std::span<const std::uint32_t> order = g.solver->cell_order();
+    if (all.count < kReorderFrom || order.size() != all.count) return false;
+    std::uint32_t displaced = 0;
+    for (std::uint32_t k = 0; k < all.count; ++k) displaced += order[k] != k ? 1u : 0u;
+    if (displaced <= all.count / kDisplacedShare) return false;
+    g.permutation.resize(all.count);
+    for (const Member& m : g.joined) {  // a group has a few members: one pass over the order each
+        const std::uint32_t begin = m.offset, end = m.offset + m.instance->pool.size;
+        std::uint32_t next = begin;
+        for (const std::uint32_t i : order) {
+            if (i >= begin && i < end) g.permutation[next++] = i;
+        }
+    }
+    const std::span<const std::uint32_t> from(g.permutation.data(), all.count);
+    for (std::vector<float>* c : {&g.x, &g.y, &g.z, &g.vx, &g.vy, &g.vz, &g.sx, &g.sy, &g.sz, &g.tx, &g.ty, &g.tz,
+                                  &g.radius, &g.inv_mass, &g.restitution, &g.static_friction, &g.dynamic_friction}) {
+        permute_column(*c, g.moved_floats, from);
+    }
+    permute_column(g.flags, g.moved_words, from);
+    permute_column(g.dead, g.moved_bytes, from);
+    for (const Member& m : g.joined) {  // the pools' other columns, and the volumes' start positions
+        EmitterInstance& e = *m.instance;
+        const std::uint32_t n = e.pool.size;
+        g.source.resize(n);
+        for (std::uint32_t j = 0; j < n; ++j) g.source[j] = g.permutation[m.offset + j] - m.offset;
+        PoolColumns columns{e.pool, e.dead, {}};
+        move_with_particles(e.events, columns.scratch);
+        e.reorder.permute(columns, g.source, tasks);
+    }
+    return true;
+}
+
 void substeps(CollisionGroup& g, CollisionParticles& all, const UpdateSettings& settings, PhaseTimes& times) {
     TaskSystem& tasks = *settings.tasks;
     Solver& solver = *g.solver;
@@ -228,6 +278,8 @@ void substeps(CollisionGroup& g, CollisionParticles& all, const UpdateSettings& 
         if (sub == 0 || moved.displacement2 >= 0.25f * skin * skin) {
             skin = skin_for(count, reach, all.dt, moved.speed2);
             solver.build_in_place(all, {moved.bounds, skin, false}, tasks);
+            if (sub == 0 && keep_in_cell_order(g, all, tasks))
+                solver.build_in_place(all, {moved.bounds, skin, false}, tasks);
         }
         solver.begin_substep();
         for (std::uint32_t pass = 0; pass < settings.collision_iterations; ++pass) {

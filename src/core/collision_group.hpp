@@ -36,6 +36,11 @@ struct CollisionGroup {
     std::vector<Member> joined;
     // Contact events: each particle's member, each member's threshold.
     std::vector<std::uint32_t> member_of;
+    // The cell-order reorder: the group's permutation, a member's part of it, a column's copy.
+    std::vector<std::uint32_t> permutation, source;
+    std::vector<float> moved_floats;
+    std::vector<std::uint32_t> moved_words;
+    std::vector<std::uint8_t> moved_bytes;
     std::vector<float> contact_thresholds;
     std::vector<ContactMember> contact_members;
     PairImpulseLog impulses;

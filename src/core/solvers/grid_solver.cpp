@@ -110,6 +110,10 @@ public:
         lists_.build(sorted_copies(p, grid_.order(), true), grid_, request.skin, tasks);
     }
 
+    std::span<const std::uint32_t> cell_order() const override {
+        return enabled_ ? grid_.order() : std::span<const std::uint32_t>{};
+    }
+
     const float* anchor(int axis) const override { return enabled_ ? anchor_[axis].data() : nullptr; }
 
     void begin_substep() override { first_ = true; }

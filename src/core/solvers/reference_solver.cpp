@@ -36,6 +36,7 @@ public:
     }
 
     void build_in_place(const CollisionParticles&, const BuildRequest&, TaskSystem&) override {}
+    std::span<const std::uint32_t> cell_order() const override { return {}; }
 
     const float* anchor(int) const override { return nullptr; }
 

@@ -135,6 +135,9 @@ public:
     /// (the passes skip them) and nothing is reordered.
     virtual void build_in_place(const CollisionParticles& particles, const BuildRequest& request,
                                 TaskSystem& tasks) = 0;
+    /// After build_in_place: the live particles in the broad phase's cell
+    /// order (empty: the solver has none), for a caller that reorders them.
+    virtual std::span<const std::uint32_t> cell_order() const = 0;
 
     /// Starts a substep: the next solve_positions() is its first.
     virtual void begin_substep() = 0;
