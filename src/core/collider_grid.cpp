@@ -14,18 +14,8 @@
 namespace mote::detail {
 namespace {
 
-#define KERNEL_ATTR
-#define KERNEL_NAME(name) name##_sse2
-#include "collider_near_kernel.inl"
-#undef KERNEL_ATTR
-#undef KERNEL_NAME
-#if MOTE_HAS_AVX2_KERNELS
-#define KERNEL_ATTR __attribute__((target("avx2")))
-#define KERNEL_NAME(name) name##_avx2
-#include "collider_near_kernel.inl"
-#undef KERNEL_ATTR
-#undef KERNEL_NAME
-#endif
+#define MOTE_KERNEL_FILE "collider_near_kernel.inl"
+#include "kernel_variants.inl"
 
 using NearFn = void (*)(const NearMap&, const PathColumns&, std::uint32_t, std::uint32_t, std::uint32_t*);
 

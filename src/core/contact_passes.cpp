@@ -235,18 +235,8 @@ struct DeriveOut {
     float lo[3] = {kInf, kInf, kInf}, hi[3] = {-kInf, -kInf, -kInf};
 };
 
-#define KERNEL_ATTR
-#define KERNEL_NAME(name) name##_sse2
-#include "contact_kernels.inl"
-#undef KERNEL_ATTR
-#undef KERNEL_NAME
-#if MOTE_HAS_AVX2_KERNELS
-#define KERNEL_ATTR __attribute__((target("avx2")))
-#define KERNEL_NAME(name) name##_avx2
-#include "contact_kernels.inl"
-#undef KERNEL_ATTR
-#undef KERNEL_NAME
-#endif
+#define MOTE_KERNEL_FILE "contact_kernels.inl"
+#include "kernel_variants.inl"
 
 // The kernel for this CPU's instruction set.
 #if MOTE_HAS_AVX2_KERNELS

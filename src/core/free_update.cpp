@@ -30,18 +30,8 @@ struct RangeOut {
     float lo[3] = {0, 0, 0}, hi[3] = {0, 0, 0};
 };
 
-#define KERNEL_ATTR
-#define KERNEL_NAME(name) name##_sse2
-#include "free_update_kernel.inl"
-#undef KERNEL_ATTR
-#undef KERNEL_NAME
-#if MOTE_HAS_AVX2_KERNELS
-#define KERNEL_ATTR __attribute__((target("avx2")))
-#define KERNEL_NAME(name) name##_avx2
-#include "free_update_kernel.inl"
-#undef KERNEL_ATTR
-#undef KERNEL_NAME
-#endif
+#define MOTE_KERNEL_FILE "free_update_kernel.inl"
+#include "kernel_variants.inl"
 
 using RangeFn = void (*)(ParticlePool&, const FreeUpdate&, std::uint8_t*, std::uint32_t, std::uint32_t, RangeOut&);
 
