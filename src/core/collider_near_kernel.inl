@@ -33,17 +33,17 @@ KERNEL_ATTR void KERNEL_NAME(near_pass)(const NearMap& m, const PathColumns& p, 
         const float loz = lesser(az, z[i]) - r, hiz = greater(az, z[i]) + r;
         // Masks as unsigned words, not bools: GCC 12 vectorises a bool made
         // from a gathered value in no vector mode.
-        const std::uint32_t wide = (hix - lox > limit) | (hiz - loz > limit) ? 1u : 0u;
+        const std::uint32_t wide = ((hix - lox > limit) | (hiz - loz > limit)) ? 1u : 0u;
         // The low corner's column from the padding (-1 .. n-1 on each axis is
         // in the map); floor by truncation and a correction below zero.
         const float fx = (lox - ox) * inv, fz = (loz - oz) * inv;
-        const std::uint32_t in = (fx >= -1.0f) & (fx < nx) & (fz >= -1.0f) & (fz < nz) ? 1u : 0u;
+        const std::uint32_t in = ((fx >= -1.0f) & (fx < nx) & (fz >= -1.0f) & (fz < nz)) ? 1u : 0u;
         const float cx = in != 0 ? fx : 0.0f, cz = in != 0 ? fz : 0.0f;
         const int tx = static_cast<int>(cx), tz = static_cast<int>(cz);
         const int lx = tx - (cx < static_cast<float>(tx) ? 1 : 0) + 1;
         const int lz = tz - (cz < static_cast<float>(tz) ? 1 : 0) + 1;
         const std::uint32_t column = static_cast<std::uint32_t>(lz) * px + static_cast<std::uint32_t>(lx);
-        const std::uint32_t meets = (loy <= high[column]) & (hiy >= low[column]) ? 1u : 0u;
+        const std::uint32_t meets = ((loy <= high[column]) & (hiy >= low[column])) ? 1u : 0u;
         const std::uint32_t live = Dead ? (dead[i] == 0 ? 1u : 0u) : 1u;
         flags[i - begin] = live & (wide | (in & meets));
     }

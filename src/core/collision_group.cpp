@@ -378,7 +378,7 @@ void update_group(CollisionGroup& g, float dt, const UpdateSettings& settings, S
         if (!prepare_update(*instance, dt, settings, m.update)) continue;
         const UpdateFrame* lead = g.joined.empty() ? nullptr : &g.joined.front().update.frame;
         if (joins(*instance, m.update.frame, lead)) {
-            g.joined.push_back(std::move(m));
+            g.joined.push_back(m);
             continue;
         }
         MotionOutcome motion = move_alone(*instance, m.update, settings);

@@ -27,9 +27,9 @@ using namespace detail;
 
 namespace {
 
-constexpr std::size_t kParticleBytes = std::size_t{8} * 4;  // seven f32 columns and the u32 id
-constexpr std::size_t kMinEmitterStateBytes = 100;          // far below any real one
-constexpr std::size_t kColliderPoseBytes = 2 * 7 * 4;       // two transforms of seven f32
+constexpr std::size_t kParticleBytes = std::size_t{8} * 4;          // seven f32 columns and the u32 id
+constexpr std::size_t kMinEmitterStateBytes = 100;                  // far below any real one
+constexpr std::size_t kColliderPoseBytes = std::size_t{2} * 7 * 4;  // two transforms of seven f32
 
 std::string format_seconds(double v) {
     if (std::isnan(v)) return "nan";
