@@ -65,10 +65,17 @@ void EventsLog::write_step(std::int64_t step, double time, const World& world, c
                         {"emitter", name}, {"particle", particle}, {"emitter_time", emitter_time}};
         };
         for (const HitEvent& h : e.hits) {
-            Json j = head("hit", h.particle, h.time);
+            const bool contact = h.other_particle != kNoParticle;  // particle-particle
+            Json j = head(contact ? "contact" : "hit", h.particle, h.time);
             j["position"] = vec(h.position), j["normal"] = vec(h.normal);
             j["normal_speed"] = h.normal_speed, j["impulse"] = h.impulse;
-            j["collider"] = index_of(built.colliders, h.collider);
+            if (contact) {
+                const std::int64_t other = index_of(built.ids, h.other_emitter);
+                j["other_emitter"] = other < 0 ? std::string() : scene.emitters[std::size_t(other)].name;
+                j["other_particle"] = h.other_particle;
+            } else {
+                j["collider"] = index_of(built.colliders, h.collider);
+            }
             put(j);
         }
         for (const DeathEvent& d : e.deaths) {

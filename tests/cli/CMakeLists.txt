@@ -372,6 +372,10 @@ mote_cli_test(run_export_reported EXIT 0 ARGS run --frames 6 --export ${out}/run
 add_test(NAME cli.run_events
          COMMAND ${CMAKE_COMMAND} -DMOTE=$<TARGET_FILE:mote> -DSCENE=${PROJECT_SOURCE_DIR}/tests/data/v3/showcase.scene.json
                  -DFILE=${out}/events.jsonl -P ${CMAKE_CURRENT_SOURCE_DIR}/check_events.cmake)
+# Particle-particle contacts between the two hoppers' grains, naming the other emitter.
+add_test(NAME cli.run_events_contacts
+         COMMAND ${CMAKE_COMMAND} -DMOTE=$<TARGET_FILE:mote> -DSCENE=${scenes}/two_hoppers.scene.json
+                 -DFILE=${out}/contacts.jsonl -DKINDS=contact -P ${CMAKE_CURRENT_SOURCE_DIR}/check_events.cmake)
 mote_cli_test(run_events_onto_scene EXIT 2 ARGS run ${scenes}/fountain.scene.json --events ${scenes}/fountain.scene.json
               STDERR "--events")
 mote_cli_test(run_force_needs_events EXIT 2 ARGS run --force STDERR "requires --events|--events is required|needs")
