@@ -91,7 +91,10 @@ CollisionParticles gather(CollisionGroup& g, const UpdateSettings& settings, flo
     CollisionParticles c;
     c.count = n;
     c.may_die = false;
-    bool same_friction = true;
+    bool same_friction = true;  // then the pairs' coefficients are the members' one pair
+    const Collider& first = g.joined.front().instance->active.physics.collider;
+    const float first_s = first.friction_between_particles ? first.static_friction : 0.0f;
+    const float first_d = first.friction_between_particles ? first.dynamic_friction : 0.0f;
     float max_radius = 0.0f;
     for (std::size_t k = 0; k < g.joined.size(); ++k) {
         Member& m = g.joined[k];
@@ -118,9 +121,6 @@ CollisionParticles gather(CollisionGroup& g, const UpdateSettings& settings, flo
         std::fill_n(g.static_friction.data() + o, count, mu_s);
         std::fill_n(g.dynamic_friction.data() + o, count, mu_d);
         std::fill_n(g.dead.data() + o, count, std::uint8_t{0});
-        const Collider& first = g.joined.front().instance->active.physics.collider;
-        const float first_s = first.friction_between_particles ? first.static_friction : 0.0f;
-        const float first_d = first.friction_between_particles ? first.dynamic_friction : 0.0f;
         same_friction = same_friction && mu_s == first_s && mu_d == first_d;
         c.static_friction = greater(c.static_friction, mu_s);
         c.dynamic_friction = greater(c.dynamic_friction, mu_d);
