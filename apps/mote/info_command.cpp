@@ -251,7 +251,9 @@ void print_text(const Json& info, const std::vector<std::string>& lines) {
     std::cout << info["file"].get<std::string>() << ": " << info["kind"].get<std::string>() << ", "
               << (info["encoding"] == "json" ? "JSON" : "binary") << ", version "
               << (info["version"].is_null() ? std::string("?") : std::to_string(info["version"].get<std::uint32_t>()))
-              << ", " << info["bytes"].get<std::uintmax_t>() << " bytes\n";
+              << ", " << info["bytes"].get<std::uintmax_t>() << " bytes"
+              << (info["generator"].is_null() ? std::string() : ", written by " + info["generator"].get<std::string>())
+              << "\n";
     for (const std::string& line : lines) std::cout << line << "\n";
 }
 
@@ -268,7 +270,11 @@ int info(const InfoOptions& o) {
     j["encoding"] = header->binary ? "binary" : "json";
     j["version"] = header->version ? Json(*header->version) : Json(nullptr);
     j["bytes"] = header->bytes;
+    j["generator"] = nullptr;  // the file's, once read (version 5)
     std::vector<std::string> lines;
+    auto set_generator = [&](const std::string& generator) {
+        if (!generator.empty()) j["generator"] = generator;
+    };
 
     auto list_emitters = [&](const Json& emitters, const SceneDesc& scene, const WorldState* state) {
         lines.push_back(std::to_string(scene.emitters.size()) +
@@ -299,6 +305,7 @@ int info(const InfoOptions& o) {
             const io::Loaded<io::EmitterFile> loaded = io::load_emitter_file(o.file);
             print_diagnostics(loaded.diagnostics);
             if (!loaded.ok()) return 1;
+            set_generator(loaded.generator);
             const EmitterDesc& d = *loaded.value->emitter;
             j["emitter"] = emitter_json(d);
             j["emitter"]["has_look"] = loaded.value->render != nullptr;
@@ -312,6 +319,7 @@ int info(const InfoOptions& o) {
             print_diagnostics(loaded.diagnostics);
             if (!loaded.ok()) return 1;
             const io::SceneFile& file = *loaded.value;
+            set_generator(loaded.generator);
             j["world"] = world_json(file.scene.world);
             j["has_view"] = file.has_view;
             j["emitters"] = scene_emitters(file.scene, &file.looks, nullptr);
@@ -327,6 +335,7 @@ int info(const InfoOptions& o) {
             print_diagnostics(loaded.diagnostics);
             if (!loaded.ok()) return 1;
             const io::Snapshot& s = *loaded.value;
+            set_generator(loaded.generator);
             std::size_t alive = 0;
             for (const EmitterState& e : s.state.emitters) alive += e.particles.x.size();
             j["time"] = s.time;

@@ -5,6 +5,11 @@
 
 #include <CLI/CLI.hpp>
 
+#include "mote/io/emitter_file.hpp"
+#include "mote/io/scene_file.hpp"
+#include "mote/io/snapshot_file.hpp"
+#include "mote/version.hpp"
+
 #include "bench_command.hpp"
 #include "convert_command.hpp"
 #include "export_command.hpp"
@@ -20,6 +25,11 @@ int main(int argc, char** argv) {
         "simulations; every subcommand has --help.",
         "mote"};
     app.require_subcommand(1);
+    // One version, CMake's project(VERSION); the files' formats have their own.
+    app.set_version_flag("--version", "mote " + std::string(mote::kVersion) + " (file formats: emitter version " +
+                                          std::to_string(mote::io::kEmitterVersion) + ", scene version " +
+                                          std::to_string(mote::io::kSceneVersion) + ", snapshot version " +
+                                          std::to_string(mote::io::kSnapshotVersion) + ")");
     app.footer(
         "Exit status: 0 success, 1 a failed check (a broken file, a write that failed), 2 bad usage.\n"
         "Files: *.emitter.json/.bin (one emitter), *.scene.json/.bin (a world and its emitters),\n"

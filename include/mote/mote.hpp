@@ -13,6 +13,7 @@
 #include "mote/thread_pool.hpp"
 #include "mote/validate.hpp"
 #include "mote/value.hpp"
+#include "mote/version.hpp"
 #include "mote/volume.hpp"
 #include "mote/world.hpp"
 #include "mote/world_state.hpp"

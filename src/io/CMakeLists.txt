@@ -6,6 +6,7 @@ find_package(assimp REQUIRED)
 
 add_library(mote_io
   angles.cpp
+  generator.cpp
   binary_fields.cpp
   binary_header.cpp
   diagnostic.cpp
@@ -26,15 +27,15 @@ add_library(mote_io
   snapshot_file.cpp
 )
 add_library(mote::io ALIAS mote_io)
-target_include_directories(mote_io
-  PUBLIC ${PROJECT_SOURCE_DIR}/include
-  PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_include_directories(mote_io PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 # Files hold render settings (RenderDesc, ViewDesc): mote::render_data, the
 # GL-free half of the renderer, built by src/render even when MOTE_SKIP leaves
 # out its OpenGL half.
 target_link_libraries(mote_io PUBLIC mote::core mote::render_data PRIVATE nlohmann_json::nlohmann_json assimp::assimp)
 target_compile_features(mote_io PUBLIC cxx_std_20)
 mote_target_defaults(mote_io)
+file(GLOB io_headers RELATIVE ${PROJECT_SOURCE_DIR}/include/mote CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/include/mote/io/*.hpp)
+mote_package_library(mote_io io HEADERS ${io_headers})
 
 # libFuzzer targets: clang only, on request (tests/fuzz/README.md).
 option(MOTE_BUILD_FUZZERS "Build the libFuzzer targets of the file parsers (clang only)" OFF)

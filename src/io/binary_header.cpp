@@ -8,6 +8,7 @@
 #include "mote/io/snapshot_file.hpp"
 
 #include "byte_io.hpp"
+#include "generator.hpp"
 
 namespace mote::io::detail {
 namespace {
@@ -43,7 +44,7 @@ std::string wrap_payload(const BinaryKind& kind, std::string_view payload) {
     out.u32(kEndianMarker);
     out.u64(payload.size());
     out.u32(crc32(payload));
-    out.u32(0);
+    out.u32(this_generator_word());
     out.raw(payload);
     return std::move(out.bytes());
 }
@@ -65,9 +66,9 @@ std::optional<Payload> unwrap_payload(std::string_view file, const BinaryKind& k
                       other.empty() ? "an unknown kind of file" : "a " + std::string(other) + " file");
     }
     ByteReader header(file.substr(8, kHeaderSize - 8), 8);
-    std::uint32_t version = 0, marker = 0, crc = 0, flags = 0;
+    std::uint32_t version = 0, marker = 0, crc = 0, generator = 0;
     std::uint64_t size = 0;
-    header.u32(version), header.u32(marker), header.u64(size), header.u32(crc), header.u32(flags);
+    header.u32(version), header.u32(marker), header.u64(size), header.u32(crc), header.u32(generator);
     if (marker == 0x04030201u) return refuse("big-endian files are not supported");
     if (marker != kEndianMarker) return refuse("damaged header: bad endianness marker", hex32(marker));
     if (version == 0) return refuse("version: must be at least 1", "0");
@@ -76,7 +77,10 @@ std::optional<Payload> unwrap_payload(std::string_view file, const BinaryKind& k
                           ", the newest version this build of Mote reads",
                       std::to_string(version));
     }
-    if (flags != 0) return refuse("damaged header: flags must be 0", hex32(flags));
+    // Before version 5 the last word was reserved flags, always 0.
+    if (version < 5 && generator != 0) {
+        return refuse("damaged header: its last word must be 0 before version 5", hex32(generator));
+    }
     const std::uint64_t actual = file.size() - kHeaderSize;
     if (size != actual) {
         return refuse(size > actual ? "truncated: the header announces " + std::to_string(size) + " payload bytes"
@@ -88,7 +92,7 @@ std::optional<Payload> unwrap_payload(std::string_view file, const BinaryKind& k
     if (computed != crc) {
         return refuse("damaged: the payload's CRC-32 must be " + hex32(crc) + " as the header says", hex32(computed));
     }
-    return Payload{payload, version};
+    return Payload{payload, version, generator_from_word(generator)};
 }
 
 }  // namespace mote::io::detail

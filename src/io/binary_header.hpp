@@ -6,7 +6,8 @@
 //  12  u32 0x01020304    endianness marker: always little-endian
 //  16  u64 payload size  bytes after the header
 //  24  u32 CRC-32        of the payload
-//  28  u32 flags         0 (reserved)
+//  28  u32 generator     the Mote version that wrote it, major << 16 | minor << 8 | patch
+//                        (version 5; 0 before)
 
 #include <cstdint>
 #include <optional>
@@ -38,6 +39,7 @@ std::string wrap_payload(const BinaryKind& kind, std::string_view payload);
 struct Payload {
     std::string_view bytes;
     std::uint32_t version;
+    std::string generator;  ///< "mote 0.1.0"; empty before version 5
 };
 
 /// Checks the header against `kind` and the payload against its size and

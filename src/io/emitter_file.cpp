@@ -24,6 +24,7 @@ Loaded<EmitterDesc> emission_only(Loaded<EmitterFile> loaded) {
     Loaded<EmitterDesc> out;
     if (loaded.value) out.value = std::move(*loaded.value->emitter);
     out.diagnostics = std::move(loaded.diagnostics);
+    out.generator = std::move(loaded.generator);
     return out;
 }
 
@@ -31,8 +32,7 @@ Loaded<EmitterDesc> emission_only(Loaded<EmitterFile> loaded) {
 
 std::string write_emitter_json(const EmitterFile& file) {
     Json root = Json::object();
-    root["format"] = "mote.emitter";
-    root["version"] = kEmitterVersion;
+    write_header(root, "mote.emitter", kEmitterVersion);
     JsonWriter writer(root);
     const EmitterDesc none;
     describe(writer, file.emitter != nullptr ? *file.emitter : none);
@@ -50,12 +50,14 @@ Loaded<EmitterFile> read_emitter_file_json(std::string_view text, const std::str
     std::optional<JsonDocument> doc = JsonDocument::parse(text, sink);
     if (!doc) return finish<EmitterFile>(sink, std::nullopt);
     JsonReader reader(*doc, sink, options);
-    const std::optional<std::uint32_t> version = read_header(reader, doc->root(), "mote.emitter", kEmitterVersion);
+    std::string generator;
+    const std::optional<std::uint32_t> version =
+        read_header(reader, doc->root(), "mote.emitter", kEmitterVersion, generator);
     if (!version) return finish<EmitterFile>(sink, std::nullopt);
     migrate(doc->mutable_root(), *version, emitter_migrations());
 
     EmitterFile file{std::make_shared<EmitterDesc>(), nullptr};
-    reader.read_object(doc->root(), "", {"$schema", "format", "version"}, [&] {
+    reader.read_object(doc->root(), "", kHeaderKeys, [&] {
         describe(reader, *file.emitter);
         if (const Json* look = reader.take_member("render")) {
             file.render = std::make_shared<render::RenderDesc>();
@@ -66,7 +68,7 @@ Loaded<EmitterFile> read_emitter_file_json(std::string_view text, const std::str
         reader.report(validate(*file.emitter));
         if (file.render != nullptr) reader.report(render::validate(*file.render, "render"));
     }
-    return finish<EmitterFile>(sink, std::move(file));
+    return finish<EmitterFile>(sink, std::move(file), std::move(generator));
 }
 
 Loaded<EmitterDesc> read_emitter_json(std::string_view text, const std::string& file_name, const ReadOptions& options) {
@@ -114,7 +116,7 @@ Loaded<EmitterFile> decode_emitter_file(std::string_view bytes, const std::strin
         report_problems(validate(*file.emitter), sink);
         if (file.render != nullptr) report_problems(render::validate(*file.render, "render"), sink);
     }
-    return finish<EmitterFile>(sink, std::move(file));
+    return finish<EmitterFile>(sink, std::move(file), payload->generator);
 }
 
 Loaded<EmitterDesc> decode_emitter(std::string_view bytes, const std::string& file_name, const ReadOptions& options) {

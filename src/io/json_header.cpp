@@ -1,7 +1,12 @@
 #include "json_header.hpp"
 
+#include "generator.hpp"
+
 namespace mote::io::detail {
 namespace {
+
+// Longer than any program's name and version; short enough for a report line.
+constexpr std::size_t kMaxGeneratorLength = 256;
 
 const Json* find_member(const Json& object, std::string_view key) {
     for (const auto& [name, value] : object.get_ref<const Json::object_t&>()) {
@@ -13,7 +18,7 @@ const Json* find_member(const Json& object, std::string_view key) {
 }  // namespace
 
 std::optional<std::uint32_t> read_header(JsonReader& reader, const Json& root, std::string_view format,
-                                         std::uint32_t current) {
+                                         std::uint32_t current, std::string& generator) {
     if (!root.is_object()) {
         reader.type_error(root, "", "the file must hold a JSON object");
         return std::nullopt;
@@ -46,8 +51,24 @@ std::optional<std::uint32_t> read_header(JsonReader& reader, const Json& root, s
             "must be at most " + std::to_string(current) + ", the newest version this build of Mote reads");
         ok = false;
     }
+    if (const Json* by = find_member(root, "generator")) {
+        if (!by->is_string() || by->get_ref<const std::string&>().size() > kMaxGeneratorLength) {
+            reader.type_error(*by, "generator",
+                              "must be a string of at most " + std::to_string(kMaxGeneratorLength) +
+                                  " characters: the program that wrote the file");
+            ok = false;
+        } else {
+            generator = by->get_ref<const std::string&>();
+        }
+    }
     if (!ok) return std::nullopt;
     return static_cast<std::uint32_t>(number);
+}
+
+void write_header(Json& root, std::string_view format, std::uint32_t version) {
+    root["format"] = format;
+    root["version"] = version;
+    root["generator"] = this_generator();
 }
 
 }  // namespace mote::io::detail

@@ -14,10 +14,11 @@ namespace mote::io::detail {
 
 /// The value unless errors were reported, and the diagnostics.
 template <typename T>
-Loaded<T> finish(DiagnosticSink& sink, std::optional<T> value) {
+Loaded<T> finish(DiagnosticSink& sink, std::optional<T> value, std::string generator = {}) {
     Loaded<T> loaded;
     if (!sink.has_errors()) loaded.value = std::move(value);
     loaded.diagnostics = sink.take();
+    loaded.generator = std::move(generator);
     return loaded;
 }
 

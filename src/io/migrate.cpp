@@ -43,8 +43,14 @@ void scene_2_to_3(Json& root) {
 // contact events; both are off by default, as version 3 meant.
 void version_3_to_4(Json&) {}
 
-constexpr std::array<JsonMigration, 3> kEmitterSteps{{{1, version_1_to_2}, {2, emitter_2_to_3}, {3, version_3_to_4}}};
-constexpr std::array<JsonMigration, 3> kSceneSteps{{{1, version_1_to_2}, {2, scene_2_to_3}, {3, version_3_to_4}}};
+// Version 5 added "generator", the program that wrote the file: nothing to
+// migrate, files before it simply have none.
+void version_4_to_5(Json&) {}
+
+constexpr std::array<JsonMigration, 4> kEmitterSteps{
+    {{1, version_1_to_2}, {2, emitter_2_to_3}, {3, version_3_to_4}, {4, version_4_to_5}}};
+constexpr std::array<JsonMigration, 4> kSceneSteps{
+    {{1, version_1_to_2}, {2, scene_2_to_3}, {3, version_3_to_4}, {4, version_4_to_5}}};
 static_assert(kEmitterSteps.size() == kEmitterVersion - 1, "one emitter migration per older version");
 static_assert(kSceneSteps.size() == kSceneVersion - 1, "one scene migration per older version");
 

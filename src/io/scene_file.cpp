@@ -29,7 +29,7 @@ public:
 
     void read(const Json& root, SceneFile& file) {
         SceneDesc& scene = file.scene;
-        r_.read_object(root, "", {"$schema", "format", "version"}, [&] {
+        r_.read_object(root, "", kHeaderKeys, [&] {
             r_.field("world", scene.world);
             if (const Json* view = r_.take_member("view")) file.has_view = r_.read(*view, "view", file.view);
             if (const Json* list = r_.take_member("emitters")) read_emitters(*list, scene.emitters, file.looks);
@@ -196,6 +196,7 @@ Loaded<SceneDesc> scene_only(Loaded<SceneFile> loaded) {
     Loaded<SceneDesc> out;
     if (loaded.value) out.value = std::move(loaded.value->scene);
     out.diagnostics = std::move(loaded.diagnostics);
+    out.generator = std::move(loaded.generator);
     return out;
 }
 
@@ -209,8 +210,7 @@ const std::shared_ptr<render::RenderDesc>& look_of(const SceneFile& file, std::s
 std::string write_scene_json(const SceneFile& file) {
     const SceneDesc& scene = file.scene;
     Json root = Json::object();
-    root["format"] = "mote.scene";
-    root["version"] = kSceneVersion;
+    write_header(root, "mote.scene", kSceneVersion);
     root["world"] = JsonWriter::to_json(scene.world);
     if (file.has_view) root["view"] = JsonWriter::to_json(file.view);
     Json list = Json::array();
@@ -252,13 +252,15 @@ Loaded<SceneFile> read_scene_file_json(std::string_view text, const std::string&
     std::optional<JsonDocument> doc = JsonDocument::parse(text, sink);
     if (!doc) return finish<SceneFile>(sink, std::nullopt);
     JsonReader reader(*doc, sink, options);
-    const std::optional<std::uint32_t> version = read_header(reader, doc->root(), "mote.scene", kSceneVersion);
+    std::string generator;
+    const std::optional<std::uint32_t> version =
+        read_header(reader, doc->root(), "mote.scene", kSceneVersion, generator);
     if (!version) return finish<SceneFile>(sink, std::nullopt);
     migrate(doc->mutable_root(), *version, scene_migrations());
 
     SceneFile file;
     SceneJsonReader(reader, resolve, meshes, options.validate).read(doc->root(), file);
-    return finish<SceneFile>(sink, std::move(file));
+    return finish<SceneFile>(sink, std::move(file), std::move(generator));
 }
 
 Loaded<SceneDesc> read_scene_json(std::string_view text, const std::string& file_name, const EmitterResolver& resolve,
@@ -297,7 +299,7 @@ Loaded<SceneFile> decode_scene_file(std::string_view bytes, const std::string& f
             report_problems(render::validate(*file.looks[k], element_path("emitters", k) + ".emitter.render"), sink);
         }
     }
-    return finish<SceneFile>(sink, std::move(file));
+    return finish<SceneFile>(sink, std::move(file), payload->generator);
 }
 
 Loaded<SceneDesc> decode_scene(std::string_view bytes, const std::string& file_name, const ReadOptions& options) {

@@ -251,7 +251,7 @@ Loaded<Snapshot> decode_snapshot(std::string_view bytes, const std::string& file
     }
     report_payload(in, sink);
     if (options.validate && !sink.has_errors()) report_problems(validate(snapshot), sink);
-    return finish<Snapshot>(sink, std::move(snapshot));
+    return finish<Snapshot>(sink, std::move(snapshot), payload->generator);
 }
 
 Loaded<Snapshot> load_snapshot(const std::filesystem::path& path, const ReadOptions& options) {

@@ -7,6 +7,7 @@
 #include "mote/io/hash.hpp"
 #include "mote/io/scene_file.hpp"
 #include "mote/io/snapshot_file.hpp"
+#include "mote/version.hpp"
 
 #include "byte_io.hpp"
 #include "random_desc.hpp"
@@ -23,7 +24,8 @@ ReadOptions unchecked() {
 std::string first_message(const std::vector<Diagnostic>& d) { return d.empty() ? "" : d[0].message(); }
 
 // A binary file with `payload` behind a header that is right about it.
-std::string with_header(std::string_view tag, std::uint32_t version, std::string_view payload) {
+std::string with_header(std::string_view tag, std::uint32_t version, std::string_view payload,
+                        std::uint32_t generator = 0) {
     detail::ByteWriter out;
     out.raw("MOTE");
     out.raw(tag);
@@ -31,7 +33,7 @@ std::string with_header(std::string_view tag, std::uint32_t version, std::string
     out.u32(0x01020304u);
     out.u64(payload.size());
     out.u32(crc32(payload));
-    out.u32(0);
+    out.u32(generator);
     out.raw(payload);
     return out.bytes();
 }
@@ -71,8 +73,18 @@ TEST(Binary, HeaderProblems) {
     wrong[12] = 0x01, wrong[13] = 0x02, wrong[14] = 0x03, wrong[15] = 0x04;
     EXPECT_EQ(message(wrong), "e.bin: big-endian files are not supported");
     const std::string payload = good.substr(32);
-    EXPECT_EQ(message(with_header("EMTR", 5, payload)),
-              "e.bin: version: must be at most 4, the newest version this build of Mote reads, got 5");
+    EXPECT_EQ(message(with_header("EMTR", 6, payload)),
+              "e.bin: version: must be at most 5, the newest version this build of Mote reads, got 6");
+    // The generator word was reserved flags, 0, before version 5.
+    EXPECT_EQ(message(with_header("EMTR", 4, payload, 0x10203u))
+                  .rfind("e.bin: damaged header: its last word must be 0 before version 5, got 0x", 0),
+              0u)
+        << message(with_header("EMTR", 4, payload, 0x10203u));
+    const Loaded<EmitterFile> named = decode_emitter_file(with_header("EMTR", 5, payload, 0x10203u), "e.bin");
+    ASSERT_TRUE(named.ok()) << named.report();
+    EXPECT_EQ(named.generator, "mote 1.2.3");
+    EXPECT_EQ(decode_emitter(with_header("EMTR", 5, payload), "e.bin").generator, "");
+    EXPECT_EQ(decode_emitter(good, "e.bin").generator, "mote " + std::string(kVersion));
     EXPECT_EQ(message(with_header("EMTR", 0, payload)), "e.bin: version: must be at least 1, got 0");
     EXPECT_EQ(message(good.substr(0, good.size() - 1)), "e.bin: truncated: the header announces " +
                                                             std::to_string(payload.size()) + " payload bytes, got " +
@@ -136,9 +148,12 @@ TEST(Binary, EveryTruncationIsRefusedCleanly) {
     EXPECT_TRUE(decode_scene(bytes, "s.bin").ok());
 }
 
+// Except in the generator word (bytes 28 to 31): it only says what wrote the
+// file, no reader acts on it, so any value reads.
 TEST(Binary, EveryBitFlipIsRefusedCleanly) {
     const std::string bytes = encode_emitter(EmitterDesc{});
     for (std::size_t bit = 0; bit < bytes.size() * 8; ++bit) {
+        if (bit / 8 >= 28 && bit / 8 < 32) continue;
         std::string damaged = bytes;
         damaged[bit / 8] = static_cast<char>(damaged[bit / 8] ^ (1 << (bit % 8)));
         const Loaded<EmitterDesc> back = decode_emitter(damaged, "e.bin");

@@ -88,8 +88,8 @@ TEST(EmitterJson, WritesEnumsByNameAnglesInDegreesAndKeysInDeclarationOrder) {
     EXPECT_EQ(j["physics"]["collider"]["mass"].dump(), R"({"value":1.0})");
     std::vector<std::string> keys;
     for (const auto& [key, value] : j.items()) keys.push_back(key);
-    EXPECT_EQ(keys, (std::vector<std::string>{"format", "version", "playback", "spawning", "instantiation", "space",
-                                              "physics", "seed", "events"}));
+    EXPECT_EQ(keys, (std::vector<std::string>{"format", "version", "generator", "playback", "spawning", "instantiation",
+                                              "space", "physics", "seed", "events"}));
 }
 
 TEST(EmitterJson, FloatsAreWrittenShortestAndReadExactly) {

@@ -3,6 +3,7 @@
 #include "samples.hpp"
 
 #include <filesystem>
+#include <regex>
 
 #include <gtest/gtest.h>
 
@@ -257,25 +258,61 @@ TEST(Samples, Version4FilesHoldTheirCollisionGroupAndContactEvents) {
     EXPECT_EQ(snapshot.value->scene, *scene.value);
 }
 
+// Version 4 files, written before the generator, have none; version 5 files
+// name the Mote that wrote them, in JSON and in the binary header alike.
+TEST(Samples, Version5FilesSayWhatWroteThem) {
+    EXPECT_TRUE(load_emitter(kData / "v4/fountain.emitter.bin").generator.empty());
+    EXPECT_TRUE(load_snapshot(kData / "v4/showcase.snapshot.bin").generator.empty());
+    const std::regex mote("mote [0-9]+\\.[0-9]+\\.[0-9]+");
+    ResourceCache cache;
+    for (const char* name : {"v5/fountain.emitter.json", "v5/fountain.emitter.bin"}) {
+        const Loaded<EmitterFile> file = load_emitter_file(kData / name);
+        ASSERT_TRUE(file.ok()) << file.report();
+        EXPECT_TRUE(std::regex_match(file.generator, mote)) << name << ": " << file.generator;
+    }
+    for (const char* name : {"v5/showcase.scene.json", "v5/showcase.scene.bin"}) {
+        const Loaded<SceneFile> file = load_scene_file(kData / name, cache);
+        ASSERT_TRUE(file.ok()) << file.report();
+        EXPECT_TRUE(std::regex_match(file.generator, mote)) << name << ": " << file.generator;
+    }
+    EXPECT_TRUE(std::regex_match(load_snapshot(kData / "v5/showcase.snapshot.bin").generator, mote));
+}
+
+// The sample as this build would write it: its generator replaced by this
+// build's (the JSON string, or the binary header's last word, outside the
+// checksum), so that the test still holds after Mote's version moves.
+std::string as_if_written_now(std::string bytes) {
+    const std::string written = write_emitter_json(EmitterDesc{});
+    const std::string key = "\"generator\": \"";
+    const std::size_t now = written.find(key);
+    const std::size_t at = bytes.find(key);
+    if (bytes.starts_with("MOTE")) {
+        bytes.replace(28, 4, encode_emitter(EmitterDesc{}).substr(28, 4));
+    } else if (at != std::string::npos && now != std::string::npos) {
+        const std::size_t end = bytes.find('"', at + key.size());
+        bytes.replace(at, end - at, written.substr(now, written.find('"', now + key.size()) - now));
+    }
+    return bytes;
+}
+
 // Writing the current version's samples again gives the same bytes: the
 // writers are stable. (Older versions migrate instead.)
 TEST(Samples, TheCurrentVersionIsWrittenAgainByteForByte) {
-    ASSERT_EQ(kEmitterVersion, 4u);
-    const std::filesystem::path current = kData / "v4";
+    ASSERT_EQ(kEmitterVersion, 5u);
+    const std::filesystem::path current = kData / "v5";
+    auto sample = [&](const char* name) { return as_if_written_now(testing::read_text(current / name)); };
     ResourceCache cache;
     for (const char* name : {"fountain.emitter.json", "sparks.emitter.json"}) {
-        EXPECT_EQ(write_emitter_json(*load_emitter(current / name).value), testing::read_text(current / name)) << name;
+        EXPECT_EQ(write_emitter_json(*load_emitter(current / name).value), sample(name)) << name;
     }
-    EXPECT_EQ(encode_emitter(*load_emitter(current / "fountain.emitter.bin").value),
-              testing::read_text(current / "fountain.emitter.bin"));
+    EXPECT_EQ(encode_emitter(*load_emitter(current / "fountain.emitter.bin").value), sample("fountain.emitter.bin"));
     EXPECT_EQ(write_scene_json(*load_scene(current / "showcase.scene.json", cache).value),
-              testing::read_text(current / "showcase.scene.json"));
-    EXPECT_EQ(encode_scene(*load_scene(current / "showcase.scene.bin", cache).value),
-              testing::read_text(current / "showcase.scene.bin"));
+              sample("showcase.scene.json"));
+    EXPECT_EQ(encode_scene(*load_scene(current / "showcase.scene.bin", cache).value), sample("showcase.scene.bin"));
     const std::string snapshot = testing::read_text(current / "showcase.snapshot.bin");
     const Loaded<Snapshot> loaded = decode_snapshot(snapshot, "showcase.snapshot.bin");
     ASSERT_TRUE(loaded.ok());
-    EXPECT_EQ(encode_snapshot(*loaded.value), snapshot);
+    EXPECT_EQ(encode_snapshot(*loaded.value), sample("showcase.snapshot.bin"));
 }
 
 }  // namespace

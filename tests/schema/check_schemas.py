@@ -137,10 +137,11 @@ def check_documented(root, schemas, report):
 
 def check_copies(schemas, report):
     emitter = schemas[EMITTER_SCHEMA]
-    fields = {k: v for k, v in emitter["properties"].items() if k not in ("$schema", "format", "version")}
+    header = ("$schema", "format", "version", "generator")
+    fields = {k: v for k, v in emitter["properties"].items() if k not in header}
     if fields != emitter["$defs"]["emitter"]["properties"]:
         report.fail(f"{EMITTER_SCHEMA}: $defs/emitter/properties must equal the file's properties less "
-                    "$schema, format and version (an inline emitter is an emitter file's fields)")
+                    "$schema, format, version and generator (an inline emitter is an emitter file's fields)")
 
 
 def write_cases(work, name, base, walker, validators):

@@ -38,6 +38,9 @@ template <typename T>
 struct Loaded {
     std::optional<T> value;
     std::vector<Diagnostic> diagnostics;
+    /// What wrote the file, as it says ("mote 0.1.0"); empty before format
+    /// version 5 and for what is not a file. Writers always write this build's.
+    std::string generator;
 
     bool ok() const { return value.has_value(); }
     bool has_errors() const {

@@ -18,7 +18,7 @@
 
 namespace mote::io {
 
-inline constexpr std::uint32_t kSnapshotVersion = 4;
+inline constexpr std::uint32_t kSnapshotVersion = 5;
 
 struct Snapshot {
     SceneDesc scene;
