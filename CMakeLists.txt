@@ -6,10 +6,13 @@ set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 
-option(MOTE_BUILD_TESTS "Build the test suite" ON)
-option(MOTE_BUILD_APPS "Build the mote command-line tool" ON)
-option(MOTE_BUILD_EDITOR "Build mote-editor (GLFW + Dear ImGui; needs the renderer)" ON)
-option(MOTE_BUILD_BENCHMARKS "Build the Google Benchmark microbenchmarks" ON)
+# As a subproject (add_subdirectory, FetchContent) Mote builds only its
+# libraries unless the host asks for more.
+option(MOTE_BUILD_TESTS "Build the test suite" ${PROJECT_IS_TOP_LEVEL})
+option(MOTE_BUILD_APPS "Build the mote command-line tool" ${PROJECT_IS_TOP_LEVEL})
+option(MOTE_BUILD_EDITOR "Build mote-editor (GLFW + Dear ImGui; needs the renderer)" ${PROJECT_IS_TOP_LEVEL})
+option(MOTE_BUILD_BENCHMARKS "Build the Google Benchmark microbenchmarks" ${PROJECT_IS_TOP_LEVEL})
+option(MOTE_INSTALL "Install rules and the CMake package (find_package(mote))" ${PROJECT_IS_TOP_LEVEL})
 option(MOTE_WARNINGS_AS_ERRORS "Treat compiler warnings as errors" OFF)
 # Off by default so binaries run on any x86-64. On: wider vectors (AVX2, AVX-512)
 # for this machine only. Results stay the same bits: contraction into FMA is off
@@ -24,6 +27,7 @@ endif()
 
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
 include(MoteWarnings)
+include(MotePackage)
 
 if(MOTE_SANITIZE)
   add_compile_options(-fsanitize=${MOTE_SANITIZE} -fno-omit-frame-pointer -fno-sanitize-recover=all)
@@ -48,6 +52,8 @@ endif()
 if(MOTE_BUILD_EDITOR AND TARGET mote::render AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/apps/editor/CMakeLists.txt)
   add_subdirectory(apps/editor)
 endif()
+
+mote_install_package()
 
 if(MOTE_BUILD_BENCHMARKS)
   add_subdirectory(benchmarks)

@@ -11,6 +11,10 @@ function(mote_target_defaults target)
   target_compile_options(${target} PRIVATE -Wall -Wextra -Wpedantic -Wshadow -Wconversion
                                            -Wno-sign-conversion -ffp-contract=off
                                            -fno-math-errno -fno-trapping-math -fopenmp-simd)
+  # The libraries are position-independent (MotePackage.cmake). Without
+  # semantic interposition, calls inside a library stay direct and
+  # inlinable, as in the executables' PIE code: -fPIC then costs nothing.
+  target_compile_options(${target} PRIVATE -fno-semantic-interposition)
   if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
     # GCC 12 reports -Wrestrict on std::string concatenation at -O3: a false
     # positive in libstdc++ (GCC bug 105329), fixed in GCC 13.

@@ -13,6 +13,8 @@ packages=(
   libepoxy-dev libegl-dev libgl-dev libegl1-mesa-dev libgl1-mesa-dri libstb-dev
   # editor: a GLFW window with Dear ImGui (its GLFW and OpenGL 3 backends are in libimgui.a); Xvfb for its smoke test
   libglfw3-dev libimgui-dev xvfb xauth
+  # packaging: cpack's .deb reads the binaries' library needs with dpkg-shlibdeps (and file)
+  dpkg-dev file
   # tests: the schemas' ranges (tests/schema, a standard JSON Schema validator, draft 2020-12) and the golden hashes
   python3 python3-jsonschema
 )

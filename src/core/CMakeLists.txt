@@ -41,9 +41,12 @@ add_library(mote_core
 )
 add_library(mote::core ALIAS mote_core)
 target_include_directories(mote_core
-  PUBLIC ${PROJECT_SOURCE_DIR}/include
+  PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include> $<BUILD_INTERFACE:${PROJECT_BINARY_DIR}/include>
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 find_package(Threads REQUIRED)
 target_link_libraries(mote_core PUBLIC glm::glm PRIVATE Threads::Threads)
 target_compile_features(mote_core PUBLIC cxx_std_20)
 mote_target_defaults(mote_core)
+# The public headers: include/mote/*.hpp, with the generated version.hpp.
+file(GLOB core_headers RELATIVE ${PROJECT_SOURCE_DIR}/include/mote CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/include/mote/*.hpp)
+mote_package_library(mote_core core HEADERS ${core_headers})

@@ -83,7 +83,8 @@ configure_file(${generated}.new ${generated} COPYONLY)  # rewritten only when it
 add_library(mote_presets presets.cpp ${generated})
 add_library(mote::presets ALIAS mote_presets)
 target_include_directories(mote_presets
-  PUBLIC ${PROJECT_SOURCE_DIR}/include
+  PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_features(mote_presets PUBLIC cxx_std_20)
 mote_target_defaults(mote_presets)
+mote_package_library(mote_presets presets HEADERS presets/presets.hpp)

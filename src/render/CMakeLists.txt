@@ -16,14 +16,19 @@ add_library(mote::render_data ALIAS mote_render_data)
 target_include_directories(mote_render_data PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(mote_render_data PUBLIC mote::core)
 mote_target_defaults(mote_render_data)
+mote_package_library(mote_render_data render_data HEADERS
+  render/camera.hpp render/curve.hpp render/debug_lines.hpp render/particle_look.hpp render/render_desc.hpp
+  render/view_desc.hpp)
 
 # The OpenGL half, unless MOTE_SKIP names render.
 if("render" IN_LIST MOTE_SKIP)
   return()
 endif()
 find_package(PkgConfig REQUIRED)
-pkg_check_modules(EPOXY REQUIRED IMPORTED_TARGET epoxy)
-pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
+# Named mote_* so that moteConfig.cmake can make the same targets in a host
+# without meeting the host's own.
+pkg_check_modules(mote_epoxy REQUIRED IMPORTED_TARGET epoxy)
+pkg_check_modules(mote_stb REQUIRED IMPORTED_TARGET stb)
 add_library(mote_render
   image.cpp
   egl_context.cpp
@@ -39,5 +44,6 @@ add_library(mote_render
 )
 add_library(mote::render ALIAS mote_render)
 target_include_directories(mote_render PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(mote_render PUBLIC mote::render_data PRIVATE PkgConfig::EPOXY PkgConfig::STB ${CMAKE_DL_LIBS})
+target_link_libraries(mote_render PUBLIC mote::render_data PRIVATE PkgConfig::mote_epoxy PkgConfig::mote_stb ${CMAKE_DL_LIBS})
 mote_target_defaults(mote_render)
+mote_package_library(mote_render render HEADERS render/context.hpp render/image.hpp render/renderer.hpp)
