@@ -1,6 +1,7 @@
 // Scenes and emitter files through mote::io, and the world settings a scene
 // stores, with the names `mote run`'s options use.
 
+#include <nanobind/stl/filesystem.h>
 #include <nanobind/stl/optional.h>
 #include <nanobind/stl/string.h>
 #include <nanobind/stl/vector.h>
@@ -30,15 +31,15 @@ io::ReadOptions read_options(bool strict) {
     return options;
 }
 
-PyScene load_scene(const std::string& path, bool strict) {
+PyScene load_scene(const std::filesystem::path& path, bool strict) {
     io::ResourceCache cache;
     io::Loaded<io::SceneFile> loaded = io::load_scene_file(path, cache, read_options(strict));
     if (!loaded.ok()) throw_failure(loaded.diagnostics);
     warn(loaded.diagnostics);
-    return {std::move(*loaded.value), path, fs::path(path).parent_path()};
+    return {std::move(*loaded.value), path.string(), path.parent_path()};
 }
 
-PyEmitter load_emitter(const std::string& path, bool strict) {
+PyEmitter load_emitter(const std::filesystem::path& path, bool strict) {
     io::Loaded<io::EmitterFile> loaded = io::load_emitter_file(path, read_options(strict));
     if (!loaded.ok()) throw_failure(loaded.diagnostics);
     warn(loaded.diagnostics);
@@ -109,7 +110,7 @@ void bind_emitter(nb::module_& m) {
              })
         .def(
             "save",
-            [](const PyEmitter& e, const std::string& path, bool binary) {
+            [](const PyEmitter& e, const std::filesystem::path& path, bool binary) {
                 const io::SaveResult saved = io::save_emitter(path, io::EmitterFile{e.desc, e.render},
                                                               binary ? io::Format::binary : io::Format::json);
                 if (!saved.ok()) throw UsageError("EmitterDesc.save: " + saved.error);
@@ -186,7 +187,7 @@ void bind_scene(nb::module_& m) {
             "threads the scene asks for (None: the default, 1)")
         .def(
             "save",
-            [](const PyScene& s, const std::string& path, bool binary) {
+            [](const PyScene& s, const std::filesystem::path& path, bool binary) {
                 const io::SaveResult saved =
                     io::save_scene(path, s.file, binary ? io::Format::binary : io::Format::json);
                 if (!saved.ok()) throw UsageError("Scene.save: " + saved.error);

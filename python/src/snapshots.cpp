@@ -3,6 +3,7 @@
 // into the same world, saved to and loaded from snapshot files, and resumed
 // into a new world as `mote run --resume` does, bit for bit.
 
+#include <nanobind/stl/filesystem.h>
 #include <nanobind/stl/optional.h>
 #include <nanobind/stl/string.h>
 #include <nanobind/stl/vector.h>
@@ -85,7 +86,7 @@ void resume(PyWorld* self, const PySnapshot& s, std::optional<std::uint32_t> thr
     }
 }
 
-PySnapshot load(const std::string& path, double dt) {
+PySnapshot load(const std::filesystem::path& path, double dt) {
     io::Loaded<io::Snapshot> loaded = io::load_snapshot(path);
     if (!loaded.ok()) throw_failure(loaded.diagnostics);
     warn(loaded.diagnostics);
@@ -104,9 +105,9 @@ void bind_snapshots(nb::module_& m, WorldClass& world) {
         .def_ro("frame", &PySnapshot::frame)
         .def(
             "save",
-            [](const PySnapshot& s, const std::string& path) {
+            [](const PySnapshot& s, const std::filesystem::path& path) {
                 const std::vector<Problem> problems = io::validate(s.snapshot);
-                if (!problems.empty()) throw_problems(path, problems);
+                if (!problems.empty()) throw_problems(path.string(), problems);
                 const io::SaveResult saved = io::save_snapshot(path, s.snapshot);
                 if (!saved.ok()) throw UsageError("Snapshot.save: " + saved.error);
             },
