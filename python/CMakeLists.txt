@@ -59,4 +59,6 @@ if(TARGET mote::render)
   target_compile_definitions(_mote PRIVATE MOTE_PYTHON_WITH_RENDER)
 endif()
 
-install(TARGETS _mote LIBRARY DESTINATION .)
+# A component of its own: the wheel takes only it (pyproject.toml's
+# install.components), never what the libraries' own install rules add.
+install(TARGETS _mote LIBRARY DESTINATION . COMPONENT python)

@@ -15,6 +15,8 @@ packages=(
   libglfw3-dev libimgui-dev xvfb xauth
   # tests: the schemas' ranges (tests/schema, a standard JSON Schema validator, draft 2020-12) and the golden hashes
   python3 python3-jsonschema
+  # the Python bindings (scripts/check-python.sh): a virtual environment and the headers to build against
+  python3-venv python3-dev
 )
 
 missing=()

@@ -18,7 +18,7 @@ namespace {
 [[noreturn]] void throw_usage(const char* message) { throw UsageError(message); }
 
 // The exception classes live in Python (mote/_errors.py) so that they can be
-// subclassed, pickled and documented like any other; looked up when raised.
+// subclassed and documented like any other; looked up when raised.
 nb::object error_class(const char* name) { return nb::module_::import_("mote._errors").attr(name); }
 
 void translate(const std::exception_ptr& thrown, void*) {

@@ -51,6 +51,9 @@ struct PyWorld {
     double time = 0.0;                ///< the scene clock (unit: s)
     std::int64_t frame = 0;           ///< frames stepped
     std::uint32_t threads = 1;        ///< threads stepping the world
+    /// step() and run() let go of the GIL: another Python thread may call in
+    /// meanwhile, and must be refused rather than race the step.
+    bool stepping = false;
 
     World& world() { return built.world; }
     const World& world() const { return built.world; }
@@ -58,6 +61,8 @@ struct PyWorld {
     /// UsageError, naming `function`, when it names none that is alive.
     EmitterId resolve(nanobind::handle emitter, const char* function) const;
     const Instance& instance(EmitterId id) const;
+    /// UsageError while another Python thread is stepping this world.
+    void check_idle(const char* function) const;
     /// One frame as `mote run` steps it: parent and collider motion at the
     /// scene clock, World::step(dt), the clock on.
     StepResult step(float dt);

@@ -65,6 +65,7 @@ render::RenderDesc look_of(const Instance& i, const fs::path& folder) {
 
 Pixels draw(PyRenderer& r, PyWorld& w, std::optional<float> yaw, std::optional<float> pitch,
             std::optional<float> distance) {
+    w.check_idle("Renderer.render");
     render::ViewDesc view = w.source.file.view;
     constexpr float degrees = std::numbers::pi_v<float> / 180.0f;
     if (yaw) view.camera.yaw = *yaw * degrees;

@@ -24,6 +24,7 @@ namespace mote::python {
 namespace {
 
 PySnapshot take(const PyWorld& w) {
+    w.check_idle("World.snapshot");
     return {io::take_snapshot(w.source.file.scene, w.world(), w.time), w.instances, w.frame};
 }
 
@@ -56,6 +57,7 @@ void adopt(PyWorld& w, const PySnapshot& s, const std::vector<EmitterId>& ids) {
 }
 
 void restore(PyWorld& w, const PySnapshot& s) {
+    w.check_idle("World.restore");
     std::vector<EmitterId> ids;
     const std::vector<Problem> problems = w.world().restore_state(s.snapshot.state, &ids);
     if (!problems.empty()) throw_problems("World.restore", problems);

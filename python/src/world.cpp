@@ -30,7 +30,16 @@ const Instance& PyWorld::instance(EmitterId id) const {
     throw UsageError(describe(id) + " is not an instance of this world");
 }
 
+void PyWorld::check_idle(const char* function) const {
+    if (stepping) {
+        throw UsageError(std::string(function) +
+                         ": the world is stepping on another thread (a World is used from one "
+                         "thread at a time)");
+    }
+}
+
 EmitterId PyWorld::resolve(nb::handle emitter, const char* function) const {
+    check_idle(function);
     if (nb::isinstance<nb::str>(emitter)) {
         const std::string name = nb::cast<std::string>(emitter);
         const Instance* found = nullptr;
@@ -113,13 +122,28 @@ nb::dict step_result(const StepResult& r) {
     return d;
 }
 
-// Every frame of a run with the GIL released: other Python threads go on
-// while the world steps on its own threads.
+// Frames are stepped with the GIL released, so other Python threads go on
+// meanwhile; the world is marked busy (under the GIL) for as long.
+class Stepping {
+public:
+    Stepping(PyWorld& w, const char* function) : w_(w) {
+        w.check_idle(function);
+        w.stepping = true;
+    }
+    ~Stepping() { w_.stepping = false; }
+    Stepping(const Stepping&) = delete;
+    Stepping& operator=(const Stepping&) = delete;
+
+private:
+    PyWorld& w_;
+};
+
 nb::dict run(PyWorld& w, std::int64_t frames, double dt) {
     if (frames < 0) throw UsageError("World.run: frames must be >= 0, got " + std::to_string(frames));
     const float step_dt = checked_dt(dt, "World.run");
     StepResult total;
     {
+        Stepping busy(w, "World.run");
         nb::gil_scoped_release unlocked;
         for (std::int64_t k = 0; k < frames; ++k) {
             const StepResult r = w.step(step_dt);
@@ -136,6 +160,7 @@ using Playback = void (World::*)(EmitterId);
 // Per instance with an emitter, the whole world without.
 void playback(PyWorld& w, nb::handle emitter, Playback each, void (World::*all)(), const char* function) {
     if (emitter.is_none()) {
+        w.check_idle(function);
         (w.world().*all)();
     } else {
         (w.world().*each)(w.resolve(emitter, function));
@@ -175,6 +200,7 @@ WorldClass bind_world(nb::module_& m) {
                 const float step_dt = checked_dt(dt, "World.step");
                 StepResult r;
                 {
+                    Stepping busy(w, "World.step");
                     nb::gil_scoped_release unlocked;
                     r = w.step(step_dt);
                 }
@@ -183,7 +209,11 @@ WorldClass bind_world(nb::module_& m) {
             nb::arg("dt") = 1.0f / 60.0f, "one frame of dt seconds (views taken before are no longer valid)")
         .def("run", &run, nb::arg("frames"), nb::arg("dt") = 1.0f / 60.0f, "`frames` frames of dt, as `mote run`")
         .def(
-            "state_hash", [](const PyWorld& w) { return w.world().state_hash(); },
+            "state_hash",
+            [](const PyWorld& w) {
+                w.check_idle("World.state_hash");
+                return w.world().state_hash();
+            },
             "the determinism hash, as `mote run` prints it (format(h, '016x'))")
         .def(
             "emitters",
@@ -210,6 +240,7 @@ WorldClass bind_world(nb::module_& m) {
         .def(
             "create_emitter",
             [](PyWorld& w, const PyEmitter& e, const std::string& name, std::array<float, 3> position) {
+                w.check_idle("World.create_emitter");
                 if (e.desc == nullptr) throw UsageError("World.create_emitter: the emitter is empty");
                 std::vector<Problem> problems = validate(*e.desc);
                 if (!problems.empty()) throw_problems("World.create_emitter", problems);

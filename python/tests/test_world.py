@@ -85,3 +85,22 @@ def test_a_seed_changes_the_run_and_the_json_round_trips():
     assert a.state_hash() != b.state_hash()
     again = mote.EmitterDesc.from_json(scene.emitter(0).to_json())
     assert again.seed == 99
+
+
+def test_another_thread_is_refused_while_the_world_steps():
+    import threading
+    scene = mote.open_scene(ROOT / "scenes" / "sand_box.scene.json")
+    reference = mote.World(scene, threads=1)
+    reference.run(120)
+    world = mote.World(scene, threads=1)
+    worker = threading.Thread(target=world.run, args=(120,))
+    worker.start()
+    refused = False
+    while worker.is_alive() and not refused:  # run() lets go of the GIL, so this loop goes on meanwhile
+        try:
+            world.stats("sand")
+        except mote.UsageError as e:
+            refused = "another thread" in str(e)
+    worker.join()
+    assert refused
+    assert world.state_hash() == reference.state_hash()
