@@ -59,6 +59,15 @@ if(TARGET mote::render)
   target_compile_definitions(_mote PRIVATE MOTE_PYTHON_WITH_RENDER)
 endif()
 
+# Type hints for the extension (_mote.pyi, nanobind's stub generator run on
+# the module just built), so editors and type checkers know its signatures.
+nanobind_add_stub(_mote_stub
+  MODULE _mote
+  OUTPUT _mote.pyi
+  PYTHON_PATH $<TARGET_FILE_DIR:_mote>
+  DEPENDS _mote)
+
 # A component of its own: the wheel takes only it (pyproject.toml's
 # install.components), never what the libraries' own install rules add.
 install(TARGETS _mote LIBRARY DESTINATION . COMPONENT python)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/_mote.pyi DESTINATION . COMPONENT python)
