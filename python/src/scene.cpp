@@ -88,8 +88,7 @@ UpdateMode parse_mode(const std::string& text) {
                              "update_mode");
 }
 
-// The world's settings as properties of the Scene; bad values are caught
-// when a World is built from it (validate(scene)), as with a file.
+// One numeric world setting as a read-write property of the Scene.
 template <typename Field>
 void setting(nb::class_<PyScene>& c, const char* name, Field WorldSettings::*field, const char* doc) {
     c.def_prop_rw(
@@ -129,6 +128,43 @@ void bind_emitter(nb::module_& m) {
           "An emitter file, JSON or binary; ValidationError lists every problem");
 }
 
+// The world's settings as properties of the Scene, with `mote run`'s names
+// for the choices; bad values are caught when a World is built from it.
+void bind_world_settings(nb::class_<PyScene>& scene) {
+    scene
+        .def_prop_rw(
+            "update_mode", [](const PyScene& s) { return std::string(to_string(s.file.scene.world.update_mode)); },
+            [](PyScene& s, const std::string& mode) { s.file.scene.world.update_mode = parse_mode(mode); },
+            "engine_par, fixed_update or fixed_time_step (`mote run --mode`)")
+        .def_prop_rw(
+            "solver", [](const PyScene& s) { return std::string(to_string(s.file.scene.world.solver)); },
+            [](PyScene& s, const std::string& name) {
+                s.file.scene.world.solver = parse<SolverKind>(
+                    name, {{"reference", SolverKind::reference}, {"grid", SolverKind::grid}}, "solver");
+            },
+            "reference or grid")
+        .def_prop_rw(
+            "collision_scheme",
+            [](const PyScene& s) { return std::string(to_string(s.file.scene.world.collision_scheme)); },
+            [](PyScene& s, const std::string& name) {
+                s.file.scene.world.collision_scheme = parse<CollisionScheme>(
+                    name, {{"gauss_seidel", CollisionScheme::gauss_seidel}, {"jacobi", CollisionScheme::jacobi}},
+                    "collision_scheme");
+            },
+            "gauss_seidel or jacobi")
+        .def_prop_rw(
+            "threads", [](const PyScene& s) { return s.file.scene.world.threads; },
+            [](PyScene& s, std::optional<std::uint32_t> n) { s.file.scene.world.threads = n; },
+            "threads the scene asks for (None: the default, 1)");
+    setting(scene, "fixed_dt", &SceneWorld::fixed_dt, "(unit: s)");
+    setting(scene, "max_substeps", &SceneWorld::max_substeps, "fixed steps one step may consume");
+    setting(scene, "collision_iterations", &SceneWorld::collision_iterations, "`mote run --iterations`");
+    setting(scene, "collision_substeps", &SceneWorld::collision_substeps, "`mote run --substeps`");
+    setting(scene, "max_collision_substeps", &SceneWorld::max_collision_substeps, "for fast pairs");
+    setting(scene, "restitution_threshold", &SceneWorld::restitution_threshold, "(unit: m/s)");
+    setting(scene, "max_depenetration_speed", &SceneWorld::max_depenetration_speed, "(unit: m/s)");
+}
+
 }  // namespace
 
 void bind_scene(nb::module_& m) {
@@ -161,30 +197,6 @@ void bind_scene(nb::module_& m) {
                 }
             },
             nb::arg("seed"), "every emitter's seed, as `mote run --seed`")
-        .def_prop_rw(
-            "update_mode", [](const PyScene& s) { return std::string(to_string(s.file.scene.world.update_mode)); },
-            [](PyScene& s, const std::string& mode) { s.file.scene.world.update_mode = parse_mode(mode); },
-            "engine_par, fixed_update or fixed_time_step (`mote run --mode`)")
-        .def_prop_rw(
-            "solver", [](const PyScene& s) { return std::string(to_string(s.file.scene.world.solver)); },
-            [](PyScene& s, const std::string& name) {
-                s.file.scene.world.solver = parse<SolverKind>(
-                    name, {{"reference", SolverKind::reference}, {"grid", SolverKind::grid}}, "solver");
-            },
-            "reference or grid")
-        .def_prop_rw(
-            "collision_scheme",
-            [](const PyScene& s) { return std::string(to_string(s.file.scene.world.collision_scheme)); },
-            [](PyScene& s, const std::string& name) {
-                s.file.scene.world.collision_scheme = parse<CollisionScheme>(
-                    name, {{"gauss_seidel", CollisionScheme::gauss_seidel}, {"jacobi", CollisionScheme::jacobi}},
-                    "collision_scheme");
-            },
-            "gauss_seidel or jacobi")
-        .def_prop_rw(
-            "threads", [](const PyScene& s) { return s.file.scene.world.threads; },
-            [](PyScene& s, std::optional<std::uint32_t> n) { s.file.scene.world.threads = n; },
-            "threads the scene asks for (None: the default, 1)")
         .def(
             "save",
             [](const PyScene& s, const std::filesystem::path& path, bool binary) {
@@ -193,13 +205,7 @@ void bind_scene(nb::module_& m) {
                 if (!saved.ok()) throw UsageError("Scene.save: " + saved.error);
             },
             nb::arg("path"), nb::arg("binary") = false);
-    setting(scene, "fixed_dt", &SceneWorld::fixed_dt, "(unit: s)");
-    setting(scene, "max_substeps", &SceneWorld::max_substeps, "fixed steps one step may consume");
-    setting(scene, "collision_iterations", &SceneWorld::collision_iterations, "`mote run --iterations`");
-    setting(scene, "collision_substeps", &SceneWorld::collision_substeps, "`mote run --substeps`");
-    setting(scene, "max_collision_substeps", &SceneWorld::max_collision_substeps, "for fast pairs");
-    setting(scene, "restitution_threshold", &SceneWorld::restitution_threshold, "(unit: m/s)");
-    setting(scene, "max_depenetration_speed", &SceneWorld::max_depenetration_speed, "(unit: m/s)");
+    bind_world_settings(scene);
     m.def("load_scene", &load_scene, nb::arg("path"), nb::arg("strict") = false,
           "A scene file, JSON or binary, with the emitter and mesh files it names; ValidationError lists every "
           "problem");

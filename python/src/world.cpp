@@ -6,6 +6,7 @@
 #include <nanobind/stl/string.h>
 #include <nanobind/stl/vector.h>
 
+#include <array>
 #include <cmath>
 #include <optional>
 #include <string>
@@ -182,31 +183,45 @@ void bind_ids(nb::module_& m) {
         .def("__repr__", &describe);
 }
 
-}  // namespace
+StepResult step_once(PyWorld& w, double dt) {
+    const float step_dt = checked_dt(dt, "World.step");
+    Stepping busy(w, "World.step");
+    nb::gil_scoped_release unlocked;
+    return w.step(step_dt);
+}
 
-WorldClass bind_world(nb::module_& m) {
-    bind_ids(m);
-    return nb::class_<PyWorld>(m, "World", "A world playing a scene, stepped as `mote run` steps it")
-        .def("__init__", &build, nb::arg("scene"), nb::arg("threads") = nb::none(), nb::arg("play") = true,
-             "Builds the scene's instances, colliders and volumes and plays it. threads: worker threads, the "
-             "calling one included (0: one per core; None: the scene's setting); results are the same bits "
-             "whatever the count")
-        .def_ro("time", &PyWorld::time, "the scene clock (unit: s)")
+EmitterId create_emitter(PyWorld& w, const PyEmitter& e, const std::string& name, std::array<float, 3> position) {
+    w.check_idle("World.create_emitter");
+    if (e.desc == nullptr) throw UsageError("World.create_emitter: the emitter is empty");
+    // An instance simulates its last valid desc; a new one has none to fall back on.
+    const std::vector<Problem> problems = validate(*e.desc);
+    if (!problems.empty()) throw_problems("World.create_emitter", problems);
+    Transform t;
+    t.position = {position[0], position[1], position[2]};
+    const EmitterId id = w.world().create_emitter(e.desc, t);
+    w.instances.push_back({id, name, e.render, false});
+    return id;
+}
+
+// The scene's instances stay: their places in the scene are what scripted
+// motion, snapshots and events refer to.
+void destroy_emitter(PyWorld& w, nb::handle e) {
+    const EmitterId id = w.resolve(e, "World.destroy_emitter");
+    if (w.instance(id).from_scene) {
+        throw UsageError("World.destroy_emitter: " + describe(id) +
+                         " is one of the scene's instances (stop it instead)");
+    }
+    w.world().destroy_emitter(id);
+    std::erase_if(w.instances, [id](const Instance& i) { return i.id == id; });
+}
+
+void bind_stepping(WorldClass& world) {
+    world.def_ro("time", &PyWorld::time, "the scene clock (unit: s)")
         .def_ro("frame", &PyWorld::frame, "frames stepped")
         .def_ro("threads", &PyWorld::threads)
         .def(
-            "step",
-            [](PyWorld& w, double dt) {
-                const float step_dt = checked_dt(dt, "World.step");
-                StepResult r;
-                {
-                    Stepping busy(w, "World.step");
-                    nb::gil_scoped_release unlocked;
-                    r = w.step(step_dt);
-                }
-                return step_result(r);
-            },
-            nb::arg("dt") = 1.0f / 60.0f, "one frame of dt seconds (views taken before are no longer valid)")
+            "step", [](PyWorld& w, double dt) { return step_result(step_once(w, dt)); }, nb::arg("dt") = 1.0f / 60.0f,
+            "one frame of dt seconds (views taken before are no longer valid)")
         .def("run", &run, nb::arg("frames"), nb::arg("dt") = 1.0f / 60.0f, "`frames` frames of dt, as `mote run`")
         .def(
             "state_hash",
@@ -214,7 +229,11 @@ WorldClass bind_world(nb::module_& m) {
                 w.check_idle("World.state_hash");
                 return w.world().state_hash();
             },
-            "the determinism hash, as `mote run` prints it (format(h, '016x'))")
+            "the determinism hash, as `mote run` prints it (format(h, '016x'))");
+}
+
+void bind_instances(WorldClass& world) {
+    world
         .def(
             "emitters",
             [](const PyWorld& w) {
@@ -237,33 +256,14 @@ WorldClass bind_world(nb::module_& m) {
         .def(
             "name", [](const PyWorld& w, nb::handle e) { return w.instance(w.resolve(e, "World.name")).name; },
             nb::arg("emitter"))
-        .def(
-            "create_emitter",
-            [](PyWorld& w, const PyEmitter& e, const std::string& name, std::array<float, 3> position) {
-                w.check_idle("World.create_emitter");
-                if (e.desc == nullptr) throw UsageError("World.create_emitter: the emitter is empty");
-                std::vector<Problem> problems = validate(*e.desc);
-                if (!problems.empty()) throw_problems("World.create_emitter", problems);
-                Transform t;
-                t.position = {position[0], position[1], position[2]};
-                const EmitterId id = w.world().create_emitter(e.desc, t);
-                w.instances.push_back({id, name, e.render, false});
-                return id;
-            },
-            nb::arg("emitter"), nb::arg("name") = "", nb::arg("position") = std::array<float, 3>{0, 0, 0},
-            "adds a stopped instance of `emitter` (shared: edits show at its next update)")
-        .def(
-            "destroy_emitter",
-            [](PyWorld& w, nb::handle e) {
-                const EmitterId id = w.resolve(e, "World.destroy_emitter");
-                if (w.instance(id).from_scene) {
-                    throw UsageError("World.destroy_emitter: " + describe(id) +
-                                     " is one of the scene's instances (stop it instead)");
-                }
-                w.world().destroy_emitter(id);
-                std::erase_if(w.instances, [id](const Instance& i) { return i.id == id; });
-            },
-            nb::arg("emitter"))
+        .def("create_emitter", &create_emitter, nb::arg("emitter"), nb::arg("name") = "",
+             nb::arg("position") = std::array<float, 3>{0, 0, 0},
+             "adds a stopped instance of `emitter` (shared: edits show at its next update)")
+        .def("destroy_emitter", &destroy_emitter, nb::arg("emitter"));
+}
+
+void bind_playback(WorldClass& world) {
+    world
         .def(
             "play", [](PyWorld& w, nb::handle e) { playback(w, e, &World::play, &World::play, "World.play"); },
             nb::arg("emitter") = nb::none(), "one instance (from stopped: start over), or the scene's play")
@@ -282,6 +282,21 @@ WorldClass bind_world(nb::module_& m) {
                 return std::string(to_string(w.world().state(w.resolve(e, "World.state"))));
             },
             nb::arg("emitter"), "'stopped', 'playing' or 'paused'");
+}
+
+}  // namespace
+
+WorldClass bind_world(nb::module_& m) {
+    bind_ids(m);
+    WorldClass world(m, "World", "A world playing a scene, stepped as `mote run` steps it");
+    world.def("__init__", &build, nb::arg("scene"), nb::arg("threads") = nb::none(), nb::arg("play") = true,
+              "Builds the scene's instances, colliders and volumes and plays it. threads: worker threads, the "
+              "calling one included (0: one per core; None: the scene's setting); results are the same bits "
+              "whatever the count");
+    bind_stepping(world);
+    bind_instances(world);
+    bind_playback(world);
+    return world;
 }
 
 }  // namespace mote::python

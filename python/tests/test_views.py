@@ -5,6 +5,7 @@ import numpy as np
 import pytest
 
 import mote
+from conftest import ROOT
 
 
 def test_every_column_is_a_read_only_1d_view(sand_world):
@@ -43,7 +44,7 @@ def test_a_view_taken_again_after_a_step_sees_new_values(sand_world):
 
 
 def test_the_world_outlives_its_views():
-    world = mote.World(mote.open_scene(mote_root() / "scenes" / "sand_box.scene.json"))
+    world = mote.World(mote.open_scene(ROOT / "scenes" / "sand_box.scene.json"))
     world.run(20)
     x = world.column("sand", "x")
     expected = x.copy()
@@ -53,7 +54,7 @@ def test_the_world_outlives_its_views():
 
 
 def test_constant_columns_broadcast_their_value():
-    world = mote.World(mote.open_scene(mote_root() / "scenes" / "fountain.scene.json"))
+    world = mote.World(mote.open_scene(ROOT / "scenes" / "fountain.scene.json"))
     world.run(20)
     name = world.names()[0]
     particles = world.particles(name)
@@ -76,8 +77,3 @@ def test_particles_bundle_matches_the_columns(sand_world):
 def test_an_unknown_column_is_a_usage_error(sand_world):
     with pytest.raises(mote.UsageError, match="no column 'mass'"):
         sand_world.column("sand", "mass")
-
-
-def mote_root():
-    from conftest import ROOT
-    return ROOT
