@@ -104,3 +104,29 @@ def test_another_thread_is_refused_while_the_world_steps():
     worker.join()
     assert refused
     assert world.state_hash() == reference.state_hash()
+
+
+def test_binary_and_json_files_give_the_same_run():
+    data = ROOT / "tests" / "data" / "v4"
+    hashes = []
+    for file in ("showcase.scene.json", "showcase.scene.bin"):
+        world = mote.World(mote.open_scene(data / file))
+        world.run(20)
+        hashes.append(world.state_hash())
+    assert hashes[0] == hashes[1]
+    json_emitter = mote.open_scene(data / "fountain.emitter.json")
+    binary_emitter = mote.open_scene(data / "fountain.emitter.bin")
+    assert json_emitter.emitter_names == binary_emitter.emitter_names == ["fountain"]
+    a, b = mote.World(json_emitter), mote.World(binary_emitter)
+    a.run(20)
+    b.run(20)
+    assert a.state_hash() == b.state_hash()
+
+
+def test_a_snapshot_file_from_the_test_data_resumes():
+    world = mote.World(mote.load_snapshot(ROOT / "tests" / "data" / "v4" / "showcase.snapshot.bin"))
+    before = world.state_hash()
+    world.run(5)
+    assert world.state_hash() != before
+    with pytest.raises(mote.UsageError, match="is a snapshot"):
+        mote.open_scene(ROOT / "tests" / "data" / "v4" / "showcase.snapshot.bin")
