@@ -36,17 +36,19 @@ struct Column {
 const char* const kColumns[] = {"x", "y", "z", "vx", "vy", "vz", "birth_time", "lifetime", "radius", "id"};
 
 Column column(const ParticleView& v, const std::string& name) {
-    const auto optional = [](const FloatColumn& c) { return Column{c.values, {}, false, c.is_constant(), c.constant}; };
-    if (name == "x") return {v.x};
-    if (name == "y") return {v.y};
-    if (name == "z") return {v.z};
-    if (name == "vx") return {v.vx};
-    if (name == "vy") return {v.vy};
-    if (name == "vz") return {v.vz};
-    if (name == "birth_time") return {v.birth_time};
+    const auto optional = [](const FloatColumn& c) {
+        return Column{.floats = c.values, .is_constant = c.is_constant(), .constant = c.constant};
+    };
+    if (name == "x") return {.floats = v.x};
+    if (name == "y") return {.floats = v.y};
+    if (name == "z") return {.floats = v.z};
+    if (name == "vx") return {.floats = v.vx};
+    if (name == "vy") return {.floats = v.vy};
+    if (name == "vz") return {.floats = v.vz};
+    if (name == "birth_time") return {.floats = v.birth_time};
     if (name == "lifetime") return optional(v.lifetime);
     if (name == "radius") return optional(v.radius);
-    if (name == "id") return {{}, v.id, true};
+    if (name == "id") return {.ids = v.id, .is_id = true};
     std::string known;
     for (const char* c : kColumns) known += (known.empty() ? "" : ", ") + std::string(c);
     throw UsageError("World.column: no column '" + name + "' (" + known + ")");
