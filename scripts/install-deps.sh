@@ -17,6 +17,8 @@ packages=(
   dpkg-dev file
   # tests: the schemas' ranges (tests/schema, a standard JSON Schema validator, draft 2020-12) and the golden hashes
   python3 python3-jsonschema
+  # the Python bindings (scripts/check-python.sh): a virtual environment and the headers to build against
+  python3-venv python3-dev
 )
 
 missing=()
