@@ -17,6 +17,7 @@ from ._mote import (HAS_RENDER, EmitterDesc, EmitterId, EmitterStats, Events, Ph
                     Scene, Snapshot, load_emitter, load_scene, load_snapshot)
 
 COLUMNS = tuple(_mote.World.COLUMNS)
+__version__ = _mote.__version__
 
 if HAS_RENDER:
     from ._mote import Renderer
