@@ -13,6 +13,7 @@
 #include "mote/events.hpp"
 #include "mote/particles.hpp"
 #include "mote/stats.hpp"
+#include "mote/trace.hpp"
 #include "mote/validate.hpp"
 #include "mote/volume.hpp"
 #include "mote/world_state.hpp"
@@ -215,6 +216,16 @@ public:
     StepResult step(float dt);
 
     const EmitterStats& stats(EmitterId id) const;
+
+    /// Records every following step into `recorder` (mote/trace.hpp) until
+    /// stop_trace: its slices are cleared and its clock starts now. Not
+    /// owned; it must outlive the trace. Tracing reads the clock and nothing
+    /// else of the simulation, so the state's bits do not change; a step
+    /// allocates only if the recorder runs out of its reserved room. Off, a
+    /// trace costs one branch per emitter update and a few per step.
+    void start_trace(TraceRecorder& recorder);
+    void stop_trace();  ///< the recorder keeps the slices of the steps before
+    bool tracing() const;
     ParticleView particles(EmitterId id) const;
     /// The instance's gameplay events of the last step (mote/events.hpp), as
     /// its desc's `events` block asks; valid as a ParticleView is.

@@ -34,6 +34,7 @@ add_library(mote_core
   state_hash.cpp
   world.cpp
   world_update.cpp
+  world_trace.cpp
   world_state.cpp
   validate_state.cpp
   diagnostics.cpp

@@ -15,6 +15,7 @@
 #include "event_log.hpp"
 #include "solvers/pair_impulses.hpp"
 #include "solvers/solver.hpp"
+#include "trace_marks.hpp"
 
 namespace mote::detail {
 
@@ -45,6 +46,7 @@ struct CollisionGroup {
     std::vector<ContactMember> contact_members;
     PairImpulseLog impulses;
     bool contacts = false;
+    TraceSpan trace;  // the group's last update, while the world traces
 
     CollisionGroup();
     ~CollisionGroup();

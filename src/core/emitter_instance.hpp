@@ -9,6 +9,7 @@
 
 #include "mote/emitter_desc.hpp"
 #include "mote/stats.hpp"
+#include "mote/trace.hpp"
 #include "mote/validate.hpp"
 #include "mote/world.hpp"
 
@@ -16,6 +17,7 @@
 #include "particle_pool.hpp"
 #include "solvers/pool_reorder.hpp"
 #include "solvers/solver.hpp"
+#include "trace_marks.hpp"
 #include "world_colliders.hpp"
 #include "world_contacts.hpp"
 
@@ -62,6 +64,7 @@ struct EmitterInstance {
     WorldContactScratch world_contacts;
     EventLog events;  // gameplay events of the last step (event_log.hpp)
     EmitterStats stats;
+    TraceMark trace;  // its last update's times, while the world traces (trace_marks.hpp)
 };
 
 struct UpdateSettings {
@@ -72,10 +75,12 @@ struct UpdateSettings {
     std::uint32_t collision_substeps = 1;
     std::uint32_t max_collision_substeps = 1;
     CollisionScheme collision_scheme = CollisionScheme::gauss_seidel;
-    TaskSystem* tasks = nullptr;             // never null
-    const ColliderSet* colliders = nullptr;  // the world's; null when it has none
-    StepSpan span;                           // the part of the step this update covers
-    const VolumeSet* volumes = nullptr;      // the world's kill and trigger volumes; null when it has none
+    TaskSystem* tasks = nullptr;              // never null
+    const ColliderSet* colliders = nullptr;   // the world's; null when it has none
+    StepSpan span;                            // the part of the step this update covers
+    const VolumeSet* volumes = nullptr;       // the world's kill and trigger volumes; null when it has none
+    bool trace = false;                       // the world traces: finish the update with a TraceMark
+    std::uint32_t worker = kTraceStepThread;  // the TaskSystem worker of a small job, for the trace
 };
 
 /// Brings `active` up to date with the shared desc: validates it, applies the

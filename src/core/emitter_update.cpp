@@ -196,6 +196,17 @@ void stats_phase(EmitterInstance& instance, const UpdateFrame& f, const MotionOu
     ++s.updates;
 }
 
+PhaseTimes minus(const PhaseTimes& a, const PhaseTimes& b) {
+    return {a.spawn_ms - b.spawn_ms,       a.integrate_ms - b.integrate_ms, a.collide_ms - b.collide_ms,
+            a.boundary_ms - b.boundary_ms, a.compact_ms - b.compact_ms,     a.stats_ms - b.stats_ms};
+}
+
+// The times of this update alone: the stats sum the step's. (fl(b + x) - b
+// is never below 0, so neither is a phase.)
+void mark_trace(EmitterInstance& instance, const PreparedUpdate& update, std::uint32_t worker) {
+    instance.trace = {update.started, minus(instance.stats.phases, update.before), worker, true};
+}
+
 }  // namespace
 
 float collider_reach(const Collider& c) {
@@ -223,6 +234,8 @@ std::uint32_t substeps_for(float fastest, float reach, float step, std::uint32_t
 bool prepare_update(EmitterInstance& instance, float dt, const UpdateSettings& settings, PreparedUpdate& update) {
     if (!begin_update(instance)) return false;
     update.timer = PhaseTimer{};
+    update.started = update.timer.last();
+    update.before = instance.stats.phases;
     UpdateFrame& frame = update.frame;
     frame = frame_of(instance, dt, settings);
     const std::uint32_t born_from = instance.pool.size;
@@ -247,6 +260,7 @@ void finish_update(EmitterInstance& instance, PreparedUpdate& update, MotionOutc
     timer.lap(stats.phases.compact_ms);
     stats_phase(instance, frame, motion, settings.bounds_method);
     timer.lap(stats.phases.stats_ms);
+    if (settings.trace) mark_trace(instance, update, settings.worker);  // the one branch tracing costs
     refresh_passive_stats(instance);
 }
 

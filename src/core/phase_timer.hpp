@@ -7,6 +7,8 @@ namespace mote::detail {
 
 class PhaseTimer {
 public:
+    using Clock = std::chrono::steady_clock;
+
     /// Adds the time since the last lap (or the timer's start) to `into` (ms).
     void lap(double& into) {
         const Clock::time_point now = Clock::now();
@@ -14,8 +16,10 @@ public:
         last_ = now;
     }
 
+    /// When the last lap ended (or the timer started): no clock read.
+    Clock::time_point last() const { return last_; }
+
 private:
-    using Clock = std::chrono::steady_clock;
     Clock::time_point last_ = Clock::now();
 };
 

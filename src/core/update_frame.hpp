@@ -44,6 +44,10 @@ MotionOutcome contact_phase(EmitterInstance& instance, const UpdateFrame& frame,
 struct PreparedUpdate {
     UpdateFrame frame;
     PhaseTimer timer;
+    // For the trace (trace_marks.hpp): the update's start and the phase times
+    // before it, copied whether tracing or not (cheaper than a branch).
+    PhaseTimer::Clock::time_point started;
+    PhaseTimes before;
 };
 /// begin, frame, spawn, the substeps fast pairs need, the colliders'
 /// placement, the events' start. False: the instance does not update (not

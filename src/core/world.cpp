@@ -194,6 +194,9 @@ void World::stop() {
 StepResult World::step(float dt) {
     MOTE_CHECK(std::isfinite(dt) && dt >= 0.0f, "World::step: dt must be finite and >= 0");
     Impl& w = *impl_;
+    const bool traced = w.trace != nullptr;
+    Impl::Clock::time_point started;
+    if (traced) started = Impl::Clock::now();
     w.for_each([](EmitterInstance& instance) {
         EmitterStats& s = instance.stats;
         s.spawned = s.killed = s.updates = 0;
@@ -237,9 +240,18 @@ StepResult World::step(float dt) {
         }
     }
     // A frame too short for a fixed step leaves the colliders' motion to the next one.
-    if (result.updates > 0) w.colliders.end_step();
-    if (result.updates > 0) w.volumes.end_step();
+    if (result.updates > 0) {
+        Impl::Clock::time_point synced;
+        if (traced) synced = Impl::Clock::now();
+        w.colliders.end_step();
+        w.volumes.end_step();
+        if (traced) w.record_slice(TraceKind::colliders, synced, Impl::Clock::now());
+    }
     w.for_each([](EmitterInstance& instance) { detail::refresh_passive_stats(instance); });
+    if (traced) {
+        w.record_slice(TraceKind::step, started, Impl::Clock::now());
+        w.trace->count_step();
+    }
     return result;
 }
 

@@ -7,6 +7,7 @@
 
 #include "mote/tasks.hpp"
 #include "mote/thread_pool.hpp"
+#include "mote/trace.hpp"
 #include "mote/world.hpp"
 
 #include "api_check.hpp"
@@ -80,8 +81,21 @@ struct World::Impl {
         std::uint64_t particles = 0;
     };
     std::vector<Job> large, small;                                // scratch of update_all
+    void schedule();                                              ///< fills large and small
     std::vector<std::unique_ptr<detail::CollisionGroup>> groups;  // by first use; scratch, kept for its memory
     detail::CollisionGroup& group(std::uint32_t id);
+
+    // The trace (world_trace.cpp): the host's recorder while tracing, else null.
+    TraceRecorder* trace = nullptr;
+    using Clock = TraceRecorder::Clock;
+    /// The clock reads of one traced update_all.
+    struct UpdateTimes {
+        Clock::time_point start, scheduled, jobs_start, jobs_end, end;
+        bool jobs = false;  // the small jobs ran
+    };
+    /// The update's slices, its jobs' and their emitters', from the marks.
+    void record_update(const UpdateTimes& times);
+    void record_slice(TraceKind kind, Clock::time_point start, Clock::time_point end);
 };
 
 }  // namespace mote

@@ -30,24 +30,15 @@ detail::CollisionGroup& World::Impl::group(std::uint32_t id) {
     return *groups.back();
 }
 
-void World::Impl::update_all(float dt, detail::StepSpan span) {
-    TaskSystem& all = tasks();
-    detail::UpdateSettings settings{desc.bounds_method,
-                                    desc.restitution_threshold,
-                                    desc.max_depenetration_speed,
-                                    desc.collision_iterations,
-                                    desc.collision_substeps,
-                                    desc.max_collision_substeps,
-                                    desc.collision_scheme,
-                                    &all,
-                                    colliders.empty() ? nullptr : &colliders,
-                                    span};
-    settings.volumes = volumes.empty() ? nullptr : &volumes;
+// The edits first: an instance's group is its valid desc's, as of this
+// update. Then the jobs, sorted into the large (each across the threads) and
+// the small (side by side).
+void World::Impl::schedule() {
+    const std::uint32_t workers = tasks().worker_count();
     large.clear();
     small.clear();
     for (const std::unique_ptr<detail::CollisionGroup>& g : groups) g->members.clear();
-    // The edits first: an instance's group is its valid desc's, as of this
-    // update. Every job goes to `small` first, then the large move out.
+    // Every job goes to `small` first, then the large move out.
     std::vector<Job>& jobs = small;
     for_each([&](detail::EmitterInstance& instance) {
         if (instance.state != PlaybackState::playing) return;
@@ -61,11 +52,10 @@ void World::Impl::update_all(float dt, detail::StepSpan span) {
         if (g.members.empty()) jobs.push_back({nullptr, &g, 0});
         g.members.push_back(&instance);
     });
-    // Sorted into the large (each across the threads) and the small (side by side).
     std::size_t kept = 0;
     for (Job job : jobs) {
         if (job.group != nullptr) job.particles = job.group->particles();
-        if (job.particles >= kShareFrom || all.worker_count() == 1) {
+        if (job.particles >= kShareFrom || workers == 1) {
             large.push_back(job);
         } else {
             small[kept++] = job;
@@ -76,23 +66,55 @@ void World::Impl::update_all(float dt, detail::StepSpan span) {
         large.push_back(small.front());
         small.clear();
     }
+}
+
+void World::Impl::update_all(float dt, detail::StepSpan span) {
+    TaskSystem& all = tasks();
+    const bool traced = trace != nullptr;
+    UpdateTimes times;
+    if (traced) times.start = Clock::now();
+    detail::UpdateSettings settings{desc.bounds_method,
+                                    desc.restitution_threshold,
+                                    desc.max_depenetration_speed,
+                                    desc.collision_iterations,
+                                    desc.collision_substeps,
+                                    desc.max_collision_substeps,
+                                    desc.collision_scheme,
+                                    &all,
+                                    colliders.empty() ? nullptr : &colliders,
+                                    span};
+    settings.volumes = volumes.empty() ? nullptr : &volumes;
+    settings.trace = traced;
+    schedule();
+    if (traced) times.scheduled = Clock::now();
     const SolverKind solver = desc.solver;
     const auto run = [dt, solver](const Job& job, const detail::UpdateSettings& s) {
-        if (job.group != nullptr) {
-            detail::update_group(*job.group, dt, s, solver);
-        } else {
+        if (job.group == nullptr) {
             detail::update_emitter(*job.instance, dt, s);
+            return;
         }
+        detail::TraceSpan& mark = job.group->trace;
+        if (s.trace) mark.start = Clock::now();
+        detail::update_group(*job.group, dt, s, solver);
+        if (s.trace) mark = {mark.start, Clock::now(), s.worker, true};
     };
     for (const Job& job : large) run(job, settings);
-    if (small.empty()) return;
-    const Job* each = small.data();
-    all.for_each_range(static_cast<std::uint32_t>(small.size()), [&, each](std::uint32_t range, std::uint32_t) {
-        SerialTaskSystem alone;
-        detail::UpdateSettings own = settings;
-        own.tasks = &alone;
-        run(each[range], own);
-    });
+    if (!small.empty()) {
+        if (traced) times.jobs_start = Clock::now();
+        const Job* each = small.data();
+        all.for_each_range(static_cast<std::uint32_t>(small.size()),
+                           [&, each](std::uint32_t range, std::uint32_t worker) {
+                               SerialTaskSystem alone;
+                               detail::UpdateSettings own = settings;
+                               own.tasks = &alone;
+                               own.worker = worker;
+                               run(each[range], own);
+                           });
+        if (traced) times.jobs_end = Clock::now(), times.jobs = true;
+    }
+    if (!traced) return;
+    times.end = Clock::now();
+    record_update(times);
 }
 
 }  // namespace mote

@@ -105,7 +105,7 @@ EmitterDesc rain() {
 
 long allocations_in_warm_steps(const std::vector<EmitterDesc>& descs, std::uint32_t threads, int copies,
                                bool colliders = false, bool events = false, int warm_frames = 720,
-                               std::uint32_t group = 0) {
+                               std::uint32_t group = 0, TraceRecorder* trace = nullptr) {
     WorldDesc w;
     w.threads = threads;
     World world(w);
@@ -161,6 +161,7 @@ long allocations_in_warm_steps(const std::vector<EmitterDesc>& descs, std::uint3
         }
     }
     test::run(world, warm_frames, 1.0f / 60.0f);  // 12 s: two lifetimes past the first deaths, in the steady state
+    if (trace != nullptr) world.start_trace(*trace);
     allocations = 0;
     counting = true;
     test::run(world, 60, 1.0f / 60.0f);
@@ -188,6 +189,22 @@ TEST(WarmStep, AllocatesNothing) {
         EXPECT_EQ(allocations_in_warm_steps({fountain(), rain()}, threads, 2, false, true, 1200, 1), 0)
             << "a collision group, threads " << threads;
     }
+}
+
+// A trace into a recorder with room for it allocates nothing either: the jobs
+// leave their times in their own instances, the step's thread appends them.
+TEST(WarmStep, TracedAllocatesNothing) {
+    if (!MOTE_COUNT_ALLOCATIONS) GTEST_SKIP() << "a sanitizer replaces operator new: nothing is counted";
+    for (const std::uint32_t threads : {1u, 2u}) {
+        TraceRecorder small_jobs(1 << 16);
+        EXPECT_EQ(allocations_in_warm_steps({fountain(), rain()}, threads, 4, true, false, 720, 0, &small_jobs), 0)
+            << "4 of each with colliders, threads " << threads;
+        EXPECT_EQ(small_jobs.steps(), 60u);
+    }
+    TraceRecorder group(1 << 16);
+    EXPECT_EQ(allocations_in_warm_steps({fountain(), rain()}, 2, 2, false, true, 1200, 1, &group), 0)
+        << "a collision group";
+    EXPECT_GT(group.slices().size(), 60u * 4u * 7u);
 }
 
 }  // namespace
