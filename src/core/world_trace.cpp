@@ -51,12 +51,15 @@ std::uint32_t group_of(const detail::EmitterInstance& instance) {
     return instance.has_active ? instance.active.physics.collider.collision_group : 0;
 }
 
+// The phases follow each other from the emitter's start; the emitter ends
+// exactly where its last phase does (the same sums in the same order).
 void add_emitter(TraceRecorder& trace, TraceSlice slice, const PhaseTimes& p, double scale) {
     const double phases[kTracePhaseCount] = {p.spawn_ms,    p.integrate_ms, p.collide_ms,
                                              p.boundary_ms, p.compact_ms,   p.stats_ms};
+    double end = slice.start_us;
+    for (double ms : phases) end += ms * 1000.0 * scale;
     slice.kind = TraceKind::emitter;
-    slice.duration_us = 0.0;
-    for (double ms : phases) slice.duration_us += ms * 1000.0 * scale;
+    slice.duration_us = end - slice.start_us;
     trace.add(slice);
     slice.kind = TraceKind::phase;
     for (std::size_t k = 0; k < kTracePhaseCount; ++k) {

@@ -24,6 +24,7 @@ add_library(mote_io
   scene_binary.cpp
   scene_file.cpp
   snapshot_file.cpp
+  trace_file.cpp
 )
 add_library(mote::io ALIAS mote_io)
 target_include_directories(mote_io

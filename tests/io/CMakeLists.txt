@@ -23,6 +23,7 @@ add_executable(mote_io_tests
   json_messages_test.cpp
   file_messages_test.cpp
   collider_files_test.cpp
+  trace_file_test.cpp
   ${PROJECT_SOURCE_DIR}/tests/fuzz/fuzz_targets.cpp
 )
 target_link_libraries(mote_io_tests PRIVATE mote::io nlohmann_json::nlohmann_json GTest::gtest_main)

@@ -11,3 +11,4 @@
 #include "mote/io/save.hpp"
 #include "mote/io/scene_file.hpp"
 #include "mote/io/snapshot_file.hpp"
+#include "mote/io/trace_file.hpp"
