@@ -5,6 +5,7 @@ add_executable(mote
   main.cpp
   run_command.cpp
   events_log.cpp
+  trace_run.cpp
   simulation.cpp
   progress.cpp
   export_command.cpp

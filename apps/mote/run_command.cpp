@@ -21,6 +21,7 @@
 #include "number_checks.hpp"
 #include "progress.hpp"
 #include "report.hpp"
+#include "trace_run.hpp"
 #include "writable.hpp"
 
 namespace mote::cli {
@@ -75,6 +76,21 @@ void print_files(std::ostream& out, const exporting::Exporter& exporter, bool js
     out << "\n";
 }
 
+// Two outputs of the run in one file would overwrite each other.
+std::optional<std::string> same_outputs(const RunOptions& options) {
+    const std::pair<const char*, const std::string*> outputs[] = {
+        {"--snapshot", &options.snapshot}, {"--events", &options.events}, {"--trace", &options.trace}};
+    for (std::size_t a = 0; a < std::size(outputs); ++a) {
+        for (std::size_t b = a + 1; b < std::size(outputs); ++b) {
+            if (outputs[a].second->empty() || outputs[b].second->empty()) continue;
+            if (std::filesystem::absolute(*outputs[a].second) == std::filesystem::absolute(*outputs[b].second)) {
+                return std::string(outputs[b].first) + " and " + outputs[a].first + " name the same file";
+            }
+        }
+    }
+    return std::nullopt;
+}
+
 }  // namespace
 
 void add_stepping_options(CLI::App& cmd, RunOptions& o) {
@@ -127,10 +143,13 @@ void add_run_command(CLI::App& app, int& exit_code) {
     cmd->add_option("--snapshot", o->snapshot, "At the end, save the whole state to FILE (e.g. run.snapshot.bin)");
     auto* resume = cmd->add_option("--resume", o->source.resume,
                                    "Carry on from a snapshot instead of a scene, bit for bit (use the same --dt)");
-    auto* events = cmd->add_option("--events", o->events,
-                                   "Write every gameplay event (the emitters' events blocks) to FILE, one JSON "
-                                   "object per line (docs/events.md)");
-    cmd->add_flag("--force", o->force, "With --events: replace FILE if it exists")->needs(events);
+    cmd->add_option("--events", o->events,
+                    "Write every gameplay event (the emitters' events blocks) to FILE, one JSON "
+                    "object per line (docs/events.md)");
+    cmd->add_option("--trace", o->trace,
+                    "Record a profiler trace of the whole run to FILE.json: every update's phases per emitter, "
+                    "for https://ui.perfetto.dev (docs/profiling.md)");
+    cmd->add_flag("--force", o->force, "With --events or --trace: replace FILE if it exists");
     resume->excludes(scene);
     resume->excludes("--seed");
     cmd->footer(
@@ -141,6 +160,7 @@ void add_run_command(CLI::App& app, int& exit_code) {
         "  mote run scenes/fountain.scene.json --export out --every 10 --format ply\n"
         "  mote run scenes/fountain.scene.json --frames 600 --snapshot half.snapshot.bin\n"
         "  mote run scenes/fountain.scene.json --frames 120 --events events.jsonl\n"
+        "  mote run scenes/fountain.scene.json --frames 120 --trace fountain.trace.json\n"
         "  mote run --resume half.snapshot.bin --frames 600");
     cmd->callback([o, &exit_code] { exit_code = run_scene("run", *o); });
 }
@@ -163,9 +183,10 @@ int run_scene(const std::string& command, const RunOptions& options) {
     std::optional<std::string> clash;
     if (!options.snapshot.empty()) clash = sim.inputs.overwritten_by("--snapshot", options.snapshot);
     if (!clash && !options.events.empty()) clash = sim.inputs.overwritten_by("--events", options.events);
-    if (!clash && !options.events.empty() && !options.snapshot.empty() &&
-        std::filesystem::absolute(options.events) == std::filesystem::absolute(options.snapshot)) {
-        clash = "--events and --snapshot name the same file";
+    if (!clash && !options.trace.empty()) clash = sim.inputs.overwritten_by("--trace", options.trace);
+    if (!clash) clash = same_outputs(options);
+    if (!clash && options.force && options.events.empty() && options.trace.empty()) {
+        clash = "--force needs --events or --trace";
     }
     if (!clash && !options.export_dir.empty()) {
         clash = sim.inputs.in_folder(export_option, options.export_dir, exporting::is_frame_file_name);
@@ -200,6 +221,14 @@ int run_scene(const std::string& command, const RunOptions& options) {
         }
     }
 
+    TraceRun trace;
+    if (!options.trace.empty()) {
+        if (const std::optional<std::string> why = trace.start(options.trace, options.force, sim)) {
+            std::cerr << "mote " << command << ": --trace " << *why << "\n";
+            return 1;
+        }
+    }
+
     std::vector<EmitterRecord> records;
     for (std::size_t k = 0; k < sim.built.ids.size(); ++k) {
         records.push_back({sim.scene.emitters[k].name, sim.built.ids[k], {}, {}, 0, 0, 0, 0, 0.0});
@@ -229,11 +258,19 @@ int run_scene(const std::string& command, const RunOptions& options) {
             }
         }
         progress.update(k + 1, alive, ms);
+        if (const std::optional<std::string> full = trace.after_step(sim)) {
+            progress.finish();
+            std::cerr << "mote " << command << ": --trace " << *full << "\n";
+        }
     }
     progress.finish();
 
     if (const std::optional<std::string> why = events.finish()) {
         std::cerr << "mote " << command << ": " << *why << "\n";
+        return 1;
+    }
+    if (const std::optional<std::string> why = trace.finish(sim)) {
+        std::cerr << "mote " << command << ": --trace " << *why << "\n";
         return 1;
     }
     if (!options.snapshot.empty()) {

@@ -28,7 +28,8 @@ struct RunOptions {
     std::string format = "csv";
     std::string snapshot;  ///< written at the end; empty: none
     std::string events;    ///< gameplay events, one JSON line each (events_log.hpp); empty: none
-    bool force = false;    ///< --events may replace an existing file
+    std::string trace;     ///< the profiler trace, Chrome trace event JSON (docs/profiling.md); empty: none
+    bool force = false;    ///< --events and --trace may replace an existing file
     /// What goes to stdout at the end: the run's summary (`mote run`) or the
     /// list of files written (`mote export`).
     enum class Report { summary, files } report = Report::summary;

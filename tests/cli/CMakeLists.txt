@@ -379,6 +379,16 @@ add_test(NAME cli.run_events_contacts
 mote_cli_test(run_events_onto_scene EXIT 2 ARGS run ${scenes}/fountain.scene.json --events ${scenes}/fountain.scene.json
               STDERR "--events")
 mote_cli_test(run_force_needs_events EXIT 2 ARGS run --force STDERR "requires --events|--events is required|needs")
+
+# mote run --trace: a Chrome trace naming every emitter, never over a file unasked
+add_test(NAME cli.run_trace
+         COMMAND ${CMAKE_COMMAND} -DMOTE=$<TARGET_FILE:mote> -DSCENE=${PROJECT_SOURCE_DIR}/tests/data/v3/showcase.scene.json
+                 -DFILE=${out}/run.trace.json -P ${CMAKE_CURRENT_SOURCE_DIR}/check_trace.cmake)
+mote_cli_test(run_trace_onto_scene EXIT 2 ARGS run ${scenes}/fountain.scene.json --trace ${scenes}/fountain.scene.json
+              STDERR "--trace")
+mote_cli_test(run_trace_onto_events EXIT 2 ARGS run --frames 1 --trace ${out}/same.json --events ${out}/same.json
+              STDERR "--trace and --events name the same file")
+mote_cli_test(run_trace_to_device EXIT 1 ARGS run --frames 1 --trace /dev/null STDERR "--trace /dev/null")
 mote_cli_test(run_events_to_device EXIT 1 ARGS run --frames 1 --events /dev/null STDERR "--events /dev/null")
 
 # mote info
