@@ -5,3 +5,8 @@ add_executable(mote_microbench kernels_bench.cpp)
 target_link_libraries(mote_microbench PRIVATE mote::core benchmark::benchmark)
 target_include_directories(mote_microbench PRIVATE ${PROJECT_SOURCE_DIR}/src/core)
 mote_target_defaults(mote_microbench)
+
+# The profiler trace's cost on a small scene's step (docs/benchmarks.md).
+add_executable(mote_trace_bench trace_bench.cpp)
+target_link_libraries(mote_trace_bench PRIVATE mote::core benchmark::benchmark)
+mote_target_defaults(mote_trace_bench)
