@@ -35,7 +35,7 @@ EmitterDesc spheres(std::uint64_t seed, float rate, std::uint32_t most) {
 // Six small effects side by side (one per thread) and one of 6,000 spheres
 // (alone above 4,096, so its passes run across the threads), plus points
 // without inter-collisions in a kill sphere (the fused free pass in ranges).
-std::uint64_t scene_hash(std::uint32_t threads, int frames) {
+std::uint64_t scene_hash(std::uint32_t threads, int frames, TraceRecorder* trace = nullptr) {
     WorldDesc w;
     w.threads = threads;
     World world(w);
@@ -59,6 +59,7 @@ std::uint64_t scene_hash(std::uint32_t threads, int frames) {
     points.physics.boundary.sphere_radius = 3.0f;
     world.create_emitter(std::make_shared<EmitterDesc>(points), {vec3{0, 0, -20.0f}, quat{1, 0, 0, 0}});
     world.play();
+    if (trace != nullptr) world.start_trace(*trace);
     for (int i = 0; i < frames; ++i) world.step(1.0f / 60.0f);
     return world.state_hash();
 }
@@ -68,6 +69,18 @@ TEST(Threads, EveryParallelPathGivesOneThreadsBits) {
     const std::uint64_t one = scene_hash(1, frames);
     EXPECT_EQ(scene_hash(2, frames), one);
     EXPECT_EQ(scene_hash(3, frames), one);
+}
+
+// Traced, the small jobs leave their times on the workers while the large
+// ones run across them: the sanitizer sees every mark written by one thread
+// and read by the step's after the fork-join.
+TEST(Threads, TracedStepsKeepTheBits) {
+    const int frames = 6;
+    TraceRecorder recorder;
+    EXPECT_EQ(scene_hash(3, frames, &recorder), scene_hash(1, frames));
+    std::size_t phases = 0;
+    for (const TraceSlice& s : recorder.slices()) phases += s.kind == TraceKind::phase;
+    EXPECT_EQ(phases, std::size_t(frames) * 8u * kTracePhaseCount);  // 8 emitters, one update a frame
 }
 
 }  // namespace
