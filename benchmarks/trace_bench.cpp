@@ -12,6 +12,7 @@
 #include "mote/world.hpp"
 
 #if __has_include("mote/trace.hpp")
+#include "mote/trace.hpp"
 #define MOTE_HAS_TRACE 1
 #else
 #define MOTE_HAS_TRACE 0

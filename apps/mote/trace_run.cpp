@@ -34,7 +34,8 @@ std::optional<std::string> TraceRun::finish(const Simulation& sim) {
     if (world_ != nullptr) world_->stop_trace();
     world_ = nullptr;
     io::TraceNames names;
-    for (std::size_t k = 0; k < sim.built.ids.size(); ++k) names.push_back({sim.built.ids[k], sim.scene.emitters[k].name});
+    for (std::size_t k = 0; k < sim.built.ids.size(); ++k)
+        names.push_back({sim.built.ids[k], sim.scene.emitters[k].name});
     const io::SaveResult saved = io::save_trace(path_, recorder_.slices(), names);
     if (!saved.ok()) return saved.error;
     return std::nullopt;

@@ -11,6 +11,7 @@
 #include "mote/stats.hpp"
 #include "mote/tasks.hpp"
 #include "mote/thread_pool.hpp"
+#include "mote/trace.hpp"
 #include "mote/validate.hpp"
 #include "mote/value.hpp"
 #include "mote/volume.hpp"

@@ -13,7 +13,6 @@
 #include "mote/events.hpp"
 #include "mote/particles.hpp"
 #include "mote/stats.hpp"
-#include "mote/trace.hpp"
 #include "mote/validate.hpp"
 #include "mote/volume.hpp"
 #include "mote/world_state.hpp"
@@ -21,6 +20,7 @@
 namespace mote {
 
 class TaskSystem;
+class TraceRecorder;  // mote/trace.hpp
 
 /// How World::step turns the host's frame time into physics updates
 /// (thesis 5.4.1, Figures 38 to 40).

@@ -23,7 +23,8 @@ std::string id_text(EmitterId id) { return std::to_string(id.index) + ":" + std:
 
 // Whole nanoseconds: a child that ends at or before its parent still does
 // once both ends are rounded, as "dur" is the rounded end less the rounded start.
-long long nanoseconds(double us) { return std::llround(us * 1000.0); }
+// (A host's own slices could start before the recorder: they start at 0.)
+long long nanoseconds(double us) { return us > 0.0 ? std::llround(us * 1000.0) : 0; }
 
 void put_us(std::string& out, long long ns) {
     char text[32];

@@ -10,6 +10,7 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include "mote/trace.hpp"
 #include "mote/world.hpp"
 
 #include "temp_folder.hpp"
