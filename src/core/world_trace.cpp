@@ -52,8 +52,9 @@ std::uint32_t group_of(const detail::EmitterInstance& instance) {
 }
 
 // The phases follow each other from the emitter's start; the emitter ends
-// exactly where its last phase does (the same sums in the same order).
-void add_emitter(TraceRecorder& trace, TraceSlice slice, const PhaseTimes& p, double scale) {
+// exactly where its last phase does (the same sums in the same order), and
+// that end is returned, for the next member of a group to start at.
+double add_emitter(TraceRecorder& trace, TraceSlice slice, const PhaseTimes& p, double scale) {
     const double phases[kTracePhaseCount] = {p.spawn_ms,    p.integrate_ms, p.collide_ms,
                                              p.boundary_ms, p.compact_ms,   p.stats_ms};
     double end = slice.start_us;
@@ -68,6 +69,7 @@ void add_emitter(TraceRecorder& trace, TraceSlice slice, const PhaseTimes& p, do
         trace.add(slice);
         slice.start_us += slice.duration_us;
     }
+    return end;
 }
 
 }  // namespace
@@ -115,16 +117,15 @@ void World::Impl::record_update(const UpdateTimes& times) {
         slice.emitter = {index, slots[index].generation};
         slice.thread = mark.worker;
         slice.start_us = trace->since_start_us(mark.start);
-        double scale = 1.0;
         const std::uint32_t id = group_of(e);
         const auto g = std::find_if(groups.begin(), groups.end(), [id](const auto& each) { return each->id == id; });
         if (id != 0 && g != groups.end() && (*g)->trace.recorded) {
             detail::TraceSpan& span = (*g)->trace;
             slice.start_us = span.cursor_us;
-            scale = span.scale;
-            span.cursor_us += mark.phases.total_ms() * 1000.0 * scale;
+            span.cursor_us = add_emitter(*trace, slice, mark.phases, span.scale);
+        } else {
+            add_emitter(*trace, slice, mark.phases, 1.0);
         }
-        add_emitter(*trace, slice, mark.phases, scale);
     }
     for (const std::unique_ptr<detail::CollisionGroup>& g : groups) g->trace.recorded = false;
     trace->count_update();

@@ -4,6 +4,7 @@
 
 #include "mote/io/trace_file.hpp"
 
+#include <cmath>
 #include <map>
 #include <set>
 
@@ -114,6 +115,37 @@ TEST(TraceFile, ChildrenStayInsideTheirParents) {
         ++phases;
     }
     EXPECT_EQ(phases, 3u * 10u * kTracePhaseCount);
+}
+
+// On every thread, two slices are nested or apart, once rounded to the
+// file's nanoseconds: the members of a collision group laid end to end in it
+// too (as Perfetto needs them).
+TEST(TraceFile, SlicesNestOnEveryThread) {
+    World world;
+    for (int k = 0; k < 3; ++k) {
+        EmitterDesc d = spheres(std::uint64_t(k) + 7);
+        d.physics.collider.collision_group = k < 2 ? 1 : 0;
+        world.play(world.create_emitter(std::make_shared<EmitterDesc>(d)));
+    }
+    TraceRecorder recorder;
+    world.start_trace(recorder);
+    for (int k = 0; k < 120; ++k) world.step(1.0f / 60.0f);
+    const nlohmann::json file = nlohmann::json::parse(trace_json(recorder.slices()));
+    std::map<int, std::vector<std::pair<long long, long long>>> open;  // per tid: the ends of the enclosing slices
+    std::size_t checked = 0;
+    for (const nlohmann::json& e : file.at("traceEvents")) {
+        if (e.at("ph") != "X") continue;
+        const long long start = std::llround(e.at("ts").get<double>() * 1000.0);
+        const long long end = start + std::llround(e.at("dur").get<double>() * 1000.0);
+        std::vector<std::pair<long long, long long>>& stack = open[e.at("tid").get<int>()];
+        while (!stack.empty() && stack.back().second <= start) stack.pop_back();
+        if (!stack.empty()) {
+            EXPECT_LE(end, stack.back().second) << e.dump() << " overlaps the slice around it";
+        }
+        stack.push_back({start, end});
+        ++checked;
+    }
+    EXPECT_EQ(checked, recorder.slices().size());
 }
 
 TEST(TraceFile, SavesThroughTheSafePath) {
