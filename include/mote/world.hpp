@@ -20,6 +20,7 @@
 namespace mote {
 
 class TaskSystem;
+class TraceRecorder;  // mote/trace.hpp
 
 /// How World::step turns the host's frame time into physics updates
 /// (thesis 5.4.1, Figures 38 to 40).
@@ -215,6 +216,16 @@ public:
     StepResult step(float dt);
 
     const EmitterStats& stats(EmitterId id) const;
+
+    /// Records every following step into `recorder` (mote/trace.hpp) until
+    /// stop_trace: its slices are cleared and its clock starts now. Not
+    /// owned; it must outlive the trace. Tracing reads the clock and nothing
+    /// else of the simulation, so the state's bits do not change; a step
+    /// allocates only if the recorder runs out of its reserved room. Off, a
+    /// trace costs one branch per emitter update and a few per step.
+    void start_trace(TraceRecorder& recorder);
+    void stop_trace();  ///< the recorder keeps the slices of the steps before
+    bool tracing() const;
     ParticleView particles(EmitterId id) const;
     /// The instance's gameplay events of the last step (mote/events.hpp), as
     /// its desc's `events` block asks; valid as a ParticleView is.
