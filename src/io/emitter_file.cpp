@@ -68,7 +68,7 @@ Loaded<EmitterFile> read_emitter_file_json(std::string_view text, const std::str
         reader.report(validate(*file.emitter));
         if (file.render != nullptr) reader.report(render::validate(*file.render, "render"));
     }
-    return finish<EmitterFile>(sink, std::move(file), std::move(generator));
+    return finish<EmitterFile>(sink, std::move(file), generator);
 }
 
 Loaded<EmitterDesc> read_emitter_json(std::string_view text, const std::string& file_name, const ReadOptions& options) {

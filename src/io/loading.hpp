@@ -3,6 +3,7 @@
 
 #include <optional>
 #include <string>
+#include <string_view>
 
 #include "mote/io/diagnostic.hpp"
 #include "mote/validate.hpp"
@@ -14,11 +15,11 @@ namespace mote::io::detail {
 
 /// The value unless errors were reported, and the diagnostics.
 template <typename T>
-Loaded<T> finish(DiagnosticSink& sink, std::optional<T> value, std::string generator = {}) {
+Loaded<T> finish(DiagnosticSink& sink, std::optional<T> value, std::string_view generator = {}) {
     Loaded<T> loaded;
     if (!sink.has_errors()) loaded.value = std::move(value);
     loaded.diagnostics = sink.take();
-    loaded.generator = std::move(generator);
+    loaded.generator = generator;
     return loaded;
 }
 

@@ -260,7 +260,7 @@ Loaded<SceneFile> read_scene_file_json(std::string_view text, const std::string&
 
     SceneFile file;
     SceneJsonReader(reader, resolve, meshes, options.validate).read(doc->root(), file);
-    return finish<SceneFile>(sink, std::move(file), std::move(generator));
+    return finish<SceneFile>(sink, std::move(file), generator);
 }
 
 Loaded<SceneDesc> read_scene_json(std::string_view text, const std::string& file_name, const EmitterResolver& resolve,
