@@ -25,6 +25,28 @@ inline EmitterDesc quiet_desc() {
     return d;
 }
 
+/// Spheres of random radius and mass from a ball, colliding with each other
+/// in a 2 m box: `rate` per second up to `most`, in collision group `group`.
+inline EmitterDesc boxed_spheres(std::uint64_t seed, float rate, std::uint32_t most, std::uint32_t group = 0) {
+    EmitterDesc d;
+    d.seed = seed;
+    d.spawning.rate = rate;
+    d.spawning.max_particles = most;
+    d.instantiation.lifetime = {Lifetime::Mode::random, 1.0f, 0.5f, 2.0f};
+    d.instantiation.shape.type = ShapeType::sphere;
+    d.instantiation.shape.radius = 0.5f;
+    d.instantiation.velocity.mode = InitialVelocity::Mode::per_axis;
+    d.physics.collider.type = ColliderType::sphere;
+    d.physics.collider.inter_collisions = true;
+    d.physics.collider.radius = FloatValue::random(0.02f, 0.04f);
+    d.physics.collider.mass = FloatValue::random(0.5f, 2.0f);
+    d.physics.collider.collision_group = group;
+    d.physics.boundary.type = BoundaryType::box;
+    d.physics.boundary.box_min = vec3{-1.0f};
+    d.physics.boundary.box_max = vec3{1.0f};
+    return d;
+}
+
 inline WorldDesc engine_par_world() {
     WorldDesc w;
     w.update_mode = UpdateMode::engine_par;

@@ -13,25 +13,6 @@
 namespace mote {
 namespace {
 
-EmitterDesc spheres(std::uint64_t seed, float rate, std::uint32_t most) {
-    EmitterDesc d;
-    d.seed = seed;
-    d.spawning.rate = rate;
-    d.spawning.max_particles = most;
-    d.instantiation.lifetime = {Lifetime::Mode::random, 1.0f, 0.5f, 2.0f};
-    d.instantiation.shape.type = ShapeType::sphere;
-    d.instantiation.shape.radius = 0.5f;
-    d.instantiation.velocity.mode = InitialVelocity::Mode::per_axis;
-    d.physics.collider.type = ColliderType::sphere;
-    d.physics.collider.inter_collisions = true;
-    d.physics.collider.radius = FloatValue::random(0.02f, 0.04f);
-    d.physics.collider.mass = FloatValue::random(0.5f, 2.0f);
-    d.physics.boundary.type = BoundaryType::box;
-    d.physics.boundary.box_min = vec3{-1.0f};
-    d.physics.boundary.box_max = vec3{1.0f};
-    return d;
-}
-
 // Six small effects side by side (one per thread) and one of 6,000 spheres
 // (alone above 4,096, so its passes run across the threads), plus points
 // without inter-collisions in a kill sphere (the fused free pass in ranges).
@@ -40,10 +21,10 @@ std::uint64_t scene_hash(std::uint32_t threads, int frames, TraceRecorder* trace
     w.threads = threads;
     World world(w);
     for (int k = 0; k < 6; ++k) {
-        world.create_emitter(std::make_shared<EmitterDesc>(spheres(std::uint64_t(k) + 1, 300.0f, 300)),
+        world.create_emitter(std::make_shared<EmitterDesc>(test::boxed_spheres(std::uint64_t(k) + 1, 300.0f, 300)),
                              {vec3{3.0f * float(k), 0, 0}, quat{1, 0, 0, 0}});
     }
-    EmitterDesc large = spheres(77, 60000.0f, 6000);
+    EmitterDesc large = test::boxed_spheres(77, 60000.0f, 6000);
     large.instantiation.lifetime.mode = Lifetime::Mode::infinite;
     large.physics.boundary.box_min = vec3{-2.0f, -2.0f, 10.0f};
     large.physics.boundary.box_max = vec3{2.0f, 2.0f, 14.0f};

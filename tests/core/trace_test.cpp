@@ -14,25 +14,6 @@
 namespace mote {
 namespace {
 
-EmitterDesc spheres(std::uint64_t seed, float rate, std::uint32_t most, std::uint32_t group = 0) {
-    EmitterDesc d;
-    d.seed = seed;
-    d.spawning.rate = rate;
-    d.spawning.max_particles = most;
-    d.instantiation.lifetime = {Lifetime::Mode::random, 1.0f, 0.5f, 2.0f};
-    d.instantiation.shape.type = ShapeType::sphere;
-    d.instantiation.shape.radius = 0.5f;
-    d.instantiation.velocity.mode = InitialVelocity::Mode::per_axis;
-    d.physics.collider.type = ColliderType::sphere;
-    d.physics.collider.inter_collisions = true;
-    d.physics.collider.radius = FloatValue::random(0.02f, 0.04f);
-    d.physics.collider.collision_group = group;
-    d.physics.boundary.type = BoundaryType::box;
-    d.physics.boundary.box_min = vec3{-1.0f};
-    d.physics.boundary.box_max = vec3{1.0f};
-    return d;
-}
-
 EmitterDesc rain() {
     EmitterDesc d;
     d.seed = 9;
@@ -53,9 +34,9 @@ struct Scene {
     std::vector<EmitterId> playing;
     EmitterId stopped;
     explicit Scene(std::uint32_t threads) : world(desc(threads)) {
-        for (int k = 0; k < 4; ++k) add(spheres(std::uint64_t(k) + 1, 300.0f, 300), 3.0f * float(k));
-        add(spheres(11, 400.0f, 400, 1), 20.0f);
-        add(spheres(12, 400.0f, 400, 1), 20.0f);
+        for (int k = 0; k < 4; ++k) add(test::boxed_spheres(std::uint64_t(k) + 1, 300.0f, 300), 3.0f * float(k));
+        add(test::boxed_spheres(11, 400.0f, 400, 1), 20.0f);
+        add(test::boxed_spheres(12, 400.0f, 400, 1), 20.0f);
         add(rain(), -10.0f);
         stopped = world.create_emitter(std::make_shared<EmitterDesc>(rain()));
     }
