@@ -3,7 +3,6 @@
 #include "samples.hpp"
 
 #include <filesystem>
-#include <regex>
 
 #include <gtest/gtest.h>
 
@@ -263,19 +262,31 @@ TEST(Samples, Version4FilesHoldTheirCollisionGroupAndContactEvents) {
 TEST(Samples, Version5FilesSayWhatWroteThem) {
     EXPECT_TRUE(load_emitter(kData / "v4/fountain.emitter.bin").generator.empty());
     EXPECT_TRUE(load_snapshot(kData / "v4/showcase.snapshot.bin").generator.empty());
-    const std::regex mote("mote [0-9]+\\.[0-9]+\\.[0-9]+");
+    // "mote X.Y.Z" (no std::regex: GCC 12 warns inside it under the sanitizers).
+    auto mote = [](std::string_view g) {
+        if (!g.starts_with("mote ") || g.size() < 10) return false;
+        int dots = 0;
+        for (const char c : g.substr(5)) {
+            if (c == '.') {
+                ++dots;
+            } else if (c < '0' || c > '9') {
+                return false;
+            }
+        }
+        return dots == 2 && !g.ends_with('.');
+    };
     ResourceCache cache;
     for (const char* name : {"v5/fountain.emitter.json", "v5/fountain.emitter.bin"}) {
         const Loaded<EmitterFile> file = load_emitter_file(kData / name);
         ASSERT_TRUE(file.ok()) << file.report();
-        EXPECT_TRUE(std::regex_match(file.generator, mote)) << name << ": " << file.generator;
+        EXPECT_TRUE(mote(file.generator)) << name << ": " << file.generator;
     }
     for (const char* name : {"v5/showcase.scene.json", "v5/showcase.scene.bin"}) {
         const Loaded<SceneFile> file = load_scene_file(kData / name, cache);
         ASSERT_TRUE(file.ok()) << file.report();
-        EXPECT_TRUE(std::regex_match(file.generator, mote)) << name << ": " << file.generator;
+        EXPECT_TRUE(mote(file.generator)) << name << ": " << file.generator;
     }
-    EXPECT_TRUE(std::regex_match(load_snapshot(kData / "v5/showcase.snapshot.bin").generator, mote));
+    EXPECT_TRUE(mote(load_snapshot(kData / "v5/showcase.snapshot.bin").generator));
 }
 
 // The sample as this build would write it: its generator replaced by this
