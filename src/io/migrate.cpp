@@ -47,10 +47,15 @@ void version_3_to_4(Json&) {}
 // migrate, files before it simply have none.
 void version_4_to_5(Json&) {}
 
-constexpr std::array<JsonMigration, 4> kEmitterSteps{
-    {{1, version_1_to_2}, {2, emitter_2_to_3}, {3, version_3_to_4}, {4, version_4_to_5}}};
-constexpr std::array<JsonMigration, 4> kSceneSteps{
-    {{1, version_1_to_2}, {2, scene_2_to_3}, {3, version_3_to_4}, {4, version_4_to_5}}};
+// Version 6 added the looks' new blocks (flipbooks, soft particles, trails,
+// user meshes, the thesis's lights) and look files; every new field's default
+// draws as version 5 did, so nothing to migrate.
+void version_5_to_6(Json&) {}
+
+constexpr std::array<JsonMigration, 5> kEmitterSteps{
+    {{1, version_1_to_2}, {2, emitter_2_to_3}, {3, version_3_to_4}, {4, version_4_to_5}, {5, version_5_to_6}}};
+constexpr std::array<JsonMigration, 5> kSceneSteps{
+    {{1, version_1_to_2}, {2, scene_2_to_3}, {3, version_3_to_4}, {4, version_4_to_5}, {5, version_5_to_6}}};
 static_assert(kEmitterSteps.size() == kEmitterVersion - 1, "one emitter migration per older version");
 static_assert(kSceneSteps.size() == kSceneVersion - 1, "one scene migration per older version");
 

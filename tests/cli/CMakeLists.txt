@@ -393,7 +393,7 @@ mote_cli_test(run_events_to_device EXIT 1 ARGS run --frames 1 --events /dev/null
 
 # One version, project(VERSION), beside the files' format versions.
 mote_cli_test(version EXIT 0 ARGS --version
-              STDOUT "^mote ${PROJECT_VERSION} \\(file formats: emitter version 5, scene version 5, snapshot version 5\\)")
+              STDOUT "^mote ${PROJECT_VERSION} \\(file formats: emitter version 6, scene version 6, snapshot version 6\\)")
 
 # mote info
 # Version 5 files say what wrote them (JSON "generator", the binary header's last word).
@@ -420,12 +420,12 @@ mote_cli_test(info_scene_mesh EXIT 0 ARGS info ${scenes}/rain_roof.scene.json --
 mote_cli_test(info_scene_volumes EXIT 0 ARGS info ${PROJECT_SOURCE_DIR}/tests/data/v3/showcase.scene.json
               STDOUT "\n2 volumes:\n  goal: trigger box, layer 1\n  drain: kill capsule, layer 0\n$")
 mote_cli_test(info_emitter EXIT 0 ARGS info ${data}/lit.emitter.json STDOUT "lit.emitter.json: emitter, JSON, version 1.*\nemitter: ")
-mote_cli_test(info_binary_scene EXIT 0 ARGS info ${out}/fountain.scene.bin STDOUT "fountain.scene.bin: scene, binary, version 5, [0-9]+ bytes, written by mote ${PROJECT_VERSION}\n")
+mote_cli_test(info_binary_scene EXIT 0 ARGS info ${out}/fountain.scene.bin STDOUT "fountain.scene.bin: scene, binary, version 6, [0-9]+ bytes, written by mote ${PROJECT_VERSION}\n")
 set_tests_properties(cli.info_binary_scene PROPERTIES DEPENDS cli.convert_scene_to_binary)
 mote_cli_test(info_binary_emitter EXIT 0 ARGS info ${out}/lit.emitter.bin --json JSON STDOUT "\"encoding\": \"binary\"")
 set_tests_properties(cli.info_binary_emitter PROPERTIES DEPENDS cli.convert_emitter_to_binary)
 mote_cli_test(info_snapshot EXIT 0 ARGS info ${out}/run.snapshot.bin
-              STDOUT "run.snapshot.bin: snapshot, binary, version 5.*\ntime 0.5 s, 300 particles alive\n.*fountain: .*300 particles alive, playing")
+              STDOUT "run.snapshot.bin: snapshot, binary, version 6.*\ntime 0.5 s, 300 particles alive\n.*fountain: .*300 particles alive, playing")
 set_tests_properties(cli.info_snapshot PROPERTIES DEPENDS cli.run_snapshot)
 mote_cli_test(info_broken_scene EXIT 1 ARGS info ${data}/broken.scene.json
               STDERR "mote info: [^\n]*broken.scene.json:2:57: emitters\\[0\\]\\.emitter\\.render\\.size\\.scale")

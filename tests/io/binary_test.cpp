@@ -73,8 +73,8 @@ TEST(Binary, HeaderProblems) {
     wrong[12] = 0x01, wrong[13] = 0x02, wrong[14] = 0x03, wrong[15] = 0x04;
     EXPECT_EQ(message(wrong), "e.bin: big-endian files are not supported");
     const std::string payload = good.substr(32);
-    EXPECT_EQ(message(with_header("EMTR", 6, payload)),
-              "e.bin: version: must be at most 5, the newest version this build of Mote reads, got 6");
+    EXPECT_EQ(message(with_header("EMTR", 7, payload)),
+              "e.bin: version: must be at most 6, the newest version this build of Mote reads, got 7");
     // The generator word was reserved flags, 0, before version 5.
     EXPECT_EQ(message(with_header("EMTR", 4, payload, 0x10203u))
                   .rfind("e.bin: damaged header: its last word must be 0 before version 5, got 0x", 0),

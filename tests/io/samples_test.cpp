@@ -309,8 +309,8 @@ std::string as_if_written_now(std::string bytes) {
 // Writing the current version's samples again gives the same bytes: the
 // writers are stable. (Older versions migrate instead.)
 TEST(Samples, TheCurrentVersionIsWrittenAgainByteForByte) {
-    ASSERT_EQ(kEmitterVersion, 5u);
-    const std::filesystem::path current = kData / "v5";
+    ASSERT_EQ(kEmitterVersion, 6u);
+    const std::filesystem::path current = kData / "v6";
     auto sample = [&](const char* name) { return as_if_written_now(testing::read_text(current / name)); };
     ResourceCache cache;
     for (const char* name : {"fountain.emitter.json", "sparks.emitter.json"}) {

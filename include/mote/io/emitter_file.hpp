@@ -19,7 +19,7 @@
 namespace mote::io {
 
 /// The version this build writes, and the newest it reads (JSON and binary).
-inline constexpr std::uint32_t kEmitterVersion = 5;
+inline constexpr std::uint32_t kEmitterVersion = 6;
 
 /// Every field, in declaration order; orientations as Euler degrees.
 std::string write_emitter_json(const EmitterDesc& desc);
