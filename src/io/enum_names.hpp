@@ -8,6 +8,7 @@
 
 #include "mote/emitter_desc.hpp"
 #include "mote/render/render_desc.hpp"
+#include "mote/render/view_desc.hpp"
 #include "mote/scene.hpp"
 #include "mote/stats.hpp"
 #include "mote/world.hpp"
@@ -51,6 +52,8 @@ MOTE_ENUM_NAMES(render::Driver, "constant", "lifetime", "distance", "speed")
 MOTE_ENUM_NAMES(render::ColorSource, "gradient", "curve")
 MOTE_ENUM_NAMES(render::TextureDesc::Kind, "soft_round", "png")
 MOTE_ENUM_NAMES(render::LightMode, "none", "emitter", "per_particle")
+MOTE_ENUM_NAMES(render::FlipbookMode, "lifetime", "speed", "random", "fps")
+MOTE_ENUM_NAMES(render::ToneMap, "clamp", "reinhard", "aces")
 
 #undef MOTE_ENUM_NAMES
 

@@ -71,10 +71,30 @@ void describe(V& v, T& o) {
     v.field("invert", o.invert);
 }
 
+template <typename V, Like<render::FlipbookDesc> T>
+void describe(V& v, T& f) {
+    v.field("columns", f.columns);
+    v.field("rows", f.rows);
+    v.field("frame_count", f.frame_count);
+    v.field("mode", f.mode);
+    v.field("cycles", f.cycles);
+    v.field("fps", f.fps);
+    v.field("range", f.range);
+    v.field("start_frame", f.start_frame);
+    v.field("blend", f.blend);
+}
+
 template <typename V, Like<render::TextureDesc> T>
 void describe(V& v, T& t) {
     v.field("kind", t.kind);
     v.field("path", t.path);
+    if (v.since(6)) v.field("flipbook", t.flipbook);  // version 6: flipbooks
+}
+
+template <typename V, Like<render::SoftParticlesDesc> T>
+void describe(V& v, T& s) {
+    v.field("enabled", s.enabled);
+    v.field("distance", s.distance);
 }
 
 template <typename V, Like<render::Attenuation> T>
@@ -107,6 +127,7 @@ void describe(V& v, T& r) {
     v.field("texture", r.texture);
     v.field("blending", r.blending);
     v.field("light", r.light);
+    if (v.since(6)) v.field("soft", r.soft);  // version 6: soft particles
 }
 
 template <typename V, Like<render::OrbitCamera> T>
@@ -143,6 +164,14 @@ void describe(V& v, T& d) {
     v.field("plane_patch_half_size", d.plane_patch_half_size);
 }
 
+template <typename V, Like<render::OutputDesc> T>
+void describe(V& v, T& o) {
+    v.field("srgb", o.srgb);
+    v.field("hdr", o.hdr);
+    v.field("tone_map", o.tone_map);
+    v.field("exposure", o.exposure);
+}
+
 /// A scene's "view".
 template <typename V, Like<render::ViewDesc> T>
 void describe(V& v, T& view) {
@@ -150,6 +179,7 @@ void describe(V& v, T& view) {
     v.field("background", view.background);
     v.field("ground", view.ground);
     v.field("debug", view.debug);
+    if (v.since(6)) v.field("output", view.output);  // version 6: sRGB, HDR and tone maps
 }
 
 }  // namespace mote::io::detail

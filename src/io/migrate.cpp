@@ -48,14 +48,31 @@ void version_3_to_4(Json&) {}
 void version_4_to_5(Json&) {}
 
 // Version 6 added the looks' new blocks (flipbooks, soft particles, trails,
-// user meshes, the thesis's lights) and look files; every new field's default
-// draws as version 5 did, so nothing to migrate.
+// user meshes, the thesis's lights) and look files, whose defaults draw as
+// version 5 did: nothing to migrate in an emitter. It also added the view's
+// output, whose default is sRGB:
 void version_5_to_6(Json&) {}
+
+// version 5 drew linear values without the transfer curve, so a scene keeps
+// that, and the view's default colours it was drawn with (version 6's
+// defaults are those colours in linear light): render::version5_view().
+void scene_5_to_6(Json& root) {
+    if (!root.is_object()) return;
+    if (!root.contains("view")) root["view"] = Json::object();
+    Json& view = root["view"];
+    if (!view.is_object()) return;  // the reader reports it
+    if (!view.contains("output")) view["output"] = Json::object();
+    if (view["output"].is_object()) view["output"]["srgb"] = false;
+    if (!view.contains("background")) view["background"] = {0.06f, 0.065f, 0.08f};
+    if (!view.contains("ground")) view["ground"] = Json::object();
+    if (view["ground"].is_object() && !view["ground"].contains("color"))
+        view["ground"]["color"] = {0.32f, 0.33f, 0.36f};
+}
 
 constexpr std::array<JsonMigration, 5> kEmitterSteps{
     {{1, version_1_to_2}, {2, emitter_2_to_3}, {3, version_3_to_4}, {4, version_4_to_5}, {5, version_5_to_6}}};
 constexpr std::array<JsonMigration, 5> kSceneSteps{
-    {{1, version_1_to_2}, {2, scene_2_to_3}, {3, version_3_to_4}, {4, version_4_to_5}, {5, version_5_to_6}}};
+    {{1, version_1_to_2}, {2, scene_2_to_3}, {3, version_3_to_4}, {4, version_4_to_5}, {5, scene_5_to_6}}};
 static_assert(kEmitterSteps.size() == kEmitterVersion - 1, "one emitter migration per older version");
 static_assert(kSceneSteps.size() == kSceneVersion - 1, "one scene migration per older version");
 

@@ -210,7 +210,9 @@ void write_scene_render(BinaryWriter& out, const SceneFile& file) {
     }
 }
 
-bool read_scene_render(BinaryReader& in, SceneFile& file) {
+namespace {
+
+bool read_render_settings(BinaryReader& in, SceneFile& file) {
     ByteReader& bytes = in.bytes();
     file.looks.assign(file.scene.emitters.size(), nullptr);
     // A scene without render settings ends here. Bytes that cannot start
@@ -252,6 +254,21 @@ bool read_scene_render(BinaryReader& in, SceneFile& file) {
         bytes.pop();
     }
     return !bytes.failed();
+}
+
+}  // namespace
+
+bool read_scene_render(BinaryReader& in, SceneFile& file) {
+    const bool ok = read_render_settings(in, file);
+    // Before version 6 the renderer wrote linear values without the sRGB
+    // curve: an older scene keeps looking as it did, with the default
+    // colours it was drawn with (migrate.cpp's scene_5_to_6 for JSON).
+    if (!in.since(6)) {
+        if (!file.has_view) file.view = render::version5_view();
+        file.has_view = true;
+        file.view.output.srgb = false;
+    }
+    return ok;
 }
 
 }  // namespace mote::io::detail

@@ -1,6 +1,6 @@
 // HeadlessRenderer: an EGL context, an offscreen framebuffer and a Renderer.
-// With samples > 1 the frame is drawn multisampled and resolved into a
-// single-sample framebuffer before it is read back.
+// The renderer draws (multisampled when samples > 1) into its own frame
+// target and writes the finished picture into this framebuffer, read back.
 
 #include <algorithm>
 #include <cstring>
@@ -18,22 +18,15 @@ namespace {
 struct Target {
     gl::Framebuffer framebuffer;
     gl::Renderbuffer color;
-    gl::Renderbuffer depth;
 
-    static Target make(int width, int height, int samples, bool with_depth) {
+    static Target make(int width, int height) {
         Target t;
         t.framebuffer = gl::make_framebuffer();
         t.color = gl::make_renderbuffer();
         glBindFramebuffer(GL_FRAMEBUFFER, t.framebuffer.get());
         glBindRenderbuffer(GL_RENDERBUFFER, t.color.get());
-        glRenderbufferStorageMultisample(GL_RENDERBUFFER, samples, GL_RGBA8, width, height);
+        glRenderbufferStorage(GL_RENDERBUFFER, GL_RGBA8, width, height);
         glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, t.color.get());
-        if (with_depth) {
-            t.depth = gl::make_renderbuffer();
-            glBindRenderbuffer(GL_RENDERBUFFER, t.depth.get());
-            glRenderbufferStorageMultisample(GL_RENDERBUFFER, samples, GL_DEPTH_COMPONENT24, width, height);
-            glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, t.depth.get());
-        }
         glBindRenderbuffer(GL_RENDERBUFFER, 0);
         return t;
     }
@@ -44,8 +37,7 @@ struct Target {
 struct HeadlessRenderer::Impl {
     std::unique_ptr<HeadlessContext> context;  // destroyed last (declared first)
     std::unique_ptr<Renderer> renderer;
-    Target draw_target;     // multisampled when samples > 1
-    Target resolve_target;  // single-sample copy to read back; empty when samples == 1
+    Target target;  // the finished frame, read back
     int width = 0, height = 0;
     std::vector<std::uint8_t> row;  // scratch for flipping rows
 
@@ -53,8 +45,7 @@ struct HeadlessRenderer::Impl {
         // GL objects need their context current to be deleted.
         if (context) context->make_current();
         renderer.reset();
-        draw_target = {};
-        resolve_target = {};
+        target = {};
     }
 };
 
@@ -83,14 +74,10 @@ std::unique_ptr<HeadlessRenderer> HeadlessRenderer::create(int width, int height
     if (!impl->renderer) return fail(why);
     impl->width = width;
     impl->height = height;
-    impl->draw_target = Target::make(width, height, samples > 1 ? samples : 0, true);
+    impl->renderer->set_samples(samples);
+    impl->target = Target::make(width, height);
     if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
         return fail("offscreen framebuffer incomplete");
-    if (samples > 1) {
-        impl->resolve_target = Target::make(width, height, 0, false);
-        if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
-            return fail("resolve framebuffer incomplete");
-    }
     glBindFramebuffer(GL_FRAMEBUFFER, 0);
     return std::unique_ptr<HeadlessRenderer>(new HeadlessRenderer(std::move(impl)));
 }
@@ -106,16 +93,10 @@ const HeadlessContext& HeadlessRenderer::context() const { return *impl_->contex
 void HeadlessRenderer::render(const ViewDesc& view, std::span<const EmitterDraw> emitters, Image& out) {
     Impl& m = *impl_;
     m.context->make_current();
-    glBindFramebuffer(GL_FRAMEBUFFER, m.draw_target.framebuffer.get());
+    glBindFramebuffer(GL_FRAMEBUFFER, m.target.framebuffer.get());
     m.renderer->draw(view, emitters, m.width, m.height);
 
-    GLuint read_from = m.draw_target.framebuffer.get();
-    if (m.resolve_target.framebuffer) {
-        glBindFramebuffer(GL_READ_FRAMEBUFFER, read_from);
-        glBindFramebuffer(GL_DRAW_FRAMEBUFFER, m.resolve_target.framebuffer.get());
-        glBlitFramebuffer(0, 0, m.width, m.height, 0, 0, m.width, m.height, GL_COLOR_BUFFER_BIT, GL_NEAREST);
-        read_from = m.resolve_target.framebuffer.get();
-    }
+    const GLuint read_from = m.target.framebuffer.get();
     if (out.width != m.width || out.height != m.height) out = Image(m.width, m.height);
     glBindFramebuffer(GL_READ_FRAMEBUFFER, read_from);
     glPixelStorei(GL_PACK_ALIGNMENT, 1);

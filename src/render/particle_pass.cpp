@@ -22,6 +22,7 @@
 #include <glm/mat4x4.hpp>
 
 #include "mote/render/debug_lines.hpp"
+#include "mote/render/particle_look.hpp"
 
 #include "look_keys.hpp"
 #include "shader_sources.hpp"
@@ -31,18 +32,25 @@ namespace {
 
 namespace loc = shaders::location;
 
-enum Column : unsigned { col_x, col_y, col_z, col_vx, col_vy, col_vz, col_birth, col_lifetime, col_radius };
+enum Column : unsigned { col_x, col_y, col_z, col_vx, col_vy, col_vz, col_birth, col_lifetime, col_radius, col_id };
 
 constexpr std::size_t kMinCapacity = 256;
 
 bool driven_by(const RenderDesc& look, Driver d) { return look.color.driver == d || look.opacity.driver == d; }
 
+bool flipbook_uses(const RenderDesc& look, FlipbookMode mode) {
+    const FlipbookDesc& f = look.texture.flipbook;
+    return look.shape == ParticleShape::quad && f.columns * f.rows > 1 && f.mode == mode;
+}
+
 bool needs_velocity(const RenderDesc& look) {
-    return look.orientation.mode == Orientation::velocity || driven_by(look, Driver::speed);
+    return look.orientation.mode == Orientation::velocity || driven_by(look, Driver::speed) ||
+           flipbook_uses(look, FlipbookMode::speed);
 }
 
 bool needs_age(const RenderDesc& look) {
-    return driven_by(look, Driver::lifetime) || !look.size.over_lifetime.keys.empty();
+    return driven_by(look, Driver::lifetime) || !look.size.over_lifetime.keys.empty() ||
+           flipbook_uses(look, FlipbookMode::lifetime) || flipbook_uses(look, FlipbookMode::fps);
 }
 
 glm::mat4 space_to_world_matrix(const ParticleView& p) {
@@ -126,9 +134,12 @@ void ParticlePass::upload(const EmitterDraw& draw, const RenderDesc& look, Emitt
     if (age) used |= 1u << col_birth;
     if (age && !p.lifetime.is_constant()) used |= 1u << col_lifetime;
     if ((with_radius || look.size.by_collider) && !p.radius.is_constant()) used |= 1u << col_radius;
+    if (flipbook_uses(look, FlipbookMode::random) && p.id.size() == n) used |= 1u << col_id;
 
+    // The ids are 32-bit integers, copied as they are into a float-sized slot.
+    const std::span<const float> ids{reinterpret_cast<const float*>(p.id.data()), p.id.size()};
     const std::span<const float> sources[loc::column_count] = {
-        p.x, p.y, p.z, p.vx, p.vy, p.vz, p.birth_time, p.lifetime.values, p.radius.values};
+        p.x, p.y, p.z, p.vx, p.vy, p.vz, p.birth_time, p.lifetime.values, p.radius.values, ids};
     auto* mapped = static_cast<float*>(glMapBufferRange(
         GL_ARRAY_BUFFER, 0, static_cast<GLsizeiptr>(buffers.capacity * loc::column_count * sizeof(float)),
         GL_MAP_WRITE_BIT | GL_MAP_INVALIDATE_BUFFER_BIT));
@@ -145,9 +156,13 @@ void ParticlePass::upload(const EmitterDraw& draw, const RenderDesc& look, Emitt
     for (unsigned c = 0; c < loc::column_count; ++c) {
         const GLuint location = loc::first_column + c;
         if (used & (1u << c)) {
+            const auto* offset = reinterpret_cast<const void*>(c * buffers.capacity * sizeof(float));
             glEnableVertexAttribArray(location);
-            glVertexAttribPointer(location, 1, GL_FLOAT, GL_FALSE, 0,
-                                  reinterpret_cast<const void*>(c * buffers.capacity * sizeof(float)));
+            if (c == col_id) {
+                glVertexAttribIPointer(location, 1, GL_UNSIGNED_INT, 0, offset);
+            } else {
+                glVertexAttribPointer(location, 1, GL_FLOAT, GL_FALSE, 0, offset);
+            }
             glVertexAttribDivisor(location, 1);
         } else {
             glDisableVertexAttribArray(location);
@@ -164,6 +179,7 @@ void ParticlePass::upload(const EmitterDraw& draw, const RenderDesc& look, Emitt
         glVertexAttrib1f(loc::first_column + col_lifetime, std::isfinite(lifetime) ? lifetime : 0.0f);
     }
     if (!(used & (1u << col_radius))) glVertexAttrib1f(loc::first_column + col_radius, p.radius.constant);
+    if (!(used & (1u << col_id))) glVertexAttribI1ui(loc::id, 0u);
 }
 
 void ParticlePass::set_look_uniforms(const RenderDesc& look) {
@@ -185,6 +201,17 @@ void ParticlePass::set_look_uniforms(const RenderDesc& look) {
         glUniform1fv(u("u_size_t"), k.size.count, k.size.t.data());
         glUniform1fv(u("u_size_value"), k.size.count, k.size.value.data());
     }
+    const FlipbookDesc& f = look.texture.flipbook;
+    const bool flipbook = look.shape == ParticleShape::quad && f.columns * f.rows > 1;
+    glUniform2i(u("u_flip_tiles"), flipbook ? static_cast<GLint>(f.columns) : 1,
+                flipbook ? static_cast<GLint>(f.rows) : 1);
+    glUniform1i(u("u_flip_frames"), static_cast<GLint>(flipbook_frames(f)));
+    glUniform1i(u("u_flip_mode"), static_cast<GLint>(f.mode));
+    glUniform1f(u("u_flip_cycles"), f.cycles);
+    glUniform1f(u("u_flip_fps"), f.fps);
+    glUniform2f(u("u_flip_range"), f.range.from, f.range.to);
+    glUniform1i(u("u_flip_start"), static_cast<GLint>(f.start_frame));
+    glUniform1i(u("u_flip_blend"), f.blend ? 1 : 0);
 }
 
 void ParticlePass::draw(const FrameView& frame, const EmitterDraw& draw, const RenderDesc& look,
@@ -225,8 +252,19 @@ void ParticlePass::draw(const FrameView& frame, const EmitterDraw& draw, const R
 
     glActiveTexture(GL_TEXTURE0);
     const bool png = look.texture.kind == TextureDesc::Kind::png && !look.texture.path.empty();
-    glBindTexture(GL_TEXTURE_2D, png ? textures.png(look.texture.path, warnings) : textures.soft_round());
+    glBindTexture(GL_TEXTURE_2D,
+                  png ? textures.png(look.texture.path, frame.srgb_output, warnings) : textures.soft_round());
     glUniform1i(u("u_texture"), 0);
+    const bool soft = quad && look.soft.enabled && scene_depth_ != 0;
+    glUniform1i(u("u_soft"), soft ? 1 : 0);
+    if (soft) {
+        glActiveTexture(GL_TEXTURE1);
+        glBindTexture(GL_TEXTURE_2D, scene_depth_);
+        glUniform1i(u("u_scene_depth"), 1);
+        glUniform1f(u("u_soft_distance"), look.soft.distance);
+        glUniform2f(u("u_depth_planes"), frame.near_plane, frame.far_plane);
+        glActiveTexture(GL_TEXTURE0);
+    }
 
     // Framebuffer alpha stays 1: renders are opaque images.
     glEnable(GL_BLEND);
@@ -270,6 +308,7 @@ void ParticlePass::draw_colliders(const FrameView& frame, const EmitterDraw& dra
     glUniform3fv(u("u_camera_right"), 1, glm::value_ptr(frame.right));
     glUniform3fv(u("u_camera_up"), 1, glm::value_ptr(frame.up));
     glUniform3fv(u("u_color"), 1, glm::value_ptr(debug_colors::collider));
+    glUniform1i(u("u_decode"), frame.srgb_output ? 1 : 0);
     glDrawElementsInstanced(GL_LINES, circle_.index_count, GL_UNSIGNED_SHORT, nullptr, static_cast<GLsizei>(p.size()));
     ++stats.draw_calls;
     glBindVertexArray(0);

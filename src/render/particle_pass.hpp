@@ -34,6 +34,8 @@ public:
     /// draws them. `with_radius` also uploads radii for collider outlines.
     void draw(const FrameView& frame, const EmitterDraw& draw, const RenderDesc& look, EmitterBuffers& buffers,
               bool with_radius, TextureCache& textures, RenderStats& stats, std::vector<std::string>& warnings);
+    /// The depth soft particles fade against from now on (0: none, they draw hard).
+    void set_scene_depth(GLuint texture) { scene_depth_ = texture; }
     /// Outlines of the colliders uploaded by the last draw() into `buffers`.
     void draw_colliders(const FrameView& frame, const EmitterDraw& draw, EmitterBuffers& buffers, RenderStats& stats);
 
@@ -50,6 +52,7 @@ private:
     std::vector<float> depth_;
     // Which columns the last upload filled (bit k = shaders::location::first_column + k).
     std::uint32_t uploaded_ = 0;
+    GLuint scene_depth_ = 0;
 };
 
 }  // namespace mote::render

@@ -1,15 +1,21 @@
-// One frame, in order: clear, the lit ground, every emitter's particles (one
-// upload and one instanced draw each), then debug lines on top. The ground
-// and the lines come before and after so that additive particles glow over
-// the ground and debug geometry stays readable over the particles.
+// One frame, in order, into the frame target: clear, the lit ground, the
+// mesh particles, then the quads (which soft particles fade against the
+// depth of what came before), then debug lines on top; last the output pass
+// writes it all to the host's framebuffer. The ground and the lines come
+// before and after so that additive particles glow over the ground and debug
+// geometry stays readable over the particles. Emitters out of view are culled.
 
 #include "mote/render/renderer.hpp"
 
+#include <algorithm>
+
 #include <epoxy/gl.h>
 
+#include "mote/render/culling.hpp"
 #include "mote/render/debug_lines.hpp"
 #include "mote/world.hpp"
 
+#include "frame_target.hpp"
 #include "frame_view.hpp"
 #include "lights.hpp"
 #include "particle_pass.hpp"
@@ -23,6 +29,7 @@ EmitterDraw emitter_draw(const World& world, EmitterId id, const RenderDesc& loo
 }
 
 struct Renderer::Impl {
+    FrameTarget target;
     ParticlePass particles;
     GroundPass ground;
     LinePass lines_pass;
@@ -35,6 +42,14 @@ struct Renderer::Impl {
     std::vector<SceneCollider> world_colliders;
     std::vector<SceneVolume> volumes;
     const RenderDesc default_look{};
+    int samples = 1;
+    int max_samples = 1;
+    bool culling = true;
+    std::vector<std::uint8_t> drawn;  // per emitter this frame: visible, has particles and in view
+
+    const RenderDesc& look_of(const EmitterDraw& e) const { return e.look ? *e.look : default_look; }
+    void draw_particles(const FrameView& frame, std::span<const EmitterDraw> emitters, bool quads, bool outlines);
+    void cull(const FrameView& frame, std::span<const EmitterDraw> emitters);
 };
 
 std::unique_ptr<Renderer> Renderer::create(std::string* error) {
@@ -43,8 +58,12 @@ std::unique_ptr<Renderer> Renderer::create(std::string* error) {
         why = "the current OpenGL context is older than 3.3";
     } else {
         auto impl = std::make_unique<Impl>();
-        if (impl->particles.create(why) && impl->ground.create(why) && impl->lines_pass.create(why)) {
+        if (impl->target.create(why) && impl->particles.create(why) && impl->ground.create(why) &&
+            impl->lines_pass.create(why)) {
             impl->textures = std::make_unique<TextureCache>();
+            GLint max_samples = 1;
+            glGetIntegerv(GL_MAX_SAMPLES, &max_samples);
+            impl->max_samples = std::max(1, static_cast<int>(max_samples));
             return std::unique_ptr<Renderer>(new Renderer(std::move(impl)));
         }
     }
@@ -64,6 +83,39 @@ void Renderer::set_volumes(std::span<const SceneVolume> volumes) {
     impl_->volumes.assign(volumes.begin(), volumes.end());
 }
 std::span<const std::string> Renderer::warnings() const { return impl_->warnings; }
+void Renderer::set_samples(int samples) { impl_->samples = std::clamp(samples, 1, impl_->max_samples); }
+void Renderer::set_culling(bool on) { impl_->culling = on; }
+
+void Renderer::Impl::cull(const FrameView& frame, std::span<const EmitterDraw> emitters) {
+    drawn.assign(emitters.size(), 0);
+    const Frustum frustum = Frustum::of(frame.view_proj);
+    for (std::size_t k = 0; k < emitters.size(); ++k) {
+        const EmitterDraw& e = emitters[k];
+        const RenderDesc& look = look_of(e);
+        if (!look.visible || e.particles.size() == 0) continue;
+        if (culling && e.stats != nullptr && e.stats->alive > 0) {
+            const float reach = drawn_reach(look, e.emitter, e.stats->max_speed);
+            if (!frustum.intersects(grown(e.stats->bounds, reach))) {
+                ++stats.emitters_culled;
+                continue;
+            }
+        }
+        drawn[k] = 1;
+    }
+}
+
+void Renderer::Impl::draw_particles(const FrameView& frame, std::span<const EmitterDraw> emitters, bool quads,
+                                    bool debug_colliders) {
+    for (std::size_t k = 0; k < emitters.size(); ++k) {
+        const EmitterDraw& e = emitters[k];
+        const RenderDesc& look = look_of(e);
+        if (!drawn[k] || (look.shape == ParticleShape::quad) != quads) continue;
+        const bool outlines =
+            debug_colliders && e.emitter != nullptr && e.emitter->physics.collider.type == ColliderType::sphere;
+        particles.draw(frame, e, look, emitter_buffers[k], outlines, *textures, stats, warnings);
+        if (outlines) particles.draw_colliders(frame, e, emitter_buffers[k], stats);
+    }
+}
 
 void Renderer::draw(const ViewDesc& view, std::span<const EmitterDraw> emitters, int width, int height) {
     Impl& m = *impl_;
@@ -72,7 +124,19 @@ void Renderer::draw(const ViewDesc& view, std::span<const EmitterDraw> emitters,
     m.stats.buffer_growths = growths;
     if (m.emitter_buffers.size() < emitters.size()) m.emitter_buffers.resize(emitters.size());
 
-    const FrameView frame = FrameView::of(view.camera, width, height);
+    GLint host_framebuffer = 0;
+    glGetIntegerv(GL_DRAW_FRAMEBUFFER_BINDING, &host_framebuffer);
+    const bool own_target = m.target.begin(width, height, m.samples, view.output, m.stats);
+    if (!own_target) {
+        // Drawn straight into the host's framebuffer: right, if not sRGB-encoded.
+        glBindFramebuffer(GL_FRAMEBUFFER, static_cast<GLuint>(host_framebuffer));
+        static const char* const why =
+            "the renderer's frame target is incomplete on this OpenGL; drawing linear values";
+        if (std::find(m.warnings.begin(), m.warnings.end(), why) == m.warnings.end()) m.warnings.emplace_back(why);
+    }
+
+    FrameView frame = FrameView::of(view.camera, width, height);
+    frame.srgb_output = view.output.srgb;
     glViewport(0, 0, width, height);
     glClearColor(view.background.x, view.background.y, view.background.z, 1.0f);
     glClearDepth(1.0);
@@ -83,24 +147,24 @@ void Renderer::draw(const ViewDesc& view, std::span<const EmitterDraw> emitters,
 
     m.lights.clear();
     for (const EmitterDraw& e : emitters) {
-        const RenderDesc& look = e.look ? *e.look : m.default_look;
+        const RenderDesc& look = m.look_of(e);
         if (look.visible) gather_lights(m.lights, e, look);
     }
     m.stats.lights = m.lights.count;
     m.stats.lights_dropped = m.lights.dropped;
     if (view.ground.visible) m.ground.draw(frame, view.ground, m.lights, m.stats);
 
+    m.cull(frame, emitters);
     const DebugDrawDesc& debug = view.debug;
+    m.draw_particles(frame, emitters, false, debug.colliders);
+    bool soft = false;
     for (std::size_t k = 0; k < emitters.size(); ++k) {
-        const EmitterDraw& e = emitters[k];
-        const RenderDesc& look = e.look ? *e.look : m.default_look;
-        const bool colliders =
-            debug.colliders && e.emitter != nullptr && e.emitter->physics.collider.type == ColliderType::sphere;
-        if (look.visible) {
-            m.particles.draw(frame, e, look, m.emitter_buffers[k], colliders, *m.textures, m.stats, m.warnings);
-        }
-        if (colliders && look.visible) m.particles.draw_colliders(frame, e, m.emitter_buffers[k], m.stats);
+        const RenderDesc& look = m.look_of(emitters[k]);
+        soft = soft || (m.drawn[k] && look.shape == ParticleShape::quad && look.soft.enabled);
     }
+    if (soft && own_target) m.target.copy_depth(m.stats);
+    m.particles.set_scene_depth(soft && own_target ? m.target.depth_texture() : 0);
+    m.draw_particles(frame, emitters, true, debug.colliders);
 
     m.lines.clear();
     add_view_guides(m.lines, debug, view.ground.height);
@@ -124,6 +188,7 @@ void Renderer::draw(const ViewDesc& view, std::span<const EmitterDraw> emitters,
     m.lines_pass.draw(frame, m.lines, m.stats);
 
     glDisable(GL_DEPTH_TEST);
+    if (own_target) m.target.finish(static_cast<GLuint>(host_framebuffer), view.output, m.stats);
     glUseProgram(0);
 }
 

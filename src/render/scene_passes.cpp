@@ -82,6 +82,7 @@ void LinePass::draw(const FrameView& frame, const LineList& lines, RenderStats& 
     const GLuint prog = program_.get();
     glUseProgram(prog);
     glUniformMatrix4fv(glGetUniformLocation(prog, "u_view_proj"), 1, GL_FALSE, glm::value_ptr(frame.view_proj));
+    glUniform1i(glGetUniformLocation(prog, "u_decode"), frame.srgb_output ? 1 : 0);
     glBindVertexArray(vertex_array_.get());
     glDrawArrays(GL_LINES, 0, static_cast<GLsizei>(n));
     ++stats.draw_calls;

@@ -23,6 +23,7 @@ layout(location = 8) in float a_vz;
 layout(location = 9) in float a_birth;
 layout(location = 10) in float a_lifetime;  // <= 0: infinite
 layout(location = 11) in float a_radius;
+layout(location = 12) in uint a_id;
 
 uniform mat4 u_view_proj;
 uniform mat4 u_space_to_world;  // the emitter's transform for local space, else identity
@@ -52,8 +53,19 @@ uniform int u_size_count;
 uniform float u_size_t[MAX_KEYS];
 uniform float u_size_value[MAX_KEYS];
 
+uniform ivec2 u_flip_tiles;     // columns, rows; 1 x 1: no flipbook
+uniform int u_flip_frames;      // frames used
+uniform int u_flip_mode;        // 0 lifetime, 1 speed, 2 random, 3 fps
+uniform float u_flip_cycles;
+uniform float u_flip_fps;
+uniform vec2 u_flip_range;
+uniform int u_flip_start;
+uniform bool u_flip_blend;
+
 out vec4 v_color;
 out vec2 v_uv;
+out vec2 v_uv_next;             // the flipbook frame faded in
+out float v_frame_blend;
 out vec3 v_normal;
 
 // detail::find_segment of include/mote/render/curve.hpp, for keys t[0..n).
@@ -90,6 +102,37 @@ float driver(int mode, vec2 range, float life, float dist, float speed) {
     return 0.0;
 }
 
+// hash_id and flipbook_frame of particle_look.hpp / flipbook.cpp.
+uint hash_id(uint x) {
+    x ^= x >> 16u; x *= 0x7feb352du; x ^= x >> 15u; x *= 0x846ca68bu; x ^= x >> 16u;
+    return x;
+}
+
+vec2 tile_uv(int frame, vec2 uv) {
+    ivec2 tile = ivec2(frame % u_flip_tiles.x, frame / u_flip_tiles.x);
+    return (vec2(tile) + uv) / vec2(u_flip_tiles);
+}
+
+void flipbook(float life, float age, float speed) {
+    v_uv = a_uv; v_uv_next = a_uv; v_frame_blend = 0.0;
+    if (u_flip_tiles == ivec2(1)) return;
+    float count = float(u_flip_frames);
+    float position = 0.0;
+    if (u_flip_mode == 0) position = life * u_flip_cycles * count;
+    else if (u_flip_mode == 3) position = max(age, 0.0) * u_flip_fps;
+    else if (u_flip_mode == 1) position = clamp((speed - u_flip_range.x) / (u_flip_range.y - u_flip_range.x), 0.0, 1.0) * (count - 1.0);
+    else position = float(hash_id(a_id) % uint(u_flip_frames));
+    float whole = floor(position);
+    int index = int(mod(whole, count));
+    int first = (index + u_flip_start) % u_flip_frames;
+    bool blends = u_flip_blend && u_flip_mode != 2;
+    int second = blends ? (first + 1) % u_flip_frames : first;
+    if (u_flip_mode == 1 && blends && index + 1 >= u_flip_frames) second = first;
+    v_uv = tile_uv(first, a_uv);
+    v_uv_next = tile_uv(second, a_uv);
+    v_frame_blend = blends ? position - whole : 0.0;
+}
+
 void main() {
     vec3 center = (u_space_to_world * vec4(a_x, a_y, a_z, 1.0)).xyz;
     vec3 velocity = mat3(u_space_to_world) * vec3(a_vx, a_vy, a_vz);
@@ -120,7 +163,7 @@ void main() {
     vec3 world = center + right * (a_vertex.x * scale.x) + up * (a_vertex.y * scale.y) + forward * (a_vertex.z * scale.z);
     gl_Position = u_view_proj * vec4(world, 1.0);
     v_normal = right * (a_normal.x / scale.x) + up * (a_normal.y / scale.y) + forward * (a_normal.z / scale.z);
-    v_uv = a_uv;
+    flipbook(life, u_time - a_birth, speed);
     float opacity = curve(driver(u_opacity_driver, u_opacity_range, life, dist, speed), u_opacity_t, u_opacity_value, u_opacity_count);
     v_color = vec4(gradient(driver(u_color_driver, u_color_range, life, dist, speed)), clamp(opacity, 0.0, 1.0));
 }
@@ -130,14 +173,33 @@ const char* const particle_fragment = R"(#version 330 core
 uniform sampler2D u_texture;
 uniform bool u_quad;
 uniform vec3 u_key_light;  // towards the light, for meshes
+uniform bool u_soft;
+uniform float u_soft_distance;
+uniform sampler2D u_scene_depth;  // the depth drawn before the quads
+uniform vec2 u_depth_planes;      // the camera's near and far planes
 in vec4 v_color;
 in vec2 v_uv;
+in vec2 v_uv_next;
+in float v_frame_blend;
 in vec3 v_normal;
 out vec4 frag;
+
+// Window depth to distance from the camera along its axis (a perspective projection).
+float eye_depth(float window) {
+    float n = u_depth_planes.x, f = u_depth_planes.y;
+    return 2.0 * n * f / (f + n - (window * 2.0 - 1.0) * (f - n));
+}
+
 void main() {
     vec4 c = v_color;
     if (u_quad) {
-        c *= texture(u_texture, v_uv);
+        vec4 t = texture(u_texture, v_uv);
+        if (v_frame_blend > 0.0) t = mix(t, texture(u_texture, v_uv_next), v_frame_blend);
+        c *= t;
+        if (u_soft) {
+            float behind = eye_depth(texelFetch(u_scene_depth, ivec2(gl_FragCoord.xy), 0).r);
+            c.a *= clamp((behind - eye_depth(gl_FragCoord.z)) / u_soft_distance, 0.0, 1.0);
+        }
     } else {
         float lambert = max(dot(normalize(v_normal), u_key_light), 0.0);
         c.rgb *= 0.35 + 0.65 * lambert;
@@ -180,10 +242,17 @@ void main() {
 }
 )";
 
+// Debug colours are display colours: decoded to linear light when the
+// output will encode them again.
 const char* const line_fragment = R"(#version 330 core
+uniform bool u_decode;
 in vec3 v_color;
 out vec4 frag;
-void main() { frag = vec4(v_color, 1.0); }
+void main() {
+    vec3 c = clamp(v_color, 0.0, 1.0);
+    if (u_decode) c = mix(c / 12.92, pow((c + 0.055) / 1.055, vec3(2.4)), step(vec3(0.04045), c));
+    frag = vec4(c, 1.0);
+}
 )";
 
 // A unit square in x-z (-1 .. 1) scaled and lifted to the ground's size and height.
@@ -221,6 +290,41 @@ void main() {
         light += u_light_color[i] * facing / (a.x + a.y * d + a.z * d * d);
     }
     frag = vec4(u_albedo * light, 1.0);
+}
+)";
+
+// A triangle over the whole viewport, from gl_VertexID alone.
+const char* const output_vertex = R"(#version 330 core
+void main() {
+    vec2 corner = vec2((gl_VertexID << 1) & 2, gl_VertexID & 2);
+    gl_Position = vec4(corner * 2.0 - 1.0, 0.0, 1.0);
+}
+)";
+
+// The frame in linear light to the host's framebuffer: exposure and a tone
+// map for HDR frames, then the sRGB transfer curve (IEC 61966-2-1).
+const char* const output_fragment = R"(#version 330 core
+uniform sampler2D u_frame;
+uniform bool u_srgb;
+uniform bool u_hdr;
+uniform int u_tone_map;  // 0 clamp, 1 reinhard, 2 aces
+uniform float u_exposure;
+out vec4 frag;
+vec3 aces(vec3 x) {  // Narkowicz 2015, fitted to the ACES reference rendering transform
+    return clamp((x * (2.51 * x + 0.03)) / (x * (2.43 * x + 0.59) + 0.14), 0.0, 1.0);
+}
+vec3 srgb(vec3 c) {
+    return mix(c * 12.92, 1.055 * pow(c, vec3(1.0 / 2.4)) - 0.055, step(vec3(0.0031308), c));
+}
+void main() {
+    vec3 c = max(texelFetch(u_frame, ivec2(gl_FragCoord.xy), 0).rgb, vec3(0.0));
+    if (u_hdr) {
+        c *= u_exposure;
+        if (u_tone_map == 1) c = c / (1.0 + c);
+        else if (u_tone_map == 2) c = aces(c);
+    }
+    c = clamp(c, 0.0, 1.0);
+    frag = vec4(u_srgb ? srgb(c) : c, 1.0);
 }
 )";
 

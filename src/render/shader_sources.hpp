@@ -10,9 +10,10 @@ namespace location {
 inline constexpr unsigned vertex = 0;
 inline constexpr unsigned normal = 1;
 inline constexpr unsigned uv = 2;
-inline constexpr unsigned x = 3;  ///< then y, z, vx, vy, vz, birth, lifetime, radius
+inline constexpr unsigned x = 3;  ///< then y, z, vx, vy, vz, birth, lifetime, radius, id
 inline constexpr unsigned first_column = x;
-inline constexpr unsigned column_count = 9;
+inline constexpr unsigned column_count = 10;
+inline constexpr unsigned id = first_column + 9;  ///< the spawn id: an unsigned integer attribute
 }  // namespace location
 
 extern const char* const particle_vertex;
@@ -22,5 +23,7 @@ extern const char* const line_vertex;
 extern const char* const line_fragment;
 extern const char* const ground_vertex;
 extern const char* const ground_fragment;
+extern const char* const output_vertex;
+extern const char* const output_fragment;
 
 }  // namespace mote::render::shaders

@@ -11,11 +11,11 @@ namespace {
 
 constexpr int kSoftRoundSize = 64;
 
-gl::Texture upload_rgba(int width, int height, const std::uint8_t* pixels) {
+gl::Texture upload_rgba(int width, int height, const std::uint8_t* pixels, GLenum format = GL_RGBA8) {
     gl::Texture texture = gl::make_texture();
     glBindTexture(GL_TEXTURE_2D, texture.get());
     glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
-    glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, width, height, 0, GL_RGBA, GL_UNSIGNED_BYTE, pixels);
+    glTexImage2D(GL_TEXTURE_2D, 0, static_cast<GLint>(format), width, height, 0, GL_RGBA, GL_UNSIGNED_BYTE, pixels);
     glGenerateMipmap(GL_TEXTURE_2D);
     glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR_MIPMAP_LINEAR);
     glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
@@ -50,18 +50,19 @@ TextureCache::TextureCache() {
     soft_round_ = upload_rgba(kSoftRoundSize, kSoftRoundSize, pixels.data());
 }
 
-GLuint TextureCache::png(const std::string& path, std::vector<std::string>& warnings) {
-    auto it = files_.find(path);
+GLuint TextureCache::png(const std::string& path, bool decode, std::vector<std::string>& warnings) {
+    auto it = files_.find({path, decode});
     if (it == files_.end()) {
         std::string error;
         const Image image = read_png(path, &error);
         gl::Texture texture;
+        const bool reported = files_.contains({path, !decode});
         if (image.empty()) {
-            warnings.push_back("texture " + error + "; drawing the soft round default instead");
+            if (!reported) warnings.push_back("texture " + error + "; drawing the soft round default instead");
         } else {
-            texture = upload_rgba(image.width, image.height, image.pixels.data());
+            texture = upload_rgba(image.width, image.height, image.pixels.data(), decode ? GL_SRGB8_ALPHA8 : GL_RGBA8);
         }
-        it = files_.emplace(path, std::move(texture)).first;
+        it = files_.emplace(std::pair{path, decode}, std::move(texture)).first;
     }
     return it->second ? it->second.get() : soft_round_.get();
 }

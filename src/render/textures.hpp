@@ -4,6 +4,7 @@
 
 #include <map>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "gl_objects.hpp"
@@ -14,13 +15,15 @@ class TextureCache {
 public:
     TextureCache();
     /// The texture for a PNG path, loaded on first use; the soft disc when the
-    /// file cannot be read (reported once through `warnings`).
-    GLuint png(const std::string& path, std::vector<std::string>& warnings);
+    /// file cannot be read (reported once through `warnings`). `decode` reads
+    /// its colours as sRGB-encoded (sampling gives linear light).
+    GLuint png(const std::string& path, bool decode, std::vector<std::string>& warnings);
     GLuint soft_round() const { return soft_round_.get(); }
 
 private:
     gl::Texture soft_round_;
-    std::map<std::string, gl::Texture, std::less<>> files_;  // a failed file maps to an empty handle
+    // By path and whether decoded; a failed file maps to an empty handle.
+    std::map<std::pair<std::string, bool>, gl::Texture> files_;
 };
 
 /// The soft disc's alpha at distance r from its centre, r in texture radii:

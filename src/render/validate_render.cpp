@@ -2,10 +2,12 @@
 // core's validate(): finiteness on every float, ranges only on the fields the
 // chosen modes use, so a hidden field the editor cannot show never blocks a desc.
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <numbers>
 #include <string>
+#include <utility>
 
 #include "mote/checker.hpp"
 #include "mote/format_value.hpp"
@@ -81,6 +83,30 @@ void check_light(Checker& c, const LightDesc& light) {
     }
 }
 
+void check_flipbook(Checker& c, const FlipbookDesc& f) {
+    bool tiles_ok = true;
+    for (const auto& [field, count] :
+         {std::pair{"texture.flipbook.columns", f.columns}, {"texture.flipbook.rows", f.rows}}) {
+        if (count >= 1 && count <= kMaxFlipbookTiles) continue;
+        c.fail(field, "must be in [1, " + std::to_string(kMaxFlipbookTiles) + "]", std::to_string(count));
+        tiles_ok = false;
+    }
+    if (!tiles_ok) return;
+    const std::uint32_t tiles = f.columns * f.rows;
+    if (f.frame_count > tiles) {
+        c.fail("texture.flipbook.frame_count", "must be at most columns x rows (" + std::to_string(tiles) + ")",
+               std::to_string(f.frame_count));
+    }
+    const std::uint32_t frames = f.frame_count == 0 ? tiles : std::min(f.frame_count, tiles);
+    if (f.start_frame >= frames) {
+        c.fail("texture.flipbook.start_frame", "must be below the frames used (" + std::to_string(frames) + ")",
+               std::to_string(f.start_frame));
+    }
+    if (f.mode == FlipbookMode::lifetime) c.positive("texture.flipbook.cycles", f.cycles);
+    if (f.mode == FlipbookMode::fps) c.positive("texture.flipbook.fps", f.fps);
+    if (f.mode == FlipbookMode::speed) check_range(c, "texture.flipbook.range", f.range);
+}
+
 }  // namespace
 
 std::vector<Problem> validate(const Curve& curve, float lo, float hi, const std::string& path) {
@@ -113,6 +139,8 @@ std::vector<Problem> validate(const RenderDesc& desc, const std::string& prefix)
     if (desc.shape == ParticleShape::quad && desc.texture.kind == TextureDesc::Kind::png && desc.texture.path.empty()) {
         c.fail("texture.path", "must name a PNG file", "\"\"");
     }
+    if (desc.shape == ParticleShape::quad) check_flipbook(c, desc.texture.flipbook);
+    c.positive("soft.distance", desc.soft.distance);
     check_light(c, desc.light);
     return c.take();
 }
@@ -148,6 +176,7 @@ std::vector<Problem> validate(const ViewDesc& view, const std::string& prefix) {
     }
     c.positive("debug.axes_length", d.axes_length);
     c.positive("debug.plane_patch_half_size", d.plane_patch_half_size);
+    c.positive("output.exposure", view.output.exposure);
     return c.take();
 }
 

@@ -63,6 +63,18 @@ render::RenderDesc any_look(Random& r) {
     d.light.attenuation = {r.any_float(), r.any_float(), r.any_float()};
     d.light.offset = any_vec3(r);
     d.light.max_lights = static_cast<std::uint32_t>(r.any_u64());
+    render::FlipbookDesc& f = d.texture.flipbook;
+    f.columns = static_cast<std::uint32_t>(r.any_u64());
+    f.rows = static_cast<std::uint32_t>(r.any_u64());
+    f.frame_count = static_cast<std::uint32_t>(r.any_u64());
+    f.mode = pick<render::FlipbookMode>(r, 4);
+    f.cycles = r.any_float();
+    f.fps = r.any_float();
+    f.range = any_range(r);
+    f.start_frame = static_cast<std::uint32_t>(r.any_u64());
+    f.blend = r.coin();
+    d.soft.enabled = r.coin();
+    d.soft.distance = r.any_float();
     return d;
 }
 
@@ -91,6 +103,10 @@ render::ViewDesc any_view(Random& r) {
     v.debug.grid_half_size = r.any_float();
     v.debug.axes_length = r.any_float();
     v.debug.plane_patch_half_size = r.any_float();
+    v.output.srgb = r.coin();
+    v.output.hdr = r.coin();
+    v.output.tone_map = pick<render::ToneMap>(r, 3);
+    v.output.exposure = r.any_float();
     return v;
 }
 

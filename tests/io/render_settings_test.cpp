@@ -102,9 +102,46 @@ TEST(RenderSettings, MissingRenderAndViewTakeTheDefaults) {
         R"({"format": "mote.scene", "version": 1, "view": {"camera": {"distance": 4}}})", "s.json", nullptr);
     ASSERT_TRUE(scene.ok()) << scene.report();
     EXPECT_TRUE(scene.value->has_view);
-    render::ViewDesc expected;
+    // Before version 6 the output was linear, with the colours of then.
+    render::ViewDesc expected = render::version5_view();
     expected.camera.distance = 4.0f;
     EXPECT_EQ(scene.value->view, expected);
+
+    const Loaded<SceneFile> now = read_scene_file_json(
+        R"({"format": "mote.scene", "version": 6, "view": {"camera": {"distance": 4}}})", "s.json", nullptr);
+    ASSERT_TRUE(now.ok()) << now.report();
+    expected = render::ViewDesc{};
+    expected.camera.distance = 4.0f;
+    EXPECT_EQ(now.value->view, expected);
+    const Loaded<SceneFile> no_view =
+        read_scene_file_json(R"({"format": "mote.scene", "version": 6})", "s.json", nullptr);
+    ASSERT_TRUE(no_view.ok()) << no_view.report();
+    EXPECT_FALSE(no_view.value->has_view);
+}
+
+// A version 5 scene keeps the colours it was drawn with: the linear output,
+// and the defaults of then where it gave none; what it gave stays.
+TEST(RenderSettings, Version5ScenesKeepTheirLinearOutput) {
+    const Loaded<SceneFile> given = read_scene_file_json(
+        R"({"format": "mote.scene", "version": 5, "view": {"background": [0.5, 0.5, 0.5], "ground": {"ambient": 0.2}}})",
+        "s.json", nullptr);
+    ASSERT_TRUE(given.ok()) << given.report();
+    render::ViewDesc expected = render::version5_view();
+    expected.background = vec3{0.5f};
+    expected.ground.ambient = 0.2f;
+    EXPECT_EQ(given.value->view, expected);
+    // The binary sample of version 5 reads the same way.
+    ResourceCache cache;
+    const std::filesystem::path v5 = std::filesystem::path(MOTE_SOURCE_DIR) / "tests/data/v5";
+    const Loaded<SceneFile> json = load_scene_file(v5 / "showcase.scene.json", cache);
+    const Loaded<SceneFile> binary = load_scene_file(v5 / "showcase.scene.bin", cache);
+    ASSERT_TRUE(json.ok() && binary.ok()) << json.report() << binary.report();
+    EXPECT_FALSE(json.value->view.output.srgb);
+    EXPECT_EQ(json.value->view, binary.value->view);
+    // Written again, it is a version 6 file that says so.
+    const Loaded<SceneFile> again = decode_scene_file(encode_scene(*json.value), "s.bin");
+    ASSERT_TRUE(again.ok()) << again.report();
+    EXPECT_EQ(again.value->view, json.value->view);
 }
 
 TEST(RenderSettings, AnySceneWithViewAndLooksSurvivesJsonThenBinaryThenJson) {
@@ -144,7 +181,7 @@ TEST(RenderSettings, EmitterFilesGiveTheirLookToEveryInstanceNamingThem) {
     render::RenderDesc look;
     look.blending = render::Blending::alpha;
     ASSERT_TRUE(save_emitter(folder.path() / "fx.emitter.json", with_look(EmitterDesc{}, look)).ok());
-    testing::write_text(folder.path() / "s.scene.json", R"({"format": "mote.scene", "version": 1, "emitters": [
+    testing::write_text(folder.path() / "s.scene.json", R"({"format": "mote.scene", "version": 6, "emitters": [
         {"emitter": "fx.emitter.json"}, {"emitter": "fx.emitter.json"}, {"emitter": {}}]})");
     ResourceCache cache;
     const Loaded<SceneFile> scene = load_scene_file(folder.path() / "s.scene.json", cache);
@@ -244,8 +281,8 @@ TEST(RenderSettings, Version1SamplesLoadWithoutRenderSettings) {
         ResourceCache cache;
         const Loaded<SceneFile> loaded = load_scene_file(v1 / name, cache);
         ASSERT_TRUE(loaded.ok()) << name << "\n" << loaded.report();
-        EXPECT_FALSE(loaded.value->has_view);
-        EXPECT_EQ(loaded.value->view, render::ViewDesc{});
+        EXPECT_TRUE(loaded.value->has_view);  // the view of version 5 and before
+        EXPECT_EQ(loaded.value->view, render::version5_view());
         ASSERT_EQ(loaded.value->looks.size(), loaded.value->scene.emitters.size());
         for (const auto& look : loaded.value->looks) EXPECT_EQ(look, nullptr) << name;
     }

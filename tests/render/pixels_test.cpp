@@ -109,7 +109,7 @@ TEST(Pixels, AdditiveAddsAndAlphaCoversInDepthOrder) {
     // green over (red over black): (0.75 * 0.25, 0.75, 0), the texture's alpha a little under 1.
     const Rgba8 c = pixel_at(alpha, view.camera, centre);
     EXPECT_TRUE(near_color(c, {0.1875f, 0.75f, 0.0f}, kCentreTolerance));
-    EXPECT_GT(c.g, 2 * c.r);
+    EXPECT_GT(c.g, c.r + 80);  // 225 against 119 once sRGB-encoded
 
     // One emitter with mixed colours: a colour over distance makes the front
     // one green and the back one red; sorted, the front still wins.
@@ -194,7 +194,12 @@ TEST(Pixels, DebugBoxBoundaryIsDrawnWhereTheBoundaryIs) {
         for (int dy = -1; dy <= 1; ++dy) {
             for (int dx = -1; dx <= 1; ++dx) {
                 const Rgba8 c = image.at(static_cast<int>(q.x) + dx, static_cast<int>(q.y) + dy);
-                if (near_color(c, debug_colors::boundary, 2)) return true;
+                // Debug colours are display colours: drawn as they are whatever the output.
+                const vec3 shown = debug_colors::boundary;
+                if (std::abs(c.r - test::linear_channel(shown.x)) <= 2 &&
+                    std::abs(c.g - test::linear_channel(shown.y)) <= 2 &&
+                    std::abs(c.b - test::linear_channel(shown.z)) <= 2)
+                    return true;
             }
         }
         return false;

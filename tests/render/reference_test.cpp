@@ -1,20 +1,7 @@
 // Reference images: a few example scenes simulated by the core and rendered
 // at 128x128, compared with PNGs committed under tests/data/render/.
 //
-// Tolerance: the mean absolute difference per channel must stay within
-// kMeanTolerance and no channel of any pixel may differ by more than
-// kMaxTolerance (both out of 255). llvmpipe is deterministic for one Mesa
-// build on one CPU, so these normally compare equal; the margins absorb what
-// differs between machines: llvmpipe's SIMD width (LP_NATIVE_VECTOR_WIDTH
-// 128 vs 256 rounds blending and interpolation differently by a level or
-// two) and edge pixels of one-pixel lines that flip between neighbours. A
-// missing or misplaced particle, a wrong colour or a lost debug line changes
-// dozens of levels over many pixels and fails both.
-//
-// To update after an intended change: MOTE_UPDATE_REFERENCES=1 ctest -R Reference,
-// look at the new images, and say why they changed in the commit message.
-// On failure the rendered image is written next to the system's temporary
-// files (the message says where) for a look.
+// Tolerances and updating: test::expect_reference in reference_support.hpp.
 
 #include <cmath>
 #include <cstdlib>
@@ -27,14 +14,11 @@
 
 #include "mote/world.hpp"
 
+#include "reference_support.hpp"
 #include "render_support.hpp"
 
 namespace mote::render {
 namespace {
-
-constexpr double kMeanTolerance = 0.5;
-constexpr int kMaxTolerance = 48;
-constexpr int kShift = 1;
 
 struct Scene {
     World world;
@@ -163,30 +147,7 @@ TEST_P(Reference, MatchesTheCommittedImage) {
     Scene scene;
     c.build(scene);
     const Image image = test::renderer().render(scene.view, scene.draws());
-    const std::string path = std::string(MOTE_RENDER_REFERENCE_DIR) + "/" + c.name + ".png";
-
-    const char* update = std::getenv("MOTE_UPDATE_REFERENCES");
-    if (update != nullptr && std::string(update) == "1") {
-        ASSERT_EQ(write_png(path, image), "");
-        GTEST_SKIP() << "wrote " << path;
-    }
-    std::string error;
-    const Image expected = read_png(path, &error);
-    ASSERT_FALSE(expected.empty()) << error << " (MOTE_UPDATE_REFERENCES=1 writes it)";
-    const ImageDifference d = compare(image, expected, kShift);
-    ASSERT_TRUE(d.same_size);
-    std::cout << "[ compare  ] " << c.name << ": mean " << d.mean << ", max " << d.max << ", " << d.differing
-              << " pixels differ\n";
-    const bool ok = d.mean <= kMeanTolerance && d.max <= kMaxTolerance;
-    if (!ok) {
-        const std::filesystem::path dir = std::filesystem::temp_directory_path() / "mote_render_failures";
-        std::filesystem::create_directories(dir);
-        const std::string actual = (dir / (std::string(c.name) + ".png")).string();
-        write_png(actual, image);
-        ADD_FAILURE() << c.name << ": mean difference " << d.mean << " (at most " << kMeanTolerance << "), max "
-                      << d.max << " (at most " << kMaxTolerance << "), " << d.differing
-                      << " pixels differ; rendered image in " << actual;
-    }
+    test::expect_reference(c.name, image);
 }
 
 INSTANTIATE_TEST_SUITE_P(Scenes, Reference,

@@ -3,7 +3,10 @@
 // EGL context and compiling shaders is the slow part on llvmpipe), and
 // particles built by hand so a test knows exactly where they are.
 
+#include <algorithm>
+#include <cmath>
 #include <cstdint>
+#include <filesystem>
 #include <limits>
 #include <memory>
 #include <string>
@@ -93,6 +96,36 @@ inline Rgba8 pixel_at(const Image& image, const OrbitCamera& camera, vec3 world)
     return image.at(static_cast<int>(p.x), static_cast<int>(p.y));
 }
 
-inline int channel(float linear) { return static_cast<int>(linear * 255.0f + 0.5f); }
+/// The sRGB transfer curve (IEC 61966-2-1) of a linear value in [0, 1].
+inline float srgb_encode(float linear) {
+    const float c = std::clamp(linear, 0.0f, 1.0f);
+    return c <= 0.0031308f ? 12.92f * c : 1.055f * std::pow(c, 1.0f / 2.4f) - 0.055f;
+}
+
+/// The 8-bit level a linear value is written as by the default output (sRGB).
+inline int channel(float linear) { return static_cast<int>(srgb_encode(linear) * 255.0f + 0.5f); }
+/// The level with the output's sRGB curve off (OutputDesc::srgb = false).
+inline int linear_channel(float linear) { return static_cast<int>(std::clamp(linear, 0.0f, 1.0f) * 255.0f + 0.5f); }
+
+/// A PNG of one opaque colour, written once into the temporary folder: a
+/// texture that leaves a quad's colour exactly as the look says.
+inline const std::string& opaque_white_png() {
+    static const std::string path = [] {
+        Image white(8, 8);
+        std::fill(white.pixels.begin(), white.pixels.end(), std::uint8_t{255});
+        const std::string file = (std::filesystem::temp_directory_path() / "mote_test_white.png").string();
+        if (!write_png(file, white).empty()) ADD_FAILURE() << "cannot write " << file;
+        return file;
+    }();
+    return path;
+}
+
+/// flat_look with the opaque texture: the quad is its colour edge to edge.
+inline RenderDesc opaque_look(vec3 color, Blending blending = Blending::alpha, float size = 0.6f) {
+    RenderDesc r = flat_look(color, blending, size);
+    r.texture.kind = TextureDesc::Kind::png;
+    r.texture.path = opaque_white_png();
+    return r;
+}
 
 }  // namespace mote::render::test

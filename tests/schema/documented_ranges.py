@@ -12,6 +12,7 @@ NOT_A_RANGE = {
     "finite", "finite (0 .. 1 usual)", "required", ">= min", "> box_min on every axis", "> near_plane",
     "!= from", "sum > 0", "at most 500 spacings", "not all three 0", "as colour", "quads", "unless constant",
     "x, z in (-180, 180], y in [-90, 90] when written", "<= static_friction", "none unless `kinematic`",
+    "!= to", "at most columns x rows", "below the frames used",
 }
 
 # Ranges stated unconditionally in the schemas although the column names modes, with the reason.

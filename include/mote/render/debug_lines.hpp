@@ -32,6 +32,8 @@ struct LineList {
 };
 
 /// The colours debug drawing uses, so tests and docs can name them.
+/// Debug colours are as shown on screen (sRGB): the line shader decodes them
+/// when the output encodes, so they look the same with either output.
 namespace debug_colors {
 inline constexpr vec3 boundary{1.0f, 0.45f, 0.1f};
 inline constexpr vec3 spawn_shape{0.2f, 0.9f, 1.0f};

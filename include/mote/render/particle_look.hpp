@@ -5,6 +5,7 @@
 /// use it to predict pixels; an editor can show it.
 
 #include <cstddef>
+#include <cstdint>
 
 #include "mote/math.hpp"
 #include "mote/particles.hpp"
@@ -21,5 +22,30 @@ vec3 color_at(const RenderDesc& look, const ParticleView& particles, std::size_t
 float opacity_at(const RenderDesc& look, const ParticleView& particles, std::size_t i);
 /// Full size of particle i along its x, y, z before velocity stretching (unit: m).
 vec3 size_at(const RenderDesc& look, const ParticleView& particles, std::size_t i);
+
+/// The flipbook frames a particle shows: `first`, cross-faded into `second`
+/// by `blend` (0 without blending), each in [0, frames used).
+struct FlipbookFrame {
+    std::uint32_t first = 0;
+    std::uint32_t second = 0;
+    float blend = 0.0f;
+    bool operator==(const FlipbookFrame&) const = default;
+};
+/// The frames of a particle of `life` (age / lifetime, 0 when infinite),
+/// `age` (s), `speed` (m/s) and spawn id `id`, as the particle shader picks them.
+FlipbookFrame flipbook_frame(const FlipbookDesc& flipbook, float life, float age, float speed, std::uint32_t id);
+FlipbookFrame flipbook_frame(const RenderDesc& look, const ParticleView& particles, std::size_t i);
+/// The frames a flipbook plays: frame_count, or every tile when it is 0.
+std::uint32_t flipbook_frames(const FlipbookDesc& flipbook);
+/// A 32-bit integer hash (Wellons's lowbias32), the same in the shader: a
+/// particle's random flipbook frame and anything else drawn per spawn id.
+constexpr std::uint32_t hash_id(std::uint32_t x) {
+    x ^= x >> 16;
+    x *= 0x7feb352du;
+    x ^= x >> 15;
+    x *= 0x846ca68bu;
+    x ^= x >> 16;
+    return x;
+}
 
 }  // namespace mote::render

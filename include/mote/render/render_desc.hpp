@@ -98,6 +98,34 @@ struct OrientationDesc {
     bool operator==(const OrientationDesc&) const = default;
 };
 
+/// Which frame of a flipbook a particle shows (Unity's texture sheet
+/// animation, Niagara's SubUV).
+enum class FlipbookMode : std::uint8_t {
+    lifetime,  ///< age / lifetime runs through the frames `cycles` times
+    speed,     ///< speed mapped through `range`: `from` gives the first frame, `to` the last
+    random,    ///< one frame per particle, from a hash of its spawn id: the same all its life
+    fps,       ///< `fps` frames per second of age, looping
+};
+
+/// A texture split into `columns` x `rows` equal frames, read left to right
+/// and top to bottom. 1 x 1 (the default) is a plain texture.
+struct FlipbookDesc {
+    std::uint32_t columns = 1;      ///< frames across (1 .. kMaxFlipbookTiles)
+    std::uint32_t rows = 1;         ///< frames down (1 .. kMaxFlipbookTiles)
+    std::uint32_t frame_count = 0;  ///< frames used from the first; 0: all columns x rows (at most that)
+    FlipbookMode mode = FlipbookMode::lifetime;
+    float cycles = 1.0f;            ///< lifetime: times the frames play over one life (> 0)
+    float fps = 24.0f;              ///< fps: frames per second (unit: 1/s, > 0)
+    DriverRange range;              ///< speed: the speeds of the first and the last frame (unit: m/s)
+    std::uint32_t start_frame = 0;  ///< added to the picked frame, wrapping (< the frames used)
+    /// Cross-fade each frame into the next by how far the particle is between
+    /// them (not for random, which has no "between").
+    bool blend = false;
+    bool operator==(const FlipbookDesc&) const = default;
+};
+
+inline constexpr std::uint32_t kMaxFlipbookTiles = 64;
+
 struct TextureDesc {
     enum class Kind : std::uint8_t {
         soft_round,  ///< a procedural disc fading to its edge
@@ -107,6 +135,7 @@ struct TextureDesc {
     /// png: path to the file, relative to the working directory (a scene
     /// loader resolves it against the scene file first). Non-empty.
     std::string path;
+    FlipbookDesc flipbook;  ///< frames of the texture (version 6)
     bool operator==(const TextureDesc&) const = default;
 };
 
@@ -143,6 +172,15 @@ struct LightDesc {
     bool operator==(const LightDesc&) const = default;
 };
 
+/// Soft particles: a quad fades out where it comes within `distance` of what
+/// was drawn behind it (the ground, mesh particles), instead of cutting a hard
+/// line through it.
+struct SoftParticlesDesc {
+    bool enabled = false;
+    float distance = 0.25f;  ///< depth over which the quad fades to nothing (unit: m, > 0)
+    bool operator==(const SoftParticlesDesc&) const = default;
+};
+
 struct RenderDesc {
     bool visible = true;
     ParticleShape shape = ParticleShape::quad;
@@ -153,6 +191,7 @@ struct RenderDesc {
     TextureDesc texture;  ///< quads only
     Blending blending = Blending::additive;
     LightDesc light;
+    SoftParticlesDesc soft;  ///< quads only (version 6)
     bool operator==(const RenderDesc&) const = default;
 };
 

@@ -45,14 +45,16 @@ EmitterDraw emitter_draw(const World& world, EmitterId id, const RenderDesc& loo
 
 /// What the last frame cost, for tests and the editor's status bar.
 struct RenderStats {
-    std::uint32_t draw_calls = 0;      ///< every glDraw* call of the frame
-    std::uint32_t particle_draws = 0;  ///< instanced particle draw calls (one per visible emitter)
-    std::uint32_t instances = 0;       ///< particles drawn
-    std::uint32_t uploads = 0;         ///< particle buffer uploads (one per visible emitter)
-    std::uint32_t lights = 0;          ///< particle lights on the ground
-    std::uint32_t lights_dropped = 0;  ///< lights over kMaxLights not drawn
-    std::uint32_t line_segments = 0;   ///< debug segments, colliders excluded
-    std::uint64_t buffer_growths = 0;  ///< GPU buffer reallocations since the renderer was made
+    std::uint32_t draw_calls = 0;       ///< every glDraw* call of the frame
+    std::uint32_t particle_draws = 0;   ///< instanced particle draw calls (one per visible emitter)
+    std::uint32_t instances = 0;        ///< particles drawn
+    std::uint32_t uploads = 0;          ///< particle buffer uploads (one per visible emitter)
+    std::uint32_t lights = 0;           ///< particle lights on the ground
+    std::uint32_t lights_dropped = 0;   ///< lights over kMaxLights not drawn
+    std::uint32_t line_segments = 0;    ///< debug segments, colliders excluded
+    std::uint32_t emitters_culled = 0;  ///< visible emitters with particles not drawn: their bounds are out of view
+    std::uint32_t depth_copies = 0;     ///< depth copied for soft particles (at most one a frame)
+    std::uint64_t buffer_growths = 0;   ///< GPU buffer reallocations since the renderer was made
 };
 
 class Renderer {
@@ -64,7 +66,10 @@ public:
     Renderer(const Renderer&) = delete;
     Renderer& operator=(const Renderer&) = delete;
 
-    /// Draws a frame into the bound framebuffer's `width` x `height` pixels.
+    /// Draws a frame into the bound framebuffer's `width` x `height` pixels: the
+    /// frame is lit and blended in linear light in the renderer's own target,
+    /// then written out as ViewDesc::output says (sRGB-encoded by default;
+    /// leave GL_FRAMEBUFFER_SRGB off on the host's framebuffer).
     void draw(const ViewDesc& view, std::span<const EmitterDraw> emitters, int width, int height);
 
     /// The world colliders the debug drawing shows (with `debug.boundary`)
@@ -73,6 +78,13 @@ public:
     void set_world_colliders(std::span<const SceneCollider> colliders);
     /// The kill and trigger volumes drawn with the boundaries' debug lines.
     void set_volumes(std::span<const SceneVolume> volumes);
+    /// Multisampling of the frame from the next draw on (1: off; clamped to
+    /// what the context offers).
+    void set_samples(int samples);
+    /// Emitters whose bounds lie outside the view are not drawn (on by
+    /// default; their lights still shine). EmitterDraws without stats are
+    /// always drawn.
+    void set_culling(bool on);
 
     const RenderStats& stats() const;
     /// Things that did not stop the frame but the user should know, such as a
