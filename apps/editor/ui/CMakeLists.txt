@@ -20,6 +20,7 @@ add_executable(mote-editor
   file_dialogs.cpp
   status_bar.cpp
   viewport_window.cpp
+  look_previews.cpp
   hierarchy_window.cpp
   collider_list.cpp
   motion_fields.cpp

@@ -21,6 +21,7 @@
 
 #include "context.hpp"
 #include "file_actions.hpp"
+#include "look_previews.hpp"
 #include "script_runner.hpp"
 #include "viewport_window.hpp"
 #include "windows.hpp"
@@ -197,7 +198,9 @@ int run_app(const AppOptions& options) {
     recent.load();
     UiState state;
     state.workspace_tab = options.workspace_tab;
-    Context context{editor, recent, state};
+    std::unique_ptr<LookPreviews> previews = LookPreviews::create(&error);
+    if (!previews) std::cerr << "mote-editor: no emitter preview: " << error << "\n";
+    Context context{editor, recent, state, previews.get()};
     if (!options.file.empty()) {
         if (!editor.open(options.file, &error)) {
             std::cerr << "mote-editor: cannot open " << options.file.string() << ":\n" << error << "\n";

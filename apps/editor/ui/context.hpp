@@ -55,10 +55,13 @@ struct UiState {
     ViewportRect viewport;
 };
 
+class LookPreviews;
+
 struct Context {
     Editor& editor;
     RecentFiles& recent;
     UiState& ui;
+    LookPreviews* previews = nullptr;  ///< the workspace's previews (look_previews.hpp); null: none drawn
 };
 
 }  // namespace mote::editor::ui

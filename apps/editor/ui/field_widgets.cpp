@@ -4,9 +4,12 @@
 
 #include "field_widgets.hpp"
 
+#include <algorithm>
+#include <cmath>
 #include <string_view>
 #include <unordered_map>
 
+#include <glm/common.hpp>
 #include <imgui.h>
 #include <imgui_stdlib.h>
 
@@ -180,6 +183,28 @@ bool Form::color(const char* label, const std::string& path, vec3& value, const 
     if (hdr) flags |= ImGuiColorEditFlags_HDR;
     const bool changed = ImGui::ColorEdit3(label, &value.x, flags);
     return record(path, changed, info);
+}
+
+bool Form::hdr_color(const char* label, const std::string& path, vec3& value, const FieldInfo& info) {
+    IdScope id(path);
+    const float brightest = std::max({value.x, value.y, value.z});
+    float intensity = brightest > 1.0f && std::isfinite(brightest) ? brightest : 1.0f;
+    vec3 color = value / intensity;
+    ImGui::BeginGroup();
+    const float width = ImGui::CalcItemWidth();
+    ImGui::SetNextItemWidth(width * 0.62f);
+    bool changed = ImGui::ColorEdit3("##color", &color.x, ImGuiColorEditFlags_Float);
+    const bool color_ended = ImGui::IsItemDeactivatedAfterEdit();
+    ImGui::SameLine(0.0f, ImGui::GetStyle().ItemInnerSpacing.x);
+    ImGui::SetNextItemWidth(width * 0.38f - ImGui::GetStyle().ItemInnerSpacing.x);
+    changed |=
+        ImGui::DragFloat("##intensity", &intensity, 0.02f, 0.0f, 1000.0f, "x %.2f", ImGuiSliderFlags_AlwaysClamp);
+    const bool ended = color_ended || ImGui::IsItemDeactivatedAfterEdit();
+    ImGui::SameLine(0.0f, ImGui::GetStyle().ItemInnerSpacing.x);
+    ImGui::TextUnformatted(label);
+    ImGui::EndGroup();
+    if (changed) value = glm::clamp(color, vec3{0.0f}, vec3{1.0f}) * std::max(intensity, 0.0f);
+    return record(path, changed, ended, info);
 }
 
 bool Form::text(const char* label, const std::string& path, std::string& value, const FieldInfo& info) {

@@ -63,6 +63,10 @@ public:
     bool euler_degrees(const char* label, const std::string& path, quat& value, const FieldInfo& info);
     /// Linear RGB; `hdr` lets values go above 1 (additive glow).
     bool color(const char* label, const std::string& path, vec3& value, const FieldInfo& info, bool hdr = false);
+    /// A linear colour that may pass 1, edited as a colour (its brightest
+    /// channel 1 once past 1) and an intensity multiplying it: how VFX tools
+    /// pick a glow. One field, one undo step per gesture.
+    bool hdr_color(const char* label, const std::string& path, vec3& value, const FieldInfo& info);
     bool text(const char* label, const std::string& path, std::string& value, const FieldInfo& info);
     /// An enum as a combo box; `names` in the enum's order.
     template <typename Enum>

@@ -96,6 +96,19 @@ void Viewport::toolbar(Context& c) {
         form.drag("Ground height", "ground.height", view.ground.height, {"m", "finite"}, 0.05f);
         ImGui::SetNextItemWidth(ImGui::GetFontSize() * 12.0f);
         form.color("Background", "background", view.background, {"linear RGB", "each 0 .. 1"});
+        ImGui::Separator();
+        render::OutputDesc& out = view.output;
+        form.checkbox("sRGB output", "output.srgb", out.srgb,
+                      {"", "", "encode with the sRGB curve; off: linear values, as files before version 6"});
+        form.checkbox("HDR", "output.hdr", out.hdr, {"", "", "light may add past 1, then a tone map"});
+        if (out.hdr) {
+            ImGui::SetNextItemWidth(ImGui::GetFontSize() * 8.0f);
+            form.combo("Tone map", "output.tone_map", out.tone_map, {"clamp", "reinhard", "aces"},
+                       {"", "", "clamp clips; reinhard c / (1 + c); aces: filmic"});
+            ImGui::SetNextItemWidth(ImGui::GetFontSize() * 8.0f);
+            form.drag("Exposure", "output.exposure", out.exposure, {"", "> 0", "light scaled before the tone map"},
+                      0.01f, 0.01f, 100.0f);
+        }
         apply(editor, form, [&](const std::string& key) { editor.edit_view(view, key); });
         ImGui::EndPopup();
     }

@@ -3,11 +3,15 @@
 // place with the curve editor. An instance without a look draws
 // RenderDesc{}; its first edit gives it one.
 
+#include <algorithm>
 #include <string>
 
 #include <imgui.h>
 
+#include "mote/render/particle_look.hpp"
+
 #include "field_widgets.hpp"
+#include "look_previews.hpp"
 #include "windows.hpp"
 
 namespace mote::editor::ui {
@@ -60,7 +64,8 @@ void color(Form& f, render::ColorDesc& c) {
                 {"", "", "gradient: its colour at t; curve: the base colour times the curve at t"});
     }
     if (!driven || c.source == render::ColorSource::curve) {
-        f.color("Base colour", "render.color.base", c.base, {"linear RGB", "each >= 0"}, true);
+        f.hdr_color("Base colour", "render.color.base", c.base,
+                    {"linear RGB x intensity", "each >= 0", "past 1 glows with additive blending and HDR output"});
     }
     if (driven && c.source == render::ColorSource::gradient) {
         f.gradient("Gradient", "render.color.gradient", c.gradient, {"linear RGB over t", "at most 16 keys"});
@@ -92,8 +97,58 @@ void texture_and_blending(Form& f, render::RenderDesc& r) {
                    {"path", "non-empty", "relative to the scene file or the working folder"});
         }
     }
+    if (r.shape == render::ParticleShape::quad) {
+        f.checkbox("Soft particles", "render.soft.enabled", r.soft.enabled,
+                   {"", "", "fade where the quad meets the ground or mesh particles behind it"});
+        if (r.soft.enabled) {
+            f.drag("Fade distance", "render.soft.distance", r.soft.distance,
+                   {"m", "> 0", "the depth gap over which it fades in"}, 0.005f, 0.001f, 100.0f);
+        }
+    }
     f.combo("Blending", "render.blending", r.blending, {"additive", "alpha"},
             {"", "", "additive: colours add up (fire, sparks); alpha: over, sorted back to front"});
+}
+
+void flipbook(Context& c, InstanceUid uid, Form& f, render::RenderDesc& r) {
+    if (r.shape != render::ParticleShape::quad) return;
+    section("Flipbook");
+    render::FlipbookDesc& b = r.texture.flipbook;
+    f.drag("Columns", "render.texture.flipbook.columns", b.columns, {"frames", "1 .. 64", "frames across the texture"},
+           0.1f, 1, render::kMaxFlipbookTiles);
+    f.drag("Rows", "render.texture.flipbook.rows", b.rows, {"frames", "1 .. 64", "frames down; 1 x 1: no flipbook"},
+           0.1f, 1, render::kMaxFlipbookTiles);
+    if (b.columns * b.rows <= 1) return;
+    f.drag("Frames used", "render.texture.flipbook.frame_count", b.frame_count,
+           {"frames", "0 .. columns x rows", "from the first, left to right, top to bottom; 0: all"}, 0.1f, 0,
+           b.columns * b.rows);
+    f.combo("Frame by", "render.texture.flipbook.mode", b.mode, {"lifetime", "speed", "random", "fps"},
+            {"", "", "lifetime: over the life; speed: through the range; random: one per particle; fps: per second"});
+    if (b.mode == render::FlipbookMode::lifetime) {
+        f.drag("Cycles", "render.texture.flipbook.cycles", b.cycles, {"", "> 0", "times the frames play over a life"},
+               0.01f, 0.01f, 1000.0f);
+    }
+    if (b.mode == render::FlipbookMode::fps) {
+        f.drag("Frames per second", "render.texture.flipbook.fps", b.fps, {"1/s", "> 0"}, 0.1f, 0.01f, 1000.0f);
+    }
+    if (b.mode == render::FlipbookMode::speed) {
+        f.drag("Speed of the first", "render.texture.flipbook.range.from", b.range.from, {"m/s", "finite, != to"},
+               0.02f);
+        f.drag("Speed of the last", "render.texture.flipbook.range.to", b.range.to, {"m/s", "finite, != from"}, 0.02f);
+    }
+    f.drag("Start frame", "render.texture.flipbook.start_frame", b.start_frame,
+           {"frame", "below the frames used", "added to the picked frame, wrapping"}, 0.1f, 0,
+           std::max(render::flipbook_frames(b), 1u) - 1);
+    if (b.mode != render::FlipbookMode::random) {
+        f.checkbox("Blend frames", "render.texture.flipbook.blend", b.blend,
+                   {"", "", "cross-fade each frame into the next"});
+    }
+    if (c.previews == nullptr) return;
+    const SceneEmitter* instance = c.editor.document().instance(uid);
+    const Lifetime* lifetime = instance && instance->emitter ? &instance->emitter->instantiation.lifetime : nullptr;
+    const float life = lifetime == nullptr || lifetime->mode == Lifetime::Mode::infinite ? 0.0f
+                       : lifetime->mode == Lifetime::Mode::fixed                         ? lifetime->value
+                                                                 : 0.5f * (lifetime->min + lifetime->max);
+    c.previews->flipbook(r, static_cast<float>(ImGui::GetTime()), life);
 }
 
 void light(Form& f, render::LightDesc& l) {
@@ -106,7 +161,7 @@ void light(Form& f, render::LightDesc& l) {
                    {"", "", "each light takes its particle's colour"});
     }
     if (l.mode != render::LightMode::per_particle || !l.use_particle_color) {
-        f.color("Light colour", "render.light.color", l.color, {"linear RGB", "each >= 0"}, true);
+        f.hdr_color("Light colour", "render.light.color", l.color, {"linear RGB x intensity", "each >= 0"});
     }
     f.drag("Intensity", "render.light.intensity", l.intensity,
            {"", ">= 0", "per particle for per-particle lights: the total is kept whatever the count"}, 0.0005f, 0.0f,
@@ -139,6 +194,7 @@ void workspace_render(Context& c, InstanceUid uid) {
     color(form, draft.color);
     opacity(form, draft.opacity);
     texture_and_blending(form, draft);
+    flipbook(c, uid, form, draft);
     light(form, draft.light);
     apply(editor, form, [&](const std::string& key) { editor.edit_look(uid, draft, key); });
     other_problems(form, {"render"});

@@ -6,6 +6,7 @@
 #include <imgui.h>
 
 #include "layout.hpp"
+#include "look_previews.hpp"
 #include "windows.hpp"
 
 namespace mote::editor::ui {
@@ -19,6 +20,22 @@ void tab_contents(Context& c, InstanceUid uid, void (*tab)(Context&, InstanceUid
         ImGui::PopItemWidth();
     }
     ImGui::EndChild();
+}
+
+void tabs(Context& c, InstanceUid uid) {
+    if (!ImGui::BeginTabBar("workspace_tabs")) return;
+    constexpr const char* kTabs[] = {"Spawning", "Status", "Physics", "Render"};
+    constexpr void (*kContents[])(Context&, InstanceUid) = {workspace_spawning, workspace_status, workspace_physics,
+                                                            workspace_render};
+    for (int k = 0; k < 4; ++k) {
+        const ImGuiTabItemFlags flags = c.ui.workspace_tab == k ? ImGuiTabItemFlags_SetSelected : 0;
+        if (ImGui::BeginTabItem(kTabs[k], nullptr, flags)) {
+            tab_contents(c, uid, kContents[k]);
+            ImGui::EndTabItem();
+        }
+    }
+    c.ui.workspace_tab = -1;
+    ImGui::EndTabBar();
 }
 
 }  // namespace
@@ -36,19 +53,11 @@ void workspace_window(Context& c) {
     if (ImGui::Begin(title.c_str(), &c.ui.windows.workspace)) {
         if (instance == nullptr || instance->emitter == nullptr) {
             ImGui::TextDisabled("Select an instance in the Hierarchy to edit its emitter.");
-        } else if (ImGui::BeginTabBar("workspace_tabs")) {
-            constexpr const char* kTabs[] = {"Spawning", "Status", "Physics", "Render"};
-            constexpr void (*kContents[])(Context&, InstanceUid) = {workspace_spawning, workspace_status,
-                                                                    workspace_physics, workspace_render};
-            for (int k = 0; k < 4; ++k) {
-                const ImGuiTabItemFlags flags = c.ui.workspace_tab == k ? ImGuiTabItemFlags_SetSelected : 0;
-                if (ImGui::BeginTabItem(kTabs[k], nullptr, flags)) {
-                    tab_contents(c, uid, kContents[k]);
-                    ImGui::EndTabItem();
-                }
+        } else {
+            if (c.previews != nullptr && ImGui::CollapsingHeader("Preview", ImGuiTreeNodeFlags_DefaultOpen)) {
+                c.previews->emitter(c, uid, ImGui::GetFontSize() * 9.0f);
             }
-            c.ui.workspace_tab = -1;
-            ImGui::EndTabBar();
+            tabs(c, uid);
         }
     }
     ImGui::End();
