@@ -67,6 +67,23 @@ TEST(SoftParticles, ALongerDistanceFadesMore) {
     EXPECT_GT(pixel_at(near.draw(view), view.camera, probe).r, pixel_at(far.draw(view), view.camera, probe).r + 20);
 }
 
+// With multisampling the depth is resolved for the copy: the fade is the same.
+TEST(SoftParticles, MultisampledFramesFadeAlike) {
+    std::string error;
+    auto msaa = HeadlessRenderer::create(test::kSize, test::kSize, 4, &error);
+    ASSERT_NE(msaa, nullptr) << error;
+    const ViewDesc view = ground_view();
+    Crossing soft;
+    soft.look.soft.enabled = true;
+    soft.look.soft.distance = 0.5f;
+    const std::vector<EmitterDraw> draws = {{soft.p.view(), &soft.look}};
+    const Image single = soft.draw(view);
+    const Image multi = msaa->render(view, draws);
+    EXPECT_EQ(msaa->renderer().stats().depth_copies, 1u);
+    const ImageDifference d = compare(single, multi, 1);
+    EXPECT_LT(d.mean, 2.0) << "max " << d.max;
+}
+
 TEST(SoftParticles, NoSoftLookNoDepthCopy) {
     Crossing hard;
     hard.draw(ground_view());
