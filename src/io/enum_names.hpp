@@ -51,6 +51,7 @@ MOTE_ENUM_NAMES(render::Driver, "constant", "lifetime", "distance", "speed")
 MOTE_ENUM_NAMES(render::ColorSource, "gradient", "curve")
 MOTE_ENUM_NAMES(render::TextureDesc::Kind, "soft_round", "png")
 MOTE_ENUM_NAMES(render::LightMode, "none", "emitter", "per_particle")
+MOTE_ENUM_NAMES(render::TrailMode, "none", "trail", "ribbon")
 
 #undef MOTE_ENUM_NAMES
 

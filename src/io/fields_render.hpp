@@ -95,6 +95,24 @@ void describe(V& v, T& l) {
     v.field("max_lights", l.max_lights);
 }
 
+template <typename V, Like<render::TrailDesc> T>
+void describe(V& v, T& t) {
+    v.field("mode", t.mode);
+    v.field("max_points", t.max_points);
+    v.field("max_time", t.max_time);
+    v.field("min_distance", t.min_distance);
+    v.field("world_space", t.world_space);
+    v.field("width", t.width);
+    v.field("width_over_trail", t.width_over_trail);
+    v.field("width_over_lifetime", t.width_over_lifetime);
+    v.field("color_over_trail", t.color_over_trail);
+    v.field("opacity_over_trail", t.opacity_over_trail);
+    v.field("inherit_color", t.inherit_color);
+    v.field("draw_particles", t.draw_particles);
+    v.field("ribbon_split", t.ribbon_split);
+    v.field("ribbon_max_gap", t.ribbon_max_gap);
+}
+
 /// An emitter's look: "render" in emitter files and inline scene emitters.
 template <typename V, Like<render::RenderDesc> T>
 void describe(V& v, T& r) {
@@ -107,6 +125,7 @@ void describe(V& v, T& r) {
     v.field("texture", r.texture);
     v.field("blending", r.blending);
     v.field("light", r.light);
+    if (v.since(6)) v.field("trail", r.trail);  // version 6: trails and ribbons
 }
 
 template <typename V, Like<render::OrbitCamera> T>

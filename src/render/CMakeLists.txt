@@ -11,13 +11,15 @@ add_library(mote_render_data
   camera.cpp
   debug_lines.cpp
   particle_look.cpp
+  trail_history.cpp
+  trail_strips.cpp
 )
 add_library(mote::render_data ALIAS mote_render_data)
 target_include_directories(mote_render_data PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(mote_render_data PUBLIC mote::core)
 mote_target_defaults(mote_render_data)
 mote_package_library(mote_render_data render_data HEADERS
-  render/camera.hpp render/curve.hpp render/debug_lines.hpp render/particle_look.hpp render/render_desc.hpp
+  render/camera.hpp render/curve.hpp render/debug_lines.hpp render/particle_look.hpp render/render_desc.hpp render/trail_history.hpp render/trail_strips.hpp
   render/view_desc.hpp)
 
 # The OpenGL half, unless MOTE_SKIP names render.
@@ -38,6 +40,7 @@ add_library(mote_render
   textures.cpp
   lights.cpp
   particle_pass.cpp
+  trail_pass.cpp
   scene_passes.cpp
   renderer.cpp
   headless_renderer.cpp

@@ -1,5 +1,6 @@
 // One frame, in order: clear, the lit ground, every emitter's particles (one
-// upload and one instanced draw each), then debug lines on top. The ground
+// upload and one instanced draw each) and its trails or ribbons (one more of
+// each), then debug lines on top. The ground
 // and the lines come before and after so that additive particles glow over
 // the ground and debug geometry stays readable over the particles.
 
@@ -15,6 +16,7 @@
 #include "particle_pass.hpp"
 #include "scene_passes.hpp"
 #include "textures.hpp"
+#include "trail_pass.hpp"
 
 namespace mote::render {
 
@@ -24,6 +26,7 @@ EmitterDraw emitter_draw(const World& world, EmitterId id, const RenderDesc& loo
 
 struct Renderer::Impl {
     ParticlePass particles;
+    TrailPass trails;
     GroundPass ground;
     LinePass lines_pass;
     std::unique_ptr<TextureCache> textures;       // made once a context is known to work
@@ -35,6 +38,7 @@ struct Renderer::Impl {
     std::vector<SceneCollider> world_colliders;
     std::vector<SceneVolume> volumes;
     const RenderDesc default_look{};
+    const RenderDesc hidden_look{};  // trail mode none: a hidden emitter's trails are dropped
 };
 
 std::unique_ptr<Renderer> Renderer::create(std::string* error) {
@@ -43,7 +47,8 @@ std::unique_ptr<Renderer> Renderer::create(std::string* error) {
         why = "the current OpenGL context is older than 3.3";
     } else {
         auto impl = std::make_unique<Impl>();
-        if (impl->particles.create(why) && impl->ground.create(why) && impl->lines_pass.create(why)) {
+        if (impl->particles.create(why) && impl->trails.create(why) && impl->ground.create(why) &&
+            impl->lines_pass.create(why)) {
             impl->textures = std::make_unique<TextureCache>();
             return std::unique_ptr<Renderer>(new Renderer(std::move(impl)));
         }
@@ -71,6 +76,7 @@ void Renderer::draw(const ViewDesc& view, std::span<const EmitterDraw> emitters,
     m.stats = {};
     m.stats.buffer_growths = growths;
     if (m.emitter_buffers.size() < emitters.size()) m.emitter_buffers.resize(emitters.size());
+    m.trails.reserve(emitters.size());
 
     const FrameView frame = FrameView::of(view.camera, width, height);
     glViewport(0, 0, width, height);
@@ -96,10 +102,12 @@ void Renderer::draw(const ViewDesc& view, std::span<const EmitterDraw> emitters,
         const RenderDesc& look = e.look ? *e.look : m.default_look;
         const bool colliders =
             debug.colliders && e.emitter != nullptr && e.emitter->physics.collider.type == ColliderType::sphere;
-        if (look.visible) {
+        const bool particles = look.visible && (look.trail.mode == TrailMode::none || look.trail.draw_particles);
+        if (particles) {
             m.particles.draw(frame, e, look, m.emitter_buffers[k], colliders, *m.textures, m.stats, m.warnings);
         }
-        if (colliders && look.visible) m.particles.draw_colliders(frame, e, m.emitter_buffers[k], m.stats);
+        if (colliders && particles) m.particles.draw_colliders(frame, e, m.emitter_buffers[k], m.stats);
+        m.trails.draw(frame, k, e, look.visible ? look : m.hidden_look, m.stats);
     }
 
     m.lines.clear();

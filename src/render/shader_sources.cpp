@@ -224,6 +224,28 @@ void main() {
 }
 )";
 
+// Trails and ribbons: strips whose vertices TrailStrips placed and coloured on
+// the CPU (in the world, linear RGB and opacity).
+const char* const trail_vertex = R"(#version 330 core
+layout(location = 0) in vec3 a_position;
+layout(location = 1) in vec4 a_color;
+uniform mat4 u_view_proj;
+out vec4 v_color;
+void main() {
+    gl_Position = u_view_proj * vec4(a_position, 1.0);
+    v_color = a_color;
+}
+)";
+
+const char* const trail_fragment = R"(#version 330 core
+in vec4 v_color;
+out vec4 frag;
+void main() {
+    if (v_color.a <= 1.0 / 512.0) discard;
+    frag = v_color;
+}
+)";
+
 #undef MOTE_GLSL_KEYS
 
 }  // namespace mote::render::shaders

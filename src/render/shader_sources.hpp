@@ -22,5 +22,7 @@ extern const char* const line_vertex;
 extern const char* const line_fragment;
 extern const char* const ground_vertex;
 extern const char* const ground_fragment;
+extern const char* const trail_vertex;
+extern const char* const trail_fragment;
 
 }  // namespace mote::render::shaders

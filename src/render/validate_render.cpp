@@ -81,6 +81,27 @@ void check_light(Checker& c, const LightDesc& light) {
     }
 }
 
+void check_trail(Checker& c, const TrailDesc& trail) {
+    if (trail.mode == TrailMode::none) return;
+    if (trail.mode == TrailMode::trail) {
+        if (trail.max_points < 2 || trail.max_points > kMaxTrailPoints) {
+            c.fail("trail.max_points", "must be in [2, " + std::to_string(kMaxTrailPoints) + "]",
+                   std::to_string(trail.max_points));
+        }
+        c.positive("trail.max_time", trail.max_time);
+        c.non_negative("trail.min_distance", trail.min_distance);
+    }
+    c.positive("trail.width", trail.width);
+    c.append(validate(trail.width_over_trail, 0.0f, kUnbounded, c.path("trail.width_over_trail")));
+    c.append(validate(trail.width_over_lifetime, 0.0f, kUnbounded, c.path("trail.width_over_lifetime")));
+    c.append(validate(trail.color_over_trail, c.path("trail.color_over_trail")));
+    c.append(validate(trail.opacity_over_trail, 0.0f, 1.0f, c.path("trail.opacity_over_trail")));
+    if (trail.mode == TrailMode::ribbon) {
+        if (trail.ribbon_split == 1) c.fail("trail.ribbon_split", "must be 0 (one ribbon) or >= 2", "1");
+        c.non_negative("trail.ribbon_max_gap", trail.ribbon_max_gap);
+    }
+}
+
 }  // namespace
 
 std::vector<Problem> validate(const Curve& curve, float lo, float hi, const std::string& path) {
@@ -114,6 +135,7 @@ std::vector<Problem> validate(const RenderDesc& desc, const std::string& prefix)
         c.fail("texture.path", "must name a PNG file", "\"\"");
     }
     check_light(c, desc.light);
+    check_trail(c, desc.trail);
     return c.take();
 }
 

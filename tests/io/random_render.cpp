@@ -63,6 +63,20 @@ render::RenderDesc any_look(Random& r) {
     d.light.attenuation = {r.any_float(), r.any_float(), r.any_float()};
     d.light.offset = any_vec3(r);
     d.light.max_lights = static_cast<std::uint32_t>(r.any_u64());
+    d.trail.mode = pick<render::TrailMode>(r, 3);
+    d.trail.max_points = static_cast<std::uint32_t>(r.any_u64());
+    d.trail.max_time = r.any_float();
+    d.trail.min_distance = r.any_float();
+    d.trail.world_space = r.coin();
+    d.trail.width = r.any_float();
+    d.trail.width_over_trail = any_curve(r);
+    d.trail.width_over_lifetime = any_curve(r);
+    d.trail.color_over_trail = any_gradient(r);
+    d.trail.opacity_over_trail = any_curve(r);
+    d.trail.inherit_color = r.coin();
+    d.trail.draw_particles = r.coin();
+    d.trail.ribbon_split = static_cast<std::uint32_t>(r.any_u64());
+    d.trail.ribbon_max_gap = r.any_float();
     return d;
 }
 

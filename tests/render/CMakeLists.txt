@@ -2,6 +2,7 @@
 # rasteriser) through EGL: no GPU and no display needed.
 add_executable(mote_render_tests
   curve_test.cpp
+  trail_history_test.cpp
   validate_test.cpp
   camera_test.cpp
   debug_lines_test.cpp

@@ -143,6 +143,45 @@ struct LightDesc {
     bool operator==(const LightDesc&) const = default;
 };
 
+/// What a particle leaves behind it (docs/render.md, "Trails and ribbons").
+enum class TrailMode : std::uint8_t {
+    none,
+    trail,   ///< each particle draws a strip through its own past positions
+    ribbon,  ///< one strip joins the alive particles in spawn order
+};
+
+/// The most points a trail keeps (validate() enforces it).
+inline constexpr std::uint32_t kMaxTrailPoints = 256;
+
+/// Camera-facing strips: a trail behind every particle, or ribbons through the
+/// particles in spawn order. The trail parameter u runs from 0 at the head (the
+/// particle now; a ribbon's newest particle) to 1 at the tail (a point
+/// max_time old; a ribbon's oldest particle).
+struct TrailDesc {
+    TrailMode mode = TrailMode::none;
+    /// trail: the most points a trail keeps, the particle's own position
+    /// included (2 .. kMaxTrailPoints).
+    std::uint32_t max_points = 32;
+    float max_time = 0.5f;       ///< trail: how long a point is kept: the trail's length in time (unit: s, > 0)
+    float min_distance = 0.02f;  ///< trail: a new point once the particle moved this far from the last (unit: m, >= 0)
+    /// trail: points are kept in the world, so a local-space emitter that moves
+    /// leaves its trails behind; false keeps them in the emitter's frame.
+    bool world_space = true;
+    float width = 0.05f;        ///< full width at the head (unit: m, > 0)
+    Curve width_over_trail;     ///< width multiplier over u (values >= 0); empty: 1
+    Curve width_over_lifetime;  ///< width multiplier over the particle's age / lifetime (values >= 0); empty: 1
+    Gradient color_over_trail;  ///< colour over u (linear RGB, each >= 0); empty: white
+    Curve opacity_over_trail;   ///< opacity multiplier over u (values 0 .. 1); empty: 1
+    /// Multiply by the particle's colour and opacity (the look's color and opacity now).
+    bool inherit_color = true;
+    bool draw_particles = true;  ///< also draw the particles themselves
+    /// ribbon: start a new ribbon every this many particles in spawn order (0: one ribbon; else >= 2).
+    std::uint32_t ribbon_split = 0;
+    /// ribbon: break it where two neighbours are farther apart than this (unit: m, >= 0; 0: never).
+    float ribbon_max_gap = 0.0f;
+    bool operator==(const TrailDesc&) const = default;
+};
+
 struct RenderDesc {
     bool visible = true;
     ParticleShape shape = ParticleShape::quad;
@@ -153,6 +192,7 @@ struct RenderDesc {
     TextureDesc texture;  ///< quads only
     Blending blending = Blending::additive;
     LightDesc light;
+    TrailDesc trail;
     bool operator==(const RenderDesc&) const = default;
 };
 

@@ -5,7 +5,8 @@
 /// or, through HeadlessRenderer, into an offscreen one read back as an Image.
 ///
 /// Per frame and emitter it makes one upload (a mapped, invalidated buffer
-/// that the columns are copied into) and one instanced draw call; GPU buffers
+/// that the columns are copied into) and one instanced draw call, and one
+/// more of each for an emitter with trails or ribbons; GPU buffers
 /// and CPU scratch grow geometrically and are kept, so a steady scene
 /// allocates nothing per frame.
 
@@ -52,6 +53,9 @@ struct RenderStats {
     std::uint32_t lights = 0;          ///< particle lights on the ground
     std::uint32_t lights_dropped = 0;  ///< lights over kMaxLights not drawn
     std::uint32_t line_segments = 0;   ///< debug segments, colliders excluded
+    std::uint32_t trail_draws = 0;     ///< trail and ribbon draw calls (one per emitter that has any)
+    std::uint32_t trail_strips = 0;    ///< trails and ribbons drawn (of two points or more)
+    std::uint32_t trail_vertices = 0;  ///< their strip vertices, the joining ones included
     std::uint64_t buffer_growths = 0;  ///< GPU buffer reallocations since the renderer was made
 };
 
