@@ -96,10 +96,7 @@ void check_trail(Checker& c, const TrailDesc& trail) {
     c.append(validate(trail.width_over_lifetime, 0.0f, kUnbounded, c.path("trail.width_over_lifetime")));
     c.append(validate(trail.color_over_trail, c.path("trail.color_over_trail")));
     c.append(validate(trail.opacity_over_trail, 0.0f, 1.0f, c.path("trail.opacity_over_trail")));
-    if (trail.mode == TrailMode::ribbon) {
-        if (trail.ribbon_split == 1) c.fail("trail.ribbon_split", "must be 0 (one ribbon) or >= 2", "1");
-        c.non_negative("trail.ribbon_max_gap", trail.ribbon_max_gap);
-    }
+    if (trail.mode == TrailMode::ribbon) c.non_negative("trail.ribbon_max_gap", trail.ribbon_max_gap);
 }
 
 }  // namespace

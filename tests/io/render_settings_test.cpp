@@ -62,6 +62,7 @@ TEST(RenderSettings, EveryModeOfEveryRenderEnumSurvives) {
         look.texture.kind = static_cast<render::TextureDesc::Kind>(k % 2);
         look.blending = static_cast<render::Blending>(k % 2);
         look.light.mode = static_cast<render::LightMode>(std::min<std::uint8_t>(k, 2));
+        look.trail.mode = static_cast<render::TrailMode>(std::min<std::uint8_t>(k, 2));
         const EmitterFile file = with_look(EmitterDesc{}, look);
         const Loaded<EmitterFile> json = read_emitter_file_json(write_emitter_json(file), "e.json", unchecked());
         ASSERT_TRUE(json.ok()) << json.report();
@@ -187,6 +188,30 @@ TEST(RenderSettings, InvalidRenderFieldsAreReportedWithTheirPaths) {
     EXPECT_NE(all.find("scene.json:7:4: warning: emitters[0].emitter.render.colr: unknown field, ignored, got 1\n"),
               std::string::npos)
         << all;
+}
+
+TEST(RenderSettings, TrailsReadByNameAndAreValidated) {
+    const Loaded<EmitterFile> ribbon = read_emitter_file_json(R"({"format": "mote.emitter", "version": 6,
+ "render": {"trail": {"mode": "ribbon", "width": 0.2, "ribbon_split": 4, "draw_particles": false,
+   "color_over_trail": {"keys": [{"t": 0, "color": [1, 0, 0]}]}}}})",
+                                                              "e.json");
+    ASSERT_TRUE(ribbon.ok()) << ribbon.report();
+    render::TrailDesc expected;
+    expected.mode = render::TrailMode::ribbon;
+    expected.width = 0.2f;
+    expected.ribbon_split = 4;
+    expected.draw_particles = false;
+    expected.color_over_trail = {{{0.0f, {1.0f, 0.0f, 0.0f}}}};
+    EXPECT_EQ(ribbon.value->render->trail, expected);
+    EXPECT_NE(write_emitter_json(*ribbon.value).find("\"mode\": \"ribbon\""), std::string::npos);
+
+    const Loaded<EmitterFile> bad = read_emitter_file_json(R"({"format": "mote.emitter", "version": 6,
+ "render": {"trail": {"mode": "trail", "max_points": 1, "max_time": 0}}})",
+                                                           "e.json");
+    EXPECT_FALSE(bad.ok());
+    const std::string all = messages(bad.diagnostics);
+    EXPECT_NE(all.find("render.trail.max_points: must be in [2, 256], got 1\n"), std::string::npos) << all;
+    EXPECT_NE(all.find("render.trail.max_time: must be > 0, got 0\n"), std::string::npos) << all;
 }
 
 TEST(RenderSettings, BinaryValidationNamesTheRenderField) {

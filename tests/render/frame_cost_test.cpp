@@ -85,5 +85,77 @@ TEST(FrameCost, OneUploadAndOneDrawPerEmitterAndNoAllocationWhenWarm) {
     if (!MOTE_COUNT_ALLOCATIONS) std::cout << "[ note     ] allocations not counted under AddressSanitizer\n";
 }
 
+// Trails of moving particles that die and are born every frame (the steady
+// state of a flow emitter) and a ribbon: one more draw each, and once the
+// trails reached their length no allocation, on the heap or the GPU.
+TEST(FrameCost, TrailsAndRibbonsAllocateNothingWhenWarm) {
+    Particles trails, ribbon;
+    std::uint32_t next_id = 0;
+    auto born = [&](Particles& p) {
+        const float f = static_cast<float>(next_id);
+        p.add({std::sin(f), std::cos(f * 0.7f), 0.0f}, {std::cos(f), 1.0f, 0.5f}, static_cast<float>(p.time));
+        p.id.back() = next_id++;
+    };
+    for (int i = 0; i < 1000; ++i) born(trails);
+    for (int i = 0; i < 300; ++i)
+        ribbon.add({std::sin(0.1f * static_cast<float>(i)), 0.01f * static_cast<float>(i), 0.0f});
+    for (auto* v : {&trails.x, &trails.y, &trails.z, &trails.vx, &trails.vy, &trails.vz, &trails.birth})
+        v->reserve(1100);
+    trails.id.reserve(1100);
+    auto frame = [&] {  // the 10 oldest die, 10 are born, everyone moves
+        trails.time += 1.0 / 60.0;
+        for (std::size_t i = 0; i < trails.x.size(); ++i) {
+            trails.x[i] += trails.vx[i] / 60.0f;
+            trails.y[i] += trails.vy[i] / 60.0f;
+        }
+        for (auto* v : {&trails.x, &trails.y, &trails.z, &trails.vx, &trails.vy, &trails.vz, &trails.birth}) {
+            v->erase(v->begin(), v->begin() + 10);
+        }
+        trails.id.erase(trails.id.begin(), trails.id.begin() + 10);
+        for (int k = 0; k < 10; ++k) born(trails);
+    };
+    RenderDesc trail_look;
+    trail_look.trail.mode = TrailMode::trail;
+    trail_look.trail.max_time = 0.25f;
+    trail_look.trail.max_points = 24;
+    RenderDesc ribbon_look;
+    ribbon_look.blending = Blending::alpha;
+    ribbon_look.trail.mode = TrailMode::ribbon;
+    ribbon_look.trail.draw_particles = false;
+    ViewDesc view;
+
+    Image image;
+    HeadlessRenderer& r = test::renderer();
+    auto render = [&] {
+        const std::vector<EmitterDraw> draws = {{trails.view(), &trail_look, nullptr, nullptr},
+                                                {ribbon.view(), &ribbon_look, nullptr, nullptr}};
+        r.render(view, draws, image);
+    };
+    for (int k = 0; k < 30; ++k) {  // warm: the trails reach 0.25 s
+        render();
+        frame();
+    }
+    const std::uint64_t growths = r.renderer().stats().buffer_growths;
+
+    allocations = 0;
+    long counted = 0;
+    for (int k = 0; k < 10; ++k) {  // the draws' own vector is made outside the count
+        const std::vector<EmitterDraw> draws = {{trails.view(), &trail_look, nullptr, nullptr},
+                                                {ribbon.view(), &ribbon_look, nullptr, nullptr}};
+        counting = true;
+        r.render(view, draws, image);
+        counting = false;
+        counted += allocations.exchange(0);
+        frame();
+    }
+    const RenderStats& s = r.renderer().stats();
+    EXPECT_EQ(s.particle_draws, 1u);  // the ribbon's particles are not drawn
+    EXPECT_EQ(s.trail_draws, 2u);
+    EXPECT_EQ(s.trail_strips, 990u + 1u);  // the 10 born last frame have no segment yet
+    EXPECT_GT(s.trail_vertices, 2u * 990u * 4u);
+    EXPECT_EQ(s.buffer_growths, growths);
+    EXPECT_EQ(counted, 0);
+}
+
 }  // namespace
 }  // namespace mote::render

@@ -51,6 +51,18 @@ struct Scene {
         world.play();
         for (int i = 0; i < frames; ++i) world.step(1.0f / 60.0f);
     }
+    /// As run(), instance 0 placed at path(t) before each step and every frame
+    /// drawn, as a game draws: trails remember what each frame showed.
+    void run_drawn(int frames, vec3 (*path)(float)) {
+        world.play();
+        for (int i = 0; i < frames; ++i) {
+            Transform t;
+            t.position = path(static_cast<float>(i) / 60.0f);
+            world.set_transform(ids[0], t);
+            world.step(1.0f / 60.0f);
+            test::renderer().render(view, draws());
+        }
+    }
 };
 
 // Sparks from a disc falling into a box: additive, colour over lifetime,
@@ -151,6 +163,58 @@ void local_lights(Scene& s) {
     s.run(45);
 }
 
+// A comet: one local-space particle riding an emitter that sweeps across
+// the view on an arc, leaving a world-space trail that narrows and fades.
+constexpr int kCometFrames = 75;
+vec3 comet_path(float t) { return {-1.4f + 2.0f * t, 0.3f * std::sin(2.5f * t), 0.0f}; }
+
+void comet(Scene& s) {
+    auto d = std::make_shared<EmitterDesc>();
+    d->spawning.mode = SpawnMode::single;
+    d->spawning.count = 1;
+    d->instantiation.lifetime.mode = Lifetime::Mode::infinite;
+    d->instantiation.velocity.mode = InitialVelocity::Mode::none;
+    d->physics.forces.mode = ForceMode::none;
+    d->physics.boundary.type = BoundaryType::none;
+    d->space.space = SimulationSpace::local;
+    s.ids.push_back(s.world.create_emitter(d, Transform{}));
+    RenderDesc look = test::flat_look({0.4f, 0.8f, 1.0f}, Blending::additive, 0.2f);
+    look.trail.mode = TrailMode::trail;
+    look.trail.max_time = 0.8f;
+    look.trail.max_points = 64;
+    look.trail.width = 0.16f;
+    look.trail.width_over_trail = {{{0.0f, 1.0f}, {1.0f, 0.3f}}};
+    look.trail.color_over_trail = {{{0.0f, {1.0f, 1.0f, 1.0f}}, {1.0f, {1.0f, 0.4f, 0.2f}}}};
+    look.trail.opacity_over_trail = {{{0.0f, 1.0f}, {1.0f, 0.0f}}};
+    s.looks.push_back(look);
+    s.view = test::empty_view();
+    s.run_drawn(kCometFrames, comet_path);
+}
+
+// A ribbon through sparks rising from an emitter swaying side to side, the
+// particles themselves not drawn.
+vec3 sway_path(float t) { return {0.9f * std::sin(4.0f * t), -1.2f, 0.0f}; }
+
+void ribbon(Scene& s) {
+    auto d = std::make_shared<EmitterDesc>();
+    d->spawning.rate = 40.0f;
+    d->instantiation.lifetime = {Lifetime::Mode::fixed, 1.4f, 1.0f, 2.0f};
+    d->instantiation.velocity.mode = InitialVelocity::Mode::fixed;
+    d->instantiation.velocity.fixed = {0.0f, 1.8f, 0.0f};
+    d->physics.forces.mode = ForceMode::none;
+    d->physics.boundary.type = BoundaryType::none;
+    s.ids.push_back(s.world.create_emitter(d, Transform{}));
+    RenderDesc look = test::flat_look({1.0f, 0.7f, 0.3f});
+    look.trail.mode = TrailMode::ribbon;
+    look.trail.draw_particles = false;
+    look.trail.width = 0.14f;
+    look.trail.color_over_trail = {{{0.0f, {1.0f, 1.0f, 1.0f}}, {1.0f, {0.6f, 0.2f, 1.0f}}}};
+    look.trail.opacity_over_trail = {{{0.0f, 1.0f}, {1.0f, 0.2f}}};
+    s.looks.push_back(look);
+    s.view = test::empty_view();
+    s.run_drawn(90, sway_path);
+}
+
 struct Case {
     const char* name;
     void (*build)(Scene&);
@@ -191,8 +255,57 @@ TEST_P(Reference, MatchesTheCommittedImage) {
 
 INSTANTIATE_TEST_SUITE_P(Scenes, Reference,
                          ::testing::Values(Case{"fountain", fountain}, Case{"spheres", spheres},
-                                           Case{"local_lights", local_lights}),
+                                           Case{"local_lights", local_lights}, Case{"comet", comet},
+                                           Case{"ribbon", ribbon}),
                          [](const ::testing::TestParamInfo<Case>& p) { return std::string(p.param.name); });
+
+int brightness(Rgba8 p) { return p.r + p.g + p.b; }
+
+// What the comet's image shows, whatever the transfer curve the renderer
+// writes with: the streak lies behind the emitter along its path, fading
+// towards the tail and gone past max_time, with nothing ahead of it.
+TEST(TrailImage, TheStreakLiesBehindTheMovingEmitterAndFades) {
+    Scene scene;
+    comet(scene);
+    const Image image = test::renderer().render(scene.view, scene.draws());
+    const RenderStats& stats = test::renderer().renderer().stats();
+    EXPECT_EQ(stats.trail_draws, 1u);
+    EXPECT_EQ(stats.trail_strips, 1u);
+    EXPECT_EQ(stats.particle_draws, 1u);
+    const OrbitCamera& camera = scene.view.camera;
+    const float now = static_cast<float>(kCometFrames - 1) / 60.0f;  // where the last frame put the emitter
+    const int background = brightness(test::pixel_at(image, camera, {0.0f, 1.8f, 0.0f}));
+    const vec3 head = comet_path(now);
+    EXPECT_EQ(brightness(test::pixel_at(image, camera, head + vec3{0.45f, 0.0f, 0.0f})), background) << "ahead";
+    EXPECT_EQ(brightness(test::pixel_at(image, camera, comet_path(now - 1.0f))), background) << "past max_time";
+    int last = brightness(test::pixel_at(image, camera, head));
+    for (const float back : {0.2f, 0.4f, 0.6f}) {
+        const int here = brightness(test::pixel_at(image, camera, comet_path(now - back)));
+        EXPECT_GT(here, background) << back << " s behind";
+        EXPECT_LT(here, last) << back << " s behind";
+        last = here;
+    }
+}
+
+// The ribbon joins neighbours in spawn order: the pixels half-way between
+// consecutive particles are lit, with the particles themselves not drawn.
+TEST(TrailImage, TheRibbonJoinsNeighboursInSpawnOrder) {
+    Scene scene;
+    ribbon(scene);
+    const Image image = test::renderer().render(scene.view, scene.draws());
+    const RenderStats& stats = test::renderer().renderer().stats();
+    EXPECT_EQ(stats.particle_draws, 0u);
+    EXPECT_EQ(stats.trail_draws, 1u);
+    EXPECT_EQ(stats.trail_strips, 1u);
+    const ParticleView p = scene.world.particles(scene.ids[0]);
+    ASSERT_GT(p.size(), 20u);
+    const OrbitCamera& camera = scene.view.camera;
+    const int background = brightness(test::pixel_at(image, camera, {-1.8f, 1.8f, 0.0f}));
+    for (std::size_t i = 0; i + 1 < p.size(); i += 3) {
+        const vec3 mid = 0.5f * (p.world_position(i) + p.world_position(i + 1));
+        EXPECT_GT(brightness(test::pixel_at(image, camera, mid)), background) << i;
+    }
+}
 
 }  // namespace
 }  // namespace mote::render

@@ -69,6 +69,47 @@ TEST(ValidateRenderDesc, RangesLightsAndTextures) {
     EXPECT_TRUE(has_path(problems, "opacity.base"));
 }
 
+TEST(ValidateRenderDesc, RangesTrailsOnlyInTheirModes) {
+    RenderDesc d;
+    d.trail.max_points = 1;
+    d.trail.max_time = 0.0f;
+    d.trail.min_distance = -1.0f;
+    d.trail.width = 0.0f;
+    d.trail.ribbon_max_gap = -1.0f;
+    d.trail.width_over_trail = {{{0.0f, -1.0f}}};
+    d.trail.opacity_over_trail = {{{0.0f, 2.0f}}};
+    d.trail.color_over_trail = {{{0.0f, {-1.0f, 0.0f, 0.0f}}}};
+    EXPECT_TRUE(validate(d).empty());  // mode none uses none of them
+
+    d.trail.mode = TrailMode::trail;
+    std::vector<Problem> problems = validate(d, "render");
+    ASSERT_TRUE(has_path(problems, "render.trail.max_points"));
+    EXPECT_TRUE(has_path(problems, "render.trail.max_time"));
+    EXPECT_TRUE(has_path(problems, "render.trail.min_distance"));
+    EXPECT_TRUE(has_path(problems, "render.trail.width"));
+    EXPECT_TRUE(has_path(problems, "render.trail.width_over_trail.keys[0].value"));
+    EXPECT_TRUE(has_path(problems, "render.trail.opacity_over_trail.keys[0].value"));
+    EXPECT_TRUE(has_path(problems, "render.trail.color_over_trail.keys[0].color"));
+    EXPECT_FALSE(has_path(problems, "render.trail.ribbon_max_gap"));  // ribbons only
+    const auto max_points = std::find_if(problems.begin(), problems.end(),
+                                         [](const Problem& p) { return p.path == "render.trail.max_points"; });
+    EXPECT_EQ(max_points->message(), "render.trail.max_points: must be in [2, 256], got 1");
+
+    d.trail.mode = TrailMode::ribbon;
+    problems = validate(d);
+    EXPECT_TRUE(has_path(problems, "trail.ribbon_max_gap"));
+    EXPECT_TRUE(has_path(problems, "trail.width"));
+    EXPECT_FALSE(has_path(problems, "trail.max_points"));  // trails only
+    EXPECT_FALSE(has_path(problems, "trail.max_time"));
+
+    d.trail = TrailDesc{};
+    d.trail.mode = TrailMode::trail;
+    d.trail.max_points = kMaxTrailPoints + 1;
+    EXPECT_TRUE(has_path(validate(d), "trail.max_points"));
+    d.trail.max_points = kMaxTrailPoints;
+    EXPECT_TRUE(validate(d).empty());
+}
+
 TEST(ValidateViewDesc, CameraAndDebugRanges) {
     ViewDesc v;
     v.camera.pitch = 1.6f;

@@ -175,7 +175,8 @@ struct TrailDesc {
     /// Multiply by the particle's colour and opacity (the look's color and opacity now).
     bool inherit_color = true;
     bool draw_particles = true;  ///< also draw the particles themselves
-    /// ribbon: start a new ribbon every this many particles in spawn order (0: one ribbon; else >= 2).
+    /// ribbon: particles per ribbon, by spawn id: ids 0 .. n-1 make the first, n .. 2n-1 the next
+    /// (0: one ribbon; 1 draws none, a ribbon needing two particles).
     std::uint32_t ribbon_split = 0;
     /// ribbon: break it where two neighbours are farther apart than this (unit: m, >= 0; 0: never).
     float ribbon_max_gap = 0.0f;
