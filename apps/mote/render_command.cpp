@@ -8,7 +8,9 @@
 
 #ifdef MOTE_WITH_RENDER
 
+#include <algorithm>
 #include <charconv>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -218,6 +220,17 @@ int check_outputs(const RenderOptions& options, const RenderScene& r, const fs::
     return 0;
 }
 
+// Frames drawn (not written) before the first one written, so that its
+// trails show the max_time of history they would have in a game.
+int trail_lead_frames(const std::vector<RenderDesc>& looks, float dt) {
+    float longest = 0.0f;
+    for (const RenderDesc& look : looks) {
+        if (look.visible && look.trail.mode == render::TrailMode::trail)
+            longest = std::max(longest, look.trail.max_time);
+    }
+    return longest > 0.0f ? static_cast<int>(std::ceil(longest / dt)) + 1 : 0;
+}
+
 }  // namespace
 
 void add_render_command(CLI::App& app, int& exit_code) {
@@ -324,8 +337,9 @@ int render_scene(const RenderOptions& options) {
     std::vector<render::EmitterDraw> draws(built.ids.size());
     render::Image image;
     double time = 0.0;
+    const int drawn_from = std::max(0, first - trail_lead_frames(r.looks, options.dt));
     for (int frame = 0; frame <= last; ++frame) {
-        if (frame >= first) {
+        if (frame >= drawn_from) {
             for (std::size_t k = 0; k < posed.size(); ++k)
                 posed[k].transform = collider_pose(r.scene.colliders[k], time);
             renderer->renderer().set_world_colliders(posed);
@@ -333,6 +347,8 @@ int render_scene(const RenderOptions& options) {
                 draws[k] = render::emitter_draw(world, built.ids[k], r.looks[k]);
             }
             renderer->render(r.view, draws, image);
+        }
+        if (frame >= first) {
             const std::string path = dir.empty() ? single_image_path(options) : frame_file(dir, frame);
             if (const std::optional<std::string> why = not_a_regular_file(path)) {
                 std::cerr << "mote render: " << *why << "\n";

@@ -30,6 +30,7 @@ add_executable(mote-editor
   workspace_render.cpp
   field_widgets.cpp
   curve_editor.cpp
+  trail_preview.cpp
   playback_window.cpp
   timeline_window.cpp
   physics_settings_window.cpp

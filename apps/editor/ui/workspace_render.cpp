@@ -1,6 +1,6 @@
 // The Render tab: every field of render::RenderDesc, the instance's look.
-// Colour gradients and curves, opacity and size over lifetime are edited in
-// place with the curve editor. An instance without a look draws
+// Colour gradients and curves, opacity and size over lifetime and the trail's
+// curves are edited in place with the curve editor; a trail is previewed. An instance without a look draws
 // RenderDesc{}; its first edit gives it one.
 
 #include <string>
@@ -8,6 +8,7 @@
 #include <imgui.h>
 
 #include "field_widgets.hpp"
+#include "trail_preview.hpp"
 #include "windows.hpp"
 
 namespace mote::editor::ui {
@@ -126,6 +127,45 @@ void light(Form& f, render::LightDesc& l) {
     }
 }
 
+void trail(Form& f, render::RenderDesc& r) {
+    render::TrailDesc& t = r.trail;
+    section("Trails and ribbons");
+    f.combo("Trail", "render.trail.mode", t.mode, {"none", "trail", "ribbon"},
+            {"", "", "trail: a strip behind each particle; ribbon: one through the particles in spawn order"});
+    if (t.mode == render::TrailMode::none) return;
+    trail_preview("##trail_preview", r);
+    if (t.mode == render::TrailMode::trail) {
+        f.drag("Max points", "render.trail.max_points", t.max_points,
+               {"points", "2 .. 256", "kept per trail, the particle's own position included"}, 0.2f, 2,
+               render::kMaxTrailPoints);
+        f.drag("Max time", "render.trail.max_time", t.max_time,
+               {"s", "> 0", "how long a point is kept: the trail's length in time"}, 0.005f, 0.001f, 100.0f);
+        f.drag("Min distance", "render.trail.min_distance", t.min_distance,
+               {"m", ">= 0", "a new point once the particle moved this far from the last"}, 0.001f, 0.0f, 100.0f);
+        f.checkbox("World space", "render.trail.world_space", t.world_space,
+                   {"", "", "points stay in the world, so a moving emitter leaves them behind"});
+    }
+    f.drag("Width", "render.trail.width", t.width, {"m", "> 0", "full width at the head"}, 0.001f, 0.0f, 100.0f);
+    f.curve("Width over trail", "render.trail.width_over_trail", t.width_over_trail,
+            {"multiplier", ">= 0", "over u: 0 at the head, 1 at the tail; empty: 1"}, 0.0f, 2.0f);
+    f.curve("Width over lifetime", "render.trail.width_over_lifetime", t.width_over_lifetime,
+            {"multiplier", ">= 0", "over the particle's age / lifetime; empty: 1"}, 0.0f, 2.0f);
+    f.gradient("Colour over trail", "render.trail.color_over_trail", t.color_over_trail,
+               {"linear RGB over u", "at most 16 keys", "empty: white"});
+    f.curve("Opacity over trail", "render.trail.opacity_over_trail", t.opacity_over_trail,
+            {"multiplier", "0 .. 1", "over u; empty: 1"}, 0.0f, 1.0f);
+    f.checkbox("Inherit colour", "render.trail.inherit_color", t.inherit_color,
+               {"", "", "times the particle's colour and opacity"});
+    f.checkbox("Draw particles", "render.trail.draw_particles", t.draw_particles,
+               {"", "", "also draw the particles themselves"});
+    if (t.mode == render::TrailMode::ribbon) {
+        f.drag("Split every", "render.trail.ribbon_split", t.ribbon_split,
+               {"particles", ">= 0", "particles per ribbon by spawn id; 0: one ribbon"}, 0.2f, 0, 1000000);
+        f.drag("Max gap", "render.trail.ribbon_max_gap", t.ribbon_max_gap,
+               {"m", ">= 0", "break the ribbon where neighbours are farther apart; 0: never"}, 0.01f, 0.0f, 1000.0f);
+    }
+}
+
 }  // namespace
 
 void workspace_render(Context& c, InstanceUid uid) {
@@ -140,6 +180,7 @@ void workspace_render(Context& c, InstanceUid uid) {
     opacity(form, draft.opacity);
     texture_and_blending(form, draft);
     light(form, draft.light);
+    trail(form, draft);
     apply(editor, form, [&](const std::string& key) { editor.edit_look(uid, draft, key); });
     other_problems(form, {"render"});
 }
