@@ -25,6 +25,7 @@ void TrailHistory::fit(std::vector<T>& v, std::size_t n) {
 }
 
 void TrailHistory::clear() {
+    if (live_.empty() && slot_of_.empty()) return;  // already clear: an emitter without trails costs nothing
     free_.clear();
     for (std::size_t s = slots_.size(); s-- > 0;) free_.push_back(static_cast<std::uint32_t>(s));
     live_.clear();

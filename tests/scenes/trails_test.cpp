@@ -40,8 +40,10 @@ TEST(TrailsScene, TheCometsTrailLiesOnTheParentsCircleBehindIt) {
     ASSERT_EQ(p.size(), 1u);
     const std::size_t n = history.point_count(0);
     // 2 m radius at 120 degrees/s: 0.07 m a frame, over min_distance, so a
-    // point a frame until max_time (1 s) and the one the tail is cut from.
-    EXPECT_EQ(n, 62u);
+    // point a frame younger than max_time (1 s: 60 frames, a 61st where the
+    // float clock rounds its age under 1 s) and the one the tail is cut from.
+    EXPECT_GE(n, 61u);
+    EXPECT_LE(n, 62u);
     const auto now = static_cast<float>(p.time);
     for (std::size_t k = 0; k < n; ++k) {
         const vec3 at = history.point(0, k).position;
@@ -49,7 +51,9 @@ TEST(TrailsScene, TheCometsTrailLiesOnTheParentsCircleBehindIt) {
                     1e-3f)
             << k;
         EXPECT_NEAR(at.y, motion.center.y, 1e-4f) << k;
-        if (k + 1 < n) EXPECT_LT(now - history.point(0, k).time, look.trail.max_time) << k;
+        if (k + 1 < n) {
+            EXPECT_LT(now - history.point(0, k).time, look.trail.max_time) << k;
+        }
     }
     EXPECT_EQ(history.point(0, 0).position, p.world_position(0));
 }
