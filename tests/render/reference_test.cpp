@@ -287,6 +287,31 @@ TEST(TrailImage, TheStreakLiesBehindTheMovingEmitterAndFades) {
     }
 }
 
+// Stop and play start the emitter's clock and spawn ids over: the comet's
+// new particle (id 0 again) must not be joined to the old streak.
+TEST(TrailImage, StopAndPlayLeaveNoStaleStreak) {
+    Scene scene;
+    comet(scene);
+    const OrbitCamera& camera = scene.view.camera;
+    const float before = static_cast<float>(kCometFrames - 1) / 60.0f;
+    scene.world.stop();
+    scene.world.play();
+    for (int i = 0; i < 3; ++i) {
+        Transform t;
+        t.position = comet_path(0.0f);
+        scene.world.set_transform(scene.ids[0], t);
+        scene.world.step(1.0f / 60.0f);
+        test::renderer().render(scene.view, scene.draws());
+    }
+    const Image image = test::renderer().render(scene.view, scene.draws());
+    const int background = brightness(test::pixel_at(image, camera, {0.0f, 1.8f, 0.0f}));
+    EXPECT_GT(brightness(test::pixel_at(image, camera, comet_path(0.0f))), background) << "the new particle";
+    for (const float back : {0.0f, 0.2f, 0.4f, 0.6f}) {
+        EXPECT_EQ(brightness(test::pixel_at(image, camera, comet_path(before - back))), background)
+            << "the old streak, " << back << " s behind where it ended";
+    }
+}
+
 // The ribbon joins neighbours in spawn order: the pixels half-way between
 // consecutive particles are lit, with the particles themselves not drawn.
 TEST(TrailImage, TheRibbonJoinsNeighboursInSpawnOrder) {
