@@ -54,6 +54,7 @@ MOTE_ENUM_NAMES(render::TextureDesc::Kind, "soft_round", "png")
 MOTE_ENUM_NAMES(render::LightMode, "none", "emitter", "per_particle")
 MOTE_ENUM_NAMES(render::FlipbookMode, "lifetime", "speed", "random", "fps")
 MOTE_ENUM_NAMES(render::ToneMap, "clamp", "reinhard", "aces")
+MOTE_ENUM_NAMES(render::TrailMode, "none", "trail", "ribbon")
 
 #undef MOTE_ENUM_NAMES
 

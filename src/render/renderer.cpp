@@ -1,9 +1,10 @@
 // One frame, in order, into the frame target: clear, the lit ground, the
 // mesh particles, then the quads (which soft particles fade against the
-// depth of what came before), then debug lines on top; last the output pass
-// writes it all to the host's framebuffer. The ground and the lines come
-// before and after so that additive particles glow over the ground and debug
-// geometry stays readable over the particles. Emitters out of view are culled.
+// depth of what came before), each emitter's trails or ribbons after its
+// particles, then debug lines on top; last the output pass writes it all to
+// the host's framebuffer. The ground and the lines come before and after so
+// that additive particles glow over the ground and debug geometry stays
+// readable over the particles. Emitters out of view are culled.
 
 #include "mote/render/renderer.hpp"
 
@@ -21,6 +22,7 @@
 #include "particle_pass.hpp"
 #include "scene_passes.hpp"
 #include "textures.hpp"
+#include "trail_pass.hpp"
 
 namespace mote::render {
 
@@ -31,6 +33,7 @@ EmitterDraw emitter_draw(const World& world, EmitterId id, const RenderDesc& loo
 struct Renderer::Impl {
     FrameTarget target;
     ParticlePass particles;
+    TrailPass trails;
     GroundPass ground;
     LinePass lines_pass;
     std::unique_ptr<TextureCache> textures;       // made once a context is known to work
@@ -50,6 +53,7 @@ struct Renderer::Impl {
     const RenderDesc& look_of(const EmitterDraw& e) const { return e.look ? *e.look : default_look; }
     void draw_particles(const FrameView& frame, std::span<const EmitterDraw> emitters, bool quads, bool outlines);
     void cull(const FrameView& frame, std::span<const EmitterDraw> emitters);
+    const RenderDesc hidden_look{};  // trail mode none: a hidden emitter's trails are dropped
 };
 
 std::unique_ptr<Renderer> Renderer::create(std::string* error) {
@@ -58,7 +62,8 @@ std::unique_ptr<Renderer> Renderer::create(std::string* error) {
         why = "the current OpenGL context is older than 3.3";
     } else {
         auto impl = std::make_unique<Impl>();
-        if (impl->target.create(why) && impl->particles.create(why) && impl->ground.create(why) &&
+        if (impl->target.create(why) && impl->particles.create(why) && impl->trails.create(why) &&
+            impl->ground.create(why) &&
             impl->lines_pass.create(why)) {
             impl->textures = std::make_unique<TextureCache>();
             GLint max_samples = 1;
@@ -93,7 +98,8 @@ void Renderer::Impl::cull(const FrameView& frame, std::span<const EmitterDraw> e
         const EmitterDraw& e = emitters[k];
         const RenderDesc& look = look_of(e);
         if (!look.visible || e.particles.size() == 0) continue;
-        if (culling && e.stats != nullptr && e.stats->alive > 0) {
+        // Trails reach past the particles' bounds by where they have been: not culled.
+        if (culling && e.stats != nullptr && e.stats->alive > 0 && look.trail.mode == TrailMode::none) {
             const float reach = drawn_reach(look, e.emitter, e.stats->max_speed);
             if (!frustum.intersects(grown(e.stats->bounds, reach))) {
                 ++stats.emitters_culled;
@@ -112,8 +118,11 @@ void Renderer::Impl::draw_particles(const FrameView& frame, std::span<const Emit
         if (!drawn[k] || (look.shape == ParticleShape::quad) != quads) continue;
         const bool outlines =
             debug_colliders && e.emitter != nullptr && e.emitter->physics.collider.type == ColliderType::sphere;
-        particles.draw(frame, e, look, emitter_buffers[k], outlines, *textures, stats, warnings);
-        if (outlines) particles.draw_colliders(frame, e, emitter_buffers[k], stats);
+        if (look.trail.mode == TrailMode::none || look.trail.draw_particles) {
+            particles.draw(frame, e, look, emitter_buffers[k], outlines, *textures, stats, warnings);
+            if (outlines) particles.draw_colliders(frame, e, emitter_buffers[k], stats);
+        }
+        trails.draw(frame, k, e, look, stats);
     }
 }
 
@@ -123,6 +132,7 @@ void Renderer::draw(const ViewDesc& view, std::span<const EmitterDraw> emitters,
     m.stats = {};
     m.stats.buffer_growths = growths;
     if (m.emitter_buffers.size() < emitters.size()) m.emitter_buffers.resize(emitters.size());
+    m.trails.reserve(emitters.size());
 
     GLint host_framebuffer = 0;
     glGetIntegerv(GL_DRAW_FRAMEBUFFER_BINDING, &host_framebuffer);
@@ -165,6 +175,12 @@ void Renderer::draw(const ViewDesc& view, std::span<const EmitterDraw> emitters,
     if (soft && own_target) m.target.copy_depth(m.stats);
     m.particles.set_scene_depth(soft && own_target ? m.target.depth_texture() : 0);
     m.draw_particles(frame, emitters, true, debug.colliders);
+    // A hidden emitter's trails are forgotten; one without particles has none to draw.
+    for (std::size_t k = 0; k < emitters.size(); ++k) {
+        if (m.drawn[k]) continue;
+        const RenderDesc& look = m.look_of(emitters[k]);
+        m.trails.draw(frame, k, emitters[k], look.visible ? look : m.hidden_look, m.stats);
+    }
 
     m.lines.clear();
     add_view_guides(m.lines, debug, view.ground.height);

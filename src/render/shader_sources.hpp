@@ -25,5 +25,7 @@ extern const char* const ground_vertex;
 extern const char* const ground_fragment;
 extern const char* const output_vertex;
 extern const char* const output_fragment;
+extern const char* const trail_vertex;
+extern const char* const trail_fragment;
 
 }  // namespace mote::render::shaders

@@ -107,6 +107,24 @@ void check_flipbook(Checker& c, const FlipbookDesc& f) {
     if (f.mode == FlipbookMode::speed) check_range(c, "texture.flipbook.range", f.range);
 }
 
+void check_trail(Checker& c, const TrailDesc& trail) {
+    if (trail.mode == TrailMode::none) return;
+    if (trail.mode == TrailMode::trail) {
+        if (trail.max_points < 2 || trail.max_points > kMaxTrailPoints) {
+            c.fail("trail.max_points", "must be in [2, " + std::to_string(kMaxTrailPoints) + "]",
+                   std::to_string(trail.max_points));
+        }
+        c.positive("trail.max_time", trail.max_time);
+        c.non_negative("trail.min_distance", trail.min_distance);
+    }
+    c.positive("trail.width", trail.width);
+    c.append(validate(trail.width_over_trail, 0.0f, kUnbounded, c.path("trail.width_over_trail")));
+    c.append(validate(trail.width_over_lifetime, 0.0f, kUnbounded, c.path("trail.width_over_lifetime")));
+    c.append(validate(trail.color_over_trail, c.path("trail.color_over_trail")));
+    c.append(validate(trail.opacity_over_trail, 0.0f, 1.0f, c.path("trail.opacity_over_trail")));
+    if (trail.mode == TrailMode::ribbon) c.non_negative("trail.ribbon_max_gap", trail.ribbon_max_gap);
+}
+
 }  // namespace
 
 std::vector<Problem> validate(const Curve& curve, float lo, float hi, const std::string& path) {
@@ -142,6 +160,7 @@ std::vector<Problem> validate(const RenderDesc& desc, const std::string& prefix)
     if (desc.shape == ParticleShape::quad) check_flipbook(c, desc.texture.flipbook);
     c.positive("soft.distance", desc.soft.distance);
     check_light(c, desc.light);
+    check_trail(c, desc.trail);
     return c.take();
 }
 
