@@ -71,9 +71,9 @@ RenderScene builtin_scene() {
         look.opacity.driver = render::Driver::lifetime;
         look.opacity.curve = {{{0.0f, 1.0f}, {0.8f, 0.8f}, {1.0f, 0.0f}}};
         look.light.mode = render::LightMode::per_particle;
-        look.light.use_particle_color = true;
+        look.light.color_source = render::LightColor::particle;
         look.light.intensity = 0.0015f;
-        look.light.max_lights = 16;
+        look.light.subsample = 16;
         r.looks.push_back(look);
     }
     r.view.camera.target = {0.0f, 1.6f, 0.0f};

@@ -18,6 +18,8 @@ add_library(mote_io
   json_writer.cpp
   loading.cpp
   mesh_file.cpp
+  render_mesh_file.cpp
+  look_mesh_io.cpp
   collider_geometry_io.cpp
   migrate.cpp
   resource_cache.cpp

@@ -11,6 +11,7 @@
 #include "json_header.hpp"
 #include "json_writer.hpp"
 #include "loading.hpp"
+#include "look_mesh_io.hpp"
 #include "migrate.hpp"
 
 namespace mote::io {
@@ -61,7 +62,9 @@ Loaded<EmitterFile> read_emitter_file_json(std::string_view text, const std::str
         describe(reader, *file.emitter);
         if (const Json* look = reader.take_member("render")) {
             file.render = std::make_shared<render::RenderDesc>();
-            reader.read(*look, "render", *file.render);
+            if (reader.read(*look, "render", *file.render)) {
+                LookMeshes(folder_of(file_name)).resolve(reader, "render", *file.render);
+            }
         }
     });
     if (options.validate) {
@@ -85,6 +88,8 @@ std::string encode_emitter(const EmitterFile& file) {
     if (file.render != nullptr) {
         writer.put(true);
         writer.put(*file.render);
+        const render::RenderDesc* looks[] = {file.render.get()};
+        put_look_meshes(writer, looks);  // version 6
     }
     return wrap_payload(emitter_kind(), out.bytes());
 }
@@ -110,6 +115,8 @@ Loaded<EmitterFile> decode_emitter_file(std::string_view bytes, const std::strin
         reader.field("render", has_render);
         file.render = std::make_shared<render::RenderDesc>();
         reader.field("render", *file.render);
+        render::RenderDesc* looks[] = {file.render.get()};
+        if (reader.since(6) && !in.failed()) get_look_meshes(reader, looks);
     }
     report_payload(in, sink);
     if (options.validate && !sink.has_errors()) {

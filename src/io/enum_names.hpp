@@ -44,13 +44,15 @@ MOTE_ENUM_NAMES(SolverKind, "reference", "grid")
 MOTE_ENUM_NAMES(CollisionScheme, "gauss_seidel", "jacobi")
 MOTE_ENUM_NAMES(ParentMotion::Type, "none", "circle", "line")
 MOTE_ENUM_NAMES(PlaybackState, "stopped", "playing", "paused")
-MOTE_ENUM_NAMES(render::ParticleShape, "quad", "cube", "sphere")
+MOTE_ENUM_NAMES(render::ParticleShape, "quad", "cube", "sphere", "mesh")
 MOTE_ENUM_NAMES(render::Orientation, "billboard", "emitter", "custom", "velocity")
 MOTE_ENUM_NAMES(render::Blending, "additive", "alpha")
 MOTE_ENUM_NAMES(render::Driver, "constant", "lifetime", "distance", "speed")
 MOTE_ENUM_NAMES(render::ColorSource, "gradient", "curve")
 MOTE_ENUM_NAMES(render::TextureDesc::Kind, "soft_round", "png")
-MOTE_ENUM_NAMES(render::LightMode, "none", "emitter", "per_particle")
+MOTE_ENUM_NAMES(render::LightMode, "none", "emitter", "per_particle", "unique")
+MOTE_ENUM_NAMES(render::LightColor, "fixed", "particle", "random")
+MOTE_ENUM_NAMES(render::MeshNormals, "file", "smooth", "flat")
 
 #undef MOTE_ENUM_NAMES
 

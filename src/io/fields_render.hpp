@@ -5,6 +5,8 @@
 // Camera angles are radians in code and degrees in files, as every angle.
 // Included by fields.hpp (which defines Like); include that one.
 
+#include <type_traits>
+
 #include "mote/render/render_desc.hpp"
 #include "mote/render/view_desc.hpp"
 
@@ -84,15 +86,43 @@ void describe(V& v, T& a) {
     v.field("quadratic", a.quadratic);
 }
 
+template <typename V, Like<render::MeshDesc> T>
+void describe(V& v, T& m) {
+    v.field("path", m.path);
+    v.field("normals", m.normals);
+    v.field("fit_to_unit", m.fit_to_unit);
+}
+
+// Version 6 replaced use_particle_color with color_source and max_lights
+// (always a subsample) with subsample (0: every particle). JSON files are
+// migrated (migrate.cpp); binary ones are read here by their version.
 template <typename V, Like<render::LightDesc> T>
 void describe(V& v, T& l) {
     v.field("mode", l.mode);
     v.field("color", l.color);
-    v.field("use_particle_color", l.use_particle_color);
+    if (!v.since(6)) {
+        bool use_particle_color = l.color_source == render::LightColor::particle;
+        v.field("use_particle_color", use_particle_color);
+        if constexpr (!std::is_const_v<T>) {
+            l.color_source = use_particle_color ? render::LightColor::particle : render::LightColor::fixed;
+        }
+    }
     v.field("intensity", l.intensity);
     v.field("attenuation", l.attenuation);
     v.field("offset", l.offset);
-    v.field("max_lights", l.max_lights);
+    if (!v.since(6)) {
+        std::uint32_t max_lights = l.subsample;
+        v.field("max_lights", max_lights);
+        if constexpr (!std::is_const_v<T>) l.subsample = max_lights;
+        return;
+    }
+    v.field("specular", l.specular);
+    v.field("shininess", l.shininess);
+    v.field("color_source", l.color_source);
+    v.field("color_max", l.color_max);
+    v.field("random_intensity", l.random_intensity);
+    v.field("intensity_max", l.intensity_max);
+    v.field("subsample", l.subsample);
 }
 
 /// An emitter's look: "render" in emitter files and inline scene emitters.
@@ -107,6 +137,7 @@ void describe(V& v, T& r) {
     v.field("texture", r.texture);
     v.field("blending", r.blending);
     v.field("light", r.light);
+    if (v.since(6)) v.field("mesh", r.mesh);  // version 6: user meshes (the geometry: look_mesh_io.hpp)
 }
 
 template <typename V, Like<render::OrbitCamera> T>

@@ -9,6 +9,8 @@
 
 #include <assimp/Importer.hpp>
 
+#include "mesh_file_access.hpp"
+
 namespace mote::io {
 namespace {
 
@@ -37,19 +39,28 @@ void gather(const aiScene& scene, const aiNode& node, const aiMatrix4x4& parent,
 
 }  // namespace
 
-ResolvedMesh load_mesh(const std::filesystem::path& path) {
+namespace detail {
+
+std::string mesh_file_problem(const std::filesystem::path& path) {
     // The system's own reason when the file cannot be looked at, as for emitter files.
     std::error_code error;
     const std::filesystem::file_status status = std::filesystem::status(path, error);
-    if (status.type() == std::filesystem::file_type::not_found) return {nullptr, "No such file or directory"};
-    if (error) return {nullptr, error.message()};
-    if (status.type() != std::filesystem::file_type::regular) return {nullptr, "not a regular file"};
+    if (status.type() == std::filesystem::file_type::not_found) return "No such file or directory";
+    if (error) return error.message();
+    if (status.type() != std::filesystem::file_type::regular) return "not a regular file";
     const std::uintmax_t size = std::filesystem::file_size(path, error);
-    if (error) return {nullptr, error.message()};
+    if (error) return error.message();
     if (size > kMaxMeshFileBytes) {
-        return {nullptr, "is " + std::to_string(size) + " bytes, more than the " + std::to_string(kMaxMeshFileBytes) +
-                             " a mesh file may hold"};
+        return "is " + std::to_string(size) + " bytes, more than the " + std::to_string(kMaxMeshFileBytes) +
+               " a mesh file may hold";
     }
+    return {};
+}
+
+}  // namespace detail
+
+ResolvedMesh load_mesh(const std::filesystem::path& path) {
+    if (std::string why = detail::mesh_file_problem(path); !why.empty()) return {nullptr, std::move(why)};
     Assimp::Importer importer;
     const aiScene* scene = importer.ReadFile(path.string(), aiProcess_Triangulate | aiProcess_JoinIdenticalVertices);
     if (scene == nullptr || scene->mRootNode == nullptr) {

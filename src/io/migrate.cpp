@@ -52,10 +52,47 @@ void version_4_to_5(Json&) {}
 // draws as version 5 did, so nothing to migrate.
 void version_5_to_6(Json&) {}
 
+// Version 6's lights (the thesis's): use_particle_color became color_source
+// ("particle" or "fixed"), and max_lights, a subsample of 8 by default,
+// became subsample, whose default 0 makes every particle a light. A version 5
+// per_particle light keeps its subsample. Nodes of the wrong type are left
+// for the reader to report.
+void light_5_to_6(Json& look) {
+    if (!look.is_object() || !look.contains("light") || !look["light"].is_object()) return;
+    Json& light = look["light"];
+    if (light.contains("use_particle_color")) {
+        const Json& use = light["use_particle_color"];
+        if (use.is_boolean()) {
+            light["color_source"] = use.get<bool>() ? "particle" : "fixed";
+            light.erase("use_particle_color");
+        }
+    }
+    if (light.contains("max_lights")) {
+        light["subsample"] = light["max_lights"];
+        light.erase("max_lights");
+    } else if (light.contains("mode") && light["mode"] == "per_particle") {
+        light["subsample"] = 8u;  // version 5's default
+    }
+}
+
+void emitter_5_to_6(Json& root) {
+    version_5_to_6(root);
+    if (root.is_object() && root.contains("render")) light_5_to_6(root["render"]);
+}
+
+void scene_5_to_6(Json& root) {
+    version_5_to_6(root);
+    if (!root.is_object() || !root.contains("emitters") || !root["emitters"].is_array()) return;
+    for (Json& instance : root["emitters"]) {
+        if (!instance.is_object() || !instance.contains("emitter") || !instance["emitter"].is_object()) continue;
+        if (instance["emitter"].contains("render")) light_5_to_6(instance["emitter"]["render"]);
+    }
+}
+
 constexpr std::array<JsonMigration, 5> kEmitterSteps{
-    {{1, version_1_to_2}, {2, emitter_2_to_3}, {3, version_3_to_4}, {4, version_4_to_5}, {5, version_5_to_6}}};
+    {{1, version_1_to_2}, {2, emitter_2_to_3}, {3, version_3_to_4}, {4, version_4_to_5}, {5, emitter_5_to_6}}};
 constexpr std::array<JsonMigration, 5> kSceneSteps{
-    {{1, version_1_to_2}, {2, scene_2_to_3}, {3, version_3_to_4}, {4, version_4_to_5}, {5, version_5_to_6}}};
+    {{1, version_1_to_2}, {2, scene_2_to_3}, {3, version_3_to_4}, {4, version_4_to_5}, {5, scene_5_to_6}}};
 static_assert(kEmitterSteps.size() == kEmitterVersion - 1, "one emitter migration per older version");
 static_assert(kSceneSteps.size() == kSceneVersion - 1, "one scene migration per older version");
 

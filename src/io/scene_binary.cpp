@@ -5,6 +5,7 @@
 #include "mote/io/limits.hpp"
 
 #include "collider_geometry_io.hpp"
+#include "look_mesh_io.hpp"
 
 namespace mote::io::detail {
 namespace {
@@ -208,6 +209,7 @@ void write_scene_render(BinaryWriter& out, const SceneFile& file) {
         const render::RenderDesc* look = k < file.looks.size() ? file.looks[k].get() : nullptr;
         out.put(look == nullptr ? kNoDesc : index.at(look));
     }
+    put_look_meshes(out, looks);  // version 6
 }
 
 bool read_scene_render(BinaryReader& in, SceneFile& file) {
@@ -250,6 +252,11 @@ bool read_scene_render(BinaryReader& in, SceneFile& file) {
         }
         if (at != kNoDesc) file.looks[k] = table[at];
         bytes.pop();
+    }
+    if (in.since(6)) {
+        std::vector<render::RenderDesc*> looks;
+        for (const auto& look : table) looks.push_back(look.get());
+        get_look_meshes(in, looks);
     }
     return !bytes.failed();
 }

@@ -12,6 +12,7 @@
 #include "json_header.hpp"
 #include "json_writer.hpp"
 #include "loading.hpp"
+#include "look_mesh_io.hpp"
 #include "migrate.hpp"
 #include "scene_binary.hpp"
 
@@ -24,8 +25,9 @@ namespace {
 // Reads the scene's body once the header has been accepted.
 class SceneJsonReader {
 public:
-    SceneJsonReader(JsonReader& reader, const EmitterResolver& resolve, const MeshResolver& meshes, bool check)
-        : r_(reader), resolve_(resolve), meshes_(meshes), check_(check) {}
+    SceneJsonReader(JsonReader& reader, const EmitterResolver& resolve, const MeshResolver& meshes, bool check,
+                    std::filesystem::path folder)
+        : r_(reader), resolve_(resolve), meshes_(meshes), check_(check), look_meshes_(std::move(folder)) {}
 
     void read(const Json& root, SceneFile& file) {
         SceneDesc& scene = file.scene;
@@ -131,7 +133,7 @@ private:
                 describe(r_, *desc);
                 if (const Json* render = r_.take_member("render")) {
                     look = std::make_shared<render::RenderDesc>();
-                    r_.read(*render, path + ".render", *look);
+                    if (r_.read(*render, path + ".render", *look)) look_meshes_.resolve(r_, path + ".render", *look);
                 }
             });
             e.emitter = std::move(desc);
@@ -178,6 +180,7 @@ private:
     const EmitterResolver& resolve_;
     const MeshResolver& meshes_;
     bool check_;
+    LookMeshes look_meshes_;  // inline looks' meshes, against the scene's folder
     std::map<std::string, Resolved> resolved_;
 };
 
@@ -259,7 +262,7 @@ Loaded<SceneFile> read_scene_file_json(std::string_view text, const std::string&
     migrate(doc->mutable_root(), *version, scene_migrations());
 
     SceneFile file;
-    SceneJsonReader(reader, resolve, meshes, options.validate).read(doc->root(), file);
+    SceneJsonReader(reader, resolve, meshes, options.validate, folder_of(file_name)).read(doc->root(), file);
     return finish<SceneFile>(sink, std::move(file), generator);
 }
 

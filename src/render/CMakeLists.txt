@@ -11,6 +11,7 @@ add_library(mote_render_data
   camera.cpp
   debug_lines.cpp
   particle_look.cpp
+  render_mesh.cpp
 )
 add_library(mote::render_data ALIAS mote_render_data)
 target_include_directories(mote_render_data PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
@@ -18,7 +19,7 @@ target_link_libraries(mote_render_data PUBLIC mote::core)
 mote_target_defaults(mote_render_data)
 mote_package_library(mote_render_data render_data HEADERS
   render/camera.hpp render/curve.hpp render/debug_lines.hpp render/particle_look.hpp render/render_desc.hpp
-  render/view_desc.hpp)
+  render/render_mesh.hpp render/view_desc.hpp)
 
 # The OpenGL half, unless MOTE_SKIP names render.
 if("render" IN_LIST MOTE_SKIP)
@@ -37,6 +38,8 @@ add_library(mote_render
   meshes.cpp
   textures.cpp
   lights.cpp
+  light_buffer.cpp
+  mesh_cache.cpp
   particle_pass.cpp
   scene_passes.cpp
   renderer.cpp

@@ -21,9 +21,10 @@ std::string program_log(GLuint program) {
     return log;
 }
 
-GLuint compile(GLenum stage, const char* source, const char* name, std::string& error) {
+GLuint compile(GLenum stage, const char* source, const char* more, const char* name, std::string& error) {
     const GLuint shader = glCreateShader(stage);
-    glShaderSource(shader, 1, &source, nullptr);
+    const char* sources[] = {source, more};
+    glShaderSource(shader, more != nullptr ? 2 : 1, sources, nullptr);
     glCompileShader(shader);
     GLint ok = GL_FALSE;
     glGetShaderiv(shader, GL_COMPILE_STATUS, &ok);
@@ -39,9 +40,14 @@ GLuint compile(GLenum stage, const char* source, const char* name, std::string& 
 }  // namespace
 
 Program link_program(const char* name, const char* vertex_source, const char* fragment_source, std::string& error) {
-    const GLuint vs = compile(GL_VERTEX_SHADER, vertex_source, name, error);
+    return link_program(name, vertex_source, fragment_source, nullptr, error);
+}
+
+Program link_program(const char* name, const char* vertex_source, const char* fragment_source,
+                     const char* fragment_functions, std::string& error) {
+    const GLuint vs = compile(GL_VERTEX_SHADER, vertex_source, nullptr, name, error);
     if (vs == 0) return {};
-    const GLuint fs = compile(GL_FRAGMENT_SHADER, fragment_source, name, error);
+    const GLuint fs = compile(GL_FRAGMENT_SHADER, fragment_source, fragment_functions, name, error);
     if (fs == 0) {
         glDeleteShader(vs);
         return {};

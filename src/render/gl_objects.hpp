@@ -80,5 +80,9 @@ inline Renderbuffer make_renderbuffer() {
 /// Compiles and links a program; on failure returns an empty one and puts
 /// the compiler's log in `error`, prefixed by `name`.
 Program link_program(const char* name, const char* vertex_source, const char* fragment_source, std::string& error);
+/// The same with the fragment shader made of two sources, one after the
+/// other (a shader and the functions it declares, e.g. shaders::lighting).
+Program link_program(const char* name, const char* vertex_source, const char* fragment_source,
+                     const char* fragment_functions, std::string& error);
 
 }  // namespace mote::render::gl

@@ -92,6 +92,23 @@ GpuMesh GpuMesh::upload(const MeshData& data, GLenum mode) {
     return mesh;
 }
 
+GpuMesh GpuMesh::upload(const std::vector<MeshVertex>& vertices, const std::vector<std::uint32_t>& indices) {
+    GpuMesh mesh;
+    mesh.vertices = gl::make_buffer();
+    mesh.indices = gl::make_buffer();
+    mesh.index_count = static_cast<GLsizei>(indices.size());
+    mesh.index_type = GL_UNSIGNED_INT;
+    glBindBuffer(GL_ARRAY_BUFFER, mesh.vertices.get());
+    glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(vertices.size() * sizeof(MeshVertex)), vertices.data(),
+                 GL_STATIC_DRAW);
+    glBindBuffer(GL_ARRAY_BUFFER, 0);
+    glBindBuffer(GL_COPY_WRITE_BUFFER, mesh.indices.get());
+    glBufferData(GL_COPY_WRITE_BUFFER, static_cast<GLsizeiptr>(indices.size() * sizeof(std::uint32_t)), indices.data(),
+                 GL_STATIC_DRAW);
+    glBindBuffer(GL_COPY_WRITE_BUFFER, 0);
+    return mesh;
+}
+
 void GpuMesh::attach() const {
     namespace loc = shaders::location;
     glBindBuffer(GL_ARRAY_BUFFER, vertices.get());

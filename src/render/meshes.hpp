@@ -35,8 +35,11 @@ struct GpuMesh {
     gl::Buffer indices;
     GLsizei index_count = 0;
     GLenum mode = GL_TRIANGLES;
+    GLenum index_type = GL_UNSIGNED_SHORT;
 
     static GpuMesh upload(const MeshData& data, GLenum mode);
+    /// Triangles with 32-bit indices, for user meshes of any size.
+    static GpuMesh upload(const std::vector<MeshVertex>& vertices, const std::vector<std::uint32_t>& indices);
     /// Points the per-vertex attributes of the bound vertex array at this mesh.
     void attach() const;
 };

@@ -73,7 +73,8 @@ void copy_column(float* dst, std::span<const float> src, const std::vector<std::
 }  // namespace
 
 bool ParticlePass::create(std::string& error) {
-    program_ = gl::link_program("particle", shaders::particle_vertex, shaders::particle_fragment, error);
+    program_ =
+        gl::link_program("particle", shaders::particle_vertex, shaders::particle_fragment, shaders::lighting, error);
     if (!program_) return false;
     collider_program_ = gl::link_program("collider", shaders::collider_vertex, shaders::line_fragment, error);
     if (!collider_program_) return false;
@@ -187,17 +188,39 @@ void ParticlePass::set_look_uniforms(const RenderDesc& look) {
     }
 }
 
+const GpuMesh& ParticlePass::shape_mesh(const RenderDesc& look, Resources& resources, float& fit) {
+    fit = 1.0f;
+    switch (look.shape) {
+        case ParticleShape::quad: return quad_;
+        case ParticleShape::cube: return cube_;
+        case ParticleShape::sphere: return sphere_;
+        case ParticleShape::mesh: break;
+    }
+    const std::shared_ptr<const RenderMesh>& geometry = look.mesh.geometry;
+    if (geometry == nullptr) {
+        const std::string warning = "mesh \"" + look.mesh.path + "\" was not loaded; drawing cubes instead";
+        if (std::find(resources.warnings.begin(), resources.warnings.end(), warning) == resources.warnings.end()) {
+            resources.warnings.push_back(warning);
+        }
+        return cube_;
+    }
+    if (look.mesh.fit_to_unit) fit = unit_fit_scale(*geometry);
+    return resources.meshes.get(geometry, look.mesh.normals);
+}
+
 void ParticlePass::draw(const FrameView& frame, const EmitterDraw& draw, const RenderDesc& look,
-                        EmitterBuffers& buffers, bool with_radius, TextureCache& textures, RenderStats& stats,
-                        std::vector<std::string>& warnings) {
+                        EmitterBuffers& buffers, bool with_radius, Resources& resources) {
     const ParticleView& p = draw.particles;
     if (p.size() == 0) return;
+    RenderStats& stats = resources.stats;
     const bool alpha = look.blending == Blending::alpha;
     upload(draw, look, buffers, alpha, with_radius, frame, stats);
 
     const bool quad = look.shape == ParticleShape::quad;
-    const GpuMesh& mesh = quad ? quad_ : look.shape == ParticleShape::cube ? cube_ : sphere_;
-    mesh.attach();  // into the emitter's vertex array, bound by upload()
+    float fit = 1.0f;
+    const GpuMesh& mesh = shape_mesh(look, resources, fit);
+    glBindVertexArray(buffers.vertex_array.get());
+    mesh.attach();  // into the emitter's vertex array
 
     const GLuint prog = program_.get();
     glUseProgram(prog);
@@ -214,7 +237,8 @@ void ParticlePass::draw(const FrameView& frame, const EmitterDraw& draw, const R
     glUniform1i(u("u_orientation"), orientation);
     glUniformMatrix3fv(u("u_fixed_basis"), 1, GL_FALSE, glm::value_ptr(fixed_basis(look, p)));
     glUniform1i(u("u_quad"), quad ? 1 : 0);
-    glUniform3fv(u("u_scale"), 1, glm::value_ptr(look.size.scale));
+    const vec3 scale = look.size.scale * fit;
+    glUniform3fv(u("u_scale"), 1, glm::value_ptr(scale));
     glUniform1i(u("u_by_collider"), look.size.by_collider ? 1 : 0);
     glUniform1f(u("u_stretch"), look.orientation.stretch);
     glUniform1f(u("u_time"), static_cast<float>(p.time));
@@ -222,10 +246,12 @@ void ParticlePass::draw(const FrameView& frame, const EmitterDraw& draw, const R
     const vec3 key_light = glm::normalize(vec3{0.4f, 1.0f, 0.3f});
     glUniform3fv(u("u_key_light"), 1, glm::value_ptr(key_light));
     set_look_uniforms(look);
+    resources.lights.bind(prog);  // also for quads: u_lights must not share unit 0 with u_texture
 
     glActiveTexture(GL_TEXTURE0);
     const bool png = look.texture.kind == TextureDesc::Kind::png && !look.texture.path.empty();
-    glBindTexture(GL_TEXTURE_2D, png ? textures.png(look.texture.path, warnings) : textures.soft_round());
+    TextureCache& textures = resources.textures;
+    glBindTexture(GL_TEXTURE_2D, png ? textures.png(look.texture.path, resources.warnings) : textures.soft_round());
     glUniform1i(u("u_texture"), 0);
 
     // Framebuffer alpha stays 1: renders are opaque images.
@@ -244,7 +270,7 @@ void ParticlePass::draw(const FrameView& frame, const EmitterDraw& draw, const R
         glEnable(GL_CULL_FACE);
     }
 
-    glDrawElementsInstanced(mesh.mode, mesh.index_count, GL_UNSIGNED_SHORT, nullptr, static_cast<GLsizei>(p.size()));
+    glDrawElementsInstanced(mesh.mode, mesh.index_count, mesh.index_type, nullptr, static_cast<GLsizei>(p.size()));
     ++stats.draw_calls;
     ++stats.particle_draws;
     stats.instances += static_cast<std::uint32_t>(p.size());

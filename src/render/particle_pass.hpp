@@ -11,6 +11,8 @@
 
 #include "frame_view.hpp"
 #include "gl_objects.hpp"
+#include "light_buffer.hpp"
+#include "mesh_cache.hpp"
 #include "meshes.hpp"
 #include "textures.hpp"
 
@@ -30,10 +32,19 @@ public:
     /// Null program and `error` set when a shader fails.
     bool create(std::string& error);
 
+    /// What a draw reads besides the emitter: textures, user meshes, the
+    /// frame's lights (for lit meshes), and where problems go.
+    struct Resources {
+        TextureCache& textures;
+        MeshCache& meshes;
+        const LightBuffer& lights;
+        RenderStats& stats;
+        std::vector<std::string>& warnings;
+    };
     /// Uploads the columns `draw` needs into `buffers` (one mapped write) and
     /// draws them. `with_radius` also uploads radii for collider outlines.
     void draw(const FrameView& frame, const EmitterDraw& draw, const RenderDesc& look, EmitterBuffers& buffers,
-              bool with_radius, TextureCache& textures, RenderStats& stats, std::vector<std::string>& warnings);
+              bool with_radius, Resources& resources);
     /// Outlines of the colliders uploaded by the last draw() into `buffers`.
     void draw_colliders(const FrameView& frame, const EmitterDraw& draw, EmitterBuffers& buffers, RenderStats& stats);
 
@@ -41,6 +52,8 @@ private:
     void upload(const EmitterDraw& draw, const RenderDesc& look, EmitterBuffers& buffers, bool sort, bool with_radius,
                 const FrameView& frame, RenderStats& stats);
     void set_look_uniforms(const RenderDesc& look);
+    // The mesh each particle is drawn with, and the factor its size is scaled by.
+    const GpuMesh& shape_mesh(const RenderDesc& look, Resources& resources, float& fit);
 
     gl::Program program_;
     gl::Program collider_program_;

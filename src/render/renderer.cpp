@@ -11,7 +11,9 @@
 #include "mote/world.hpp"
 
 #include "frame_view.hpp"
+#include "light_buffer.hpp"
 #include "lights.hpp"
+#include "mesh_cache.hpp"
 #include "particle_pass.hpp"
 #include "scene_passes.hpp"
 #include "textures.hpp"
@@ -30,6 +32,8 @@ struct Renderer::Impl {
     std::vector<EmitterBuffers> emitter_buffers;  // slot k serves emitters[k]
     LineList lines;
     LightList lights;
+    LightBuffer light_buffer;
+    MeshCache meshes;
     RenderStats stats;
     std::vector<std::string> warnings;
     std::vector<SceneCollider> world_colliders;
@@ -45,6 +49,7 @@ std::unique_ptr<Renderer> Renderer::create(std::string* error) {
         auto impl = std::make_unique<Impl>();
         if (impl->particles.create(why) && impl->ground.create(why) && impl->lines_pass.create(why)) {
             impl->textures = std::make_unique<TextureCache>();
+            impl->light_buffer.create();
             return std::unique_ptr<Renderer>(new Renderer(std::move(impl)));
         }
     }
@@ -86,9 +91,11 @@ void Renderer::draw(const ViewDesc& view, std::span<const EmitterDraw> emitters,
         const RenderDesc& look = e.look ? *e.look : m.default_look;
         if (look.visible) gather_lights(m.lights, e, look);
     }
-    m.stats.lights = m.lights.count;
+    m.stats.lights = m.lights.count();
     m.stats.lights_dropped = m.lights.dropped;
-    if (view.ground.visible) m.ground.draw(frame, view.ground, m.lights, m.stats);
+    m.light_buffer.upload(m.lights);
+    if (view.ground.visible) m.ground.draw(frame, view.ground, m.light_buffer, m.stats);
+    ParticlePass::Resources resources{*m.textures, m.meshes, m.light_buffer, m.stats, m.warnings};
 
     const DebugDrawDesc& debug = view.debug;
     for (std::size_t k = 0; k < emitters.size(); ++k) {
@@ -97,7 +104,7 @@ void Renderer::draw(const ViewDesc& view, std::span<const EmitterDraw> emitters,
         const bool colliders =
             debug.colliders && e.emitter != nullptr && e.emitter->physics.collider.type == ColliderType::sphere;
         if (look.visible) {
-            m.particles.draw(frame, e, look, m.emitter_buffers[k], colliders, *m.textures, m.stats, m.warnings);
+            m.particles.draw(frame, e, look, m.emitter_buffers[k], colliders, resources);
         }
         if (colliders && look.visible) m.particles.draw_colliders(frame, e, m.emitter_buffers[k], m.stats);
     }
@@ -120,6 +127,7 @@ void Renderer::draw(const ViewDesc& view, std::span<const EmitterDraw> emitters,
         }
         for (const SceneVolume& v : m.volumes) add_volume(m.lines, v);
     }
+    m.meshes.end_frame();
     m.stats.line_segments = static_cast<std::uint32_t>(m.lines.segments());
     m.lines_pass.draw(frame, m.lines, m.stats);
 

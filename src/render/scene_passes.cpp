@@ -10,7 +10,7 @@
 namespace mote::render {
 
 bool GroundPass::create(std::string& error) {
-    program_ = gl::link_program("ground", shaders::ground_vertex, shaders::ground_fragment, error);
+    program_ = gl::link_program("ground", shaders::ground_vertex, shaders::ground_fragment, shaders::lighting, error);
     if (!program_) return false;
     // Counter-clockwise seen from above.
     const float square[] = {-1, 0, -1, -1, 0, 1, 1, 0, 1, -1, 0, -1, 1, 0, 1, 1, 0, -1};
@@ -25,7 +25,7 @@ bool GroundPass::create(std::string& error) {
     return true;
 }
 
-void GroundPass::draw(const FrameView& frame, const GroundDesc& ground, const LightList& lights, RenderStats& stats) {
+void GroundPass::draw(const FrameView& frame, const GroundDesc& ground, const LightBuffer& lights, RenderStats& stats) {
     const GLuint prog = program_.get();
     glUseProgram(prog);
     auto u = [&](const char* name) { return glGetUniformLocation(prog, name); };
@@ -34,13 +34,8 @@ void GroundPass::draw(const FrameView& frame, const GroundDesc& ground, const Li
     glUniform1f(u("u_height"), ground.height);
     glUniform3fv(u("u_albedo"), 1, glm::value_ptr(ground.color));
     glUniform1f(u("u_ambient"), ground.ambient);
-    const auto count = static_cast<GLsizei>(lights.count);
-    glUniform1i(u("u_light_count"), count);
-    if (count > 0) {
-        glUniform3fv(u("u_light_position"), count, glm::value_ptr(lights.position[0]));
-        glUniform3fv(u("u_light_color"), count, glm::value_ptr(lights.color[0]));
-        glUniform3fv(u("u_light_attenuation"), count, glm::value_ptr(lights.attenuation[0]));
-    }
+    glUniform3fv(u("u_eye"), 1, glm::value_ptr(frame.eye));
+    lights.bind(prog);
     // Pushed back a little so the grid lines on the same plane stay in front.
     glEnable(GL_POLYGON_OFFSET_FILL);
     glPolygonOffset(1.0f, 1.0f);

@@ -9,14 +9,14 @@
 
 #include "frame_view.hpp"
 #include "gl_objects.hpp"
-#include "lights.hpp"
+#include "light_buffer.hpp"
 
 namespace mote::render {
 
 class GroundPass {
 public:
     bool create(std::string& error);
-    void draw(const FrameView& frame, const GroundDesc& ground, const LightList& lights, RenderStats& stats);
+    void draw(const FrameView& frame, const GroundDesc& ground, const LightBuffer& lights, RenderStats& stats);
 
 private:
     gl::Program program_;

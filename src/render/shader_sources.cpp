@@ -55,6 +55,7 @@ uniform float u_size_value[MAX_KEYS];
 out vec4 v_color;
 out vec2 v_uv;
 out vec3 v_normal;
+out vec3 v_world;
 
 // detail::find_segment of include/mote/render/curve.hpp, for keys t[0..n).
 void find_segment(float t, float keys[MAX_KEYS], int n, out int index, out float blend) {
@@ -119,6 +120,7 @@ void main() {
 
     vec3 world = center + right * (a_vertex.x * scale.x) + up * (a_vertex.y * scale.y) + forward * (a_vertex.z * scale.z);
     gl_Position = u_view_proj * vec4(world, 1.0);
+    v_world = world;
     v_normal = right * (a_normal.x / scale.x) + up * (a_normal.y / scale.y) + forward * (a_normal.z / scale.z);
     v_uv = a_uv;
     float opacity = curve(driver(u_opacity_driver, u_opacity_range, life, dist, speed), u_opacity_t, u_opacity_value, u_opacity_count);
@@ -133,17 +135,57 @@ uniform vec3 u_key_light;  // towards the light, for meshes
 in vec4 v_color;
 in vec2 v_uv;
 in vec3 v_normal;
+in vec3 v_world;
 out vec4 frag;
+vec3 lit_surface(vec3 albedo, vec3 world, vec3 n, vec3 ambient);  // shaders::lighting
 void main() {
     vec4 c = v_color;
     if (u_quad) {
         c *= texture(u_texture, v_uv);
     } else {
-        float lambert = max(dot(normalize(v_normal), u_key_light), 0.0);
-        c.rgb *= 0.35 + 0.65 * lambert;
+        vec3 n = normalize(v_normal);
+        float lambert = max(dot(n, u_key_light), 0.0);
+        c.rgb = lit_surface(c.rgb, v_world, n, vec3(0.35 + 0.65 * lambert));
     }
     if (c.a <= 1.0 / 512.0) discard;
     frag = c;
+}
+)";
+
+// The particle lights, for every lit surface (the ground, mesh particles):
+// appended to a fragment shader that declares lit_surface. Each light is
+// three texels of the light buffer (lights.hpp: position and range; colour
+// times intensity and specular; attenuation and shininess); a light past its
+// range adds nothing and is skipped. Diffuse is Lambert, the highlight
+// Blinn-Phong, both with OpenGL's constant, linear, quadratic attenuation.
+const char* const lighting = R"(
+uniform samplerBuffer u_lights;
+uniform int u_light_count;
+uniform vec3 u_eye;
+
+// albedo times (ambient + the lights' diffuse), plus their highlights.
+vec3 lit_surface(vec3 albedo, vec3 world, vec3 n, vec3 ambient) {
+    vec3 diffuse = ambient;
+    vec3 highlight = vec3(0.0);
+    vec3 to_eye = normalize(u_eye - world);
+    for (int i = 0; i < u_light_count; ++i) {
+        vec4 place = texelFetch(u_lights, 3 * i);
+        vec3 to_light = place.xyz - world;
+        float d = length(to_light);
+        if (d > place.w) continue;
+        vec3 l = d > 0.0 ? to_light / d : n;
+        float facing = max(dot(n, l), 0.0);
+        if (facing <= 0.0) continue;
+        vec4 color = texelFetch(u_lights, 3 * i + 1);
+        vec4 falloff = texelFetch(u_lights, 3 * i + 2);
+        vec3 radiance = color.rgb / (falloff.x + falloff.y * d + falloff.z * d * d);
+        diffuse += radiance * facing;
+        if (color.w > 0.0) {
+            vec3 h = normalize(l + to_eye);
+            highlight += radiance * color.w * pow(max(dot(n, h), 0.0), falloff.w);
+        }
+    }
+    return albedo * diffuse + highlight;
 }
 )";
 
@@ -199,28 +241,15 @@ void main() {
 }
 )";
 
-// Lambert lighting of a horizontal plane by point lights with OpenGL's
-// constant, linear and quadratic attenuation; MAX_LIGHTS is kMaxLights.
+// The ground: a horizontal plane lit by the particle lights (shaders::lighting).
 const char* const ground_fragment = R"(#version 330 core
-#define MAX_LIGHTS 32
 uniform vec3 u_albedo;
 uniform float u_ambient;
-uniform int u_light_count;
-uniform vec3 u_light_position[MAX_LIGHTS];
-uniform vec3 u_light_color[MAX_LIGHTS];        // colour times intensity
-uniform vec3 u_light_attenuation[MAX_LIGHTS];  // constant, linear, quadratic
 in vec3 v_world;
 out vec4 frag;
+vec3 lit_surface(vec3 albedo, vec3 world, vec3 n, vec3 ambient);  // shaders::lighting
 void main() {
-    vec3 light = vec3(u_ambient);
-    for (int i = 0; i < u_light_count; ++i) {
-        vec3 to_light = u_light_position[i] - v_world;
-        float d = length(to_light);
-        float facing = d > 0.0 ? max(to_light.y / d, 0.0) : 1.0;
-        vec3 a = u_light_attenuation[i];
-        light += u_light_color[i] * facing / (a.x + a.y * d + a.z * d * d);
-    }
-    frag = vec4(u_albedo * light, 1.0);
+    frag = vec4(lit_surface(u_albedo, v_world, vec3(0.0, 1.0, 0.0), vec3(u_ambient)), 1.0);
 }
 )";
 
@@ -230,4 +259,3 @@ void main() {
 
 #include "mote/render/render_desc.hpp"
 static_assert(mote::render::kMaxCurveKeys == 16, "update MOTE_GLSL_KEYS in the particle shader");
-static_assert(mote::render::kMaxLights == 32, "update MAX_LIGHTS in the ground shader");

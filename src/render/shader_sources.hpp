@@ -17,6 +17,8 @@ inline constexpr unsigned column_count = 9;
 
 extern const char* const particle_vertex;
 extern const char* const particle_fragment;
+/// lit_surface(): appended to the fragment shaders of lit surfaces.
+extern const char* const lighting;
 extern const char* const collider_vertex;
 extern const char* const line_vertex;
 extern const char* const line_fragment;

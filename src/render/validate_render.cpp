@@ -75,9 +75,27 @@ void check_light(Checker& c, const LightDesc& light) {
         c.fail("light.attenuation", "must not be all zero", "0, 0, 0");
     }
     if (light.mode == LightMode::emitter) c.finite("light.offset", light.offset);
-    if (light.mode == LightMode::per_particle && (light.max_lights < 1 || light.max_lights > kMaxLights)) {
-        c.fail("light.max_lights", "must be in [1, " + std::to_string(kMaxLights) + "]",
-               std::to_string(light.max_lights));
+    c.non_negative("light.specular", light.specular);
+    if (c.finite("light.shininess", light.shininess) && !(light.shininess >= 1.0f && light.shininess <= 4096.0f)) {
+        c.fail("light.shininess", "must be in [1, 4096]", format(light.shininess));
+    }
+    if (light.mode == LightMode::per_particle) {
+        if (light.color_source == LightColor::random) c.each_non_negative("light.color_max", light.color_max);
+        if (light.random_intensity && c.finite("light.intensity_max", light.intensity_max) &&
+            !(light.intensity_max >= light.intensity)) {
+            c.fail("light.intensity_max", "must be >= intensity (" + format(light.intensity) + ")",
+                   format(light.intensity_max));
+        }
+    }
+    if ((light.mode == LightMode::per_particle || light.mode == LightMode::unique) && light.subsample > kMaxLights) {
+        c.fail("light.subsample", "must be in [0, " + std::to_string(kMaxLights) + "] (0: every particle)",
+               std::to_string(light.subsample));
+    }
+}
+
+void check_mesh(Checker& c, const MeshDesc& mesh) {
+    if (mesh.path.empty() && mesh.geometry == nullptr) {
+        c.fail("mesh.path", "must name a mesh file (OBJ, PLY, glTF)", "\"\"");
     }
 }
 
@@ -113,6 +131,7 @@ std::vector<Problem> validate(const RenderDesc& desc, const std::string& prefix)
     if (desc.shape == ParticleShape::quad && desc.texture.kind == TextureDesc::Kind::png && desc.texture.path.empty()) {
         c.fail("texture.path", "must name a PNG file", "\"\"");
     }
+    if (desc.shape == ParticleShape::mesh) check_mesh(c, desc.mesh);
     check_light(c, desc.light);
     return c.take();
 }

@@ -56,13 +56,22 @@ render::RenderDesc any_look(Random& r) {
     d.texture.kind = pick<render::TextureDesc::Kind>(r, 2);
     d.texture.path = r.coin() ? std::string() : "textures/spark " + std::to_string(r.below(1000)) + " \xc3\xa9.png";
     d.blending = pick<render::Blending>(r, 2);
-    d.light.mode = pick<render::LightMode>(r, 3);
+    d.light.mode = pick<render::LightMode>(r, 4);
     d.light.color = any_vec3(r);
-    d.light.use_particle_color = r.coin();
     d.light.intensity = r.any_float();
     d.light.attenuation = {r.any_float(), r.any_float(), r.any_float()};
     d.light.offset = any_vec3(r);
-    d.light.max_lights = static_cast<std::uint32_t>(r.any_u64());
+    d.light.specular = r.any_float();
+    d.light.shininess = r.any_float();
+    d.light.color_source = pick<render::LightColor>(r, 3);
+    d.light.color_max = any_vec3(r);
+    d.light.random_intensity = r.coin();
+    d.light.intensity_max = r.any_float();
+    d.light.subsample = static_cast<std::uint32_t>(r.any_u64());
+    // Shapes other than mesh: a mesh look names a file its reader opens.
+    d.mesh.path = "meshes/crate " + std::to_string(r.below(1000)) + ".obj";
+    d.mesh.normals = pick<render::MeshNormals>(r, 3);
+    d.mesh.fit_to_unit = r.coin();
     return d;
 }
 

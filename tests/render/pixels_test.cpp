@@ -232,18 +232,18 @@ TEST(Pixels, EmitterLightBrightensTheGroundUnderIt) {
     EXPECT_TRUE(near_color(b, view.ground.color * view.ground.ambient, 1));
 }
 
-TEST(Pixels, PerParticleLightsAreCapped) {
+TEST(Pixels, LightsPastTheFrameBudgetAreDropped) {
     Particles p;
-    for (int i = 0; i < 100; ++i) p.add({0.01f * static_cast<float>(i), 0.5f, 0.0f});
+    const std::uint32_t n = kMaxLights / 2 + 100;
+    for (std::uint32_t i = 0; i < n; ++i) p.add({0.001f * static_cast<float>(i), 0.5f, 0.0f});
     RenderDesc look = flat_look({1.0f, 1.0f, 1.0f});
-    look.light.mode = LightMode::per_particle;
-    look.light.max_lights = kMaxLights;
+    look.light.mode = LightMode::unique;
     ViewDesc view = empty_view();
     view.ground.visible = true;
     draw(view, {{p.view(), &look}, {p.view(), &look}});
     const RenderStats& s = test::renderer().renderer().stats();
     EXPECT_EQ(s.lights, kMaxLights);
-    EXPECT_EQ(s.lights_dropped, kMaxLights);
+    EXPECT_EQ(s.lights_dropped, 2 * n - kMaxLights);
 }
 
 }  // namespace

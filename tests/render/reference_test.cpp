@@ -142,7 +142,7 @@ void local_lights(Scene& s) {
     look.light.mode = LightMode::per_particle;
     look.light.color = {0.3f, 0.8f, 1.0f};
     look.light.intensity = 0.02f;
-    look.light.max_lights = 16;
+    look.light.subsample = 16;
     s.looks.push_back(look);
     s.view.camera.target = {0.0f, 0.8f, 0.0f};
     s.view.camera.distance = 7.0f;

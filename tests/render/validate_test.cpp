@@ -57,13 +57,13 @@ TEST(ValidateRenderDesc, RangesLightsAndTextures) {
     d.color.driver = Driver::distance;
     d.color.range = {2.0f, 2.0f};
     d.light.mode = LightMode::per_particle;
-    d.light.max_lights = kMaxLights + 1;
+    d.light.subsample = kMaxLights + 1;
     d.light.attenuation = {0.0f, 0.0f, 0.0f};
     d.texture.kind = TextureDesc::Kind::png;
     d.opacity.base = std::numeric_limits<float>::quiet_NaN();
     const std::vector<Problem> problems = validate(d);
     EXPECT_TRUE(has_path(problems, "color.range"));
-    EXPECT_TRUE(has_path(problems, "light.max_lights"));
+    EXPECT_TRUE(has_path(problems, "light.subsample"));
     EXPECT_TRUE(has_path(problems, "light.attenuation"));
     EXPECT_TRUE(has_path(problems, "texture.path"));
     EXPECT_TRUE(has_path(problems, "opacity.base"));

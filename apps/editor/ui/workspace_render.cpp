@@ -7,6 +7,8 @@
 
 #include <imgui.h>
 
+#include "mote/io/render_mesh_file.hpp"
+
 #include "field_widgets.hpp"
 #include "windows.hpp"
 
@@ -25,8 +27,8 @@ void driver_range(Form& f, const std::string& path, render::Driver driver, rende
 void shape_and_orientation(Form& f, render::RenderDesc& r) {
     section("Shape");
     f.checkbox("Visible", "render.visible", r.visible, {"", "", "off draws nothing (debug geometry still draws)"});
-    f.combo("Shape", "render.shape", r.shape, {"quad", "cube", "sphere"},
-            {"", "", "quad: a textured sprite; cube, sphere: instanced meshes"});
+    f.combo("Shape", "render.shape", r.shape, {"quad", "cube", "sphere", "mesh"},
+            {"", "", "quad: a textured sprite; cube, sphere: instanced meshes; mesh: a mesh file of your own"});
     f.combo("Orientation", "render.orientation.mode", r.orientation.mode,
             {"billboard", "emitter", "custom", "velocity"},
             {"", "",
@@ -82,6 +84,36 @@ void opacity(Form& f, render::OpacityDesc& o) {
     }
 }
 
+// The mesh file's geometry, read when its path is edited (the edit then
+// carries it); a look read without it says so.
+void load_mesh(Form& f, Editor& editor, render::MeshDesc& m) {
+    static std::string failed_path, failed_why;
+    if (f.key() == "render.mesh.path" && !m.path.empty() && m.path != failed_path) {
+        io::ResolvedRenderMesh found = io::load_render_mesh(editor.mesh_file_path(m.path));
+        m.geometry = std::move(found.mesh);
+        failed_path = m.geometry == nullptr ? m.path : std::string();
+        failed_why = found.error;
+    }
+    if (m.geometry != nullptr) return;
+    if (!m.path.empty() && m.path == failed_path) {
+        hint(("Cannot read the mesh: " + failed_why).c_str());
+    } else if (!m.path.empty()) {
+        hint("The mesh is not loaded (cubes are drawn): edit its path to read it.");
+    }
+}
+
+void mesh(Form& f, Editor& editor, render::RenderDesc& r) {
+    if (r.shape != render::ParticleShape::mesh) return;
+    section("Mesh");
+    f.text("Mesh file", "render.mesh.path", r.mesh.path,
+           {"path", "non-empty", "OBJ, PLY or glTF, relative to the file that names it (the scene's folder here)"});
+    f.combo("Normals", "render.mesh.normals", r.mesh.normals, {"file", "smooth", "flat"},
+            {"", "", "file: the file's own (smooth where it has none); smooth: averaged per vertex; flat: per face"});
+    f.checkbox("Fit to unit", "render.mesh.fit_to_unit", r.mesh.fit_to_unit,
+               {"", "", "scale the mesh so its longest side is 1 before Size: a 2 m and a 2 cm file draw alike"});
+    load_mesh(f, editor, r.mesh);
+}
+
 void texture_and_blending(Form& f, render::RenderDesc& r) {
     section("Texture and blending");
     if (r.shape == render::ParticleShape::quad) {
@@ -96,33 +128,62 @@ void texture_and_blending(Form& f, render::RenderDesc& r) {
             {"", "", "additive: colours add up (fire, sparks); alpha: over, sorted back to front"});
 }
 
+void light_colour(Form& f, render::LightDesc& l) {
+    const bool per_particle = l.mode == render::LightMode::per_particle;
+    if (per_particle) {
+        f.combo(
+            "Colour from", "render.light.color_source", l.color_source, {"fixed", "particle", "random"},
+            {"", "", "fixed: the light colour; particle: its particle's colour; random: per particle in an interval"});
+    }
+    const bool random = per_particle && l.color_source == render::LightColor::random;
+    if (!per_particle || l.color_source != render::LightColor::particle) {
+        f.color(random ? "Colour low" : "Light colour", "render.light.color", l.color,
+                {"linear RGB", "each >= 0", random ? "one end of the interval" : ""}, true);
+    }
+    if (random) {
+        f.color("Colour high", "render.light.color_max", l.color_max,
+                {"linear RGB", "each >= 0", "the other end; each particle keeps its colour for life"}, true);
+    }
+    f.drag(per_particle && l.random_intensity ? "Intensity low" : "Intensity", "render.light.intensity", l.intensity,
+           {"", ">= 0", "scales the colour; with a subsample the total is kept whatever the count"}, 0.0005f, 0.0f,
+           1000.0f, "%.4f");
+    if (per_particle) {
+        f.checkbox("Random intensity", "render.light.random_intensity", l.random_intensity,
+                   {"", "", "each particle's intensity in [intensity, intensity max], fixed for its life"});
+        if (l.random_intensity) {
+            f.drag("Intensity high", "render.light.intensity_max", l.intensity_max, {"", ">= intensity"}, 0.0005f, 0.0f,
+                   1000.0f, "%.4f");
+        }
+    }
+}
+
 void light(Form& f, render::LightDesc& l) {
     section("Light");
-    f.combo("Light", "render.light.mode", l.mode, {"none", "emitter", "per particle"},
-            {"", "", "lights the ground plane; at most 32 lights a frame for all emitters"});
+    f.combo("Light", "render.light.mode", l.mode, {"none", "emitter", "per particle", "unique"},
+            {"", "",
+             "lights the ground and lit meshes; unique: every particle a light of one colour; per particle: each its "
+             "own; at most 4096 lights a frame for all emitters"});
     if (l.mode == render::LightMode::none) return;
-    if (l.mode == render::LightMode::per_particle) {
-        f.checkbox("Particle colour", "render.light.use_particle_color", l.use_particle_color,
-                   {"", "", "each light takes its particle's colour"});
-    }
-    if (l.mode != render::LightMode::per_particle || !l.use_particle_color) {
-        f.color("Light colour", "render.light.color", l.color, {"linear RGB", "each >= 0"}, true);
-    }
-    f.drag("Intensity", "render.light.intensity", l.intensity,
-           {"", ">= 0", "per particle for per-particle lights: the total is kept whatever the count"}, 0.0005f, 0.0f,
-           1000.0f, "%.4f");
+    light_colour(f, l);
     f.drag("Attenuation constant", "render.light.attenuation.constant", l.attenuation.constant,
            {"", ">= 0", "intensity / (c + l d + q d^2); not all three 0"}, 0.01f, 0.0f, 100.0f);
     f.drag("Attenuation linear", "render.light.attenuation.linear", l.attenuation.linear, {"1/m", ">= 0"}, 0.01f, 0.0f,
            100.0f);
     f.drag("Attenuation quadratic", "render.light.attenuation.quadratic", l.attenuation.quadratic, {"1/m^2", ">= 0"},
            0.01f, 0.0f, 100.0f);
+    f.drag("Specular", "render.light.specular", l.specular,
+           {"", ">= 0", "Blinn-Phong highlight on the ground and lit meshes; 0: diffuse only"}, 0.01f, 0.0f, 100.0f);
+    if (l.specular > 0.0f) {
+        f.drag("Shininess", "render.light.shininess", l.shininess, {"exponent", "1 .. 4096", "larger: tighter"}, 0.5f,
+               1.0f, 4096.0f);
+    }
     if (l.mode == render::LightMode::emitter) {
         f.drag("Offset", "render.light.offset", l.offset, {"m", "finite", "from the emitter, in its frame"}, 0.01f);
     }
-    if (l.mode == render::LightMode::per_particle) {
-        f.drag("Max lights", "render.light.max_lights", l.max_lights, {"lights", "1 .. 32", "evenly picked particles"},
-               0.2f, 1, render::kMaxLights);
+    if (l.mode == render::LightMode::per_particle || l.mode == render::LightMode::unique) {
+        f.drag("Subsample", "render.light.subsample", l.subsample,
+               {"lights", "0 .. 4096", "0: every particle; n: n evenly picked, scaled so the total stays"}, 0.2f, 0,
+               render::kMaxLights);
     }
 }
 
@@ -138,6 +199,7 @@ void workspace_render(Context& c, InstanceUid uid) {
     size(form, draft.size);
     color(form, draft.color);
     opacity(form, draft.opacity);
+    mesh(form, editor, draft);
     texture_and_blending(form, draft);
     light(form, draft.light);
     apply(editor, form, [&](const std::string& key) { editor.edit_look(uid, draft, key); });

@@ -7,11 +7,13 @@
 /// Units: metres, seconds; angles in radians; colours linear RGB.
 
 #include <cstdint>
+#include <memory>
 #include <string>
 #include <vector>
 
 #include "mote/math.hpp"
 #include "mote/render/curve.hpp"
+#include "mote/render/render_mesh.hpp"
 #include "mote/validate.hpp"
 
 namespace mote::render {
@@ -21,6 +23,7 @@ enum class ParticleShape : std::uint8_t {
     quad,    ///< a textured square (a sprite)
     cube,    ///< an instanced unit cube mesh
     sphere,  ///< an instanced sphere mesh
+    mesh,    ///< an instanced user mesh (MeshDesc: an OBJ, PLY or glTF file)
 };
 
 /// Which way a particle faces (thesis 5.2.1: billboard, the gameobject's
@@ -110,17 +113,54 @@ struct TextureDesc {
     bool operator==(const TextureDesc&) const = default;
 };
 
-/// Particle lights light the ground plane (ViewDesc::ground). The renderer
-/// draws at most kMaxLights lights a frame over all emitters.
+/// A user mesh drawn as each particle (shape mesh), lit as cubes and spheres
+/// are. The file's axes are the particle's (+y up); its origin sits on the
+/// particle.
+struct MeshDesc {
+    /// The mesh file (OBJ, PLY, glTF 2), relative to the folder of the file
+    /// that names it (the working directory for a look built in code).
+    /// Non-empty unless `geometry` was given directly.
+    std::string path;
+    MeshNormals normals = MeshNormals::file;
+    /// Scale the mesh so the longest edge of its bounds is 1 before
+    /// SizeDesc::scale: a 2 m file and a 2 cm file draw alike. Off, the
+    /// file's units are metres at scale 1.
+    bool fit_to_unit = true;
+    /// The geometry `path` holds: io fills it when it reads the look (and
+    /// binary files store it), a host gives it with make_render_mesh. Not
+    /// a file field.
+    std::shared_ptr<const RenderMesh> geometry;
+
+    /// Equal fields, and geometry that is the same object or has the same content.
+    bool operator==(const MeshDesc& other) const;
+};
+
+/// Particle lights light the ground plane (ViewDesc::ground) and lit meshes
+/// (cube, sphere and user-mesh particles), diffuse and Blinn-Phong specular.
+/// docs/render.md sets each mode against the thesis.
 enum class LightMode : std::uint8_t {
     none,
     emitter,       ///< one light at the emitter's position plus `offset`
-    per_particle,  ///< a light on particles, at most `max_lights` of them, evenly picked
+    per_particle,  ///< every particle a light of its own colour and intensity (fixed, its colour, or random)
+    unique,        ///< every particle a light, all sharing one colour, intensity and specular
 };
 
-/// Lights a frame can hold, all emitters together; lights past it are dropped
-/// in emitter order (the ground shader keeps them in fixed uniform arrays).
-inline constexpr std::uint32_t kMaxLights = 32;
+/// Where a per_particle light's colour comes from.
+enum class LightColor : std::uint8_t {
+    fixed,     ///< `color` for every light
+    particle,  ///< the particle's own colour (ColorDesc at its age)
+    random,    ///< per particle, between `color` and `color_max` (stable over its life)
+};
+
+/// Lights a frame can hold, all emitters together (the frame's light budget):
+/// lights past it are dropped in emitter order and counted in
+/// RenderStats::lights_dropped. The shaders read them from a buffer texture;
+/// docs/render.md gives what it costs.
+inline constexpr std::uint32_t kMaxLights = 4096;
+
+/// A light contributes nothing beyond the distance where its brightest
+/// channel, attenuated, falls below this (linear units): the shaders skip it.
+inline constexpr float kLightCutoff = 1.0f / 256.0f;
 
 /// Attenuation as in fixed-function OpenGL: intensity / (c + l d + q d^2).
 struct Attenuation {
@@ -132,14 +172,24 @@ struct Attenuation {
 
 struct LightDesc {
     LightMode mode = LightMode::none;
-    vec3 color{1.0f, 0.8f, 0.5f};     ///< linear RGB (each >= 0)
-    bool use_particle_color = false;  ///< per_particle: each light takes its particle's colour
-    float intensity = 1.0f;           ///< (>= 0) scales the colour
+    vec3 color{1.0f, 0.8f, 0.5f};  ///< linear RGB (each >= 0); per_particle random: the interval's low end
+    float intensity = 1.0f;        ///< (>= 0) scales the colour; per_particle random: the interval's low end
     Attenuation attenuation;
     vec3 offset{0.0f};  ///< emitter: from the emitter's position, its frame (unit: m)
-    /// per_particle: lights drawn for this emitter (1 .. kMaxLights). The total
-    /// intensity is kept: each light is scaled by alive / drawn.
-    std::uint32_t max_lights = 8;
+    /// Blinn-Phong highlight strength, times the light's colour and
+    /// intensity (>= 0; 0: diffuse only, as version 5 drew).
+    float specular = 0.0f;
+    float shininess = 32.0f;  ///< the highlight's exponent (1 .. 4096; larger is tighter)
+    /// per_particle: where each light's colour comes from.
+    LightColor color_source = LightColor::fixed;
+    vec3 color_max{1.0f};  ///< per_particle random colour: the interval's high end (each >= 0)
+    /// per_particle: intensity random per particle in [intensity, intensity_max].
+    bool random_intensity = false;
+    float intensity_max = 2.0f;  ///< (>= intensity)
+    /// unique and per_particle: 0 makes every alive particle a light (the
+    /// thesis); n > 0 draws at most n of them, evenly picked, each scaled by
+    /// alive / drawn so the total light stays (1 .. kMaxLights).
+    std::uint32_t subsample = 0;
     bool operator==(const LightDesc&) const = default;
 };
 
@@ -151,6 +201,7 @@ struct RenderDesc {
     ColorDesc color;
     OpacityDesc opacity;
     TextureDesc texture;  ///< quads only
+    MeshDesc mesh;        ///< shape mesh only
     Blending blending = Blending::additive;
     LightDesc light;
     bool operator==(const RenderDesc&) const = default;

@@ -49,7 +49,7 @@ struct RenderStats {
     std::uint32_t particle_draws = 0;  ///< instanced particle draw calls (one per visible emitter)
     std::uint32_t instances = 0;       ///< particles drawn
     std::uint32_t uploads = 0;         ///< particle buffer uploads (one per visible emitter)
-    std::uint32_t lights = 0;          ///< particle lights on the ground
+    std::uint32_t lights = 0;          ///< particle lights on the ground and lit meshes
     std::uint32_t lights_dropped = 0;  ///< lights over kMaxLights not drawn
     std::uint32_t line_segments = 0;   ///< debug segments, colliders excluded
     std::uint64_t buffer_growths = 0;  ///< GPU buffer reallocations since the renderer was made
