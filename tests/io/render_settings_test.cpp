@@ -172,7 +172,7 @@ TEST(RenderSettings, InvalidRenderFieldsAreReportedWithTheirPaths) {
     EXPECT_NE(all.find("scene.json:2:34: view.camera.distance: must be > 0, got -2\n"), std::string::npos) << all;
     EXPECT_NE(all.find("view.camera.pitch: "), std::string::npos) << all;
     EXPECT_NE(all.find("scene.json:4:13: emitters[0].emitter.render.shape: must be one of \"quad\", \"cube\", "
-                       "\"sphere\", got \"cone\"\n"),
+                       "\"sphere\", \"mesh\", got \"cone\"\n"),
               std::string::npos)
         << all;
     EXPECT_NE(
