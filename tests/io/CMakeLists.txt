@@ -20,6 +20,7 @@ add_executable(mote_io_tests
   fuzz_corpus_test.cpp
   layout_test.cpp
   render_settings_test.cpp
+  look_mesh_test.cpp
   json_messages_test.cpp
   file_messages_test.cpp
   collider_files_test.cpp

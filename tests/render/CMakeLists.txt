@@ -11,6 +11,9 @@ add_executable(mote_render_tests
   look_test.cpp
   frame_cost_test.cpp
   reference_test.cpp
+  lights_test.cpp
+  render_mesh_test.cpp
+  mesh_pixels_test.cpp
 )
 target_link_libraries(mote_render_tests PRIVATE mote::render GTest::gtest_main)
 target_include_directories(mote_render_tests PRIVATE ${PROJECT_SOURCE_DIR}/src/render)

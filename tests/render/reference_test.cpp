@@ -163,30 +163,7 @@ TEST_P(Reference, MatchesTheCommittedImage) {
     Scene scene;
     c.build(scene);
     const Image image = test::renderer().render(scene.view, scene.draws());
-    const std::string path = std::string(MOTE_RENDER_REFERENCE_DIR) + "/" + c.name + ".png";
-
-    const char* update = std::getenv("MOTE_UPDATE_REFERENCES");
-    if (update != nullptr && std::string(update) == "1") {
-        ASSERT_EQ(write_png(path, image), "");
-        GTEST_SKIP() << "wrote " << path;
-    }
-    std::string error;
-    const Image expected = read_png(path, &error);
-    ASSERT_FALSE(expected.empty()) << error << " (MOTE_UPDATE_REFERENCES=1 writes it)";
-    const ImageDifference d = compare(image, expected, kShift);
-    ASSERT_TRUE(d.same_size);
-    std::cout << "[ compare  ] " << c.name << ": mean " << d.mean << ", max " << d.max << ", " << d.differing
-              << " pixels differ\n";
-    const bool ok = d.mean <= kMeanTolerance && d.max <= kMaxTolerance;
-    if (!ok) {
-        const std::filesystem::path dir = std::filesystem::temp_directory_path() / "mote_render_failures";
-        std::filesystem::create_directories(dir);
-        const std::string actual = (dir / (std::string(c.name) + ".png")).string();
-        write_png(actual, image);
-        ADD_FAILURE() << c.name << ": mean difference " << d.mean << " (at most " << kMeanTolerance << "), max "
-                      << d.max << " (at most " << kMaxTolerance << "), " << d.differing
-                      << " pixels differ; rendered image in " << actual;
-    }
+    test::match_reference(c.name, image, kMeanTolerance, kMaxTolerance, kShift);
 }
 
 INSTANTIATE_TEST_SUITE_P(Scenes, Reference,

@@ -4,6 +4,9 @@
 // particles built by hand so a test knows exactly where they are.
 
 #include <cstdint>
+#include <cstdlib>
+#include <filesystem>
+#include <iostream>
 #include <limits>
 #include <memory>
 #include <string>
@@ -12,6 +15,7 @@
 #include <gtest/gtest.h>
 
 #include "mote/render/camera.hpp"
+#include "mote/render/image.hpp"
 #include "mote/render/renderer.hpp"
 
 namespace mote::render::test {
@@ -94,5 +98,34 @@ inline Rgba8 pixel_at(const Image& image, const OrbitCamera& camera, vec3 world)
 }
 
 inline int channel(float linear) { return static_cast<int>(linear * 255.0f + 0.5f); }
+
+/// Compares `image` with tests/data/render/<name>.png within the tolerances
+/// reference_test.cpp explains (MOTE_UPDATE_REFERENCES=1 rewrites it); on
+/// failure the image is written to the temporary folder.
+inline void match_reference(const std::string& name, const Image& image, double mean_tolerance = 0.5,
+                            int max_tolerance = 48, int shift = 1) {
+    const std::string path = std::string(MOTE_RENDER_REFERENCE_DIR) + "/" + name + ".png";
+    const char* update = std::getenv("MOTE_UPDATE_REFERENCES");
+    if (update != nullptr && std::string(update) == "1") {
+        ASSERT_EQ(write_png(path, image), "");
+        std::cout << "[ written  ] " << path << "\n";
+        return;
+    }
+    std::string error;
+    const Image expected = read_png(path, &error);
+    ASSERT_FALSE(expected.empty()) << error << " (MOTE_UPDATE_REFERENCES=1 writes it)";
+    const ImageDifference d = compare(image, expected, shift);
+    ASSERT_TRUE(d.same_size);
+    std::cout << "[ compare  ] " << name << ": mean " << d.mean << ", max " << d.max << ", " << d.differing
+              << " pixels differ\n";
+    if (d.mean <= mean_tolerance && d.max <= max_tolerance) return;
+    const std::filesystem::path dir = std::filesystem::temp_directory_path() / "mote_render_failures";
+    std::filesystem::create_directories(dir);
+    const std::string actual = (dir / (name + ".png")).string();
+    write_png(actual, image);
+    ADD_FAILURE() << name << ": mean difference " << d.mean << " (at most " << mean_tolerance << "), max " << d.max
+                  << " (at most " << max_tolerance << "), " << d.differing << " pixels differ; rendered image in "
+                  << actual;
+}
 
 }  // namespace mote::render::test
