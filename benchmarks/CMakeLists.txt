@@ -10,3 +10,10 @@ mote_target_defaults(mote_microbench)
 add_executable(mote_trace_bench trace_bench.cpp)
 target_link_libraries(mote_trace_bench PRIVATE mote::core benchmark::benchmark)
 mote_target_defaults(mote_trace_bench)
+
+# What the frame's light budget costs, headless (docs/render.md, "Lights").
+if(NOT "render" IN_LIST MOTE_SKIP)
+  add_executable(mote_render_bench render_lights_bench.cpp)
+  target_link_libraries(mote_render_bench PRIVATE mote::render benchmark::benchmark)
+  mote_target_defaults(mote_render_bench)
+endif()

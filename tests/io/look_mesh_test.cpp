@@ -11,6 +11,8 @@
 #include "mote/io/render_mesh_file.hpp"
 #include "mote/io/scene_file.hpp"
 
+#include "binary_fields.hpp"
+
 namespace mote::io {
 namespace {
 
@@ -161,6 +163,31 @@ TEST(LookMeshes, Version5LightsMigrate) {
     EXPECT_TRUE(scene.diagnostics.empty()) << messages(scene.diagnostics);
     EXPECT_EQ(scene.value->looks[0]->light.subsample, 3u);
     EXPECT_EQ(scene.value->looks[0]->light.color_source, render::LightColor::fixed);
+}
+
+TEST(LookMeshes, Version5BinaryLightsAreReadByTheirVersion) {
+    render::RenderDesc old;
+    old.light.mode = render::LightMode::per_particle;
+    old.light.color_source = render::LightColor::particle;
+    old.light.subsample = 5;
+    old.light.intensity = 0.25f;
+    // A version 5 look's bytes: use_particle_color after color, max_lights after offset, nothing after.
+    detail::ByteWriter out;
+    detail::BinaryWriter writer(out, 5);
+    writer.put(old);
+    const std::size_t v5_size = out.bytes().size();
+    detail::ByteWriter now;
+    detail::BinaryWriter current(now);
+    current.put(old);
+    EXPECT_GT(now.bytes().size(), v5_size);  // version 6 adds fields
+
+    detail::ByteReader bytes(out.bytes(), 0);
+    detail::BinaryReader reader(bytes, 5);
+    render::RenderDesc read;
+    ASSERT_TRUE(reader.get(read));
+    EXPECT_EQ(bytes.remaining(), 0u);
+    EXPECT_EQ(read, old);  // the new fields at their defaults, which draw as version 5 did
+    EXPECT_EQ(read.light.specular, 0.0f);
 }
 
 }  // namespace
