@@ -39,6 +39,7 @@ add_library(mote_render
   textures.cpp
   lights.cpp
   light_buffer.cpp
+  light_tiles.cpp
   mesh_cache.cpp
   particle_pass.cpp
   scene_passes.cpp

@@ -93,7 +93,7 @@ void Renderer::draw(const ViewDesc& view, std::span<const EmitterDraw> emitters,
     }
     m.stats.lights = m.lights.count();
     m.stats.lights_dropped = m.lights.dropped;
-    m.light_buffer.upload(m.lights);
+    m.light_buffer.upload(m.lights, frame.view_proj, width, height);
     if (view.ground.visible) m.ground.draw(frame, view.ground, m.light_buffer, m.stats);
     ParticlePass::Resources resources{*m.textures, m.meshes, m.light_buffer, m.stats, m.warnings};
 

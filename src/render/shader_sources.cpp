@@ -156,11 +156,17 @@ void main() {
 // appended to a fragment shader that declares lit_surface. Each light is
 // three texels of the light buffer (lights.hpp: position and range; colour
 // times intensity and specular; attenuation and shininess); a light past its
-// range adds nothing and is skipped. Diffuse is Lambert, the highlight
+// range adds nothing and is skipped; with the bins a pixel walks only the
+// lights of its screen tile. Diffuse is Lambert, the highlight
 // Blinn-Phong, both with OpenGL's constant, linear, quadratic attenuation.
 const char* const lighting = R"(
 uniform samplerBuffer u_lights;
 uniform int u_light_count;
+uniform isamplerBuffer u_light_tiles;  // per screen tile: first index, count (light_tiles.hpp)
+uniform isamplerBuffer u_light_index;  // lights by tile
+uniform bool u_light_binned;           // false: walk every light
+uniform int u_light_tile_columns;
+uniform int u_light_tile_size;         // pixels
 uniform vec3 u_eye;
 
 // albedo times (ambient + the lights' diffuse), plus their highlights.
@@ -168,7 +174,16 @@ vec3 lit_surface(vec3 albedo, vec3 world, vec3 n, vec3 ambient) {
     vec3 diffuse = ambient;
     vec3 highlight = vec3(0.0);
     vec3 to_eye = normalize(u_eye - world);
-    for (int i = 0; i < u_light_count; ++i) {
+    int first = 0;
+    int count = u_light_count;
+    if (u_light_binned) {
+        ivec2 tile = ivec2(gl_FragCoord.xy) / u_light_tile_size;
+        ivec2 range = texelFetch(u_light_tiles, tile.y * u_light_tile_columns + tile.x).xy;
+        first = range.x;
+        count = range.y;
+    }
+    for (int k = 0; k < count; ++k) {
+        int i = u_light_binned ? texelFetch(u_light_index, first + k).x : k;
         vec4 place = texelFetch(u_lights, 3 * i);
         vec3 to_light = place.xyz - world;
         float d = length(to_light);

@@ -10,6 +10,8 @@
 
 #include <gtest/gtest.h>
 
+#include "frame_view.hpp"
+#include "light_tiles.hpp"
 #include "render_support.hpp"
 
 namespace mote::render {
@@ -149,6 +151,53 @@ TEST(Lights, TheFrameBudgetDropsTheRest) {
     EXPECT_EQ(lights.count(), kMaxLights);
     EXPECT_EQ(lights.dropped, kMaxLights - 20);
     EXPECT_EQ(lights.lights.capacity(), kMaxLights);  // reserved once: gathering never allocates
+}
+
+// The tiles a light is binned into (tile x, y of the bottom-left first).
+std::vector<std::pair<int, int>> tiles_holding(const LightTiles& bins, std::int32_t light) {
+    std::vector<std::pair<int, int>> out;
+    for (int y = 0; y < bins.rows; ++y) {
+        for (int x = 0; x < bins.columns; ++x) {
+            const std::size_t t = static_cast<std::size_t>(y * bins.columns + x);
+            for (std::int32_t k = 0; k < bins.ranges[2 * t + 1]; ++k) {
+                if (bins.indices[static_cast<std::size_t>(bins.ranges[2 * t] + k)] == light) out.push_back({x, y});
+            }
+        }
+    }
+    return out;
+}
+
+TEST(Lights, BinsHoldEachLightWhereItsRangeCanReach) {
+    const OrbitCamera camera = test::empty_view().camera;  // looking at the origin from +z, 5 m away
+    const FrameView frame = FrameView::of(camera, 128, 128);
+    LightDesc desc;
+    desc.attenuation = {1.0f, 0.0f, 1.0f};
+    LightList lights;
+    lights.add({0.0f, 0.0f, 0.0f}, vec3{0.005f}, desc);   // range 0.53 m, at the centre
+    lights.add({100.0f, 0.0f, 0.0f}, vec3{0.01f}, desc);  // far off to the side
+    lights.add({0.0f, 0.0f, 10.0f}, vec3{0.01f}, desc);   // behind the eye, its sphere too
+    desc.attenuation = {1.0f, 0.0f, 0.0f};
+    lights.add({0.0f, 0.0f, 0.0f}, vec3{0.01f}, desc);  // never falls off
+    LightTiles bins;
+    bins.build(lights, frame.view_proj, 128, 128);
+    ASSERT_TRUE(bins.binned);
+    EXPECT_EQ(bins.columns, 8);
+    EXPECT_EQ(bins.rows, 8);
+
+    const auto centre = tiles_holding(bins, 0);
+    EXPECT_FALSE(centre.empty());
+    EXPECT_LT(centre.size(), 64u);  // not the whole screen
+    // Every pixel its sphere covers lies in one of its tiles: the centre and a point at its range.
+    for (vec3 p : {vec3{0.0f}, vec3{0.5f, 0.0f, 0.0f}, vec3{0.0f, -0.5f, 0.0f}, vec3{-0.3f, 0.3f, 0.3f}}) {
+        const vec3 pixel = project_to_pixel(camera, p, 128, 128);
+        // project_to_pixel counts rows from the top; tiles from the bottom as gl_FragCoord does.
+        const std::pair<int, int> tile{static_cast<int>(pixel.x) / kLightTileSize,
+                                       (127 - static_cast<int>(pixel.y)) / kLightTileSize};
+        EXPECT_NE(std::find(centre.begin(), centre.end(), tile), centre.end()) << p.x << ", " << p.y;
+    }
+    EXPECT_TRUE(tiles_holding(bins, 1).empty());
+    EXPECT_TRUE(tiles_holding(bins, 2).empty());
+    EXPECT_EQ(tiles_holding(bins, 3).size(), 64u);
 }
 
 }  // namespace
