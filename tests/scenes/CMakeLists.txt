@@ -18,6 +18,7 @@ add_executable(mote_scenes_tests
   sand_heightfield_test.cpp
   rain_roof_test.cpp
   two_hoppers_test.cpp
+  falling_crates_test.cpp
 )
 target_link_libraries(mote_scenes_tests PRIVATE mote::io GTest::gtest_main)
 target_compile_definitions(mote_scenes_tests PRIVATE MOTE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
