@@ -70,7 +70,7 @@ void light_5_to_6(Json& look) {
     if (light.contains("max_lights")) {
         light["subsample"] = light["max_lights"];
         light.erase("max_lights");
-    } else if (light.contains("mode") && light["mode"] == "per_particle") {
+    } else if (light.contains("mode") && light["mode"] == "per_particle" && !light.contains("subsample")) {
         light["subsample"] = 8u;  // version 5's default
     }
 }

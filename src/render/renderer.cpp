@@ -133,6 +133,15 @@ void Renderer::draw(const ViewDesc& view, std::span<const EmitterDraw> emitters,
 
     glDisable(GL_DEPTH_TEST);
     glUseProgram(0);
+    // Every frame starts from the same texture bindings as the first, so a
+    // driver that compiles shader variants by the bound textures (llvmpipe)
+    // compiles them all on the first frame.
+    for (GLint unit : {0, kLightTextureUnit, kLightTilesTextureUnit, kLightIndexTextureUnit}) {
+        glActiveTexture(GL_TEXTURE0 + static_cast<GLenum>(unit));
+        glBindTexture(GL_TEXTURE_2D, 0);
+        glBindTexture(GL_TEXTURE_BUFFER, 0);
+    }
+    glActiveTexture(GL_TEXTURE0);
 }
 
 }  // namespace mote::render

@@ -80,7 +80,7 @@ void check_light(Checker& c, const LightDesc& light) {
         c.fail("light.shininess", "must be in [1, 4096]", format(light.shininess));
     }
     if (light.mode == LightMode::per_particle) {
-        if (light.color_source == LightColor::random) c.each_non_negative("light.color_max", light.color_max);
+        c.each_non_negative("light.color_max", light.color_max);
         if (light.random_intensity && c.finite("light.intensity_max", light.intensity_max) &&
             !(light.intensity_max >= light.intensity)) {
             c.fail("light.intensity_max", "must be >= intensity (" + format(light.intensity) + ")",

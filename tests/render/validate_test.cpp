@@ -69,6 +69,31 @@ TEST(ValidateRenderDesc, RangesLightsAndTextures) {
     EXPECT_TRUE(has_path(problems, "opacity.base"));
 }
 
+TEST(ValidateRenderDesc, TheThesissLights) {
+    RenderDesc d;
+    d.light.mode = LightMode::per_particle;
+    d.light.specular = -1.0f;
+    d.light.shininess = 0.5f;
+    d.light.color_source = LightColor::random;
+    d.light.color_max = {1.0f, -0.5f, 0.0f};
+    d.light.random_intensity = true;
+    d.light.intensity = 2.0f;
+    d.light.intensity_max = 1.0f;
+    std::vector<Problem> problems = validate(d, "render");
+    ASSERT_EQ(problems.size(), 4u);
+    EXPECT_EQ(problems[0].message(), "render.light.specular: must be >= 0, got -1");
+    EXPECT_EQ(problems[1].message(), "render.light.shininess: must be in [1, 4096], got 0.5");
+    EXPECT_TRUE(has_path(problems, "render.light.color_max"));
+    EXPECT_EQ(problems[3].message(), "render.light.intensity_max: must be >= intensity (2), got 1");
+    // The random interval's fields belong to per_particle only; unique shares one colour.
+    d.light.mode = LightMode::unique;
+    d.light.specular = 0.0f;
+    d.light.shininess = 8.0f;
+    EXPECT_TRUE(validate(d).empty());
+    d.light.subsample = kMaxLights;
+    EXPECT_TRUE(validate(d).empty());
+}
+
 TEST(ValidateViewDesc, CameraAndDebugRanges) {
     ViewDesc v;
     v.camera.pitch = 1.6f;

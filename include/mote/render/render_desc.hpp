@@ -182,7 +182,8 @@ struct LightDesc {
     float shininess = 32.0f;  ///< the highlight's exponent (1 .. 4096; larger is tighter)
     /// per_particle: where each light's colour comes from.
     LightColor color_source = LightColor::fixed;
-    vec3 color_max{1.0f};  ///< per_particle random colour: the interval's high end (each >= 0)
+    vec3 color_max{
+        1.0f};  ///< per_particle random colour: the interval's high end (each >= 0, checked for per_particle)
     /// per_particle: intensity random per particle in [intensity, intensity_max].
     bool random_intensity = false;
     float intensity_max = 2.0f;  ///< (>= intensity)
