@@ -68,6 +68,11 @@ TEST(FrameCost, OneUploadAndOneDrawPerEmitterAndNoAllocationWhenWarm) {
     Image image;
     HeadlessRenderer& r = test::renderer();
     r.render(view, draws, image);  // warm-up: buffers grow here
+    // llvmpipe compiles a second variant of the lit ground's shader (now
+    // with light buffer textures) on the second frame of a fresh renderer,
+    // inside the driver (LLVM's operator new): the frames after it compile
+    // nothing. Warm up over two frames, as a host's first frames do.
+    r.render(view, draws, image);
     const std::uint64_t growths = r.renderer().stats().buffer_growths;
 
     allocations = 0;
@@ -83,6 +88,36 @@ TEST(FrameCost, OneUploadAndOneDrawPerEmitterAndNoAllocationWhenWarm) {
     EXPECT_EQ(s.buffer_growths, growths);
     EXPECT_EQ(allocations.load(), 0);
     if (!MOTE_COUNT_ALLOCATIONS) std::cout << "[ note     ] allocations not counted under AddressSanitizer\n";
+}
+
+TEST(FrameCost, LightsAndUserMeshesAllocateNothingWhenWarm) {
+    Particles sparks, crates;
+    for (int i = 0; i < 500; ++i) {
+        const float f = static_cast<float>(i);
+        sparks.add({std::sin(f), 0.2f + 0.001f * f, std::cos(f)});
+        crates.add({0.05f * std::cos(f), 0.3f, 0.05f * std::sin(f)});
+    }
+    RenderDesc lit;
+    lit.light.mode = LightMode::per_particle;
+    lit.light.color_source = LightColor::random;
+    lit.light.specular = 0.5f;
+    lit.light.intensity = 0.05f;
+    RenderDesc mesh;
+    mesh.shape = ParticleShape::mesh;
+    mesh.mesh.geometry =
+        make_render_mesh({{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0, 0, 1}}, {0, 2, 1, 0, 1, 3, 0, 3, 2, 1, 2, 3});
+    ViewDesc view;
+    const std::vector<EmitterDraw> draws = {{sparks.view(), &lit}, {crates.view(), &mesh}};
+    Image image;
+    HeadlessRenderer& r = test::renderer();
+    r.render(view, draws, image);
+    r.render(view, draws, image);
+    allocations = 0;
+    counting = true;
+    for (int frame = 0; frame < 3; ++frame) r.render(view, draws, image);
+    counting = false;
+    EXPECT_EQ(r.renderer().stats().lights, 500u);
+    EXPECT_EQ(allocations.load(), 0);
 }
 
 }  // namespace
