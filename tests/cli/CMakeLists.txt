@@ -402,9 +402,9 @@ mote_cli_test(info_generator_json EXIT 0 ARGS info ${PROJECT_SOURCE_DIR}/tests/d
 mote_cli_test(info_generator_binary EXIT 0 ARGS info ${PROJECT_SOURCE_DIR}/tests/data/v5/showcase.snapshot.bin --json JSON
               STDOUT "\"generator\": \"mote [0-9]+[.][0-9]+[.][0-9]+\"")
 mote_cli_test(info_scene EXIT 0 ARGS info ${scenes}/fountain.scene.json
-              STDOUT "fountain.scene.json: scene, JSON, version 4, [0-9]+ bytes\nworld: fixed_time_step, fixed dt 0.016666668 s.*solver grid.*\n1 emitter:\n  fountain: flow 600/s, max 3000 particles.*collider sphere r 0.04 m with inter-collisions, boundary box contain")
+              STDOUT "fountain.scene.json: scene, JSON, version 6, [0-9]+ bytes\nworld: fixed_time_step, fixed dt 0.016666668 s.*solver grid.*\n1 emitter:\n  fountain: flow 600/s, max 3000 particles.*collider sphere r 0.04 m with inter-collisions, boundary box contain")
 mote_cli_test(info_scene_json EXIT 0 ARGS info ${scenes}/fountain.scene.json --json JSON
-              STDOUT "\"kind\": \"scene\",\n  \"encoding\": \"json\",\n  \"version\": 4,.*\"name\": \"fountain\",.*\"max_particles\": 3000")
+              STDOUT "\"kind\": \"scene\",\n  \"encoding\": \"json\",\n  \"version\": 6,.*\"name\": \"fountain\",.*\"max_particles\": 3000")
 # The world colliders a scene holds, one line each (the version 2 sample).
 mote_cli_test(info_scene_colliders EXIT 0 ARGS info ${PROJECT_SOURCE_DIR}/tests/data/v2/showcase.scene.bin
               STDOUT "\n2 colliders:\n  floor: plane, static, layer 2\n  post: capsule, static, layer 0\n$")
