@@ -3,6 +3,10 @@
 #include <algorithm>
 #include <cmath>
 
+#include <glm/common.hpp>
+
+#include "mote/render/render_mesh.hpp"
+
 namespace mote::render {
 namespace {
 
@@ -44,6 +48,13 @@ bool Frustum::intersects(const Aabb& box) const {
 float drawn_reach(const RenderDesc& look, const EmitterDesc* emitter, float max_speed) {
     const vec3& scale = look.size.scale;
     float size = std::max({scale.x, scale.y, scale.z}) * curve_peak(look.size.over_lifetime);
+    // A user mesh not fitted to a unit keeps the file's size (metres at scale 1).
+    const MeshDesc& mesh = look.mesh;
+    if (look.shape == ParticleShape::mesh && !mesh.fit_to_unit && mesh.geometry != nullptr) {
+        const Aabb& b = mesh.geometry->bounds();
+        const vec3 far = glm::max(glm::abs(b.min), glm::abs(b.max));
+        size *= 2.0f * std::max({far.x, far.y, far.z});
+    }
     const float radius = largest_radius(emitter);
     if (look.size.by_collider && radius > 0.0f) size *= 2.0f * radius;
     // Half the diagonal of a cube of that size covers every rotation of a mesh.

@@ -18,7 +18,9 @@
 
 #include "frame_target.hpp"
 #include "frame_view.hpp"
+#include "light_buffer.hpp"
 #include "lights.hpp"
+#include "mesh_cache.hpp"
 #include "particle_pass.hpp"
 #include "scene_passes.hpp"
 #include "textures.hpp"
@@ -40,6 +42,8 @@ struct Renderer::Impl {
     std::vector<EmitterBuffers> emitter_buffers;  // slot k serves emitters[k]
     LineList lines;
     LightList lights;
+    LightBuffer light_buffer;
+    MeshCache meshes;
     RenderStats stats;
     std::vector<std::string> warnings;
     std::vector<SceneCollider> world_colliders;
@@ -51,7 +55,8 @@ struct Renderer::Impl {
     std::vector<std::uint8_t> drawn;  // per emitter this frame: visible, has particles and in view
 
     const RenderDesc& look_of(const EmitterDraw& e) const { return e.look ? *e.look : default_look; }
-    void draw_particles(const FrameView& frame, std::span<const EmitterDraw> emitters, bool quads, bool outlines);
+    void draw_particles(const FrameView& frame, std::span<const EmitterDraw> emitters, bool quads, bool outlines,
+                        ParticlePass::Resources& resources);
     void cull(const FrameView& frame, std::span<const EmitterDraw> emitters);
     const RenderDesc hidden_look{};  // trail mode none: a hidden emitter's trails are dropped
 };
@@ -63,12 +68,12 @@ std::unique_ptr<Renderer> Renderer::create(std::string* error) {
     } else {
         auto impl = std::make_unique<Impl>();
         if (impl->target.create(why) && impl->particles.create(why) && impl->trails.create(why) &&
-            impl->ground.create(why) &&
-            impl->lines_pass.create(why)) {
+            impl->ground.create(why) && impl->lines_pass.create(why)) {
             impl->textures = std::make_unique<TextureCache>();
             GLint max_samples = 1;
             glGetIntegerv(GL_MAX_SAMPLES, &max_samples);
             impl->max_samples = std::max(1, static_cast<int>(max_samples));
+            impl->light_buffer.create();
             return std::unique_ptr<Renderer>(new Renderer(std::move(impl)));
         }
     }
@@ -111,7 +116,7 @@ void Renderer::Impl::cull(const FrameView& frame, std::span<const EmitterDraw> e
 }
 
 void Renderer::Impl::draw_particles(const FrameView& frame, std::span<const EmitterDraw> emitters, bool quads,
-                                    bool debug_colliders) {
+                                    bool debug_colliders, ParticlePass::Resources& resources) {
     for (std::size_t k = 0; k < emitters.size(); ++k) {
         const EmitterDraw& e = emitters[k];
         const RenderDesc& look = look_of(e);
@@ -119,7 +124,7 @@ void Renderer::Impl::draw_particles(const FrameView& frame, std::span<const Emit
         const bool outlines =
             debug_colliders && e.emitter != nullptr && e.emitter->physics.collider.type == ColliderType::sphere;
         if (look.trail.mode == TrailMode::none || look.trail.draw_particles) {
-            particles.draw(frame, e, look, emitter_buffers[k], outlines, *textures, stats, warnings);
+            particles.draw(frame, e, look, emitter_buffers[k], outlines, resources);
             if (outlines) particles.draw_colliders(frame, e, emitter_buffers[k], stats);
         }
         trails.draw(frame, k, e, look, stats);
@@ -160,13 +165,15 @@ void Renderer::draw(const ViewDesc& view, std::span<const EmitterDraw> emitters,
         const RenderDesc& look = m.look_of(e);
         if (look.visible) gather_lights(m.lights, e, look);
     }
-    m.stats.lights = m.lights.count;
+    m.stats.lights = m.lights.count();
     m.stats.lights_dropped = m.lights.dropped;
-    if (view.ground.visible) m.ground.draw(frame, view.ground, m.lights, m.stats);
+    m.light_buffer.upload(m.lights, frame.view_proj, width, height);
+    if (view.ground.visible) m.ground.draw(frame, view.ground, m.light_buffer, m.stats);
+    ParticlePass::Resources resources{*m.textures, m.meshes, m.light_buffer, m.stats, m.warnings};
 
     m.cull(frame, emitters);
     const DebugDrawDesc& debug = view.debug;
-    m.draw_particles(frame, emitters, false, debug.colliders);
+    m.draw_particles(frame, emitters, false, debug.colliders, resources);
     bool soft = false;
     for (std::size_t k = 0; k < emitters.size(); ++k) {
         const RenderDesc& look = m.look_of(emitters[k]);
@@ -174,7 +181,7 @@ void Renderer::draw(const ViewDesc& view, std::span<const EmitterDraw> emitters,
     }
     if (soft && own_target) m.target.copy_depth(m.stats);
     m.particles.set_scene_depth(soft && own_target ? m.target.depth_texture() : 0);
-    m.draw_particles(frame, emitters, true, debug.colliders);
+    m.draw_particles(frame, emitters, true, debug.colliders, resources);
     // A hidden emitter's trails are forgotten; one without particles has none to draw.
     for (std::size_t k = 0; k < emitters.size(); ++k) {
         if (m.drawn[k]) continue;
@@ -200,12 +207,22 @@ void Renderer::draw(const ViewDesc& view, std::span<const EmitterDraw> emitters,
         }
         for (const SceneVolume& v : m.volumes) add_volume(m.lines, v);
     }
+    m.meshes.end_frame();
     m.stats.line_segments = static_cast<std::uint32_t>(m.lines.segments());
     m.lines_pass.draw(frame, m.lines, m.stats);
 
     glDisable(GL_DEPTH_TEST);
     if (own_target) m.target.finish(static_cast<GLuint>(host_framebuffer), view.output, m.stats);
     glUseProgram(0);
+    // Every frame starts from the same texture bindings as the first, so a
+    // driver that compiles shader variants by the bound textures (llvmpipe)
+    // compiles them all on the first frame.
+    for (GLint unit : {0, 1, kLightTextureUnit, kLightTilesTextureUnit, kLightIndexTextureUnit}) {
+        glActiveTexture(GL_TEXTURE0 + static_cast<GLenum>(unit));
+        glBindTexture(GL_TEXTURE_2D, 0);
+        glBindTexture(GL_TEXTURE_BUFFER, 0);
+    }
+    glActiveTexture(GL_TEXTURE0);
 }
 
 }  // namespace mote::render

@@ -15,6 +15,7 @@
 #include <gtest/gtest.h>
 
 #include "mote/render/camera.hpp"
+#include "mote/render/image.hpp"
 #include "mote/render/renderer.hpp"
 
 namespace mote::render::test {
