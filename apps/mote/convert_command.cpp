@@ -9,6 +9,7 @@
 #include <CLI/CLI.hpp>
 
 #include "mote/io/emitter_file.hpp"
+#include "mote/io/look_file.hpp"
 #include "mote/io/resource_cache.hpp"
 #include "mote/io/scene_file.hpp"
 
@@ -43,7 +44,8 @@ int convert(const ConvertOptions& o) {
         return 1;
     }
     if (header->kind == FileKind::snapshot) {
-        std::cerr << "mote convert: " << o.in << ": a snapshot is binary only; convert reads emitter and scene files\n";
+        std::cerr << "mote convert: " << o.in
+                  << ": a snapshot is binary only; convert reads emitter, scene and look files\n";
         return 1;
     }
     io::SaveResult saved;
@@ -57,16 +59,24 @@ int convert(const ConvertOptions& o) {
             std::cerr << "mote convert: " << *clash << "\n";
             return 2;
         }
-        // A JSON scene keeps its emitter paths; they are relative to the
-        // scene, so a scene written elsewhere would lose them: write them inline.
+        // A JSON scene keeps its emitter and look paths; they are relative
+        // to the scene, so a scene written elsewhere would lose them: write
+        // them inline. A binary one holds the resources with their paths.
         if (format == io::Format::json) {
             for (SceneEmitter& e : loaded.value->scene.emitters) e.emitter_path.clear();
+            loaded.value->look_paths.clear();
         }
         saved = io::save_scene(o.out, *loaded.value, format);
+    } else if (header->kind == FileKind::look) {
+        io::Loaded<render::RenderDesc> loaded = io::load_look(o.in);
+        for (const io::Diagnostic& d : loaded.diagnostics) std::cerr << "mote convert: " << d.message() << "\n";
+        if (!loaded.ok()) return 1;
+        saved = io::save_look(o.out, *loaded.value, format);
     } else {
         io::Loaded<io::EmitterFile> loaded = io::load_emitter_file(o.in);
         for (const io::Diagnostic& d : loaded.diagnostics) std::cerr << "mote convert: " << d.message() << "\n";
         if (!loaded.ok()) return 1;
+        if (format == io::Format::json) loaded.value->look_path.clear();  // as a scene's: inline
         saved = io::save_emitter(o.out, *loaded.value, format);
     }
     if (!saved.ok()) {
@@ -82,8 +92,8 @@ int convert(const ConvertOptions& o) {
 void add_convert_command(CLI::App& app, int& exit_code) {
     auto o = std::make_shared<ConvertOptions>();
     CLI::App* cmd =
-        app.add_subcommand("convert", "Rewrite an emitter or scene file as JSON or binary (by OUT's extension)");
-    cmd->add_option("in", o->in, "An emitter or scene file, JSON or binary (the kind is read from the contents)")
+        app.add_subcommand("convert", "Rewrite an emitter, scene or look file as JSON or binary (by OUT's extension)");
+    cmd->add_option("in", o->in, "An emitter, scene or look file, JSON or binary (the kind is read from the contents)")
         ->required();
     cmd->add_option("out", o->out, "the file to write: .json or .bin")->required();
     cmd->callback([o, &exit_code] { exit_code = convert(*o); });

@@ -88,6 +88,7 @@ std::string_view to_string(FileKind kind) {
         case FileKind::emitter: return "emitter";
         case FileKind::scene: return "scene";
         case FileKind::snapshot: return "snapshot";
+        case FileKind::look: return "look";
     }
     return "emitter";
 }
@@ -121,6 +122,8 @@ std::optional<FileHeader> sniff_file(const std::string& path, std::string& error
             h.kind = FileKind::scene;
         else if (tag == "SNAP")
             h.kind = FileKind::snapshot;
+        else if (tag == "LOOK")
+            h.kind = FileKind::look;
         else {
             error = "not a Mote file: unknown binary kind '" + std::string(tag) + "'";
             return std::nullopt;
@@ -141,15 +144,21 @@ std::optional<FileHeader> sniff_file(const std::string& path, std::string& error
         h.kind = FileKind::scene;
     else if (format == "mote.emitter")
         h.kind = FileKind::emitter;
+    else if (format == "mote.look")
+        h.kind = FileKind::look;
     else if (file_name.find(".scene.") != std::string::npos)
         h.kind = FileKind::scene;
     else if (file_name.find(".emitter.") != std::string::npos)
         h.kind = FileKind::emitter;
+    else if (file_name.find(".look.") != std::string::npos)
+        h.kind = FileKind::look;
     else if (!format.empty()) {
-        error = "not a Mote file: format \"" + format + "\" (mote.emitter or mote.scene)";
+        error = "not a Mote file: format \"" + format + "\" (mote.emitter, mote.scene or mote.look)";
         return std::nullopt;
     } else {
-        error = "not a Mote file: neither a binary header nor JSON with \"format\" \"mote.emitter\" or \"mote.scene\"";
+        error =
+            "not a Mote file: neither a binary header nor JSON with \"format\" \"mote.emitter\", \"mote.scene\" or "
+            "\"mote.look\"";
         return std::nullopt;
     }
     return h;

@@ -12,6 +12,8 @@
 #include <nlohmann/json.hpp>
 
 #include "mote/io/emitter_file.hpp"
+#include "mote/io/hash.hpp"
+#include "mote/io/look_file.hpp"
 #include "mote/io/resource_cache.hpp"
 #include "mote/io/scene_file.hpp"
 #include "mote/io/snapshot_file.hpp"
@@ -151,17 +153,44 @@ void print_diagnostics(const std::vector<io::Diagnostic>& diagnostics) {
     for (const io::Diagnostic& d : diagnostics) std::cerr << "mote info: " << d.message() << "\n";
 }
 
+// A look's resource: where it came from and its content hash; what it draws
+// as a look file writes it (the writer knows the enumerators' names).
+Json look_json(const render::RenderDesc& look, const std::string& path) {
+    const Json fields = Json::parse(io::write_look_json(look));
+    Json j;
+    j["source"] = path.empty() ? std::string("inline") : path;
+    j["hash"] = io::to_hex(io::content_hash(look));
+    j["visible"] = fields["visible"];
+    j["shape"] = fields["shape"];
+    j["blending"] = fields["blending"];
+    return j;
+}
+
+// "look quad, additive, from looks/spark.look.json, hash 0123456789abcdef".
+std::string look_line(const Json& look) {
+    const std::string source = look["source"].get<std::string>();
+    return "look " + look["shape"].get<std::string>() + ", " + look["blending"].get<std::string>() +
+           (look["visible"].get<bool>() ? "" : ", hidden") + (source == "inline" ? ", inline" : ", from " + source) +
+           ", hash " + look["hash"].get<std::string>();
+}
+
 // The scene's instances, with what a snapshot adds about each.
-Json scene_emitters(const SceneDesc& scene, const std::vector<std::shared_ptr<render::RenderDesc>>* looks,
-                    const WorldState* state) {
+Json scene_emitters(const SceneDesc& scene, const io::SceneFile* render, const WorldState* state) {
     Json list = Json::array();
     for (std::size_t k = 0; k < scene.emitters.size(); ++k) {
         const SceneEmitter& e = scene.emitters[k];
         Json j;
         j["name"] = e.name;
         j["source"] = e.emitter_path.empty() ? std::string("inline") : e.emitter_path;
-        if (e.emitter != nullptr) j.update(emitter_json(*e.emitter));
-        if (looks != nullptr && k < looks->size()) j["has_look"] = (*looks)[k] != nullptr;
+        if (e.emitter != nullptr) {
+            j.update(emitter_json(*e.emitter));
+            j["hash"] = io::to_hex(io::content_hash(*e.emitter));
+        }
+        if (render != nullptr && k < render->looks.size()) {
+            const auto& look = render->looks[k];
+            j["has_look"] = look != nullptr;
+            j["look"] = look != nullptr ? look_json(*look, io::look_path_of(*render, k)) : Json(nullptr);
+        }
         if (state != nullptr && k < state->emitters.size()) {
             j["state"] = to_string(state->emitters[k].state);
             j["alive"] = state->emitters[k].particles.x.size();
@@ -198,6 +227,7 @@ Json scene_colliders(const SceneDesc& scene) {
         if (const auto& m = c.collider.mesh; m != nullptr && c.collider.shape == ColliderShape::mesh) {
             j["mesh"] = c.mesh_path;
             j["triangles"] = m->triangle_count();
+            j["hash"] = io::to_hex(io::content_hash(*m));
         }
         list.push_back(std::move(j));
     }
@@ -231,7 +261,8 @@ std::string geometry_summary(const SceneCollider& c) {
     }
     if (const auto& m = c.collider.mesh; m != nullptr && c.collider.shape == ColliderShape::mesh) {
         return " " + std::to_string(m->triangle_count()) + " triangles" +
-               (c.mesh_path.empty() ? std::string() : " (" + c.mesh_path + ")");
+               (c.mesh_path.empty() ? std::string() : " (" + c.mesh_path + ")") + " hash " +
+               io::to_hex(io::content_hash(*m));
     }
     return "";
 }
@@ -284,6 +315,9 @@ int info(const InfoOptions& o) {
             std::string line = "  " + (e.name.empty() ? std::string("(unnamed)") : e.name) + ": ";
             if (e.emitter != nullptr) line += emitter_line(*e.emitter);
             line += e.emitter_path.empty() ? ", inline" : ", from " + e.emitter_path;
+            if (emitters[k].contains("hash")) line += ", hash " + emitters[k]["hash"].get<std::string>();
+            if (emitters[k].contains("look") && !emitters[k]["look"].is_null())
+                line += "; " + look_line(emitters[k]["look"]);
             if (state != nullptr && k < state->emitters.size()) {
                 line += "; " + std::to_string(emitters[k]["alive"].get<std::size_t>()) + " particles alive, " +
                         emitters[k]["state"].get<std::string>();
@@ -308,9 +342,29 @@ int info(const InfoOptions& o) {
             set_generator(loaded.generator);
             const EmitterDesc& d = *loaded.value->emitter;
             j["emitter"] = emitter_json(d);
+            j["emitter"]["hash"] = io::to_hex(io::content_hash(d));
             j["emitter"]["has_look"] = loaded.value->render != nullptr;
-            lines.push_back("emitter: " + emitter_line(d));
-            lines.push_back(std::string("look: ") + (loaded.value->render != nullptr ? "given" : "none (the default)"));
+            lines.push_back("emitter: " + emitter_line(d) + ", hash " + j["emitter"]["hash"].get<std::string>());
+            if (const auto& look = loaded.value->render) {
+                j["look"] = look_json(*look, loaded.value->look_path);
+                lines.push_back(look_line(j["look"]));
+            } else {
+                j["look"] = nullptr;
+                lines.push_back("look: none (the default)");
+            }
+            break;
+        }
+        case FileKind::look: {
+            const io::Loaded<render::RenderDesc> loaded = io::load_look(o.file);
+            print_diagnostics(loaded.diagnostics);
+            if (!loaded.ok()) return 1;
+            set_generator(loaded.generator);
+            j["look"] = look_json(*loaded.value, {});
+            j["look"].erase("source");
+            lines.push_back("look: " + j["look"]["shape"].get<std::string>() + ", " +
+                            j["look"]["blending"].get<std::string>() +
+                            (j["look"]["visible"].get<bool>() ? "" : ", hidden") + ", hash " +
+                            j["look"]["hash"].get<std::string>());
             break;
         }
         case FileKind::scene: {
@@ -322,7 +376,7 @@ int info(const InfoOptions& o) {
             set_generator(loaded.generator);
             j["world"] = world_json(file.scene.world);
             j["has_view"] = file.has_view;
-            j["emitters"] = scene_emitters(file.scene, &file.looks, nullptr);
+            j["emitters"] = scene_emitters(file.scene, &file, nullptr);
             j["colliders"] = scene_colliders(file.scene);
             j["volumes"] = scene_volumes(file.scene);
             lines.push_back(world_line(file.scene.world));
@@ -363,8 +417,10 @@ int info(const InfoOptions& o) {
 
 void add_info_command(CLI::App& app, int& exit_code) {
     auto o = std::make_shared<InfoOptions>();
-    CLI::App* cmd = app.add_subcommand("info", "Say what an emitter, scene or snapshot file holds, in a few lines");
-    cmd->add_option("file", o->file, "*.emitter.json/.bin, *.scene.json/.bin or *.snapshot.bin")->required();
+    CLI::App* cmd =
+        app.add_subcommand("info", "Say what an emitter, scene, snapshot or look file holds, in a few lines");
+    cmd->add_option("file", o->file, "*.emitter.json/.bin, *.scene.json/.bin, *.snapshot.bin or *.look.json/.bin")
+        ->required();
     cmd->add_flag("--json", o->json, "Print it as JSON");
     cmd->callback([o, &exit_code] { exit_code = info(*o); });
 }

@@ -72,6 +72,10 @@ std::optional<SceneDesc> scene_from_file(const std::string& command, const std::
             std::cerr << "mote " << command << ": " << path << " is a snapshot: carry on from it with --resume " << path
                       << "\n";
             return std::nullopt;
+        case FileKind::look:
+            std::cerr << "mote " << command << ": " << path
+                      << " is a look file: it has no emitter to run; name it in an emitter's \"render\"\n";
+            return std::nullopt;
     }
     return std::nullopt;
 }

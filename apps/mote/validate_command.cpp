@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include "mote/io/emitter_file.hpp"
+#include "mote/io/look_file.hpp"
 #include "mote/io/resource_cache.hpp"
 #include "mote/io/snapshot_file.hpp"
 
@@ -61,6 +62,12 @@ Checked check(const std::string& path, const io::ReadOptions& options) {
             c.diagnostics = std::move(loaded.diagnostics);
             break;
         }
+        case FileKind::look: {
+            io::Loaded<render::RenderDesc> loaded = io::load_look(path, options);
+            c.ok = loaded.ok();
+            c.diagnostics = std::move(loaded.diagnostics);
+            break;
+        }
     }
     return c;
 }
@@ -104,9 +111,9 @@ void add_validate_command(CLI::App& app, int& exit_code) {
     auto strict = std::make_shared<bool>(false);
     auto json = std::make_shared<bool>(false);
     CLI::App* cmd = app.add_subcommand(
-        "validate", "Check emitter, scene and snapshot files (JSON or binary) and print every problem");
+        "validate", "Check emitter, scene, snapshot and look files (JSON or binary) and print every problem");
     cmd->add_option("files", *files,
-                    "Emitter, scene or snapshot files, JSON or binary (the kind is read from the contents)")
+                    "Emitter, scene, snapshot or look files, JSON or binary (the kind is read from the contents)")
         ->required();
     cmd->add_flag("--strict", *strict, "Unknown fields are errors, not warnings");
     cmd->add_flag("--json", *json, "Print every file's verdict and problems as one JSON document on stdout");

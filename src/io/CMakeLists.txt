@@ -17,6 +17,8 @@ add_library(mote_io
   json_reader.cpp
   json_writer.cpp
   loading.cpp
+  look_file.cpp
+  look_ref.cpp
   mesh_file.cpp
   collider_geometry_io.cpp
   migrate.cpp

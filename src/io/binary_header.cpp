@@ -4,6 +4,7 @@
 
 #include "mote/io/emitter_file.hpp"
 #include "mote/io/hash.hpp"
+#include "mote/io/look_file.hpp"
 #include "mote/io/scene_file.hpp"
 #include "mote/io/snapshot_file.hpp"
 
@@ -22,7 +23,7 @@ std::string hex32(std::uint32_t v) {
 }
 
 std::string_view kind_name(std::string_view tag) {
-    for (const BinaryKind& k : {emitter_kind(), scene_kind(), snapshot_kind()}) {
+    for (const BinaryKind& k : {emitter_kind(), scene_kind(), snapshot_kind(), look_kind()}) {
         if (k.tag == tag) return k.name;
     }
     return {};
@@ -33,6 +34,7 @@ std::string_view kind_name(std::string_view tag) {
 BinaryKind emitter_kind() { return {"EMTR", "mote.emitter", kEmitterVersion}; }
 BinaryKind scene_kind() { return {"SCNE", "mote.scene", kSceneVersion}; }
 BinaryKind snapshot_kind() { return {"SNAP", "mote.snapshot", kSnapshotVersion}; }
+BinaryKind look_kind() { return {"LOOK", "mote.look", kLookVersion}; }
 
 bool is_binary(std::string_view bytes) { return bytes.starts_with("MOTE"); }
 

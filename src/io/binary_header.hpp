@@ -1,7 +1,7 @@
 #pragma once
 // The 32-byte header of every binary file (docs/file-format.md):
 //   0  "MOTE"            magic
-//   4  kind              "EMTR", "SCNE" or "SNAP"
+//   4  kind              "EMTR", "SCNE", "SNAP" or "LOOK" (version 6)
 //   8  u32 version       of that kind's format
 //  12  u32 0x01020304    endianness marker: always little-endian
 //  16  u64 payload size  bytes after the header
@@ -29,6 +29,7 @@ struct BinaryKind {
 BinaryKind emitter_kind();
 BinaryKind scene_kind();
 BinaryKind snapshot_kind();
+BinaryKind look_kind();
 
 /// Whether `bytes` starts like a Mote binary file (rather than JSON).
 bool is_binary(std::string_view bytes);

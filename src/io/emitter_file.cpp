@@ -11,6 +11,7 @@
 #include "json_header.hpp"
 #include "json_writer.hpp"
 #include "loading.hpp"
+#include "look_ref.hpp"
 #include "migrate.hpp"
 
 namespace mote::io {
@@ -36,7 +37,10 @@ std::string write_emitter_json(const EmitterFile& file) {
     JsonWriter writer(root);
     const EmitterDesc none;
     describe(writer, file.emitter != nullptr ? *file.emitter : none);
-    if (file.render != nullptr) root["render"] = JsonWriter::to_json(*file.render);
+    if (!file.look_path.empty())
+        root["render"] = file.look_path;
+    else if (file.render != nullptr)
+        root["render"] = JsonWriter::to_json(*file.render);
     return to_text(root);
 }
 
@@ -45,7 +49,7 @@ std::string write_emitter_json(const EmitterDesc& desc) {
 }
 
 Loaded<EmitterFile> read_emitter_file_json(std::string_view text, const std::string& file_name,
-                                           const ReadOptions& options) {
+                                           const ReadOptions& options, const LookResolver& looks) {
     DiagnosticSink sink(file_name);
     std::optional<JsonDocument> doc = JsonDocument::parse(text, sink);
     if (!doc) return finish<EmitterFile>(sink, std::nullopt);
@@ -57,16 +61,15 @@ Loaded<EmitterFile> read_emitter_file_json(std::string_view text, const std::str
     migrate(doc->mutable_root(), *version, emitter_migrations());
 
     EmitterFile file{std::make_shared<EmitterDesc>(), nullptr};
+    LookRefs refs(reader, looks);
     reader.read_object(doc->root(), "", kHeaderKeys, [&] {
         describe(reader, *file.emitter);
-        if (const Json* look = reader.take_member("render")) {
-            file.render = std::make_shared<render::RenderDesc>();
-            reader.read(*look, "render", *file.render);
-        }
+        if (const Json* look = reader.take_member("render")) refs.read(*look, "render", file.render, file.look_path);
     });
     if (options.validate) {
         reader.report(validate(*file.emitter));
-        if (file.render != nullptr) reader.report(render::validate(*file.render, "render"));
+        // A look file's problems were reported by its own reader, with its lines.
+        if (file.render != nullptr && file.look_path.empty()) reader.report(render::validate(*file.render, "render"));
     }
     return finish<EmitterFile>(sink, std::move(file), generator);
 }
@@ -75,8 +78,10 @@ Loaded<EmitterDesc> read_emitter_json(std::string_view text, const std::string& 
     return emission_only(read_emitter_file_json(text, file_name, options));
 }
 
-// The payload is the EmitterDesc; a file with a look goes on with a 1 byte
-// and the RenderDesc. Files without one are version 1's bytes exactly.
+// The payload is the EmitterDesc; a file with a look goes on with a 1 byte,
+// the RenderDesc and (version 6) the look file's path, empty for an inline
+// look: binary files hold the look itself. Files without a look are version
+// 1's bytes exactly.
 std::string encode_emitter(const EmitterFile& file) {
     ByteWriter out;
     BinaryWriter writer(out);
@@ -85,6 +90,7 @@ std::string encode_emitter(const EmitterFile& file) {
     if (file.render != nullptr) {
         writer.put(true);
         writer.put(*file.render);
+        writer.put(file.look_path);
     }
     return wrap_payload(emitter_kind(), out.bytes());
 }
@@ -110,6 +116,7 @@ Loaded<EmitterFile> decode_emitter_file(std::string_view bytes, const std::strin
         reader.field("render", has_render);
         file.render = std::make_shared<render::RenderDesc>();
         reader.field("render", *file.render);
+        if (reader.since(6)) reader.field("look_path", file.look_path);
     }
     report_payload(in, sink);
     if (options.validate && !sink.has_errors()) {
@@ -123,7 +130,8 @@ Loaded<EmitterDesc> decode_emitter(std::string_view bytes, const std::string& fi
     return emission_only(decode_emitter_file(bytes, file_name, options));
 }
 
-Loaded<EmitterFile> load_emitter_file(const std::filesystem::path& path, const ReadOptions& options) {
+Loaded<EmitterFile> load_emitter_file(const std::filesystem::path& path, const ReadOptions& options,
+                                      const LookResolver& looks) {
     const std::string name = path.string();
     FileContents file = read_mote_file(path);
     if (!file.ok()) {
@@ -131,8 +139,10 @@ Loaded<EmitterFile> load_emitter_file(const std::filesystem::path& path, const R
         sink.error({}, "", "cannot read the file: " + file.error);
         return finish<EmitterFile>(sink, std::nullopt);
     }
-    return is_binary(file.bytes) ? decode_emitter_file(file.bytes, name, options)
-                                 : read_emitter_file_json(file.bytes, name, options);
+    if (is_binary(file.bytes)) return decode_emitter_file(file.bytes, name, options);
+    if (looks) return read_emitter_file_json(file.bytes, name, options, looks);
+    const std::filesystem::path folder = path.has_parent_path() ? path.parent_path() : std::filesystem::path(".");
+    return read_emitter_file_json(file.bytes, name, options, look_files_in(folder, options));
 }
 
 Loaded<EmitterDesc> load_emitter(const std::filesystem::path& path, const ReadOptions& options) {

@@ -4,6 +4,8 @@
 
 #include "mote/io/emitter_file.hpp"
 
+#include "binary_fields.hpp"
+
 namespace mote::io {
 namespace {
 
@@ -43,6 +45,20 @@ std::uint64_t hash64(std::string_view bytes) {
 }
 
 std::uint64_t content_hash(const EmitterDesc& desc) { return hash64(encode_emitter(desc)); }
+
+std::uint64_t content_hash(const render::RenderDesc& look) {
+    detail::ByteWriter out;
+    detail::BinaryWriter(out).put(look);
+    return hash64(out.bytes());
+}
+
+std::uint64_t content_hash(const TriangleMesh& mesh) {
+    detail::ByteWriter out;
+    out.u32(static_cast<std::uint32_t>(mesh.vertices().size()));
+    for (const vec3& v : mesh.vertices()) out.f32(v.x), out.f32(v.y), out.f32(v.z);
+    for (const std::uint32_t i : mesh.indices()) out.u32(i);
+    return hash64(out.bytes());
+}
 
 std::string to_hex(std::uint64_t value) {
     static constexpr char kDigits[] = "0123456789abcdef";

@@ -15,7 +15,7 @@ std::string ResourceCache::key(const std::filesystem::path& path) {
 ResolvedEmitter ResourceCache::emitter(const std::filesystem::path& path, const ReadOptions& options) {
     const std::string k = key(path);
     if (const auto cached = by_file_.find(k); cached != by_file_.end())
-        return {cached->second.desc, {}, {}, cached->second.render};
+        return {cached->second.desc, {}, {}, cached->second.render, cached->second.look_path};
 
     // The system's own reason when the file cannot even be looked at (a loop
     // of symbolic links, no permission on a folder), not a guess.
@@ -25,12 +25,14 @@ ResolvedEmitter ResourceCache::emitter(const std::filesystem::path& path, const 
         return {nullptr, {}, "No such file or directory", nullptr};
     if (error) return {nullptr, {}, error.message(), nullptr};
     if (status.type() != std::filesystem::file_type::regular) return {nullptr, {}, "not a regular file", nullptr};
-    Loaded<EmitterFile> loaded = load_emitter_file(path, options);
+    const std::filesystem::path folder = path.has_parent_path() ? path.parent_path() : std::filesystem::path(".");
+    Loaded<EmitterFile> loaded = load_emitter_file(path, options, look_resolver(folder, options));
     ResolvedEmitter result{nullptr, std::move(loaded.diagnostics), {}, nullptr};
     if (loaded.ok()) {
         result.desc = std::move(loaded.value->emitter);
         result.render = std::move(loaded.value->render);
-        by_file_[k] = {result.desc, result.render, content_hash(*result.desc)};
+        result.look_path = std::move(loaded.value->look_path);
+        by_file_[k] = {result.desc, result.render, result.look_path, content_hash(*result.desc)};
     }
     return result;
 }
@@ -52,6 +54,20 @@ ResolvedMesh ResourceCache::mesh(const std::filesystem::path& path) {
 MeshResolver ResourceCache::mesh_resolver(std::filesystem::path scene_folder) {
     return [this, folder = std::move(scene_folder)](const std::string& path) {
         return mesh(folder / std::filesystem::path(path));
+    };
+}
+
+ResolvedLook ResourceCache::look(const std::filesystem::path& path, const ReadOptions& options) {
+    const std::string k = key(path);
+    if (const auto cached = looks_.find(k); cached != looks_.end()) return {cached->second, {}, {}};
+    ResolvedLook loaded = load_look_file(path, options);
+    if (loaded.look != nullptr) looks_[k] = loaded.look;
+    return loaded;
+}
+
+LookResolver ResourceCache::look_resolver(std::filesystem::path folder, ReadOptions options) {
+    return [this, folder = std::move(folder), options](const std::string& path) {
+        return look(folder / std::filesystem::path(path), options);
     };
 }
 

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 
+#include "mote/io/hash.hpp"
 #include "mote/io/limits.hpp"
 
 #include "collider_geometry_io.hpp"
@@ -49,16 +50,36 @@ std::size_t min_instance_bytes() {
 
 }  // namespace
 
-std::uint32_t DescTable::add(const std::shared_ptr<EmitterDesc>& desc) {
-    if (desc == nullptr) return kNoDesc;
-    const auto [it, added] = index_.emplace(desc.get(), static_cast<std::uint32_t>(descs_.size()));
-    if (added) descs_.push_back(desc.get());
-    return it->second;
+DescTable::Key DescTable::key(const std::shared_ptr<EmitterDesc>& desc, const std::string& path) const {
+    return {desc.get(), sharing_ == Sharing::by_content ? path : std::string()};
 }
 
-std::uint32_t DescTable::index_of(const std::shared_ptr<EmitterDesc>& desc) const {
+std::uint32_t DescTable::add(const std::shared_ptr<EmitterDesc>& desc, const std::string& path) {
     if (desc == nullptr) return kNoDesc;
-    const auto it = index_.find(desc.get());
+    const Key k = key(desc, path);
+    if (const auto known = index_.find(k); known != index_.end()) return known->second;
+    auto index = static_cast<std::uint32_t>(descs_.size());
+    if (sharing_ == Sharing::by_content) {
+        const std::uint64_t hash = content_hash(*desc);
+        for (std::uint32_t j = 0; j < descs_.size(); ++j) {
+            if (hashes_[j] == hash && paths_[j] == path && *descs_[j] == *desc) {
+                index = j;
+                break;
+            }
+        }
+        if (index == descs_.size()) {
+            hashes_.push_back(hash);
+            paths_.push_back(path);
+        }
+    }
+    if (index == descs_.size()) descs_.push_back(desc.get());
+    index_.emplace(k, index);
+    return index;
+}
+
+std::uint32_t DescTable::index_of(const std::shared_ptr<EmitterDesc>& desc, const std::string& path) const {
+    if (desc == nullptr) return kNoDesc;
+    const auto it = index_.find(key(desc, path));
     return it == index_.end() ? kNoDesc : it->second;
 }
 
@@ -74,7 +95,7 @@ void write_scene(BinaryWriter& out, const SceneDesc& scene, const DescTable& tab
     for (const SceneEmitter& e : scene.emitters) {
         describe_placement(out, e);
         out.put(e.emitter_path);
-        out.put(table.index_of(e.emitter));
+        out.put(table.index_of(e.emitter, e.emitter_path));
     }
     out.put(scene.colliders);  // version 2; their motion version 3
     if (out.since(3)) put_collider_geometry(out, scene.colliders);
@@ -190,23 +211,50 @@ bool read_scene(BinaryReader& in, SceneDesc& scene, std::vector<std::shared_ptr<
     return !bytes.failed();
 }
 
+namespace {
+
+// The looks a scene file stores, each once: equal in content (hash, then
+// field by field) and named by the same look path, or the same pointer.
+class LookTable {
+public:
+    std::uint32_t add(const std::shared_ptr<render::RenderDesc>& look, const std::string& path) {
+        if (look == nullptr) return kNoDesc;
+        const std::uint64_t hash = content_hash(*look);
+        for (std::uint32_t j = 0; j < looks_.size(); ++j) {
+            if (looks_[j] == look.get() && paths_[j] == path) return j;
+            if (hashes_[j] == hash && paths_[j] == path && *looks_[j] == *look) return j;
+        }
+        looks_.push_back(look.get());
+        paths_.push_back(path);
+        hashes_.push_back(hash);
+        return static_cast<std::uint32_t>(looks_.size() - 1);
+    }
+    const std::vector<const render::RenderDesc*>& looks() const { return looks_; }
+
+private:
+    std::vector<const render::RenderDesc*> looks_;
+    std::vector<std::string> paths_;
+    std::vector<std::uint64_t> hashes_;
+};
+
+}  // namespace
+
 void write_scene_render(BinaryWriter& out, const SceneFile& file) {
     const auto has_look = [](const std::shared_ptr<render::RenderDesc>& look) { return look != nullptr; };
     if (!file.has_view && std::none_of(file.looks.begin(), file.looks.end(), has_look)) return;
     out.put(file.has_view);
     if (file.has_view) out.put(file.view);
-    std::vector<const render::RenderDesc*> looks;
-    std::map<const render::RenderDesc*, std::uint32_t> index;
-    for (const auto& look : file.looks) {
-        if (look != nullptr && index.emplace(look.get(), static_cast<std::uint32_t>(looks.size())).second) {
-            looks.push_back(look.get());
-        }
+    const std::size_t count = file.scene.emitters.size();
+    LookTable table;
+    std::vector<std::uint32_t> index(count, kNoDesc);
+    for (std::size_t k = 0; k < count && k < file.looks.size(); ++k) {
+        index[k] = table.add(file.looks[k], look_path_of(file, k));
     }
-    out.put(static_cast<std::uint32_t>(looks.size()));
-    for (const render::RenderDesc* look : looks) out.put(*look);
-    for (std::size_t k = 0; k < file.scene.emitters.size(); ++k) {
-        const render::RenderDesc* look = k < file.looks.size() ? file.looks[k].get() : nullptr;
-        out.put(look == nullptr ? kNoDesc : index.at(look));
+    out.put(static_cast<std::uint32_t>(table.looks().size()));
+    for (const render::RenderDesc* look : table.looks()) out.put(*look);
+    for (const std::uint32_t at : index) out.put(at);
+    if (out.since(6)) {
+        for (std::size_t k = 0; k < count; ++k) out.put(look_path_of(file, k));
     }
 }
 
@@ -250,6 +298,14 @@ bool read_scene_render(BinaryReader& in, SceneFile& file) {
         }
         if (at != kNoDesc) file.looks[k] = table[at];
         bytes.pop();
+    }
+    file.look_paths.assign(file.looks.size(), std::string());
+    if (in.since(6)) {
+        for (std::size_t k = 0; k < file.look_paths.size(); ++k) {
+            bytes.push("emitters[" + std::to_string(k) + "].look_path");
+            if (!in.get(file.look_paths[k])) return false;
+            bytes.pop();
+        }
     }
     return !bytes.failed();
 }

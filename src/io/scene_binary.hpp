@@ -8,6 +8,8 @@
 #include <cstdint>
 #include <map>
 #include <memory>
+#include <string>
+#include <utility>
 #include <vector>
 
 #include "mote/io/scene_file.hpp"
@@ -19,16 +21,30 @@ namespace mote::io::detail {
 
 inline constexpr std::uint32_t kNoDesc = 0xFFFFFFFFu;
 
-/// Distinct descs by address, in the order first added.
+/// The descs a file stores, each once, in the order first added. By address
+/// (snapshots: the sharing of the running instances survives the trip), or
+/// by content (scene files: identical resources stored once): descs equal
+/// in content_hash and then field by field, named by the same path (both
+/// inline, or the same emitter file), are one entry, whatever their address.
 class DescTable {
 public:
-    std::uint32_t add(const std::shared_ptr<EmitterDesc>& desc);
-    std::uint32_t index_of(const std::shared_ptr<EmitterDesc>& desc) const;
+    enum class Sharing { by_address, by_content };
+    explicit DescTable(Sharing sharing = Sharing::by_address) : sharing_(sharing) {}
+
+    std::uint32_t add(const std::shared_ptr<EmitterDesc>& desc, const std::string& path = {});
+    std::uint32_t index_of(const std::shared_ptr<EmitterDesc>& desc, const std::string& path = {}) const;
     void write(BinaryWriter& out) const;
+    std::size_t size() const { return descs_.size(); }
 
 private:
+    using Key = std::pair<const EmitterDesc*, std::string>;
+    Key key(const std::shared_ptr<EmitterDesc>& desc, const std::string& path) const;
+
+    Sharing sharing_;
     std::vector<const EmitterDesc*> descs_;
-    std::map<const EmitterDesc*, std::uint32_t> index_;
+    std::vector<std::string> paths_;     // by content: the path each entry was added with
+    std::vector<std::uint64_t> hashes_;  // by content: each entry's content_hash
+    std::map<Key, std::uint32_t> index_;
 };
 
 void write_scene(BinaryWriter& out, const SceneDesc& scene, const DescTable& table);
@@ -43,8 +59,9 @@ bool resolve_index(BinaryReader& in, std::uint32_t index, const std::vector<std:
 /// A scene file's render settings, after write_scene's bytes and only when
 /// it has a view or a look (so files without them are version 1's bytes):
 /// bool has_view, the ViewDesc when true; the table of looks (u32 count, each
-/// once however many instances share it); per instance the u32 index of its
-/// look, kNoDesc for none.
+/// once however many instances share it, and equal looks of the same look
+/// path once); per instance the u32 index of its look, kNoDesc for none;
+/// then (version 6) per instance the look's path (a string, "" inline).
 void write_scene_render(BinaryWriter& out, const SceneFile& file);
 /// Reads it when bytes are left after the scene; `file.scene` is read.
 bool read_scene_render(BinaryReader& in, SceneFile& file);

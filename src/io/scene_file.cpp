@@ -12,6 +12,7 @@
 #include "json_header.hpp"
 #include "json_writer.hpp"
 #include "loading.hpp"
+#include "look_ref.hpp"
 #include "migrate.hpp"
 #include "scene_binary.hpp"
 
@@ -24,15 +25,16 @@ namespace {
 // Reads the scene's body once the header has been accepted.
 class SceneJsonReader {
 public:
-    SceneJsonReader(JsonReader& reader, const EmitterResolver& resolve, const MeshResolver& meshes, bool check)
-        : r_(reader), resolve_(resolve), meshes_(meshes), check_(check) {}
+    SceneJsonReader(JsonReader& reader, const EmitterResolver& resolve, const MeshResolver& meshes,
+                    const LookResolver& looks, bool check)
+        : r_(reader), resolve_(resolve), meshes_(meshes), looks_(reader, looks), check_(check) {}
 
     void read(const Json& root, SceneFile& file) {
         SceneDesc& scene = file.scene;
         r_.read_object(root, "", kHeaderKeys, [&] {
             r_.field("world", scene.world);
             if (const Json* view = r_.take_member("view")) file.has_view = r_.read(*view, "view", file.view);
-            if (const Json* list = r_.take_member("emitters")) read_emitters(*list, scene.emitters, file.looks);
+            if (const Json* list = r_.take_member("emitters")) read_emitters(*list, scene.emitters, file);
             if (const Json* list = r_.take_member("colliders")) read_colliders(*list, scene.colliders);
             if (const Json* list = r_.take_member("volumes")) read_volumes(*list, scene.volumes);
         });
@@ -45,7 +47,9 @@ public:
             r_.report(validate_placement(e, path));
             if (e.emitter != nullptr && e.emitter_path.empty()) {
                 r_.report(validate(*e.emitter, path + ".emitter"));
-                if (file.looks[k] != nullptr) r_.report(render::validate(*file.looks[k], path + ".emitter.render"));
+                // A look file's problems were reported by its own reader.
+                if (file.looks[k] != nullptr && file.look_paths[k].empty())
+                    r_.report(render::validate(*file.looks[k], path + ".emitter.render"));
             }
         }
         r_.report(validate_totals(scene));
@@ -94,8 +98,7 @@ private:
         }
     }
 
-    void read_emitters(const Json& list, std::vector<SceneEmitter>& out,
-                       std::vector<std::shared_ptr<render::RenderDesc>>& looks) {
+    void read_emitters(const Json& list, std::vector<SceneEmitter>& out, SceneFile& file) {
         if (!list.is_array()) {
             r_.type_error(list, "emitters", "must be an array");
             return;
@@ -109,30 +112,30 @@ private:
             const std::string path = element_path("emitters", k);
             SceneEmitter e;
             std::shared_ptr<render::RenderDesc> look;
+            std::string look_path;
             r_.read_object(list[k], path, {}, [&] {
                 describe_placement(r_, e);
                 if (const Json* emitter = r_.take_member("emitter")) {
-                    read_emitter(*emitter, path + ".emitter", e, look);
+                    read_emitter(*emitter, path + ".emitter", e, look, look_path);
                 } else {
                     r_.error_at(path + ".emitter",
                                 "is missing; it must be a path to an emitter file or an emitter object");
                 }
             });
             out.push_back(std::move(e));
-            looks.push_back(std::move(look));
+            file.looks.push_back(std::move(look));
+            file.look_paths.push_back(std::move(look_path));
         }
     }
 
     void read_emitter(const Json& node, const std::string& path, SceneEmitter& e,
-                      std::shared_ptr<render::RenderDesc>& look) {
+                      std::shared_ptr<render::RenderDesc>& look, std::string& look_path) {
         if (node.is_object()) {
             auto desc = std::make_shared<EmitterDesc>();
             r_.read_object(node, path, {}, [&] {
                 describe(r_, *desc);
-                if (const Json* render = r_.take_member("render")) {
-                    look = std::make_shared<render::RenderDesc>();
-                    r_.read(*render, path + ".render", *look);
-                }
+                if (const Json* render = r_.take_member("render"))
+                    looks_.read(*render, path + ".render", look, look_path);
             });
             e.emitter = std::move(desc);
             return;
@@ -149,6 +152,7 @@ private:
         const Resolved& found = resolve(path, e.emitter_path);
         e.emitter = found.desc;
         look = found.render;
+        look_path = found.look_path;
     }
 
     // Each path is resolved once per scene, so instances naming the same
@@ -156,6 +160,7 @@ private:
     struct Resolved {
         std::shared_ptr<EmitterDesc> desc;
         std::shared_ptr<render::RenderDesc> render;
+        std::string look_path;
     };
 
     const Resolved& resolve(const std::string& path, const std::string& file) {
@@ -171,12 +176,13 @@ private:
         if (!found.error.empty()) r_.error_at(path, "cannot read \"" + file + "\": " + found.error);
         r_.sink().append(found.diagnostics);
         if (found.desc == nullptr) r_.mark_failed(path);
-        return resolved_[file] = Resolved{found.desc, found.render};
+        return resolved_[file] = Resolved{found.desc, found.render, found.look_path};
     }
 
     JsonReader& r_;
     const EmitterResolver& resolve_;
     const MeshResolver& meshes_;
+    LookRefs looks_;
     bool check_;
     std::map<std::string, Resolved> resolved_;
 };
@@ -207,6 +213,11 @@ const std::shared_ptr<render::RenderDesc>& look_of(const SceneFile& file, std::s
 
 }  // namespace
 
+const std::string& look_path_of(const SceneFile& file, std::size_t k) {
+    static const std::string none;
+    return k < file.look_paths.size() ? file.look_paths[k] : none;
+}
+
 std::string write_scene_json(const SceneFile& file) {
     const SceneDesc& scene = file.scene;
     Json root = Json::object();
@@ -223,7 +234,10 @@ std::string write_scene_json(const SceneFile& file) {
             item["emitter"] = e.emitter_path;
         } else if (e.emitter != nullptr) {
             item["emitter"] = JsonWriter::to_json(*e.emitter);
-            if (const auto& look = look_of(file, k)) item["emitter"]["render"] = JsonWriter::to_json(*look);
+            if (const std::string& look_path = look_path_of(file, k); !look_path.empty())
+                item["emitter"]["render"] = look_path;
+            else if (const auto& look = look_of(file, k))
+                item["emitter"]["render"] = JsonWriter::to_json(*look);
         } else {
             item["emitter"] = nullptr;
         }
@@ -247,7 +261,7 @@ std::string write_scene_json(const SceneDesc& scene) { return write_scene_json(w
 
 Loaded<SceneFile> read_scene_file_json(std::string_view text, const std::string& file_name,
                                        const EmitterResolver& resolve, const ReadOptions& options,
-                                       const MeshResolver& meshes) {
+                                       const MeshResolver& meshes, const LookResolver& looks) {
     DiagnosticSink sink(file_name);
     std::optional<JsonDocument> doc = JsonDocument::parse(text, sink);
     if (!doc) return finish<SceneFile>(sink, std::nullopt);
@@ -259,7 +273,7 @@ Loaded<SceneFile> read_scene_file_json(std::string_view text, const std::string&
     migrate(doc->mutable_root(), *version, scene_migrations());
 
     SceneFile file;
-    SceneJsonReader(reader, resolve, meshes, options.validate).read(doc->root(), file);
+    SceneJsonReader(reader, resolve, meshes, looks, options.validate).read(doc->root(), file);
     return finish<SceneFile>(sink, std::move(file), generator);
 }
 
@@ -269,8 +283,8 @@ Loaded<SceneDesc> read_scene_json(std::string_view text, const std::string& file
 }
 
 std::string encode_scene(const SceneFile& file) {
-    DescTable table;
-    for (const SceneEmitter& e : file.scene.emitters) table.add(e.emitter);
+    DescTable table(DescTable::Sharing::by_content);
+    for (const SceneEmitter& e : file.scene.emitters) table.add(e.emitter, e.emitter_path);
     ByteWriter out;
     BinaryWriter writer(out);
     write_scene(writer, file.scene, table);
@@ -290,6 +304,7 @@ Loaded<SceneFile> decode_scene_file(std::string_view bytes, const std::string& f
     std::vector<std::shared_ptr<EmitterDesc>> table;
     if (read_scene(reader, file.scene, table)) read_scene_render(reader, file);
     file.looks.resize(file.scene.emitters.size());
+    file.look_paths.resize(file.scene.emitters.size());
     report_payload(in, sink);
     if (options.validate && !sink.has_errors()) {
         report_problems(validate(file.scene), sink);
@@ -316,8 +331,8 @@ Loaded<SceneFile> load_scene_file(const std::filesystem::path& path, ResourceCac
     }
     if (is_binary(file.bytes)) return decode_scene_file(file.bytes, name, options);
     const std::filesystem::path folder = path.has_parent_path() ? path.parent_path() : std::filesystem::path(".");
-    return read_scene_file_json(file.bytes, name, cache.resolver(folder, options), options,
-                                cache.mesh_resolver(folder));
+    return read_scene_file_json(file.bytes, name, cache.resolver(folder, options), options, cache.mesh_resolver(folder),
+                                cache.look_resolver(folder, options));
 }
 
 Loaded<SceneDesc> load_scene(const std::filesystem::path& path, ResourceCache& cache, const ReadOptions& options) {

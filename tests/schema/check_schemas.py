@@ -11,7 +11,9 @@ validator (jsonschema, draft 2020-12):
   does not use the field (a hidden field never blocks a file);
 - every range keyword in the schemas is reached by such a case;
 - every range docs/file-format.md states is in the schemas (documented_ranges.py);
-- the emitter file's fields and the scene's inline emitter ($defs/emitter) are the same schema.
+- the emitter file's fields and the scene's inline emitter ($defs/emitter) are the same schema;
+- a look file's fields (mote.look.schema.json) are an emitter's "render" fields, each a $ref to it,
+  and its ranges are checked as the others' are, from the version 6 sample look.
 
 Usage: check_schemas.py --root REPO [--mote PATH_TO_MOTE] [--work DIR]
 Without --mote only the schema side is checked.
@@ -30,6 +32,9 @@ import range_cases
 
 EMITTER_SCHEMA = "mote.emitter.schema.json"
 SCENE_SCHEMA = "mote.scene.schema.json"
+LOOK_SCHEMA = "mote.look.schema.json"
+HEADER = ("$schema", "format", "version", "generator")
+SUFFIXES = {EMITTER_SCHEMA: ".emitter.json", SCENE_SCHEMA: ".scene.json", LOOK_SCHEMA: ".look.json"}
 
 
 def make_validators(schemas):
@@ -93,7 +98,7 @@ def examples(root):
 
 
 def schema_for(document):
-    return SCENE_SCHEMA if document.get("format") == "mote.scene" else EMITTER_SCHEMA
+    return {"mote.scene": SCENE_SCHEMA, "mote.look": LOOK_SCHEMA}.get(document.get("format"), EMITTER_SCHEMA)
 
 
 def mote_validate(mote, files):
@@ -137,11 +142,16 @@ def check_documented(root, schemas, report):
 
 def check_copies(schemas, report):
     emitter = schemas[EMITTER_SCHEMA]
-    header = ("$schema", "format", "version", "generator")
-    fields = {k: v for k, v in emitter["properties"].items() if k not in header}
+    fields = {k: v for k, v in emitter["properties"].items() if k not in HEADER}
     if fields != emitter["$defs"]["emitter"]["properties"]:
         report.fail(f"{EMITTER_SCHEMA}: $defs/emitter/properties must equal the file's properties less "
                     "$schema, format, version and generator (an inline emitter is an emitter file's fields)")
+    look = {k: v for k, v in schemas[LOOK_SCHEMA]["properties"].items() if k not in HEADER}
+    render = {k: {"$ref": f"{EMITTER_SCHEMA}#/$defs/render/properties/{k}"}
+              for k in emitter["$defs"]["render"]["properties"]}
+    if look != render:
+        report.fail(f"{LOOK_SCHEMA}: its properties less the header must be one $ref per property of "
+                    f"{EMITTER_SCHEMA}#/$defs/render, in order (a look file holds an emitter's \"render\" fields)")
 
 
 def write_cases(work, name, base, walker, validators):
@@ -154,7 +164,7 @@ def write_cases(work, name, base, walker, validators):
 
     ranges = walker.walk_file(name)
     cases = range_cases.build_cases(ranges, walker.defaults, walker.enums, base, holds)
-    suffix = ".scene.json" if name == SCENE_SCHEMA else ".emitter.json"
+    suffix = SUFFIXES[name]
     stem = name.split(".")[1]
     written = []
     def write(document, label):
@@ -223,7 +233,8 @@ def check_ranges(root, schemas, validators, mote, work, report):
     emitter["spawning"]["max_particles"] = 1000
     (work / range_cases.EMITTER_FILE).write_text(json.dumps(emitter, indent=2))
     bases = {EMITTER_SCHEMA: root / "presets" / "burst.emitter.json",
-             SCENE_SCHEMA: root / "scenes" / "fountain.scene.json"}  # a complete file: every field written
+             SCENE_SCHEMA: root / "scenes" / "fountain.scene.json",  # a complete file: every field written
+             LOOK_SCHEMA: root / "tests" / "data" / "v6" / "showcase.look.json"}
     written = []
     for name, base in bases.items():
         written += write_cases(work, name, json.loads(base.read_text()), range_cases.Walker(schemas), validators)

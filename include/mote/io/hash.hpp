@@ -5,7 +5,9 @@
 #include <string>
 #include <string_view>
 
+#include "mote/collider_geometry.hpp"
 #include "mote/emitter_desc.hpp"
+#include "mote/render/render_desc.hpp"
 
 namespace mote::io {
 
@@ -20,6 +22,11 @@ std::uint64_t hash64(std::string_view bytes);
 /// MD5 of their JSON: the hash of its binary encoding, in which every field
 /// is stored exactly. Equal descs (bit for bit) give equal hashes.
 std::uint64_t content_hash(const EmitterDesc& desc);
+/// A look's, likewise: the hash of its fields as a look file stores them
+/// (the payload only, so the hash does not change with the writing program).
+std::uint64_t content_hash(const render::RenderDesc& look);
+/// A mesh's: its vertices and triangles as stored (bit for bit).
+std::uint64_t content_hash(const TriangleMesh& mesh);
 
 /// 16 lowercase hex digits, e.g. for a file name.
 std::string to_hex(std::uint64_t value);

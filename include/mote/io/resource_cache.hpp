@@ -1,8 +1,8 @@
 #pragma once
-/// Emitter resources loaded once and shared, as the thesis's resource
-/// manager counted references: every scene instance that names the same
-/// emitter file gets the same std::shared_ptr, so an edit to the resource
-/// shows in all of them.
+/// Emitter, look and mesh resources loaded once and shared, as the thesis's
+/// resource manager counted references: every scene instance that names the
+/// same emitter (or look) file gets the same std::shared_ptr, so an edit to
+/// the resource shows in all of them.
 
 #include <cstdint>
 #include <filesystem>
@@ -12,6 +12,7 @@
 
 #include "mote/emitter_desc.hpp"
 #include "mote/io/diagnostic.hpp"
+#include "mote/io/look_file.hpp"
 #include "mote/io/scene_file.hpp"
 
 namespace mote::io {
@@ -21,7 +22,8 @@ public:
     /// The emitter file at `path`, JSON or binary. The first call reads it
     /// (its diagnostics come back then); later calls for the same file,
     /// however its path is spelled, return the same desc. A file with errors
-    /// is not kept: the next call reads it again.
+    /// is not kept: the next call reads it again. A look file its "render"
+    /// names comes through look(), relative to the emitter file's folder.
     ResolvedEmitter emitter(const std::filesystem::path& path, const ReadOptions& options = {});
 
     /// Resolves the paths written in a scene against the scene's folder.
@@ -31,6 +33,12 @@ public:
     ResolvedMesh mesh(const std::filesystem::path& path);
     /// Resolves a scene's mesh paths against the scene's folder.
     MeshResolver mesh_resolver(std::filesystem::path scene_folder);
+    /// The look file at `path`, JSON or binary, read once and shared as
+    /// emitter files are (the same pointer for every emitter and scene that
+    /// names it); a file with errors is not kept.
+    ResolvedLook look(const std::filesystem::path& path, const ReadOptions& options = {});
+    /// Resolves look paths against `folder` (a scene's or an emitter file's).
+    LookResolver look_resolver(std::filesystem::path folder, ReadOptions options = {});
 
     /// A cached desc equal to `desc`: same content_hash(), then compared field
     /// by field. Identical resources from different files are recognised so.
@@ -41,22 +49,26 @@ public:
 
     std::size_t size() const { return by_file_.size(); }
     std::size_t mesh_count() const { return meshes_.size(); }
+    std::size_t look_count() const { return looks_.size(); }
     /// Forgets every resource (the descs live on while instances hold them).
     void clear() {
         by_file_.clear();
         meshes_.clear();
+        looks_.clear();
     }
 
 private:
     struct Entry {
         std::shared_ptr<EmitterDesc> desc;
         std::shared_ptr<render::RenderDesc> render;  // null: the file has no "render"
+        std::string look_path;                       // the look file "render" names, if it does
         std::uint64_t hash = 0;
     };
     static std::string key(const std::filesystem::path& path);
 
     std::map<std::string, Entry> by_file_;
     std::map<std::string, std::shared_ptr<const TriangleMesh>> meshes_;
+    std::map<std::string, std::shared_ptr<render::RenderDesc>> looks_;
 };
 
 }  // namespace mote::io
