@@ -40,7 +40,7 @@ std::shared_ptr<render::RenderDesc> LookRefs::resolve(const std::string& path, c
     r_.sink().append(found.diagnostics);
     if (found.look == nullptr) {
         // A file that read but had errors: say which reference it failed.
-        if (found.error.empty()) r_.error_at(path, "the look file \"" + file + "\" has errors (below)");
+        if (found.error.empty()) r_.error_at(path, "cannot use \"" + file + "\": the look file has errors");
         r_.mark_failed(path);
     }
     return resolved_[file] = found.look;

@@ -14,6 +14,7 @@ add_executable(mote_io_tests
   snapshot_state_test.cpp
   save_test.cpp
   hash_test.cpp
+  look_file_test.cpp
   migrate_test.cpp
   samples_test.cpp
   schema_test.cpp
