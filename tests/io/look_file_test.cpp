@@ -3,12 +3,13 @@
 // sharing through the resource cache, the path kept by every writer, and
 // binary scenes storing identical resources once.
 
+#include "mote/io/look_file.hpp"
+
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
 #include "mote/io/emitter_file.hpp"
 #include "mote/io/hash.hpp"
-#include "mote/io/look_file.hpp"
 #include "mote/io/resource_cache.hpp"
 #include "mote/io/scene_file.hpp"
 #include "mote/version.hpp"
@@ -144,8 +145,7 @@ TEST(LookFile, SavesAndLoadsBothEncodings) {
         EXPECT_EQ(*loaded.value, spark());
     }
     const std::string missing = (dir.path() / "none.look.json").string();
-    EXPECT_EQ(messages(load_look(missing)),
-              Lines{missing + ": cannot read the file: No such file or directory"});
+    EXPECT_EQ(messages(load_look(missing)), Lines{missing + ": cannot read the file: No such file or directory"});
 }
 
 TEST(LookFile, ContentHashFollowsEquality) {

@@ -6,6 +6,7 @@
 #include <filesystem>
 
 #include "mote/io/emitter_file.hpp"
+#include "mote/io/look_file.hpp"
 #include "mote/io/scene_file.hpp"
 #include "mote/io/snapshot_file.hpp"
 
@@ -35,7 +36,15 @@ int main(int argc, char** argv) {
         time += 1.0 / 60.0;
     }
     built.world.set_collider_transform(built.colliders[1], testing::kSampleMovedPost);  // version 4 keeps it
+    // Version 6: a look file, and an emitter file naming it by path.
+    const EmitterFile look_sparks{std::make_shared<EmitterDesc>(testing::sample_sparks()),
+                                  std::make_shared<render::RenderDesc>(testing::sample_look()),
+                                  testing::kSampleLookPath};
     const SaveResult results[] = {
+        save_look(folder / "showcase.look.json", testing::sample_look()),
+        save_look(folder / "showcase.look.bin", testing::sample_look(), Format::binary),
+        save_emitter(folder / "look_sparks.emitter.json", look_sparks),
+        save_emitter(folder / "look_sparks.emitter.bin", look_sparks, Format::binary),
         save_emitter(folder / "fountain.emitter.json", testing::sample_fountain()),
         save_emitter(folder / "sparks.emitter.json", testing::sample_sparks()),
         save_emitter(folder / "fountain.emitter.bin", testing::sample_fountain(), Format::binary),

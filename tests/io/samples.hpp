@@ -7,6 +7,7 @@
 #include <memory>
 
 #include "mote/io/angles.hpp"
+#include "mote/render/render_desc.hpp"
 #include "mote/scene.hpp"
 
 namespace mote::io::testing {
@@ -127,6 +128,19 @@ inline SceneDesc sample_scene() {
     s.volumes.push_back({"drain", drain, {{2.0f, 0.0f, 0.0f}, {1.0f, 0.0f, 0.0f, 0.0f}}});
     return s;
 }
+
+/// Version 6: the look of showcase.look.json and .bin, which
+/// look_sparks.emitter.json and .bin name by path.
+inline render::RenderDesc sample_look() {
+    render::RenderDesc look;
+    look.shape = render::ParticleShape::sphere;
+    look.size.scale = vec3(0.5f, 0.5f, 1.0f);
+    look.color.base = vec3(1.0f, 0.6f, 0.2f);
+    look.opacity.curve.keys = {{0.0f, 1.0f}, {1.0f, 0.0f}};
+    look.blending = render::Blending::alpha;
+    return look;
+}
+inline constexpr const char* kSampleLookPath = "showcase.look.json";
 
 /// The snapshot sample: the scene after this many 1/60 s frames of play.
 inline constexpr int kSampleSnapshotFrames = 60;

@@ -8,6 +8,7 @@
 
 #include "mote/io/angles.hpp"
 #include "mote/io/emitter_file.hpp"
+#include "mote/io/look_file.hpp"
 #include "mote/io/resource_cache.hpp"
 #include "mote/io/scene_file.hpp"
 #include "mote/io/snapshot_file.hpp"
@@ -30,6 +31,8 @@ TEST(Samples, EveryVersionsFilesLoadWithoutAProblem) {
         } else if (name.find(".scene.") != std::string::npos) {
             ResourceCache cache;
             diagnostics = load_scene(entry.path(), cache).diagnostics;
+        } else if (name.find(".look.") != std::string::npos) {
+            diagnostics = load_look(entry.path()).diagnostics;
         } else if (name.find(".snapshot.") != std::string::npos) {
             const Loaded<Snapshot> snapshot = load_snapshot(entry.path());
             diagnostics = snapshot.diagnostics;
@@ -306,6 +309,26 @@ std::string as_if_written_now(std::string bytes) {
     return bytes;
 }
 
+TEST(Samples, Version6LookFilesHoldTheirLookAndEmittersNameThem) {
+    for (const char* name : {"v6/showcase.look.json", "v6/showcase.look.bin"}) {
+        const Loaded<render::RenderDesc> look = load_look(kData / name);
+        ASSERT_TRUE(look.ok()) << name << ": " << look.report();
+        EXPECT_EQ(*look.value, testing::sample_look()) << name;
+    }
+    ResourceCache cache;
+    for (const char* name : {"v6/look_sparks.emitter.json", "v6/look_sparks.emitter.bin"}) {
+        const ResolvedEmitter e = cache.emitter(kData / name);
+        ASSERT_NE(e.desc, nullptr) << name;
+        EXPECT_EQ(*e.desc, testing::sample_sparks()) << name;
+        ASSERT_NE(e.render, nullptr) << name;
+        EXPECT_EQ(*e.render, testing::sample_look()) << name;
+        EXPECT_EQ(e.look_path, testing::kSampleLookPath) << name;
+    }
+    // The JSON one shares the look file through the cache; the binary one holds its own copy.
+    EXPECT_EQ(cache.emitter(kData / "v6/look_sparks.emitter.json").render,
+              cache.look(kData / "v6/showcase.look.json").look);
+}
+
 // Writing the current version's samples again gives the same bytes: the
 // writers are stable. (Older versions migrate instead.)
 TEST(Samples, TheCurrentVersionIsWrittenAgainByteForByte) {
@@ -317,6 +340,12 @@ TEST(Samples, TheCurrentVersionIsWrittenAgainByteForByte) {
         EXPECT_EQ(write_emitter_json(*load_emitter(current / name).value), sample(name)) << name;
     }
     EXPECT_EQ(encode_emitter(*load_emitter(current / "fountain.emitter.bin").value), sample("fountain.emitter.bin"));
+    EXPECT_EQ(write_look_json(*load_look(current / "showcase.look.json").value), sample("showcase.look.json"));
+    EXPECT_EQ(encode_look(*load_look(current / "showcase.look.bin").value), sample("showcase.look.bin"));
+    EXPECT_EQ(write_emitter_json(*load_emitter_file(current / "look_sparks.emitter.json").value),
+              sample("look_sparks.emitter.json"));
+    EXPECT_EQ(encode_emitter(*load_emitter_file(current / "look_sparks.emitter.bin").value),
+              sample("look_sparks.emitter.bin"));
     EXPECT_EQ(write_scene_json(*load_scene(current / "showcase.scene.json", cache).value),
               sample("showcase.scene.json"));
     EXPECT_EQ(encode_scene(*load_scene(current / "showcase.scene.bin", cache).value), sample("showcase.scene.bin"));
