@@ -432,6 +432,37 @@ mote_cli_test(info_broken_scene EXIT 1 ARGS info ${data}/broken.scene.json
 mote_cli_test(info_truncated_snapshot EXIT 1 ARGS info ${data}/truncated.snapshot.bin STDERR "truncated")
 mote_cli_test(info_not_mote EXIT 1 ARGS info ${data}/not_mote.json STDERR "not a Mote file: format \"something.else\"")
 mote_cli_test(info_missing EXIT 1 ARGS info ${data}/no_such.scene.json STDERR "cannot read the file")
+# Version 6: look files, and the content hash of every resource.
+set(looks ${data}/looks)
+set(hex "[0-9a-f][0-9a-f][0-9a-f][0-9a-f][0-9a-f][0-9a-f][0-9a-f][0-9a-f][0-9a-f][0-9a-f][0-9a-f][0-9a-f][0-9a-f][0-9a-f][0-9a-f][0-9a-f]")
+mote_cli_test(info_look EXIT 0 ARGS info ${looks}/ember.look.json
+              STDOUT "ember.look.json: look, JSON, version 6, [0-9]+ bytes\nlook: cube, alpha, hash ${hex}\n$")
+mote_cli_test(info_look_json EXIT 0 ARGS info ${looks}/ember.look.json --json JSON
+              STDOUT "\"kind\": \"look\",.*\"look\": {\n *\"hash\": \"${hex}\",\n *\"visible\": true,\n *\"shape\": \"cube\",\n *\"blending\": \"alpha\"")
+mote_cli_test(info_scene_hashes EXIT 0 ARGS info ${looks}/embers.scene.json
+              STDOUT "\n2 emitters:\n  left: flow [^\n]*, inline, hash ${hex}; look cube, alpha, from ember.look.json, hash ${hex}\n  right: [^\n]*, inline, hash ${hex}; look cube, alpha, from ember.look.json, hash ${hex}\n$")
+mote_cli_test(info_scene_hashes_json EXIT 0 ARGS info ${looks}/embers.scene.json --json JSON
+              STDOUT "\"name\": \"left\",.*\"hash\": \"${hex}\",\n *\"has_look\": true,\n *\"look\": {\n *\"source\": \"ember.look.json\",\n *\"hash\": \"${hex}\"")
+mote_cli_test(info_emitter_hash EXIT 0 ARGS info ${data}/lit.emitter.json
+              STDOUT "\nemitter: [^\n]*, hash ${hex}\nlook [a-z]+, [a-z]+, inline, hash ${hex}\n$")
+mote_cli_test(info_mesh_hash EXIT 0 ARGS info ${scenes}/rain_roof.scene.json
+              STDOUT "triangles \\(meshes/roof.obj\\) hash ${hex}")
+mote_cli_test(info_missing_look EXIT 1 ARGS info ${looks}/missing_look.emitter.json
+              STDERR "missing_look.emitter.json:4:13: render: cannot read \"no_such.look.json\": No such file or directory")
+mote_cli_test(validate_looks EXIT 0 ARGS validate ${looks}/ember.look.json ${looks}/embers.scene.json
+              STDOUT "ember.look.json: ok\n.*embers.scene.json: ok\n")
+mote_cli_test(validate_bad_look EXIT 1 ARGS validate ${looks}/bad_scale.look.json
+              STDOUT "bad_scale.look.json: invalid" STDERR "bad_scale.look.json:4:21: size.scale: each must be > 0, got \\[0.1, -2, 0.1\\]")
+mote_cli_test(validate_look_json EXIT 0 ARGS validate --json ${looks}/ember.look.json JSON STDOUT "\"kind\": \"look\",\n *\"ok\": true")
+mote_cli_test(convert_look_to_binary EXIT 0 ARGS convert ${looks}/ember.look.json ${out}/ember.look.bin
+              STDOUT "wrote .*ember.look.bin" FILE ${out}/ember.look.bin)
+mote_cli_test(convert_look_round_trip EXIT 0 ARGS convert ${looks}/ember.look.json ${out}/ember_trip.look.bin)
+mote_cli_test(convert_look_back EXIT 0 ARGS convert ${out}/ember_trip.look.bin ${out}/ember_trip.look.json)
+set_tests_properties(cli.convert_look_back PROPERTIES DEPENDS cli.convert_look_round_trip)
+mote_cli_test(info_converted_look EXIT 0 ARGS info ${out}/ember_trip.look.json
+              STDOUT "ember_trip.look.json: look, JSON, version 6, [0-9]+ bytes, written by mote ${PROJECT_VERSION}\nlook: cube, alpha, hash ${hex}\n$")
+set_tests_properties(cli.info_converted_look PROPERTIES DEPENDS cli.convert_look_back)
+mote_cli_test(run_look_file EXIT 1 ARGS run ${looks}/ember.look.json --frames 1 STDERR "is a look file: it has no emitter to run")
 mote_cli_test(info_no_file EXIT 2 ARGS info STDERR "file")
 mote_cli_test(info_two_files EXIT 2 ARGS info ${scenes}/fountain.scene.json ${data}/lit.emitter.json)
 
