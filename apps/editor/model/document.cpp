@@ -26,13 +26,22 @@ std::shared_ptr<render::RenderDesc> Document::look(InstanceUid uid) const {
     return k && *k < file.looks.size() ? file.looks[*k] : nullptr;
 }
 
-InstanceUid Document::insert(SceneEmitter instance, std::shared_ptr<render::RenderDesc> look, std::size_t index) {
+const std::string& Document::look_path(InstanceUid uid) const {
+    static const std::string none;
+    const std::optional<std::size_t> k = index_of(uid);
+    return k ? io::look_path_of(file, *k) : none;
+}
+
+InstanceUid Document::insert(SceneEmitter instance, std::shared_ptr<render::RenderDesc> look, std::size_t index,
+                             std::string look_path) {
     file.looks.resize(uids.size());
+    file.look_paths.resize(uids.size());
     index = std::min(index, uids.size());
     const InstanceUid uid = next_uid++;
     const auto at = static_cast<std::ptrdiff_t>(index);
     file.scene.emitters.insert(file.scene.emitters.begin() + at, std::move(instance));
     file.looks.insert(file.looks.begin() + at, std::move(look));
+    file.look_paths.insert(file.look_paths.begin() + at, std::move(look_path));
     uids.insert(uids.begin() + at, uid);
     return uid;
 }
@@ -41,9 +50,11 @@ bool Document::erase(InstanceUid uid) {
     const std::optional<std::size_t> k = index_of(uid);
     if (!k) return false;
     file.looks.resize(uids.size());
+    file.look_paths.resize(uids.size());
     const auto at = static_cast<std::ptrdiff_t>(*k);
     file.scene.emitters.erase(file.scene.emitters.begin() + at);
     file.looks.erase(file.looks.begin() + at);
+    file.look_paths.erase(file.look_paths.begin() + at);
     uids.erase(uids.begin() + at);
     return true;
 }
@@ -52,6 +63,7 @@ Document make_document(io::SceneFile file) {
     Document document;
     document.file = std::move(file);
     document.file.looks.resize(document.file.scene.emitters.size());
+    document.file.look_paths.resize(document.file.scene.emitters.size());
     for (std::size_t k = 0; k < document.file.scene.emitters.size(); ++k) document.uids.push_back(document.next_uid++);
     return document;
 }
@@ -93,7 +105,8 @@ Document copy(const Document& document) {
 
 bool same_content(const Document& a, const Document& b) {
     if (a.uids != b.uids || !(a.file.scene == b.file.scene) || !(a.file.view == b.file.view) ||
-        a.file.has_view != b.file.has_view || a.file.looks.size() != b.file.looks.size()) {
+        a.file.has_view != b.file.has_view || a.file.looks.size() != b.file.looks.size() ||
+        a.file.look_paths != b.file.look_paths) {
         return false;
     }
     for (std::size_t k = 0; k < a.file.looks.size(); ++k) {

@@ -24,7 +24,8 @@ using InstanceUid = std::uint64_t;
 
 struct Document {
     io::SceneFile file;
-    /// uids[k] names file.scene.emitters[k] (and file.looks[k]).
+    /// uids[k] names file.scene.emitters[k] (and file.looks[k], and
+    /// file.look_paths[k]: the look file it came from, "" for an inline look).
     std::vector<InstanceUid> uids;
     InstanceUid next_uid = 1;
 
@@ -36,8 +37,12 @@ struct Document {
     /// The instance's look; null when it has none (it draws RenderDesc{}).
     std::shared_ptr<render::RenderDesc> look(InstanceUid uid) const;
 
+    /// The look file the instance's look came from ("" for an inline look).
+    const std::string& look_path(InstanceUid uid) const;
+
     /// Inserts an instance at `index` (the end when past it) and returns its uid.
-    InstanceUid insert(SceneEmitter instance, std::shared_ptr<render::RenderDesc> look, std::size_t index);
+    InstanceUid insert(SceneEmitter instance, std::shared_ptr<render::RenderDesc> look, std::size_t index,
+                       std::string look_path = {});
     /// Removes the instance; false when there is none with that uid.
     bool erase(InstanceUid uid);
 };

@@ -80,6 +80,7 @@ io::SceneFile scene_of_emitter(const std::filesystem::path& path, io::EmitterFil
     instance.emitter = std::move(file.emitter);
     scene.scene.emitters.push_back(std::move(instance));
     scene.looks.push_back(std::move(file.render));
+    scene.look_paths.push_back(std::move(file.look_path));
     return scene;
 }
 
@@ -158,6 +159,7 @@ void Editor::load_document(Document document, OpenFile file) {
         if (e.emitter_path.empty() || e.emitter == nullptr) continue;
         disk_emitters_[e.emitter_path] = *e.emitter;
     }
+    remember_disk_looks();
     simulation_.rebuild(this->document());
     profiler_.clear();
     watch_document_files();
@@ -183,6 +185,10 @@ void Editor::watch_document_files() {
                 if (!c.mesh_path.empty() && seen.insert(c.mesh_path).second)
                     files.push_back(mesh_file_path(c.mesh_path));
             }
+        }
+        // So does a look file: every instance sharing it takes the new look.
+        if (file_.format == io::Format::json) {
+            for (std::filesystem::path& look : look_files()) files.push_back(std::move(look));
         }
     }
     watcher_.watch(std::move(files));
@@ -234,25 +240,43 @@ bool Editor::save_to(const OpenFile& target, std::string* error) {
     }
 
     io::SaveResult saved;
+    const auto folder_of = [](const std::filesystem::path& p) { return std::filesystem::absolute(p).parent_path(); };
+    const bool same_folder = file_.path.empty() || folder_of(target.path) == folder_of(file_.path);
+    const bool has_look_paths = std::any_of(doc.file.look_paths.begin(), doc.file.look_paths.end(),
+                                            [](const std::string& p) { return !p.empty(); });
     if (target.kind == FileKind::emitter) {
-        io::EmitterFile file{doc.file.scene.emitters.front().emitter, doc.file.looks.front()};
+        const bool keeps_look_path = target.format == io::Format::json && same_folder;
+        if (!keeps_look_path && has_look_paths) {
+            // Elsewhere, or in a binary file, the look is stored in the file
+            // (as emitters are in a scene; an undo step).
+            Document next = copy(doc);
+            next.file.look_paths.assign(next.size(), std::string());
+            commit("Store the look in the file", std::move(next));
+            history_.seal();
+            disk_looks_.clear();
+        }
+        if (!save_look_files(target.path.parent_path(), error)) return false;
+        const Document& now = document();
+        io::EmitterFile file{now.file.scene.emitters.front().emitter, now.file.looks.front(),
+                             io::look_path_of(now.file, 0)};
         saved = io::save_emitter(target.path, file, target.format);
     } else {
-        const auto folder_of = [](const std::filesystem::path& p) {
-            return std::filesystem::absolute(p).parent_path();
-        };
-        const bool same_folder = file_.path.empty() || folder_of(target.path) == folder_of(file_.path);
         const bool keeps_paths = target.format == io::Format::json && same_folder && file_.kind == FileKind::scene;
-        if (!keeps_paths && std::any_of(doc.file.scene.emitters.begin(), doc.file.scene.emitters.end(),
-                                        [](const SceneEmitter& e) { return !e.emitter_path.empty(); })) {
+        if (!keeps_paths &&
+            (has_look_paths || std::any_of(doc.file.scene.emitters.begin(), doc.file.scene.emitters.end(),
+                                           [](const SceneEmitter& e) { return !e.emitter_path.empty(); }))) {
             // Elsewhere, or in a binary file, the relative paths would point
-            // at nothing: the scene takes its emitters inline (an undo step).
+            // at nothing: the scene takes its emitters and looks inline (an undo step).
             Document next = copy(doc);
             for (SceneEmitter& e : next.file.scene.emitters) e.emitter_path.clear();
+            next.file.look_paths.assign(next.size(), std::string());
             commit("Store emitters in the scene", std::move(next));
             history_.seal();
             disk_emitters_.clear();
+            disk_looks_.clear();
         }
+        // Look files first: the scene and emitter files name them.
+        if (!save_look_files(target.path.parent_path(), error)) return false;
         const io::SceneFile& scene = document().file;
         std::map<std::string, bool> written;
         for (std::size_t k = 0; k < scene.scene.emitters.size(); ++k) {
@@ -264,8 +288,11 @@ bool Editor::save_to(const OpenFile& target, std::string* error) {
             if (on_disk != disk_emitters_.end() && on_disk->second == *e.emitter) continue;
             const std::filesystem::path path = target.path.parent_path() / std::filesystem::path(e.emitter_path);
             io::Loaded<io::EmitterFile> old = io::load_emitter_file(path, editor_read_options());
-            io::EmitterFile file{e.emitter, scene.looks[k]};
-            if (file.render == nullptr && old.ok()) file.render = old.value->render;
+            io::EmitterFile file{e.emitter, scene.looks[k], io::look_path_of(scene, k)};
+            if (file.render == nullptr && old.ok()) {
+                file.render = old.value->render;
+                file.look_path = old.value->look_path;
+            }
             const io::SaveResult emitter_saved = io::save_emitter(path, file, format_for(path));
             if (!emitter_saved.ok()) {
                 set(error, emitter_saved.error);
@@ -683,6 +710,7 @@ bool Editor::reload(std::string* error) {
     }
     history_.seal();
     commit("Reload " + keep_file.path.filename().string(), std::move(reloaded));
+    remember_disk_looks();
     history_.seal();
     history_.mark_saved();
     camera = keep_camera;

@@ -206,8 +206,9 @@ public:
     const Profiler& profiler() const { return profiler_; }
 
     // Live reload --------------------------------------------------------
-    /// Files that make up the document (the scene and the emitter files it
-    /// names), as watched for changes.
+    /// Files that make up the document (the scene, the emitter, mesh and
+    /// look files it names), as watched for changes. A file whose contents
+    /// did not change (touched, saved again alike) is no change.
     const std::vector<std::filesystem::path>& watched_files() const { return watcher_.files(); }
     /// Checks the watched files now (update() calls it every so often).
     /// A changed file is reloaded at once when there are no unsaved changes
@@ -244,6 +245,14 @@ private:
     void watch_document_files();
     bool save_to(const OpenFile& target, std::string* error);
     std::filesystem::path emitter_file_path(const SceneEmitter& instance) const;
+    // Look files (editor_look_files.cpp).
+    /// Where instance k's look file is when the scene sits in `folder`.
+    std::filesystem::path look_file_path(const Document& doc, std::size_t k, const std::filesystem::path& folder) const;
+    /// Every look file the document names, once each.
+    std::vector<std::filesystem::path> look_files() const;
+    void remember_disk_looks();
+    /// Saves the looks from look files that differ from the files on disk.
+    bool save_look_files(const std::filesystem::path& folder, std::string* error);
     void select_if_one_came_back(const std::vector<InstanceUid>& before);
     /// Keeps `problems` for collider_problems(index); returns false (the edit refused).
     bool refuse_geometry(std::size_t index, std::vector<Problem> problems);
@@ -270,6 +279,9 @@ private:
     /// The emitter files the scene names, as they are on disk: a save
     /// rewrites only those that changed.
     std::map<std::string, EmitterDesc> disk_emitters_;
+    /// The look files the document names (by their path on disk), as they
+    /// are there: a save rewrites only those whose look was edited.
+    std::map<std::string, render::RenderDesc> disk_looks_;
 };
 
 }  // namespace mote::editor
