@@ -14,6 +14,7 @@ add_executable(mote_editor_tests
   timeline_test.cpp
   file_test.cpp
   reload_test.cpp
+  look_files_test.cpp
   script_test.cpp
   collider_test.cpp
   collider_geometry_test.cpp
