@@ -10,6 +10,7 @@
 #include <nlohmann/json.hpp>
 
 #include "mote/io/emitter_file.hpp"
+#include "mote/io/look_file.hpp"
 #include "mote/io/scene_file.hpp"
 
 #include "samples.hpp"
@@ -29,7 +30,8 @@ class Schemas {
 public:
     Schemas()
         : files_{{"mote.emitter.schema.json", load("mote.emitter.schema.json")},
-                 {"mote.scene.schema.json", load("mote.scene.schema.json")}} {}
+                 {"mote.scene.schema.json", load("mote.scene.schema.json")},
+                 {"mote.look.schema.json", load("mote.look.schema.json")}} {}
 
     // Walks `instance` with the schema `node` of file `file`, recording
     // every problem as "path: ..." in `problems`.
@@ -179,6 +181,20 @@ TEST(Schema, DescribesEveryFieldTheEmitterWriterWrites) {
         const json written = json::parse(write_emitter_json(with_look(desc, look_with_keys())));
         schemas.check(written, schemas.root("mote.emitter.schema.json"), "mote.emitter.schema.json", "", problems);
     }
+    std::set<std::string> unique(problems.begin(), problems.end());
+    for (const std::string& p : unique) ADD_FAILURE() << p;
+}
+
+TEST(Schema, DescribesEveryFieldTheLookWriterWrites) {
+    const Schemas schemas;
+    std::vector<std::string> problems;
+    const json written = json::parse(write_look_json(*look_with_keys()));
+    schemas.check(written, schemas.root("mote.look.schema.json"), "mote.look.schema.json", "", problems);
+    // A "render" naming a look file is the other alternative of the emitter schema's.
+    EmitterFile named = with_look(EmitterDesc{}, look_with_keys());
+    named.look_path = "looks/spark.look.json";
+    schemas.check(json::parse(write_emitter_json(named)), schemas.root("mote.emitter.schema.json"),
+                  "mote.emitter.schema.json", "", problems);
     std::set<std::string> unique(problems.begin(), problems.end());
     for (const std::string& p : unique) ADD_FAILURE() << p;
 }
