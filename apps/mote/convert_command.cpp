@@ -55,6 +55,7 @@ int convert(const ConvertOptions& o) {
         for (const io::Diagnostic& d : loaded.diagnostics) std::cerr << "mote convert: " << d.message() << "\n";
         if (!loaded.ok()) return 1;
         inputs.add_emitter_files(o.in, loaded.value->scene);
+        inputs.add_look_files(o.in, loaded.value->scene, loaded.value->look_paths);
         if (const std::optional<std::string> clash = inputs.overwritten_by("OUT", o.out)) {
             std::cerr << "mote convert: " << *clash << "\n";
             return 2;
@@ -76,6 +77,13 @@ int convert(const ConvertOptions& o) {
         io::Loaded<io::EmitterFile> loaded = io::load_emitter_file(o.in);
         for (const io::Diagnostic& d : loaded.diagnostics) std::cerr << "mote convert: " << d.message() << "\n";
         if (!loaded.ok()) return 1;
+        if (!loaded.value->look_path.empty()) {
+            inputs.add(std::filesystem::path(o.in).parent_path() / loaded.value->look_path, "the look file it names");
+            if (const std::optional<std::string> clash = inputs.overwritten_by("OUT", o.out)) {
+                std::cerr << "mote convert: " << *clash << "\n";
+                return 2;
+            }
+        }
         if (format == io::Format::json) loaded.value->look_path.clear();  // as a scene's: inline
         saved = io::save_emitter(o.out, *loaded.value, format);
     }

@@ -27,6 +27,17 @@ void InputFiles::add_emitter_files(const fs::path& scene_file, const SceneDesc& 
     }
 }
 
+void InputFiles::add_look_files(const fs::path& scene_file, const SceneDesc& scene,
+                                const std::vector<std::string>& look_paths) {
+    const fs::path folder = scene_file.parent_path();
+    for (std::size_t k = 0; k < scene.emitters.size() && k < look_paths.size(); ++k) {
+        if (look_paths[k].empty()) continue;
+        const SceneEmitter& e = scene.emitters[k];
+        const fs::path base = e.emitter_path.empty() ? folder : (folder / fs::path(e.emitter_path)).parent_path();
+        add(base / fs::path(look_paths[k]), "the look file instance '" + e.name + "' names");
+    }
+}
+
 std::optional<std::string> InputFiles::overwritten_by(const std::string& option, const fs::path& output) const {
     for (const Input& input : inputs_) {
         if (same_file(input.path, output)) {

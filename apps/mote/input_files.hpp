@@ -21,6 +21,11 @@ public:
     void add(const std::filesystem::path& path, std::string what);
     /// Every emitter file `scene` names, resolved against `scene_file`'s folder as the loader does.
     void add_emitter_files(const std::filesystem::path& scene_file, const SceneDesc& scene);
+    /// Every look file the scene's emitters name (look_paths[k] beside
+    /// scene.emitters[k]: relative to the scene for an inline emitter, to
+    /// its emitter file for one named by path), as the loader resolves them.
+    void add_look_files(const std::filesystem::path& scene_file, const SceneDesc& scene,
+                        const std::vector<std::string>& look_paths);
 
     /// Why writing `output` is refused: it is one of the inputs (the same
     /// file, whatever path or link names it), e.g. "--snapshot s.scene.json is

@@ -45,7 +45,8 @@ constexpr int kMaxImageSide = 16384;   // --size, pixels: what GL implementation
 struct RenderScene {
     std::string name;
     SceneDesc scene;
-    std::vector<RenderDesc> looks;  // looks[k] draws scene.emitters[k]
+    std::vector<RenderDesc> looks;        // looks[k] draws scene.emitters[k]
+    std::vector<std::string> look_paths;  // the look file looks[k] came from, "" inline
     ViewDesc view;
 };
 
@@ -91,13 +92,27 @@ std::optional<RenderScene> load_render_scene(const std::string& path) {
     r.scene = std::move(file->scene);
     r.view = file->view;
     const fs::path folder = fs::path(path).parent_path();
-    for (const auto& look : file->looks) {
+    r.look_paths = file->look_paths;
+    r.look_paths.resize(r.scene.emitters.size());
+    for (std::size_t k = 0; k < file->looks.size(); ++k) {
+        const auto& look = file->looks[k];
         RenderDesc used = look != nullptr ? *look : RenderDesc{};
-        // A texture path is tried against the scene's folder first (docs/render.md).
+        // A texture path is tried against the look file's folder, then the
+        // scene's (docs/render.md).
         const fs::path texture = used.texture.path;
-        std::error_code ec;
-        if (!texture.empty() && texture.is_relative() && fs::exists(folder / texture, ec)) {
-            used.texture.path = (folder / texture).string();
+        std::vector<fs::path> folders;
+        if (!r.look_paths[k].empty()) {
+            const std::string& emitter = r.scene.emitters[k].emitter_path;
+            const fs::path base = emitter.empty() ? folder : (folder / fs::path(emitter)).parent_path();
+            folders.push_back((base / fs::path(r.look_paths[k])).parent_path());
+        }
+        folders.push_back(folder);
+        for (const fs::path& f : folders) {
+            std::error_code ec;
+            if (!texture.empty() && texture.is_relative() && fs::exists(f / texture, ec)) {
+                used.texture.path = (f / texture).string();
+                break;
+            }
         }
         r.looks.push_back(std::move(used));
     }
@@ -187,13 +202,14 @@ std::string single_image_path(const RenderOptions& options) {
 }
 
 // Before the first frame: no image or video may replace a file the render
-// reads (the scene, its emitter files, a look's texture: exit status 2), nor
+// reads (the scene, its emitter and look files, a look's texture: exit status 2), nor
 // anything that is not a regular file (exit status 1). 0 when all is well.
 int check_outputs(const RenderOptions& options, const RenderScene& r, const fs::path& dir, bool sequence) {
     InputFiles inputs;
     if (!options.scene.empty()) {
         inputs.add(options.scene, "the scene read");
         inputs.add_emitter_files(options.scene, r.scene);
+        inputs.add_look_files(options.scene, r.scene, r.look_paths);
     }
     for (std::size_t k = 0; k < r.looks.size(); ++k) {
         inputs.add(r.looks[k].texture.path, "the texture of instance '" + r.scene.emitters[k].name + "'");

@@ -462,6 +462,11 @@ set_tests_properties(cli.convert_look_back PROPERTIES DEPENDS cli.convert_look_r
 mote_cli_test(info_converted_look EXIT 0 ARGS info ${out}/ember_trip.look.json
               STDOUT "ember_trip.look.json: look, JSON, version 6, [0-9]+ bytes, written by mote ${PROJECT_VERSION}\nlook: cube, alpha, hash ${hex}\n$")
 set_tests_properties(cli.info_converted_look PROPERTIES DEPENDS cli.convert_look_back)
+# A look file a scene names is an input: no output replaces it.
+mote_cli_test(convert_onto_named_look EXIT 2 ARGS convert ${looks}/embers.scene.json ${looks}/ember.look.json
+              STDERR "OUT .*ember.look.json is the look file instance 'left' names")
+mote_cli_test(convert_emitter_onto_its_look EXIT 2 ARGS convert ${looks}/named_look.emitter.json ${looks}/ember.look.json
+              STDERR "OUT .*ember.look.json is the look file it names")
 mote_cli_test(run_look_file EXIT 1 ARGS run ${looks}/ember.look.json --frames 1 STDERR "is a look file: it has no emitter to run")
 mote_cli_test(info_no_file EXIT 2 ARGS info STDERR "file")
 mote_cli_test(info_two_files EXIT 2 ARGS info ${scenes}/fountain.scene.json ${data}/lit.emitter.json)
