@@ -8,6 +8,7 @@
 
 #include "mote/io/emitter_file.hpp"
 #include "mote/io/hash.hpp"
+#include "mote/io/look_file.hpp"
 #include "mote/io/scene_file.hpp"
 #include "mote/io/snapshot_file.hpp"
 
@@ -86,6 +87,7 @@ ResolvedEmitter default_emitter(const std::string&) { return {std::make_shared<E
 constexpr Target kTargets[] = {
     {"emitter_json", emitter_json}, {"scene_json", scene_json},           {"emitter_binary", emitter_binary},
     {"scene_binary", scene_binary}, {"snapshot_binary", snapshot_binary}, {"snapshot_resume", snapshot_resume},
+    {"look_json", look_json},       {"look_binary", look_binary},
 };
 
 }  // namespace
@@ -145,6 +147,34 @@ void scene_binary(const std::uint8_t* data, std::size_t size) {
             const Loaded<SceneDesc> again = decode_scene(again_bytes, "again.bin", with(false, validate));
             // Bytes, not ==: with validation off a NaN may come through, and NaN != NaN.
             require(again.ok() && encode_scene(*again.value) == again_bytes);
+        }
+    }
+}
+
+void look_json(const std::uint8_t* data, std::size_t size) {
+    for (const bool validate : {true, false}) {
+        const Loaded<render::RenderDesc> loaded =
+            read_look_json(text(data, size), "fuzz.look.json", with(!validate, validate));
+        require(loaded.ok() == !loaded.has_errors());
+        if (!loaded.ok()) continue;
+        // Text, not ==: with validation off a NaN may come through.
+        const std::string written = write_look_json(*loaded.value);
+        const Loaded<render::RenderDesc> again = read_look_json(written, "again.look.json", with(true, validate));
+        require(again.ok() && again.diagnostics.empty() && write_look_json(*again.value) == written);
+    }
+}
+
+void look_binary(const std::uint8_t* data, std::size_t size) {
+    for (const std::string& bytes : {std::string(text(data, size)), with_fixed_header(text(data, size))}) {
+        for (const bool validate : {true, false}) {
+            const Loaded<render::RenderDesc> loaded = decode_look(bytes, "fuzz.look.bin", with(false, validate));
+            require(loaded.ok() == !loaded.has_errors());
+            if (!loaded.ok()) continue;
+            // One version so far: an accepted file is canonical, but for the
+            // header's generator word (outside the checksum), which names this build.
+            const std::string again = encode_look(*loaded.value);
+            require(again.size() == bytes.size() && again.substr(0, 28) == bytes.substr(0, 28) &&
+                    again.substr(32) == bytes.substr(32));
         }
     }
 }

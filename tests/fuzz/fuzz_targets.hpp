@@ -21,6 +21,8 @@ void scene_json(const std::uint8_t* data, std::size_t size);
 void emitter_binary(const std::uint8_t* data, std::size_t size);
 void scene_binary(const std::uint8_t* data, std::size_t size);
 void snapshot_binary(const std::uint8_t* data, std::size_t size);
+void look_json(const std::uint8_t* data, std::size_t size);
+void look_binary(const std::uint8_t* data, std::size_t size);
 /// A snapshot read with validation and, when accepted, resumed for a few
 /// frames (small ones only): resume must take whatever validation accepts,
 /// and no particle column may turn NaN.

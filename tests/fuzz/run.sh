@@ -19,7 +19,7 @@ cmake --build "$build" -j"${JOBS:-2}"
 scratch=$(mktemp -d)
 trap 'rm -rf "$scratch"' EXIT
 status=0
-for target in emitter_json scene_json emitter_binary scene_binary snapshot_binary snapshot_resume; do
+for target in emitter_json scene_json emitter_binary scene_binary snapshot_binary snapshot_resume look_json look_binary; do
   mkdir -p "$scratch/$target" "tests/fuzz/crashes/$target"
   case $target in *_json) dict="-dict=tests/fuzz/json.dict" ;; *) dict="" ;; esac
   echo "fuzzing $target for ${seconds}s"
