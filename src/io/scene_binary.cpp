@@ -60,17 +60,14 @@ std::uint32_t DescTable::add(const std::shared_ptr<EmitterDesc>& desc, const std
     if (const auto known = index_.find(k); known != index_.end()) return known->second;
     auto index = static_cast<std::uint32_t>(descs_.size());
     if (sharing_ == Sharing::by_content) {
-        const std::uint64_t hash = content_hash(*desc);
-        for (std::uint32_t j = 0; j < descs_.size(); ++j) {
-            if (hashes_[j] == hash && paths_[j] == path && *descs_[j] == *desc) {
+        std::vector<std::uint32_t>& same_hash = by_content_[{content_hash(*desc), path}];
+        for (const std::uint32_t j : same_hash) {
+            if (*descs_[j] == *desc) {
                 index = j;
                 break;
             }
         }
-        if (index == descs_.size()) {
-            hashes_.push_back(hash);
-            paths_.push_back(path);
-        }
+        if (index == descs_.size()) same_hash.push_back(index);
     }
     if (index == descs_.size()) descs_.push_back(desc.get());
     index_.emplace(k, index);
@@ -219,22 +216,29 @@ class LookTable {
 public:
     std::uint32_t add(const std::shared_ptr<render::RenderDesc>& look, const std::string& path) {
         if (look == nullptr) return kNoDesc;
-        const std::uint64_t hash = content_hash(*look);
-        for (std::uint32_t j = 0; j < looks_.size(); ++j) {
-            if (looks_[j] == look.get() && paths_[j] == path) return j;
-            if (hashes_[j] == hash && paths_[j] == path && *looks_[j] == *look) return j;
+        const std::pair<const render::RenderDesc*, std::string> known{look.get(), path};
+        if (const auto found = by_address_.find(known); found != by_address_.end()) return found->second;
+        std::vector<std::uint32_t>& same_hash = by_content_[{content_hash(*look), path}];
+        auto index = static_cast<std::uint32_t>(looks_.size());
+        for (const std::uint32_t j : same_hash) {
+            if (*looks_[j] == *look) {
+                index = j;
+                break;
+            }
         }
-        looks_.push_back(look.get());
-        paths_.push_back(path);
-        hashes_.push_back(hash);
-        return static_cast<std::uint32_t>(looks_.size() - 1);
+        if (index == looks_.size()) {
+            looks_.push_back(look.get());
+            same_hash.push_back(index);
+        }
+        by_address_.emplace(known, index);
+        return index;
     }
     const std::vector<const render::RenderDesc*>& looks() const { return looks_; }
 
 private:
     std::vector<const render::RenderDesc*> looks_;
-    std::vector<std::string> paths_;
-    std::vector<std::uint64_t> hashes_;
+    std::map<std::pair<const render::RenderDesc*, std::string>, std::uint32_t> by_address_;
+    std::map<std::pair<std::uint64_t, std::string>, std::vector<std::uint32_t>> by_content_;
 };
 
 }  // namespace

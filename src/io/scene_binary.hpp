@@ -42,9 +42,10 @@ private:
 
     Sharing sharing_;
     std::vector<const EmitterDesc*> descs_;
-    std::vector<std::string> paths_;     // by content: the path each entry was added with
-    std::vector<std::uint64_t> hashes_;  // by content: each entry's content_hash
     std::map<Key, std::uint32_t> index_;
+    // By content: the entries of each (content_hash, path), compared field by
+    // field on a match, so a scene of many distinct descs stays linear.
+    std::map<std::pair<std::uint64_t, std::string>, std::vector<std::uint32_t>> by_content_;
 };
 
 void write_scene(BinaryWriter& out, const SceneDesc& scene, const DescTable& table);
