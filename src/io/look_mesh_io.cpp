@@ -75,7 +75,7 @@ std::filesystem::path folder_of(const std::string& file_name) {
 
 void LookMeshes::resolve(JsonReader& r, const std::string& path, render::RenderDesc& look) {
     if (look.shape != render::ParticleShape::mesh || look.mesh.path.empty()) return;
-    const std::string field = path + ".mesh.path";
+    const std::string field = path.empty() ? "mesh.path" : path + ".mesh.path";
     auto found = loaded_.find(look.mesh.path);
     if (found == loaded_.end()) {
         found =

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 
+#include "mote/io/hash.hpp"
 #include "mote/io/limits.hpp"
 
 #include "collider_geometry_io.hpp"
@@ -50,16 +51,33 @@ std::size_t min_instance_bytes() {
 
 }  // namespace
 
-std::uint32_t DescTable::add(const std::shared_ptr<EmitterDesc>& desc) {
-    if (desc == nullptr) return kNoDesc;
-    const auto [it, added] = index_.emplace(desc.get(), static_cast<std::uint32_t>(descs_.size()));
-    if (added) descs_.push_back(desc.get());
-    return it->second;
+DescTable::Key DescTable::key(const std::shared_ptr<EmitterDesc>& desc, const std::string& path) const {
+    return {desc.get(), sharing_ == Sharing::by_content ? path : std::string()};
 }
 
-std::uint32_t DescTable::index_of(const std::shared_ptr<EmitterDesc>& desc) const {
+std::uint32_t DescTable::add(const std::shared_ptr<EmitterDesc>& desc, const std::string& path) {
     if (desc == nullptr) return kNoDesc;
-    const auto it = index_.find(desc.get());
+    const Key k = key(desc, path);
+    if (const auto known = index_.find(k); known != index_.end()) return known->second;
+    auto index = static_cast<std::uint32_t>(descs_.size());
+    if (sharing_ == Sharing::by_content) {
+        std::vector<std::uint32_t>& same_hash = by_content_[{content_hash(*desc), path}];
+        for (const std::uint32_t j : same_hash) {
+            if (*descs_[j] == *desc) {
+                index = j;
+                break;
+            }
+        }
+        if (index == descs_.size()) same_hash.push_back(index);
+    }
+    if (index == descs_.size()) descs_.push_back(desc.get());
+    index_.emplace(k, index);
+    return index;
+}
+
+std::uint32_t DescTable::index_of(const std::shared_ptr<EmitterDesc>& desc, const std::string& path) const {
+    if (desc == nullptr) return kNoDesc;
+    const auto it = index_.find(key(desc, path));
     return it == index_.end() ? kNoDesc : it->second;
 }
 
@@ -75,7 +93,7 @@ void write_scene(BinaryWriter& out, const SceneDesc& scene, const DescTable& tab
     for (const SceneEmitter& e : scene.emitters) {
         describe_placement(out, e);
         out.put(e.emitter_path);
-        out.put(table.index_of(e.emitter));
+        out.put(table.index_of(e.emitter, e.emitter_path));
     }
     out.put(scene.colliders);  // version 2; their motion version 3
     if (out.since(3)) put_collider_geometry(out, scene.colliders);
@@ -191,25 +209,59 @@ bool read_scene(BinaryReader& in, SceneDesc& scene, std::vector<std::shared_ptr<
     return !bytes.failed();
 }
 
+namespace {
+
+// The looks a scene file stores, each once: equal in content (hash, then
+// field by field) and named by the same look path, or the same pointer.
+class LookTable {
+public:
+    std::uint32_t add(const std::shared_ptr<render::RenderDesc>& look, const std::string& path) {
+        if (look == nullptr) return kNoDesc;
+        const std::pair<const render::RenderDesc*, std::string> known{look.get(), path};
+        if (const auto found = by_address_.find(known); found != by_address_.end()) return found->second;
+        std::vector<std::uint32_t>& same_hash = by_content_[{content_hash(*look), path}];
+        auto index = static_cast<std::uint32_t>(looks_.size());
+        for (const std::uint32_t j : same_hash) {
+            if (*looks_[j] == *look) {
+                index = j;
+                break;
+            }
+        }
+        if (index == looks_.size()) {
+            looks_.push_back(look.get());
+            same_hash.push_back(index);
+        }
+        by_address_.emplace(known, index);
+        return index;
+    }
+    const std::vector<const render::RenderDesc*>& looks() const { return looks_; }
+
+private:
+    std::vector<const render::RenderDesc*> looks_;
+    std::map<std::pair<const render::RenderDesc*, std::string>, std::uint32_t> by_address_;
+    std::map<std::pair<std::uint64_t, std::string>, std::vector<std::uint32_t>> by_content_;
+};
+
+}  // namespace
+
 void write_scene_render(BinaryWriter& out, const SceneFile& file) {
     const auto has_look = [](const std::shared_ptr<render::RenderDesc>& look) { return look != nullptr; };
     if (!file.has_view && std::none_of(file.looks.begin(), file.looks.end(), has_look)) return;
     out.put(file.has_view);
     if (file.has_view) out.put(file.view);
-    std::vector<const render::RenderDesc*> looks;
-    std::map<const render::RenderDesc*, std::uint32_t> index;
-    for (const auto& look : file.looks) {
-        if (look != nullptr && index.emplace(look.get(), static_cast<std::uint32_t>(looks.size())).second) {
-            looks.push_back(look.get());
-        }
+    const std::size_t count = file.scene.emitters.size();
+    LookTable table;
+    std::vector<std::uint32_t> index(count, kNoDesc);
+    for (std::size_t k = 0; k < count && k < file.looks.size(); ++k) {
+        index[k] = table.add(file.looks[k], look_path_of(file, k));
     }
-    out.put(static_cast<std::uint32_t>(looks.size()));
-    for (const render::RenderDesc* look : looks) out.put(*look);
-    for (std::size_t k = 0; k < file.scene.emitters.size(); ++k) {
-        const render::RenderDesc* look = k < file.looks.size() ? file.looks[k].get() : nullptr;
-        out.put(look == nullptr ? kNoDesc : index.at(look));
+    out.put(static_cast<std::uint32_t>(table.looks().size()));
+    for (const render::RenderDesc* look : table.looks()) out.put(*look);
+    for (const std::uint32_t at : index) out.put(at);
+    if (out.since(6)) {
+        for (std::size_t k = 0; k < count; ++k) out.put(look_path_of(file, k));
     }
-    put_look_meshes(out, looks);  // version 6
+    put_look_meshes(out, table.looks());  // version 6
 }
 
 namespace {
@@ -255,7 +307,13 @@ bool read_render_settings(BinaryReader& in, SceneFile& file) {
         if (at != kNoDesc) file.looks[k] = table[at];
         bytes.pop();
     }
+    file.look_paths.assign(file.looks.size(), std::string());
     if (in.since(6)) {
+        for (std::size_t k = 0; k < file.look_paths.size(); ++k) {
+            bytes.push("emitters[" + std::to_string(k) + "].look_path");
+            if (!in.get(file.look_paths[k])) return false;
+            bytes.pop();
+        }
         std::vector<render::RenderDesc*> looks;
         for (const auto& look : table) looks.push_back(look.get());
         get_look_meshes(in, looks);

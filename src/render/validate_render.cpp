@@ -175,7 +175,7 @@ std::vector<Problem> validate(const RenderDesc& desc, const std::string& prefix)
     if (desc.shape == ParticleShape::quad && desc.texture.kind == TextureDesc::Kind::png && desc.texture.path.empty()) {
         c.fail("texture.path", "must name a PNG file", "\"\"");
     }
-    if (desc.shape == ParticleShape::quad) check_flipbook(c, desc.texture.flipbook);
+    check_flipbook(c, desc.texture.flipbook);  // whatever the shape, as the schema states it
     c.positive("soft.distance", desc.soft.distance);
     if (desc.shape == ParticleShape::mesh) check_mesh(c, desc.mesh);
     check_light(c, desc.light);

@@ -126,7 +126,8 @@ TEST(LookMeshes, BinaryScenesStoreEachMeshOnce) {
         look->shape = render::ParticleShape::mesh;
         look->mesh.path = "crate.obj";
         look->mesh.fit_to_unit = k != 1;
-        if (k < 2) look->mesh.geometry = crate.mesh;  // the third stores a path only
+        if (k < 2) look->mesh.geometry = crate.mesh;                 // the third stores a path only
+        if (k == 2) look->mesh.normals = render::MeshNormals::flat;  // and is no copy of the first
         file.looks.push_back(look);
     }
     const std::string once = encode_scene(file);
