@@ -315,6 +315,7 @@ bool read_render_settings(BinaryReader& in, SceneFile& file) {
             bytes.pop();
         }
         std::vector<render::RenderDesc*> looks;
+        looks.reserve(table.size());
         for (const auto& look : table) looks.push_back(look.get());
         get_look_meshes(in, looks);
     }

@@ -33,8 +33,8 @@ void LightBuffer::fill(Store& store, GLenum format, const void* data, std::size_
 
 void LightBuffer::create() {
     make(lights_, GL_RGBA32F, kMaxLights * sizeof(Light));
-    make(tiles_, GL_RG32I, 4096 * 2 * sizeof(std::int32_t));
-    make(index_, GL_R32I, 4096 * sizeof(std::int32_t));
+    make(tiles_, GL_RG32I, std::size_t{4096} * 2 * sizeof(std::int32_t));
+    make(index_, GL_R32I, std::size_t{4096} * sizeof(std::int32_t));
 }
 
 void LightBuffer::upload(const LightList& lights, const glm::mat4& view_proj, int width, int height) {

@@ -78,7 +78,8 @@ void LightTiles::build(const LightList& lights, const glm::mat4& view_proj, int 
         for (int y = r[1]; y <= r[3]; ++y) {
             for (int x = r[0]; x <= r[2]; ++x) {
                 std::int32_t* range = &ranges[2 * (static_cast<std::size_t>(y) * columns + x)];
-                indices[static_cast<std::size_t>(range[0] + range[1]++)] = static_cast<std::int32_t>(i);
+                const auto at = static_cast<std::size_t>(range[0]) + static_cast<std::size_t>(range[1]++);
+                indices[at] = static_cast<std::int32_t>(i);
             }
         }
     }

@@ -20,6 +20,7 @@ add_executable(mote_scenes_tests
   two_hoppers_test.cpp
   trails_test.cpp
   falling_crates_test.cpp
+  campfire_test.cpp
 )
 target_link_libraries(mote_scenes_tests PRIVATE mote::io GTest::gtest_main)
 target_compile_definitions(mote_scenes_tests PRIVATE MOTE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
