@@ -116,15 +116,26 @@ void FrameTarget::copy_depth(RenderStats& stats) {
 }
 
 void FrameTarget::finish(GLuint framebuffer, const OutputDesc& output, RenderStats& stats) {
+    GLuint source_framebuffer = frame_.get();
     GLuint source = color_.get();
     if (samples_ > 1) {
         glBindFramebuffer(GL_READ_FRAMEBUFFER, frame_.get());
         glBindFramebuffer(GL_DRAW_FRAMEBUFFER, resolve_.get());
         glBlitFramebuffer(0, 0, width_, height_, 0, 0, width_, height_, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+        source_framebuffer = resolve_.get();
         source = resolved_color_.get();
     }
-    // The shader encodes; a host's sRGB-capable framebuffer must not again.
+    // With GL_FRAMEBUFFER_SRGB off a blit copies the stored values as they
+    // are: an sRGB frame's are already encoded, a linear frame's are linear.
+    // Only HDR needs the shader (the tone map), and the shader encodes itself.
     glDisable(GL_FRAMEBUFFER_SRGB);
+    if (!output.hdr) {
+        glBindFramebuffer(GL_READ_FRAMEBUFFER, source_framebuffer);
+        glBindFramebuffer(GL_DRAW_FRAMEBUFFER, framebuffer);
+        glBlitFramebuffer(0, 0, width_, height_, 0, 0, width_, height_, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+        glBindFramebuffer(GL_FRAMEBUFFER, framebuffer);
+        return;
+    }
     glBindFramebuffer(GL_FRAMEBUFFER, framebuffer);
     glViewport(0, 0, width_, height_);
     glDisable(GL_DEPTH_TEST);
@@ -135,7 +146,6 @@ void FrameTarget::finish(GLuint framebuffer, const OutputDesc& output, RenderSta
     glBindTexture(GL_TEXTURE_2D, source);
     glUniform1i(glGetUniformLocation(prog, "u_frame"), 0);
     glUniform1i(glGetUniformLocation(prog, "u_srgb"), output.srgb ? 1 : 0);
-    glUniform1i(glGetUniformLocation(prog, "u_hdr"), output.hdr ? 1 : 0);
     glUniform1i(glGetUniformLocation(prog, "u_tone_map"), static_cast<GLint>(output.tone_map));
     glUniform1f(glGetUniformLocation(prog, "u_exposure"), output.exposure);
     glBindVertexArray(empty_.get());

@@ -2,9 +2,10 @@
 // Where a frame is drawn before it reaches the host's framebuffer: a linear
 // colour target (sRGB-encoded 8 bits, half floats for HDR, or plain 8 bits
 // when the output is linear), multisampled when asked, and a depth buffer.
-// The output pass then writes it to the framebuffer the host had bound,
-// tone-mapped and sRGB-encoded by a shader, so the picture is right whether
-// or not the host's framebuffer is sRGB-capable. Soft particles read a copy
+// Finishing writes it to the framebuffer the host had bound: a blit for
+// 8-bit frames (their storage holds the encoded or linear values already),
+// a shader that tone-maps and encodes for HDR, so the picture is right
+// whether or not the host's framebuffer is sRGB-capable. Soft particles read a copy
 // of the depth drawn before them.
 
 #include <string>

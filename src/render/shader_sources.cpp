@@ -345,12 +345,12 @@ void main() {
 }
 )";
 
-// The frame in linear light to the host's framebuffer: exposure and a tone
-// map for HDR frames, then the sRGB transfer curve (IEC 61966-2-1).
+// An HDR frame in linear light to the host's framebuffer: exposure and a
+// tone map, then the sRGB transfer curve (IEC 61966-2-1). (Other frames
+// are copied by a blit: their storage already holds what is written.)
 const char* const output_fragment = R"(#version 330 core
 uniform sampler2D u_frame;
 uniform bool u_srgb;
-uniform bool u_hdr;
 uniform int u_tone_map;  // 0 clamp, 1 reinhard, 2 aces
 uniform float u_exposure;
 out vec4 frag;
@@ -361,12 +361,9 @@ vec3 srgb(vec3 c) {
     return mix(c * 12.92, 1.055 * pow(c, vec3(1.0 / 2.4)) - 0.055, step(vec3(0.0031308), c));
 }
 void main() {
-    vec3 c = max(texelFetch(u_frame, ivec2(gl_FragCoord.xy), 0).rgb, vec3(0.0));
-    if (u_hdr) {
-        c *= u_exposure;
-        if (u_tone_map == 1) c = c / (1.0 + c);
-        else if (u_tone_map == 2) c = aces(c);
-    }
+    vec3 c = max(texelFetch(u_frame, ivec2(gl_FragCoord.xy), 0).rgb, vec3(0.0)) * u_exposure;
+    if (u_tone_map == 1) c = c / (1.0 + c);
+    else if (u_tone_map == 2) c = aces(c);
     c = clamp(c, 0.0, 1.0);
     frag = vec4(u_srgb ? srgb(c) : c, 1.0);
 }

@@ -84,7 +84,7 @@ TEST(FrameCost, OneUploadAndOneDrawPerEmitterAndNoAllocationWhenWarm) {
     EXPECT_EQ(s.particle_draws, 2u);
     EXPECT_EQ(s.uploads, 2u);
     EXPECT_EQ(s.instances, 4000u);
-    EXPECT_EQ(s.draw_calls, 5u);  // ground, two emitters, debug lines, the output pass
+    EXPECT_EQ(s.draw_calls, 4u);  // ground, two emitters, debug lines (the output is a blit)
     EXPECT_EQ(s.buffer_growths, growths);
     EXPECT_EQ(allocations.load(), 0);
     if (!MOTE_COUNT_ALLOCATIONS) std::cout << "[ note     ] allocations not counted under AddressSanitizer\n";
