@@ -127,9 +127,13 @@ void FrameTarget::finish(GLuint framebuffer, const OutputDesc& output, RenderSta
     }
     // With GL_FRAMEBUFFER_SRGB off a blit copies the stored values as they
     // are: an sRGB frame's are already encoded, a linear frame's are linear.
-    // Only HDR needs the shader (the tone map), and the shader encodes itself.
+    // HDR needs the shader (the tone map), which encodes itself, and so does
+    // a multisampled host framebuffer, which a blit cannot write into.
     glDisable(GL_FRAMEBUFFER_SRGB);
-    if (!output.hdr) {
+    glBindFramebuffer(GL_DRAW_FRAMEBUFFER, framebuffer);
+    GLint host_samples = 0;
+    glGetIntegerv(GL_SAMPLE_BUFFERS, &host_samples);
+    if (!output.hdr && host_samples == 0) {
         glBindFramebuffer(GL_READ_FRAMEBUFFER, source_framebuffer);
         glBindFramebuffer(GL_DRAW_FRAMEBUFFER, framebuffer);
         glBlitFramebuffer(0, 0, width_, height_, 0, 0, width_, height_, GL_COLOR_BUFFER_BIT, GL_NEAREST);
@@ -146,8 +150,8 @@ void FrameTarget::finish(GLuint framebuffer, const OutputDesc& output, RenderSta
     glBindTexture(GL_TEXTURE_2D, source);
     glUniform1i(glGetUniformLocation(prog, "u_frame"), 0);
     glUniform1i(glGetUniformLocation(prog, "u_srgb"), output.srgb ? 1 : 0);
-    glUniform1i(glGetUniformLocation(prog, "u_tone_map"), static_cast<GLint>(output.tone_map));
-    glUniform1f(glGetUniformLocation(prog, "u_exposure"), output.exposure);
+    glUniform1i(glGetUniformLocation(prog, "u_tone_map"), output.hdr ? static_cast<GLint>(output.tone_map) : 0);
+    glUniform1f(glGetUniformLocation(prog, "u_exposure"), output.hdr ? output.exposure : 1.0f);
     glBindVertexArray(empty_.get());
     glDrawArrays(GL_TRIANGLES, 0, 3);
     ++stats.draw_calls;

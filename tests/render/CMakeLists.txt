@@ -20,7 +20,8 @@ add_executable(mote_render_tests
   render_mesh_test.cpp
   mesh_pixels_test.cpp
 )
-target_link_libraries(mote_render_tests PRIVATE mote::render GTest::gtest_main)
+# libepoxy for the tests that play a host with a framebuffer of its own.
+target_link_libraries(mote_render_tests PRIVATE mote::render epoxy GTest::gtest_main)
 target_include_directories(mote_render_tests PRIVATE ${PROJECT_SOURCE_DIR}/src/render)
 target_compile_definitions(mote_render_tests PRIVATE
   MOTE_RENDER_REFERENCE_DIR="${PROJECT_SOURCE_DIR}/tests/data/render")

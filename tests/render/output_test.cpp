@@ -4,6 +4,7 @@
 #include <cmath>
 #include <vector>
 
+#include <epoxy/gl.h>
 #include <gtest/gtest.h>
 
 #include "reference_support.hpp"
@@ -143,6 +144,54 @@ TEST(Output, MultisampledFramesResolveBeforeTheCurve) {
     const std::vector<EmitterDraw> draws = {{p.view(), &look}};
     const Image image = r->render(view, draws);
     EXPECT_NEAR(pixel_at(image, view.camera, {0.0f, 0.0f, 0.0f}).r, channel(0.25f), 1);
+}
+
+// A host whose framebuffer is multisampled (a window made with samples)
+// cannot be blitted into: the frame is written by the output shader, with
+// the same colours.
+TEST(Output, AMultisampledHostFramebufferGetsTheSameColours) {
+    const Gradient g;
+    const ViewDesc view = empty_view();
+    const Image expected = draw(view, g.draws());  // also makes the test context current
+    const std::uint32_t blitted_draws = test::renderer().renderer().stats().draw_calls;
+    const int n = test::kSize;
+    GLuint color = 0, host = 0, resolved_color = 0, resolved = 0;
+    glGenRenderbuffers(1, &color);
+    glBindRenderbuffer(GL_RENDERBUFFER, color);
+    glRenderbufferStorageMultisample(GL_RENDERBUFFER, 4, GL_RGBA8, n, n);
+    glGenFramebuffers(1, &host);
+    glBindFramebuffer(GL_FRAMEBUFFER, host);
+    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, color);
+    ASSERT_EQ(glCheckFramebufferStatus(GL_FRAMEBUFFER), static_cast<GLenum>(GL_FRAMEBUFFER_COMPLETE));
+    const std::vector<EmitterDraw> draws = g.draws();
+    test::renderer().renderer().draw(view, draws, n, n);
+    EXPECT_EQ(test::renderer().renderer().stats().draw_calls, blitted_draws + 1);  // the output shader
+    // Resolve and read back, rows bottom first.
+    glGenRenderbuffers(1, &resolved_color);
+    glBindRenderbuffer(GL_RENDERBUFFER, resolved_color);
+    glRenderbufferStorage(GL_RENDERBUFFER, GL_RGBA8, n, n);
+    glGenFramebuffers(1, &resolved);
+    glBindFramebuffer(GL_FRAMEBUFFER, resolved);
+    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, resolved_color);
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, host);
+    glBindFramebuffer(GL_DRAW_FRAMEBUFFER, resolved);
+    glBlitFramebuffer(0, 0, n, n, 0, 0, n, n, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, resolved);
+    std::vector<std::uint8_t> pixels(static_cast<std::size_t>(n) * n * 4);
+    glPixelStorei(GL_PACK_ALIGNMENT, 1);
+    glReadPixels(0, 0, n, n, GL_RGBA, GL_UNSIGNED_BYTE, pixels.data());
+    glBindFramebuffer(GL_FRAMEBUFFER, 0);
+    glDeleteFramebuffers(1, &host);
+    glDeleteFramebuffers(1, &resolved);
+    glDeleteRenderbuffers(1, &color);
+    glDeleteRenderbuffers(1, &resolved_color);
+    for (int k = 0; k < Gradient::kSteps; ++k) {
+        const vec3 px = project_to_pixel(view.camera, Gradient::position(k), n, n);
+        const int x = static_cast<int>(px.x), y = n - 1 - static_cast<int>(px.y);
+        const int got = pixels[(static_cast<std::size_t>(y) * n + static_cast<std::size_t>(x)) * 4];
+        EXPECT_NEAR(got, channel(g.levels[k]), 1) << "level " << g.levels[k];
+        EXPECT_NEAR(got, pixel_at(expected, view.camera, Gradient::position(k)).r, 1) << "level " << g.levels[k];
+    }
 }
 
 }  // namespace
