@@ -155,8 +155,9 @@ void LookPreviews::flipbook(const render::RenderDesc& look, float age, float lif
     const render::FlipbookFrame frame = render::flipbook_frame(
         f, life, lifetime > 0.0f ? std::fmod(age, lifetime) : age, speed, static_cast<std::uint32_t>(age));
     auto outline = [&](std::uint32_t index, ImU32 color) {
-        const float x = origin.x + cw * static_cast<float>(index % columns);
-        const float y = origin.y + ch * static_cast<float>(index / columns);
+        const std::uint32_t column = index % columns, row = index / columns;  // a whole row
+        const float x = origin.x + cw * static_cast<float>(column);
+        const float y = origin.y + ch * static_cast<float>(row);
         draw->AddRect(ImVec2{x, y}, ImVec2{x + cw, y + ch}, color, 0.0f, 0, 2.0f);
     };
     if (frame.blend > 0.0f) {
