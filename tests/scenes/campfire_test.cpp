@@ -12,15 +12,6 @@
 namespace mote::scenes_test {
 namespace {
 
-const render::RenderDesc& look_of(const SceneRun& run, std::string_view name) {
-    const auto& emitters = run.scene().emitters;
-    for (std::size_t k = 0; k < emitters.size(); ++k) {
-        if (emitters[k].name == name) return *run.file().looks[k];
-    }
-    ADD_FAILURE() << "no emitter " << name;
-    std::abort();
-}
-
 TEST(CampfireScene, TheLooksAreWhatTheSceneSays) {
     const std::unique_ptr<SceneRun> run = SceneRun::load("campfire.scene.json");
     ASSERT_TRUE(run);
@@ -28,15 +19,15 @@ TEST(CampfireScene, TheLooksAreWhatTheSceneSays) {
     EXPECT_TRUE(view.output.srgb);
     EXPECT_TRUE(view.output.hdr);
     EXPECT_EQ(view.output.tone_map, render::ToneMap::aces);
-    const render::RenderDesc& smoke = look_of(*run, "smoke");
+    const render::RenderDesc& smoke = run->look("smoke");
     EXPECT_EQ(render::flipbook_frames(smoke.texture.flipbook), 16u);
     EXPECT_TRUE(smoke.texture.flipbook.blend);
     EXPECT_TRUE(smoke.soft.enabled);
-    EXPECT_TRUE(look_of(*run, "flames").soft.enabled);
+    EXPECT_TRUE(run->look("flames").soft.enabled);
     // Past 1: only HDR output keeps it from clipping.
-    EXPECT_GT(look_of(*run, "embers").color.gradient.keys[0].color.x, 1.0f);
-    EXPECT_EQ(look_of(*run, "embers").light.mode, render::LightMode::unique);
-    EXPECT_EQ(look_of(*run, "embers").trail.mode, render::TrailMode::trail);
+    EXPECT_GT(run->look("embers").color.gradient.keys[0].color.x, 1.0f);
+    EXPECT_EQ(run->look("embers").light.mode, render::LightMode::unique);
+    EXPECT_EQ(run->look("embers").trail.mode, render::TrailMode::trail);
 }
 
 // Smoke lives 3 to 4 s and plays its 16 frames once: a particle's frame is
@@ -45,7 +36,7 @@ TEST(CampfireScene, TheLooksAreWhatTheSceneSays) {
 TEST(CampfireScene, SmokeRisesThroughItsFramesAndEmbersStayAboveTheGround) {
     const std::unique_ptr<SceneRun> run = SceneRun::load("campfire.scene.json");
     ASSERT_TRUE(run);
-    const render::RenderDesc& smoke = look_of(*run, "smoke");
+    const render::RenderDesc& smoke = run->look("smoke");
     while (run->frame() < 360) {
         run->step();
         const ParticleView embers = run->particles("embers");

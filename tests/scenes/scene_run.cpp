@@ -1,6 +1,7 @@
 #include "scene_run.hpp"
 
 #include <cmath>
+#include <cstdlib>
 
 #include <gtest/gtest.h>
 
@@ -28,6 +29,15 @@ const SceneEmitter& SceneRun::emitter(std::string_view name) const {
     }
     ADD_FAILURE() << "no emitter named " << name;
     return file_.scene.emitters.front();
+}
+
+const render::RenderDesc& SceneRun::look(std::string_view name) const {
+    for (std::size_t k = 0; k < file_.scene.emitters.size(); ++k) {
+        if (file_.scene.emitters[k].name == name && k < file_.looks.size() && file_.looks[k] != nullptr)
+            return *file_.looks[k];
+    }
+    ADD_FAILURE() << "no emitter named " << name << " with a look";
+    std::abort();
 }
 
 EmitterId SceneRun::id(std::string_view name) const {

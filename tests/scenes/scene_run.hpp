@@ -30,6 +30,9 @@ public:
     /// The instance of the scene's emitter named `name`; fails the test if none.
     EmitterId id(std::string_view name) const;
     const SceneEmitter& emitter(std::string_view name) const;
+    /// The look of the emitter named `name`; fails the test (and aborts) if
+    /// there is no such emitter or it has no look.
+    const render::RenderDesc& look(std::string_view name) const;
     const EmitterStats& stats(std::string_view name) const { return built_.world.stats(id(name)); }
     ParticleView particles(std::string_view name) const { return built_.world.particles(id(name)); }
 

@@ -16,19 +16,10 @@
 namespace mote::scenes_test {
 namespace {
 
-const render::RenderDesc& look_of(const SceneRun& run, std::string_view name) {
-    const auto& emitters = run.scene().emitters;
-    for (std::size_t k = 0; k < emitters.size(); ++k) {
-        if (emitters[k].name == name) return *run.file().looks[k];
-    }
-    ADD_FAILURE() << "no emitter " << name;
-    std::abort();
-}
-
 TEST(TrailsScene, TheCometsTrailLiesOnTheParentsCircleBehindIt) {
     const std::unique_ptr<SceneRun> run = SceneRun::load("trails.scene.json");
     ASSERT_TRUE(run);
-    const render::RenderDesc& look = look_of(*run, "comet");
+    const render::RenderDesc& look = run->look("comet");
     ASSERT_EQ(look.trail.mode, render::TrailMode::trail);
     const ParentMotion& motion = run->emitter("comet").motion;
     render::TrailHistory history;
@@ -61,8 +52,8 @@ TEST(TrailsScene, TheCometsTrailLiesOnTheParentsCircleBehindIt) {
 TEST(TrailsScene, SparksTrailsStayShortAndTheRibbonIsOneStrip) {
     const std::unique_ptr<SceneRun> run = SceneRun::load("trails.scene.json");
     ASSERT_TRUE(run);
-    const render::RenderDesc& sparks = look_of(*run, "sparks");
-    const render::RenderDesc& ribbon = look_of(*run, "ribbon");
+    const render::RenderDesc& sparks = run->look("sparks");
+    const render::RenderDesc& ribbon = run->look("ribbon");
     ASSERT_EQ(ribbon.trail.mode, render::TrailMode::ribbon);
     render::TrailHistory history;
     while (run->frame() < 120) {
