@@ -19,6 +19,7 @@ add_library(mote_io
   loading.cpp
   look_file.cpp
   look_ref.cpp
+  mesh_soup.cpp
   mesh_file.cpp
   render_mesh_file.cpp
   look_mesh_io.cpp
