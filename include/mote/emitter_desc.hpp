@@ -5,10 +5,15 @@
 /// Units: metres, seconds, kilograms; angles in radians (files use degrees).
 
 #include <cstdint>
+#include <memory>
+#include <string>
 #include <vector>
 
+#include "mote/curve.hpp"
 #include "mote/event_settings.hpp"
+#include "mote/force_field.hpp"
 #include "mote/math.hpp"
+#include "mote/spawn_mesh.hpp"
 #include "mote/value.hpp"
 
 namespace mote {
@@ -45,6 +50,9 @@ struct Playback {
     float start_delay = 0.0f;      ///< emitter time before the first spawn after play (unit: s, >= 0)
     float time_multiplier = 1.0f;  ///< scales the emitter's clock (0 .. kMaxTimeMultiplier)
     bool start_on_play = true;     ///< World::play() starts this instance
+    /// Start as if one whole cycle (duration) had already run: play()
+    /// simulates it in steps of kPrewarmStep (version 7).
+    bool prewarm = false;
     bool operator==(const Playback&) const = default;
 };
 
@@ -71,6 +79,26 @@ struct SpawnInterval {
     bool operator==(const SpawnInterval&) const = default;
 };
 
+/// The step prewarm simulates its cycle in (unit: s): a 60 Hz game's frame.
+inline constexpr float kPrewarmStep = 1.0f / 60.0f;
+/// The most bursts an emitter's list may hold (validate() enforces it).
+inline constexpr std::uint32_t kMaxBursts = 32;
+
+/// One entry of Spawning::bursts (Unity's burst list): at `time` into each
+/// emission cycle, then `cycles - 1` more times `interval` apart, spawn a
+/// count drawn in [count_min, count_max], each shot happening with
+/// `probability`. The draws are counter-based on (burst, cycle, shot), so a
+/// shot is the same however the time was cut into updates.
+struct Burst {
+    float time = 0.0f;             ///< into the cycle (unit: s, >= 0)
+    std::uint32_t count_min = 10;  ///< (<= kMaxParticlesLimit)
+    std::uint32_t count_max = 10;  ///< (>= count_min)
+    std::uint32_t cycles = 1;      ///< shots per emission cycle (0: repeat until the cycle ends)
+    float interval = 1.0f;         ///< between shots (unit: s, > 0 when cycles != 1)
+    float probability = 1.0f;      ///< the chance each shot fires (0 .. 1)
+    bool operator==(const Burst&) const = default;
+};
+
 struct Spawning {
     std::uint32_t max_particles = 10'000;  ///< live particles at most (1 .. kMaxParticlesLimit)
     SpawnMode mode = SpawnMode::flow;
@@ -78,6 +106,12 @@ struct Spawning {
     float burst_period = 1.0f;  ///< burst: time between shots (unit: s, > 0)
     float rate = 10.0f;         ///< flow: particles per second (>= 0)
     SpawnInterval interval;
+    /// Version 7. Particles per metre the emitter moves (its transform's
+    /// position, world space), spread along the path it moved this update,
+    /// on top of the mode's; fractions carried over (>= 0; 0: off).
+    float rate_over_distance = 0.0f;
+    /// Version 7. Shots on top of the mode's, at their times in each cycle (at most kMaxBursts).
+    std::vector<Burst> bursts{};
     bool operator==(const Spawning&) const = default;
 };
 
@@ -97,6 +131,29 @@ enum class ShapeType : std::uint8_t {
     sphere,         ///< anywhere inside the ball of `radius`
     hollow_sphere,  ///< a shell from `radius - thickness` to `radius`
     box,            ///< anywhere inside a box of `box_size`
+    // Version 7:
+    cone,  ///< a cone along +y of the shape's orientation: `radius` at its base, opening by `cone_angle` over
+           ///< `cone_length`
+    line,  ///< a segment of `line_length` along the shape's x axis, centred on its position
+    mesh,  ///< a triangle mesh (`mesh`), sampled by area on its surface, or inside it for volume
+};
+
+/// Which part of the shape particles start on (version 7; Unity's "emit from").
+enum class EmitFrom : std::uint8_t {
+    volume,   ///< anywhere inside (a disc's area, a line's length, a mesh's inside)
+    surface,  ///< on its surface: a sphere's shell, a box's faces, a cone's side, a disc's rim
+    edge,     ///< on its edges: a box's twelve edges, a disc's or cone base's rim, a mesh's triangle edges
+};
+
+/// A mesh spawn shape's triangles (ShapeType::mesh), in the shape's frame.
+struct MeshShape {
+    /// The file (OBJ, PLY, glTF 2), relative to the folder of the file naming
+    /// it; io reads it into `geometry`. Empty when geometry was given directly.
+    std::string path;
+    std::shared_ptr<const SpawnMesh> geometry;
+    float scale = 1.0f;  ///< multiplies the file's coordinates (> 0)
+    /// Equal paths and scales, and geometry that is the same object or has the same content.
+    bool operator==(const MeshShape& other) const;
 };
 
 /// Where new particles appear, relative to the emitter's transform.
@@ -109,6 +166,12 @@ struct SpawnShape {
     float ring_width = 0.2f;                   ///< ring: band width (unit: m, 0 .. 2 radius)
     float thickness = 0.2f;                    ///< hollow sphere: shell thickness (unit: m, 0 .. radius)
     vec3 box_size{1.0f};                       ///< box: full edge lengths (unit: m, each >= 0)
+    // Version 7:
+    EmitFrom emit_from = EmitFrom::volume;  ///< the part of the shape sampled
+    float cone_angle = 0.4363323f;          ///< cone: half-angle of its opening (unit: rad, 0 .. 90 degrees exclusive)
+    float cone_length = 1.0f;               ///< cone: height of its volume (unit: m, >= 0; 0: its base only)
+    float line_length = 1.0f;               ///< line: (unit: m, >= 0)
+    MeshShape mesh{};                       ///< mesh: the triangles
     bool operator==(const SpawnShape&) const = default;
 };
 
@@ -118,18 +181,59 @@ struct InitialVelocity {
         none,      ///< starts at rest (before inherited velocity)
         fixed,     ///< `fixed`
         per_axis,  ///< `per_axis`: x, y, z each fixed or random
+        /// Version 7: `speed` along the shape's direction at the spawn point
+        /// (its surface normal; a cone's side line; +y of a point or a line).
+        along_shape,
     };
     Mode mode = Mode::fixed;
     vec3 fixed{0.0f, 2.0f, 0.0f};  ///< (unit: m/s)
     Vec3Value per_axis{FloatValue::random(-1.0f, 1.0f), FloatValue::fixed(2.0f),
                        FloatValue::random(-1.0f, 1.0f)};  ///< (unit: m/s)
+    // Version 7:
+    FloatValue speed = FloatValue::fixed(2.0f);  ///< along_shape (unit: m/s, finite)
+    /// Blends the direction towards a random one (Unity's "randomize direction"): 0 keeps it, 1 is fully random (0 ..
+    /// 1).
+    float randomize = 0.0f;
+    /// Blends the direction towards the one from the shape's centre (Unity's "spherize direction") (0 .. 1).
+    float spherize = 0.0f;
     bool operator==(const InitialVelocity&) const = default;
+};
+
+/// A particle's spin (version 7): an angle stored per particle only when
+/// enabled. Billboards turn in the screen's plane, meshes about the look's
+/// spin axis (RenderDesc's orientation).
+struct Rotation {
+    bool enabled = false;
+    FloatValue angle = FloatValue::fixed(0.0f);             ///< at birth (unit: rad; files: degrees)
+    FloatValue angular_velocity = FloatValue::fixed(0.0f);  ///< at birth (unit: rad/s; files: degrees/s)
+    Curve over_lifetime{};  ///< multiplies the angular velocity over age / lifetime (finite values); empty: 1
+    bool operator==(const Rotation&) const = default;
+};
+
+/// A size multiplier per particle (version 7), times the look's scale; stored only when enabled.
+struct InitialSize {
+    bool enabled = false;
+    FloatValue value = FloatValue::fixed(1.0f);  ///< (> 0)
+    bool operator==(const InitialSize&) const = default;
+};
+
+/// A colour tint per particle (version 7), times the look's colour and
+/// opacity: between `min` and `max` by one uniform draw (Unity's "random
+/// between two colours"); stored only when enabled.
+struct InitialColor {
+    bool enabled = false;
+    vec4 min{1.0f};  ///< linear RGBA (each 0 .. 1)
+    vec4 max{1.0f};  ///< linear RGBA (each 0 .. 1)
+    bool operator==(const InitialColor&) const = default;
 };
 
 struct Instantiation {
     Lifetime lifetime;
     SpawnShape shape;
     InitialVelocity velocity;
+    Rotation rotation{};   ///< version 7
+    InitialSize size{};    ///< version 7
+    InitialColor color{};  ///< version 7
     bool operator==(const Instantiation&) const = default;
 };
 
@@ -147,11 +251,52 @@ struct Space {
 
 enum class ForceMode : std::uint8_t { none, gravity, wind, gravity_and_wind };
 
-/// Constant accelerations: they move every particle the same, whatever its mass.
+/// Air resistance (version 7): a = -(linear + quadratic |v|) v. With
+/// `by_radius` both are per unit of cross-section over mass, pi r^2 / m (the
+/// collider's radius and mass), so big light particles slow the most.
+struct Drag {
+    float linear = 0.0f;     ///< (unit: 1/s, >= 0; by_radius: kg/(m^2 s))
+    float quadratic = 0.0f;  ///< (unit: 1/m, >= 0; by_radius: kg/m^3)
+    bool by_radius = false;
+    bool operator==(const Drag&) const = default;
+};
+
+/// Velocity over lifetime (version 7; Unity's module): added to the motion,
+/// not to the stored velocity, so it steers without accumulating.
+/// position += (v * speed_modifier(t) + linear * linear_curve(t)) dt, t = age / lifetime.
+struct VelocityOverLifetime {
+    bool enabled = false;
+    vec3 linear{0.0f};       ///< (unit: m/s, finite)
+    Curve linear_curve{};    ///< multiplies `linear` (finite values); empty: 1
+    bool local = false;      ///< `linear` in the emitter's frame instead of the world's
+    Curve speed_modifier{};  ///< multiplies the particle's own velocity in the motion (finite values); empty: 1
+    bool operator==(const VelocityOverLifetime&) const = default;
+};
+
+/// Limit velocity over lifetime (version 7): speeds above speed x
+/// over_lifetime(t) lose `dampen` of the excess each 1/60 s (the same decay
+/// at any step: 1 - (1 - dampen)^(60 dt)); dampen 1 clamps at once.
+struct LimitVelocity {
+    bool enabled = false;
+    float speed = 5.0f;     ///< (unit: m/s, >= 0)
+    Curve over_lifetime{};  ///< multiplies `speed` (values >= 0); empty: 1
+    float dampen = 1.0f;    ///< (0 .. 1)
+    bool operator==(const LimitVelocity&) const = default;
+};
+
+/// Accelerations: they move every particle the same, whatever its mass.
 struct Forces {
     ForceMode mode = ForceMode::gravity;
-    float gravity = 9.81f;  ///< magnitude along world -y (unit: m/s^2, finite)
+    float gravity = 9.81f;  ///< magnitude (unit: m/s^2, finite)
     vec3 wind{0.0f};        ///< (unit: m/s^2, finite)
+    // Version 7:
+    vec3 gravity_direction{0.0f, -1.0f, 0.0f};  ///< world space (finite, non-zero, normalised on use)
+    float gravity_scale = 1.0f;                 ///< multiplies gravity (finite)
+    Drag drag{};
+    std::vector<ForceFieldDesc> fields{};     ///< the emitter's own fields, in its frame (at most kMaxEmitterFields)
+    std::uint32_t field_mask = 0xffff'ffffu;  ///< world force fields felt: bit k selects layer k
+    VelocityOverLifetime velocity_over_lifetime{};
+    LimitVelocity limit_velocity{};
     bool operator==(const Forces&) const = default;
 };
 

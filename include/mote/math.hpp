@@ -8,10 +8,12 @@
 #include <glm/ext/quaternion_geometric.hpp>
 #include <glm/gtc/quaternion.hpp>
 #include <glm/vec3.hpp>
+#include <glm/vec4.hpp>
 
 namespace mote {
 
 using vec3 = glm::vec3;
+using vec4 = glm::vec4;
 using quat = glm::quat;
 
 /// An axis-aligned box. Empty when min > max on any axis.

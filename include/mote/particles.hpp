@@ -30,7 +30,13 @@ struct ParticleView {
     FloatColumn lifetime;               ///< (unit: s); +infinity when infinite
     FloatColumn radius;                 ///< collider radius, 0 for points and colliderless (unit: m)
     std::span<const std::uint32_t> id;  ///< spawn index in the emitter's stream, unique until 2^32 spawns
-    double time = 0.0;                  ///< the emitter's clock now (unit: s)
+    // Version 7, stored only while the emitter's Instantiation enables them:
+    FloatColumn rotation{};       ///< spin angle (unit: rad); constant 0 when rotation is off
+    FloatColumn scale{{}, 1.0f};  ///< size multiplier (Instantiation::size) of the look's scale; constant 1 when off
+    /// Colour tint, linear RGBA8 packed with red in the low byte; empty when
+    /// off (white). color_at() unpacks it.
+    std::span<const std::uint32_t> color{};
+    double time = 0.0;  ///< the emitter's clock now (unit: s)
     SimulationSpace space = SimulationSpace::global;
     Transform transform;  ///< the instance's transform
 
@@ -38,6 +44,11 @@ struct ParticleView {
     float age(std::size_t i) const { return static_cast<float>(time - static_cast<double>(birth_time[i])); }
     vec3 position(std::size_t i) const { return {x[i], y[i], z[i]}; }
     vec3 velocity(std::size_t i) const { return {vx[i], vy[i], vz[i]}; }
+    vec4 color_at(std::size_t i) const {
+        if (color.empty()) return vec4{1.0f};
+        const std::uint32_t c = color[i];
+        return vec4{float(c & 0xffu), float((c >> 8) & 0xffu), float((c >> 16) & 0xffu), float(c >> 24)} / 255.0f;
+    }
     /// The particle's position in the world, whatever the simulation space.
     vec3 world_position(std::size_t i) const {
         const vec3 p = position(i);

@@ -76,6 +76,8 @@ struct SceneEmitter {
     /// The file `emitter` came from, relative to the scene file, with '/'
     /// separators; empty when the emitter is stored inside the scene.
     std::string emitter_path;
+    /// Version 7: the emitters this one's particles spawn particles of (mote/sub_emitter.hpp).
+    std::vector<SceneSubEmitter> sub_emitters{};
 
     /// Compares the emitters by value, not by pointer.
     bool operator==(const SceneEmitter& other) const;
@@ -100,9 +102,10 @@ struct SceneCollider {
 
 struct SceneDesc {
     SceneWorld world;
-    std::vector<SceneEmitter> emitters;    ///< in creation order
-    std::vector<SceneCollider> colliders;  ///< in creation order: the order particles meet them in
-    std::vector<SceneVolume> volumes;      ///< kill and trigger volumes (mote/volume.hpp), in creation order
+    std::vector<SceneEmitter> emitters;         ///< in creation order
+    std::vector<SceneCollider> colliders;       ///< in creation order: the order particles meet them in
+    std::vector<SceneVolume> volumes;           ///< kill and trigger volumes (mote/volume.hpp), in creation order
+    std::vector<SceneForceField> force_fields;  ///< version 7: world force fields (mote/force_field.hpp)
     bool operator==(const SceneDesc&) const = default;
 };
 

@@ -5,22 +5,18 @@
 #include <vector>
 
 #include "mote/emitter_desc.hpp"
+#include "mote/problem.hpp"
 
 namespace mote {
-
-/// One rule a value breaks, e.g. path "physics.collider.radius.value",
-/// rule "must be > 0", value "-1".
-struct Problem {
-    std::string path;
-    std::string rule;
-    std::string value;
-    /// "physics.collider.radius.value: must be > 0, got -1"
-    std::string message() const;
-    bool operator==(const Problem&) const = default;
-};
 
 /// Every problem found in `desc`, in field order; empty when it is valid.
 /// `prefix` is put before every path (e.g. "emitter").
 std::vector<Problem> validate(const EmitterDesc& desc, const std::string& prefix = "");
+
+/// Problems of one curve or gradient (mote/curve.hpp): at most kMaxCurveKeys
+/// keys, finite, t non-decreasing, values within [lo, hi]. For the core's
+/// curves, the renderer's and the editor's curve widgets.
+std::vector<Problem> validate(const Curve& curve, float lo, float hi, const std::string& path);
+std::vector<Problem> validate(const Gradient& gradient, const std::string& path);
 
 }  // namespace mote

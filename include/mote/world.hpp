@@ -11,8 +11,10 @@
 #include "mote/emitter_desc.hpp"
 #include "mote/emitter_id.hpp"
 #include "mote/events.hpp"
+#include "mote/force_field.hpp"
 #include "mote/particles.hpp"
 #include "mote/stats.hpp"
+#include "mote/sub_emitter.hpp"
 #include "mote/validate.hpp"
 #include "mote/volume.hpp"
 #include "mote/world_state.hpp"
@@ -196,6 +198,30 @@ public:
     std::vector<Problem> set_volume_desc(VolumeId id, const VolumeDesc& desc);
     void set_volume_transform(VolumeId id, const Transform& transform);
     Transform volume_transform(VolumeId id) const;
+
+    // World force fields (mote/force_field.hpp), world_force_fields.cpp ---
+
+    /// Adds a force field at `transform`; an invalid desc or transform is
+    /// refused (null id, `problems` says why). Emitters feel it from the next
+    /// step on, those whose Forces::field_mask has its layer.
+    ForceFieldId create_force_field(const ForceFieldDesc& desc, const Transform& transform = {},
+                                    std::vector<Problem>* problems = nullptr);
+    void destroy_force_field(ForceFieldId id);
+    bool is_valid(ForceFieldId id) const;
+    std::vector<ForceFieldId> force_fields() const;  ///< in creation order
+    const ForceFieldDesc& force_field_desc(ForceFieldId id) const;
+    std::vector<Problem> set_force_field_desc(ForceFieldId id, const ForceFieldDesc& desc);
+    void set_force_field_transform(ForceFieldId id, const Transform& transform);
+    Transform force_field_transform(ForceFieldId id) const;
+
+    // Sub-emitters (mote/sub_emitter.hpp), world_sub_emitters.cpp ---------
+
+    /// Replaces `parent`'s links. Refused (problems returned, nothing
+    /// changed) for a stale id, a child that is not an instance of this
+    /// world, a link to itself or a cycle of links, invalid settings, or more
+    /// than kMaxSubEmitters links.
+    std::vector<Problem> set_sub_emitters(EmitterId parent, std::vector<SubEmitterLink> links);
+    std::span<const SubEmitterLink> sub_emitters(EmitterId parent) const;
 
     // Playback -------------------------------------------------------------
 

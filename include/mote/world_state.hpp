@@ -20,11 +20,22 @@ struct OptionalFloats {
     bool operator==(const OptionalFloats&) const = default;
 };
 
+/// The same for whole numbers (version 7's colour tint and sub-emitter counts).
+struct OptionalUints {
+    bool stored = false;
+    std::vector<std::uint32_t> values;
+    bool operator==(const OptionalUints&) const = default;
+};
+
 /// One emitter's particles, one vector per attribute, all of the same size.
 struct ParticleState {
     std::vector<float> x, y, z, vx, vy, vz, birth_time;
     std::vector<std::uint32_t> id;
     OptionalFloats lifetime, inv_mass, radius, restitution;
+    // Version 7:
+    OptionalFloats rotation{}, angular_velocity{}, size{};
+    OptionalUints color{};        ///< packed RGBA8, as ParticleView::color
+    OptionalUints sub_spawned{};  ///< children each particle has made (SubEmitterDesc::max_per_parent)
     bool operator==(const ParticleState&) const = default;
 };
 
@@ -37,6 +48,10 @@ struct EmitterState {
     PlaybackState state = PlaybackState::stopped;
     double clock = 0.0;
     double flow_carry = 0.0;
+    double distance_carry = 0.0;  ///< version 7: fraction of a particle owed by rate over distance
+    /// Version 7: where the emitter was at its last update, for rate over distance.
+    vec3 last_position{0.0f};
+    bool has_last_position = false;
     std::uint64_t next_spawn = 0;
     std::uint64_t total_spawned = 0;
     Transform transform;

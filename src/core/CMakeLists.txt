@@ -12,6 +12,8 @@ add_library(mote_core
   collider_geometry.cpp
   geometry_surfaces.cpp
   validate.cpp
+  validate_curve.cpp
+  validate_motion.cpp
   particle_pool.cpp
   emission.cpp
   spawn_shape.cpp

@@ -17,4 +17,10 @@ YawPitch yaw_pitch_from_plane_normal(vec3 normal) {
     return {yaw, pitch};
 }
 
+bool MeshShape::operator==(const MeshShape& other) const {
+    if (path != other.path || scale != other.scale) return false;
+    if (geometry == other.geometry) return true;
+    return geometry != nullptr && other.geometry != nullptr && *geometry == *other.geometry;
+}
+
 }  // namespace mote

@@ -38,7 +38,7 @@ bool SceneEmitter::operator==(const SceneEmitter& other) const {
     const bool same_emitter =
         emitter == other.emitter || (emitter != nullptr && other.emitter != nullptr && *emitter == *other.emitter);
     return same_emitter && name == other.name && transform == other.transform && velocity == other.velocity &&
-           motion == other.motion && emitter_path == other.emitter_path;
+           motion == other.motion && emitter_path == other.emitter_path && sub_emitters == other.sub_emitters;
 }
 
 WorldDesc to_world_desc(const SceneWorld& world, TaskSystem* tasks) {

@@ -13,7 +13,8 @@ namespace {
 
 vec3 sample_velocity(const InitialVelocity& v, std::uint64_t key, std::uint64_t index) {
     switch (v.mode) {
-        case InitialVelocity::Mode::none: return vec3{0.0f};
+        case InitialVelocity::Mode::none:
+        case InitialVelocity::Mode::along_shape: return vec3{0.0f};  // version 7: not yet
         case InitialVelocity::Mode::fixed: return v.fixed;
         case InitialVelocity::Mode::per_axis:
             return {v.per_axis.x.at(random_unit(key, index, RandomStream::velocity_x)),

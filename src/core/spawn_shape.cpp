@@ -59,6 +59,9 @@ vec3 sample_spawn_shape(const SpawnShape& shape, float a, float b, float c) {
             break;
         }
         case ShapeType::box: local = (vec3{a, b, c} - 0.5f) * shape.box_size; break;
+        case ShapeType::cone:  // version 7: sampled by the spawning work (not yet)
+        case ShapeType::line:
+        case ShapeType::mesh: break;
     }
     return shape.position + shape.orientation * local;
 }

@@ -15,6 +15,7 @@
 
 #include "event_log.hpp"
 #include "material_rules.hpp"
+#include "validate_motion.hpp"
 
 namespace mote {
 namespace {
@@ -126,6 +127,9 @@ void check_instantiation(Checker& c, const Instantiation& in) {
             c.positive("instantiation.shape.radius", s.radius);
             if (std::isfinite(s.radius)) c.in_range("instantiation.shape.thickness", s.thickness, 0.0f, s.radius);
             break;
+        case ShapeType::cone:
+        case ShapeType::line:
+        case ShapeType::mesh: break;  // validate_motion.cpp
         case ShapeType::box:
             if (std::isfinite(s.box_size.x) && std::isfinite(s.box_size.y) && std::isfinite(s.box_size.z) &&
                 !(s.box_size.x >= 0.0f && s.box_size.y >= 0.0f && s.box_size.z >= 0.0f)) {
@@ -158,7 +162,7 @@ void check_collision_group(Checker& c, const Collider& col, const Space& space) 
 
 void check_physics(Checker& c, const Physics& p, const Space& space) {
     c.finite("space.inherit_factor", space.inherit_factor);
-    c.finite("physics.forces.gravity", p.forces.gravity);
+    c.finite("physics.forces.gravity", p.forces.gravity);  // the rest of forces: validate_motion.cpp
     c.finite("physics.forces.wind", p.forces.wind);
 
     const Boundary& b = p.boundary;
@@ -209,6 +213,7 @@ std::vector<Problem> validate(const EmitterDesc& desc, const std::string& prefix
     check_instantiation(c, desc.instantiation);
     check_physics(c, desc.physics, desc.space);
     detail::check_events(c, desc.events);  // event_log.cpp
+    detail::check_motion(c, desc);         // validate_motion.cpp
     return c.take();
 }
 

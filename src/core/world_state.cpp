@@ -54,6 +54,7 @@ WorldState World::capture_state() const {
                        live(pool.vx, n),         live(pool.vy, n),     live(pool.vz, n),
                        live(pool.birth_time, n), live(pool.id, n),     live(pool.lifetime, n),
                        live(pool.inv_mass, n),   live(pool.radius, n), live(pool.restitution, n)};
+        // Version 7's columns (rotation, size, colour, sub-emitter counts) join once the pool holds them.
         state.emitters.push_back(std::move(e));
     }
     for (std::uint32_t index : w.colliders.order) {

@@ -47,6 +47,7 @@ public:
         out_.raw(v);
     }
     void put(vec3 v) { put(v.x), put(v.y), put(v.z); }
+    void put(vec4 v) { put(v.x), put(v.y), put(v.z), put(v.w); }
     void put(quat q) { put(q.w), put(q.x), put(q.y), put(q.z); }
     void put(const FloatValue& v) {
         put(v.mode);
@@ -135,6 +136,7 @@ public:
         return true;
     }
     bool get(vec3& v) { return get(v.x) && get(v.y) && get(v.z); }
+    bool get(vec4& v) { return get(v.x) && get(v.y) && get(v.z) && get(v.w); }
     bool get(quat& q) { return get(q.w) && get(q.x) && get(q.y) && get(q.z); }
     bool get(FloatValue& v) {
         in_.push(".mode");

@@ -24,6 +24,49 @@ namespace mote::io::detail {
 template <typename T, typename U>
 concept Like = std::same_as<std::remove_const_t<T>, U>;
 
+template <typename V, Like<CurveKey> T>
+void describe(V& v, T& k) {
+    v.field("t", k.t);
+    v.field("value", k.value);
+}
+
+template <typename V, Like<Curve> T>
+void describe(V& v, T& c) {
+    v.field("keys", c.keys);
+}
+
+template <typename V, Like<GradientKey> T>
+void describe(V& v, T& k) {
+    v.field("t", k.t);
+    v.field("color", k.color);
+}
+
+template <typename V, Like<Gradient> T>
+void describe(V& v, T& g) {
+    v.field("keys", g.keys);
+}
+
+/// A FloatValue of angles: radians in code, degrees in JSON files, as every angle.
+template <typename FV>
+struct AngleValue {
+    FV& value;  // FloatValue or const FloatValue
+};
+
+template <typename V, typename FV>
+void describe(V& v, const AngleValue<FV>& a) {  // the reference inside stays writable
+    v.field("mode", a.value.mode);
+    v.angle("value", a.value.value);
+    v.angle("min", a.value.min);
+    v.angle("max", a.value.max);
+}
+
+/// v.field(name, value) for a FloatValue of angles.
+template <typename V, typename FV>
+void angle_value(V& v, std::string_view name, FV& value) {
+    AngleValue<FV> a{value};
+    v.field(name, a);
+}
+
 template <typename V, Like<Playback> T>
 void describe(V& v, T& p) {
     v.field("loop", p.loop);
@@ -31,6 +74,7 @@ void describe(V& v, T& p) {
     v.field("start_delay", p.start_delay);
     v.field("time_multiplier", p.time_multiplier);
     v.field("start_on_play", p.start_on_play);
+    if (v.since(7)) v.field("prewarm", p.prewarm);  // version 7
 }
 
 template <typename V, Like<SpawnInterval> T>
@@ -42,6 +86,16 @@ void describe(V& v, T& i) {
     v.field("offset", i.offset);
 }
 
+template <typename V, Like<Burst> T>
+void describe(V& v, T& b) {
+    v.field("time", b.time);
+    v.field("count_min", b.count_min);
+    v.field("count_max", b.count_max);
+    v.field("cycles", b.cycles);
+    v.field("interval", b.interval);
+    v.field("probability", b.probability);
+}
+
 template <typename V, Like<Spawning> T>
 void describe(V& v, T& s) {
     v.field("max_particles", s.max_particles);
@@ -50,6 +104,10 @@ void describe(V& v, T& s) {
     v.field("burst_period", s.burst_period);
     v.field("rate", s.rate);
     v.field("interval", s.interval);
+    if (v.since(7)) {  // version 7: rate over distance, burst lists
+        v.field("rate_over_distance", s.rate_over_distance);
+        v.field("bursts", s.bursts);
+    }
 }
 
 template <typename V, Like<Lifetime> T>
@@ -58,6 +116,14 @@ void describe(V& v, T& l) {
     v.field("value", l.value);
     v.field("min", l.min);
     v.field("max", l.max);
+}
+
+/// A mesh spawn shape's file and scale; the binary formats also store its
+/// triangles (scene_binary.cpp), JSON files name the file only.
+template <typename V, Like<MeshShape> T>
+void describe(V& v, T& m) {
+    v.field("path", m.path);
+    v.field("scale", m.scale);
 }
 
 template <typename V, Like<SpawnShape> T>
@@ -70,6 +136,13 @@ void describe(V& v, T& s) {
     v.field("ring_width", s.ring_width);
     v.field("thickness", s.thickness);
     v.field("box_size", s.box_size);
+    if (v.since(7)) {  // version 7: cone, line and mesh, emit from
+        v.field("emit_from", s.emit_from);
+        v.angle("cone_angle", s.cone_angle);
+        v.field("cone_length", s.cone_length);
+        v.field("line_length", s.line_length);
+        v.field("mesh", s.mesh);
+    }
 }
 
 template <typename V, Like<Vec3Value> T>
@@ -84,6 +157,32 @@ void describe(V& v, T& i) {
     v.field("mode", i.mode);
     v.field("fixed", i.fixed);
     v.field("per_axis", i.per_axis);
+    if (v.since(7)) {  // version 7: along the shape, randomize and spherize
+        v.field("speed", i.speed);
+        v.field("randomize", i.randomize);
+        v.field("spherize", i.spherize);
+    }
+}
+
+template <typename V, Like<Rotation> T>
+void describe(V& v, T& r) {
+    v.field("enabled", r.enabled);
+    angle_value(v, "angle", r.angle);
+    angle_value(v, "angular_velocity", r.angular_velocity);
+    v.field("over_lifetime", r.over_lifetime);
+}
+
+template <typename V, Like<InitialSize> T>
+void describe(V& v, T& s) {
+    v.field("enabled", s.enabled);
+    v.field("value", s.value);
+}
+
+template <typename V, Like<InitialColor> T>
+void describe(V& v, T& c) {
+    v.field("enabled", c.enabled);
+    v.field("min", c.min);
+    v.field("max", c.max);
 }
 
 template <typename V, Like<Instantiation> T>
@@ -91,6 +190,11 @@ void describe(V& v, T& i) {
     v.field("lifetime", i.lifetime);
     v.field("shape", i.shape);
     v.field("velocity", i.velocity);
+    if (v.since(7)) {  // version 7: initial rotation, size and colour
+        v.field("rotation", i.rotation);
+        v.field("size", i.size);
+        v.field("color", i.color);
+    }
 }
 
 template <typename V, Like<Space> T>
@@ -100,11 +204,66 @@ void describe(V& v, T& s) {
     v.field("inherit_factor", s.inherit_factor);
 }
 
+template <typename V, Like<Drag> T>
+void describe(V& v, T& d) {
+    v.field("linear", d.linear);
+    v.field("quadratic", d.quadratic);
+    v.field("by_radius", d.by_radius);
+}
+
+template <typename V, Like<ForceFieldDesc> T>
+void describe(V& v, T& f) {
+    v.field("kind", f.kind);
+    v.field("strength", f.strength);
+    v.field("direction", f.direction);
+    v.field("axis_pull", f.axis_pull);
+    v.field("keep_orbit", f.keep_orbit);
+    v.field("inverse_square", f.inverse_square);
+    v.field("softening", f.softening);
+    v.field("frequency", f.frequency);
+    v.field("octaves", f.octaves);
+    v.field("scroll", f.scroll);
+    v.field("noise_seed", f.noise_seed);
+    v.field("volume", f.volume);
+    v.field("radius", f.radius);
+    v.field("half_height", f.half_height);
+    v.field("half_extents", f.half_extents);
+    v.field("falloff", f.falloff);
+    v.field("falloff_start", f.falloff_start);
+    v.field("layer", f.layer);
+}
+
+template <typename V, Like<VelocityOverLifetime> T>
+void describe(V& v, T& m) {
+    v.field("enabled", m.enabled);
+    v.field("linear", m.linear);
+    v.field("linear_curve", m.linear_curve);
+    v.field("local", m.local);
+    v.field("speed_modifier", m.speed_modifier);
+}
+
+template <typename V, Like<LimitVelocity> T>
+void describe(V& v, T& m) {
+    v.field("enabled", m.enabled);
+    v.field("speed", m.speed);
+    v.field("over_lifetime", m.over_lifetime);
+    v.field("dampen", m.dampen);
+}
+
 template <typename V, Like<Forces> T>
 void describe(V& v, T& f) {
     v.field("mode", f.mode);
     v.field("gravity", f.gravity);
     v.field("wind", f.wind);
+    if (v.since(7)) {  // version 7: motion authoring
+        v.field("gravity_direction", f.gravity_direction);
+        v.field("gravity_scale", f.gravity_scale);
+        v.field("drag", f.drag);
+        v.field("fields", f.fields);
+        v.field("field_mask", f.field_mask);
+        v.field("velocity_over_lifetime", f.velocity_over_lifetime);
+        v.field("limit_velocity", f.limit_velocity);
+    }
 }
 
 template <typename V, Like<Boundary> T>
@@ -255,6 +414,34 @@ void describe(V& v, T& d) {
     v.field("layer", d.layer);
 }
 
+/// A world force field of a scene (version 7).
+template <typename V, Like<SceneForceField> T>
+void describe(V& v, T& f) {
+    v.field("name", f.name);
+    v.field("transform", f.transform);
+    describe(v, f.field);
+}
+
+template <typename V, Like<SubEmitterDesc> T>
+void describe(V& v, T& s) {
+    v.field("trigger", s.trigger);
+    v.field("count_min", s.count_min);
+    v.field("count_max", s.count_max);
+    v.field("probability", s.probability);
+    v.field("inherit_velocity", s.inherit_velocity);
+    v.field("inherit_color", s.inherit_color);
+    v.field("inherit_size", s.inherit_size);
+    v.field("inherit_rotation", s.inherit_rotation);
+    v.field("max_per_parent", s.max_per_parent);
+}
+
+/// A scene emitter's link to a child (version 7): the child's name, then the settings.
+template <typename V, Like<SceneSubEmitter> T>
+void describe(V& v, T& s) {
+    v.field("emitter", s.emitter);
+    describe(v, s.settings);
+}
+
 template <typename V, Like<SceneVolume> T>
 void describe(V& v, T& s) {
     v.field("name", s.name);
@@ -270,6 +457,7 @@ void describe_placement(V& v, T& e) {
     v.field("transform", e.transform);
     v.field("velocity", e.velocity);
     v.field("motion", e.motion);
+    if (v.since(7)) v.field("sub_emitters", e.sub_emitters);  // version 7
 }
 
 }  // namespace mote::io::detail

@@ -12,28 +12,6 @@
 
 namespace mote::io::detail {
 
-template <typename V, Like<render::CurveKey> T>
-void describe(V& v, T& k) {
-    v.field("t", k.t);
-    v.field("value", k.value);
-}
-
-template <typename V, Like<render::Curve> T>
-void describe(V& v, T& c) {
-    v.field("keys", c.keys);
-}
-
-template <typename V, Like<render::GradientKey> T>
-void describe(V& v, T& k) {
-    v.field("t", k.t);
-    v.field("color", k.color);
-}
-
-template <typename V, Like<render::Gradient> T>
-void describe(V& v, T& g) {
-    v.field("keys", g.keys);
-}
-
 template <typename V, Like<render::DriverRange> T>
 void describe(V& v, T& r) {
     v.field("from", r.from);
@@ -45,6 +23,10 @@ void describe(V& v, T& o) {
     v.field("mode", o.mode);
     v.field("direction", o.direction);
     v.field("stretch", o.stretch);
+    if (v.since(7)) {  // version 7: spin
+        v.field("spin_axis", o.spin_axis);
+        v.field("random_spin_axis", o.random_spin_axis);
+    }
 }
 
 template <typename V, Like<render::SizeDesc> T>
@@ -52,6 +34,13 @@ void describe(V& v, T& s) {
     v.field("scale", s.scale);
     v.field("by_collider", s.by_collider);
     v.field("over_lifetime", s.over_lifetime);
+    if (v.since(7)) {  // version 7: per axis and by speed
+        v.field("over_lifetime_x", s.over_lifetime_x);
+        v.field("over_lifetime_y", s.over_lifetime_y);
+        v.field("over_lifetime_z", s.over_lifetime_z);
+        v.field("by_speed", s.by_speed);
+        v.field("speed_range", s.speed_range);
+    }
 }
 
 template <typename V, Like<render::ColorDesc> T>

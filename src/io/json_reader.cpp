@@ -166,6 +166,18 @@ bool JsonReader::read(const Json& node, const std::string& path, vec3& out) {
     return ok;
 }
 
+bool JsonReader::read(const Json& node, const std::string& path, vec4& out) {
+    if (!node.is_array() || node.size() != 4) {
+        type_error(node, path, "must be an array of 4 numbers");
+        return false;
+    }
+    vec4 v = out;
+    bool ok = true;
+    for (std::size_t k = 0; k < 4; ++k) ok = read(node[k], element_path(path, k), v[static_cast<int>(k)]) && ok;
+    if (ok) out = v;
+    return ok;
+}
+
 bool JsonReader::read(const Json& node, const std::string& path, quat& out) {
     if (!node.is_array() || node.size() != 3) {
         type_error(node, path, "must be an array of 3 angles in degrees (x, y, z)");

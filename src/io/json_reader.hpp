@@ -81,6 +81,7 @@ public:
     bool read(const Json& node, const std::string& path, std::optional<std::uint32_t>& out);
     bool read(const Json& node, const std::string& path, std::string& out);
     bool read(const Json& node, const std::string& path, vec3& out);
+    bool read(const Json& node, const std::string& path, vec4& out);
     bool read(const Json& node, const std::string& path, quat& out);  // Euler degrees
     bool read(const Json& node, const std::string& path, FloatValue& out);
     bool read(const Json& node, const std::string& path, std::vector<float>& out);

@@ -32,6 +32,7 @@ public:
     static Json to_json(const std::optional<std::uint32_t>& v) { return v ? Json(*v) : Json(nullptr); }
     static Json to_json(const std::string& v) { return v; }
     static Json to_json(vec3 v) { return Json::array({v.x, v.y, v.z}); }
+    static Json to_json(vec4 v) { return Json::array({v.x, v.y, v.z, v.w}); }
     static Json to_json(quat q) { return to_json(euler_degrees_from_quat(q)); }
     static Json to_json(const FloatValue& v) {
         Json j = Json::object();

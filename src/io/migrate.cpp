@@ -92,6 +92,13 @@ void light_5_to_6(Json& look) {
     }
 }
 
+// Version 7 added motion authoring: force fields and drag, velocity and its
+// limit over the lifetime, gravity's direction and scale, the cone, line and
+// mesh shapes, emit from, bursts, rate over distance, prewarm, initial
+// rotation, size and colour, sub-emitters, world force fields, and the look's
+// spin and per-axis size. Every default moves and draws as version 6 did.
+void version_6_to_7(Json&) {}
+
 void emitter_5_to_6(Json& root) {
     version_5_to_6(root);
     if (root.is_object() && root.contains("render")) light_5_to_6(root["render"]);
@@ -106,10 +113,18 @@ void scene_5_to_6(Json& root) {
     }
 }
 
-constexpr std::array<JsonMigration, 5> kEmitterSteps{
-    {{1, version_1_to_2}, {2, emitter_2_to_3}, {3, version_3_to_4}, {4, version_4_to_5}, {5, emitter_5_to_6}}};
-constexpr std::array<JsonMigration, 5> kSceneSteps{
-    {{1, version_1_to_2}, {2, scene_2_to_3}, {3, version_3_to_4}, {4, version_4_to_5}, {5, scene_5_to_6}}};
+constexpr std::array<JsonMigration, 6> kEmitterSteps{{{1, version_1_to_2},
+                                                      {2, emitter_2_to_3},
+                                                      {3, version_3_to_4},
+                                                      {4, version_4_to_5},
+                                                      {5, emitter_5_to_6},
+                                                      {6, version_6_to_7}}};
+constexpr std::array<JsonMigration, 6> kSceneSteps{{{1, version_1_to_2},
+                                                    {2, scene_2_to_3},
+                                                    {3, version_3_to_4},
+                                                    {4, version_4_to_5},
+                                                    {5, scene_5_to_6},
+                                                    {6, version_6_to_7}}};
 static_assert(kEmitterSteps.size() == kEmitterVersion - 1, "one emitter migration per older version");
 static_assert(kSceneSteps.size() == kSceneVersion - 1, "one scene migration per older version");
 

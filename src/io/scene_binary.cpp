@@ -98,6 +98,7 @@ void write_scene(BinaryWriter& out, const SceneDesc& scene, const DescTable& tab
     out.put(scene.colliders);  // version 2; their motion version 3
     if (out.since(3)) put_collider_geometry(out, scene.colliders);
     out.put(scene.volumes);  // version 3
+    if (out.since(7)) out.put(scene.force_fields);
 }
 
 bool resolve_index(BinaryReader& in, std::uint32_t index, const std::vector<std::shared_ptr<EmitterDesc>>& table,
@@ -206,6 +207,11 @@ bool read_scene(BinaryReader& in, SceneDesc& scene, std::vector<std::shared_ptr<
     if (in.since(2)) read_colliders(in, scene.colliders);
     if (in.since(3)) get_collider_geometry(in, scene.colliders);
     if (in.since(3)) read_volumes(in, scene.volumes);
+    if (in.since(7)) {
+        bytes.push("force_fields");
+        in.get(scene.force_fields);
+        bytes.pop();
+    }
     return !bytes.failed();
 }
 

@@ -43,6 +43,9 @@ public:
             if (const Json* list = r_.take_member("emitters")) read_emitters(*list, scene.emitters, file);
             if (const Json* list = r_.take_member("colliders")) read_colliders(*list, scene.colliders);
             if (const Json* list = r_.take_member("volumes")) read_volumes(*list, scene.volumes);
+            if (const Json* list = r_.take_member("force_fields")) {  // version 7
+                r_.read(*list, "force_fields", scene.force_fields);
+            }
         });
         if (!check_) return;
         r_.report(validate(scene.world, "world"));
@@ -64,6 +67,9 @@ public:
         }
         for (std::size_t k = 0; k < scene.volumes.size(); ++k) {
             r_.report(validate(scene.volumes[k], element_path("volumes", k)));
+        }
+        for (std::size_t k = 0; k < scene.force_fields.size(); ++k) {
+            r_.report(validate(scene.force_fields[k], element_path("force_fields", k)));
         }
     }
 
@@ -261,6 +267,9 @@ std::string write_scene_json(const SceneFile& file) {
     Json volumes = Json::array();
     for (const SceneVolume& v : scene.volumes) volumes.push_back(JsonWriter::to_json(v));
     root["volumes"] = std::move(volumes);
+    Json fields = Json::array();
+    for (const SceneForceField& f : scene.force_fields) fields.push_back(JsonWriter::to_json(f));
+    root["force_fields"] = std::move(fields);
     return to_text(root);
 }
 

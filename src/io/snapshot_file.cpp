@@ -6,7 +6,11 @@
 //   u64 stream_key, u8 playback state, f64 clock, f64 flow_carry,
 //   u64 next_spawn, u64 total_spawned, Transform, vec3 velocity, particles.
 //   Particles: u32 n; x, y, z, vx, vy, vz, birth_time (n f32 each), id (n
-//   u32), then lifetime, inv_mass, radius, restitution: bool stored, n f32.
+//   u32), then lifetime, inv_mass, radius, restitution: bool stored, n f32;
+//   (version 7) rotation, angular_velocity, size: bool stored, n f32; color,
+//   sub_spawned: bool stored, n u32. The emitter's state has (version 7)
+//   f64 distance_carry, vec3 last_position and bool has_last_position after
+//   flow_carry.
 //   Then (version 4) u32 count, per world collider: Transform from, Transform to.
 
 #include "mote/io/snapshot_file.hpp"
@@ -51,6 +55,16 @@ void write_particles(BinaryWriter& out, const ParticleState& p) {
         out.put(column->stored);
         if (column->stored) put_column(out, column->values);
     }
+    for (const OptionalFloats* column : {&p.rotation, &p.angular_velocity, &p.size}) {  // version 7
+        out.put(column->stored);
+        if (column->stored) put_column(out, column->values);
+    }
+    for (const OptionalUints* column : {&p.color, &p.sub_spawned}) {
+        out.put(column->stored);
+        if (column->stored) {
+            for (std::uint32_t v : column->values) out.put(v);
+        }
+    }
 }
 
 template <typename T>
@@ -60,6 +74,16 @@ bool read_column(BinaryReader& in, std::uint32_t n, std::vector<T>& out) {
     for (T& v : out) {
         if (!in.get(v)) return false;
     }
+    return true;
+}
+
+template <typename Column>
+bool read_optional(BinaryReader& in, std::uint32_t n, const char* name, Column& column) {
+    ByteReader& bytes = in.bytes();
+    bytes.push(name);
+    if (!in.get(column.stored)) return false;
+    if (column.stored && !read_column(in, n, column.values)) return false;
+    bytes.pop();
     return true;
 }
 
@@ -82,15 +106,13 @@ bool read_particles(BinaryReader& in, ParticleState& p) {
     bytes.push(".id");
     if (!read_column(in, n, p.id)) return false;
     bytes.pop();
-    const char* optional_names[] = {".lifetime", ".inv_mass", ".radius", ".restitution"};
-    OptionalFloats* optional[] = {&p.lifetime, &p.inv_mass, &p.radius, &p.restitution};
-    for (int k = 0; k < 4; ++k) {
-        bytes.push(optional_names[k]);
-        if (!in.get(optional[k]->stored)) return false;
-        if (optional[k]->stored && !read_column(in, n, optional[k]->values)) return false;
-        bytes.pop();
-    }
-    return true;
+    const bool version7 = in.since(7);
+    return read_optional(in, n, ".lifetime", p.lifetime) && read_optional(in, n, ".inv_mass", p.inv_mass) &&
+           read_optional(in, n, ".radius", p.radius) && read_optional(in, n, ".restitution", p.restitution) &&
+           (!version7 ||
+            (read_optional(in, n, ".rotation", p.rotation) &&
+             read_optional(in, n, ".angular_velocity", p.angular_velocity) && read_optional(in, n, ".size", p.size) &&
+             read_optional(in, n, ".color", p.color) && read_optional(in, n, ".sub_spawned", p.sub_spawned)));
 }
 
 void write_state(BinaryWriter& out, const EmitterState& e, const DescTable& table) {
@@ -103,6 +125,9 @@ void write_state(BinaryWriter& out, const EmitterState& e, const DescTable& tabl
     ByteWriter& raw = out.bytes();
     raw.f64(e.clock);
     raw.f64(e.flow_carry);
+    raw.f64(e.distance_carry);  // version 7
+    out.put(e.last_position);
+    out.put(e.has_last_position);
     out.put(e.next_spawn);
     out.put(e.total_spawned);
     out.put(e.transform);
@@ -127,6 +152,13 @@ bool read_state(BinaryReader& in, EmitterState& e, const std::vector<std::shared
     bytes.push(".flow_carry");
     bytes.f64(e.flow_carry);
     bytes.pop();
+    if (in.since(7)) {
+        bytes.push(".distance_carry");
+        bytes.f64(e.distance_carry);
+        bytes.pop();
+        in.field("last_position", e.last_position);
+        in.field("has_last_position", e.has_last_position);
+    }
     in.field("next_spawn", e.next_spawn);
     in.field("total_spawned", e.total_spawned);
     in.field("transform", e.transform);

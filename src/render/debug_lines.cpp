@@ -276,6 +276,9 @@ void add_spawn_shape(LineList& lines, const SpawnShape& shape, const Transform& 
             add_box(lines, box_frame, -0.5f * shape.box_size, 0.5f * shape.box_size, color);
             return;
         }
+        case ShapeType::cone:  // version 7's shapes: outlines to come with their sampling
+        case ShapeType::line:
+        case ShapeType::mesh: return;
     }
 }
 

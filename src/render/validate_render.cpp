@@ -24,21 +24,6 @@ std::string format(const T& v) {
 
 constexpr float kUnbounded = std::numeric_limits<float>::infinity();
 
-template <class Keys, class CheckValue>
-void check_keys(Checker& c, const Keys& keys, CheckValue check_value) {
-    if (keys.size() > kMaxCurveKeys) {
-        c.fail("keys", "must have at most " + std::to_string(kMaxCurveKeys) + " keys", std::to_string(keys.size()));
-    }
-    for (std::size_t i = 0; i < keys.size(); ++i) {
-        const std::string key = "keys[" + std::to_string(i) + "]";
-        c.finite(key + ".t", keys[i].t);
-        check_value(key, keys[i]);
-        if (i > 0 && std::isfinite(keys[i].t) && std::isfinite(keys[i - 1].t) && keys[i].t < keys[i - 1].t) {
-            c.fail(key + ".t", "must be >= the previous key's t (" + format(keys[i - 1].t) + ")", format(keys[i].t));
-        }
-    }
-}
-
 void check_range(Checker& c, const std::string& field, const DriverRange& range) {
     const bool from_ok = c.finite(field + ".from", range.from);
     const bool to_ok = c.finite(field + ".to", range.to);
@@ -144,25 +129,6 @@ void check_trail(Checker& c, const TrailDesc& trail) {
 }
 
 }  // namespace
-
-std::vector<Problem> validate(const Curve& curve, float lo, float hi, const std::string& path) {
-    Checker c(path);
-    check_keys(c, curve.keys, [&](const std::string& key, const CurveKey& k) {
-        if (c.finite(key + ".value", k.value) && !(k.value >= lo && k.value <= hi)) {
-            c.fail(key + ".value",
-                   std::isinf(hi) ? "must be >= " + format(lo) : "must be in [" + format(lo) + ", " + format(hi) + "]",
-                   format(k.value));
-        }
-    });
-    return c.take();
-}
-
-std::vector<Problem> validate(const Gradient& gradient, const std::string& path) {
-    Checker c(path);
-    check_keys(c, gradient.keys,
-               [&](const std::string& key, const GradientKey& k) { c.each_non_negative(key + ".color", k.color); });
-    return c.take();
-}
 
 std::vector<Problem> validate(const RenderDesc& desc, const std::string& prefix) {
     Checker c(prefix);

@@ -73,17 +73,18 @@ TEST(Binary, HeaderProblems) {
     wrong[12] = 0x01, wrong[13] = 0x02, wrong[14] = 0x03, wrong[15] = 0x04;
     EXPECT_EQ(message(wrong), "e.bin: big-endian files are not supported");
     const std::string payload = good.substr(32);
-    EXPECT_EQ(message(with_header("EMTR", 7, payload)),
-              "e.bin: version: must be at most 6, the newest version this build of Mote reads, got 7");
+    EXPECT_EQ(message(with_header("EMTR", 8, payload)),
+              "e.bin: version: must be at most 7, the newest version this build of Mote reads, got 8");
     // The generator word was reserved flags, 0, before version 5.
     EXPECT_EQ(message(with_header("EMTR", 4, payload, 0x10203u))
                   .rfind("e.bin: damaged header: its last word must be 0 before version 5, got 0x", 0),
               0u)
         << message(with_header("EMTR", 4, payload, 0x10203u));
-    const Loaded<EmitterFile> named = decode_emitter_file(with_header("EMTR", 5, payload, 0x10203u), "e.bin");
+    // From version 5 on it names the generator (version 7's payload: the fields are the current ones).
+    const Loaded<EmitterFile> named = decode_emitter_file(with_header("EMTR", 7, payload, 0x10203u), "e.bin");
     ASSERT_TRUE(named.ok()) << named.report();
     EXPECT_EQ(named.generator, "mote 1.2.3");
-    EXPECT_EQ(decode_emitter(with_header("EMTR", 5, payload), "e.bin").generator, "");
+    EXPECT_EQ(decode_emitter(with_header("EMTR", 7, payload), "e.bin").generator, "");
     EXPECT_EQ(decode_emitter(good, "e.bin").generator, "mote " + std::string(kVersion));
     EXPECT_EQ(message(with_header("EMTR", 0, payload)), "e.bin: version: must be at least 1, got 0");
     EXPECT_EQ(message(good.substr(0, good.size() - 1)), "e.bin: truncated: the header announces " +
@@ -121,7 +122,8 @@ TEST(Binary, HostileCountsAreCheckedBeforeAllocating) {
     const std::size_t min_desc = encode_emitter(smallest).size() - 32;
     detail::ByteWriter p;
     std::string world = encode_scene(SceneDesc{}).substr(32);
-    world.resize(world.size() - 16);  // drop the four empty counts: emitter table, instances, colliders, volumes
+    // Drop the five empty counts: emitter table, instances, colliders, volumes, force fields.
+    world.resize(world.size() - 20);
     p.raw(world);
     p.u32(200000);  // the emitter table
     const std::size_t at = 32 + world.size() + 4;

@@ -25,15 +25,15 @@ std::string file(const std::string& body) { return "{\"format\": \"mote.emitter\
 TEST(EmitterErrors, Header) {
     EXPECT_EQ(messages("[1]"), Lines{"fx.json:1:1: the file must hold a JSON object, got [1]"});
     EXPECT_EQ(messages("{}"), (Lines{"fx.json:1:1: format: is missing; it must be \"mote.emitter\"",
-                                     "fx.json:1:1: version: is missing; it must be a whole number from 1 to 6"}));
+                                     "fx.json:1:1: version: is missing; it must be a whole number from 1 to 7"}));
     EXPECT_EQ(messages(R"({"format": "mote.scene", "version": 1})"),
               Lines{"fx.json:1:12: format: must be \"mote.emitter\", got \"mote.scene\""});
     EXPECT_EQ(messages(R"({"format": "mote.emitter", "version": "1"})"),
-              Lines{"fx.json:1:39: version: must be a whole number from 1 to 6, got \"1\""});
+              Lines{"fx.json:1:39: version: must be a whole number from 1 to 7, got \"1\""});
     EXPECT_EQ(messages(R"({"format": "mote.emitter", "version": 0})"),
               Lines{"fx.json:1:39: version: must be at least 1, got 0"});
-    EXPECT_EQ(messages(R"({"format": "mote.emitter", "version": 7, "playback": 5})"),
-              Lines{"fx.json:1:39: version: must be at most 6, the newest version this build of Mote reads, got 7"});
+    EXPECT_EQ(messages(R"({"format": "mote.emitter", "version": 8, "playback": 5})"),
+              Lines{"fx.json:1:39: version: must be at most 7, the newest version this build of Mote reads, got 8"});
     // Version 5's "generator" says what wrote the file; any string reads, nothing else.
     EXPECT_EQ(messages(R"({"format": "mote.emitter", "version": 5, "generator": 5})"),
               Lines{"fx.json:1:55: generator: must be a string of at most 256 characters: the program that wrote the "
@@ -45,7 +45,7 @@ TEST(EmitterErrors, Header) {
     EXPECT_EQ(named.generator, "houdini 20");
     // Writers name this build, after the version; migration keeps a file's own out of the way.
     const std::string written = write_emitter_json(EmitterDesc{});
-    EXPECT_NE(written.find("\"version\": 6,\n  \"generator\": \"mote " + std::string(kVersion) + "\""),
+    EXPECT_NE(written.find("\"version\": 7,\n  \"generator\": \"mote " + std::string(kVersion) + "\""),
               std::string::npos)
         << written;
 }

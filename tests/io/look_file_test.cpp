@@ -96,9 +96,9 @@ TEST(LookFile, HeaderErrors) {
               Lines{"spark.look.json:1:12: format: must be \"mote.look\", got \"mote.emitter\""});
     EXPECT_EQ(look_messages(R"({"format": "mote.look", "version": 5})"),
               Lines{"spark.look.json:1:36: version: must be at least 6, the first version of look files, got 5"});
-    EXPECT_EQ(look_messages(R"({"format": "mote.look", "version": 7})"),
-              Lines{"spark.look.json:1:36: version: must be at most 6, the newest version this build of Mote reads, "
-                    "got 7"});
+    EXPECT_EQ(look_messages(R"({"format": "mote.look", "version": 8})"),
+              Lines{"spark.look.json:1:36: version: must be at most 7, the newest version this build of Mote reads, "
+                    "got 8"});
     EXPECT_EQ(look_messages("[]"), Lines{"spark.look.json:1:1: the file must hold a JSON object, got []"});
 }
 

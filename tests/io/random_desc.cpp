@@ -73,6 +73,124 @@ vec3 non_zero(Random& r) {
     return v;
 }
 
+Curve any_curve(Random& r, float lo, float hi) {
+    Curve c;
+    float t = 0.0f;
+    for (std::uint32_t k = r.below(4); k > 0; --k) {
+        t += r.unit();
+        c.keys.push_back({t, lo + (hi - lo) * r.unit()});
+    }
+    return c;
+}
+
+ForceFieldDesc any_field(Random& r, bool valid) {
+    ForceFieldDesc f;
+    f.kind = pick<ForceFieldKind>(r, 5);
+    f.strength = valid ? r.positive(10.0f) : r.any_float();
+    f.direction = valid ? non_zero(r) : any_vec3(r);
+    f.axis_pull = valid ? r.degrees(3.0f) : r.any_float();
+    f.keep_orbit = r.coin();
+    f.inverse_square = r.coin();
+    f.softening = valid ? r.positive(1.0f) : r.any_float();
+    f.frequency = valid ? r.positive(4.0f) : r.any_float();
+    f.octaves = valid ? 1 + r.below(kMaxNoiseOctaves) : static_cast<std::uint32_t>(r.any_u64());
+    f.scroll = valid ? vec3{r.degrees(1.0f), r.degrees(1.0f), 0.0f} : any_vec3(r);
+    f.noise_seed = static_cast<std::uint32_t>(r.any_u64());
+    f.volume = pick<FieldVolume>(r, 4);
+    f.radius = valid ? r.positive(5.0f) : r.any_float();
+    f.half_height = valid ? r.positive(2.0f) : r.any_float();
+    f.half_extents = valid ? vec3{r.positive(2.0f), r.positive(2.0f), r.positive(2.0f)} : any_vec3(r);
+    f.falloff = pick<FieldFalloff>(r, 3);
+    f.falloff_start = valid ? 0.9f * r.unit() : r.any_float();
+    f.layer = valid ? r.below(32) : static_cast<std::uint32_t>(r.any_u64());
+    return f;
+}
+
+// Version 7's fields, anything a file may hold.
+void any_motion(Random& r, EmitterDesc& d) {
+    d.playback.prewarm = r.coin();
+    Spawning& s = d.spawning;
+    s.rate_over_distance = r.any_float();
+    s.bursts.resize(r.below(4));
+    for (Burst& b : s.bursts) {
+        b = {r.any_float(),
+             static_cast<std::uint32_t>(r.any_u64()),
+             static_cast<std::uint32_t>(r.any_u64()),
+             static_cast<std::uint32_t>(r.any_u64()),
+             r.any_float(),
+             r.any_float()};
+    }
+    Instantiation& in = d.instantiation;
+    in.shape.type = pick<ShapeType>(r, 8);  // not mesh: its geometry comes from a file
+    in.shape.emit_from = pick<EmitFrom>(r, 3);
+    in.shape.cone_angle = radians_from_degrees(r.degrees(720.0f));  // radians that stay finite in degrees
+    in.shape.cone_length = r.any_float();
+    in.shape.line_length = r.any_float();
+    in.velocity.mode = pick<InitialVelocity::Mode>(r, 4);
+    in.velocity.speed = any_value(r);
+    in.velocity.randomize = r.any_float();
+    in.velocity.spherize = r.any_float();
+    const auto angle = [&] {
+        const float a = radians_from_degrees(r.degrees(720.0f)), b = radians_from_degrees(r.degrees(720.0f));
+        return r.coin() ? FloatValue::fixed(a) : FloatValue::random(a, b);
+    };
+    in.rotation = {r.coin(), angle(), angle(), any_curve(r, -5.0f, 5.0f)};
+    in.size = {r.coin(), any_value(r)};
+    in.color = {r.coin(), vec4{any_vec3(r), r.any_float()}, vec4{any_vec3(r), r.any_float()}};
+    Forces& f = d.physics.forces;
+    f.gravity_direction = any_vec3(r);
+    f.gravity_scale = r.any_float();
+    f.drag = {r.any_float(), r.any_float(), r.coin()};
+    f.fields.resize(r.below(3));
+    for (ForceFieldDesc& field : f.fields) field = any_field(r, false);
+    f.field_mask = static_cast<std::uint32_t>(r.any_u64());
+    f.velocity_over_lifetime = {r.coin(), any_vec3(r), any_curve(r, -2.0f, 2.0f), r.coin(), any_curve(r, 0.0f, 2.0f)};
+    f.limit_velocity = {r.coin(), r.any_float(), any_curve(r, 0.0f, 2.0f), r.any_float()};
+}
+
+// Version 7's fields, within validate()'s ranges.
+void valid_motion(Random& r, EmitterDesc& d) {
+    d.playback.prewarm = r.coin();
+    Spawning& s = d.spawning;
+    s.rate_over_distance = r.coin() ? 0.0f : r.positive(50.0f);
+    s.bursts.resize(r.below(4));
+    for (Burst& b : s.bursts) {
+        const std::uint32_t lo = r.below(100);
+        b = {r.positive(3.0f), lo, lo + r.below(50), r.below(4), r.positive(1.0f) + 0.01f, r.unit()};
+    }
+    Instantiation& in = d.instantiation;
+    in.shape.type = pick<ShapeType>(r, 8);  // not mesh: its geometry comes from a file
+    in.shape.emit_from = pick<EmitFrom>(r, 3);
+    in.shape.cone_angle = radians_from_degrees(std::fabs(r.degrees(89.0f)));  // angles as a file gives them
+    in.shape.cone_length = r.positive(3.0f);
+    in.shape.line_length = r.positive(3.0f);
+    in.velocity.mode = pick<InitialVelocity::Mode>(r, 4);
+    in.velocity.speed = positive_value(r, 5.0f);
+    in.velocity.randomize = r.unit();
+    in.velocity.spherize = r.unit();
+    const auto angle = [&] {
+        const float a = radians_from_degrees(r.degrees(360.0f)), b = radians_from_degrees(r.degrees(360.0f));
+        return r.coin() ? FloatValue::fixed(a) : FloatValue::random(std::fmin(a, b), std::fmax(a, b));
+    };
+    in.rotation = {r.coin(), angle(), angle(), any_curve(r, -2.0f, 2.0f)};
+    in.size = {r.coin(), positive_value(r, 2.0f)};
+    const vec4 lo{r.unit(), r.unit(), r.unit(), r.unit()};
+    in.color = {r.coin(), lo, glm::max(lo, vec4{r.unit(), r.unit(), r.unit(), r.unit()})};
+    Forces& f = d.physics.forces;
+    f.gravity_direction = non_zero(r);
+    f.gravity_scale = r.positive(2.0f);
+    f.drag = {r.positive(2.0f), r.positive(1.0f), r.coin()};
+    f.fields.resize(r.below(3));
+    for (ForceFieldDesc& field : f.fields) field = any_field(r, true);
+    f.field_mask = static_cast<std::uint32_t>(r.any_u64());
+    f.velocity_over_lifetime = {r.coin(),
+                                {r.degrees(2.0f), r.degrees(2.0f), 0.0f},
+                                any_curve(r, -2.0f, 2.0f),
+                                r.coin(),
+                                any_curve(r, 0.0f, 2.0f)};
+    f.limit_velocity = {r.coin(), r.positive(10.0f), any_curve(r, 0.0f, 2.0f), r.unit()};
+}
+
 }  // namespace
 
 EmitterDesc any_emitter(Random& r) {
@@ -107,7 +225,9 @@ EmitterDesc any_emitter(Random& r) {
 
     d.space = {pick<SimulationSpace>(r, 2), r.coin(), r.any_float()};
     Physics& p = d.physics;
-    p.forces = {pick<ForceMode>(r, 4), r.any_float(), any_vec3(r)};
+    p.forces.mode = pick<ForceMode>(r, 4);
+    p.forces.gravity = r.any_float();
+    p.forces.wind = any_vec3(r);
     p.boundary = {pick<BoundaryType>(r, 4),
                   pick<BoundaryEffect>(r, 2),
                   r.any_float(),
@@ -127,6 +247,7 @@ EmitterDesc any_emitter(Random& r) {
                   r.any_float(),
                   r.any_float()};
     d.seed = r.any_u64();
+    any_motion(r, d);
     return d;
 }
 
@@ -163,7 +284,9 @@ EmitterDesc valid_emitter(Random& r) {
 
     d.space = {pick<SimulationSpace>(r, 2), r.coin(), r.unit()};
     Physics& p = d.physics;
-    p.forces = {pick<ForceMode>(r, 4), r.positive(20.0f), {r.degrees(2.0f), 0.0f, r.degrees(2.0f)}};
+    p.forces.mode = pick<ForceMode>(r, 4);
+    p.forces.gravity = r.positive(20.0f);
+    p.forces.wind = {r.degrees(2.0f), 0.0f, r.degrees(2.0f)};
     const vec3 box_min{-r.positive(10.0f), -r.positive(10.0f), -r.positive(10.0f)};
     p.boundary = {pick<BoundaryType>(r, 4),
                   pick<BoundaryEffect>(r, 2),
@@ -185,6 +308,7 @@ EmitterDesc valid_emitter(Random& r) {
                   friction,
                   r.unit() * friction};
     d.seed = r.any_u64();
+    valid_motion(r, d);
     return d;
 }
 

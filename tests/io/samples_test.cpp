@@ -292,6 +292,28 @@ TEST(Samples, Version5FilesSayWhatWroteThem) {
     EXPECT_TRUE(mote(load_snapshot(kData / "v5/showcase.snapshot.bin").generator));
 }
 
+// Version 7 added only fields whose defaults move and draw as version 6 did:
+// the same samples read the same in either version.
+TEST(Samples, Version6FilesReadAsVersion7WithItsDefaults) {
+    ResourceCache cache;
+    for (const char* name : {"fountain.emitter.json", "fountain.emitter.bin", "sparks.emitter.json"}) {
+        const Loaded<EmitterDesc> v6 = load_emitter(kData / "v6" / name);
+        ASSERT_TRUE(v6.ok()) << name << ": " << v6.report();
+        EXPECT_EQ(*v6.value, *load_emitter(kData / "v7" / name).value) << name;
+    }
+    for (const char* name : {"showcase.scene.json", "showcase.scene.bin"}) {
+        const Loaded<SceneDesc> v6 = load_scene(kData / "v6" / name, cache);
+        ASSERT_TRUE(v6.ok()) << name << ": " << v6.report();
+        EXPECT_EQ(*v6.value, *load_scene(kData / "v7" / name, cache).value) << name;
+    }
+    const Loaded<Snapshot> v6 = load_snapshot(kData / "v6/showcase.snapshot.bin");
+    ASSERT_TRUE(v6.ok()) << v6.report();
+    const Loaded<Snapshot> v7 = load_snapshot(kData / "v7/showcase.snapshot.bin");
+    ASSERT_TRUE(v7.ok()) << v7.report();
+    EXPECT_EQ(v6.value->scene, v7.value->scene);
+    EXPECT_EQ(v6.value->state.emitters.size(), v7.value->state.emitters.size());
+}
+
 // The sample as this build would write it: its generator replaced by this
 // build's (the JSON string, or the binary header's last word, outside the
 // checksum), so that the test still holds after Mote's version moves.
@@ -332,8 +354,8 @@ TEST(Samples, Version6LookFilesHoldTheirLookAndEmittersNameThem) {
 // Writing the current version's samples again gives the same bytes: the
 // writers are stable. (Older versions migrate instead.)
 TEST(Samples, TheCurrentVersionIsWrittenAgainByteForByte) {
-    ASSERT_EQ(kEmitterVersion, 6u);
-    const std::filesystem::path current = kData / "v6";
+    ASSERT_EQ(kEmitterVersion, 7u);
+    const std::filesystem::path current = kData / "v7";
     auto sample = [&](const char* name) { return as_if_written_now(testing::read_text(current / name)); };
     ResourceCache cache;
     for (const char* name : {"fountain.emitter.json", "sparks.emitter.json"}) {

@@ -20,7 +20,7 @@
 namespace mote::io {
 
 /// The version this build writes, and the newest it reads (JSON and binary).
-inline constexpr std::uint32_t kEmitterVersion = 6;
+inline constexpr std::uint32_t kEmitterVersion = 7;
 
 /// Every field, in declaration order; orientations as Euler degrees.
 std::string write_emitter_json(const EmitterDesc& desc);

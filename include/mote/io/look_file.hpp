@@ -23,7 +23,7 @@ namespace mote::io {
 
 /// The version this build writes and the newest it reads. A look's fields
 /// are an emitter's "render" fields, so it moves with kEmitterVersion.
-inline constexpr std::uint32_t kLookVersion = 6;
+inline constexpr std::uint32_t kLookVersion = 7;
 /// Look files began with format version 6; no file has an older one.
 inline constexpr std::uint32_t kFirstLookVersion = 6;
 

@@ -22,7 +22,7 @@ namespace mote::io {
 
 /// The version this build writes, and the newest it reads (JSON and binary).
 /// Scenes embed emitters, so it moves whenever kEmitterVersion does.
-inline constexpr std::uint32_t kSceneVersion = 6;
+inline constexpr std::uint32_t kSceneVersion = 7;
 
 /// What a scene's reference to an emitter file gave.
 struct ResolvedEmitter {

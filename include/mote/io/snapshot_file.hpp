@@ -18,7 +18,7 @@
 
 namespace mote::io {
 
-inline constexpr std::uint32_t kSnapshotVersion = 6;
+inline constexpr std::uint32_t kSnapshotVersion = 7;
 
 struct Snapshot {
     SceneDesc scene;

@@ -90,6 +90,11 @@ struct SizeDesc {
     /// point particles (radius 0).
     bool by_collider = false;
     Curve over_lifetime;  ///< multiplier over age / lifetime (values >= 0); empty: 1
+    // Version 7:
+    /// Per-axis multipliers over age / lifetime, times over_lifetime (values >= 0); empty: 1.
+    Curve over_lifetime_x{}, over_lifetime_y{}, over_lifetime_z{};
+    Curve by_speed{};           ///< multiplier over speed mapped through speed_range (values >= 0); empty: 1
+    DriverRange speed_range{};  ///< by_speed: the speeds of t = 0 and t = 1
     bool operator==(const SizeDesc&) const = default;
 };
 
@@ -98,6 +103,11 @@ struct OrientationDesc {
     vec3 direction{0.0f, 0.0f, 1.0f};  ///< custom: where +z points (world space, non-zero)
     /// velocity: extra length along the velocity per unit of speed (unit: s, >= 0).
     float stretch = 0.05f;
+    /// Version 7: the axis a mesh particle spins about by its rotation angle
+    /// (ParticleView::rotation), in its own frame (non-zero); quads spin in their plane.
+    vec3 spin_axis{0.0f, 0.0f, 1.0f};
+    /// Each particle spins about an axis of its own, from a hash of its spawn id (tumbling leaves).
+    bool random_spin_axis = false;
     bool operator==(const OrientationDesc&) const = default;
 };
 
@@ -292,9 +302,7 @@ struct RenderDesc {
 /// `prefix` (e.g. "emitters[0].render"); empty when valid.
 std::vector<Problem> validate(const RenderDesc& desc, const std::string& prefix = "");
 
-/// Problems of one curve or gradient: at most kMaxCurveKeys keys, finite, t
-/// non-decreasing, values within [lo, hi]. For the editor's curve widgets.
-std::vector<Problem> validate(const Curve& curve, float lo, float hi, const std::string& path);
-std::vector<Problem> validate(const Gradient& gradient, const std::string& path);
+/// The core's checks of one curve or gradient (mote/validate.hpp), found here too.
+using mote::validate;
 
 }  // namespace mote::render
