@@ -94,7 +94,7 @@ struct Burst {
     std::uint32_t count_min = 10;  ///< (<= kMaxParticlesLimit)
     std::uint32_t count_max = 10;  ///< (>= count_min)
     std::uint32_t cycles = 1;      ///< shots per emission cycle (0: repeat until the cycle ends)
-    float interval = 1.0f;         ///< between shots (unit: s, > 0 when cycles != 1)
+    float interval = 1.0f;         ///< between shots (unit: s, >= 0.0001)
     float probability = 1.0f;      ///< the chance each shot fires (0 .. 1)
     bool operator==(const Burst&) const = default;
 };

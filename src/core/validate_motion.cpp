@@ -117,8 +117,8 @@ void check_bursts(Checker& c, const Spawning& s) {
                    std::to_string(b.count_min));
         }
         c.finite(path + ".interval", b.interval);
-        if (b.cycles != 1 && std::isfinite(b.interval) && !(b.interval >= 1e-4f)) {
-            c.fail(path + ".interval", "must be >= 0.0001 when cycles is not 1", format(b.interval));
+        if (std::isfinite(b.interval) && !(b.interval >= 1e-4f)) {
+            c.fail(path + ".interval", "must be >= 0.0001", format(b.interval));
         }
         c.in_range(path + ".probability", b.probability, 0.0f, 1.0f);
     }
@@ -128,7 +128,7 @@ void check_new_shapes(Checker& c, const SpawnShape& s) {
     c.finite("instantiation.shape.cone_angle", s.cone_angle);
     c.finite("instantiation.shape.cone_length", s.cone_length);
     c.finite("instantiation.shape.line_length", s.line_length);
-    c.finite("instantiation.shape.mesh.scale", s.mesh.scale);
+    c.positive("instantiation.shape.mesh.scale", s.mesh.scale);
     switch (s.type) {
         case ShapeType::cone:
             c.positive("instantiation.shape.radius", s.radius);
@@ -141,7 +141,6 @@ void check_new_shapes(Checker& c, const SpawnShape& s) {
             break;
         case ShapeType::line: c.non_negative("instantiation.shape.line_length", s.line_length); break;
         case ShapeType::mesh: {
-            c.positive("instantiation.shape.mesh.scale", s.mesh.scale);
             const SpawnMesh* m = s.mesh.geometry.get();
             if (m == nullptr || m->indices.size() < 3) {
                 c.fail("instantiation.shape.mesh", "must have at least one triangle",

@@ -393,7 +393,7 @@ mote_cli_test(run_events_to_device EXIT 1 ARGS run --frames 1 --events /dev/null
 
 # One version, project(VERSION), beside the files' format versions.
 mote_cli_test(version EXIT 0 ARGS --version
-              STDOUT "^mote ${PROJECT_VERSION} \\(file formats: emitter version 6, scene version 6, snapshot version 6\\)")
+              STDOUT "^mote ${PROJECT_VERSION} \\(file formats: emitter version 7, scene version 7, snapshot version 7\\)")
 
 # mote info
 # Version 5 files say what wrote them (JSON "generator", the binary header's last word).
@@ -402,9 +402,9 @@ mote_cli_test(info_generator_json EXIT 0 ARGS info ${PROJECT_SOURCE_DIR}/tests/d
 mote_cli_test(info_generator_binary EXIT 0 ARGS info ${PROJECT_SOURCE_DIR}/tests/data/v5/showcase.snapshot.bin --json JSON
               STDOUT "\"generator\": \"mote [0-9]+[.][0-9]+[.][0-9]+\"")
 mote_cli_test(info_scene EXIT 0 ARGS info ${scenes}/fountain.scene.json
-              STDOUT "fountain.scene.json: scene, JSON, version 6, [0-9]+ bytes, written by mote [0-9.]+\nworld: fixed_time_step, fixed dt 0.016666668 s.*solver grid.*\n1 emitter:\n  fountain: flow 600/s, max 3000 particles.*collider sphere r 0.04 m with inter-collisions, boundary box contain")
+              STDOUT "fountain.scene.json: scene, JSON, version 7, [0-9]+ bytes, written by mote [0-9.]+\nworld: fixed_time_step, fixed dt 0.016666668 s.*solver grid.*\n1 emitter:\n  fountain: flow 600/s, max 3000 particles.*collider sphere r 0.04 m with inter-collisions, boundary box contain")
 mote_cli_test(info_scene_json EXIT 0 ARGS info ${scenes}/fountain.scene.json --json JSON
-              STDOUT "\"kind\": \"scene\",\n  \"encoding\": \"json\",\n  \"version\": 6,.*\"name\": \"fountain\",.*\"max_particles\": 3000")
+              STDOUT "\"kind\": \"scene\",\n  \"encoding\": \"json\",\n  \"version\": 7,.*\"name\": \"fountain\",.*\"max_particles\": 3000")
 # The world colliders a scene holds, one line each (the version 2 sample).
 mote_cli_test(info_scene_colliders EXIT 0 ARGS info ${PROJECT_SOURCE_DIR}/tests/data/v2/showcase.scene.bin
               STDOUT "\n2 colliders:\n  floor: plane, static, layer 2\n  post: capsule, static, layer 0\n$")
@@ -420,12 +420,12 @@ mote_cli_test(info_scene_mesh EXIT 0 ARGS info ${scenes}/rain_roof.scene.json --
 mote_cli_test(info_scene_volumes EXIT 0 ARGS info ${PROJECT_SOURCE_DIR}/tests/data/v3/showcase.scene.json
               STDOUT "\n2 volumes:\n  goal: trigger box, layer 1\n  drain: kill capsule, layer 0\n$")
 mote_cli_test(info_emitter EXIT 0 ARGS info ${data}/lit.emitter.json STDOUT "lit.emitter.json: emitter, JSON, version 1.*\nemitter: ")
-mote_cli_test(info_binary_scene EXIT 0 ARGS info ${out}/fountain.scene.bin STDOUT "fountain.scene.bin: scene, binary, version 6, [0-9]+ bytes, written by mote ${PROJECT_VERSION}\n")
+mote_cli_test(info_binary_scene EXIT 0 ARGS info ${out}/fountain.scene.bin STDOUT "fountain.scene.bin: scene, binary, version 7, [0-9]+ bytes, written by mote ${PROJECT_VERSION}\n")
 set_tests_properties(cli.info_binary_scene PROPERTIES DEPENDS cli.convert_scene_to_binary)
 mote_cli_test(info_binary_emitter EXIT 0 ARGS info ${out}/lit.emitter.bin --json JSON STDOUT "\"encoding\": \"binary\"")
 set_tests_properties(cli.info_binary_emitter PROPERTIES DEPENDS cli.convert_emitter_to_binary)
 mote_cli_test(info_snapshot EXIT 0 ARGS info ${out}/run.snapshot.bin
-              STDOUT "run.snapshot.bin: snapshot, binary, version 6.*\ntime 0.5 s, 300 particles alive\n.*fountain: .*300 particles alive, playing")
+              STDOUT "run.snapshot.bin: snapshot, binary, version 7.*\ntime 0.5 s, 300 particles alive\n.*fountain: .*300 particles alive, playing")
 set_tests_properties(cli.info_snapshot PROPERTIES DEPENDS cli.run_snapshot)
 mote_cli_test(info_broken_scene EXIT 1 ARGS info ${data}/broken.scene.json
               STDERR "mote info: [^\n]*broken.scene.json:2:57: emitters\\[0\\]\\.emitter\\.render\\.size\\.scale")
@@ -460,7 +460,7 @@ mote_cli_test(convert_look_round_trip EXIT 0 ARGS convert ${looks}/ember.look.js
 mote_cli_test(convert_look_back EXIT 0 ARGS convert ${out}/ember_trip.look.bin ${out}/ember_trip.look.json)
 set_tests_properties(cli.convert_look_back PROPERTIES DEPENDS cli.convert_look_round_trip)
 mote_cli_test(info_converted_look EXIT 0 ARGS info ${out}/ember_trip.look.json
-              STDOUT "ember_trip.look.json: look, JSON, version 6, [0-9]+ bytes, written by mote ${PROJECT_VERSION}\nlook: cube, alpha, hash ${hex}\n$")
+              STDOUT "ember_trip.look.json: look, JSON, version 7, [0-9]+ bytes, written by mote ${PROJECT_VERSION}\nlook: cube, alpha, hash ${hex}\n$")
 set_tests_properties(cli.info_converted_look PROPERTIES DEPENDS cli.convert_look_back)
 # A look file a scene names is an input: no output replaces it.
 mote_cli_test(convert_onto_named_look EXIT 2 ARGS convert ${looks}/embers.scene.json ${looks}/ember.look.json

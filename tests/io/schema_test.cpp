@@ -295,6 +295,12 @@ TEST(Schema, TheFormatDocumentNamesEveryField) {
                 field.erase(field.size() - std::string(suffix).size());
             if (field.ends_with(suffix) && field.find("per_axis") != std::string::npos)
                 field.erase(field.size() - std::string(suffix).size());
+            // Version 7's values: the initial speed, rotation and size.
+            for (const char* value : {"velocity.speed.", "rotation.angle.", "rotation.angular_velocity.", "size.value."}) {
+                if (field.ends_with(suffix) && field.find(value) != std::string::npos) {
+                    field.erase(field.size() - std::string(suffix).size());
+                }
+            }
         }
         // Curves and gradients too: `render.opacity.curve`, not its keys.
         if (field.ends_with(".keys")) field.erase(field.size() - 5);

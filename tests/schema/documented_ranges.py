@@ -12,7 +12,7 @@ NOT_A_RANGE = {
     "finite", "finite (0 .. 1 usual)", "required", ">= min", "> box_min on every axis", "> near_plane",
     "!= from", "sum > 0", "at most 500 spacings", "not all three 0", "as colour", "quads", "unless constant",
     "x, z in (-180, 180], y in [-90, 90] when written", "<= static_friction", "none unless `kinematic`",
-    "!= to", "at most columns x rows", "below the frames used",
+    "!= to", "at most columns x rows", "below the frames used", ">= count_min",
 }
 
 # Ranges stated unconditionally in the schemas although the column names modes, with the reason.
@@ -33,7 +33,9 @@ PATTERNS = [  # (regex, [(keyword, group of the bound)])
     (rf"^null or {NUMBER} \.\. {NUMBER}$", [("minimum", 1), ("maximum", 2)]),
     (rf"^\({NUMBER}, {NUMBER}\]$", [("exclusiveMinimum", 1), ("maximum", 2)]),
     (rf"^(?:strictly inside )?\({NUMBER}, {NUMBER}\)$", [("exclusiveMinimum", 1), ("exclusiveMaximum", 2)]),
+    (rf"^\[{NUMBER}, {NUMBER}\)$", [("minimum", 1), ("exclusiveMaximum", 2)]),
     (r"^non-zero$", [("not", None)]),
+    (r"^at most ([0-9]+)$", [("maxItems", 1)]),
     (r"^non-empty$", [("minLength", "1")]),
     (r"^at most ([0-9]+) bytes$", [("maxLength", 1)]),
     (r"^an even number \(([0-9]+) \.\. ([0-9]+)\)$", [("minItems", 1), ("maxItems", 2)]),
@@ -92,7 +94,7 @@ def instance_paths(field):
     """Where a documented field sits in the files: emitter fields in emitter files and inline in scenes."""
     parts = tuple(field.replace("[]", ".[]").split("."))
     parts = tuple(0 if p == "[]" else p for p in parts)
-    if parts[0] in ("world", "view", "emitters", "colliders", "volumes"):
+    if parts[0] in ("world", "view", "emitters", "colliders", "volumes", "force_fields"):
         return [("scene", parts)]
     return [("emitter", parts), ("scene", ("emitters", 0, "emitter") + parts)]
 
@@ -100,9 +102,11 @@ def instance_paths(field):
 def allowed_values(if_schema):
     """The values each property an if names may take, nested objects' too: [set]."""
     out = []
-    for rule in if_schema.get("properties", {}).values():
+    for key, rule in if_schema.get("properties", {}).items():
         if "properties" in rule:
             out += allowed_values(rule)
+        elif rule.get("const") is True:  # a switch: the row names the mode by the switch's name ("enabled")
+            out.append({key})
         else:
             out.append(set([rule["const"]] if "const" in rule else rule.get("enum", [])))
     return out
