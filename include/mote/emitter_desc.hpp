@@ -168,7 +168,7 @@ struct SpawnShape {
     vec3 box_size{1.0f};                       ///< box: full edge lengths (unit: m, each >= 0)
     // Version 7:
     EmitFrom emit_from = EmitFrom::volume;  ///< the part of the shape sampled
-    float cone_angle = 0.4363323f;          ///< cone: half-angle of its opening (unit: rad, 0 .. 90 degrees exclusive)
+    float cone_angle = 0.43633232f;         ///< cone: half-angle of its opening (unit: rad, 0 .. 90 degrees exclusive)
     float cone_length = 1.0f;               ///< cone: height of its volume (unit: m, >= 0; 0: its base only)
     float line_length = 1.0f;               ///< line: (unit: m, >= 0)
     MeshShape mesh{};                       ///< mesh: the triangles

@@ -32,6 +32,7 @@ public:
         put(value);
     }
     void angle(std::string_view, float radians) { put(radians); }
+    void angle(std::string_view, const FloatValue& radians) { put(radians); }
     bool since(std::uint32_t version) const { return version_ >= version; }
 
     void put(bool v) { out_.u8(v ? 1 : 0); }
@@ -94,6 +95,7 @@ public:
         in_.pop();
     }
     void angle(std::string_view name, float& radians) { field(name, radians); }
+    void angle(std::string_view name, FloatValue& radians) { field(name, radians); }
 
     bool get(bool& v) {
         std::uint8_t byte = 0;

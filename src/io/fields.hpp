@@ -6,7 +6,7 @@
 //
 // A visitor provides:
 //   field(name, value)   a plain value or a nested described struct
-//   angle(name, float)   radians in code, degrees in JSON files
+//   angle(name, float)   radians in code, degrees in JSON files (a FloatValue too)
 //   since(version)       whether the fields a version added are there: always
 //                        when writing and in JSON (a migration or the
 //                        defaults fill them in), in binary only from that
@@ -44,27 +44,6 @@ void describe(V& v, T& k) {
 template <typename V, Like<Gradient> T>
 void describe(V& v, T& g) {
     v.field("keys", g.keys);
-}
-
-/// A FloatValue of angles: radians in code, degrees in JSON files, as every angle.
-template <typename FV>
-struct AngleValue {
-    FV& value;  // FloatValue or const FloatValue
-};
-
-template <typename V, typename FV>
-void describe(V& v, const AngleValue<FV>& a) {  // the reference inside stays writable
-    v.field("mode", a.value.mode);
-    v.angle("value", a.value.value);
-    v.angle("min", a.value.min);
-    v.angle("max", a.value.max);
-}
-
-/// v.field(name, value) for a FloatValue of angles.
-template <typename V, typename FV>
-void angle_value(V& v, std::string_view name, FV& value) {
-    AngleValue<FV> a{value};
-    v.field(name, a);
 }
 
 template <typename V, Like<Playback> T>
@@ -167,8 +146,8 @@ void describe(V& v, T& i) {
 template <typename V, Like<Rotation> T>
 void describe(V& v, T& r) {
     v.field("enabled", r.enabled);
-    angle_value(v, "angle", r.angle);
-    angle_value(v, "angular_velocity", r.angular_velocity);
+    v.angle("angle", r.angle);  // FloatValues of angles: degrees in JSON
+    v.angle("angular_velocity", r.angular_velocity);
     v.field("over_lifetime", r.over_lifetime);
 }
 

@@ -64,6 +64,16 @@ public:
         if (const Json* child = member(name)) read(*child, member_path(frame_->path, name), out);
     }
     static bool since(std::uint32_t) { return true; }  // migrations bring older files up to date
+    /// A fixed-or-random value of angles, read as a FloatValue of degrees.
+    void angle(std::string_view name, FloatValue& radians) {
+        FloatValue degrees = radians;
+        if (const Json* child = member(name); child != nullptr && read(*child, member_path(frame_->path, name), degrees)) {
+            radians = degrees;
+            radians.value = radians_from_degrees(degrees.value);
+            radians.min = radians_from_degrees(degrees.min);
+            radians.max = radians_from_degrees(degrees.max);
+        }
+    }
     void angle(std::string_view name, float& radians) {
         float degrees = 0.0f;
         if (const Json* child = member(name);

@@ -23,6 +23,14 @@ public:
         object_[std::string(name)] = to_json(value);
     }
     void angle(std::string_view name, float radians) { object_[std::string(name)] = degrees_from_radians(radians); }
+    /// A fixed-or-random value of angles, written as a FloatValue of degrees.
+    void angle(std::string_view name, const FloatValue& radians) {
+        FloatValue degrees = radians;
+        degrees.value = degrees_from_radians(radians.value);
+        degrees.min = degrees_from_radians(radians.min);
+        degrees.max = degrees_from_radians(radians.max);
+        field(name, degrees);
+    }
     static bool since(std::uint32_t) { return true; }
 
     static Json to_json(bool v) { return v; }

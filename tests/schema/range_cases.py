@@ -257,6 +257,23 @@ def keep_relations(document, path, value):
     for suffix, fix in COMPANIONS.items():
         if tuple(path[-len(suffix):]) == suffix:
             fix(get(document, path[:len(path) - len(suffix) + 1]), value)  # the object suffix[0] names
+    if "sub_emitters" in path:
+        _name_a_child(document, path)
+
+
+def _name_a_child(document, path):
+    """A sub-emitter link names another emitter of the scene: a copy of its parent, "child"."""
+    k = path.index("sub_emitters")
+    emitters = get(document, path[:k - 1])
+    if not any(isinstance(e, dict) and e.get("name") == "child" for e in emitters):
+        child = copy.deepcopy(emitters[path[k - 1]])
+        child["name"] = "child"
+        child.pop("sub_emitters", None)
+        emitters.append(child)
+    links = get(document, path[:k + 1])
+    for link in ([get(document, path[:k + 2])] if len(path) > k + 1 else links):
+        if isinstance(link, dict):
+            link["emitter"] = "child"
 
 
 def _shape_radius(shape, radius):
@@ -291,6 +308,16 @@ def _grouped(collider, group):
             collider["type"] = "sphere"
 
 
+def _count_max(item, maximum):
+    if isinstance(maximum, int):
+        item["count_min"] = 0  # count_min <= count_max
+
+
+def _count_min(item, minimum):
+    if isinstance(minimum, int):
+        item["count_max"] = max(minimum, item.get("count_max", 10))  # count_min <= count_max
+
+
 def _moving_collider(colliders, _):
     colliders[0]["kinematic"] = True  # only a kinematic collider may have a motion
 
@@ -303,6 +330,8 @@ COMPANIONS = {
     ("collider", "static_friction"): _static_friction,  # an emitter's particles
     ("collider", "collision_group"): _grouped,
     (0, "static_friction"): _static_friction,           # a scene's colliders[0]
+    (0, "count_max"): _count_max,  # bursts and sub-emitter links
+    (0, "count_min"): _count_min,
     ("colliders", 0, "motion", "radius"): _moving_collider,
     ("colliders", 0, "motion", "axis"): _moving_collider,
     ("colliders", 0, "motion", "period"): _moving_collider,
