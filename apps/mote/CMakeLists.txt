@@ -31,6 +31,7 @@ add_executable(mote
   bench/emitters.cpp
   bench/colliders.cpp
   bench/groups.cpp
+  bench/forces.cpp
   bench/lattice.cpp
   bench/svg_chart.cpp
   bench/result_files.cpp

@@ -15,6 +15,7 @@
 
 #include "bench/colliders.hpp"
 #include "bench/emitters.hpp"
+#include "bench/forces.hpp"
 #include "bench/groups.hpp"
 #include "bench/result_files.hpp"
 #include "bench/scaling.hpp"
@@ -207,6 +208,22 @@ void add_bench_command(CLI::App& app, int& exit_code) {
     groups->callback([gr, &exit_code] {
         exit_code = bench::check_result_files("mote bench groups", {{"--json", gr->json_path}}, {});
         if (exit_code == 0) exit_code = bench::run_groups(*gr);
+    });
+
+    auto fo = std::make_shared<bench::ForcesOptions>();
+    fo->threads = std::max(2u, std::thread::hardware_concurrency());
+    CLI::App* forces = bench->add_subcommand(
+        "forces", "What each force module costs: N points in free fall with each one on, ms per step beside gravity's");
+    forces->add_option("--particles", fo->particles, "Points (default 1,000,000)")
+        ->transform(whole_number(1, 100000000));
+    forces->add_option("--threads", fo->threads, "Threads to compare with one")->transform(whole_number(1, 256));
+    forces->add_option("--steps", fo->steps, "Timed steps per row (default 30)")->transform(whole_number(1, 100000));
+    forces->add_option("--json", fo->json_path, "Write the results as JSON");
+    forces->add_flag("--quick", fo->quick, "50,000 points, 5 timed steps (a smoke test)");
+    forces->footer("Exit status 1 when a row's state hash differs between 1 and N threads.");
+    forces->callback([fo, &exit_code] {
+        exit_code = bench::check_result_files("mote bench forces", {{"--json", fo->json_path}}, {});
+        if (exit_code == 0) exit_code = bench::run_forces(*fo);
     });
 
     auto c = std::make_shared<bench::CollidersOptions>();

@@ -8,6 +8,9 @@ add_library(mote_core
   world_contacts.cpp
   event_log.cpp
   volume_set.cpp
+  world_force_fields.cpp
+  forces.cpp
+  emitter_forces.cpp
   collider_grid.cpp
   collider_geometry.cpp
   geometry_surfaces.cpp

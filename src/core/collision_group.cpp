@@ -271,7 +271,19 @@ void substeps(CollisionGroup& g, CollisionParticles& all, const UpdateSettings& 
                 const float* anchor = solver.anchor(a);
                 prediction.anchor[a] = anchor != nullptr ? anchor + m.offset : nullptr;
             }
+            const UpdateFrame& frame = m.update.frame;
+            ForcePlan plan;
+            if (frame.forces || frame.motion) {  // the member's part of the group's columns
+                plan = force_plan(e, frame);
+                plan.inv_mass = m.view.inv_mass, plan.radius = m.view.radius;
+                plan.ages = false;  // the gather left the expired out; the curves read t = 0
+            }
+            if (frame.forces) {
+                const CollisionParticles& v = m.view;
+                apply_forces({v.count, v.x, v.y, v.z, v.vx, v.vy, v.vz}, plan, v.dt, tasks);
+            }
             moved.add(predict(m.view, m.dead, m.view.flags, prediction, tasks));
+            if (frame.motion) move_over_lifetime(m.view, plan, m.view.dt, tasks);
         }
         timer.lap(times.integrate_ms);
         const float reach = 2.0f * all.max_radius;

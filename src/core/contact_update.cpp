@@ -73,13 +73,20 @@ BoundaryPass boundary_pass(const EmitterInstance& instance, const UpdateFrame& f
 
 PredictPass predict_pass(const EmitterInstance& instance, const UpdateFrame& frame, std::uint32_t sub) {
     PredictPass pass;
-    pass.acceleration = frame.acceleration;
+    pass.acceleration = frame.forces ? vec3{0.0f} : frame.acceleration;  // else the force pass gave it
     pass.first = sub == 0;
     pass.ages = frame.ages;
     pass.now = static_cast<float>(frame.t1);
     pass.lifetime = column_ref(instance.pool.lifetime, constant_lifetime(instance.active));
     pass.birth_time = instance.pool.birth_time.data();
     return pass;
+}
+
+void move_over_lifetime(const CollisionParticles& view, const ForcePlan& plan, float h, TaskSystem& tasks) {
+    // The same push to the predicted positions and to x: derive sees no
+    // motion the contacts made, and the stored velocity keeps out of it.
+    apply_motion({view.count, view.x, view.y, view.z, view.vx, view.vy, view.vz}, plan, h, tasks);
+    apply_motion({view.count, view.sx, view.sy, view.sz, view.vx, view.vy, view.vz}, plan, h, tasks);
 }
 
 void place_substep(EmitterInstance& instance, const UpdateFrame& frame, std::uint32_t sub) {
@@ -119,7 +126,9 @@ MotionOutcome contact_phase(EmitterInstance& instance, const UpdateFrame& frame,
         CollisionParticles view = collision_view(instance, settings, h);
         PredictPass prediction = predict_pass(instance, frame, sub);
         for (int a = 0; a < 3 && sub > 0; ++a) prediction.anchor[a] = solver.anchor(a);
+        if (frame.forces) apply_forces(force_target(pool), force_plan(instance, frame), h, tasks);
         const PredictResult moved = predict(view, instance.dead.data(), scratch.hits.data(), prediction, tasks);
+        if (frame.motion) move_over_lifetime(view, force_plan(instance, frame), h, tasks);
         if (sub == 0) out.expired = moved.expired;
         timer.lap(stats.phases.integrate_ms);
 

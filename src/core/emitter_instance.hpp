@@ -14,6 +14,7 @@
 #include "mote/world.hpp"
 
 #include "event_log.hpp"
+#include "forces.hpp"
 #include "particle_pool.hpp"
 #include "solvers/pool_reorder.hpp"
 #include "solvers/solver.hpp"
@@ -57,6 +58,7 @@ struct EmitterInstance {
     ParticlePool pool;
     std::vector<std::uint8_t> dead;  // scratch: flags of the current update
     ContactScratch contacts;
+    ForceScratch forces;  // this update's fields, in the simulation space (forces.hpp)
     PoolReorder reorder;
     std::unique_ptr<Solver> solver;
     std::vector<PlacedCollider> placed;  // the world colliders of the current update
@@ -79,6 +81,7 @@ struct UpdateSettings {
     const ColliderSet* colliders = nullptr;   // the world's; null when it has none
     StepSpan span;                            // the part of the step this update covers
     const VolumeSet* volumes = nullptr;       // the world's kill and trigger volumes; null when it has none
+    const ForceFieldSet* force_fields = nullptr;  // the world's force fields; null when it has none
     bool trace = false;                       // the world traces: finish the update with a TraceMark
     std::uint32_t worker = kTraceStepThread;  // the TaskSystem worker of a small job, for the trace
 };

@@ -22,9 +22,17 @@
 namespace mote::detail {
 namespace {
 
+// Gravity along -y at scale 1 is computed as before version 7 (a.y -= g),
+// so that every older scene keeps its bits.
 vec3 world_acceleration(const Forces& f) {
     vec3 a{0.0f};
-    if (f.mode == ForceMode::gravity || f.mode == ForceMode::gravity_and_wind) a.y -= f.gravity;
+    if (f.mode == ForceMode::gravity || f.mode == ForceMode::gravity_and_wind) {
+        if (f.gravity_direction == vec3{0.0f, -1.0f, 0.0f} && f.gravity_scale == 1.0f) {
+            a.y -= f.gravity;
+        } else {
+            a += glm::normalize(f.gravity_direction) * (f.gravity * f.gravity_scale);
+        }
+    }
     if (f.mode == ForceMode::wind || f.mode == ForceMode::gravity_and_wind) a += f.wind;
     return a;
 }
@@ -121,7 +129,12 @@ MotionOutcome free_phase(EmitterInstance& instance, const UpdateFrame& f, const 
     pass.lifetime = column_ref(pool.lifetime, constant_lifetime(d));
     pass.radius = column_ref(pool.radius, constant_radius(d));
     pass.measure = true;
+    if (f.forces) {  // version 7's forces go into the velocity first; the fused pass adds none
+        apply_forces(force_target(pool), force_plan(instance, f), f.step, *settings.tasks);
+        pass.acceleration = vec3{0.0f};
+    }
     const FreeUpdateResult r = run_free_update(pool, pass, instance.dead, *settings.tasks);
+    if (f.motion) apply_motion(force_target(pool), force_plan(instance, f), f.step, *settings.tasks);
     HitRecording recording;
     MotionOutcome out;
     out.expired = r.expired;
@@ -134,7 +147,7 @@ MotionOutcome free_phase(EmitterInstance& instance, const UpdateFrame& f, const 
                                         &instance.collider_grid};
         const FreeContactResult c = collide_free(
             pool, pass.radius, s.sx.data(), s.sy.data(), s.sz.data(), out.dead_left ? instance.dead.data() : nullptr,
-            f.step, f.acceleration, contacts, f.origin, *settings.tasks, hit_recording(instance, recording));
+            f.step, pass.acceleration, contacts, f.origin, *settings.tasks, hit_recording(instance, recording));
         take_free_hits(instance);
         // The fused pass measured before the contacts moved some: the extent
         // keeps those measurements and takes in where the moved ones went
@@ -238,6 +251,7 @@ bool prepare_update(EmitterInstance& instance, float dt, const UpdateSettings& s
     update.before = instance.stats.phases;
     UpdateFrame& frame = update.frame;
     frame = frame_of(instance, dt, settings);
+    place_forces(instance, frame, settings);
     const std::uint32_t born_from = instance.pool.size;
     spawn_phase(instance, frame);
     if (frame.inter) fit_substeps(instance, settings, frame);

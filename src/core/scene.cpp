@@ -120,6 +120,11 @@ std::vector<Problem> validate(const SceneDesc& scene) {
             problems.push_back(std::move(p));
         }
     }
+    for (std::size_t k = 0; k < scene.force_fields.size(); ++k) {
+        for (Problem& p : validate(scene.force_fields[k], "force_fields[" + std::to_string(k) + "]")) {
+            problems.push_back(std::move(p));
+        }
+    }
     return problems;
 }
 
@@ -177,6 +182,8 @@ BuiltWorld build_world(const SceneDesc& scene, TaskSystem* tasks) {
     }
     built.colliders = create_colliders(built.world, scene);
     built.volumes = create_volumes(built.world, scene);
+    // World force fields: World::force_fields() lists them in scene order.
+    for (const SceneForceField& f : scene.force_fields) built.world.create_force_field(f.field, f.transform);
     apply_motion(built.world, scene, built.ids, 0.0);
     return built;
 }

@@ -22,6 +22,8 @@ struct UpdateFrame {
     vec3 origin{0.0f};  ///< max distance is measured from here (the emitter in the simulation space)
     std::uint32_t substeps = 1;
     float safe_closing_speed = 0.0f;  ///< with inter-collisions: see EmitterStats
+    bool forces = false;              ///< drag, fields or limit velocity: the force pass runs (forces.hpp)
+    bool motion = false;              ///< velocity over lifetime: the motion pass runs
 };
 
 struct MotionOutcome {
@@ -58,6 +60,15 @@ MotionOutcome move_alone(EmitterInstance& instance, PreparedUpdate& update, cons
 /// The hits, volumes, clock, removal of the dead and stats, after the motion.
 void finish_update(EmitterInstance& instance, PreparedUpdate& update, MotionOutcome& motion,
                    const UpdateSettings& settings);
+
+/// Version 7's forces (emitter_forces.cpp): the emitter's and the world's
+/// fields placed in the simulation space (instance.forces), frame.forces and
+/// frame.motion set; and the plan of the passes, with the pool's columns as
+/// they are now (a reorder may move them).
+void place_forces(EmitterInstance& instance, UpdateFrame& frame, const UpdateSettings& settings);
+ForcePlan force_plan(const EmitterInstance& instance, const UpdateFrame& frame);
+/// Velocity over lifetime in a substep with inter-collisions (contact_update.cpp).
+void move_over_lifetime(const CollisionParticles& view, const ForcePlan& plan, float h, TaskSystem& tasks);
 
 /// The fastest a particle of the update may move (its speed now and what the
 /// acceleration adds over the step); how close two of its particles come

@@ -245,6 +245,7 @@ StepResult World::step(float dt) {
         if (traced) synced = Impl::Clock::now();
         w.colliders.end_step();
         w.volumes.end_step();
+        w.force_fields.end_step();
         if (traced) w.record_slice(TraceKind::colliders, synced, Impl::Clock::now());
     }
     w.for_each([](EmitterInstance& instance) { detail::refresh_passive_stats(instance); });

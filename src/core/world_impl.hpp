@@ -13,6 +13,7 @@
 #include "api_check.hpp"
 #include "collision_group.hpp"
 #include "emitter_instance.hpp"
+#include "forces.hpp"
 #include "volume_set.hpp"
 #include "world_colliders.hpp"
 
@@ -31,7 +32,8 @@ struct World::Impl {
     std::uint64_t next_ordinal = 0;
     double accumulator = 0.0;  // world time not yet consumed by fixed steps
     detail::ColliderSet colliders;
-    detail::VolumeSet volumes;  // volume_set.cpp
+    detail::VolumeSet volumes;           // volume_set.cpp
+    detail::ForceFieldSet force_fields;  // world_force_fields.cpp
 
     detail::EmitterInstance* find(EmitterId id) {
         if (id.generation == 0 || id.index >= slots.size()) return nullptr;

@@ -84,6 +84,7 @@ void World::Impl::update_all(float dt, detail::StepSpan span) {
                                     colliders.empty() ? nullptr : &colliders,
                                     span};
     settings.volumes = volumes.empty() ? nullptr : &volumes;
+    settings.force_fields = force_fields.order.empty() ? nullptr : &force_fields;
     settings.trace = traced;
     schedule();
     if (traced) times.scheduled = Clock::now();

@@ -308,7 +308,10 @@ BuiltWorld resume(const Snapshot& snapshot, TaskSystem* tasks) {
     // The colliders first: the state puts them where the host had them.
     built.colliders = create_colliders(built.world, snapshot.scene, snapshot.time);
     built.problems = built.world.restore_state(snapshot.state, &built.ids);
-    if (built.problems.empty()) built.volumes = create_volumes(built.world, snapshot.scene);
+    if (built.problems.empty()) {
+        built.volumes = create_volumes(built.world, snapshot.scene);
+        for (const SceneForceField& f : snapshot.scene.force_fields) built.world.create_force_field(f.field, f.transform);
+    }
     return built;
 }
 

@@ -191,6 +191,48 @@ TEST(WarmStep, AllocatesNothing) {
     }
 }
 
+// Version 7's forces: the emitter's own fields of every kind, drag, limit
+// velocity and velocity over lifetime, and a world field, on both update
+// paths (the rain's free pass, the fountain's substeps).
+TEST(WarmStep, ForcesAllocateNothing) {
+    if (!MOTE_COUNT_ALLOCATIONS) GTEST_SKIP() << "a sanitizer replaces operator new: nothing is counted";
+    for (const std::uint32_t threads : {1u, 2u}) {
+        WorldDesc w;
+        w.threads = threads;
+        World world(w);
+        ForceFieldDesc wind;
+        wind.kind = ForceFieldKind::directional;
+        wind.volume = FieldVolume::box;
+        world.create_force_field(wind, {{0.0f, 2.0f, 0.0f}, quat{1.0f, 0.0f, 0.0f, 0.0f}});
+        for (EmitterDesc d : {fountain(), rain()}) {
+            Forces& f = d.physics.forces;
+            f.drag = {0.2f, 0.05f, true};
+            for (const ForceFieldKind kind : {ForceFieldKind::directional, ForceFieldKind::vortex,
+                                              ForceFieldKind::attractor, ForceFieldKind::turbulence,
+                                              ForceFieldKind::drag}) {
+                ForceFieldDesc field;
+                field.kind = kind;
+                field.strength = 0.5f;
+                field.volume = FieldVolume::sphere;
+                field.radius = 3.0f;
+                field.falloff = FieldFalloff::smooth;
+                f.fields.push_back(field);
+            }
+            f.limit_velocity.enabled = true;
+            f.limit_velocity.over_lifetime.keys = {{0.0f, 2.0f}, {1.0f, 1.0f}};
+            f.velocity_over_lifetime.enabled = true;
+            f.velocity_over_lifetime.linear = {0.1f, 0.0f, 0.0f};
+            world.play(world.create_emitter(std::make_shared<EmitterDesc>(d)));
+        }
+        test::run(world, 720, 1.0f / 60.0f);
+        allocations = 0;
+        counting = true;
+        test::run(world, 60, 1.0f / 60.0f);
+        counting = false;
+        EXPECT_EQ(allocations.load(), 0) << "threads " << threads;
+    }
+}
+
 // A trace into a recorder with room for it allocates nothing either: the jobs
 // leave their times in their own instances, the step's thread appends them.
 TEST(WarmStep, TracedAllocatesNothing) {
