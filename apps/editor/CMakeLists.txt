@@ -14,6 +14,7 @@ add_library(mote_editor_model
   model/simulation.cpp
   model/editor.cpp
   model/editor_colliders.cpp
+  model/editor_force_fields.cpp
   model/editor_look_files.cpp
   model/editor_collider_geometry.cpp
   model/file_watch.cpp

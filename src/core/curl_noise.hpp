@@ -65,8 +65,8 @@ inline Sample gradient_noise(vec3 p, std::uint32_t seed) {
     const float k4 = va - vb - vc + vd, k5 = va - vc - ve + vg, k6 = va - vb - ve + vf;
     const float k7 = -va + vb + vc - vd + ve - vf - vg + vh;
     Sample s;
-    s.value = va + u.x * k1 + u.y * k2 + u.z * k3 + u.x * u.y * k4 + u.y * u.z * k5 + u.z * u.x * k6 +
-              u.x * u.y * u.z * k7;
+    s.value =
+        va + u.x * k1 + u.y * k2 + u.z * k3 + u.x * u.y * k4 + u.y * u.z * k5 + u.z * u.x * k6 + u.x * u.y * u.z * k7;
     const vec3 g = ga + u.x * (gb - ga) + u.y * (gc - ga) + u.z * (ge - ga) + u.x * u.y * (ga - gb - gc + gd) +
                    u.y * u.z * (ga - gc - ge + gg) + u.z * u.x * (ga - gb - ge + gf) +
                    u.x * u.y * u.z * (-ga + gb + gc - gd + ge - gf - gg + gh);

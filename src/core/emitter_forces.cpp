@@ -44,7 +44,8 @@ void place_forces(EmitterInstance& instance, UpdateFrame& frame, const UpdateSet
     const bool local = instance.active.space.space == SimulationSpace::local;
     const auto time = static_cast<float>(frame.t1);
     place_own(instance, local, time, fields);
-    if (settings.force_fields != nullptr) place_world(*settings.force_fields, instance, local, time, settings.span, fields);
+    if (settings.force_fields != nullptr)
+        place_world(*settings.force_fields, instance, local, time, settings.span, fields);
     frame.forces = needs_force_pass(f, !fields.empty());
     frame.motion = f.velocity_over_lifetime.enabled;
 }

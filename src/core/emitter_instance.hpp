@@ -77,13 +77,13 @@ struct UpdateSettings {
     std::uint32_t collision_substeps = 1;
     std::uint32_t max_collision_substeps = 1;
     CollisionScheme collision_scheme = CollisionScheme::gauss_seidel;
-    TaskSystem* tasks = nullptr;              // never null
-    const ColliderSet* colliders = nullptr;   // the world's; null when it has none
-    StepSpan span;                            // the part of the step this update covers
-    const VolumeSet* volumes = nullptr;       // the world's kill and trigger volumes; null when it has none
+    TaskSystem* tasks = nullptr;                  // never null
+    const ColliderSet* colliders = nullptr;       // the world's; null when it has none
+    StepSpan span;                                // the part of the step this update covers
+    const VolumeSet* volumes = nullptr;           // the world's kill and trigger volumes; null when it has none
     const ForceFieldSet* force_fields = nullptr;  // the world's force fields; null when it has none
-    bool trace = false;                       // the world traces: finish the update with a TraceMark
-    std::uint32_t worker = kTraceStepThread;  // the TaskSystem worker of a small job, for the trace
+    bool trace = false;                           // the world traces: finish the update with a TraceMark
+    std::uint32_t worker = kTraceStepThread;      // the TaskSystem worker of a small job, for the trace
 };
 
 /// Brings `active` up to date with the shared desc: validates it, applies the

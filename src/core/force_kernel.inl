@@ -61,7 +61,7 @@ KERNEL_ATTR void KERNEL_NAME(add_field)(const PlacedField& f, const float* __res
             const float rx = dx - along * kx, ry = dy - along * ky, rz = dz - along * kz;
             const float d = std::sqrt(rx * rx + ry * ry + rz * rz);
             const float inv = d > 0.0f ? 1.0f / d : 0.0f;
-            const float nx = rx * inv, ny = ry * inv, nz = rz * inv;                                 // outward
+            const float nx = rx * inv, ny = ry * inv, nz = rz * inv;                             // outward
             const float tx = ky * nz - kz * ny, ty = kz * nx - kx * nz, tz = kx * ny - ky * nx;  // axis x out
             // The tangential speed at mid-step, after half the push: with the
             // speed at the step's start the orbit would widen by (v dt / d)^2 / 2 a step.
@@ -86,13 +86,15 @@ KERNEL_ATTR void KERNEL_NAME(add_kind)(const PlacedField& f, const float* x, con
                                        float* az, std::uint32_t n, float dt) {
     switch (f.kind) {
         case ForceFieldKind::directional:
-            return KERNEL_NAME(add_field)<ForceFieldKind::directional, Volume>(f, x, y, z, vx, vy, vz, ax, ay, az, n, dt);
+            return KERNEL_NAME(add_field)<ForceFieldKind::directional, Volume>(f, x, y, z, vx, vy, vz, ax, ay, az, n,
+                                                                               dt);
         case ForceFieldKind::vortex:
             return KERNEL_NAME(add_field)<ForceFieldKind::vortex, Volume>(f, x, y, z, vx, vy, vz, ax, ay, az, n, dt);
         case ForceFieldKind::attractor:
             return KERNEL_NAME(add_field)<ForceFieldKind::attractor, Volume>(f, x, y, z, vx, vy, vz, ax, ay, az, n, dt);
         case ForceFieldKind::turbulence:
-            return KERNEL_NAME(add_field)<ForceFieldKind::turbulence, Volume>(f, x, y, z, vx, vy, vz, ax, ay, az, n, dt);
+            return KERNEL_NAME(add_field)<ForceFieldKind::turbulence, Volume>(f, x, y, z, vx, vy, vz, ax, ay, az, n,
+                                                                              dt);
         case ForceFieldKind::drag:
             return KERNEL_NAME(add_field)<ForceFieldKind::drag, Volume>(f, x, y, z, vx, vy, vz, ax, ay, az, n, dt);
     }
@@ -106,7 +108,8 @@ KERNEL_ATTR inline void KERNEL_NAME(add_any)(const PlacedField& f, const float* 
             return KERNEL_NAME(add_kind)<FieldVolume::everywhere>(f, x, y, z, vx, vy, vz, ax, ay, az, n, dt);
         case FieldVolume::sphere:
             return KERNEL_NAME(add_kind)<FieldVolume::sphere>(f, x, y, z, vx, vy, vz, ax, ay, az, n, dt);
-        case FieldVolume::box: return KERNEL_NAME(add_kind)<FieldVolume::box>(f, x, y, z, vx, vy, vz, ax, ay, az, n, dt);
+        case FieldVolume::box:
+            return KERNEL_NAME(add_kind)<FieldVolume::box>(f, x, y, z, vx, vy, vz, ax, ay, az, n, dt);
         case FieldVolume::capsule:
             return KERNEL_NAME(add_kind)<FieldVolume::capsule>(f, x, y, z, vx, vy, vz, ax, ay, az, n, dt);
     }

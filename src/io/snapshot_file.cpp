@@ -310,7 +310,8 @@ BuiltWorld resume(const Snapshot& snapshot, TaskSystem* tasks) {
     built.problems = built.world.restore_state(snapshot.state, &built.ids);
     if (built.problems.empty()) {
         built.volumes = create_volumes(built.world, snapshot.scene);
-        for (const SceneForceField& f : snapshot.scene.force_fields) built.world.create_force_field(f.field, f.transform);
+        for (const SceneForceField& f : snapshot.scene.force_fields)
+            built.world.create_force_field(f.field, f.transform);
     }
     return built;
 }

@@ -4,13 +4,14 @@
 // limit velocity's dt-independence, world fields' layers, and the same bits
 // on any thread count.
 
+#include "forces.hpp"
+
 #include <cmath>
 #include <memory>
 
 #include <gtest/gtest.h>
 
 #include "curl_noise.hpp"
-#include "forces.hpp"
 #include "test_support.hpp"
 
 namespace mote {

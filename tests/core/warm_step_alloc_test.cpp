@@ -207,9 +207,9 @@ TEST(WarmStep, ForcesAllocateNothing) {
         for (EmitterDesc d : {fountain(), rain()}) {
             Forces& f = d.physics.forces;
             f.drag = {0.2f, 0.05f, true};
-            for (const ForceFieldKind kind : {ForceFieldKind::directional, ForceFieldKind::vortex,
-                                              ForceFieldKind::attractor, ForceFieldKind::turbulence,
-                                              ForceFieldKind::drag}) {
+            for (const ForceFieldKind kind :
+                 {ForceFieldKind::directional, ForceFieldKind::vortex, ForceFieldKind::attractor,
+                  ForceFieldKind::turbulence, ForceFieldKind::drag}) {
                 ForceFieldDesc field;
                 field.kind = kind;
                 field.strength = 0.5f;

@@ -17,6 +17,7 @@ add_executable(mote_editor_tests
   look_files_test.cpp
   script_test.cpp
   collider_test.cpp
+  force_field_test.cpp
   collider_geometry_test.cpp
   support_test.cpp
 )

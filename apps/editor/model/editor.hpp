@@ -142,6 +142,16 @@ public:
     /// The first collider with that name.
     std::optional<std::size_t> find_collider(const std::string& name) const;
 
+    // World force fields (editor_force_fields.cpp), by index in the scene's
+    // list, as colliders are. Each edit is undoable.
+    /// A field of `kind` with the defaults at the end of the list, named after its kind. Returns its index.
+    std::size_t add_force_field(ForceFieldKind kind);
+    void remove_force_field(std::size_t index);
+    /// Desc, name and transform at once (a form's draft).
+    void edit_force_field(std::size_t index, const SceneForceField& field, const std::string& merge_key = {});
+    /// Problems of the field, paths relative to it ("field.radius", "transform.position").
+    std::vector<Problem> force_field_problems(std::size_t index) const;
+
     bool undo();
     bool redo();
     const History& history() const { return history_; }

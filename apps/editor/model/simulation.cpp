@@ -75,6 +75,11 @@ void Simulation::sync_colliders() {
         const bool valid = validate(c).empty();
         collider_ids_.push_back(valid ? world_.create_collider(c.collider, collider_pose(c, time())) : ColliderId{});
     }
+    // The world force fields likewise: the valid ones, in order.
+    for (const ForceFieldId id : world_.force_fields()) world_.destroy_force_field(id);
+    for (const SceneForceField& f : document_.file.scene.force_fields) {
+        if (validate(f).empty()) world_.create_force_field(f.field, f.transform);
+    }
 }
 
 void Simulation::apply_placements() {

@@ -23,6 +23,7 @@ add_executable(mote-editor
   look_previews.cpp
   hierarchy_window.cpp
   collider_list.cpp
+  force_field_list.cpp
   motion_fields.cpp
   workspace_window.cpp
   workspace_spawning.cpp

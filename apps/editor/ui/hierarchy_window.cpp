@@ -186,6 +186,7 @@ void hierarchy_window(Context& c) {
         instance_list(c.editor);
         if (c.editor.selected() != 0) placement(c.editor, c.editor.selected());
         collider_section(c);
+        force_field_section(c);
     }
     ImGui::End();
 }

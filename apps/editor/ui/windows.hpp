@@ -12,6 +12,7 @@ void status_bar(Context& context);               // status_bar.cpp: Editor::stat
 void reload_bar(Context& context);               // status_bar.cpp: "X changed on disk: Reload / Keep mine"
 void hierarchy_window(Context& context);         // hierarchy_window.cpp
 void collider_section(Context& context);         // collider_list.cpp: the Hierarchy's world colliders
+void force_field_section(Context& context);      // force_field_list.cpp: the Hierarchy's world force fields
 void workspace_window(Context& context);         // workspace_window.cpp: the tabs below
 void playback_window(Context& context);          // playback_window.cpp
 void timeline_window(Context& context);          // timeline_window.cpp

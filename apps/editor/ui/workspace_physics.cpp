@@ -18,7 +18,8 @@ void forces(Form& f, Forces& forces) {
     f.combo("Forces", "physics.forces.mode", forces.mode, {"none", "gravity", "wind", "gravity and wind"},
             {"", "", "constant accelerations: every particle moves the same whatever its mass"});
     if (forces.mode == ForceMode::gravity || forces.mode == ForceMode::gravity_and_wind) {
-        f.drag("Gravity", "physics.forces.gravity", forces.gravity, {"m/s^2", "finite", "along the gravity direction"}, 0.05f);
+        f.drag("Gravity", "physics.forces.gravity", forces.gravity, {"m/s^2", "finite", "along the gravity direction"},
+               0.05f);
     }
     if (forces.mode == ForceMode::wind || forces.mode == ForceMode::gravity_and_wind) {
         f.drag("Wind", "physics.forces.wind", forces.wind, {"m/s^2", "finite"}, 0.05f);

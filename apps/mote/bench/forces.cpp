@@ -55,8 +55,12 @@ ForceFieldDesc field(ForceFieldKind kind) {
 std::vector<Module> modules() {
     return {
         {"gravity only (plain path)", [](EmitterDesc&) {}},
-        {"drag, linear + quadratic", [](EmitterDesc& d) { d.physics.forces.drag = {0.5f, 0.1f, false}; }},
-        {"vortex field, sphere, smooth", [](EmitterDesc& d) { d.physics.forces.fields = {field(ForceFieldKind::vortex)}; }},
+        {"drag, linear + quadratic",
+         [](EmitterDesc& d) {
+             d.physics.forces.drag = {0.5f, 0.1f, false};
+         }},
+        {"vortex field, sphere, smooth",
+         [](EmitterDesc& d) { d.physics.forces.fields = {field(ForceFieldKind::vortex)}; }},
         {"attractor field, sphere, smooth",
          [](EmitterDesc& d) { d.physics.forces.fields = {field(ForceFieldKind::attractor)}; }},
         {"turbulence field, 2 octaves",
@@ -113,8 +117,8 @@ int run_forces(const ForcesOptions& o) {
     const std::uint32_t n = o.quick ? 50'000 : o.particles;
     const std::uint32_t steps = std::max(1u, o.quick ? 5 : o.steps);
     std::printf("%u points in free fall in a box, median of %u steps of 1/60 s\n", n, steps);
-    std::printf("%-34s %12s %12s %10s %12s %10s  %s\n", "module", "ms/step x1", "ns/p-step", "x plain",
-                "ms/step xN", "x plain", "same bits");
+    std::printf("%-34s %12s %12s %10s %12s %10s  %s\n", "module", "ms/step x1", "ns/p-step", "x plain", "ms/step xN",
+                "x plain", "same bits");
     nlohmann::ordered_json rows = nlohmann::ordered_json::array();
     double plain_1 = 0.0, plain_n = 0.0;
     int status = 0;
