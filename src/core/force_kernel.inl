@@ -7,22 +7,24 @@
 
 // The weight of a field at local point l: its volume's gate times its falloff.
 template <FieldVolume Volume>
-KERNEL_ATTR inline float KERNEL_NAME(weight)(const PlacedField& f, float lx, float ly, float lz) {
+KERNEL_ATTR inline float KERNEL_NAME(weight)(const Gate& g, float lx, float ly, float lz) {
     if constexpr (Volume == FieldVolume::everywhere) {
         return 1.0f;
     } else {
         float q = 0.0f;
         if constexpr (Volume == FieldVolume::sphere) {
-            q = std::sqrt(lx * lx + ly * ly + lz * lz) / f.radius;
+            q = std::sqrt(lx * lx + ly * ly + lz * lz) / g.radius;
         } else if constexpr (Volume == FieldVolume::box) {
-            q = greater(greater(std::abs(lx) / f.half_extents.x, std::abs(ly) / f.half_extents.y),
-                        std::abs(lz) / f.half_extents.z);
+            q = greater(greater(std::abs(lx) / g.hx, std::abs(ly) / g.hy), std::abs(lz) / g.hz);
         } else {
-            const float cy = lesser(greater(ly, -f.half_height), f.half_height);
+            const float cy = lesser(greater(ly, -g.half_height), g.half_height);
             const float dy = ly - cy;
-            q = std::sqrt(lx * lx + dy * dy + lz * lz) / f.radius;
+            q = std::sqrt(lx * lx + dy * dy + lz * lz) / g.radius;
         }
-        return falloff_weight_inline(f.falloff, f.falloff_start, q);
+        const float ramp = lesser(greater((1.0f - q) / (1.0f - g.start), 0.0f), 1.0f);
+        const float eased = ramp * ramp * (3.0f - 2.0f * ramp);
+        const float w = g.ramp ? (g.ease ? eased : ramp) : 1.0f;
+        return q <= 1.0f ? w : 0.0f;
     }
 }
 
@@ -32,18 +34,27 @@ KERNEL_ATTR void KERNEL_NAME(add_field)(const PlacedField& f, const float* __res
                                         const float* __restrict z, const float* __restrict vx,
                                         const float* __restrict vy, const float* __restrict vz, float* __restrict ax,
                                         float* __restrict ay, float* __restrict az, std::uint32_t n, float dt) {
-    const float* m = f.m;
+    const Gate gate{f.radius,         f.half_height,
+                    f.half_extents.x, f.half_extents.y,
+                    f.half_extents.z, f.falloff_start,
+                    f.falloff != FieldFalloff::none, f.falloff == FieldFalloff::smooth};
+    const float m0 = f.m[0], m1 = f.m[1], m2 = f.m[2], m3 = f.m[3], m4 = f.m[4], m5 = f.m[5], m6 = f.m[6],
+                m7 = f.m[7], m8 = f.m[8];
     const float ox = f.origin.x, oy = f.origin.y, oz = f.origin.z;
     const float kx = f.axis.x, ky = f.axis.y, kz = f.axis.z;
-    const float strength = f.strength;
+    const float strength = f.strength, softening = f.softening, axis_pull = f.axis_pull;
+    const bool inverse_square = f.inverse_square, keep_orbit = f.keep_orbit;
+    const float frequency = f.frequency;
+    const vec3 drift = f.drift;
+    const std::uint32_t seed = f.seed, octaves = f.octaves;
 #pragma omp simd
     for (std::uint32_t i = 0; i < n; ++i) {
         const float dx = x[i] - ox, dy = y[i] - oy, dz = z[i] - oz;
         // The field frame's coordinates (rows of the transpose).
-        const float lx = m[0] * dx + m[1] * dy + m[2] * dz;
-        const float ly = m[3] * dx + m[4] * dy + m[5] * dz;
-        const float lz = m[6] * dx + m[7] * dy + m[8] * dz;
-        const float w = KERNEL_NAME(weight)<Volume>(f, lx, ly, lz);
+        const float lx = m0 * dx + m1 * dy + m2 * dz;
+        const float ly = m3 * dx + m4 * dy + m5 * dz;
+        const float lz = m6 * dx + m7 * dy + m8 * dz;
+        const float w = KERNEL_NAME(weight)<Volume>(gate, lx, ly, lz);
         float gx = 0.0f, gy = 0.0f, gz = 0.0f;
         if constexpr (Kind == ForceFieldKind::directional) {
             gx = strength * kx, gy = strength * ky, gz = strength * kz;
@@ -51,30 +62,29 @@ KERNEL_ATTR void KERNEL_NAME(add_field)(const PlacedField& f, const float* __res
             gx = -strength * vx[i], gy = -strength * vy[i], gz = -strength * vz[i];
         } else if constexpr (Kind == ForceFieldKind::attractor) {
             const float d = std::sqrt(dx * dx + dy * dy + dz * dz);
-            const float inv = d > 0.0f ? 1.0f / d : 0.0f;
-            const float far = greater(d, f.softening);
-            const float base = f.inverse_square ? 1.0f / (far * far) : 1.0f;
-            const float pull = strength * base * lesser(d / f.softening, 1.0f);
+            const float inv = 1.0f / greater(d, 1e-30f);
+            const float far = greater(d, softening);
+            const float base = inverse_square ? 1.0f / (far * far) : 1.0f;
+            const float pull = d > 0.0f ? strength * base * lesser(d / softening, 1.0f) : 0.0f;
             gx = -dx * inv * pull, gy = -dy * inv * pull, gz = -dz * inv * pull;
         } else if constexpr (Kind == ForceFieldKind::vortex) {
             const float along = dx * kx + dy * ky + dz * kz;
             const float rx = dx - along * kx, ry = dy - along * ky, rz = dz - along * kz;
             const float d = std::sqrt(rx * rx + ry * ry + rz * rz);
-            const float inv = d > 0.0f ? 1.0f / d : 0.0f;
+            const float inv = d > 0.0f ? 1.0f / greater(d, 1e-30f) : 0.0f;
             const float nx = rx * inv, ny = ry * inv, nz = rz * inv;                             // outward
             const float tx = ky * nz - kz * ny, ty = kz * nx - kx * nz, tz = kx * ny - ky * nx;  // axis x out
             // The tangential speed at mid-step, after half the push: with the
             // speed at the step's start the orbit would widen by (v dt / d)^2 / 2 a step.
             const float vt = vx[i] * tx + vy[i] * ty + vz[i] * tz + 0.5f * w * strength * dt;
-            const float inward = f.axis_pull + (f.keep_orbit ? vt * vt * inv : 0.0f);
+            const float inward = axis_pull + (keep_orbit ? vt * vt * inv : 0.0f);
             gx = strength * tx - inward * nx, gy = strength * ty - inward * ny, gz = strength * tz - inward * nz;
-        } else {  // turbulence: curl noise in the field's frame, turned back
-            const vec3 p{(lx - f.drift.x) * f.frequency, (ly - f.drift.y) * f.frequency,
-                         (lz - f.drift.z) * f.frequency};
-            const vec3 c = noise::curl(p, f.seed, f.octaves) * strength;
-            gx = m[0] * c.x + m[3] * c.y + m[6] * c.z;
-            gy = m[1] * c.x + m[4] * c.y + m[7] * c.z;
-            gz = m[2] * c.x + m[5] * c.y + m[8] * c.z;
+        } else {  // turbulence: curl noise in the field's frame, turned back (scalar: the octaves loop)
+            const vec3 p{(lx - drift.x) * frequency, (ly - drift.y) * frequency, (lz - drift.z) * frequency};
+            const vec3 c = noise::curl(p, seed, octaves) * strength;
+            gx = m0 * c.x + m3 * c.y + m6 * c.z;
+            gy = m1 * c.x + m4 * c.y + m7 * c.z;
+            gz = m2 * c.x + m5 * c.y + m8 * c.z;
         }
         ax[i] += w * gx, ay[i] += w * gy, az[i] += w * gz;
     }
@@ -133,21 +143,30 @@ KERNEL_ATTR void KERNEL_NAME(force_chunk)(const ForceTarget& p, const ForcePlan&
         KERNEL_NAME(add_any)(plan.fields[k], x, y, z, vx, vy, vz, ax, ay, az, n, dt);
     }
     const float lin = plan.drag_linear, quad = plan.drag_quadratic;
-    const float* __restrict inv_mass = plan.inv_mass.data != nullptr ? plan.inv_mass.data + begin : nullptr;
-    const float* __restrict radius = plan.radius.data != nullptr ? plan.radius.data + begin : nullptr;
-    const float inv_mass_constant = plan.inv_mass.constant, radius_constant = plan.radius.constant;
-    const bool by_radius = plan.drag_by_radius;
-    constexpr float pi = 3.14159265358979f;
+    float k[kChunk];
+#pragma omp simd
+    for (std::uint32_t i = 0; i < n; ++i) k[i] = lin + quad * std::sqrt(vx[i] * vx[i] + vy[i] * vy[i] + vz[i] * vz[i]);
+    if (plan.drag_by_radius) {  // times pi r^2 / m, from the columns where they are stored
+        constexpr float pi = 3.14159265358979f;
+        const float* __restrict r = plan.radius.data != nullptr ? plan.radius.data + begin : nullptr;
+        const float* __restrict im = plan.inv_mass.data != nullptr ? plan.inv_mass.data + begin : nullptr;
+        const float rc = plan.radius.constant, imc = plan.inv_mass.constant;
+        if (r != nullptr) {
+#pragma omp simd
+            for (std::uint32_t i = 0; i < n; ++i) k[i] *= pi * r[i] * r[i];
+        } else {
+            for (std::uint32_t i = 0; i < n; ++i) k[i] *= pi * rc * rc;
+        }
+        if (im != nullptr) {
+#pragma omp simd
+            for (std::uint32_t i = 0; i < n; ++i) k[i] *= im[i];
+        } else {
+            for (std::uint32_t i = 0; i < n; ++i) k[i] *= imc;
+        }
+    }
 #pragma omp simd
     for (std::uint32_t i = 0; i < n; ++i) {
-        const float speed = std::sqrt(vx[i] * vx[i] + vy[i] * vy[i] + vz[i] * vz[i]);
-        float k = lin + quad * speed;
-        if (by_radius) {
-            const float r = radius != nullptr ? radius[i] : radius_constant;
-            const float im = inv_mass != nullptr ? inv_mass[i] : inv_mass_constant;
-            k *= pi * r * r * im;
-        }
-        const float keep = 1.0f / (1.0f + k * dt);
+        const float keep = 1.0f / (1.0f + k[i] * dt);
         vx[i] = (vx[i] + ax[i] * dt) * keep, vy[i] = (vy[i] + ay[i] * dt) * keep, vz[i] = (vz[i] + az[i] * dt) * keep;
     }
 }

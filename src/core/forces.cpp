@@ -24,6 +24,13 @@ inline float falloff_weight_inline(FieldFalloff falloff, float start, float q) {
     return q <= 1.0f ? w : 0.0f;
 }
 
+// A field's volume and falloff as plain numbers, copied out of the field
+// before its loop so that the loop reads only locals (and vectorises).
+struct Gate {
+    float radius, half_height, hx, hy, hz, start;
+    bool ramp, ease;  // falloff linear: ramp; smooth: ramp and ease
+};
+
 #define MOTE_KERNEL_FILE "force_kernel.inl"
 #include "kernel_variants.inl"
 
