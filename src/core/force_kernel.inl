@@ -34,12 +34,16 @@ KERNEL_ATTR void KERNEL_NAME(add_field)(const PlacedField& f, const float* __res
                                         const float* __restrict z, const float* __restrict vx,
                                         const float* __restrict vy, const float* __restrict vz, float* __restrict ax,
                                         float* __restrict ay, float* __restrict az, std::uint32_t n, float dt) {
-    const Gate gate{f.radius,         f.half_height,
-                    f.half_extents.x, f.half_extents.y,
-                    f.half_extents.z, f.falloff_start,
-                    f.falloff != FieldFalloff::none, f.falloff == FieldFalloff::smooth};
-    const float m0 = f.m[0], m1 = f.m[1], m2 = f.m[2], m3 = f.m[3], m4 = f.m[4], m5 = f.m[5], m6 = f.m[6],
-                m7 = f.m[7], m8 = f.m[8];
+    const Gate gate{f.radius,
+                    f.half_height,
+                    f.half_extents.x,
+                    f.half_extents.y,
+                    f.half_extents.z,
+                    f.falloff_start,
+                    f.falloff != FieldFalloff::none,
+                    f.falloff == FieldFalloff::smooth};
+    const float m0 = f.m[0], m1 = f.m[1], m2 = f.m[2], m3 = f.m[3], m4 = f.m[4], m5 = f.m[5], m6 = f.m[6], m7 = f.m[7],
+                m8 = f.m[8];
     const float ox = f.origin.x, oy = f.origin.y, oz = f.origin.z;
     const float kx = f.axis.x, ky = f.axis.y, kz = f.axis.z;
     const float strength = f.strength, softening = f.softening, axis_pull = f.axis_pull;

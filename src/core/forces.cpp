@@ -52,6 +52,20 @@ float age_fraction(const ForcePlan& plan, std::uint32_t i) {
 // Speeds above the limit lose their excess but exp(keep_per_second dt) of it.
 void limit_range(const ForceTarget& p, const ForcePlan& plan, float dt, std::uint32_t begin, std::uint32_t end) {
     const float keep = plan.limit_clamps ? 0.0f : std::exp(plan.limit_keep_per_second * dt);
+    if (plan.limit_curve->keys.empty()) {  // one cap for all: a loop without branches that vectorises
+        const float cap = plan.limit_speed;
+        float* __restrict vx = p.vx;
+        float* __restrict vy = p.vy;
+        float* __restrict vz = p.vz;
+#pragma omp simd
+        for (std::uint32_t i = begin; i < end; ++i) {
+            const float s2 = vx[i] * vx[i] + vy[i] * vy[i] + vz[i] * vz[i];
+            const float speed = std::sqrt(s2);
+            const float scale = s2 > cap * cap ? (cap + (speed - cap) * keep) / speed : 1.0f;
+            vx[i] *= scale, vy[i] *= scale, vz[i] *= scale;
+        }
+        return;
+    }
     for (std::uint32_t i = begin; i < end; ++i) {
         const float cap = plan.limit_speed * evaluate(*plan.limit_curve, age_fraction(plan, i));
         const float s2 = p.vx[i] * p.vx[i] + p.vy[i] * p.vy[i] + p.vz[i] * p.vz[i];
@@ -109,8 +123,19 @@ void apply_forces(const ForceTarget& p, const ForcePlan& plan, float dt, TaskSys
 void apply_motion(const ForceTarget& p, const ForcePlan& plan, float dt, TaskSystem& tasks) {
     const std::uint32_t n = p.count;
     const std::uint32_t ranges = (n + kRange - 1) / kRange;
+    // Without curves the push is the same for all: a loop that vectorises.
+    const bool constant = plan.motion_speed_curve->keys.empty() && plan.motion_linear_curve->keys.empty();
     tasks.for_each_range(ranges, [&](std::uint32_t r, std::uint32_t) {
         const std::uint32_t begin = r * kRange, end = std::min(n, begin + kRange);
+        if (constant) {
+            const float px = plan.motion_linear.x * dt, py = plan.motion_linear.y * dt, pz = plan.motion_linear.z * dt;
+            float* __restrict x = p.x;
+            float* __restrict y = p.y;
+            float* __restrict z = p.z;
+#pragma omp simd
+            for (std::uint32_t i = begin; i < end; ++i) x[i] += px, y[i] += py, z[i] += pz;
+            return;
+        }
         for (std::uint32_t i = begin; i < end; ++i) {
             const float t = age_fraction(plan, i);
             const float extra = evaluate(*plan.motion_speed_curve, t) - 1.0f;
