@@ -23,7 +23,7 @@ KERNEL_ATTR inline float KERNEL_NAME(weight)(const Gate& g, float lx, float ly, 
         }
         const float ramp = lesser(greater((1.0f - q) / (1.0f - g.start), 0.0f), 1.0f);
         const float eased = ramp * ramp * (3.0f - 2.0f * ramp);
-        const float w = g.ramp ? (g.ease ? eased : ramp) : 1.0f;
+        const float w = g.ramp != 0.0f ? (g.ease != 0.0f ? eased : ramp) : 1.0f;
         return q <= 1.0f ? w : 0.0f;
     }
 }
@@ -40,14 +40,14 @@ KERNEL_ATTR void KERNEL_NAME(add_field)(const PlacedField& f, const float* __res
                     f.half_extents.y,
                     f.half_extents.z,
                     f.falloff_start,
-                    f.falloff != FieldFalloff::none,
-                    f.falloff == FieldFalloff::smooth};
+                    f.falloff != FieldFalloff::none ? 1.0f : 0.0f,
+                    f.falloff == FieldFalloff::smooth ? 1.0f : 0.0f};
     const float m0 = f.m[0], m1 = f.m[1], m2 = f.m[2], m3 = f.m[3], m4 = f.m[4], m5 = f.m[5], m6 = f.m[6], m7 = f.m[7],
                 m8 = f.m[8];
     const float ox = f.origin.x, oy = f.origin.y, oz = f.origin.z;
     const float kx = f.axis.x, ky = f.axis.y, kz = f.axis.z;
     const float strength = f.strength, softening = f.softening, axis_pull = f.axis_pull;
-    const bool inverse_square = f.inverse_square, keep_orbit = f.keep_orbit;
+    const float inverse_square = f.inverse_square ? 1.0f : 0.0f, keep_orbit = f.keep_orbit ? 1.0f : 0.0f;
     const float frequency = f.frequency;
     const vec3 drift = f.drift;
     const std::uint32_t seed = f.seed, octaves = f.octaves;
@@ -68,7 +68,7 @@ KERNEL_ATTR void KERNEL_NAME(add_field)(const PlacedField& f, const float* __res
             const float d = std::sqrt(dx * dx + dy * dy + dz * dz);
             const float inv = 1.0f / greater(d, 1e-30f);
             const float far = greater(d, softening);
-            const float base = inverse_square ? 1.0f / (far * far) : 1.0f;
+            const float base = inverse_square != 0.0f ? 1.0f / (far * far) : 1.0f;
             const float pull = d > 0.0f ? strength * base * lesser(d / softening, 1.0f) : 0.0f;
             gx = -dx * inv * pull, gy = -dy * inv * pull, gz = -dz * inv * pull;
         } else if constexpr (Kind == ForceFieldKind::vortex) {
@@ -81,7 +81,7 @@ KERNEL_ATTR void KERNEL_NAME(add_field)(const PlacedField& f, const float* __res
             // The tangential speed at mid-step, after half the push: with the
             // speed at the step's start the orbit would widen by (v dt / d)^2 / 2 a step.
             const float vt = vx[i] * tx + vy[i] * ty + vz[i] * tz + 0.5f * w * strength * dt;
-            const float inward = axis_pull + (keep_orbit ? vt * vt * inv : 0.0f);
+            const float inward = axis_pull + (keep_orbit != 0.0f ? vt * vt * inv : 0.0f);
             gx = strength * tx - inward * nx, gy = strength * ty - inward * ny, gz = strength * tz - inward * nz;
         } else {  // turbulence: curl noise in the field's frame, turned back (scalar: the octaves loop)
             const vec3 p{(lx - drift.x) * frequency, (ly - drift.y) * frequency, (lz - drift.z) * frequency};

@@ -28,7 +28,9 @@ inline float falloff_weight_inline(FieldFalloff falloff, float start, float q) {
 // before its loop so that the loop reads only locals (and vectorises).
 struct Gate {
     float radius, half_height, hx, hy, hz, start;
-    bool ramp, ease;  // falloff linear: ramp; smooth: ramp and ease
+    // Falloff linear: ramp 1; smooth: ramp and ease 1. Floats, not bools: GCC
+    // vectorises a select on a float compare, not one on a bool.
+    float ramp, ease;
 };
 
 #define MOTE_KERNEL_FILE "force_kernel.inl"
