@@ -13,15 +13,15 @@ KERNEL_ATTR inline float KERNEL_NAME(weight)(const Gate& g, float lx, float ly, 
     } else {
         float q = 0.0f;
         if constexpr (Volume == FieldVolume::sphere) {
-            q = std::sqrt(lx * lx + ly * ly + lz * lz) / g.radius;
+            q = std::sqrt(lx * lx + ly * ly + lz * lz) * g.inv_radius;
         } else if constexpr (Volume == FieldVolume::box) {
-            q = greater(greater(std::abs(lx) / g.hx, std::abs(ly) / g.hy), std::abs(lz) / g.hz);
+            q = greater(greater(std::abs(lx) * g.inv_hx, std::abs(ly) * g.inv_hy), std::abs(lz) * g.inv_hz);
         } else {
             const float cy = lesser(greater(ly, -g.half_height), g.half_height);
             const float dy = ly - cy;
-            q = std::sqrt(lx * lx + dy * dy + lz * lz) / g.radius;
+            q = std::sqrt(lx * lx + dy * dy + lz * lz) * g.inv_radius;
         }
-        const float ramp = lesser(greater((1.0f - q) / (1.0f - g.start), 0.0f), 1.0f);
+        const float ramp = lesser(greater((1.0f - q) * g.inv_span, 0.0f), 1.0f);
         const float eased = ramp * ramp * (3.0f - 2.0f * ramp);
         const float w = g.ramp != 0.0f ? (g.ease != 0.0f ? eased : ramp) : 1.0f;
         return q <= 1.0f ? w : 0.0f;
@@ -34,14 +34,15 @@ KERNEL_ATTR void KERNEL_NAME(add_field)(const PlacedField& f, const float* __res
                                         const float* __restrict z, const float* __restrict vx,
                                         const float* __restrict vy, const float* __restrict vz, float* __restrict ax,
                                         float* __restrict ay, float* __restrict az, std::uint32_t n, float dt) {
-    const Gate gate{f.radius,
+    const Gate gate{1.0f / f.radius,
                     f.half_height,
-                    f.half_extents.x,
-                    f.half_extents.y,
-                    f.half_extents.z,
-                    f.falloff_start,
+                    1.0f / f.half_extents.x,
+                    1.0f / f.half_extents.y,
+                    1.0f / f.half_extents.z,
+                    1.0f / (1.0f - f.falloff_start),
                     f.falloff != FieldFalloff::none ? 1.0f : 0.0f,
                     f.falloff == FieldFalloff::smooth ? 1.0f : 0.0f};
+    const float inv_softening = 1.0f / f.softening;
     const float m0 = f.m[0], m1 = f.m[1], m2 = f.m[2], m3 = f.m[3], m4 = f.m[4], m5 = f.m[5], m6 = f.m[6], m7 = f.m[7],
                 m8 = f.m[8];
     const float ox = f.origin.x, oy = f.origin.y, oz = f.origin.z;
@@ -69,7 +70,7 @@ KERNEL_ATTR void KERNEL_NAME(add_field)(const PlacedField& f, const float* __res
             const float inv = 1.0f / greater(d, 1e-30f);
             const float far = greater(d, softening);
             const float base = inverse_square != 0.0f ? 1.0f / (far * far) : 1.0f;
-            const float pull = d > 0.0f ? strength * base * lesser(d / softening, 1.0f) : 0.0f;
+            const float pull = d > 0.0f ? strength * base * lesser(d * inv_softening, 1.0f) : 0.0f;
             gx = -dx * inv * pull, gy = -dy * inv * pull, gz = -dz * inv * pull;
         } else if constexpr (Kind == ForceFieldKind::vortex) {
             const float along = dx * kx + dy * ky + dz * kz;

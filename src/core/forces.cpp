@@ -27,7 +27,7 @@ inline float falloff_weight_inline(FieldFalloff falloff, float start, float q) {
 // A field's volume and falloff as plain numbers, copied out of the field
 // before its loop so that the loop reads only locals (and vectorises).
 struct Gate {
-    float radius, half_height, hx, hy, hz, start;
+    float inv_radius, half_height, inv_hx, inv_hy, inv_hz, inv_span;  // reciprocals: no division per particle
     // Falloff linear: ramp 1; smooth: ramp and ease 1. Floats, not bools: GCC
     // vectorises a select on a float compare, not one on a bool.
     float ramp, ease;
