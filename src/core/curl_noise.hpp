@@ -5,9 +5,10 @@
 // moved by it swirl without bunching up or thinning out.
 //
 // Written for a later GLSL port: pure float and 32-bit unsigned integer
-// arithmetic (an integer hash, no permutation table, no library calls but
-// floor), the same bits on every platform that does IEEE float without
-// contraction (the project builds with -ffp-contract=off).
+// arithmetic (an integer hash instead of a permutation table, one fixed
+// table of gradients, no library call but floor), the same bits on every
+// platform that does IEEE float without contraction (the project builds
+// with -ffp-contract=off).
 
 #include <cmath>
 #include <cstdint>
@@ -28,15 +29,16 @@ inline std::uint32_t hash(std::int32_t x, std::int32_t y, std::int32_t z, std::u
     return h ^ (h >> 16);
 }
 
-/// One of Perlin's twelve edge gradients ((+-1, +-1, 0) and its turns),
-/// picked by hash bits, written with selects so a shader needs no table.
+/// Perlin's twelve edge gradients, four of them twice to make sixteen
+/// (his "improved noise"): one fixed table, indexed by the hash's top bits
+/// without a branch or a division.
+inline constexpr float kGradients[16][3] = {{1, 1, 0},  {-1, 1, 0},  {1, -1, 0}, {-1, -1, 0}, {1, 0, 1},  {-1, 0, 1},
+                                            {1, 0, -1}, {-1, 0, -1}, {0, 1, 1},  {0, -1, 1},  {0, 1, -1}, {0, -1, -1},
+                                            {1, 1, 0},  {0, -1, 1},  {-1, 1, 0}, {0, -1, -1}};
+
 inline vec3 gradient(std::uint32_t h) {
-    const std::uint32_t k = (h >> 8) % 12u;  // which edge
-    const float s0 = (h & 1u) != 0u ? -1.0f : 1.0f;
-    const float s1 = (h & 2u) != 0u ? -1.0f : 1.0f;
-    if (k < 4u) return {s0, s1, 0.0f};
-    if (k < 8u) return {s0, 0.0f, s1};
-    return {0.0f, s0, s1};
+    const float* g = kGradients[h >> 28];
+    return {g[0], g[1], g[2]};
 }
 
 /// Gradient noise at p with its analytic gradient (quintic fade, Inigo
