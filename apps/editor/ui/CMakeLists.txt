@@ -23,11 +23,13 @@ add_executable(mote-editor
   look_previews.cpp
   hierarchy_window.cpp
   collider_list.cpp
+  force_field_list.cpp
   motion_fields.cpp
   workspace_window.cpp
   workspace_spawning.cpp
   workspace_status.cpp
   workspace_physics.cpp
+  workspace_forces.cpp
   workspace_render.cpp
   field_widgets.cpp
   curve_editor.cpp
