@@ -18,6 +18,8 @@ add_library(mote_core
   emission.cpp
   spawn_shape.cpp
   spawn.cpp
+  spawn_initial.cpp
+  rotation_pass.cpp
   free_update.cpp
   simd.cpp
   contact_passes.cpp

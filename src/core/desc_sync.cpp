@@ -14,6 +14,7 @@
 #include <numeric>
 
 #include "emitter_instance.hpp"
+#include "initial_columns.hpp"
 #include "random.hpp"
 
 namespace mote::detail {
@@ -50,6 +51,12 @@ void apply(EmitterInstance& instance, const EmitterDesc& next) {
     pool.set_stored(pool.inv_mass, stores_inv_mass(next), constant_inv_mass(old));
     pool.set_stored(pool.radius, stores_radius(next), constant_radius(old));
     pool.set_stored(pool.restitution, stores_restitution(next), constant_restitution(old));
+    // Live particles keep their look when rotation, size or colour turns on:
+    // no angle, a size of 1, white.
+    pool.set_stored(pool.rotation, stores_rotation(next), 0.0f);
+    pool.set_stored(pool.angular_velocity, stores_angular_velocity(next), constant_angular_velocity(old));
+    pool.set_stored(pool.scale, stores_size(next), 1.0f);
+    pool.set_stored(pool.color, stores_color(next), ~0u);
     if (pool.size > next.spawning.max_particles) kill_oldest(instance, pool.size - next.spawning.max_particles);
     if (!instance.has_active || old.seed != next.seed) {
         instance.stream_key = next.seed ^ mix_ordinal(instance.ordinal);

@@ -5,6 +5,7 @@
 //   spawn   the particles due in the update                        (spawn.cpp)
 //   motion  without inter-collisions: the fused pass               (free_update.cpp)
 //           with them: substeps of position-based dynamics         (contact_update.cpp)
+//   rotate  version 7's spin angles, for every path above           (rotation_pass.cpp)
 //   remove  the dead out of the pool, keeping the order of the rest (solvers/pool_reorder.cpp)
 //   stats   counts, max distance and speed, bounds, measured in the motion's last pass
 
@@ -15,6 +16,7 @@
 #include "emitter_instance.hpp"
 #include "emitter_spawn.hpp"
 #include "free_update.hpp"
+#include "initial_columns.hpp"
 #include "material_rules.hpp"
 #include "select.hpp"
 #include "update_frame.hpp"
@@ -253,6 +255,7 @@ void finish_update(EmitterInstance& instance, PreparedUpdate& update, MotionOutc
     PhaseTimer& timer = update.timer;
     EmitterStats& stats = instance.stats;
     if (frame.inter) take_pending_hits(instance);
+    rotate_particles(instance, frame.t0, frame.t1);
     volume_phase(instance, motion, frame.inter || frame.ages || frame.kill_boundary);
     timer.lap(stats.phases.boundary_ms);
     instance.clock = frame.t1;

@@ -26,25 +26,40 @@ void ParticlePool::reserve(std::uint32_t needed, std::uint32_t limit) {
         static_cast<std::size_t>(std::max<std::uint64_t>(needed, std::min<std::uint64_t>(grown, limit)));
     for (auto* column : {&x, &y, &z, &vx, &vy, &vz, &birth_time}) column->resize(target);
     id.resize(target);
-    for (auto* column : {&lifetime, &inv_mass, &radius, &restitution}) {
+    for (OptionalColumn* column : float_columns()) {
         if (column->stored) column->data.resize(target);
     }
+    if (color.stored) color.data.resize(target);
 }
 
-void ParticlePool::set_stored(OptionalColumn& column, bool stored, float fill) {
+namespace {
+
+template <typename Column, typename T>
+void set_column(Column& column, bool stored, T fill, std::uint32_t capacity) {
     if (!stored) {
         column = {};
     } else if (!column.stored) {
         column.stored = true;
-        column.data.assign(capacity(), fill);
+        column.data.assign(capacity, fill);
     }
+}
+
+}  // namespace
+
+void ParticlePool::set_stored(OptionalColumn& column, bool stored, float fill) {
+    set_column(column, stored, fill, capacity());
+}
+
+void ParticlePool::set_stored(OptionalUintColumn& column, bool stored, std::uint32_t fill) {
+    set_column(column, stored, fill, capacity());
 }
 
 std::uint32_t ParticlePool::remove_flagged(std::span<const std::uint8_t> flags) {
     for (auto* column : {&x, &y, &z, &vx, &vy, &vz, &birth_time}) remove_flagged_from(*column, flags, size);
-    for (auto* column : {&lifetime, &inv_mass, &radius, &restitution}) {
+    for (OptionalColumn* column : float_columns()) {
         if (column->stored) remove_flagged_from(column->data, flags, size);
     }
+    if (color.stored) remove_flagged_from(color.data, flags, size);
     remove_flagged_from(id, flags, size);
     std::uint32_t kept = 0;
     for (std::uint32_t i = 0; i < size; ++i) kept += flags[i] == 0 ? 1u : 0u;

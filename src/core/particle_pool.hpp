@@ -6,6 +6,7 @@
 // Capacity grows geometrically outside the hot loops and never shrinks while
 // the emitter plays, so a warm emitter allocates nothing per update.
 
+#include <array>
 #include <cstdint>
 #include <span>
 #include <vector>
@@ -16,6 +17,12 @@ namespace mote::detail {
 struct OptionalColumn {
     bool stored = false;
     std::vector<float> data;
+};
+
+/// The same for whole numbers: version 7's colour tint, packed RGBA8.
+struct OptionalUintColumn {
+    bool stored = false;
+    std::vector<std::uint32_t> data;
 };
 
 struct ParticlePool {
@@ -30,6 +37,11 @@ struct ParticlePool {
     OptionalColumn inv_mass;
     OptionalColumn radius;
     OptionalColumn restitution;
+    // Version 7's initial values (initial_columns.hpp says when each is stored).
+    OptionalColumn rotation;          // spin angle (rad)
+    OptionalColumn angular_velocity;  // rad/s
+    OptionalColumn scale;             // size multiplier (Instantiation::size)
+    OptionalUintColumn color;         // tint, RGBA8 with red in the low byte
 
     std::uint32_t capacity() const { return static_cast<std::uint32_t>(x.size()); }
 
@@ -38,6 +50,15 @@ struct ParticlePool {
 
     /// Adds or drops an optional column; a new column is filled with `fill`.
     void set_stored(OptionalColumn& column, bool stored, float fill);
+    void set_stored(OptionalUintColumn& column, bool stored, std::uint32_t fill);
+
+    /// The optional float columns, for the loops that treat them alike.
+    std::array<OptionalColumn*, 7> float_columns() {
+        return {&lifetime, &inv_mass, &radius, &restitution, &rotation, &angular_velocity, &scale};
+    }
+    std::array<const OptionalColumn*, 7> float_columns() const {
+        return {&lifetime, &inv_mass, &radius, &restitution, &rotation, &angular_velocity, &scale};
+    }
 
     /// Removes every particle whose flag is set, keeping the order of the rest.
     /// Returns how many were removed.

@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "emitter_spawn.hpp"
+#include "initial_columns.hpp"
 #include "random.hpp"
 #include "spawn_shape.hpp"
 
@@ -72,6 +73,7 @@ void spawn_particles(EmitterInstance& instance, std::uint32_t count, float birth
             pool.restitution.data[i] = collider.restitution.at(random_unit(key, index, RandomStream::restitution));
         }
     }
+    spawn_initial_values(instance, pool.size, count);
     pool.size += count;
     instance.next_spawn += count;
 }

@@ -33,6 +33,19 @@ void hash_instance(StateHasher& h, const EmitterInstance& instance) {
         h.add(column->stored);
         if (column->stored) h.add_span(live(column->data, n));
     }
+    // Version 7's columns join the hash only when stored, so every state of
+    // before hashes as it did; each is tagged so that one cannot pass for another.
+    std::uint32_t tag = 0x7000u;
+    for (const auto* column : {&pool.rotation, &pool.angular_velocity, &pool.scale}) {
+        ++tag;
+        if (!column->stored) continue;
+        h.add(tag);
+        h.add_span(live(column->data, n));
+    }
+    if (pool.color.stored) {
+        h.add(tag + 1);
+        h.add_span(live(pool.color.data, n));
+    }
 }
 
 }  // namespace mote::detail

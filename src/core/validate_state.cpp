@@ -17,6 +17,8 @@
 #include "mote/checker.hpp"
 #include "mote/format_value.hpp"
 
+#include "initial_columns.hpp"
+
 namespace mote {
 namespace {
 
@@ -40,10 +42,20 @@ bool stores_radius(const EmitterDesc& d) {
 }
 bool stores_restitution(const EmitterDesc& d) { return has_collider(d) && d.physics.collider.restitution.is_random(); }
 
-const char* const kOptionalNames[] = {"lifetime", "inv_mass", "radius", "restitution"};
+constexpr int kOptional = 8;
+const char* const kOptionalNames[kOptional] = {"lifetime", "inv_mass", "radius",           "restitution",
+                                               "rotation", "size",     "angular_velocity", "color"};
 
-std::array<const OptionalFloats*, 4> optional_columns(const ParticleState& p) {
-    return {&p.lifetime, &p.inv_mass, &p.radius, &p.restitution};
+// The optional columns' stored flags and sizes, floats and whole numbers alike.
+struct OptionalShape {
+    bool stored = false;
+    std::size_t size = 0;
+};
+
+std::array<OptionalShape, kOptional> optional_columns(const ParticleState& p) {
+    auto shape = [](const auto& column) { return OptionalShape{column.stored, column.values.size()}; };
+    return {shape(p.lifetime), shape(p.inv_mass), shape(p.radius),           shape(p.restitution),
+            shape(p.rotation), shape(p.size),     shape(p.angular_velocity), shape(p.color)};
 }
 
 // Every column as long as x, an optional one empty when it is not stored.
@@ -60,13 +72,13 @@ bool check_sizes(Checker& c, const ParticleState& p, const std::string& path) {
     same(p.y.size(), "y"), same(p.z.size(), "z"), same(p.vx.size(), "vx"), same(p.vy.size(), "vy");
     same(p.vz.size(), "vz"), same(p.birth_time.size(), "birth_time"), same(p.id.size(), "id");
     const auto optional = optional_columns(p);
-    for (int k = 0; k < 4; ++k) {
-        if (optional[k]->stored) {
-            same(optional[k]->values.size(), kOptionalNames[k]);
-        } else if (!optional[k]->values.empty()) {
+    for (int k = 0; k < kOptional; ++k) {
+        if (optional[k].stored) {
+            same(optional[k].size, kOptionalNames[k]);
+        } else if (optional[k].size != 0) {
             same_sizes = false;
             c.fail(path + "." + kOptionalNames[k], "must be empty when not stored",
-                   std::to_string(optional[k]->values.size()) + " values");
+                   std::to_string(optional[k].size) + " values");
         }
     }
     return same_sizes;
@@ -76,15 +88,21 @@ bool check_sizes(Checker& c, const ParticleState& p, const std::string& path) {
 // otherwise, and spawning writes a column only where the desc makes the value
 // random: the two must agree, as desc_sync keeps them.
 void check_stored(Checker& c, const ParticleState& p, const EmitterDesc& active, const std::string& path) {
-    const bool wanted[] = {stores_lifetime(active), stores_inv_mass(active), stores_radius(active),
-                           stores_restitution(active)};
+    const bool wanted[kOptional] = {stores_lifetime(active),   stores_inv_mass(active),
+                                    stores_radius(active),     stores_restitution(active),
+                                    detail::stores_rotation(active), detail::stores_size(active),
+                                    detail::stores_angular_velocity(active), detail::stores_color(active)};
     const auto optional = optional_columns(p);
-    for (int k = 0; k < 4; ++k) {
-        if (optional[k]->stored == wanted[k]) continue;
+    for (int k = 0; k < kOptional; ++k) {
+        if (optional[k].stored == wanted[k]) continue;
+        // The first four follow random values, version 7's their modules.
+        const bool v7 = k >= 4;
         c.fail(path + "." + kOptionalNames[k],
-               wanted[k] ? "must be stored: the active desc makes it random"
-                         : "must not be stored: the active desc fixes it",
-               optional[k]->stored ? "stored" : "not stored");
+               wanted[k] ? (v7 ? "must be stored: the active desc enables it"
+                               : "must be stored: the active desc makes it random")
+                         : (v7 ? "must not be stored: the active desc leaves it off"
+                               : "must not be stored: the active desc fixes it"),
+               optional[k].stored ? "stored" : "not stored");
     }
 }
 
@@ -133,6 +151,10 @@ void check_values(Checker& c, const EmitterState& e, const std::string& path) {
     c.column(path + ".radius", p.radius.values, "must be finite and >= 0",
              [](float v) { return !(std::isfinite(v) && v >= 0.0f); });
     c.column(path + ".restitution", p.restitution.values, "must be finite", not_finite);
+    c.column(path + ".rotation", p.rotation.values, "must be finite", not_finite);
+    c.column(path + ".angular_velocity", p.angular_velocity.values, "must be finite", not_finite);
+    c.column(path + ".size", p.size.values, "must be finite and > 0",
+             [](float v) { return !(std::isfinite(v) && v > 0.0f); });
     check_ids(c, p.id, e.next_spawn, path + ".id");
 }
 

@@ -272,6 +272,9 @@ ParticleView World::particles(EmitterId id) const {
         detail::constant_lifetime(d)};
     view.radius = {pool.radius.stored ? std::span<const float>{pool.radius.data.data(), n} : std::span<const float>{},
                    detail::constant_radius(d)};
+    if (pool.rotation.stored) view.rotation = {{pool.rotation.data.data(), n}, 0.0f};
+    if (pool.scale.stored) view.scale = {{pool.scale.data.data(), n}, 1.0f};
+    if (pool.color.stored) view.color = {pool.color.data.data(), n};
     view.time = instance.clock;
     view.space = d.space.space;
     view.transform = instance.transform;

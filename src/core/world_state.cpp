@@ -20,9 +20,14 @@ OptionalFloats live(const detail::OptionalColumn& column, std::uint32_t n) {
     return {column.stored, column.stored ? live(column.data, n) : std::vector<float>{}};
 }
 
-void load(detail::OptionalColumn& column, const OptionalFloats& from, std::uint32_t capacity) {
+OptionalUints live(const detail::OptionalUintColumn& column, std::uint32_t n) {
+    return {column.stored, column.stored ? live(column.data, n) : std::vector<std::uint32_t>{}};
+}
+
+template <typename Column, typename Values>
+void load(Column& column, const Values& from, std::uint32_t capacity) {
     column.stored = from.stored;
-    column.data = from.stored ? from.values : std::vector<float>{};
+    column.data = from.stored ? from.values : decltype(from.values){};
     if (from.stored) column.data.resize(capacity);
 }
 
@@ -54,7 +59,11 @@ WorldState World::capture_state() const {
                        live(pool.vx, n),         live(pool.vy, n),     live(pool.vz, n),
                        live(pool.birth_time, n), live(pool.id, n),     live(pool.lifetime, n),
                        live(pool.inv_mass, n),   live(pool.radius, n), live(pool.restitution, n)};
-        // Version 7's columns (rotation, size, colour, sub-emitter counts) join once the pool holds them.
+        e.particles.rotation = live(pool.rotation, n);
+        e.particles.angular_velocity = live(pool.angular_velocity, n);
+        e.particles.size = live(pool.scale, n);
+        e.particles.color = live(pool.color, n);
+        // The sub-emitter counts join once the pool holds them.
         state.emitters.push_back(std::move(e));
     }
     for (std::uint32_t index : w.colliders.order) {
@@ -107,6 +116,10 @@ std::vector<Problem> World::restore_state(const WorldState& state, std::vector<E
         load(pool.inv_mass, p.inv_mass, capacity);
         load(pool.radius, p.radius, capacity);
         load(pool.restitution, p.restitution, capacity);
+        load(pool.rotation, p.rotation, capacity);
+        load(pool.angular_velocity, p.angular_velocity, capacity);
+        load(pool.scale, p.size, capacity);
+        load(pool.color, p.color, capacity);
         pool.size = n;
         i.dead.assign(capacity, 0);
         detail::refresh_passive_stats(i);

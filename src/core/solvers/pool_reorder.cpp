@@ -33,9 +33,10 @@ void PoolReorder::permute(PoolColumns& c, std::span<const std::uint32_t> source,
         gather(*column, floats_, source, tasks);
     }
     gather(pool.id, ids_, source, tasks);
-    for (auto* column : {&pool.lifetime, &pool.inv_mass, &pool.radius, &pool.restitution}) {
+    for (OptionalColumn* column : pool.float_columns()) {
         if (column->stored) gather(column->data, floats_, source, tasks);
     }
+    if (pool.color.stored) gather(pool.color.data, ids_, source, tasks);
     for (std::vector<float>* column : c.scratch.floats) {
         if (column != nullptr) gather(*column, floats_, source, tasks);
     }
