@@ -31,6 +31,10 @@ struct LookKeys {
     DriverRange opacity_range;
     FloatKeys opacity;
     FloatKeys size;  ///< over age / lifetime
+    // Version 7:
+    std::array<FloatKeys, 3> size_axis;  ///< x, y, z multipliers over age / lifetime
+    FloatKeys size_speed;                ///< multiplier over speed mapped through size_speed_range
+    DriverRange size_speed_range;
 };
 
 /// The keys for `look`. Curves longer than kMaxCurveKeys (an invalid desc)

@@ -68,7 +68,13 @@ LookKeys look_keys(const RenderDesc& look) {
         fill(k.opacity, opacity.curve.keys, [&](const CurveKey& c) { return fold_opacity(c.value); });
     }
 
-    fill(k.size, look.size.over_lifetime.keys, [](const CurveKey& c) { return c.value; });
+    auto value = [](const CurveKey& c) { return c.value; };
+    fill(k.size, look.size.over_lifetime.keys, value);
+    fill(k.size_axis[0], look.size.over_lifetime_x.keys, value);
+    fill(k.size_axis[1], look.size.over_lifetime_y.keys, value);
+    fill(k.size_axis[2], look.size.over_lifetime_z.keys, value);
+    fill(k.size_speed, look.size.by_speed.keys, value);
+    k.size_speed_range = look.size.speed_range;
     return k;
 }
 
@@ -116,20 +122,48 @@ float driver_parameter(Driver driver, const DriverRange& range, const ParticleVi
 
 vec3 color_at(const RenderDesc& look, const ParticleView& p, std::size_t i) {
     const detail::LookKeys k = detail::look_keys(look);
-    return detail::evaluate(k.color, driver_parameter(k.color_driver, k.color_range, p, i));
+    const vec3 color = detail::evaluate(k.color, driver_parameter(k.color_driver, k.color_range, p, i));
+    return p.color.empty() ? color : color * vec3(p.color_at(i));
 }
 
 float opacity_at(const RenderDesc& look, const ParticleView& p, std::size_t i) {
     const detail::LookKeys k = detail::look_keys(look);
-    return std::clamp(detail::evaluate(k.opacity, driver_parameter(k.opacity_driver, k.opacity_range, p, i)), 0.0f,
-                      1.0f);
+    const float opacity =
+        std::clamp(detail::evaluate(k.opacity, driver_parameter(k.opacity_driver, k.opacity_range, p, i)), 0.0f, 1.0f);
+    return p.color.empty() ? opacity : opacity * p.color_at(i).w;
 }
 
 vec3 size_at(const RenderDesc& look, const ParticleView& p, std::size_t i) {
-    vec3 size = look.size.scale * detail::evaluate(detail::look_keys(look).size, lifetime_parameter(p, i));
+    const detail::LookKeys k = detail::look_keys(look);
+    const float life = lifetime_parameter(p, i);
+    vec3 size = look.size.scale * detail::evaluate(k.size, life);
     const float radius = p.radius[i];
     if (look.size.by_collider && radius > 0.0f) size *= 2.0f * radius;
-    return size;
+    size *= vec3{detail::evaluate(k.size_axis[0], life), detail::evaluate(k.size_axis[1], life),
+                 detail::evaluate(k.size_axis[2], life)};
+    size *= detail::evaluate(k.size_speed, mapped(glm::length(p.velocity(i)), k.size_speed_range));
+    return size * p.scale[i];
+}
+
+float rotation_at(const RenderDesc& look, const ParticleView& p, std::size_t i) {
+    return look.orientation.mode == Orientation::velocity ? 0.0f : p.rotation[i];
+}
+
+vec3 spin_axis_at(const RenderDesc& look, const ParticleView& p, std::size_t i) {
+    const OrientationDesc& o = look.orientation;
+    if (look.shape == ParticleShape::quad) return {0.0f, 0.0f, 1.0f};
+    if (o.random_spin_axis) return random_spin_axis(i < p.id.size() ? p.id[i] : 0u);
+    const float length = glm::length(o.spin_axis);
+    return length > 0.0f ? o.spin_axis / length : vec3{0.0f, 0.0f, 1.0f};
+}
+
+vec3 random_spin_axis(std::uint32_t id) {
+    const std::uint32_t h1 = hash_id(id);
+    const std::uint32_t h2 = hash_id(h1 ^ 0x9e3779b9u);
+    const float z = 2.0f * (float(h1 >> 8) * (1.0f / 16777216.0f)) - 1.0f;
+    const float phi = 6.28318530718f * (float(h2 >> 8) * (1.0f / 16777216.0f));
+    const float r = std::sqrt(std::max(0.0f, 1.0f - z * z));
+    return {r * std::cos(phi), r * std::sin(phi), z};
 }
 
 }  // namespace mote::render

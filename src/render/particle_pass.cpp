@@ -11,6 +11,7 @@
 #include "particle_pass.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstring>
 #include <limits>
@@ -32,7 +33,24 @@ namespace {
 
 namespace loc = shaders::location;
 
-enum Column : unsigned { col_x, col_y, col_z, col_vx, col_vy, col_vz, col_birth, col_lifetime, col_radius, col_id };
+enum Column : unsigned {
+    col_x,
+    col_y,
+    col_z,
+    col_vx,
+    col_vy,
+    col_vz,
+    col_birth,
+    col_lifetime,
+    col_radius,
+    col_id,
+    col_rotation,  // version 7's columns, each uploaded only while the emitter stores it
+    col_scale,
+    col_tint,
+};
+
+// Integer columns, read by the shader as uint attributes.
+bool integer_column(unsigned c) { return c == col_id || c == col_tint; }
 
 constexpr std::size_t kMinCapacity = 256;
 
@@ -45,12 +63,27 @@ bool flipbook_uses(const RenderDesc& look, FlipbookMode mode) {
 
 bool needs_velocity(const RenderDesc& look) {
     return look.orientation.mode == Orientation::velocity || driven_by(look, Driver::speed) ||
-           flipbook_uses(look, FlipbookMode::speed);
+           flipbook_uses(look, FlipbookMode::speed) || !look.size.by_speed.keys.empty();
+}
+
+bool sized_per_axis(const SizeDesc& s) {
+    return !s.over_lifetime_x.keys.empty() || !s.over_lifetime_y.keys.empty() || !s.over_lifetime_z.keys.empty();
 }
 
 bool needs_age(const RenderDesc& look) {
-    return driven_by(look, Driver::lifetime) || !look.size.over_lifetime.keys.empty() ||
+    return driven_by(look, Driver::lifetime) || !look.size.over_lifetime.keys.empty() || sized_per_axis(look.size) ||
            flipbook_uses(look, FlipbookMode::lifetime) || flipbook_uses(look, FlipbookMode::fps);
+}
+
+// Velocity-stretched particles do not spin: their length is along the motion.
+bool spins(const RenderDesc& look, const ParticleView& p) {
+    return look.orientation.mode != Orientation::velocity && !(p.rotation.is_constant() && p.rotation.constant == 0.0f);
+}
+
+// Meshes with a random spin axis read it from their spawn id.
+bool needs_id(const RenderDesc& look, const ParticleView& p) {
+    return flipbook_uses(look, FlipbookMode::random) ||
+           (look.shape != ParticleShape::quad && look.orientation.random_spin_axis && spins(look, p));
 }
 
 glm::mat4 space_to_world_matrix(const ParticleView& p) {
@@ -76,6 +109,24 @@ void copy_column(float* dst, std::span<const float> src, const std::vector<std::
         return;
     }
     for (std::size_t i = 0, n = order->size(); i < n; ++i) dst[i] = src[(*order)[i]];
+}
+
+// Version 7's per-axis and by-speed size curves, as (t, value) pairs.
+void set_size_uniforms(GLuint prog, const detail::LookKeys& k) {
+    std::array<glm::vec2, 4 * kMaxCurveKeys> keys{};
+    const std::array<const detail::FloatKeys*, 4> curves = {&k.size_axis[0], &k.size_axis[1], &k.size_axis[2],
+                                                            &k.size_speed};
+    glm::ivec4 counts{0};
+    for (std::size_t c = 0; c < curves.size(); ++c) {
+        counts[static_cast<glm::length_t>(c)] = curves[c]->count;
+        for (int i = 0; i < curves[c]->count; ++i) {
+            const auto at = static_cast<std::size_t>(i);
+            keys[c * kMaxCurveKeys + at] = {curves[c]->t[at], curves[c]->value[at]};
+        }
+    }
+    glUniform2fv(glGetUniformLocation(prog, "u_size_keys"), static_cast<GLsizei>(keys.size()), glm::value_ptr(keys[0]));
+    glUniform4iv(glGetUniformLocation(prog, "u_size_counts"), 1, glm::value_ptr(counts));
+    glUniform2f(glGetUniformLocation(prog, "u_size_speed_range"), k.size_speed_range.from, k.size_speed_range.to);
 }
 
 }  // namespace
@@ -135,12 +186,17 @@ void ParticlePass::upload(const EmitterDraw& draw, const RenderDesc& look, Emitt
     if (age) used |= 1u << col_birth;
     if (age && !p.lifetime.is_constant()) used |= 1u << col_lifetime;
     if ((with_radius || look.size.by_collider) && !p.radius.is_constant()) used |= 1u << col_radius;
-    if (flipbook_uses(look, FlipbookMode::random) && p.id.size() == n) used |= 1u << col_id;
+    if (needs_id(look, p) && p.id.size() == n) used |= 1u << col_id;
+    if (spins(look, p) && !p.rotation.is_constant()) used |= 1u << col_rotation;
+    if (!p.scale.is_constant()) used |= 1u << col_scale;
+    if (p.color.size() == n && n > 0) used |= 1u << col_tint;
 
-    // The ids are 32-bit integers, copied as they are into a float-sized slot.
+    // The ids and tints are 32-bit integers, copied as they are into a float-sized slot.
     const std::span<const float> ids{reinterpret_cast<const float*>(p.id.data()), p.id.size()};
+    const std::span<const float> tints{reinterpret_cast<const float*>(p.color.data()), p.color.size()};
     const std::span<const float> sources[loc::column_count] = {
-        p.x, p.y, p.z, p.vx, p.vy, p.vz, p.birth_time, p.lifetime.values, p.radius.values, ids};
+        p.x,  p.y, p.z, p.vx, p.vy, p.vz, p.birth_time, p.lifetime.values, p.radius.values, ids, p.rotation.values,
+        p.scale.values, tints};
     auto* mapped = static_cast<float*>(glMapBufferRange(
         GL_ARRAY_BUFFER, 0, static_cast<GLsizeiptr>(buffers.capacity * loc::column_count * sizeof(float)),
         GL_MAP_WRITE_BIT | GL_MAP_INVALIDATE_BUFFER_BIT));
@@ -159,7 +215,7 @@ void ParticlePass::upload(const EmitterDraw& draw, const RenderDesc& look, Emitt
         if (used & (1u << c)) {
             const auto* offset = reinterpret_cast<const void*>(c * buffers.capacity * sizeof(float));
             glEnableVertexAttribArray(location);
-            if (c == col_id) {
+            if (integer_column(c)) {
                 glVertexAttribIPointer(location, 1, GL_UNSIGNED_INT, 0, offset);
             } else {
                 glVertexAttribPointer(location, 1, GL_FLOAT, GL_FALSE, 0, offset);
@@ -181,6 +237,9 @@ void ParticlePass::upload(const EmitterDraw& draw, const RenderDesc& look, Emitt
     }
     if (!(used & (1u << col_radius))) glVertexAttrib1f(loc::first_column + col_radius, p.radius.constant);
     if (!(used & (1u << col_id))) glVertexAttribI1ui(loc::id, 0u);
+    if (!(used & (1u << col_rotation))) glVertexAttrib1f(loc::first_column + col_rotation, p.rotation.constant);
+    if (!(used & (1u << col_scale))) glVertexAttrib1f(loc::first_column + col_scale, p.scale.constant);
+    if (!(used & (1u << col_tint))) glVertexAttribI1ui(loc::tint, 0xffffffffu);  // white, opaque
 }
 
 void ParticlePass::set_look_uniforms(const RenderDesc& look) {
@@ -202,6 +261,12 @@ void ParticlePass::set_look_uniforms(const RenderDesc& look) {
         glUniform1fv(u("u_size_t"), k.size.count, k.size.t.data());
         glUniform1fv(u("u_size_value"), k.size.count, k.size.value.data());
     }
+    set_size_uniforms(prog, k);
+    const OrientationDesc& o = look.orientation;
+    const float axis_length = glm::length(o.spin_axis);
+    glUniform3fv(u("u_spin_axis"), 1,
+                 glm::value_ptr(axis_length > 0.0f ? o.spin_axis / axis_length : vec3{0.0f, 0.0f, 1.0f}));
+    glUniform1i(u("u_random_spin_axis"), o.random_spin_axis ? 1 : 0);
     const FlipbookDesc& f = look.texture.flipbook;
     const bool flipbook = look.shape == ParticleShape::quad && f.columns * f.rows > 1;
     glUniform2i(u("u_flip_tiles"), flipbook ? static_cast<GLint>(f.columns) : 1,
@@ -264,6 +329,7 @@ void ParticlePass::draw(const FrameView& frame, const EmitterDraw& draw, const R
     glUniform1i(u("u_orientation"), orientation);
     glUniformMatrix3fv(u("u_fixed_basis"), 1, GL_FALSE, glm::value_ptr(fixed_basis(look, p)));
     glUniform1i(u("u_quad"), quad ? 1 : 0);
+    glUniform1i(u("u_spin"), spins(look, p) ? 1 : 0);
     const vec3 scale = look.size.scale * fit;
     glUniform3fv(u("u_scale"), 1, glm::value_ptr(scale));
     glUniform1i(u("u_by_collider"), look.size.by_collider ? 1 : 0);

@@ -24,6 +24,9 @@ layout(location = 9) in float a_birth;
 layout(location = 10) in float a_lifetime;  // <= 0: infinite
 layout(location = 11) in float a_radius;
 layout(location = 12) in uint a_id;
+layout(location = 13) in float a_rotation;  // spin angle (rad)
+layout(location = 14) in float a_size;      // the particle's size multiplier
+layout(location = 15) in uint a_tint;       // RGBA8, red in the low byte
 
 uniform mat4 u_view_proj;
 uniform mat4 u_space_to_world;  // the emitter's transform for local space, else identity
@@ -52,6 +55,14 @@ uniform float u_opacity_value[MAX_KEYS];
 uniform int u_size_count;
 uniform float u_size_t[MAX_KEYS];
 uniform float u_size_value[MAX_KEYS];
+// Version 7: size over lifetime per axis (curves 0, 1, 2) and by speed (3),
+// each key (t, value) at u_size_keys[curve * MAX_KEYS + k].
+uniform vec2 u_size_keys[4 * MAX_KEYS];
+uniform ivec4 u_size_counts;
+uniform vec2 u_size_speed_range;
+uniform bool u_spin;            // quads turn in their plane, meshes about the spin axis
+uniform vec3 u_spin_axis;       // unit, in the particle's frame
+uniform bool u_random_spin_axis;
 
 uniform ivec2 u_flip_tiles;     // columns, rows; 1 x 1: no flipbook
 uniform int u_flip_frames;      // frames used
@@ -89,6 +100,21 @@ float curve(float t, float keys[MAX_KEYS], float values[MAX_KEYS], int n) {
     return b == 0.0 ? values[i] : values[i] + (values[i + 1] - values[i]) * b;
 }
 
+// curve() over one of u_size_keys' curves.
+float size_curve(int c, float t) {
+    int n = u_size_counts[c];
+    if (n == 0) return 1.0;
+    int o = c * MAX_KEYS;
+    if (n == 1 || !(t > u_size_keys[o].x)) return u_size_keys[o].y;
+    if (t >= u_size_keys[o + n - 1].x) return u_size_keys[o + n - 1].y;
+    int i = 0;
+    while (i + 2 < n && t >= u_size_keys[o + i + 1].x) ++i;
+    vec2 a = u_size_keys[o + i], b = u_size_keys[o + i + 1];
+    float span = b.x - a.x;
+    float blend = span > 0.0 ? (t - a.x) / span : 1.0;
+    return blend == 0.0 ? a.y : a.y + (b.y - a.y) * blend;
+}
+
 vec3 gradient(float t) {
     if (u_color_count == 0) return vec3(1.0);
     int i; float b;
@@ -107,6 +133,26 @@ float driver(int mode, vec2 range, float life, float dist, float speed) {
 uint hash_id(uint x) {
     x ^= x >> 16u; x *= 0x7feb352du; x ^= x >> 15u; x *= 0x846ca68bu; x ^= x >> 16u;
     return x;
+}
+
+// spin_axis_of of particle_look.hpp: a uniform direction from two hashes.
+vec3 random_axis(uint id) {
+    uint h1 = hash_id(id);
+    uint h2 = hash_id(h1 ^ 0x9e3779b9u);
+    float z = 2.0 * (float(h1 >> 8u) * (1.0 / 16777216.0)) - 1.0;
+    float phi = 6.28318530718 * (float(h2 >> 8u) * (1.0 / 16777216.0));
+    float r = sqrt(max(0.0, 1.0 - z * z));
+    return vec3(r * cos(phi), r * sin(phi), z);
+}
+
+// Rodrigues' rotation of v about the unit axis k by angle a.
+vec3 spun(vec3 v, vec3 k, float a) {
+    float c = cos(a), s = sin(a);
+    return v * c + cross(k, v) * s + k * dot(k, v) * (1.0 - c);
+}
+
+vec4 unpack_tint(uint c) {
+    return vec4(float(c & 255u), float((c >> 8u) & 255u), float((c >> 16u) & 255u), float(c >> 24u)) / 255.0;
 }
 
 vec2 tile_uv(int frame, vec2 uv) {
@@ -143,6 +189,9 @@ void main() {
 
     vec3 scale = u_scale * curve(life, u_size_t, u_size_value, u_size_count);
     if (u_by_collider && a_radius > 0.0) scale *= 2.0 * a_radius;
+    scale *= vec3(size_curve(0, life), size_curve(1, life), size_curve(2, life));
+    scale *= size_curve(3, clamp((speed - u_size_speed_range.x) / (u_size_speed_range.y - u_size_speed_range.x), 0.0, 1.0));
+    scale *= a_size;
 
     vec3 right, up, forward;
     if (u_orientation == 1) {
@@ -161,13 +210,23 @@ void main() {
         right = vec3(1, 0, 0); up = vec3(0, 1, 0); forward = vec3(0, 0, 1);
     }
 
-    vec3 world = center + right * (a_vertex.x * scale.x) + up * (a_vertex.y * scale.y) + forward * (a_vertex.z * scale.z);
+    // The particle's own frame: sized, then spun (a quad in its plane), then
+    // placed along right, up, forward. Velocity-stretched particles do not spin.
+    vec3 local = a_vertex * scale;
+    vec3 local_normal = a_normal / scale;
+    if (u_spin && u_orientation != 2) {
+        vec3 axis = u_quad ? vec3(0, 0, 1) : (u_random_spin_axis ? random_axis(a_id) : u_spin_axis);
+        local = spun(local, axis, a_rotation);
+        local_normal = spun(local_normal, axis, a_rotation);
+    }
+    vec3 world = center + right * local.x + up * local.y + forward * local.z;
     gl_Position = u_view_proj * vec4(world, 1.0);
     v_world = world;
-    v_normal = right * (a_normal.x / scale.x) + up * (a_normal.y / scale.y) + forward * (a_normal.z / scale.z);
+    v_normal = right * local_normal.x + up * local_normal.y + forward * local_normal.z;
     flipbook(life, u_time - a_birth, speed);
     float opacity = curve(driver(u_opacity_driver, u_opacity_range, life, dist, speed), u_opacity_t, u_opacity_value, u_opacity_count);
     v_color = vec4(gradient(driver(u_color_driver, u_color_range, life, dist, speed)), clamp(opacity, 0.0, 1.0));
+    v_color *= unpack_tint(a_tint);
 }
 )";
 

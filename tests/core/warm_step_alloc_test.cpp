@@ -207,5 +207,21 @@ TEST(WarmStep, TracedAllocatesNothing) {
     EXPECT_GT(group.slices().size(), 60u * 4u * 7u);
 }
 
+// Version 7's columns move with every reorder and removal, and the spin's
+// pass writes in place: a spinning, sized, tinted fountain allocates nothing.
+TEST(WarmStep, InitialValuesAllocateNothing) {
+    if (!MOTE_COUNT_ALLOCATIONS) GTEST_SKIP() << "a sanitizer replaces operator new: nothing is counted";
+    EmitterDesc d = fountain();
+    d.instantiation.rotation.enabled = true;
+    d.instantiation.rotation.angle = FloatValue::random(0.0f, 6.0f);
+    d.instantiation.rotation.angular_velocity = FloatValue::random(-3.0f, 3.0f);
+    d.instantiation.rotation.over_lifetime.keys = {{0.0f, 1.0f}, {1.0f, 0.0f}};
+    d.instantiation.size.enabled = true;
+    d.instantiation.size.value = FloatValue::random(0.5f, 2.0f);
+    d.instantiation.color.enabled = true;
+    d.instantiation.color.max = {1.0f, 0.5f, 0.0f, 1.0f};
+    EXPECT_EQ(allocations_in_warm_steps({d, rain()}, 2, 2), 0);
+}
+
 }  // namespace
 }  // namespace mote

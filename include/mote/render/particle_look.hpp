@@ -16,12 +16,22 @@ namespace mote::render {
 /// The parameter t in [0, 1] that `driver` gives particle i (0 for constant).
 float driver_parameter(Driver driver, const DriverRange& range, const ParticleView& particles, std::size_t i);
 
-/// Linear RGB of particle i.
+/// Linear RGB of particle i, times its tint (ParticleView::color) when stored.
 vec3 color_at(const RenderDesc& look, const ParticleView& particles, std::size_t i);
-/// Opacity of particle i in [0, 1], before the texture's alpha.
+/// Opacity of particle i in [0, 1], before the texture's alpha, times its tint's alpha when stored.
 float opacity_at(const RenderDesc& look, const ParticleView& particles, std::size_t i);
-/// Full size of particle i along its x, y, z before velocity stretching (unit: m).
+/// Full size of particle i along its x, y, z before velocity stretching (unit: m):
+/// scale x collider diameter (by_collider) x over_lifetime x the per-axis curves
+/// x by_speed x the particle's size multiplier (ParticleView::scale).
 vec3 size_at(const RenderDesc& look, const ParticleView& particles, std::size_t i);
+/// The angle particle i is turned by (unit: rad): its rotation, 0 when the
+/// look stretches along the velocity.
+float rotation_at(const RenderDesc& look, const ParticleView& particles, std::size_t i);
+/// The unit axis, in the particle's frame, it turns about: z for quads (their
+/// plane), the look's spin axis or random_spin_axis(id) for meshes.
+vec3 spin_axis_at(const RenderDesc& look, const ParticleView& particles, std::size_t i);
+/// A direction uniform on the sphere from two hash_id()s of the spawn id.
+vec3 random_spin_axis(std::uint32_t id);
 
 /// The flipbook frames a particle shows: `first`, cross-faded into `second`
 /// by `blend` (0 without blending), each in [0, frames used).
