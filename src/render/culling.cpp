@@ -46,8 +46,16 @@ bool Frustum::intersects(const Aabb& box) const {
 }
 
 float drawn_reach(const RenderDesc& look, const EmitterDesc* emitter, float max_speed) {
-    const vec3& scale = look.size.scale;
-    float size = std::max({scale.x, scale.y, scale.z}) * curve_peak(look.size.over_lifetime);
+    const SizeDesc& s = look.size;
+    // Each axis at its curve's peak (the peaks may fall at different ages: an
+    // overestimate, never an under one), by speed at its peak, and the
+    // largest size multiplier a particle can draw.
+    const vec3 axes = s.scale * vec3{curve_peak(s.over_lifetime_x), curve_peak(s.over_lifetime_y),
+                                     curve_peak(s.over_lifetime_z)};
+    float size = std::max({axes.x, axes.y, axes.z}) * curve_peak(s.over_lifetime) * curve_peak(s.by_speed);
+    if (emitter != nullptr && emitter->instantiation.size.enabled) {
+        size *= std::max(emitter->instantiation.size.value.highest(), 0.0f);
+    }
     // A user mesh not fitted to a unit keeps the file's size (metres at scale 1).
     const MeshDesc& mesh = look.mesh;
     if (look.shape == ParticleShape::mesh && !mesh.fit_to_unit && mesh.geometry != nullptr) {

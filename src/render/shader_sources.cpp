@@ -135,7 +135,7 @@ uint hash_id(uint x) {
     return x;
 }
 
-// spin_axis_of of particle_look.hpp: a uniform direction from two hashes.
+// random_spin_axis of particle_look.hpp: a uniform direction from two hashes.
 vec3 random_axis(uint id) {
     uint h1 = hash_id(id);
     uint h2 = hash_id(h1 ^ 0x9e3779b9u);

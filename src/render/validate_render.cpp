@@ -134,6 +134,13 @@ std::vector<Problem> validate(const RenderDesc& desc, const std::string& prefix)
     Checker c(prefix);
     c.each_positive("size.scale", desc.size.scale);
     c.append(validate(desc.size.over_lifetime, 0.0f, kUnbounded, c.path("size.over_lifetime")));
+    // Version 7: size per axis and by speed, the meshes' spin axis.
+    c.append(validate(desc.size.over_lifetime_x, 0.0f, kUnbounded, c.path("size.over_lifetime_x")));
+    c.append(validate(desc.size.over_lifetime_y, 0.0f, kUnbounded, c.path("size.over_lifetime_y")));
+    c.append(validate(desc.size.over_lifetime_z, 0.0f, kUnbounded, c.path("size.over_lifetime_z")));
+    c.append(validate(desc.size.by_speed, 0.0f, kUnbounded, c.path("size.by_speed")));
+    if (!desc.size.by_speed.keys.empty()) check_range(c, "size.speed_range", desc.size.speed_range);
+    if (!desc.orientation.random_spin_axis) c.non_zero("orientation.spin_axis", desc.orientation.spin_axis);
     if (desc.orientation.mode == Orientation::custom) c.non_zero("orientation.direction", desc.orientation.direction);
     if (desc.orientation.mode == Orientation::velocity) c.non_negative("orientation.stretch", desc.orientation.stretch);
     check_color(c, desc.color);

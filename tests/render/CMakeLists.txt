@@ -19,6 +19,7 @@ add_executable(mote_render_tests
   lights_test.cpp
   render_mesh_test.cpp
   mesh_pixels_test.cpp
+  spin_pixels_test.cpp
 )
 # libepoxy for the tests that play a host with a framebuffer of its own.
 target_link_libraries(mote_render_tests PRIVATE mote::render epoxy GTest::gtest_main)

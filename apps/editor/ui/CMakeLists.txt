@@ -26,6 +26,7 @@ add_executable(mote-editor
   motion_fields.cpp
   workspace_window.cpp
   workspace_spawning.cpp
+  workspace_initial_values.cpp
   workspace_status.cpp
   workspace_physics.cpp
   workspace_render.cpp

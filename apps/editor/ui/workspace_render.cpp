@@ -45,6 +45,17 @@ void shape_and_orientation(Form& f, render::RenderDesc& r) {
         f.drag("Stretch", "render.orientation.stretch", r.orientation.stretch,
                {"s", ">= 0", "extra length along the velocity per unit of speed"}, 0.002f, 0.0f, 10.0f);
     }
+    // Meshes turn by the particles' rotation (the Spawning tab's) about an
+    // axis; quads always turn in their plane, and stretched ones not at all.
+    if (r.shape != render::ParticleShape::quad && r.orientation.mode != render::Orientation::velocity) {
+        f.checkbox("Random spin axis", "render.orientation.random_spin_axis", r.orientation.random_spin_axis,
+                   {"", "", "each particle spins about an axis of its own, from its spawn id (tumbling leaves)"});
+        if (!r.orientation.random_spin_axis) {
+            f.drag("Spin axis", "render.orientation.spin_axis", r.orientation.spin_axis,
+                   {"", "non-zero, the particle's own frame", "what meshes spin about by their rotation angle"},
+                   0.01f);
+        }
+    }
 }
 
 void size(Form& f, render::SizeDesc& s) {
@@ -55,6 +66,14 @@ void size(Form& f, render::SizeDesc& s) {
                {"", "", "times the collider's diameter, so drawn spheres match simulated ones"});
     f.curve("Size over lifetime", "render.size.over_lifetime", s.over_lifetime,
             {"multiplier", ">= 0", "over age / lifetime; empty: 1"}, 0.0f, 2.0f);
+    const FieldInfo axis{"multiplier", ">= 0, at most 16 keys", "of that axis, times the curve above; empty: 1"};
+    f.curve("Size over lifetime x", "render.size.over_lifetime_x", s.over_lifetime_x, axis, 0.0f, 2.0f);
+    f.curve("Size over lifetime y", "render.size.over_lifetime_y", s.over_lifetime_y, axis, 0.0f, 2.0f);
+    f.curve("Size over lifetime z", "render.size.over_lifetime_z", s.over_lifetime_z, axis, 0.0f, 2.0f);
+    f.curve("Size by speed", "render.size.by_speed", s.by_speed,
+            {"multiplier", ">= 0, at most 16 keys", "over the speed mapped through the range below; empty: 1"}, 0.0f,
+            2.0f);
+    if (!s.by_speed.keys.empty()) driver_range(f, "render.size.speed_range", render::Driver::speed, s.speed_range);
 }
 
 void color(Form& f, render::ColorDesc& c) {

@@ -7,6 +7,7 @@
 #include <imgui.h>
 
 #include "field_widgets.hpp"
+#include "workspace_initial_values.hpp"
 #include "windows.hpp"
 
 namespace mote::editor::ui {
@@ -168,6 +169,7 @@ void workspace_spawning(Context& c, InstanceUid uid) {
     lifetime(form, draft.instantiation.lifetime);
     shape(form, draft.instantiation.shape);
     velocity(form, draft.instantiation.velocity);
+    initial_values(form, draft.instantiation);
     space(form, draft.space, draft.seed);
     apply(editor, form, [&](const std::string& key) { editor.edit_emitter(uid, draft, key); });
     other_problems(form, {"playback", "spawning", "instantiation", "space", "seed"});

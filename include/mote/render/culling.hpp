@@ -26,8 +26,9 @@ struct Frustum {
 };
 
 /// How far past its particles' centres a look may draw: half the largest
-/// size a particle can take (its size curve's peak, the collider's largest
-/// radius when sized by it), any rotation, plus the velocity stretch at
+/// size a particle can take (its size curves' peaks, per axis and by speed,
+/// the emitter's largest size multiplier, the collider's largest radius when
+/// sized by it), any rotation, plus the velocity stretch at
 /// `max_speed` (m/s). (unit: m)
 float drawn_reach(const RenderDesc& look, const EmitterDesc* emitter, float max_speed);
 
