@@ -39,9 +39,9 @@ void spawn_initial_values(EmitterInstance& instance, std::uint32_t first, std::u
 /// child's own draws.
 struct InheritedValues {
     bool has_rotation = false, has_size = false, has_color = false;
-    float rotation = 0.0f;       ///< rad
-    float size = 1.0f;           ///< multiplier
-    std::uint32_t color = ~0u;   ///< packed RGBA8
+    float rotation = 0.0f;      ///< rad
+    float size = 1.0f;          ///< multiplier
+    std::uint32_t color = ~0u;  ///< packed RGBA8
 };
 
 /// Overwrites particle `index`'s stored columns with the inherited values

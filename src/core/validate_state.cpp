@@ -88,10 +88,14 @@ bool check_sizes(Checker& c, const ParticleState& p, const std::string& path) {
 // otherwise, and spawning writes a column only where the desc makes the value
 // random: the two must agree, as desc_sync keeps them.
 void check_stored(Checker& c, const ParticleState& p, const EmitterDesc& active, const std::string& path) {
-    const bool wanted[kOptional] = {stores_lifetime(active),   stores_inv_mass(active),
-                                    stores_radius(active),     stores_restitution(active),
-                                    detail::stores_rotation(active), detail::stores_size(active),
-                                    detail::stores_angular_velocity(active), detail::stores_color(active)};
+    const bool wanted[kOptional] = {stores_lifetime(active),
+                                    stores_inv_mass(active),
+                                    stores_radius(active),
+                                    stores_restitution(active),
+                                    detail::stores_rotation(active),
+                                    detail::stores_size(active),
+                                    detail::stores_angular_velocity(active),
+                                    detail::stores_color(active)};
     const auto optional = optional_columns(p);
     for (int k = 0; k < kOptional; ++k) {
         if (optional[k].stored == wanted[k]) continue;

@@ -50,8 +50,8 @@ float drawn_reach(const RenderDesc& look, const EmitterDesc* emitter, float max_
     // Each axis at its curve's peak (the peaks may fall at different ages: an
     // overestimate, never an under one), by speed at its peak, and the
     // largest size multiplier a particle can draw.
-    const vec3 axes = s.scale * vec3{curve_peak(s.over_lifetime_x), curve_peak(s.over_lifetime_y),
-                                     curve_peak(s.over_lifetime_z)};
+    const vec3 axes =
+        s.scale * vec3{curve_peak(s.over_lifetime_x), curve_peak(s.over_lifetime_y), curve_peak(s.over_lifetime_z)};
     float size = std::max({axes.x, axes.y, axes.z}) * curve_peak(s.over_lifetime) * curve_peak(s.by_speed);
     if (emitter != nullptr && emitter->instantiation.size.enabled) {
         size *= std::max(emitter->instantiation.size.value.highest(), 0.0f);

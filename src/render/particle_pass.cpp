@@ -194,9 +194,19 @@ void ParticlePass::upload(const EmitterDraw& draw, const RenderDesc& look, Emitt
     // The ids and tints are 32-bit integers, copied as they are into a float-sized slot.
     const std::span<const float> ids{reinterpret_cast<const float*>(p.id.data()), p.id.size()};
     const std::span<const float> tints{reinterpret_cast<const float*>(p.color.data()), p.color.size()};
-    const std::span<const float> sources[loc::column_count] = {
-        p.x,  p.y, p.z, p.vx, p.vy, p.vz, p.birth_time, p.lifetime.values, p.radius.values, ids, p.rotation.values,
-        p.scale.values, tints};
+    const std::span<const float> sources[loc::column_count] = {p.x,
+                                                               p.y,
+                                                               p.z,
+                                                               p.vx,
+                                                               p.vy,
+                                                               p.vz,
+                                                               p.birth_time,
+                                                               p.lifetime.values,
+                                                               p.radius.values,
+                                                               ids,
+                                                               p.rotation.values,
+                                                               p.scale.values,
+                                                               tints};
     auto* mapped = static_cast<float*>(glMapBufferRange(
         GL_ARRAY_BUFFER, 0, static_cast<GLsizeiptr>(buffers.capacity * loc::column_count * sizeof(float)),
         GL_MAP_WRITE_BIT | GL_MAP_INVALIDATE_BUFFER_BIT));

@@ -15,8 +15,8 @@ inline constexpr unsigned uv = 2;
 inline constexpr unsigned x = 3;
 inline constexpr unsigned first_column = x;
 inline constexpr unsigned column_count = 13;
-inline constexpr unsigned id = first_column + 9;      ///< the spawn id: an unsigned integer attribute
-inline constexpr unsigned tint = first_column + 12;   ///< RGBA8, red in the low byte: an unsigned integer attribute
+inline constexpr unsigned id = first_column + 9;     ///< the spawn id: an unsigned integer attribute
+inline constexpr unsigned tint = first_column + 12;  ///< RGBA8, red in the low byte: an unsigned integer attribute
 }  // namespace location
 
 extern const char* const particle_vertex;

@@ -33,8 +33,9 @@ void degree_value(Form& f, const char* label, const std::string& path, FloatValu
 }
 
 void rotation(Form& f, Rotation& r) {
-    f.checkbox("Rotation", "instantiation.rotation.enabled", r.enabled,
-               {"", "", "a spin angle per particle: billboards turn in their plane, meshes about the look's spin axis"});
+    f.checkbox(
+        "Rotation", "instantiation.rotation.enabled", r.enabled,
+        {"", "", "a spin angle per particle: billboards turn in their plane, meshes about the look's spin axis"});
     if (!r.enabled) return;
     degree_value(f, "Angle", "instantiation.rotation.angle", r.angle,
                  {"degrees", "finite, min <= max", "at birth: fixed, or drawn per particle from [min, max]"});

@@ -52,8 +52,7 @@ void shape_and_orientation(Form& f, render::RenderDesc& r) {
                    {"", "", "each particle spins about an axis of its own, from its spawn id (tumbling leaves)"});
         if (!r.orientation.random_spin_axis) {
             f.drag("Spin axis", "render.orientation.spin_axis", r.orientation.spin_axis,
-                   {"", "non-zero, the particle's own frame", "what meshes spin about by their rotation angle"},
-                   0.01f);
+                   {"", "non-zero, the particle's own frame", "what meshes spin about by their rotation angle"}, 0.01f);
         }
     }
 }

@@ -7,8 +7,8 @@
 #include <imgui.h>
 
 #include "field_widgets.hpp"
-#include "workspace_initial_values.hpp"
 #include "windows.hpp"
+#include "workspace_initial_values.hpp"
 
 namespace mote::editor::ui {
 namespace {
