@@ -4,6 +4,7 @@
 // and the size multiplier resize, the tint colours; and the CPU mirror in
 // particle_look.hpp agrees with what the shader drew.
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 
@@ -171,6 +172,33 @@ TEST(SpinPixels, TheTintColoursThePixels) {
     EXPECT_LT(green.r, 3);
 }
 
+// The shader's random axis is the CPU's: a long cube turned about
+// random_spin_axis(id) by the look's random axis and by that axis given
+// outright draw the same picture, unlike the unturned cube.
+TEST(SpinPixels, TheShadersRandomAxisIsTheCpusOne) {
+    RenderDesc look = opaque_look({1.0f, 1.0f, 1.0f}, Blending::alpha);
+    look.shape = ParticleShape::cube;
+    look.size.scale = {1.2f, 0.3f, 0.3f};
+    Spun s;
+    s.p.id = {7};
+    s.rotation = {1.1f};
+    const ViewDesc view = empty_view();
+    look.orientation.random_spin_axis = true;
+    const Image random = draw(view, {{s.view(), &look}});
+    look.orientation.random_spin_axis = false;
+    look.orientation.spin_axis = random_spin_axis(7);
+    const Image given = draw(view, {{s.view(), &look}});
+    s.rotation = {0.0f};
+    const Image still = draw(view, {{s.view(), &look}});
+    auto differing = [](const Image& a, const Image& b) {
+        int count = 0;
+        for (std::size_t k = 0; k < a.pixels.size(); k += 4) count += std::abs(int(a.pixels[k]) - int(b.pixels[k])) > 8;
+        return count;
+    };
+    EXPECT_LT(differing(random, given), 20);  // a few edge pixels for sin and cos's last bits
+    EXPECT_GT(differing(random, still), 300);
+}
+
 TEST(SpinLook, RandomSpinAxesAreUnitDeterministicAndSpread) {
     vec3 sum{0.0f};
     for (std::uint32_t id = 0; id < 2000; ++id) {
@@ -202,6 +230,27 @@ TEST(SpinLook, TheReachCoversThePerAxisAndSpeedPeaksAndTheSizeMultiplier) {
     emitter.instantiation.size.enabled = true;
     emitter.instantiation.size.value = FloatValue::random(0.5f, 3.0f);
     EXPECT_NEAR(drawn_reach(look, &emitter, 0.0f), 24.0f * base, 1e-4f);
+}
+
+TEST(SpinLook, ValidationNamesTheNewFields) {
+    auto has = [](const RenderDesc& look, const std::string& path) {
+        const std::vector<Problem> problems = validate(look);
+        return std::any_of(problems.begin(), problems.end(),
+                           [&](const Problem& p) { return p.path.starts_with(path); });
+    };
+    RenderDesc look;
+    EXPECT_TRUE(validate(look).empty());
+    look.orientation.spin_axis = vec3{0.0f};
+    EXPECT_TRUE(has(look, "orientation.spin_axis"));
+    look.orientation.random_spin_axis = true;  // the axis is not used
+    EXPECT_FALSE(has(look, "orientation.spin_axis"));
+    look.size.over_lifetime_y.keys = {{0.0f, -1.0f}};
+    EXPECT_TRUE(has(look, "size.over_lifetime_y"));
+    look.size.over_lifetime_y.keys.clear();
+    look.size.speed_range = {2.0f, 2.0f};
+    EXPECT_FALSE(has(look, "size.speed_range"));  // no by_speed keys: the range is not used
+    look.size.by_speed.keys = {{0.0f, 1.0f}};
+    EXPECT_TRUE(has(look, "size.speed_range"));
 }
 
 }  // namespace
