@@ -54,6 +54,14 @@ void apply(EmitterInstance& instance, const EmitterDesc& next) {
     if (!instance.has_active || old.seed != next.seed) {
         instance.stream_key = next.seed ^ mix_ordinal(instance.ordinal);
     }
+    // A mesh shape's tables once per accepted desc, never per step.
+    const MeshShape& mesh = next.instantiation.shape.mesh;
+    const MeshTable& table = instance.spawn_mesh;
+    if (next.instantiation.shape.type != ShapeType::mesh) {
+        instance.spawn_mesh = {};
+    } else if (table.mesh != mesh.geometry || table.scale != mesh.scale) {
+        instance.spawn_mesh = build_mesh_table(next.instantiation.shape);
+    }
     instance.active = next;
     instance.has_active = true;
 }

@@ -5,6 +5,8 @@
 #include <cmath>
 #include <numeric>
 
+#include "random.hpp"
+
 namespace mote::detail {
 namespace {
 
@@ -174,6 +176,80 @@ Emission particles_due(const EmitterDesc& desc, double from, double to, double& 
     if (whole <= 0.0) return {};
     carry -= whole;
     return {static_cast<std::uint64_t>(std::min(whole, 1e18)), 0.0};
+}
+
+}  // namespace mote::detail
+
+namespace mote::detail {
+namespace {
+
+// A shot's count: count_min, or uniform over count_min .. count_max.
+std::uint64_t shot_count(const Burst& b, float u) {
+    if (b.count_max <= b.count_min) return b.count_min;
+    const double span = double(b.count_max) - double(b.count_min) + 1.0;
+    return b.count_min + std::min<std::uint64_t>(static_cast<std::uint64_t>(double(u) * span),
+                                                 std::uint64_t(b.count_max - b.count_min));
+}
+
+}  // namespace
+
+double burst_shots_per_cycle(const Burst& b, double length) {
+    if (!(double(b.time) < length)) return 0.0;
+    if (b.cycles == 1) return 1.0;
+    // Every instant time + k interval before the cycle's end (validate() keeps interval >= 1e-4 here).
+    const double fit = b.interval > 0.0f ? std::floor((length - double(b.time)) / double(b.interval)) : 0.0;
+    double shots = fit + 1.0;
+    if (double(b.time) + fit * double(b.interval) >= length) shots -= 1.0;  // the end is not in the cycle
+    return b.cycles == 0 ? shots : std::min(shots, double(b.cycles));
+}
+
+Emission burst_particles(const EmitterDesc& desc, std::uint64_t key, double from, double to) {
+    from = std::max(from, 0.0);
+    Emission out;
+    const std::vector<Burst>& bursts = desc.spawning.bursts;
+    if (bursts.empty() || to <= from) return out;
+    const double length = desc.playback.duration;
+    const double first_cycle = std::floor(from / length);
+    const double last_cycle = desc.playback.loop ? std::floor(to / length) : 0.0;
+    std::uint64_t cycles_walked = 0, instants = 0;
+    for (double cycle = first_cycle; cycle <= last_cycle; cycle += 1.0, ++cycles_walked) {
+        const double base = cycle * length;
+        if (cycles_walked == kMaxCyclesPerUpdate) {
+            out.dropped_time = to - std::max(base, from);
+            return out;
+        }
+        // The same predicate as shots_between: an instant counts when it lies in [lo, hi).
+        const double lo = from - base, hi = std::min(to - base, length);
+        if (hi <= 0.0 || lo >= hi) continue;
+        for (std::size_t b = 0; b < bursts.size(); ++b) {
+            const Burst& burst = bursts[b];
+            const double shots = burst_shots_per_cycle(burst, length);
+            const double interval = burst.interval;
+            // The first shot at or after lo (exact: shots per cycle < 2^53).
+            double k = 0.0;
+            if (lo > double(burst.time)) {
+                if (shots <= 1.0 || !(interval > 0.0)) {
+                    k = shots;  // its one shot is already past
+                } else {
+                    k = std::max(0.0, std::ceil((lo - double(burst.time)) / interval) - 1.0);
+                    while (k < shots && double(burst.time) + k * interval < lo) k += 1.0;
+                }
+            }
+            for (; k < shots && double(burst.time) + k * interval < hi; k += 1.0, ++instants) {
+                if (instants == kMaxShotsPerUpdate) {
+                    out.dropped_time = to - (base + double(burst.time) + k * interval);
+                    return out;
+                }
+                const auto shot = static_cast<std::uint64_t>(cycle * shots + k);
+                if (burst.probability < 1.0f &&
+                    !(random_keyed(key, kBurstSalt + 1, b, shot) < burst.probability)) {
+                    continue;
+                }
+                out.particles += shot_count(burst, random_keyed(key, kBurstSalt, b, shot));
+            }
+        }
+    }
+    return out;
 }
 
 }  // namespace mote::detail

@@ -43,4 +43,20 @@ struct Emission {
 /// fraction of a flow particle owed from earlier updates.
 Emission particles_due(const EmitterDesc& desc, double from, double to, double& carry);
 
+/// Salt of the bursts' draws (random_keyed): a shot's count and whether it fires.
+inline constexpr std::uint64_t kBurstSalt = 0x4255'5253'5400ull;
+
+/// Spawning::bursts' particles with a shot instant in [from, to): shot k of
+/// burst b in cycle c is at c * duration + time + k * interval (inside the
+/// cycle; k < cycles, or every such instant for cycles 0). Its count lies in
+/// [count_min, count_max] and it fires with `probability`, both drawn with
+/// random_keyed(key, kBurstSalt, b, c * shots + k) (shots: the burst's shots
+/// per cycle), so a shot is the same however the time was cut. The instants
+/// of all bursts together share the kMaxShotsPerUpdate and
+/// kMaxCyclesPerUpdate caps.
+Emission burst_particles(const EmitterDesc& desc, std::uint64_t key, double from, double to);
+
+/// Shots burst `burst` makes in one whole cycle of `length` seconds.
+double burst_shots_per_cycle(const Burst& burst, double length);
+
 }  // namespace mote::detail

@@ -17,6 +17,7 @@
 #include "particle_pool.hpp"
 #include "solvers/pool_reorder.hpp"
 #include "solvers/solver.hpp"
+#include "spawn_shape.hpp"
 #include "trace_marks.hpp"
 #include "world_colliders.hpp"
 #include "world_contacts.hpp"
@@ -53,6 +54,13 @@ struct EmitterInstance {
     double clock = 0.0;            // emitter time since play (unit: s)
     double flow_carry = 0.0;       // fraction of a flow particle owed
     std::uint64_t next_spawn = 0;  // spawn index of the next particle: the random stream's position
+    // Rate over distance (version 7): the fraction of a particle owed, and
+    // where the transform was at the end of the last update (none before the
+    // first update after play).
+    double distance_carry = 0.0;
+    vec3 last_position{0.0f};
+    bool has_last_position = false;
+    MeshTable spawn_mesh;  // a mesh shape's sampling tables, built when the desc is accepted
 
     ParticlePool pool;
     std::vector<std::uint8_t> dead;  // scratch: flags of the current update
@@ -94,6 +102,17 @@ void update_emitter(EmitterInstance& instance, float dt, const UpdateSettings& s
 void refresh_passive_stats(EmitterInstance& instance);
 
 void play(EmitterInstance& instance);
+
+/// The most updates prewarm runs (Playback::prewarm): 100000 steps of
+/// kPrewarmStep, about 28 minutes of emitter time at multiplier 1. A longer
+/// cycle is prewarmed for this long only, so play() stays bounded.
+inline constexpr std::uint64_t kMaxPrewarmSteps = 100'000;
+
+/// After play() from stopped, with prewarm on: whole updates of kPrewarmStep
+/// (the same update as a step's) until the clock has run the start delay
+/// and one duration, at most kMaxPrewarmSteps. The caller synced the desc.
+/// Returns the updates run.
+std::uint64_t prewarm(EmitterInstance& instance, const UpdateSettings& settings);
 void pause(EmitterInstance& instance);
 void stop(EmitterInstance& instance);
 

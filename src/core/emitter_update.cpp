@@ -22,6 +22,9 @@
 namespace mote::detail {
 namespace {
 
+// As the flow's slack: 7.5 per metre over 2 m cut into steps gives 15, not 14.
+constexpr double kDistanceSlack = 1e-7;
+
 vec3 world_acceleration(const Forces& f) {
     vec3 a{0.0f};
     if (f.mode == ForceMode::gravity || f.mode == ForceMode::gravity_and_wind) a.y -= f.gravity;
@@ -66,10 +69,41 @@ void fit_substeps(const EmitterInstance& instance, const UpdateSettings& setting
     f.safe_closing_speed = 2.0f * reach * float(f.substeps) / f.step;
 }
 
+// Rate over distance (Spawning::rate_over_distance): particles per metre
+// the transform moved since the last update, fractions carried, spread
+// along the path from where it was to where it is (spawn_along), while the
+// emission is active. The first update after play only notes the position.
+void distance_spawn(EmitterInstance& instance, const UpdateFrame& f) {
+    const EmitterDesc& d = instance.active;
+    const vec3 from = instance.last_position, now = instance.transform.position;
+    const bool had = instance.has_last_position;
+    instance.last_position = now;
+    instance.has_last_position = true;
+    const double rate = d.spawning.rate_over_distance;
+    if (!had || !(rate > 0.0) || !emission_active_at(d, f.t1 - d.playback.start_delay)) return;
+    const double distance = glm::length(glm::dvec3(now) - glm::dvec3(from));
+    if (!(distance > 0.0)) return;
+    const double owed = instance.distance_carry + rate * distance;
+    const double whole = std::floor(owed + kDistanceSlack);
+    const SpawnPath path{from, (1.0 - instance.distance_carry) / (rate * distance), 1.0 / (rate * distance), f.t0,
+                         f.t1};
+    instance.distance_carry = std::max(0.0, owed - whole);
+    const std::uint32_t cap = d.spawning.max_particles;
+    const std::uint32_t room = cap - std::min(cap, instance.pool.size);
+    const auto born = static_cast<std::uint32_t>(std::min(whole, double(room)));  // past the cap: not owed
+    spawn_along(instance, born, path);
+    instance.stats.spawned += born;
+    instance.stats.total_spawned += born;
+}
+
 void spawn_phase(EmitterInstance& instance, const UpdateFrame& f) {
     const EmitterDesc& d = instance.active;
     const double delay = d.playback.start_delay;
-    const Emission due = particles_due(d, f.t0 - delay, f.t1 - delay, instance.flow_carry);
+    Emission due = particles_due(d, f.t0 - delay, f.t1 - delay, instance.flow_carry);
+    // Version 7's burst list adds to the mode's particles.
+    const Emission bursts = burst_particles(d, instance.stream_key, f.t0 - delay, f.t1 - delay);
+    due.particles += bursts.particles;
+    due.dropped_time += bursts.dropped_time;
     instance.stats.dropped_time += due.dropped_time;
     const std::uint32_t cap = d.spawning.max_particles;
     const std::uint32_t room = cap - std::min(cap, instance.pool.size);
@@ -77,6 +111,7 @@ void spawn_phase(EmitterInstance& instance, const UpdateFrame& f) {
     spawn_particles(instance, born, static_cast<float>(f.t0));
     instance.stats.spawned += born;
     instance.stats.total_spawned += born;
+    distance_spawn(instance, f);
     if (instance.dead.size() < instance.pool.capacity()) instance.dead.resize(instance.pool.capacity(), 0);
 }
 
@@ -299,9 +334,24 @@ void play(EmitterInstance& instance) {
         instance.flow_carry = 0.0;
         instance.next_spawn = 0;
         instance.stats.total_spawned = 0;
+        instance.distance_carry = 0.0;
+        instance.has_last_position = false;
     }
     instance.state = PlaybackState::playing;
     refresh_passive_stats(instance);
+}
+
+std::uint64_t prewarm(EmitterInstance& instance, const UpdateSettings& settings) {
+    if (!instance.has_active || instance.state != PlaybackState::playing) return 0;
+    const Playback& p = instance.active.playback;
+    if (!p.prewarm || !(p.time_multiplier > 0.0f)) return 0;
+    // One whole cycle of emission: the start delay, then the duration.
+    const double target = double(p.start_delay) + double(p.duration);
+    std::uint64_t steps = 0;
+    for (; steps < kMaxPrewarmSteps && instance.clock < target; ++steps) update_emitter(instance, kPrewarmStep, settings);
+    instance.events.clear();  // no host saw these updates
+    refresh_passive_stats(instance);
+    return steps;
 }
 
 void pause(EmitterInstance& instance) {
@@ -315,6 +365,8 @@ void stop(EmitterInstance& instance) {
     instance.clock = 0.0;
     instance.flow_carry = 0.0;
     instance.next_spawn = 0;
+    instance.distance_carry = 0.0;
+    instance.has_last_position = false;
     instance.stats = EmitterStats{};
     instance.events.clear();
     refresh_passive_stats(instance);

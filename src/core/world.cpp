@@ -163,21 +163,21 @@ Transform World::transform(EmitterId id) const {
 }
 vec3 World::velocity(EmitterId id) const { return impl_->get(id, "World::velocity: invalid EmitterId").velocity; }
 
-void World::play(EmitterId id) { detail::play(impl_->get(id, "World::play: invalid EmitterId")); }
+void World::play(EmitterId id) { impl_->play(impl_->get(id, "World::play: invalid EmitterId")); }
 void World::pause(EmitterId id) { detail::pause(impl_->get(id, "World::pause: invalid EmitterId")); }
 void World::stop(EmitterId id) { detail::stop(impl_->get(id, "World::stop: invalid EmitterId")); }
 void World::restart(EmitterId id) {
     EmitterInstance& instance = impl_->get(id, "World::restart: invalid EmitterId");
     detail::stop(instance);
-    detail::play(instance);
+    impl_->play(instance);
 }
 PlaybackState World::state(EmitterId id) const { return impl_->get(id, "World::state: invalid EmitterId").state; }
 
 void World::play() {
-    impl_->for_each([](EmitterInstance& instance) {
+    impl_->for_each([this](EmitterInstance& instance) {
         if (instance.state == PlaybackState::paused ||
             (instance.state == PlaybackState::stopped && instance.desc->playback.start_on_play)) {
-            detail::play(instance);
+            impl_->play(instance);
         }
     });
 }

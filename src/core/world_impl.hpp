@@ -74,6 +74,10 @@ struct World::Impl {
     /// One physics update of every instance (world_update.cpp), the part
     /// `span` of the step.
     void update_all(float dt, detail::StepSpan span = {});
+    /// The settings update_all gives the instances (tracing aside).
+    detail::UpdateSettings update_settings(detail::StepSpan span = {});
+    /// detail::play, then prewarm when it started from stopped (Playback::prewarm).
+    void play(detail::EmitterInstance& instance);
     /// What update_all schedules: one instance, or a collision group.
     struct Job {
         detail::EmitterInstance* instance = nullptr;

@@ -47,6 +47,9 @@ WorldState World::capture_state() const {
         e.clock = i.clock;
         e.flow_carry = i.flow_carry;
         e.next_spawn = i.next_spawn;
+        e.distance_carry = i.distance_carry;
+        e.last_position = i.last_position;
+        e.has_last_position = i.has_last_position;
         e.total_spawned = i.stats.total_spawned;
         e.transform = i.transform;
         e.velocity = i.velocity;
@@ -90,6 +93,10 @@ std::vector<Problem> World::restore_state(const WorldState& state, std::vector<E
         i.clock = e.clock;
         i.flow_carry = e.flow_carry;
         i.next_spawn = e.next_spawn;
+        i.distance_carry = e.distance_carry;
+        i.last_position = e.last_position;
+        i.has_last_position = e.has_last_position;
+        i.spawn_mesh = detail::build_mesh_table(i.active.instantiation.shape);  // for the active desc, not `desc`
         i.stats.total_spawned = e.total_spawned;
         i.velocity = e.velocity;
         const ParticleState& p = e.particles;

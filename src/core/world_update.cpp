@@ -68,11 +68,7 @@ void World::Impl::schedule() {
     }
 }
 
-void World::Impl::update_all(float dt, detail::StepSpan span) {
-    TaskSystem& all = tasks();
-    const bool traced = trace != nullptr;
-    UpdateTimes times;
-    if (traced) times.start = Clock::now();
+detail::UpdateSettings World::Impl::update_settings(detail::StepSpan span) {
     detail::UpdateSettings settings{desc.bounds_method,
                                     desc.restitution_threshold,
                                     desc.max_depenetration_speed,
@@ -80,10 +76,30 @@ void World::Impl::update_all(float dt, detail::StepSpan span) {
                                     desc.collision_substeps,
                                     desc.max_collision_substeps,
                                     desc.collision_scheme,
-                                    &all,
+                                    &tasks(),
                                     colliders.empty() ? nullptr : &colliders,
                                     span};
     settings.volumes = volumes.empty() ? nullptr : &volumes;
+    return settings;
+}
+
+// Prewarm runs the instance's own updates as the steps would (a member of a
+// collision group alone, as its group is not playing yet), with the world's
+// colliders and volumes where they stand.
+void World::Impl::play(detail::EmitterInstance& instance) {
+    const bool from_stop = instance.state == PlaybackState::stopped;
+    detail::play(instance);
+    if (!from_stop) return;
+    detail::sync_desc(instance);
+    if (instance.has_active && instance.active.playback.prewarm) detail::prewarm(instance, update_settings());
+}
+
+void World::Impl::update_all(float dt, detail::StepSpan span) {
+    TaskSystem& all = tasks();
+    const bool traced = trace != nullptr;
+    UpdateTimes times;
+    if (traced) times.start = Clock::now();
+    detail::UpdateSettings settings = update_settings(span);
     settings.trace = traced;
     schedule();
     if (traced) times.scheduled = Clock::now();

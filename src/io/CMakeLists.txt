@@ -23,6 +23,7 @@ add_library(mote_io
   mesh_file.cpp
   render_mesh_file.cpp
   look_mesh_io.cpp
+  spawn_mesh_io.cpp
   collider_geometry_io.cpp
   migrate.cpp
   resource_cache.cpp

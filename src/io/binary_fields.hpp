@@ -33,6 +33,8 @@ public:
     }
     void angle(std::string_view, float radians) { put(radians); }
     bool since(std::uint32_t version) const { return version_ >= version; }
+    /// A mesh spawn shape's triangles (spawn_mesh_io.cpp): binary files are self-contained.
+    void spawn_mesh(const std::shared_ptr<const SpawnMesh>& mesh);
 
     void put(bool v) { out_.u8(v ? 1 : 0); }
     void put(float v) { out_.f32(v); }
@@ -94,6 +96,8 @@ public:
         in_.pop();
     }
     void angle(std::string_view name, float& radians) { field(name, radians); }
+    /// A mesh spawn shape's triangles (spawn_mesh_io.cpp).
+    void spawn_mesh(std::shared_ptr<const SpawnMesh>& mesh);
 
     bool get(bool& v) {
         std::uint8_t byte = 0;

@@ -14,6 +14,7 @@
 #include "look_mesh_io.hpp"
 #include "look_ref.hpp"
 #include "migrate.hpp"
+#include "spawn_mesh_io.hpp"
 
 namespace mote::io {
 
@@ -68,6 +69,8 @@ Loaded<EmitterFile> read_emitter_file_json(std::string_view text, const std::str
         describe(reader, *file.emitter);
         if (const Json* look = reader.take_member("render")) refs.read(*look, "render", file.render, file.look_path);
     });
+    SpawnMeshes spawn_meshes(folder_of(file_name));
+    spawn_meshes.resolve(reader, "", *file.emitter);
     if (options.validate) {
         reader.report(validate(*file.emitter));
         // A look file's problems were reported by its own reader, with its lines.

@@ -119,7 +119,7 @@ void describe(V& v, T& l) {
 }
 
 /// A mesh spawn shape's file and scale; the binary formats also store its
-/// triangles (scene_binary.cpp), JSON files name the file only.
+/// triangles (describe(SpawnShape), spawn_mesh_io.cpp), JSON files name the file only.
 template <typename V, Like<MeshShape> T>
 void describe(V& v, T& m) {
     v.field("path", m.path);
@@ -142,6 +142,11 @@ void describe(V& v, T& s) {
         v.field("cone_length", s.cone_length);
         v.field("line_length", s.line_length);
         v.field("mesh", s.mesh);
+        // Binary files carry a mesh shape's triangles after it (spawn_mesh_io.cpp);
+        // other shapes' bytes are as before, and JSON names the file only.
+        if constexpr (requires { v.spawn_mesh(s.mesh.geometry); }) {
+            if (s.type == ShapeType::mesh) v.spawn_mesh(s.mesh.geometry);
+        }
     }
 }
 

@@ -16,6 +16,7 @@
 #include "look_ref.hpp"
 #include "migrate.hpp"
 #include "scene_binary.hpp"
+#include "spawn_mesh_io.hpp"
 
 namespace mote::io {
 
@@ -31,7 +32,8 @@ public:
         : r_(reader),
           resolve_(resolve),
           meshes_(meshes),
-          look_meshes_(std::move(folder)),
+          look_meshes_(folder),
+          spawn_meshes_(std::move(folder)),
           looks_(reader, looks, &look_meshes_),
           check_(check) {}
 
@@ -149,6 +151,7 @@ private:
                 if (const Json* render = r_.take_member("render"))
                     looks_.read(*render, path + ".render", look, look_path);
             });
+            spawn_meshes_.resolve(r_, path, *desc);
             e.emitter = std::move(desc);
             return;
         }
@@ -195,6 +198,7 @@ private:
     const EmitterResolver& resolve_;
     const MeshResolver& meshes_;
     LookMeshes look_meshes_;  // inline looks' meshes, against the scene's folder
+    SpawnMeshes spawn_meshes_;  // inline emitters' mesh shapes, the same
     LookRefs looks_;
     bool check_;
     std::map<std::string, Resolved> resolved_;

@@ -52,6 +52,22 @@ void add_disc_outline(LineList& lines, const SpaceToWorld& frame, vec3 center, q
     add_circle_in(lines, frame.point(center), u, v, radius, color);
 }
 
+// A cone along +y of the shape: its base circle, its top circle at
+// cone_length (radius + length tan(angle)) and four side lines joining them.
+void add_cone(LineList& lines, const SpaceToWorld& frame, const Transform& emitter, const SpawnShape& shape,
+              vec3 color) {
+    const SpaceToWorld cone{{frame.point(shape.position), emitter.orientation * shape.orientation}};
+    const float length = std::max(0.0f, shape.cone_length);
+    const float top = shape.radius + length * std::tan(shape.cone_angle);
+    const quat none{1.0f, 0.0f, 0.0f, 0.0f};
+    add_disc_outline(lines, cone, vec3{0.0f}, none, shape.radius, color);
+    if (!(length > 0.0f)) return;
+    add_disc_outline(lines, cone, vec3{0.0f, length, 0.0f}, none, top, color);
+    for (const vec3 d : {vec3{1, 0, 0}, vec3{-1, 0, 0}, vec3{0, 0, 1}, vec3{0, 0, -1}}) {
+        lines.add(cone.point(d * shape.radius), cone.point(d * top + vec3{0.0f, length, 0.0f}), color);
+    }
+}
+
 }  // namespace
 
 SpaceToWorld space_to_world(SimulationSpace space, const Transform& emitter_transform) {
@@ -276,9 +292,23 @@ void add_spawn_shape(LineList& lines, const SpawnShape& shape, const Transform& 
             add_box(lines, box_frame, -0.5f * shape.box_size, 0.5f * shape.box_size, color);
             return;
         }
-        case ShapeType::cone:  // version 7's shapes: outlines to come with their sampling
-        case ShapeType::line:
-        case ShapeType::mesh: return;
+        case ShapeType::cone: add_cone(lines, frame, emitter_transform, shape, color); return;
+        case ShapeType::line: {
+            const vec3 half = shape.orientation * vec3{0.5f * shape.line_length, 0.0f, 0.0f};
+            lines.add(frame.point(shape.position - half), frame.point(shape.position + half), color);
+            return;
+        }
+        case ShapeType::mesh: {
+            // The mesh's bounds in its frame, scaled: its triangles would crowd the view.
+            const SpawnMesh* mesh = shape.mesh.geometry.get();
+            if (mesh == nullptr || mesh->vertices.empty()) return;
+            vec3 lo = mesh->vertices.front(), hi = lo;
+            for (const vec3& v : mesh->vertices) lo = glm::min(lo, v), hi = glm::max(hi, v);
+            const SpaceToWorld box_frame{
+                {frame.point(shape.position), emitter_transform.orientation * shape.orientation}};
+            add_box(lines, box_frame, lo * shape.mesh.scale, hi * shape.mesh.scale, color);
+            return;
+        }
     }
 }
 

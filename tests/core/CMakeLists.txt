@@ -13,6 +13,8 @@ add_executable(mote_core_tests
   live_edit_test.cpp
   world_test.cpp
   spawn_shape_test.cpp
+  spawn_shapes_test.cpp
+  bursts_test.cpp
   grid_solver_test.cpp
   contact_physics_test.cpp
   pair_batches_test.cpp

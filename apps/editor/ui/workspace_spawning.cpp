@@ -1,10 +1,14 @@
 // The Spawning tab (thesis 5.3.3, Figure 30): playback, spawn mode and
-// interval, lifetime, shape, initial speed, space and seed. Only the fields
-// the chosen modes use are drawn, as in the thesis.
+// interval, lifetime, shape, initial speed, space and seed; version 7's
+// prewarm, burst list, rate over distance, cone, line and mesh shapes, emit
+// from, along-shape speed, randomize and spherize. Only the fields the
+// chosen modes use are drawn, as in the thesis.
 
 #include <string>
 
 #include <imgui.h>
+
+#include "mote/io/mesh_file.hpp"
 
 #include "field_widgets.hpp"
 #include "windows.hpp"
@@ -23,6 +27,53 @@ void playback(Form& f, Playback& p) {
            {"", "0 .. 1000", "scales the emitter's clock"}, 0.01f, 0.0f, kMaxTimeMultiplier);
     f.checkbox("Start on play", "playback.start_on_play", p.start_on_play,
                {"", "", "the scene's Play starts this instance"});
+    f.checkbox("Prewarm", "playback.prewarm", p.prewarm,
+               {"", "", "start as if the start delay and one duration had run (steps of 1/60 s, at most 100,000)"});
+}
+
+void burst_row(Form& f, Burst& b, const std::string& path) {
+    f.drag("Time", path + ".time", b.time, {"s", ">= 0", "into each emission cycle"}, 0.01f, 0.0f, 3600.0f);
+    f.drag("Count min", path + ".count_min", b.count_min, {"particles", "0 .. count max", "fewest a shot spawns"},
+           1.0f, 0, kMaxParticlesLimit);
+    f.drag("Count max", path + ".count_max", b.count_max,
+           {"particles", "count min .. 100,000,000", "most a shot spawns (uniform in between)"}, 1.0f, 0,
+           kMaxParticlesLimit);
+    f.drag("Cycles", path + ".cycles", b.cycles, {"shots", ">= 0", "shots per emission cycle; 0: until it ends"},
+           1.0f, 0, 1'000'000);
+    if (b.cycles != 1) {
+        f.drag("Interval", path + ".interval", b.interval, {"s", ">= 0.0001", "between the shots"}, 0.01f, 0.0001f,
+               3600.0f);
+    }
+    f.slider("Probability", path + ".probability", b.probability, {"", "0 .. 1", "the chance each shot fires"}, 0.0f,
+             1.0f);
+}
+
+void bursts(Form& f, std::vector<Burst>& list) {
+    std::size_t remove = list.size();
+    for (std::size_t i = 0; i < list.size(); ++i) {
+        const std::string path = "spawning.bursts[" + std::to_string(i) + "]";
+        ImGui::PushID(static_cast<int>(i));
+        ImGui::TextUnformatted(("Burst " + std::to_string(i + 1)).c_str());
+        ImGui::SameLine();
+        if (ImGui::SmallButton("Remove")) remove = i;
+        burst_row(f, list[i], path);
+        ImGui::PopID();
+    }
+    bool changed = false;
+    if (remove < list.size()) {
+        list.erase(list.begin() + static_cast<std::ptrdiff_t>(remove));
+        changed = true;
+    }
+    ImGui::PushID("bursts");
+    ImGui::BeginDisabled(list.size() >= kMaxBursts);
+    if (ImGui::SmallButton("Add burst")) {
+        list.push_back(Burst{});
+        changed = true;
+    }
+    ImGui::EndDisabled();
+    ImGui::PopID();
+    f.record("spawning.bursts", changed, changed,
+             {"", "at most 32", "shots on top of the mode's, at their times in each cycle"});
 }
 
 void custom_durations(Form& f, std::vector<float>& durations) {
@@ -85,6 +136,10 @@ void spawning(Form& f, Spawning& s) {
         f.drag("Offset", "spawning.interval.offset", in.offset,
                {"s", ">= 0", "phase of the pattern when the cycle starts"}, 0.01f, 0.0f, 3600.0f);
     }
+    f.drag("Rate over distance", "spawning.rate_over_distance", s.rate_over_distance,
+           {"particles/m", "0 .. 1e6", "per metre the emitter moves, spread along its path; 0: off"}, 0.1f, 0.0f,
+           1.0e6f, "%.2f");
+    bursts(f, s.bursts);
 }
 
 void lifetime(Form& f, Lifetime& l) {
@@ -99,17 +154,46 @@ void lifetime(Form& f, Lifetime& l) {
     }
 }
 
-void shape(Form& f, SpawnShape& s) {
+// A mesh shape's file: typed, then loaded (relative to the scene's folder)
+// with the button, so that typing does not read a file at every key.
+void mesh_file(Form& f, Editor& editor, MeshShape& m) {
+    f.text("Mesh file", "instantiation.shape.mesh.path", m.path,
+           {"", "OBJ, PLY or glTF 2", "relative to the scene file's folder; Load reads it"});
+    ImGui::PushID("spawn_mesh");
+    const bool load = ImGui::SmallButton("Load");
+    ImGui::PopID();
+    if (load) {
+        const io::ResolvedMesh loaded = io::load_mesh(editor.mesh_file_path(m.path));
+        std::shared_ptr<SpawnMesh> mesh;
+        if (loaded.mesh != nullptr) {
+            mesh = std::make_shared<SpawnMesh>();
+            mesh->vertices.assign(loaded.mesh->vertices().begin(), loaded.mesh->vertices().end());
+            mesh->indices.assign(loaded.mesh->indices().begin(), loaded.mesh->indices().end());
+        }
+        m.geometry = std::move(mesh);  // none on failure: the problem names the file
+    }
+    f.record("instantiation.shape.mesh", load, load, {"", "at least one triangle", "the triangles sampled"});
+    f.drag("Mesh scale", "instantiation.shape.mesh.scale", m.scale, {"", "> 0", "multiplies the file's coordinates"},
+           0.01f, 0.0f, 1000.0f);
+}
+
+void shape(Form& f, Editor& editor, SpawnShape& s) {
     section("Shape");
-    f.combo("Shape", "instantiation.shape.type", s.type, {"point", "circle", "ring", "sphere", "hollow sphere", "box"},
+    f.combo("Shape", "instantiation.shape.type", s.type,
+            {"point", "circle", "ring", "sphere", "hollow sphere", "box", "cone", "line", "mesh"},
             {"", "", "where new particles appear, relative to the emitter's transform"});
+    if (s.type != ShapeType::point && s.type != ShapeType::line) {
+        f.combo("Emit from", "instantiation.shape.emit_from", s.emit_from, {"volume", "surface", "edge"},
+                {"", "", "volume: inside; surface: a shell, faces, a disc's rim; edge: a box's or mesh's edges"});
+    }
     f.drag("Position", "instantiation.shape.position", s.position, {"m", "finite", "the shape's centre"}, 0.01f);
     const bool disc = s.type == ShapeType::circle || s.type == ShapeType::ring;
     if (disc) {
         f.drag("Normal", "instantiation.shape.normal", s.normal, {"", "non-zero", "the disc faces it"}, 0.01f);
     }
-    if (s.type != ShapeType::point && s.type != ShapeType::box) {
-        f.drag("Radius", "instantiation.shape.radius", s.radius, {"m", "> 0"}, 0.01f, 0.0f, 1000.0f);
+    if (disc || s.type == ShapeType::sphere || s.type == ShapeType::hollow_sphere || s.type == ShapeType::cone) {
+        f.drag("Radius", "instantiation.shape.radius", s.radius, {"m", "> 0", "a cone's: at its base"}, 0.01f, 0.0f,
+               1000.0f);
     }
     if (s.type == ShapeType::ring) {
         f.drag("Ring width", "instantiation.shape.ring_width", s.ring_width,
@@ -122,15 +206,29 @@ void shape(Form& f, SpawnShape& s) {
     if (s.type == ShapeType::box) {
         f.drag("Box size", "instantiation.shape.box_size", s.box_size, {"m", "each >= 0", "full edge lengths"}, 0.01f,
                0.0f, 1000.0f);
+    }
+    if (s.type == ShapeType::cone) {
+        f.degrees("Cone angle", "instantiation.shape.cone_angle", s.cone_angle,
+                  {"degrees", "0 .. 90 (exclusive)", "half-angle of the opening"}, 0.5f, 0.0f, 89.9f);
+        f.drag("Cone length", "instantiation.shape.cone_length", s.cone_length,
+               {"m", ">= 0", "height of its volume along +y; 0: its base only"}, 0.01f, 0.0f, 1000.0f);
+    }
+    if (s.type == ShapeType::line) {
+        f.drag("Line length", "instantiation.shape.line_length", s.line_length,
+               {"m", ">= 0", "along the shape's x axis, centred on its position"}, 0.01f, 0.0f, 1000.0f);
+    }
+    if (s.type == ShapeType::mesh) mesh_file(f, editor, s.mesh);
+    if (s.type == ShapeType::box || s.type == ShapeType::cone || s.type == ShapeType::line ||
+        s.type == ShapeType::mesh) {
         f.euler_degrees("Orientation", "instantiation.shape.orientation", s.orientation,
-                        {"degrees", "x, then y, then z about the emitter's axes", "orients the box"});
+                        {"degrees", "x, then y, then z about the emitter's axes", "orients the shape"});
     }
 }
 
 void velocity(Form& f, InitialVelocity& v) {
     section("Initial speed");
-    f.combo("Speed", "instantiation.velocity.mode", v.mode, {"none", "fixed", "random per axis"},
-            {"", "", "in the emitter's frame, before inherited velocity"});
+    f.combo("Speed", "instantiation.velocity.mode", v.mode, {"none", "fixed", "random per axis", "along shape"},
+            {"", "", "in the emitter's frame, before inherited velocity; along shape: the shape's normal"});
     if (v.mode == InitialVelocity::Mode::fixed) {
         f.drag("Velocity", "instantiation.velocity.fixed", v.fixed, {"m/s", "finite"}, 0.02f);
     } else if (v.mode == InitialVelocity::Mode::per_axis) {
@@ -138,6 +236,16 @@ void velocity(Form& f, InitialVelocity& v) {
         f.value("X", "instantiation.velocity.per_axis.x", v.per_axis.x, info, 0.02f);
         f.value("Y", "instantiation.velocity.per_axis.y", v.per_axis.y, info, 0.02f);
         f.value("Z", "instantiation.velocity.per_axis.z", v.per_axis.z, info, 0.02f);
+    } else if (v.mode == InitialVelocity::Mode::along_shape) {
+        f.value("Speed along shape", "instantiation.velocity.speed", v.speed,
+                {"m/s", "finite", "along the shape's direction: its normal, a cone's side, +y of a point or line"},
+                0.02f);
+    }
+    if (v.mode != InitialVelocity::Mode::none) {
+        f.slider("Randomize", "instantiation.velocity.randomize", v.randomize,
+                 {"", "0 .. 1", "blends the direction towards a random one; the speed is kept"}, 0.0f, 1.0f);
+        f.slider("Spherize", "instantiation.velocity.spherize", v.spherize,
+                 {"", "0 .. 1", "blends the direction towards the one from the shape's centre"}, 0.0f, 1.0f);
     }
 }
 
@@ -166,7 +274,7 @@ void workspace_spawning(Context& c, InstanceUid uid) {
     playback(form, draft.playback);
     spawning(form, draft.spawning);
     lifetime(form, draft.instantiation.lifetime);
-    shape(form, draft.instantiation.shape);
+    shape(form, editor, draft.instantiation.shape);
     velocity(form, draft.instantiation.velocity);
     space(form, draft.space, draft.seed);
     apply(editor, form, [&](const std::string& key) { editor.edit_emitter(uid, draft, key); });
