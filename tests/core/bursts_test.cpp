@@ -30,8 +30,8 @@ Burst burst(float time, std::uint32_t count, std::uint32_t cycles = 1, float int
     return b;
 }
 
-struct Run {
-    explicit Run(const EmitterDesc& d, WorldDesc w = test::engine_par_world())
+struct Played {
+    explicit Played(const EmitterDesc& d, WorldDesc w = test::engine_par_world())
         : world(w), desc(std::make_shared<EmitterDesc>(d)) {
         id = world.create_emitter(desc);
         world.play(id);
@@ -43,7 +43,7 @@ struct Run {
 };
 
 TEST(Bursts, FireAtTheirTimesWithTheirCounts) {
-    Run r(with_bursts({burst(0.5f, 7), burst(1.25f, 3, 3, 0.5f)}));
+    Played r(with_bursts({burst(0.5f, 7), burst(1.25f, 3, 3, 0.5f)}));
     // Shots at 0.5 (7) and 1.25, 1.75, 2.25 (3 each); steps of 0.25 s end on each.
     const std::uint64_t expected[] = {0, 0, 7, 7, 7, 10, 10, 13, 13, 16, 16, 16};
     for (std::uint64_t want : expected) {
@@ -54,7 +54,7 @@ TEST(Bursts, FireAtTheirTimesWithTheirCounts) {
 
 TEST(Bursts, RepeatEveryCycleAndUntilItEndsWithCyclesZero) {
     // Looping cycles of 2 s; shots at 0.5 + k 0.4 < 2: 0.5, 0.9, 1.3, 1.7 (4 a cycle).
-    Run r(with_bursts({burst(0.5f, 2, 0, 0.4f)}, 2.0f, true));
+    Played r(with_bursts({burst(0.5f, 2, 0, 0.4f)}, 2.0f, true));
     test::run(r.world, 600, 0.01f);  // 6 s: three cycles
     EXPECT_EQ(r.spawned(), 3u * 4u * 2u);
     EXPECT_EQ(detail::burst_shots_per_cycle(burst(0.5f, 2, 0, 0.4f), 2.0), 4.0);
@@ -98,7 +98,7 @@ TEST(Bursts, CutIntoAnyStepsGivesTheSameShots) {
     const EmitterDesc d = with_bursts({a, b}, 3.0f, true);
     std::uint64_t reference = 0;
     for (int steps : {1, 7, 60, 600, 997}) {
-        Run r(d);
+        Played r(d);
         test::run(r.world, steps, 6.0f / float(steps));
         if (steps == 1) reference = r.spawned();
         EXPECT_EQ(r.spawned(), reference) << steps << " steps";
@@ -115,7 +115,7 @@ TEST(Bursts, AddToTheModesParticlesAndRespectTheDelay) {
     d.spawning.mode = SpawnMode::flow;
     d.spawning.rate = 4.0f;
     d.playback.start_delay = 1.0f;
-    Run r(d);
+    Played r(d);
     test::run(r.world, 100, 0.01f);  // 1 s: all delay
     EXPECT_EQ(r.spawned(), 0u);
     test::run(r.world, 110, 0.01f);  // 1.1 s of emission: 4 of flow, 10 of the burst
@@ -135,7 +135,7 @@ std::uint64_t trail(float speed, float metres, float per_metre) {
     EmitterDesc d = test::quiet_desc();
     d.spawning.rate_over_distance = per_metre;
     d.spawning.max_particles = 1'000'000;
-    Run r(d);
+    Played r(d);
     const float dt = 1.0f / 60.0f;
     const int steps = static_cast<int>(std::lround(metres / (speed * dt)));
     r.world.step(dt);  // notes the start
@@ -157,7 +157,7 @@ TEST(RateOverDistance, SameCountPerMetreAtAnySpeed) {
 TEST(RateOverDistance, TrailIsEvenlySpacedAlongThePath) {
     EmitterDesc d = test::quiet_desc();
     d.spawning.rate_over_distance = 4.0f;  // one every 0.25 m
-    Run r(d);
+    Played r(d);
     r.world.step(0.01f);
     // Three big jumps of 1.3 m: the trail's spacing does not see the steps.
     for (int k = 1; k <= 3; ++k) {
@@ -176,7 +176,7 @@ TEST(RateOverDistance, TrailIsEvenlySpacedAlongThePath) {
 TEST(RateOverDistance, NoTrailWhileStillOrBeforeTheFirstUpdate) {
     EmitterDesc d = test::quiet_desc();
     d.spawning.rate_over_distance = 10.0f;
-    Run r(d);
+    Played r(d);
     r.world.set_transform(r.id, {vec3{5, 0, 0}, quat{1, 0, 0, 0}});  // before any update: no path yet
     test::run(r.world, 10, 0.1f);
     EXPECT_EQ(r.spawned(), 0u);
@@ -185,7 +185,7 @@ TEST(RateOverDistance, NoTrailWhileStillOrBeforeTheFirstUpdate) {
 TEST(RateOverDistance, SnapshotKeepsTheCarry) {
     EmitterDesc d = test::quiet_desc();
     d.spawning.rate_over_distance = 3.0f;
-    Run a(d);
+    Played a(d);
     a.world.step(0.01f);
     a.world.set_transform(a.id, {vec3{0.5f, 0, 0}, quat{1, 0, 0, 0}});  // 1.5 owed: one spawned, 0.5 carried
     a.world.step(0.01f);
@@ -223,14 +223,14 @@ TEST(Prewarm, EqualsACycleRunByHand) {
         EmitterDesc d = campfire_like();
         d.playback.start_delay = delay;
         d.playback.prewarm = false;
-        Run by_hand(d);
+        Played by_hand(d);
         int steps = 0;
         while (by_hand.world.stats(by_hand.id).total_time < double(delay) + 2.0) {
             by_hand.world.step(kPrewarmStep);
             ++steps;
         }
         d.playback.prewarm = true;
-        Run warm(d);
+        Played warm(d);
         EXPECT_EQ(warm.world.state_hash(), by_hand.world.state_hash()) << delay;
         EXPECT_EQ(warm.world.stats(warm.id).total_time, by_hand.world.stats(by_hand.id).total_time);
         EXPECT_EQ(steps, static_cast<int>(std::ceil((delay + 2.0) / double(kPrewarmStep) - 1e-6)));
@@ -245,7 +245,7 @@ TEST(Prewarm, EqualsACycleRunByHand) {
 TEST(Prewarm, OnlyFromStopAndBounded) {
     EmitterDesc d = campfire_like();
     d.playback.prewarm = true;
-    Run r(d);
+    Played r(d);
     const double after = r.world.stats(r.id).total_time;
     EXPECT_GE(after, 2.0);
     r.world.pause(r.id);
@@ -255,8 +255,8 @@ TEST(Prewarm, OnlyFromStopAndBounded) {
     d.playback.duration = 3.15e7f;
     d.spawning.bursts.clear();
     d.spawning.rate = 0.0f;
-    Run year(d);
-    EXPECT_NEAR(year.world.stats(year.id).total_time, 100000.0 * double(kPrewarmStep), 1e-3);
+    Played long_cycle(d);
+    EXPECT_NEAR(long_cycle.world.stats(long_cycle.id).total_time, 100000.0 * double(kPrewarmStep), 1e-3);
 }
 
 std::uint64_t threaded_hash(std::uint32_t threads) {

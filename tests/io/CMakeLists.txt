@@ -22,6 +22,7 @@ add_executable(mote_io_tests
   layout_test.cpp
   render_settings_test.cpp
   look_mesh_test.cpp
+  spawn_mesh_test.cpp
   json_messages_test.cpp
   file_messages_test.cpp
   collider_files_test.cpp
