@@ -241,8 +241,7 @@ Emission burst_particles(const EmitterDesc& desc, std::uint64_t key, double from
                     return out;
                 }
                 const auto shot = static_cast<std::uint64_t>(cycle * shots + k);
-                if (burst.probability < 1.0f &&
-                    !(random_keyed(key, kBurstSalt + 1, b, shot) < burst.probability)) {
+                if (burst.probability < 1.0f && !(random_keyed(key, kBurstSalt + 1, b, shot) < burst.probability)) {
                     continue;
                 }
                 out.particles += shot_count(burst, random_keyed(key, kBurstSalt, b, shot));

@@ -348,7 +348,8 @@ std::uint64_t prewarm(EmitterInstance& instance, const UpdateSettings& settings)
     // One whole cycle of emission: the start delay, then the duration.
     const double target = double(p.start_delay) + double(p.duration);
     std::uint64_t steps = 0;
-    for (; steps < kMaxPrewarmSteps && instance.clock < target; ++steps) update_emitter(instance, kPrewarmStep, settings);
+    for (; steps < kMaxPrewarmSteps && instance.clock < target; ++steps)
+        update_emitter(instance, kPrewarmStep, settings);
     instance.events.clear();  // no host saw these updates
     refresh_passive_stats(instance);
     return steps;

@@ -39,7 +39,7 @@ struct ShapeDraws {
 };
 
 struct ShapeSample {
-    vec3 position{0.0f};              // emitter frame (unit: m)
+    vec3 position{0.0f};               // emitter frame (unit: m)
     vec3 direction{0.0f, 1.0f, 0.0f};  // unit, emitter frame
 };
 

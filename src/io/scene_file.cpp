@@ -197,7 +197,7 @@ private:
     JsonReader& r_;
     const EmitterResolver& resolve_;
     const MeshResolver& meshes_;
-    LookMeshes look_meshes_;  // inline looks' meshes, against the scene's folder
+    LookMeshes look_meshes_;    // inline looks' meshes, against the scene's folder
     SpawnMeshes spawn_meshes_;  // inline emitters' mesh shapes, the same
     LookRefs looks_;
     bool check_;

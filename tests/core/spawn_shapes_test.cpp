@@ -121,9 +121,13 @@ TEST(SpawnShapes, SphereShellsWithRadialNormals) {
             expect_unit_directions(points);
             for (const auto& p : points) {
                 const float d = glm::length(p.position);
-                if (from != EmitFrom::volume) { EXPECT_NEAR(d, 2.0f, 1e-4f); }
+                if (from != EmitFrom::volume) {
+                    EXPECT_NEAR(d, 2.0f, 1e-4f);
+                }
                 EXPECT_LE(d, 2.0f + kEps);
-                if (d > 1e-3f) { EXPECT_NEAR(glm::dot(p.direction, p.position / d), 1.0f, kEps); }
+                if (d > 1e-3f) {
+                    EXPECT_NEAR(glm::dot(p.direction, p.position / d), 1.0f, kEps);
+                }
             }
         }
     }
@@ -181,7 +185,9 @@ TEST(SpawnShapes, ConeVolumeSurfaceAndBaseRim) {
             EXPECT_GE(h, -kEps);
             EXPECT_LE(h, s.cone_length + kEps);
             EXPECT_LE(rho, side + kEps);
-            if (from == EmitFrom::edge) { EXPECT_NEAR(h, 0.0f, kEps); }
+            if (from == EmitFrom::edge) {
+                EXPECT_NEAR(h, 0.0f, kEps);
+            }
             if (from != EmitFrom::volume) {
                 EXPECT_NEAR(rho, side, 1e-3f);
                 // Along the side line: the opening angle off +y, leaning outwards.
@@ -192,8 +198,7 @@ TEST(SpawnShapes, ConeVolumeSurfaceAndBaseRim) {
         }
         // The share below h = 1: by volume the frustum's, by area its side's.
         const float r1 = s.radius + slope, r2 = s.radius + 2.0f * slope;
-        const double expected = from == EmitFrom::volume
-                                    ? (std::pow(r1, 3.0) - 1.0) / (std::pow(r2, 3.0) - 1.0)
+        const double expected = from == EmitFrom::volume    ? (std::pow(r1, 3.0) - 1.0) / (std::pow(r2, 3.0) - 1.0)
                                 : from == EmitFrom::surface ? (r1 * r1 - 1.0) / (r2 * r2 - 1.0)
                                                             : 1.0;
         EXPECT_NEAR(low / double(points.size()), expected, 0.015) << int(from);

@@ -37,7 +37,8 @@ TEST(SpawnMeshFiles, AnEmitterResolvesItsMeshAgainstItsFolder) {
     ASSERT_NE(mesh.geometry, nullptr);
     EXPECT_EQ(mesh.geometry->indices.size(), 36u);  // the crate's 12 triangles
     EXPECT_EQ(mesh.scale, 2.0f);
-    for (const vec3& v : mesh.geometry->vertices) EXPECT_FLOAT_EQ(std::max({std::abs(v.x), std::abs(v.y), std::abs(v.z)}), 1.0f);
+    for (const vec3& v : mesh.geometry->vertices)
+        EXPECT_FLOAT_EQ(std::max({std::abs(v.x), std::abs(v.y), std::abs(v.z)}), 1.0f);
     // JSON keeps the path only: reading what it writes gives an equal desc.
     const Loaded<EmitterFile> again =
         read_emitter_file_json(write_emitter_json(*read.value), (kMeshes / "again.emitter.json").string());
@@ -79,7 +80,7 @@ TEST(SpawnMeshFiles, BinaryEmittersCarryTheTriangles) {
     // Other shapes' bytes carry no geometry: as long as before version 7 added it.
     EmitterDesc plain;
     const std::size_t plain_size = encode_emitter(plain).size();
-    plain.instantiation.shape.mesh = read.value->emitter->instantiation.shape.mesh;
+    plain.instantiation.shape.mesh.geometry = read.value->emitter->instantiation.shape.mesh.geometry;
     EXPECT_EQ(encode_emitter(plain).size(), plain_size);
 
     // A truncated geometry is an error naming it.
@@ -92,8 +93,7 @@ TEST(SpawnMeshFiles, InlineSceneEmittersResolveAgainstTheScenesFolder) {
     const std::string text = R"({"format": "mote.scene", "version": 7, "emitters": [{"name": "a", "emitter": )" +
                              shape_json("crate.obj") + R"(}, {"name": "b", "emitter": )" + shape_json("nope.obj") +
                              "}]}";
-    const Loaded<SceneFile> read =
-        read_scene_file_json(text, (kMeshes / "s.scene.json").string(), EmitterResolver{});
+    const Loaded<SceneFile> read = read_scene_file_json(text, (kMeshes / "s.scene.json").string(), EmitterResolver{});
     EXPECT_FALSE(read.ok());
     EXPECT_NE(messages(read.diagnostics).find("emitters[1].emitter.instantiation.shape.mesh.path: cannot read"),
               std::string::npos)

@@ -33,13 +33,13 @@ void playback(Form& f, Playback& p) {
 
 void burst_row(Form& f, Burst& b, const std::string& path) {
     f.drag("Time", path + ".time", b.time, {"s", ">= 0", "into each emission cycle"}, 0.01f, 0.0f, 3600.0f);
-    f.drag("Count min", path + ".count_min", b.count_min, {"particles", "0 .. count max", "fewest a shot spawns"},
-           1.0f, 0, kMaxParticlesLimit);
+    f.drag("Count min", path + ".count_min", b.count_min, {"particles", "0 .. count max", "fewest a shot spawns"}, 1.0f,
+           0, kMaxParticlesLimit);
     f.drag("Count max", path + ".count_max", b.count_max,
            {"particles", "count min .. 100,000,000", "most a shot spawns (uniform in between)"}, 1.0f, 0,
            kMaxParticlesLimit);
-    f.drag("Cycles", path + ".cycles", b.cycles, {"shots", ">= 0", "shots per emission cycle; 0: until it ends"},
-           1.0f, 0, 1'000'000);
+    f.drag("Cycles", path + ".cycles", b.cycles, {"shots", ">= 0", "shots per emission cycle; 0: until it ends"}, 1.0f,
+           0, 1'000'000);
     if (b.cycles != 1) {
         f.drag("Interval", path + ".interval", b.interval, {"s", ">= 0.0001", "between the shots"}, 0.01f, 0.0001f,
                3600.0f);
