@@ -166,6 +166,47 @@ TEST(DebugLines, SpawnRingIsTwoCirclesAroundItsCentre) {
     }
 }
 
+TEST(DebugLines, SpawnConeLineAndMeshOutlines) {
+    SpawnShape s;
+    s.type = ShapeType::cone;
+    s.radius = 0.5f;
+    s.cone_angle = 0.5f;
+    s.cone_length = 2.0f;
+    LineList lines;
+    add_spawn_shape(lines, s, Transform{vec3{0.0f, 1.0f, 0.0f}, quat{1.0f, 0.0f, 0.0f, 0.0f}});
+    ASSERT_EQ(lines.segments(), 2u * kCircleSegments + 4u);  // base, top and four side lines
+    const float top = 0.5f + 2.0f * std::tan(0.5f);
+    for (std::size_t i = 0; i < 4 * kCircleSegments; ++i) {  // the two circles' vertices
+        const vec3 p = lines.vertices[i].position;
+        const bool base = i < 2 * kCircleSegments;
+        EXPECT_NEAR(p.y, base ? 1.0f : 3.0f, 1e-5f);
+        EXPECT_NEAR(std::hypot(p.x, p.z), base ? 0.5f : top, 1e-4f);
+    }
+
+    s.type = ShapeType::line;
+    s.line_length = 3.0f;
+    lines.clear();
+    add_spawn_shape(lines, s, Transform{});
+    ASSERT_EQ(lines.segments(), 1u);
+    EXPECT_NEAR(glm::distance(lines.vertices[0].position, lines.vertices[1].position), 3.0f, 1e-5f);
+
+    s.type = ShapeType::mesh;
+    lines.clear();
+    add_spawn_shape(lines, s, Transform{});
+    EXPECT_EQ(lines.segments(), 0u);  // no geometry yet: nothing to bound
+    auto mesh = std::make_shared<SpawnMesh>();
+    mesh->vertices = {{0, 0, 0}, {1, 0, 0}, {0, 2, 0}};
+    mesh->indices = {0, 1, 2};
+    s.mesh.geometry = mesh;
+    s.mesh.scale = 2.0f;
+    add_spawn_shape(lines, s, Transform{});
+    ASSERT_EQ(lines.segments(), 12u);  // the bounds' box
+    for (const LineVertex& v : lines.vertices) {
+        EXPECT_LE(v.position.x, 2.0f + 1e-5f);
+        EXPECT_LE(v.position.y, 4.0f + 1e-5f);
+    }
+}
+
 TEST(DebugLines, GridAndAxesFollowTheirSwitches) {
     DebugDrawDesc d;
     d.ground_grid = false;
