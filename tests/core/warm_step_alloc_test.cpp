@@ -103,6 +103,40 @@ EmitterDesc rain() {
     return d;
 }
 
+// Version 7's spawning: a cone along its side with randomize and spherize,
+// a burst list with random counts; a tetrahedron mesh's surface.
+EmitterDesc torch() {
+    EmitterDesc d;
+    d.spawning.max_particles = 2000;
+    d.spawning.rate = 200.0f;
+    Burst b;
+    b.count_min = 5, b.count_max = 20, b.cycles = 0, b.interval = 0.25f, b.probability = 0.7f;
+    d.spawning.bursts = {b};
+    d.playback.duration = 2.0f;
+    d.instantiation.lifetime = {Lifetime::Mode::fixed, 1.0f, 1.0f, 2.0f};
+    d.instantiation.shape.type = ShapeType::cone;
+    d.instantiation.velocity.mode = InitialVelocity::Mode::along_shape;
+    d.instantiation.velocity.randomize = 0.3f;
+    d.instantiation.velocity.spherize = 0.2f;
+    d.spawning.rate_over_distance = 5.0f;
+    return d;
+}
+
+EmitterDesc mesh_sparks() {
+    EmitterDesc d;
+    d.spawning.max_particles = 2000;
+    d.spawning.rate = 300.0f;
+    d.instantiation.lifetime = {Lifetime::Mode::fixed, 1.0f, 1.0f, 2.0f};
+    auto mesh = std::make_shared<SpawnMesh>();
+    mesh->vertices = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0, 0, 1}};
+    mesh->indices = {0, 2, 1, 0, 1, 3, 0, 3, 2, 1, 2, 3};
+    d.instantiation.shape.type = ShapeType::mesh;
+    d.instantiation.shape.emit_from = EmitFrom::volume;
+    d.instantiation.shape.mesh.geometry = mesh;
+    d.instantiation.velocity.mode = InitialVelocity::Mode::along_shape;
+    return d;
+}
+
 long allocations_in_warm_steps(const std::vector<EmitterDesc>& descs, std::uint32_t threads, int copies,
                                bool colliders = false, bool events = false, int warm_frames = 720,
                                std::uint32_t group = 0, TraceRecorder* trace = nullptr) {
@@ -174,6 +208,8 @@ TEST(WarmStep, AllocatesNothing) {
     for (const std::uint32_t threads : {1u, 2u}) {
         EXPECT_EQ(allocations_in_warm_steps({fountain()}, threads, 1), 0) << "the fountain, threads " << threads;
         EXPECT_EQ(allocations_in_warm_steps({rain()}, threads, 1), 0) << "rain, threads " << threads;
+        EXPECT_EQ(allocations_in_warm_steps({torch(), mesh_sparks()}, threads, 2, false, false, 240), 0)
+            << "cone, bursts and a mesh shape, threads " << threads;
         // Small emitters side by side on the threads, each with its own solver.
         EXPECT_EQ(allocations_in_warm_steps({fountain(), rain()}, threads, 4), 0) << "4 of each, threads " << threads;
         // World colliders, met by both update paths (the fountain's inter-collisions, the rain's free pass).
