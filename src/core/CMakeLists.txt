@@ -38,6 +38,8 @@ add_library(mote_core
   world_update.cpp
   world_trace.cpp
   world_state.cpp
+  world_sub_emitters.cpp
+  sub_emitter_phase.cpp
   validate_state.cpp
   diagnostics.cpp
   scene.cpp

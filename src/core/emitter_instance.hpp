@@ -17,6 +17,7 @@
 #include "particle_pool.hpp"
 #include "solvers/pool_reorder.hpp"
 #include "solvers/solver.hpp"
+#include "sub_emitters.hpp"
 #include "trace_marks.hpp"
 #include "world_colliders.hpp"
 #include "world_contacts.hpp"
@@ -63,6 +64,11 @@ struct EmitterInstance {
     ColliderGrid collider_grid;          // over `placed`
     WorldContactScratch world_contacts;
     EventLog events;  // gameplay events of the last step (event_log.hpp)
+    // Sub-emitters (sub_emitter_phase.cpp): this instance's links as a parent,
+    // the first spawn index its birth links have not seen yet, and scratch.
+    std::vector<SubEmitterLink> links;
+    std::uint64_t birth_mark = 0;
+    SubEmitterScratch sub;
     EmitterStats stats;
     TraceMark trace;  // its last update's times, while the world traces (trace_marks.hpp)
 };

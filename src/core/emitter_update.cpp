@@ -298,6 +298,7 @@ void play(EmitterInstance& instance) {
         instance.clock = 0.0;
         instance.flow_carry = 0.0;
         instance.next_spawn = 0;
+        instance.birth_mark = 0;
         instance.stats.total_spawned = 0;
     }
     instance.state = PlaybackState::playing;
@@ -315,6 +316,7 @@ void stop(EmitterInstance& instance) {
     instance.clock = 0.0;
     instance.flow_carry = 0.0;
     instance.next_spawn = 0;
+    instance.birth_mark = 0;
     instance.stats = EmitterStats{};
     instance.events.clear();
     refresh_passive_stats(instance);

@@ -59,6 +59,7 @@ void EventLog::begin_step(EmitterId id) {
     self = id;
     hits.clear(), deaths.clear(), triggers.clear();
     hits_dropped = deaths_dropped = triggers_dropped = 0;
+    hits_from = deaths_from = 0;
 }
 
 void EventLog::clear() { begin_step(self); }
@@ -102,6 +103,28 @@ void EventLog::add(TriggerEvent e) {
 
 namespace {
 
+// The block the update records by: the desc's, with the kinds the links
+// read switched on and room for one update's worth of them past the host's
+// capacity (the records of earlier updates past it left in trim_to_host).
+EventSettings with_needs(const EmitterDesc& d, const SubEmitterNeeds& needs) {
+    EventSettings s = d.events;
+    if (!needs.any()) return s;
+    s.deaths |= needs.deaths;
+    s.hits |= needs.hits;
+    s.contacts |= needs.hits;
+    const std::uint32_t update = std::min(d.spawning.max_particles, kMaxEventCapacity);
+    s.capacity = d.events.capacity + update;
+    return s;
+}
+
+// Keeps the first `capacity` records; the rest count as dropped.
+template <class Event>
+void cut(std::vector<Event>& list, std::uint32_t& dropped, std::uint32_t capacity) {
+    if (list.size() <= capacity) return;
+    dropped += static_cast<std::uint32_t>(list.size() - capacity);
+    list.resize(capacity);
+}
+
 template <class T>
 void fit(std::vector<T>& v, std::uint32_t capacity) {
     if (v.size() < capacity) v.resize(capacity);
@@ -127,7 +150,8 @@ void begin_update_events(EmitterInstance& instance, const UpdateFrame& frame, co
     EventLog& log = instance.events;
     const EmitterDesc& d = instance.active;
     const ParticlePool& pool = instance.pool;
-    log.settings = d.events;
+    log.host = d.events;
+    log.settings = with_needs(d, log.needs);
     log.local = d.space.space == SimulationSpace::local;
     log.frame = instance.transform;
     log.time = frame.t1;
@@ -147,12 +171,13 @@ void begin_update_events(EmitterInstance& instance, const UpdateFrame& frame, co
         if (!log.volumes.empty()) keep_starts(log, pool, std::min(born_from, pool.size));
     }
 
-    log.contact_threshold = d.events.contacts && frame.inter ? d.events.hit_impulse_threshold : -1.0f;
+    const EventSettings& s = log.settings;
+    log.contact_threshold = s.contacts && frame.inter ? s.hit_impulse_threshold : -1.0f;
     log.pair_impulses.threshold = {&log.contact_threshold, 1};
     log.pair_impulses.member = nullptr;
-    log.pair_impulses.room = d.events.capacity;
+    log.pair_impulses.room = s.capacity;
 
-    log.pending_on = d.events.hits && frame.inter && !instance.placed.empty();
+    log.pending_on = s.hits && frame.inter && !instance.placed.empty();
     instance.world_contacts.pending = nullptr;
     if (log.pending_on) {
         fit(log.pending, pool.capacity());
@@ -160,6 +185,22 @@ void begin_update_events(EmitterInstance& instance, const UpdateFrame& frame, co
         instance.world_contacts.pending = log.pending.data();
         instance.world_contacts.hit_threshold = d.events.hit_impulse_threshold;
     }
+}
+
+void trim_to_host(EventLog& log) {
+    const EventSettings& host = log.host;
+    if (!log.needs.any()) return;
+    // The update's hits of a kind the host did not ask for leave, the rest keep their order.
+    const auto unasked = [&](const HitEvent& e) { return e.collider.generation != 0 ? !host.hits : !host.contacts; };
+    const auto first = log.hits.begin() + std::min<std::ptrdiff_t>(log.hits_from, std::ssize(log.hits));
+    log.hits.erase(std::remove_if(first, log.hits.end(), unasked), log.hits.end());
+    if (!host.hits && !host.contacts) log.hits_dropped = 0;
+    if (!host.deaths) log.deaths.clear(), log.deaths_dropped = 0;
+    cut(log.hits, log.hits_dropped, host.capacity);
+    cut(log.deaths, log.deaths_dropped, host.capacity);
+    cut(log.triggers, log.triggers_dropped, host.capacity);
+    log.hits_from = static_cast<std::uint32_t>(log.hits.size());
+    log.deaths_from = static_cast<std::uint32_t>(log.deaths.size());
 }
 
 const HitRecording* hit_recording(EmitterInstance& instance, HitRecording& storage) {

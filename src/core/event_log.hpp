@@ -15,6 +15,7 @@
 
 #include "kernels.hpp"
 #include "solvers/pair_impulses.hpp"
+#include "sub_emitters.hpp"
 #include "volume_set.hpp"
 #include "world_contacts.hpp"
 
@@ -39,6 +40,13 @@ struct EventLog {
     std::vector<TriggerEvent> triggers;
     std::uint32_t hits_dropped = 0, deaths_dropped = 0, triggers_dropped = 0;
     EmitterId self;
+    /// What the instance's sub-emitter links read, recorded whatever the desc
+    /// asks; the records the host did not ask for leave after every update
+    /// (trim_to_host), so World::events() shows only what the desc asks.
+    SubEmitterNeeds needs;
+    EventSettings host;  // the desc's own block, as of the update
+    /// Where this update's records begin (the sub-emitter pass reads from here).
+    std::uint32_t hits_from = 0, deaths_from = 0;
 
     // The update's.
     EventSettings settings;
@@ -64,6 +72,11 @@ struct EventLog {
     void add(DeathEvent e);
     void add(TriggerEvent e);
 };
+
+/// After the sub-emitter pass of an update: the records only the links
+/// needed, and those past the host's capacity, leave (counted as dropped when
+/// the host asked for their kind).
+void trim_to_host(EventLog& log);
 
 /// After spawn and the colliders' placement: the update's settings, the
 /// volumes met, where the particles begin (`born_from`: the first particle

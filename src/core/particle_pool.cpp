@@ -26,7 +26,7 @@ void ParticlePool::reserve(std::uint32_t needed, std::uint32_t limit) {
         static_cast<std::size_t>(std::max<std::uint64_t>(needed, std::min<std::uint64_t>(grown, limit)));
     for (auto* column : {&x, &y, &z, &vx, &vy, &vz, &birth_time}) column->resize(target);
     id.resize(target);
-    for (auto* column : {&lifetime, &inv_mass, &radius, &restitution}) {
+    for (auto* column : {&lifetime, &inv_mass, &radius, &restitution, &sub_spawned}) {
         if (column->stored) column->data.resize(target);
     }
 }
@@ -42,7 +42,7 @@ void ParticlePool::set_stored(OptionalColumn& column, bool stored, float fill) {
 
 std::uint32_t ParticlePool::remove_flagged(std::span<const std::uint8_t> flags) {
     for (auto* column : {&x, &y, &z, &vx, &vy, &vz, &birth_time}) remove_flagged_from(*column, flags, size);
-    for (auto* column : {&lifetime, &inv_mass, &radius, &restitution}) {
+    for (auto* column : {&lifetime, &inv_mass, &radius, &restitution, &sub_spawned}) {
         if (column->stored) remove_flagged_from(column->data, flags, size);
     }
     remove_flagged_from(id, flags, size);

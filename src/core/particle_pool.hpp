@@ -30,6 +30,9 @@ struct ParticlePool {
     OptionalColumn inv_mass;
     OptionalColumn radius;
     OptionalColumn restitution;
+    /// Children each particle has made (SubEmitterDesc::max_per_parent), as
+    /// exact whole floats: stored only while a capped collision link needs it.
+    OptionalColumn sub_spawned;
 
     std::uint32_t capacity() const { return static_cast<std::uint32_t>(x.size()); }
 

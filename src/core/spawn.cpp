@@ -68,6 +68,7 @@ void spawn_particles(EmitterInstance& instance, std::uint32_t count, float birth
         if (pool.inv_mass.stored)
             pool.inv_mass.data[i] = 1.0f / collider.mass.at(random_unit(key, index, RandomStream::mass));
         if (pool.radius.stored) pool.radius.data[i] = collider.radius.at(random_unit(key, index, RandomStream::radius));
+        if (pool.sub_spawned.stored) pool.sub_spawned.data[i] = 0.0f;  // no children yet
         if (pool.restitution.stored) {
             pool.restitution.data[i] = collider.restitution.at(random_unit(key, index, RandomStream::restitution));
         }

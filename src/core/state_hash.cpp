@@ -33,6 +33,8 @@ void hash_instance(StateHasher& h, const EmitterInstance& instance) {
         h.add(column->stored);
         if (column->stored) h.add_span(live(column->data, n));
     }
+    // Only while stored, so the hashes of worlds without capped links stay as they were.
+    if (pool.sub_spawned.stored) h.add_span(live(pool.sub_spawned.data, n));
 }
 
 }  // namespace mote::detail

@@ -112,6 +112,7 @@ void World::destroy_emitter(EmitterId id) {
     w.slots[id.index].instance.reset();
     w.free_slots.push_back(id.index);
     w.order.erase(std::find(w.order.begin(), w.order.end(), id.index));
+    w.forget_child(id);
     // Bump now so a stale handle stays invalid even before the slot is reused.
     Impl::Slot& slot = w.slots[id.index];
     slot.generation = slot.generation + 1 == 0 ? 1 : slot.generation + 1;

@@ -80,6 +80,10 @@ struct World::Impl {
         detail::CollisionGroup* group = nullptr;
         std::uint64_t particles = 0;
     };
+    /// After the jobs of an update: the sub-emitters' children (sub_emitter_phase.cpp).
+    void sub_emitter_phase();
+    /// A destroyed instance leaves every parent's links.
+    void forget_child(EmitterId child);
     std::vector<Job> large, small;                                // scratch of update_all
     void schedule();                                              ///< fills large and small
     std::vector<std::unique_ptr<detail::CollisionGroup>> groups;  // by first use; scratch, kept for its memory

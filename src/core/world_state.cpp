@@ -1,5 +1,6 @@
 // Capture and restore of a world's whole state (see mote/world_state.hpp).
 
+#include <algorithm>
 #include <string>
 
 #include "mote/validate_state.hpp"
@@ -18,6 +19,54 @@ std::vector<T> live(const std::vector<T>& column, std::uint32_t n) {
 
 OptionalFloats live(const detail::OptionalColumn& column, std::uint32_t n) {
     return {column.stored, column.stored ? live(column.data, n) : std::vector<float>{}};
+}
+
+// The sub-emitter counts: whole numbers in the file, exact floats in the pool.
+OptionalUints live_counts(const detail::OptionalColumn& column, std::uint32_t n) {
+    OptionalUints out{column.stored, {}};
+    if (column.stored) {
+        out.values.reserve(n);
+        for (std::uint32_t i = 0; i < n; ++i) out.values.push_back(static_cast<std::uint32_t>(column.data[i]));
+    }
+    return out;
+}
+
+void load_counts(detail::OptionalColumn& column, const OptionalUints& from, std::uint32_t capacity) {
+    column.stored = from.stored;
+    column.data.clear();
+    if (!from.stored) return;
+    column.data.reserve(capacity);
+    for (std::uint32_t v : from.values) column.data.push_back(static_cast<float>(v));
+    column.data.resize(capacity);
+}
+
+// A world's links by position in creation order, to put back on the
+// instances a restore makes in the same order (links are the host's wiring,
+// like the colliders' descs, not part of the state).
+struct PositionalLink {
+    std::size_t parent = 0, child = 0;
+    SubEmitterDesc settings;
+};
+
+std::vector<PositionalLink> positional_links(const World& world) {
+    std::vector<PositionalLink> out;
+    const std::vector<EmitterId> ids = world.emitters();
+    for (std::size_t p = 0; p < ids.size(); ++p) {
+        for (const SubEmitterLink& link : world.sub_emitters(ids[p])) {
+            const auto c = std::find(ids.begin(), ids.end(), link.child);
+            if (c != ids.end()) out.push_back({p, static_cast<std::size_t>(c - ids.begin()), link.settings});
+        }
+    }
+    return out;
+}
+
+void relink(World& world, const std::vector<PositionalLink>& links) {
+    const std::vector<EmitterId> ids = world.emitters();
+    std::vector<std::vector<SubEmitterLink>> by_parent(ids.size());
+    for (const PositionalLink& l : links) by_parent[l.parent].push_back({ids[l.child], l.settings});
+    for (std::size_t p = 0; p < ids.size(); ++p) {
+        if (!by_parent[p].empty()) world.set_sub_emitters(ids[p], std::move(by_parent[p]));
+    }
 }
 
 void load(detail::OptionalColumn& column, const OptionalFloats& from, std::uint32_t capacity) {
@@ -54,7 +103,8 @@ WorldState World::capture_state() const {
                        live(pool.vx, n),         live(pool.vy, n),     live(pool.vz, n),
                        live(pool.birth_time, n), live(pool.id, n),     live(pool.lifetime, n),
                        live(pool.inv_mass, n),   live(pool.radius, n), live(pool.restitution, n)};
-        // Version 7's columns (rotation, size, colour, sub-emitter counts) join once the pool holds them.
+        e.particles.sub_spawned = live_counts(pool.sub_spawned, n);
+        // Version 7's other columns (rotation, size, colour) join once the pool holds them.
         state.emitters.push_back(std::move(e));
     }
     for (std::uint32_t index : w.colliders.order) {
@@ -76,6 +126,8 @@ std::vector<Problem> World::restore_state(const WorldState& state, std::vector<E
     }
     if (!problems.empty()) return problems;
 
+    std::vector<PositionalLink> links = positional_links(*this);
+    const bool same_instances = state.emitters.size() == w.order.size();
     for (EmitterId id : emitters()) destroy_emitter(id);
     if (ids != nullptr) ids->clear();
     for (const EmitterState& e : state.emitters) {
@@ -107,6 +159,7 @@ std::vector<Problem> World::restore_state(const WorldState& state, std::vector<E
         load(pool.inv_mass, p.inv_mass, capacity);
         load(pool.radius, p.radius, capacity);
         load(pool.restitution, p.restitution, capacity);
+        load_counts(pool.sub_spawned, p.sub_spawned, capacity);
         pool.size = n;
         i.dead.assign(capacity, 0);
         detail::refresh_passive_stats(i);
@@ -117,6 +170,7 @@ std::vector<Problem> World::restore_state(const WorldState& state, std::vector<E
         slot.to = state.colliders[k].to;
         slot.from = slot.desc.kinematic ? state.colliders[k].from : slot.to;  // a static one never moves over a step
     }
+    if (same_instances) relink(*this, links);
     w.accumulator = state.accumulator;
     w.next_ordinal = state.next_ordinal;
     return problems;

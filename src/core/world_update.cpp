@@ -112,6 +112,8 @@ void World::Impl::update_all(float dt, detail::StepSpan span) {
                            });
         if (traced) times.jobs_end = Clock::now(), times.jobs = true;
     }
+    // Serial and in creation order, after every instance moved: the same children for any thread count.
+    sub_emitter_phase();
     if (!traced) return;
     times.end = Clock::now();
     record_update(times);

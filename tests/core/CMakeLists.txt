@@ -26,6 +26,7 @@ add_executable(mote_core_tests
   events_test.cpp
   collider_state_test.cpp
   trace_test.cpp
+  sub_emitter_test.cpp
 )
 target_link_libraries(mote_core_tests PRIVATE mote::core GTest::gtest_main)
 # Internal headers: some tests exercise a kernel directly.

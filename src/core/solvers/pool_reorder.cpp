@@ -33,7 +33,7 @@ void PoolReorder::permute(PoolColumns& c, std::span<const std::uint32_t> source,
         gather(*column, floats_, source, tasks);
     }
     gather(pool.id, ids_, source, tasks);
-    for (auto* column : {&pool.lifetime, &pool.inv_mass, &pool.radius, &pool.restitution}) {
+    for (auto* column : {&pool.lifetime, &pool.inv_mass, &pool.radius, &pool.restitution, &pool.sub_spawned}) {
         if (column->stored) gather(column->data, floats_, source, tasks);
     }
     for (std::vector<float>* column : c.scratch.floats) {
