@@ -174,6 +174,34 @@ std::string look_line(const Json& look) {
            ", hash " + look["hash"].get<std::string>();
 }
 
+// The instance's sub-emitter links, only when it has some (older outputs stay as they were).
+void add_sub_emitters(Json& j, const SceneEmitter& e) {
+    if (e.sub_emitters.empty()) return;
+    Json list = Json::array();
+    for (const SceneSubEmitter& l : e.sub_emitters) {
+        const SubEmitterDesc& s = l.settings;
+        list.push_back({{"emitter", l.emitter},
+                        {"trigger", std::string(to_string(s.trigger))},
+                        {"count_min", s.count_min},
+                        {"count_max", s.count_max},
+                        {"probability", s.probability},
+                        {"inherit_velocity", s.inherit_velocity},
+                        {"max_per_parent", s.max_per_parent}});
+    }
+    j["sub_emitters"] = std::move(list);
+}
+
+// "    on death: 150..220 of sparks, probability 1".
+std::string sub_emitter_line(const SceneSubEmitter& l) {
+    const SubEmitterDesc& s = l.settings;
+    std::string count = std::to_string(s.count_min);
+    if (s.count_max != s.count_min) count += ".." + std::to_string(s.count_max);
+    std::string line = "    on " + std::string(to_string(s.trigger)) + ": " + count + " of " + l.emitter +
+                       ", probability " + number(s.probability);
+    if (s.max_per_parent > 0) line += ", at most " + std::to_string(s.max_per_parent) + " per parent";
+    return line;
+}
+
 // The scene's instances, with what a snapshot adds about each.
 Json scene_emitters(const SceneDesc& scene, const io::SceneFile* render, const WorldState* state) {
     Json list = Json::array();
@@ -186,6 +214,7 @@ Json scene_emitters(const SceneDesc& scene, const io::SceneFile* render, const W
             j.update(emitter_json(*e.emitter));
             j["hash"] = io::to_hex(io::content_hash(*e.emitter));
         }
+        add_sub_emitters(j, e);
         if (render != nullptr && k < render->looks.size()) {
             const auto& look = render->looks[k];
             j["has_look"] = look != nullptr;
@@ -323,6 +352,7 @@ int info(const InfoOptions& o) {
                         emitters[k]["state"].get<std::string>();
             }
             lines.push_back(line);
+            for (const SceneSubEmitter& l : e.sub_emitters) lines.push_back(sub_emitter_line(l));
         }
         if (!scene.colliders.empty()) {
             lines.push_back(std::to_string(scene.colliders.size()) +

@@ -166,6 +166,18 @@ Transform collider_pose(const SceneCollider& collider, double time);
 /// Creates the scene's volumes in `world`, in order (valid: validate(scene) first).
 std::vector<VolumeId> create_volumes(World& world, const SceneDesc& scene);
 
+/// Sub-emitters (mote/sub_emitter.hpp). The index of the first scene emitter
+/// named `name`, or std::size_t(-1) when there is none.
+std::size_t scene_emitter_named(const SceneDesc& scene, std::string_view name);
+/// The links' problems, as validate(scene) reports them: a name that is no
+/// emitter's ("emitters[i].sub_emitters[j].emitter"), a link to itself or
+/// around a cycle, invalid settings, too many links.
+std::vector<Problem> validate_sub_emitters(const SceneDesc& scene);
+/// Sets every instance's links (ids[k] is scene.emitters[k], as build_world
+/// and io::resume return them); build_world calls it. Returns the problems
+/// of links that could not be set (none after validate(scene)).
+std::vector<Problem> link_sub_emitters(World& world, const SceneDesc& scene, std::span<const EmitterId> ids);
+
 /// Sets the transform and velocity of every instance whose emitter has a
 /// motion, as evaluated at scene time `time` (unit: s). Call it before each
 /// World::step; instances without motion are left to the host.

@@ -43,6 +43,7 @@ add_library(mote_core
   validate_state.cpp
   diagnostics.cpp
   scene.cpp
+  scene_sub_emitters.cpp
 )
 add_library(mote::core ALIAS mote_core)
 target_include_directories(mote_core

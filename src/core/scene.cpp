@@ -110,6 +110,7 @@ std::vector<Problem> validate(const SceneDesc& scene) {
         }
     }
     for (Problem& p : validate_totals(scene)) problems.push_back(std::move(p));
+    for (Problem& p : validate_sub_emitters(scene)) problems.push_back(std::move(p));
     for (std::size_t k = 0; k < scene.colliders.size(); ++k) {
         for (Problem& p : validate(scene.colliders[k], "colliders[" + std::to_string(k) + "]")) {
             problems.push_back(std::move(p));
@@ -177,6 +178,7 @@ BuiltWorld build_world(const SceneDesc& scene, TaskSystem* tasks) {
     }
     built.colliders = create_colliders(built.world, scene);
     built.volumes = create_volumes(built.world, scene);
+    for (Problem& p : link_sub_emitters(built.world, scene, built.ids)) built.problems.push_back(std::move(p));
     apply_motion(built.world, scene, built.ids, 0.0);
     return built;
 }

@@ -309,6 +309,8 @@ BuiltWorld resume(const Snapshot& snapshot, TaskSystem* tasks) {
     built.colliders = create_colliders(built.world, snapshot.scene, snapshot.time);
     built.problems = built.world.restore_state(snapshot.state, &built.ids);
     if (built.problems.empty()) built.volumes = create_volumes(built.world, snapshot.scene);
+    // The links are the scene's wiring, not the state's: set again on the new instances.
+    if (built.problems.empty()) built.problems = link_sub_emitters(built.world, snapshot.scene, built.ids);
     return built;
 }
 

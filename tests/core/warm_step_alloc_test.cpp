@@ -207,5 +207,50 @@ TEST(WarmStep, TracedAllocatesNothing) {
     EXPECT_GT(group.slices().size(), 60u * 4u * 7u);
 }
 
+// Sub-emitters: the fountain's contacts and the rain's deaths (their events
+// off: the links' own records) feed sparks that live half a second. The
+// event lists, the pass's scratch and the sparks' pool reach their room in
+// the warm-up; the counted steps allocate nothing.
+long allocations_with_sub_emitters(std::uint32_t threads) {
+    WorldDesc w;
+    w.threads = threads;
+    World world(w);
+    const EmitterId fountain_id = world.create_emitter(std::make_shared<EmitterDesc>(fountain()));
+    const EmitterId rain_id = world.create_emitter(std::make_shared<EmitterDesc>(rain()));
+    EmitterDesc sparks;
+    sparks.spawning.mode = SpawnMode::single;
+    sparks.spawning.count = 0;
+    sparks.spawning.max_particles = 40000;
+    sparks.instantiation.lifetime = {Lifetime::Mode::random, 0.5f, 0.3f, 0.6f};
+    sparks.instantiation.shape.type = ShapeType::sphere;
+    sparks.instantiation.shape.radius = 0.05f;
+    const EmitterId sparks_id = world.create_emitter(std::make_shared<EmitterDesc>(sparks));
+    SubEmitterLink hit{sparks_id, {}};
+    hit.settings.trigger = SubEmitterTrigger::collision;
+    hit.settings.count_min = 0, hit.settings.count_max = 2, hit.settings.probability = 0.2f;
+    hit.settings.max_per_parent = 6;
+    SubEmitterLink death{sparks_id, {}};
+    death.settings.count_min = 1, death.settings.count_max = 3;
+    SubEmitterLink birth = death;
+    birth.settings.trigger = SubEmitterTrigger::birth;
+    EXPECT_TRUE(world.set_sub_emitters(fountain_id, {hit, death}).empty());
+    EXPECT_TRUE(world.set_sub_emitters(rain_id, {death, birth}).empty());
+    for (EmitterId id : world.emitters()) world.play(id);
+    test::run(world, 720, 1.0f / 60.0f);
+    EXPECT_GT(world.particles(sparks_id).size(), 1000u);
+    allocations = 0;
+    counting = true;
+    test::run(world, 60, 1.0f / 60.0f);
+    counting = false;
+    return allocations.load();
+}
+
+TEST(WarmStep, SubEmittersAllocateNothing) {
+    if (!MOTE_COUNT_ALLOCATIONS) GTEST_SKIP() << "a sanitizer replaces operator new: nothing is counted";
+    for (const std::uint32_t threads : {1u, 2u}) {
+        EXPECT_EQ(allocations_with_sub_emitters(threads), 0) << "threads " << threads;
+    }
+}
+
 }  // namespace
 }  // namespace mote

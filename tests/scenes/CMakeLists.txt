@@ -21,6 +21,7 @@ add_executable(mote_scenes_tests
   trails_test.cpp
   falling_crates_test.cpp
   campfire_test.cpp
+  firework_test.cpp
 )
 target_link_libraries(mote_scenes_tests PRIVATE mote::io GTest::gtest_main)
 target_compile_definitions(mote_scenes_tests PRIVATE MOTE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

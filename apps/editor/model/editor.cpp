@@ -371,6 +371,15 @@ void Editor::edit_placement(InstanceUid uid, const Transform& transform, vec3 ve
     commit("Move " + instance->name, std::move(next), merge_key.empty() ? std::string{} : merge_key);
 }
 
+void Editor::edit_sub_emitters(InstanceUid uid, const std::vector<SceneSubEmitter>& links,
+                               const std::string& merge_key) {
+    const SceneEmitter* instance = document().instance(uid);
+    if (instance == nullptr || instance->sub_emitters == links) return;
+    Document next = copy(document());
+    next.instance(uid)->sub_emitters = links;
+    commit("Edit the sub-emitters of " + instance->name, std::move(next), merge_key);
+}
+
 void Editor::rename(InstanceUid uid, const std::string& name) {
     const SceneEmitter* instance = document().instance(uid);
     if (instance == nullptr || instance->name == name) return;
@@ -521,6 +530,15 @@ std::vector<Problem> Editor::problems(InstanceUid uid) const {
     if (instance == nullptr) return problems;
     if (instance->emitter != nullptr) problems = validate(*instance->emitter);
     for (Problem& p : validate_placement(*instance)) problems.push_back(std::move(p));
+    // The links' problems are the scene's ("emitters[i].sub_emitters[j]..."): this instance's, relative to it.
+    if (const std::optional<std::size_t> index = document().index_of(uid)) {
+        const std::string prefix = "emitters[" + std::to_string(*index) + "].";
+        for (Problem& p : validate_sub_emitters(document().file.scene)) {
+            if (!p.path.starts_with(prefix)) continue;
+            p.path.erase(0, prefix.size());
+            problems.push_back(std::move(p));
+        }
+    }
     if (const std::shared_ptr<render::RenderDesc> look = document().look(uid)) {
         for (Problem& p : render::validate(*look, "render")) problems.push_back(std::move(p));
     }

@@ -83,6 +83,9 @@ public:
     /// Transform, velocity and motion of the instance's parent.
     void edit_placement(InstanceUid uid, const Transform& transform, vec3 velocity, const ParentMotion& motion,
                         const std::string& merge_key = {});
+    /// The instance's sub-emitter links (mote/sub_emitter.hpp), children by name.
+    void edit_sub_emitters(InstanceUid uid, const std::vector<SceneSubEmitter>& links,
+                           const std::string& merge_key = {});
     void rename(InstanceUid uid, const std::string& name);
     void edit_world(const SceneWorld& world, const std::string& merge_key = {});
     void edit_view(const render::ViewDesc& view, const std::string& merge_key = {});

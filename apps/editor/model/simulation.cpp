@@ -63,6 +63,22 @@ void Simulation::sync_instances() {
     }
     sync_colliders();
     apply_placements();
+    link_instances();
+}
+
+void Simulation::link_instances() {
+    // The links by name, set again on every change (a few per instance). While
+    // the scene's rules refuse them (shown in the workspace) the world keeps
+    // the last good ones.
+    const SceneDesc& scene = document_.file.scene;
+    if (!validate_sub_emitters(scene).empty()) return;
+    std::vector<EmitterId> ids(document_.size());
+    for (std::size_t d = 0; d < document_.size(); ++d) {
+        ids[d] = id(document_.uids[d]);
+        const bool dropped = scene.emitters[d].sub_emitters.empty() && !ids[d].is_null();
+        if (dropped && !world_.sub_emitters(ids[d]).empty()) world_.set_sub_emitters(ids[d], {});
+    }
+    link_sub_emitters(world_, scene, ids);
 }
 
 void Simulation::sync_colliders() {

@@ -87,6 +87,7 @@ private:
     void thin_keyframes();
     void sync_instances();
     void sync_colliders();
+    void link_instances();  // the scene's sub-emitter links on the instances
 
     float tick_dt_;
     std::uint32_t keyframe_ticks_;

@@ -28,6 +28,7 @@ add_executable(mote-editor
   workspace_spawning.cpp
   workspace_status.cpp
   workspace_physics.cpp
+  workspace_sub_emitters.cpp
   workspace_render.cpp
   field_widgets.cpp
   curve_editor.cpp

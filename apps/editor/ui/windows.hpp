@@ -19,9 +19,10 @@ void physics_settings_window(Context& context);  // physics_settings_window.cpp
 void profiler_window(Context& context);          // profiler_window.cpp
 
 // The emitter workspace's tabs (thesis 5.3.3), each on the selected instance.
-void workspace_spawning(Context& context, InstanceUid uid);  // workspace_spawning.cpp
-void workspace_status(Context& context, InstanceUid uid);    // workspace_status.cpp
-void workspace_physics(Context& context, InstanceUid uid);   // workspace_physics.cpp
-void workspace_render(Context& context, InstanceUid uid);    // workspace_render.cpp
+void workspace_spawning(Context& context, InstanceUid uid);      // workspace_spawning.cpp
+void workspace_status(Context& context, InstanceUid uid);        // workspace_status.cpp
+void workspace_physics(Context& context, InstanceUid uid);       // workspace_physics.cpp
+void workspace_render(Context& context, InstanceUid uid);        // workspace_render.cpp
+void workspace_sub_emitters(Context& context, InstanceUid uid);  // workspace_sub_emitters.cpp: its own section
 
 }  // namespace mote::editor::ui

@@ -57,6 +57,7 @@ void workspace_window(Context& c) {
             if (c.previews != nullptr && ImGui::CollapsingHeader("Preview", ImGuiTreeNodeFlags_DefaultOpen)) {
                 c.previews->emitter(c, uid, ImGui::GetFontSize() * 9.0f);
             }
+            workspace_sub_emitters(c, uid);
             tabs(c, uid);
         }
     }
