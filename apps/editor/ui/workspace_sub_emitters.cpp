@@ -3,6 +3,7 @@
 // emitters, its trigger, count, probability, inheritance and cap. Every
 // field has its tooltip and problem; each change is one undo step.
 
+#include <optional>
 #include <string>
 #include <vector>
 
