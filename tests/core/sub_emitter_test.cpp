@@ -335,5 +335,32 @@ TEST(SubEmitters, RefusesBadLinks) {
         << "b -> a -> b is still a cycle";
 }
 
+// A scene names the child; build_world resolves the name to its instance.
+TEST(SubEmitters, SceneLinksByName) {
+    SceneDesc scene;
+    for (const char* name : {"rockets", "sparks"}) {
+        SceneEmitter e;
+        e.name = name;
+        e.emitter = std::make_shared<EmitterDesc>(sink());
+        scene.emitters.push_back(e);
+    }
+    scene.emitters[0].sub_emitters.push_back({"sparks", {}});
+    BuiltWorld built = build_world(scene);
+    ASSERT_TRUE(built.problems.empty());
+    ASSERT_EQ(built.world.sub_emitters(built.ids[0]).size(), 1u);
+    EXPECT_EQ(built.world.sub_emitters(built.ids[0])[0].child, built.ids[1]);
+
+    SceneDesc unknown = scene;
+    unknown.emitters[0].sub_emitters[0].emitter = "stars";
+    const std::vector<Problem> missing = validate(unknown);
+    ASSERT_EQ(missing.size(), 1u);
+    EXPECT_EQ(missing[0].path, "emitters[0].sub_emitters[0].emitter");
+    EXPECT_FALSE(build_world(unknown).problems.empty());
+
+    SceneDesc cycle = scene;
+    cycle.emitters[1].sub_emitters.push_back({"rockets", {}});
+    EXPECT_EQ(validate_sub_emitters(cycle).size(), 2u) << "each link of the cycle is refused";
+}
+
 }  // namespace
 }  // namespace mote
