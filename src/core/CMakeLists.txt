@@ -43,9 +43,12 @@ add_library(mote_core
   world_update.cpp
   world_trace.cpp
   world_state.cpp
+  world_sub_emitters.cpp
+  sub_emitter_phase.cpp
   validate_state.cpp
   diagnostics.cpp
   scene.cpp
+  scene_sub_emitters.cpp
 )
 add_library(mote::core ALIAS mote_core)
 target_include_directories(mote_core

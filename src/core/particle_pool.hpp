@@ -42,6 +42,9 @@ struct ParticlePool {
     OptionalColumn angular_velocity;  // rad/s
     OptionalColumn scale;             // size multiplier (Instantiation::size)
     OptionalUintColumn color;         // tint, RGBA8 with red in the low byte
+    /// Children each particle has made (SubEmitterDesc::max_per_parent), as
+    /// exact whole floats: stored only while a capped collision link needs it.
+    OptionalColumn sub_spawned;
 
     std::uint32_t capacity() const { return static_cast<std::uint32_t>(x.size()); }
 
@@ -53,11 +56,11 @@ struct ParticlePool {
     void set_stored(OptionalUintColumn& column, bool stored, std::uint32_t fill);
 
     /// The optional float columns, for the loops that treat them alike.
-    std::array<OptionalColumn*, 7> float_columns() {
-        return {&lifetime, &inv_mass, &radius, &restitution, &rotation, &angular_velocity, &scale};
+    std::array<OptionalColumn*, 8> float_columns() {
+        return {&lifetime, &inv_mass, &radius, &restitution, &rotation, &angular_velocity, &scale, &sub_spawned};
     }
-    std::array<const OptionalColumn*, 7> float_columns() const {
-        return {&lifetime, &inv_mass, &radius, &restitution, &rotation, &angular_velocity, &scale};
+    std::array<const OptionalColumn*, 8> float_columns() const {
+        return {&lifetime, &inv_mass, &radius, &restitution, &rotation, &angular_velocity, &scale, &sub_spawned};
     }
 
     /// Removes every particle whose flag is set, keeping the order of the rest.

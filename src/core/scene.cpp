@@ -174,6 +174,7 @@ std::vector<Problem> validate(const SceneDesc& scene) {
         }
     }
     for (Problem& p : validate_totals(scene)) problems.push_back(std::move(p));
+    for (Problem& p : validate_sub_emitters(scene)) problems.push_back(std::move(p));
     for (std::size_t k = 0; k < scene.colliders.size(); ++k) {
         for (Problem& p : validate(scene.colliders[k], "colliders[" + std::to_string(k) + "]")) {
             problems.push_back(std::move(p));
@@ -248,6 +249,7 @@ BuiltWorld build_world(const SceneDesc& scene, TaskSystem* tasks) {
     built.volumes = create_volumes(built.world, scene);
     // World force fields: World::force_fields() lists them in scene order.
     for (const SceneForceField& f : scene.force_fields) built.world.create_force_field(f.field, f.transform);
+    for (Problem& p : link_sub_emitters(built.world, scene, built.ids)) built.problems.push_back(std::move(p));
     apply_motion(built.world, scene, built.ids, 0.0);
     return built;
 }

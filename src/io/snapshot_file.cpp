@@ -313,6 +313,8 @@ BuiltWorld resume(const Snapshot& snapshot, TaskSystem* tasks) {
         for (const SceneForceField& f : snapshot.scene.force_fields)
             built.world.create_force_field(f.field, f.transform);
     }
+    // The links are the scene's wiring, not the state's: set again on the new instances.
+    if (built.problems.empty()) built.problems = link_sub_emitters(built.world, snapshot.scene, built.ids);
     return built;
 }
 

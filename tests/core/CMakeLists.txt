@@ -30,6 +30,7 @@ add_executable(mote_core_tests
   trace_test.cpp
   forces_test.cpp
   initial_values_test.cpp
+  sub_emitter_test.cpp
 )
 target_link_libraries(mote_core_tests PRIVATE mote::core GTest::gtest_main)
 # Internal headers: some tests exercise a kernel directly.

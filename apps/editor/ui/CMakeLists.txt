@@ -31,6 +31,7 @@ add_executable(mote-editor
   workspace_status.cpp
   workspace_physics.cpp
   workspace_forces.cpp
+  workspace_sub_emitters.cpp
   workspace_render.cpp
   field_widgets.cpp
   curve_editor.cpp
