@@ -116,8 +116,6 @@ std::vector<Problem> validate(const ParentMotion& motion, const std::string& pre
 /// Problems of one instance except its emitter's: a missing emitter, a
 /// non-finite transform or velocity, a non-unit orientation, its motion.
 std::vector<Problem> validate_placement(const SceneEmitter& emitter, const std::string& prefix = "");
-/// The first emitter named `name`, as sub-emitter links name their child.
-std::optional<std::size_t> find_emitter(const SceneDesc& scene, const std::string& name);
 /// Problems of the emitters taken together: their spawning.max_particles
 /// must sum to at most kMaxWorldParticles (path "emitters"); each
 /// sub-emitter link (at most kMaxSubEmitters an emitter) has valid settings

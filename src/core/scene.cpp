@@ -89,64 +89,6 @@ std::vector<Problem> validate_placement(const SceneEmitter& e, const std::string
     return r.take();
 }
 
-std::optional<std::size_t> find_emitter(const SceneDesc& scene, const std::string& name) {
-    for (std::size_t k = 0; k < scene.emitters.size(); ++k) {
-        if (scene.emitters[k].name == name) return k;
-    }
-    return std::nullopt;
-}
-
-namespace {
-
-// Links name their child by the first emitter of that name: each must name
-// another emitter, and following them must never come back (a cycle would
-// feed itself for ever).
-void check_sub_emitters(Checker& c, const SceneDesc& scene) {
-    const std::size_t n = scene.emitters.size();
-    for (std::size_t k = 0; k < n; ++k) {
-        const std::vector<SceneSubEmitter>& links = scene.emitters[k].sub_emitters;
-        const std::string path = "emitters[" + std::to_string(k) + "].sub_emitters";
-        if (links.size() > kMaxSubEmitters) {
-            c.fail(path, "must hold at most " + std::to_string(kMaxSubEmitters) + " links",
-                   std::to_string(links.size()));
-        }
-        for (std::size_t j = 0; j < links.size(); ++j) {
-            const std::string link = path + "[" + std::to_string(j) + "]";
-            c.append(validate(links[j].settings, link));
-            const std::optional<std::size_t> child = find_emitter(scene, links[j].emitter);
-            if (!child) {
-                c.fail(link + ".emitter", "must name an emitter of the scene", "\"" + links[j].emitter + "\"");
-            } else if (*child == k) {
-                c.fail(link + ".emitter", "must name another emitter than its own", "\"" + links[j].emitter + "\"");
-            }
-        }
-    }
-    // A cycle: a walk of more than n links from any emitter.
-    for (std::size_t start = 0; start < n; ++start) {
-        std::vector<std::size_t> frontier{start};
-        for (std::size_t depth = 0; depth <= n && !frontier.empty(); ++depth) {
-            std::vector<std::size_t> next;
-            for (std::size_t at : frontier) {
-                for (const SceneSubEmitter& l : scene.emitters[at].sub_emitters) {
-                    const std::optional<std::size_t> child = find_emitter(scene, l.emitter);
-                    if (child && *child != at) next.push_back(*child);
-                }
-            }
-            std::sort(next.begin(), next.end());
-            next.erase(std::unique(next.begin(), next.end()), next.end());
-            if (std::find(next.begin(), next.end(), start) != next.end()) {
-                c.fail("emitters[" + std::to_string(start) + "].sub_emitters",
-                       "must not lead back to this emitter (a cycle of sub-emitters)",
-                       "\"" + scene.emitters[start].name + "\"");
-                next.clear();
-            }
-            frontier = std::move(next);
-        }
-    }
-}
-
-}  // namespace
-
 std::vector<Problem> validate_totals(const SceneDesc& scene) {
     Checker c;
     // Each instance has a pool of its own, so a desc shared by n instances counts n times.
@@ -159,7 +101,7 @@ std::vector<Problem> validate_totals(const SceneDesc& scene) {
                "spawning.max_particles summed over every emitter must be <= " + std::to_string(kMaxWorldParticles),
                std::to_string(total) + " (" + std::to_string(scene.emitters.size()) + " emitters)");
     }
-    check_sub_emitters(c, scene);
+    c.append(validate_sub_emitters(scene));  // scene_sub_emitters.cpp
     return c.take();
 }
 
@@ -174,7 +116,6 @@ std::vector<Problem> validate(const SceneDesc& scene) {
         }
     }
     for (Problem& p : validate_totals(scene)) problems.push_back(std::move(p));
-    for (Problem& p : validate_sub_emitters(scene)) problems.push_back(std::move(p));
     for (std::size_t k = 0; k < scene.colliders.size(); ++k) {
         for (Problem& p : validate(scene.colliders[k], "colliders[" + std::to_string(k) + "]")) {
             problems.push_back(std::move(p));
