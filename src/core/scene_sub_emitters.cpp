@@ -50,7 +50,8 @@ std::vector<Problem> validate_sub_emitters(const SceneDesc& scene) {
         }
         for (std::size_t j = 0; j < links.size(); ++j) {
             const std::string at = link_path(k, j);
-            for (Problem& p : validate(links[j].settings, at)  // the settings sit in the link itself) problems.push_back(std::move(p));
+            // The settings sit in the link itself.
+            for (Problem& p : validate(links[j].settings, at)) problems.push_back(std::move(p));
             const std::size_t child = scene_emitter_named(scene, links[j].emitter);
             if (child == kNone) {
                 problems.push_back(

@@ -16,6 +16,7 @@
 #include <cmath>
 
 #include "emitter_spawn.hpp"
+#include "initial_columns.hpp"
 #include "random.hpp"
 #include "world_impl.hpp"
 
@@ -70,6 +71,24 @@ std::uint32_t children_of(const EmitterInstance& parent, const EmitterInstance& 
     return std::min(count, cap - std::min(cap, child.pool.size));
 }
 
+// The parent's colour, size and angle, where its desc stores them and the
+// particle is still in its pool (births and collisions: a dead particle's
+// columns left with it, so death events give position and velocity only).
+void inherit_columns(const EmitterInstance& parent, EmitterInstance& child, const SubEmitterDesc& s,
+                     const ParentEvent& e, std::uint32_t first) {
+    if (e.index == kNoIndex || !(s.inherit_color || s.inherit_size || s.inherit_rotation)) return;
+    const detail::ParticlePool& from = parent.pool;
+    detail::InheritedValues values;
+    values.has_rotation = s.inherit_rotation && from.rotation.stored;
+    values.has_size = s.inherit_size && from.scale.stored;
+    values.has_color = s.inherit_color && from.color.stored;
+    if (values.has_rotation) values.rotation = from.rotation.data[e.index];
+    if (values.has_size) values.size = from.scale.data[e.index];
+    if (values.has_color) values.color = from.color.data[e.index];
+    if (!(values.has_rotation || values.has_size || values.has_color)) return;
+    for (std::uint32_t i = first; i < child.pool.size; ++i) detail::set_initial_columns(child, i, values);
+}
+
 void spawn_children(EmitterInstance& parent, EmitterInstance& child, std::size_t k, const SubEmitterDesc& s,
                     const ParentEvent& e) {
     const std::uint32_t count = children_of(parent, child, k, s, e);
@@ -87,9 +106,7 @@ void spawn_children(EmitterInstance& parent, EmitterInstance& child, std::size_t
         pool.x[i] += shift.x, pool.y[i] += shift.y, pool.z[i] += shift.z;
         pool.vx[i] += push.x, pool.vy[i] += push.y, pool.vz[i] += push.z;
     }
-    // TODO(issue 16, lead): inherit_color, inherit_size and inherit_rotation
-    // copy the parent's colour, size and rotation columns into [first, size)
-    // once the pool holds them (the rotation/size/colour helper's columns).
+    inherit_columns(parent, child, s, e, first);
     child.stats.spawned += count;
     child.stats.total_spawned += count;
     detail::OptionalColumn& made = parent.pool.sub_spawned;

@@ -364,3 +364,43 @@ TEST(SubEmitters, SceneLinksByName) {
 
 }  // namespace
 }  // namespace mote
+
+namespace mote {
+namespace {
+
+// Children of a birth take the parent's tint, size and angle when asked,
+// and draw their own when not.
+TEST(SubEmitters, BirthChildrenInheritColourSizeAndRotation) {
+    EmitterDesc parent = shot(20, 5.0f);
+    parent.instantiation.color = {true, vec4{0.2f, 0.4f, 0.6f, 1.0f}, vec4{0.8f, 0.9f, 1.0f, 1.0f}};
+    parent.instantiation.size = {true, FloatValue::random(0.5f, 2.0f)};
+    parent.instantiation.rotation.enabled = true;
+    parent.instantiation.rotation.angle = FloatValue::random(0.0f, 6.0f);
+    EmitterDesc child = sink();
+    child.instantiation.color = {true, vec4{0.0f}, vec4{0.0f, 0.0f, 0.0f, 1.0f}};  // black unless inherited
+    child.instantiation.size.enabled = true;
+    child.instantiation.rotation.enabled = true;
+    Pair p(parent, child);
+    SubEmitterLink l = link(p.child, SubEmitterTrigger::birth, 2, 2);
+    l.settings.inherit_color = l.settings.inherit_size = l.settings.inherit_rotation = true;
+    p.links({l});
+    test::run(p.world, 2, kDt);
+    const ParticleView parents = p.world.particles(p.parent);
+    const ParticleView children = p.world.particles(p.child);
+    ASSERT_EQ(children.size(), 40u);
+    std::map<std::uint32_t, std::size_t> seen;  // each child's tint is one parent's: two children each
+    for (std::size_t i = 0; i < children.size(); ++i) {
+        bool found = false;
+        for (std::size_t j = 0; j < parents.size() && !found; ++j) {
+            found = children.color[i] == parents.color[j] && children.scale[i] == parents.scale[j] &&
+                    children.rotation[i] == parents.rotation[j];
+            if (found) ++seen[parents.id[j]];
+        }
+        EXPECT_TRUE(found) << "child " << i << " took no parent's colour, size and angle";
+    }
+    EXPECT_EQ(seen.size(), 20u);
+    for (const auto& [id, n] : seen) EXPECT_EQ(n, 2u) << "parent " << id;
+}
+
+}  // namespace
+}  // namespace mote
