@@ -31,10 +31,10 @@ KERNEL_ATTR inline float KERNEL_NAME(weight)(const Gate& g, float lx, float ly, 
 // Adds field f's acceleration, weighted, to a[] for particles [0, n) of the chunk.
 // Not inlined: inlined into the switches below, GCC leaves the loop scalar.
 template <ForceFieldKind Kind, FieldVolume Volume>
-KERNEL_ATTR __attribute__((noinline)) void KERNEL_NAME(add_field)(const PlacedField& f, const float* __restrict x, const float* __restrict y,
-                                        const float* __restrict z, const float* __restrict vx,
-                                        const float* __restrict vy, const float* __restrict vz, float* __restrict ax,
-                                        float* __restrict ay, float* __restrict az, std::uint32_t n, float dt) {
+KERNEL_ATTR __attribute__((noinline)) void KERNEL_NAME(add_field)(
+    const PlacedField& f, const float* __restrict x, const float* __restrict y, const float* __restrict z,
+    const float* __restrict vx, const float* __restrict vy, const float* __restrict vz, float* __restrict ax,
+    float* __restrict ay, float* __restrict az, std::uint32_t n, float dt) {
     const Gate gate{1.0f / f.radius,
                     f.half_height,
                     1.0f / f.half_extents.x,

@@ -50,7 +50,7 @@ namespace mote::detail {
 /// own counter), so that adding them changed none of the values above: every
 /// scene of before keeps its particles bit for bit. Append only.
 enum class ExtraStream : std::uint32_t {
-    direction_a,       ///< randomize: the random direction
+    direction_a,  ///< randomize: the random direction
     direction_b,
     speed,             ///< along_shape's speed
     shape_d,           ///< shapes needing a fourth number (a mesh's triangle, a box edge)

@@ -67,7 +67,8 @@ public:
     /// A fixed-or-random value of angles, read as a FloatValue of degrees.
     void angle(std::string_view name, FloatValue& radians) {
         FloatValue degrees = radians;
-        if (const Json* child = member(name); child != nullptr && read(*child, member_path(frame_->path, name), degrees)) {
+        if (const Json* child = member(name);
+            child != nullptr && read(*child, member_path(frame_->path, name), degrees)) {
             radians = degrees;
             radians.value = radians_from_degrees(degrees.value);
             radians.min = radians_from_degrees(degrees.min);

@@ -296,7 +296,8 @@ TEST(Schema, TheFormatDocumentNamesEveryField) {
             if (field.ends_with(suffix) && field.find("per_axis") != std::string::npos)
                 field.erase(field.size() - std::string(suffix).size());
             // Version 7's values: the initial speed, rotation and size.
-            for (const char* value : {"velocity.speed.", "rotation.angle.", "rotation.angular_velocity.", "size.value."}) {
+            for (const char* value :
+                 {"velocity.speed.", "rotation.angle.", "rotation.angular_velocity.", "size.value."}) {
                 if (field.ends_with(suffix) && field.find(value) != std::string::npos) {
                     field.erase(field.size() - std::string(suffix).size());
                 }

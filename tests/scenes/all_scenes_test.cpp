@@ -19,8 +19,8 @@ const std::set<std::string> kExpected = {
     "sand_box.scene.json",         "ring.scene.json",      "intermittent.scene.json", "moving_parent.scene.json",
     "mixed_colliders.scene.json",  "stress.scene.json",    "obstacles.scene.json",    "capsule_sparks.scene.json",
     "sand_heightfield.scene.json", "rain_roof.scene.json", "two_hoppers.scene.json",  "trails.scene.json",
-    "falling_crates.scene.json",   "campfire.scene.json",  "moving_torch.scene.json",
-    "firework.scene.json",         "smoke_vortex.scene.json", "leaves.scene.json",
+    "falling_crates.scene.json",   "campfire.scene.json",  "moving_torch.scene.json", "firework.scene.json",
+    "smoke_vortex.scene.json",     "leaves.scene.json",
 };
 
 TEST(AllScenes, TheLibraryHoldsTheExpectedScenesAndOnlyThose) {

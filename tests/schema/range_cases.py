@@ -265,15 +265,21 @@ def _name_a_child(document, path):
     """A sub-emitter link names another emitter of the scene: a copy of its parent, "child"."""
     k = path.index("sub_emitters")
     emitters = get(document, path[:k - 1])
-    if not any(isinstance(e, dict) and e.get("name") == "child" for e in emitters):
+    naming = path[-1] == "emitter"  # the case moves the name itself: the child takes it
+    name = get(document, path) if naming else "child"
+    if not isinstance(name, str):
+        return
+    if not any(isinstance(e, dict) and e.get("name") == name for e in emitters):
         child = copy.deepcopy(emitters[path[k - 1]])
-        child["name"] = "child"
+        child["name"] = name
         child.pop("sub_emitters", None)
         emitters.append(child)
+    if naming:
+        return
     links = get(document, path[:k + 1])
     for link in ([get(document, path[:k + 2])] if len(path) > k + 1 else links):
         if isinstance(link, dict):
-            link["emitter"] = "child"
+            link["emitter"] = name
 
 
 def _shape_radius(shape, radius):
