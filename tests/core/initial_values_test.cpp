@@ -121,7 +121,8 @@ TEST(InitialValues, OffModulesStoreNothing) {
     EXPECT_EQ(p.scale[0], 1.0f);
     EXPECT_TRUE(p.color.empty());
     EXPECT_EQ(p.color_at(0), vec4{1.0f});
-    const ParticleState& s = only_emitter(world.capture_state()).particles;
+    const WorldState captured = world.capture_state();  // kept: s refers into it
+    const ParticleState& s = only_emitter(captured).particles;
     EXPECT_FALSE(s.rotation.stored || s.angular_velocity.stored || s.size.stored || s.color.stored);
 }
 
